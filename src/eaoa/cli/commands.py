@@ -1,0 +1,12 @@
+"""The list of commands. Each module defines ``register(app)``."""
+
+from __future__ import annotations
+
+import typer
+
+
+def register(app: typer.Typer) -> None:
+    from eaoa.cli import cmd_scenarios
+
+    for module in (cmd_scenarios,):
+        module.register(app)

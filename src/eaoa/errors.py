@@ -1,0 +1,46 @@
+"""The exception hierarchy of eaoa.
+
+`UserInputError` and its subclasses are the user's mistakes (a bad scenario, frame, path or
+export request): the CLI prints their message on one line and exits with code 2. Everything
+else that escapes is an internal error (exit code 1).
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "EaoaError",
+    "ExportError",
+    "FrameError",
+    "InfeasibleError",
+    "PathFileError",
+    "ScenarioError",
+    "UserInputError",
+]
+
+
+class EaoaError(Exception):
+    """Base class of every error raised by eaoa."""
+
+
+class UserInputError(EaoaError, ValueError):
+    """The input given by the user is wrong; the message names what and why (exit code 2)."""
+
+
+class ScenarioError(UserInputError):
+    """A scenario file or value is invalid; the message names the key and the problem."""
+
+
+class FrameError(UserInputError):
+    """A frontal frame (image, array, dimensions, drone position) is invalid."""
+
+
+class PathFileError(UserInputError):
+    """A path file (CSV of waypoints) cannot be read or is malformed."""
+
+
+class ExportError(UserInputError):
+    """A mission cannot be exported as asked (unknown format, no geographic origin...)."""
+
+
+class InfeasibleError(EaoaError):
+    """A search found no admissible solution (e.g. no free window in a frontal frame)."""

@@ -1,0 +1,89 @@
+"""The resolved scenario: everything in the local frame [m], validated, frozen.
+
+The YAML/JSON schema (SPEC §9) lives in `eaoa.scenario.schema`; `eaoa.scenario.load` turns a
+file into this value.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from shapely.geometry import Polygon
+
+from eaoa.scene.solids import Obstacle
+
+__all__ = ["UAV", "Camera", "EnergySpec", "FrameSpec", "GridSpec", "Origin", "Scenario"]
+
+
+@dataclass(frozen=True)
+class UAV:
+    altitude: float = 10.5  #: nominal flight height H [m]
+    speed: float = 8.0  #: v [m/s]
+    rotation_rate: float = 30.0  #: ω [deg/s]
+    width: float = 0.69  #: W, across [m]
+    height: float = 0.375  #: L, up [m]
+    clearance: float = 0.5  #: least distance kept from every obstacle [m]
+    max_altitude: float = 30.0  #: top of the altitude band [m]
+
+
+@dataclass(frozen=True)
+class Camera:
+    footprint_fov: float = 62.0  #: downward camera field of view [deg]
+    aspect: float = 1.45  #: k = width / length of the inscribed cell
+    front_fov: float = 62.0  #: φ, front camera angle (Eq. 1–2) [deg]
+
+
+@dataclass(frozen=True)
+class GridSpec:
+    cell_width: float | None = None  #: across track [m]; None = from the camera (SPEC §2)
+    cell_length: float | None = None  #: along track [m]
+    sweep_angle: float | str | None = None  #: [deg] CCW from east; None = longest side; "auto"
+    min_coverage: float = 0.1  #: least fraction of a cell inside the area to keep it
+    start: str | None = None  #: optional fixed start corner, e.g. "sw" (None = least energy)
+
+
+@dataclass(frozen=True)
+class FrameSpec:
+    h_min: float = 0.0  #: [m]
+    h_max: float = 15.0  #: [m]
+    width: float | None = None  #: b override [m]; None = Eq. 1–2
+    max_growth: int = 3
+
+
+@dataclass(frozen=True)
+class EnergySpec:
+    model: str = "linear"
+    params: dict[str, float] = field(default_factory=dict)  #: e.g. {"lambda": .., "gamma": ..}
+
+
+@dataclass(frozen=True)
+class Origin:
+    lat: float  #: [deg]
+    lon: float  #: [deg]
+    alt: float = 0.0  #: home altitude above mean sea level [m]
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario:
+    """A validated scenario in the local frame (x east, y north, z up) [m].
+
+    ``projection_origin`` is the lon/lat of local (0, 0) (the azimuthal equidistant projection
+    centre, SPEC §1); ``home`` is the take-off point used by exports. Both are None for a
+    local-metre scenario without ``origin``.
+    """
+
+    name: str
+    area: Polygon
+    no_fly_zones: tuple[Polygon, ...] = ()
+    obstacles: tuple[Obstacle, ...] = ()
+    uav: UAV = field(default_factory=UAV)
+    camera: Camera = field(default_factory=Camera)
+    grid: GridSpec = field(default_factory=GridSpec)
+    frame: FrameSpec = field(default_factory=FrameSpec)
+    energy: EnergySpec = field(default_factory=EnergySpec)
+    projection_origin: Origin | None = None
+    home: Origin | None = None
+    home_xy: tuple[float, float] = (0.0, 0.0)  #: home in the local frame [m]
+    description: str = ""
+    extra: dict[str, Any] = field(default_factory=dict)  #: keys added beyond SPEC §9
