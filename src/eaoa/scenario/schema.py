@@ -1,0 +1,517 @@
+"""The scenario file schema (SPEC §9) as strict pydantic v2 models.
+
+These models check the *structure* of a scenario file: known keys only (a typo is refused, with the
+closest valid key suggested), types, ranges and the cross-field rules (``h_min < h_max``,
+``altitude ∈ [h_min, max_altitude]``...). Geometry (polygon validity, projections, files) is
+resolved by `eaoa.scenario.load`, which turns a `ScenarioSpec` into a frozen
+`eaoa.scenario.types.Scenario`.
+
+Defaults are those of `eaoa.scenario.types` (one source of truth: they are read from the
+dataclasses). All values are in the local frame: metres, seconds, degrees.
+
+Validation errors are raised as pydantic ``ValidationError``; errors raised by this module's own
+checks carry ``ctx["key"]`` (a dotted key path relative to the error's location) so that the loader
+can name the exact key in its one-line message.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import math
+from typing import Annotated, Any, Literal
+
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Discriminator,
+    Field,
+    Tag,
+    field_validator,
+    model_validator,
+)
+from pydantic_core import PydanticCustomError
+
+from eaoa.scenario import types as T
+
+__all__ = [
+    "ENERGY_MODELS",
+    "ENERGY_PARAMS",
+    "GRID_STARTS",
+    "OBSTACLE_TYPES",
+    "PALM_CROWN_DEPTH",
+    "PALM_CROWN_RADIUS",
+    "PALM_TRUNK_RADIUS",
+    "AreaSpec",
+    "BoxSpec",
+    "CameraSpec",
+    "CylinderSpec",
+    "EnergySchema",
+    "FrameSchema",
+    "GridSchema",
+    "MeshSpec",
+    "ObstacleFileSpec",
+    "OriginSpec",
+    "PalmSpec",
+    "PlateSpec",
+    "ScenarioSpec",
+    "TreeSpec",
+    "UAVSpec",
+    "suggest",
+]
+
+#: Parameter names each energy model accepts under ``energy:`` (SPEC §7). ``linear``: Eq. 12's
+#: λ [kJ/m] and γ [kJ/deg]; ``zeng``: the rotary-wing model's constants (W [N], ρ [kg/m³],
+#: R [m], A [m²], Ω [rad/s], U_tip [m/s], s, d0, k, δ, mass [kg]); ``difranco``: the measured
+#: model has fixed coefficients and takes no parameter.
+ENERGY_PARAMS: dict[str, tuple[str, ...]] = {
+    "linear": ("lambda", "gamma"),
+    "zeng": ("W", "rho", "R", "A", "Omega", "U_tip", "s", "d0", "k", "delta", "mass"),
+    "difranco": (),
+}
+ENERGY_MODELS: tuple[str, ...] = tuple(ENERGY_PARAMS)
+
+#: Obstacle ``type`` values (SPEC §3).
+OBSTACLE_TYPES: tuple[str, ...] = ("box", "cylinder", "tree", "palm", "plate", "mesh")
+
+#: Fixed start corners accepted by ``grid.start`` (None = chosen for least energy).
+GRID_STARTS: tuple[str, ...] = ("sw", "se", "nw", "ne")
+
+#: Palm defaults (a thin trunk and a flat, wide crown): trunk radius [m], crown radius [m], and
+#: the crown's depth [m] — ``crown_base`` defaults to ``top - PALM_CROWN_DEPTH``.
+PALM_TRUNK_RADIUS = 0.25
+PALM_CROWN_RADIUS = 3.0
+PALM_CROWN_DEPTH = 2.5
+
+
+def _default(cls: type, name: str) -> Any:
+    """The default of field ``name`` of dataclass ``cls`` (types.py is the source of truth)."""
+    for f in dataclasses.fields(cls):
+        if f.name == name:
+            if f.default is not dataclasses.MISSING:
+                return f.default
+            if f.default_factory is not dataclasses.MISSING:
+                return f.default_factory()
+    raise KeyError(name)  # pragma: no cover - programming error
+
+
+def suggest(word: str, choices) -> str:
+    """``" (did you mean 'x'?)"`` for the closest of ``choices``, or ``""`` when none is close."""
+    close = difflib.get_close_matches(str(word), [str(c) for c in choices], n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _fail(key: str, msg: str) -> PydanticCustomError:
+    """An error at ``key`` (dotted, relative to the current model; "" = the model itself)."""
+    return PydanticCustomError("eaoa", "{msg}", {"key": key, "msg": msg})
+
+
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNeg = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+Point2 = Annotated[list[Finite], Field(min_length=2, max_length=2)]
+
+
+class _Strict(BaseModel):
+    """Base: strict types, frozen, unknown keys refused with a suggestion."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _known_keys(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            fields = {name: f for name, f in cls.model_fields.items()}
+            known = set(fields) | {f.alias for f in fields.values() if f.alias}
+            for key in data:
+                if key not in known:
+                    shown = sorted(k for k in known if not k.startswith("_"))
+                    raise PydanticCustomError(
+                        "eaoa",
+                        "{msg}",
+                        {
+                            "key": str(key),
+                            "msg": f"unknown key{suggest(key, shown)}; valid keys: "
+                            + ", ".join(shown),
+                        },
+                    )
+        return data
+
+
+# --------------------------------------------------------------------------- polygons, origin
+
+
+class AreaSpec(_Strict):
+    """A polygon: inline ``polygon`` (local metres, or lon/lat with ``lonlat: true``) with
+    optional ``holes``, or a ``file`` (.geojson/.json, .kml, .waypoints; lon/lat)."""
+
+    polygon: list[Point2] | None = None
+    holes: list[list[Point2]] = Field(default_factory=list)
+    lonlat: bool = False  #: inline vertices are [lon, lat] [deg] instead of [x, y] [m]
+    file: str | None = None
+
+    @model_validator(mode="after")
+    def _one_form(self) -> AreaSpec:
+        if (self.polygon is None) == (self.file is None):
+            raise _fail("", "give exactly one of 'polygon' (inline vertices) or 'file'")
+        if self.file is not None and (self.holes or self.lonlat):
+            raise _fail("holes" if self.holes else "lonlat", "only allowed with 'polygon'")
+        return self
+
+
+class OriginSpec(_Strict):
+    """Home / geographic origin: lat, lon [deg] and altitude above mean sea level [m]."""
+
+    lat: Annotated[float, Field(ge=-90, le=90, allow_inf_nan=False)]
+    lon: Annotated[float, Field(ge=-180, le=180, allow_inf_nan=False)]
+    alt: Finite = _default(T.Origin, "alt")
+
+
+# --------------------------------------------------------------------------- vehicle, sensors
+
+
+class UAVSpec(_Strict):
+    altitude: Positive = _default(T.UAV, "altitude")  #: [m]
+    speed: Positive = _default(T.UAV, "speed")  #: [m/s]
+    rotation_rate: Positive = _default(T.UAV, "rotation_rate")  #: [deg/s]
+    width: Positive = _default(T.UAV, "width")  #: [m]
+    height: Positive = _default(T.UAV, "height")  #: [m]
+    clearance: NonNeg = _default(T.UAV, "clearance")  #: [m]
+    max_altitude: Positive = _default(T.UAV, "max_altitude")  #: [m]
+
+    @model_validator(mode="after")
+    def _band(self) -> UAVSpec:
+        if self.altitude > self.max_altitude:
+            raise _fail(
+                "altitude", f"{self.altitude:g} m is above max_altitude {self.max_altitude:g} m"
+            )
+        return self
+
+
+FovDeg = Annotated[float, Field(gt=0, lt=180, allow_inf_nan=False)]
+
+
+class CameraSpec(_Strict):
+    footprint_fov: FovDeg = _default(T.Camera, "footprint_fov")  #: [deg]
+    aspect: Positive = _default(T.Camera, "aspect")  #: width / length
+    front_fov: FovDeg = _default(T.Camera, "front_fov")  #: φ [deg]
+
+
+class GridSchema(_Strict):
+    cell_width: Positive | None = _default(T.GridSpec, "cell_width")  #: [m]
+    cell_length: Positive | None = _default(T.GridSpec, "cell_length")  #: [m]
+    sweep_angle: Finite | Literal["auto"] | None = _default(T.GridSpec, "sweep_angle")  #: [deg]
+    min_coverage: Annotated[float, Field(gt=0, le=1, allow_inf_nan=False)] = _default(
+        T.GridSpec, "min_coverage"
+    )
+    start: str | None = _default(T.GridSpec, "start")
+
+    @field_validator("sweep_angle", mode="before")
+    @classmethod
+    def _angle(cls, v: Any) -> Any:
+        if isinstance(v, str) and v != "auto":
+            raise _fail("", f"{v!r} is not a number, 'auto' or null")
+        return v
+
+    @field_validator("start")
+    @classmethod
+    def _start(cls, v: str | None) -> str | None:
+        if v is not None and v not in GRID_STARTS:
+            raise _fail(
+                "", f"{v!r} is not one of {', '.join(GRID_STARTS)}{suggest(v, GRID_STARTS)}"
+            )
+        return v
+
+    @model_validator(mode="after")
+    def _both(self) -> GridSchema:
+        if (self.cell_width is None) != (self.cell_length is None):
+            missing = "cell_length" if self.cell_length is None else "cell_width"
+            raise _fail(missing, "give both cell_width and cell_length, or neither")
+        return self
+
+
+class FrameSchema(_Strict):
+    h_min: NonNeg = _default(T.FrameSpec, "h_min")  #: [m]
+    h_max: Positive = _default(T.FrameSpec, "h_max")  #: [m]
+    width: Positive | None = _default(T.FrameSpec, "width")  #: b override [m]
+    max_growth: Annotated[int, Field(ge=0)] = _default(T.FrameSpec, "max_growth")
+
+    @model_validator(mode="after")
+    def _order(self) -> FrameSchema:
+        if self.h_min >= self.h_max:
+            raise _fail("h_max", f"h_min ({self.h_min:g}) must be < h_max ({self.h_max:g})")
+        return self
+
+
+class EnergySchema(BaseModel):
+    """``{model: name, <param>: value, ...}`` (or the parameters under ``params:``)."""
+
+    model_config = ConfigDict(frozen=True)
+
+    model: str = _default(T.EnergySpec, "model")
+    params: dict[str, float] = Field(default_factory=dict)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _split(cls, data: Any) -> Any:
+        if not isinstance(data, dict):
+            raise _fail("", f"must be a mapping, got {type(data).__name__}")
+        data = dict(data)
+        model = data.pop("model", _default(T.EnergySpec, "model"))
+        if not isinstance(model, str) or model not in ENERGY_PARAMS:
+            hint = suggest(model, ENERGY_MODELS) if isinstance(model, str) else ""
+            raise _fail(
+                "model", f"{model!r} is not a valid model{hint}; valid: " + ", ".join(ENERGY_MODELS)
+            )
+        nested = data.pop("params", {})
+        if not isinstance(nested, dict):
+            raise _fail("params", "must be a mapping of parameter names to numbers")
+        allowed = ENERGY_PARAMS[model]
+        params: dict[str, float] = {}
+        for prefix, source in (("params.", nested), ("", data)):
+            for key, value in source.items():
+                if key not in allowed:
+                    valid = ", ".join(allowed) if allowed else "none"
+                    raise _fail(
+                        prefix + str(key),
+                        f"not a parameter of energy model {model!r}"
+                        f"{suggest(key, allowed)}; valid: {valid}",
+                    )
+                if isinstance(value, bool) or not isinstance(value, int | float):
+                    raise _fail(prefix + key, f"must be a number, got {value!r}")
+                if not math.isfinite(value) or value < 0:
+                    raise _fail(prefix + key, f"must be a finite number >= 0, got {value!r}")
+                params[key] = float(value)
+        return {"model": model, "params": params}
+
+
+# --------------------------------------------------------------------------- obstacles (SPEC §3)
+
+
+class _ObstacleBase(_Strict):
+    name: str = ""
+
+
+class BoxSpec(_ObstacleBase):
+    """Vertical prism. Footprint form: ``footprint: [[x, y], ...]`` [m]. Centre form: ``x, y``
+    (centre), ``length`` (along the ``yaw`` axis), ``width`` (across it), ``yaw`` [deg]
+    counter-clockwise from east. z ∈ [base, top] [m]."""
+
+    type: Literal["box"]
+    footprint: list[Point2] | None = None
+    x: Finite | None = None
+    y: Finite | None = None
+    length: Positive | None = None
+    width: Positive | None = None
+    yaw: Finite = 0.0
+    base: NonNeg = 0.0
+    top: Positive
+
+    @model_validator(mode="after")
+    def _form(self) -> BoxSpec:
+        centre = {"x": self.x, "y": self.y, "length": self.length, "width": self.width}
+        given = [k for k, v in centre.items() if v is not None]
+        if self.footprint is not None:
+            if given:
+                raise _fail(given[0], "give either 'footprint' or the centre form, not both")
+            if len(self.footprint) < 3:
+                raise _fail("footprint", f"needs at least 3 vertices, got {len(self.footprint)}")
+        else:
+            missing = [k for k, v in centre.items() if v is None]
+            if missing:
+                raise _fail(
+                    missing[0],
+                    "missing: give 'footprint' or all of x, y, length, width (and yaw)",
+                )
+        if self.top <= self.base:
+            raise _fail("top", f"top ({self.top:g}) must be > base ({self.base:g})")
+        return self
+
+    def footprint_xy(self) -> tuple[tuple[float, float], ...]:
+        """The footprint vertices [m] (centre form converted: length along yaw, width across)."""
+        if self.footprint is not None:
+            return tuple((float(p[0]), float(p[1])) for p in self.footprint)
+        a = math.radians(self.yaw)
+        u = (math.cos(a), math.sin(a))
+        w = (-math.sin(a), math.cos(a))
+        hl, hw = self.length / 2, self.width / 2
+        return tuple(
+            (self.x + su * hl * u[0] + sw * hw * w[0], self.y + su * hl * u[1] + sw * hw * w[1])
+            for su, sw in ((-1, -1), (1, -1), (1, 1), (-1, 1))
+        )
+
+
+class CylinderSpec(_ObstacleBase):
+    type: Literal["cylinder"]
+    x: Finite
+    y: Finite
+    radius: Positive
+    base: NonNeg = 0.0
+    top: Positive
+
+    @model_validator(mode="after")
+    def _z(self) -> CylinderSpec:
+        if self.top <= self.base:
+            raise _fail("top", f"top ({self.top:g}) must be > base ({self.base:g})")
+        return self
+
+
+class TreeSpec(_ObstacleBase):
+    """Trunk cylinder z ∈ [0, crown_base] ∪ crown ellipsoid over [crown_base, top] [m]."""
+
+    type: Literal["tree"]
+    x: Finite
+    y: Finite
+    top: Positive
+    trunk_radius: Positive
+    crown_radius: Positive
+    crown_base: NonNeg
+
+    @model_validator(mode="after")
+    def _crown(self) -> TreeSpec:
+        if self.crown_base >= self.top:
+            raise _fail(
+                "crown_base", f"crown_base ({self.crown_base:g}) must be < top ({self.top:g})"
+            )
+        return self
+
+
+class PalmSpec(TreeSpec):
+    """A tree with palm defaults: trunk_radius 0.25 m, crown_radius 3.0 m,
+    crown_base = top - 2.5 m (a flat crown 2.5 m deep)."""
+
+    type: Literal["palm"]
+    trunk_radius: Positive = PALM_TRUNK_RADIUS
+    crown_radius: Positive = PALM_CROWN_RADIUS
+
+    @model_validator(mode="before")
+    @classmethod
+    def _palm_defaults(cls, data: Any) -> Any:
+        if isinstance(data, dict) and "crown_base" not in data:
+            top = data.get("top")
+            if isinstance(top, int | float) and not isinstance(top, bool):
+                if top - PALM_CROWN_DEPTH < 0:
+                    raise _fail(
+                        "crown_base",
+                        f"the default top - {PALM_CROWN_DEPTH:g} m is negative for top "
+                        f"{top:g} m; give crown_base",
+                    )
+                data = {**data, "crown_base": float(top) - PALM_CROWN_DEPTH}
+        return data
+
+
+class PlateSpec(_ObstacleBase):
+    """Signboard: board ``width`` × ``thickness`` [m] centred at (x, y), its width axis at
+    ``yaw`` [deg] CCW from east, z ∈ [bottom, top]; ``posts`` = lateral offsets [m] of posts
+    (cylinders of ``post_radius`` from the ground to ``bottom``)."""
+
+    type: Literal["plate"]
+    x: Finite
+    y: Finite
+    width: Positive
+    thickness: Positive
+    yaw: Finite = 0.0
+    bottom: NonNeg
+    top: Positive
+    posts: list[Finite] = Field(default_factory=list)
+    post_radius: Positive = 0.05
+
+    @model_validator(mode="after")
+    def _z(self) -> PlateSpec:
+        if self.top <= self.bottom:
+            raise _fail("top", f"top ({self.top:g}) must be > bottom ({self.bottom:g})")
+        for i, p in enumerate(self.posts):
+            if abs(p) > self.width / 2:
+                raise _fail(
+                    f"posts.{i}",
+                    f"offset {p:g} m is beyond the board's half width {self.width / 2:g} m",
+                )
+        return self
+
+
+class MeshSpec(_ObstacleBase):
+    """A triangle mesh file (STL/OBJ/PLY), placed at (x, y, z) [m], scaled, rotated by yaw."""
+
+    type: Literal["mesh"]
+    file: str
+    x: Finite = 0.0
+    y: Finite = 0.0
+    z: Finite = 0.0
+    scale: Positive = 1.0
+    yaw: Finite = 0.0
+
+
+ObstacleSpec = Annotated[
+    BoxSpec | CylinderSpec | TreeSpec | PalmSpec | PlateSpec | MeshSpec,
+    Field(discriminator="type"),
+]
+
+
+class ObstacleFileSpec(_Strict):
+    """``obstacles: {file: obstacles.geojson}`` — a GeoJSON FeatureCollection in lon/lat."""
+
+    file: str
+
+
+def _obstacles_form(v: Any) -> str:
+    return "<file>" if isinstance(v, dict) else "<list>"
+
+
+ObstaclesField = Annotated[
+    Annotated[list[ObstacleSpec], Tag("<list>")] | Annotated[ObstacleFileSpec, Tag("<file>")],
+    Discriminator(_obstacles_form),
+]
+
+#: Loc parts that name a union branch, not a key (dropped from error key paths).
+UNION_TAGS = frozenset({"<list>", "<file>", "<one>", "<many>", *OBSTACLE_TYPES})
+
+
+def _nfz_form(v: Any) -> str:
+    return "<one>" if isinstance(v, dict) else "<many>"
+
+
+NoFlyField = Annotated[
+    Annotated[list[AreaSpec], Tag("<many>")] | Annotated[AreaSpec, Tag("<one>")],
+    Discriminator(_nfz_form),
+]
+
+
+# --------------------------------------------------------------------------- the whole file
+
+
+class ScenarioSpec(_Strict):
+    """The scenario file (SPEC §9). ``extra`` is a free mapping kept in ``Scenario.extra``."""
+
+    name: str | None = None
+    description: str = ""
+    area: AreaSpec
+    no_fly_zones: NoFlyField = Field(default_factory=list)
+    origin: OriginSpec | None = None
+    uav: UAVSpec = Field(default_factory=UAVSpec)
+    camera: CameraSpec = Field(default_factory=CameraSpec)
+    grid: GridSchema = Field(default_factory=GridSchema)
+    frame: FrameSchema = Field(default_factory=FrameSchema)
+    energy: EnergySchema = Field(default_factory=EnergySchema)
+    obstacles: ObstaclesField = Field(default_factory=list)
+    extra: dict[str, Any] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _bands(self) -> ScenarioSpec:
+        uav, frame = self.uav, self.frame
+        if uav.altitude < frame.h_min:
+            raise _fail(
+                "uav.altitude",
+                f"{uav.altitude:g} m is below frame.h_min {frame.h_min:g} m "
+                "(must be in [h_min, max_altitude])",
+            )
+        if frame.h_max > uav.max_altitude:
+            raise _fail(
+                "frame.h_max",
+                f"{frame.h_max:g} m is above uav.max_altitude {uav.max_altitude:g} m",
+            )
+        return self
+
+    def no_fly_list(self) -> list[AreaSpec]:
+        """The no-fly zones as a list (a single mapping is accepted for one zone)."""
+        z = self.no_fly_zones
+        return [z] if isinstance(z, AreaSpec) else list(z)
