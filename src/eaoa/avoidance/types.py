@@ -33,6 +33,7 @@ class Decision:
     b_m: tuple[tuple[int, int], ...] = ()  #: non-zero 8-neighbours of S′
     growth: int = 0  #: how many times the frame was grown
     strategy: str = "paper"
+    objective: str = "nearest"  #: name of the objective that picked S_position
     notes: tuple[str, ...] = field(default=())
 
     @property
