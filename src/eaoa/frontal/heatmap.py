@@ -1,0 +1,231 @@
+"""Heatmaps rendered from the scene (SPEC §4; paper §3.4, Eq. 3–5).
+
+The obstacles' silhouettes, projected along the track onto the plane P and inflated by the
+clearance, are polygons in the (s, z) plane: s = lateral offset to the right of the direction of
+travel [m], z = height [m]. A cell's value v ∈ [0, 1] is the fraction of its area covered by the
+union of the silhouettes (v = 0: the cell is in Γʷ, Eq. 4; v > 0: in Γᶜ, Eq. 5).
+
+Method: exact area, computed analytically and vectorised in numpy. The silhouettes are merged
+with ``shapely.union_all`` (so overlaps count once); the area of the union inside every
+sub-cell then follows from Green's theorem over the union's oriented boundary (see
+`_coverage`), in time linear in the number of (edge piece, row) pairs. Per-cell
+``shapely.intersection`` gives the same numbers (the tests use it as the oracle) but costs
+about 12 ms for 10 obstacles against under 1 ms here. A cell's value is the mean of its 2×2
+sub-cells, which is exactly its covered fraction (the four sub-cells tile it with equal areas).
+
+Covered fractions within 1e-12 of 0 or 1 are snapped to 0 or 1, so that a silhouette edge lying
+on a cell edge (up to floating-point round-off) leaves no spurious sliver.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+import shapely
+from shapely.geometry.base import BaseGeometry
+
+from eaoa.errors import FrameError
+from eaoa.frontal.types import Frame, Heatmap
+
+__all__ = ["heatmap_from_scene", "heatmap_to_image", "render_silhouettes"]
+
+_SNAP = 1e-12
+
+
+def _polygonal_parts(geom: BaseGeometry) -> list[BaseGeometry]:
+    """The polygons of a (multi)polygon or collection, empty ones dropped."""
+    if geom is None or geom.is_empty:
+        return []
+    if geom.geom_type == "Polygon":
+        return [geom]
+    if hasattr(geom, "geoms"):
+        return [p for g in geom.geoms for p in _polygonal_parts(g)]
+    return []
+
+
+def _ring_edges(union: BaseGeometry) -> np.ndarray:
+    """Edges (n, 4) [x0, z0, x1, z1] of the polygonal parts of ``union``: exteriors
+    counter-clockwise, holes clockwise (so that the covered region lies to the left)."""
+    parts = _polygonal_parts(union)
+    if not parts:
+        return np.empty((0, 4))
+    polys = shapely.orient_polygons(np.asarray(parts, dtype=object), exterior_cw=False)
+    rings = shapely.get_rings(polys)
+    xy, ring = shapely.get_coordinates(rings, return_index=True)
+    same = ring[1:] == ring[:-1]
+    return np.hstack([xy[:-1][same], xy[1:][same]])
+
+
+def _coverage(frame: Frame, union: BaseGeometry) -> np.ndarray:
+    """Exact covered fraction of each sub-cell (2·rows, 2·cols) by ``union`` (frame coords).
+
+    Green's theorem on the cell rectangle R = [x0, x1] × [z0, z1]: for a region bounded by
+    counter-clockwise rings, area(P ∩ R) = −∮ 1[x0, x1](x) · (clamp(z, z0, z1) − z0) dx. Each
+    edge is split at the column lines; each piece contributes to the rows it spans (the exact
+    integral of a clamped linear function) and a full row height to every row below it (added
+    with a cumulative sum down the column). The work is linear in the number of (edge piece,
+    row) pairs, all of it vectorised.
+    """
+    nr, nc = 2 * frame.rows, 2 * frame.cols
+    sw, sh = frame.width / nc, frame.height / nr
+    e = _ring_edges(union)
+    if e.shape[0] == 0:
+        return np.zeros((nr, nc))
+    xa, za, xb, zb = e.T
+    keep = xa != xb  # vertical edges have dx = 0
+    xa, za, xb, zb = xa[keep], za[keep], xb[keep], zb[keep]
+    xl, xr = np.minimum(xa, xb), np.maximum(xa, xb)
+    j0 = np.clip(np.floor(xl / sw).astype(np.int64), 0, nc - 1)
+    j1 = np.clip(np.ceil(xr / sw).astype(np.int64) - 1, 0, nc - 1)
+    inside = (xr > 0.0) & (xl < frame.width)
+    cnt = np.where(inside, j1 - j0 + 1, 0)
+    # (edge piece) = one edge clipped to one column.
+    k = np.repeat(np.arange(cnt.size), cnt)
+    col = np.repeat(j0, cnt) + (np.arange(k.size) - np.repeat(np.cumsum(cnt) - cnt, cnt))
+    cl = np.maximum(xl[k], col * sw)
+    cr = np.minimum(xr[k], (col + 1) * sw)
+    ok = cr > cl
+    k, col, cl, cr = k[ok], col[ok], cl[ok], cr[ok]
+    slope = (zb[k] - za[k]) / (xb[k] - xa[k])
+    zl = za[k] + (cl - xa[k]) * slope
+    zr = za[k] + (cr - xa[k]) * slope
+    dx = np.where(xb[k] > xa[k], cr - cl, cl - cr)  # signed along the edge's direction
+    lo, hi = np.minimum(zl, zr), np.maximum(zl, zr)
+    r_top = np.floor((frame.h_max - hi) / sh).astype(np.int64)
+    r_bot = np.floor((frame.h_max - lo) / sh).astype(np.int64)
+    acc = np.zeros((nr + 1, nc))
+    # Every row strictly below the piece gets a full row height: dx · sh, via a cumsum.
+    below = np.clip(r_bot + 1, 0, nr)
+    np.add.at(acc, (below, col), dx * sh)
+    acc = np.cumsum(acc, axis=0)[:nr]
+    # The rows the piece spans: dx · ∫₀¹ (clamp(z(t), z0, z1) − z0) dt, exactly.
+    ra, rb = np.clip(r_top, 0, nr), np.clip(r_bot, -1, nr - 1)
+    n = np.maximum(rb - ra + 1, 0)
+    p = np.repeat(np.arange(n.size), n)
+    row = np.repeat(ra, n) + (np.arange(p.size) - np.repeat(np.cumsum(n) - n, n))
+    z1 = frame.h_max - row * sh
+    z0 = z1 - sh
+    plo, phi = lo[p], hi[p]
+    u0, u1 = np.maximum(plo, z0), np.minimum(phi, z1)
+    span = phi - plo
+    flat = span <= 0.0
+    safe = np.where(flat, 1.0, span)
+    c = np.where(
+        flat,
+        np.clip(plo, z0, z1) - z0,
+        np.maximum(u1 - u0, 0.0) / safe * (0.5 * (u0 + u1) - z0)
+        + np.maximum(phi - np.maximum(plo, z1), 0.0) / safe * sh,
+    )
+    part = np.bincount(row * nc + col[p], weights=dx[p] * c, minlength=nr * nc)
+    frac = -(acc + part.reshape(nr, nc)) / (sw * sh)
+    frac[frac < _SNAP] = 0.0
+    frac[frac > 1.0 - _SNAP] = 1.0
+    return frac
+
+
+def render_silhouettes(
+    frame: Frame, polygons: Iterable[BaseGeometry], lateral0: float = 0.0
+) -> Heatmap:
+    """Heatmap of the union of silhouette polygons over Γ and its 2×2 sub-cells (SPEC §4).
+
+    Parameters
+    ----------
+    frame : Frame
+        The frame F and its grid Γ.
+    polygons : iterable of shapely (Multi)Polygon
+        Silhouettes in the (s, z) plane: s = lateral offset to the right of the direction of
+        travel [m], z = height [m].
+    lateral0 : float
+        The s of the frame's centre [m] (0: the frame is centred on the track). A point at s lies
+        at y = b/2 + (s − lateral0) from the frame's left edge.
+
+    Returns
+    -------
+    Heatmap
+        ``sub`` (2·rows, 2·cols): exact covered fraction of each sub-cell; ``values`` (rows, cols):
+        exact covered fraction of each cell (Eq. 3).
+    """
+    shift = frame.width / 2.0 - float(lateral0)
+    geoms = [g for g in polygons if g is not None and not g.is_empty]
+    bad = [g.geom_type for g in geoms if not _polygonal_parts(g)]
+    if bad:
+        raise FrameError(f"silhouettes must be polygons, got {bad[0]}")
+    sub = np.zeros((2 * frame.rows, 2 * frame.cols))
+    if geoms:
+        moved = shapely.transform(np.asarray(geoms, dtype=object), lambda xy: xy + np.array([shift, 0.0]))
+        sub = _coverage(frame, shapely.union_all(moved))
+    values = sub.reshape(frame.rows, 2, frame.cols, 2).mean(axis=(1, 3))
+    return Heatmap(frame=frame, values=values, sub=sub)
+
+
+def heatmap_from_scene(
+    frame: Frame,
+    obstacles: Iterable,
+    origin_xy: Sequence[float],
+    direction_xy: Sequence[float],
+    span: tuple[float, float],
+    clearance: float,
+    lateral0: float = 0.0,
+) -> Heatmap:
+    """Heatmap of the obstacles seen on the plane P (SPEC §4; paper §3.4 Step 1).
+
+    Parameters
+    ----------
+    frame : Frame
+        The frame F on P.
+    obstacles : iterable of obstacle solids
+        Objects with ``along_extent(direction_xy, origin_xy) -> (t_min, t_max)`` and
+        ``silhouette(direction_xy, origin_xy, inflate=, span=)`` (see `eaoa.scene.solids`).
+    origin_xy : (x, y)
+        The point of P on the track line (lateral zero) [m].
+    direction_xy : (dx, dy)
+        The track direction (normalised here) [-].
+    span : (t0, t1)
+        Along-track interval, measured from ``origin_xy`` along the direction, whose obstacles
+        count (from A to the cell after the blocked run) [m].
+    clearance : float
+        Inflation of the solids (``uav.clearance``) [m]. An obstacle counts when its along-track
+        extent widened by the clearance, [t_min − c, t_max + c], meets the span.
+    lateral0 : float
+        The s of the frame's centre [m] (see `render_silhouettes`).
+
+    Returns
+    -------
+    Heatmap
+    """
+    d = np.asarray(direction_xy, dtype=np.float64).reshape(2)
+    norm = math.hypot(d[0], d[1])
+    if not math.isfinite(norm) or norm == 0.0:
+        raise FrameError(f"track direction must be a non-zero vector, got {tuple(direction_xy)}")
+    d = (float(d[0] / norm), float(d[1] / norm))
+    o = tuple(float(v) for v in origin_xy)
+    t0, t1 = sorted((float(span[0]), float(span[1])))
+    c = float(clearance)
+    if not math.isfinite(c) or c < 0.0:
+        raise FrameError(f"clearance must be a non-negative number [m], got {clearance!r}")
+    silhouettes = []
+    for ob in obstacles:
+        lo, hi = ob.along_extent(d, o)
+        if hi + c < t0 or lo - c > t1:
+            continue
+        silhouettes.append(ob.silhouette(d, o, inflate=c, span=(t0, t1)))
+    return render_silhouettes(frame, silhouettes, lateral0)
+
+
+def heatmap_to_image(heatmap: Heatmap, sub: bool = False) -> np.ndarray:
+    """The heatmap as an 8-bit grayscale image (0 = free … 255 = fully occupied), row 0 on top.
+
+    Parameters
+    ----------
+    heatmap : Heatmap
+    sub : bool
+        Render the sub-cells (2·rows, 2·cols) instead of the cells.
+
+    Returns
+    -------
+    ndarray (rows, cols) or (2·rows, 2·cols) uint8
+    """
+    v = heatmap.sub if sub else heatmap.values
+    return np.rint(np.clip(v, 0.0, 1.0) * 255.0).astype(np.uint8)
