@@ -394,3 +394,9 @@ def test_invalid_wpl_polygon_is_explained(write, tmp_path):
     (tmp_path / "bow.waypoints").write_text("\n".join(rows) + "\n")
     msg = _msg(write({"area": {"file": "bow.waypoints"}}))
     assert ": area.file: invalid polygon: Self-intersection" in msg
+
+
+def test_self_intersecting_box_footprint(write):
+    box = {"type": "box", "footprint": [[0, 0], [10, 10], [10, 0], [0, 10]], "top": 5}
+    msg = _msg(write({**AREA, "obstacles": [box]}))
+    assert ": obstacles[0].footprint: invalid polygon: Self-intersection" in msg

@@ -388,3 +388,12 @@ def _point(o):
     if hasattr(o, "x"):
         return Point(o.x, o.y)
     return Point(sum(p[0] for p in o.footprint_xy) / 4, sum(p[1] for p in o.footprint_xy) / 4)
+
+
+def test_energy_parameter_names_match_the_energy_registry():
+    energy = pytest.importorskip("eaoa.energy")
+    from eaoa.scenario.schema import ENERGY_PARAMS
+
+    assert set(ENERGY_PARAMS) == set(energy.MODELS)
+    for name, cls in energy.MODELS.items():
+        assert set(ENERGY_PARAMS[name]) == set(cls.DEFAULTS), name

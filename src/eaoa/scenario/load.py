@@ -321,7 +321,15 @@ def _zone_polygons(ctx: _Ctx, key: str, spec: S.AreaSpec) -> list[Polygon]:
 
 def _solid(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
     """Construct the solid of `eaoa.scene.solids` from a validated obstacle spec."""
+    try:
+        return _construct(spec, ctx, key)
+    except ScenarioError as e:  # the solids' own checks
+        raise _Fail(key, str(e)) from e
+
+
+def _construct(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
     if isinstance(spec, S.BoxSpec):
+        _polygon(f"{key}.footprint", spec.footprint_xy())
         return Box(spec.footprint_xy(), spec.base, spec.top, name=spec.name)
     if isinstance(spec, S.CylinderSpec):
         return Cylinder(spec.x, spec.y, spec.radius, spec.base, spec.top, name=spec.name)

@@ -60,14 +60,20 @@ __all__ = [
     "suggest",
 ]
 
-#: Parameter names each energy model accepts under ``energy:`` (SPEC §7). ``linear``: Eq. 12's
-#: λ [kJ/m] and γ [kJ/deg]; ``zeng``: the rotary-wing model's constants (W [N], ρ [kg/m³],
-#: R [m], A [m²], Ω [rad/s], U_tip [m/s], s, d0, k, δ, mass [kg]); ``difranco``: the measured
-#: model has fixed coefficients and takes no parameter.
+#: Parameter names each energy model accepts under ``energy:`` (SPEC §7), as `eaoa.energy` names
+#: them. ``linear``: Eq. 12's λ [kJ/m] and γ [kJ/deg]; ``zeng``: the rotary-wing model's constants
+#: (W [N], ρ [kg/m³], R [m], A [m²], Ω [rad/s], U_tip [m/s], s, d0, k, δ); ``difranco``: the
+#: measured model's rotation energy [J/deg] and climb/descent power [W] and speed [m/s].
 ENERGY_PARAMS: dict[str, tuple[str, ...]] = {
     "linear": ("lambda", "gamma"),
-    "zeng": ("W", "rho", "R", "A", "Omega", "U_tip", "s", "d0", "k", "delta", "mass"),
-    "difranco": (),
+    "zeng": ("W", "rho", "R", "A", "Omega", "U_tip", "s", "d0", "k", "delta"),
+    "difranco": (
+        "rotation_j_per_deg",
+        "climb_power",
+        "climb_speed",
+        "descent_power",
+        "descent_speed",
+    ),
 }
 ENERGY_MODELS: tuple[str, ...] = tuple(ENERGY_PARAMS)
 
@@ -363,7 +369,7 @@ class TreeSpec(_ObstacleBase):
     x: Finite
     y: Finite
     top: Positive
-    trunk_radius: Positive
+    trunk_radius: NonNeg  #: 0 = no trunk (a hedge or bush)
     crown_radius: Positive
     crown_base: NonNeg
 
@@ -381,7 +387,7 @@ class PalmSpec(TreeSpec):
     crown_base = top - 2.5 m (a flat crown 2.5 m deep)."""
 
     type: Literal["palm"]
-    trunk_radius: Positive = PALM_TRUNK_RADIUS
+    trunk_radius: NonNeg = PALM_TRUNK_RADIUS
     crown_radius: Positive = PALM_CROWN_RADIUS
 
     @model_validator(mode="before")
