@@ -1,0 +1,305 @@
+"""The paper's evaluation metrics (§4.1, Eq. 9–12) and the coverage rate (SPEC §7).
+
+- `turn_angles` — Eq. 9–10, the turn at every interior vertex [deg];
+- `completion_time` — Eq. 11, τ = T/v + ΣΦ/ω [s];
+- energy — Eq. 12 and the other models of `eaoa.energy`;
+- `coverage_report` / `coverage_rate` — the fraction of (area − no-fly zones) seen by the camera
+  footprint along the path, and the ratio of kept grid cells that are covered;
+- `evaluate` — all of them for a planned path, as one frozen `Metrics`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+
+from eaoa.errors import UserInputError
+from eaoa.path import Path
+from eaoa.topview.grid import cell_polygons
+
+__all__ = [
+    "CELL_COVERED_FRACTION",
+    "CoverageReport",
+    "Metrics",
+    "completion_time",
+    "coverage_rate",
+    "coverage_report",
+    "evaluate",
+    "footprint_region",
+    "merge_points",
+    "turn_angles",
+]
+
+#: A kept cell counts as covered when at least this fraction of its free area is seen.
+CELL_COVERED_FRACTION = 0.99
+
+
+def merge_points(points, tol: float = 1e-9) -> np.ndarray:
+    """The vertices of a polyline with zero-length segments merged (SPEC §7). (M, 3) [m]"""
+    pts = np.asarray(points, dtype=float).reshape(-1, 3)
+    if len(pts) < 2:
+        return pts
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(pts, axis=0), axis=1) > tol])
+    return pts[keep]
+
+
+def turn_angles(points) -> np.ndarray:
+    """Turn angle at every interior vertex of a polyline (Eq. 9–10). [deg]
+
+    Φ₁₂₃ = π − arccos((e₁₂² + e₂₃² − e₁₃²) / (2·e₁₂·e₂₃)), with e the 3-D Euclidean distances
+    between consecutive vertices v₁, v₂, v₃ and the cosine clamped to [−1, 1]. Zero-length
+    segments (repeated waypoints) are merged first, so a polyline of M distinct consecutive
+    vertices gives M − 2 angles (N − 2 when no waypoint repeats).
+
+    Parameters
+    ----------
+    points : array-like, shape (N, 3)
+        Waypoints. [m]
+
+    Returns
+    -------
+    ndarray, shape (M - 2,)
+        Φ at vertices 1 … M − 2 of the merged polyline, in [0, 180]. [deg]
+    """
+    v = merge_points(points)
+    if len(v) < 3:
+        return np.zeros(0)
+    e12 = np.linalg.norm(v[1:-1] - v[:-2], axis=1)
+    e23 = np.linalg.norm(v[2:] - v[1:-1], axis=1)
+    e13 = np.linalg.norm(v[2:] - v[:-2], axis=1)
+    cos = np.clip((e12**2 + e23**2 - e13**2) / (2 * e12 * e23), -1.0, 1.0)
+    return np.degrees(np.pi - np.arccos(cos))
+
+
+def completion_time(length, turn_sum_deg, speed: float, rotation_rate: float) -> float:
+    """Mission completion time τ = T/v + ΣΦ/ω (Eq. 11). [s]
+
+    Parameters
+    ----------
+    length : T, path length [m]
+    turn_sum_deg : ΣΦ, sum of the turn angles [deg]
+    speed : v [m/s], > 0
+    rotation_rate : ω [deg/s], > 0
+    """
+    if not (math.isfinite(speed) and speed > 0):
+        raise UserInputError(f"speed must be a finite number > 0 m/s, got {speed!r}")
+    if not (math.isfinite(rotation_rate) and rotation_rate > 0):
+        raise UserInputError(f"rotation_rate must be a finite number > 0 deg/s, got {rotation_rate!r}")
+    return float(length) / speed + float(turn_sum_deg) / rotation_rate
+
+
+# ----------------------------------------------------------------------------------------------
+# coverage
+
+
+def footprint_region(path: Path, cell_width: float, cell_length: float, altitude: float):
+    """The ground region seen by the downward camera along `path` (shapely geometry). [m]
+
+    The footprint at height z is the grid cell's rectangle (``cell_length`` along the direction
+    of travel, ``cell_width`` across) scaled by z/H, H = `altitude`, centred below the UAV and
+    oriented along the segment's horizontal direction (a vertical segment keeps the previous
+    direction). Along a straight segment the footprint's centre and scale vary linearly, so the
+    region it sweeps is exactly the convex hull of the footprints at the two ends (for convex
+    A, B: ∪ₜ((1 − t)A + tB) = conv(A ∪ B)); this is the limit of sampling the path every ≤ 1 m
+    (SPEC §7) without its cost — one polygon per segment, all built as one array and merged with
+    ``shapely.union_all``.
+    """
+    pts = _drop_collinear(path.merged().points)
+    if len(pts) == 0:
+        return shapely.Polygon()
+    if len(pts) == 1:
+        pts = np.vstack([pts, pts])
+    d = np.diff(pts[:, :2], axis=0)
+    h = np.hypot(d[:, 0], d[:, 1])
+    # direction of each segment; vertical segments inherit the previous (else next, else east)
+    ok = h > 1e-9
+    idx = np.where(ok, np.arange(len(h)), -1)
+    idx = np.maximum.accumulate(idx)
+    if not ok.any():
+        dirs = np.tile([1.0, 0.0], (len(h), 1))
+    else:
+        first = int(np.argmax(ok))
+        idx[idx < 0] = first
+        dirs = d[idx] / h[idx, None]
+    nrm = np.column_stack([-dirs[:, 1], dirs[:, 0]])
+    corners = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], dtype=float) * 0.5  # (along, across)
+    z = np.clip(pts[:, 2], 0.0, None) / altitude
+    hulls = []
+    for end in (0, 1):
+        c = pts[end : len(pts) - 1 + end, :2]  # (S, 2) segment start / end
+        s = z[end : len(pts) - 1 + end]
+        along = corners[:, 0][None, :] * (cell_length * s)[:, None]  # (S, 4)
+        across = corners[:, 1][None, :] * (cell_width * s)[:, None]
+        hulls.append(c[:, None, :] + along[..., None] * dirs[:, None, :]
+                     + across[..., None] * nrm[:, None, :])
+    coords = np.concatenate(hulls, axis=1)  # (S, 8, 2)
+    geoms = shapely.convex_hull(shapely.multipoints(coords))
+    return shapely.union_all(geoms)
+
+
+def _drop_collinear(pts: np.ndarray) -> np.ndarray:
+    """Drop interior vertices where the 3-D polyline goes straight on (the swept region is the
+    same: a straight run sweeps the hull of its end footprints)."""
+    if len(pts) < 3:
+        return pts
+    a = pts[1:-1] - pts[:-2]
+    b = pts[2:] - pts[1:-1]
+    cross = np.linalg.norm(np.cross(a, b), axis=1)
+    dot = np.einsum("ij,ij->i", a, b)
+    scale = np.linalg.norm(a, axis=1) * np.linalg.norm(b, axis=1)
+    straight = (cross <= 1e-12 * scale) & (dot > 0)
+    return pts[np.concatenate([[True], ~straight, [True]])]
+
+
+@dataclass(frozen=True)
+class CoverageReport:
+    """Coverage of the free area by the camera footprint along a path.
+
+    Attributes
+    ----------
+    rate : area of (area − no-fly zones) seen / that area, in [0, 1]
+    cells_covered_ratio : kept cells with ≥ `CELL_COVERED_FRACTION` of their free area seen /
+        kept cells, in [0, 1]
+    uncovered_cells : (K, 2) int, (row, col) of the kept cells not covered
+    """
+
+    rate: float
+    cells_covered_ratio: float
+    uncovered_cells: np.ndarray
+
+
+def _free_region(scenario):
+    free = scenario.area
+    if scenario.no_fly_zones:
+        free = shapely.difference(free, shapely.union_all(list(scenario.no_fly_zones)))
+    return free
+
+
+def coverage_report(path: Path, scenario, grid) -> CoverageReport:
+    """Coverage rate and ratio of kept cells covered (SPEC §7).
+
+    Parameters
+    ----------
+    path : the flown path (local frame) [m]
+    scenario : `eaoa.scenario.types.Scenario` (area, no-fly zones, UAV altitude H)
+    grid : `eaoa.topview.types.Grid` (footprint size = its cell; kept cells)
+
+    Notes
+    -----
+    A kept cell is covered when the seen part of its free area (cell ∩ (area − no-fly zones))
+    is at least `CELL_COVERED_FRACTION` (99 %) of that free area: a plain "centre seen" test
+    would call a cell covered that the footprint only grazes.
+    """
+    free = _free_region(scenario)
+    free_area = float(shapely.area(free))
+    seen = footprint_region(path, grid.cell_width, grid.cell_length, scenario.uav.altitude)
+    seen_free = shapely.intersection(seen, free)
+    rate = float(shapely.area(seen_free)) / free_area if free_area > 0 else 0.0
+
+    rows, cols = np.nonzero(grid.kept)
+    if len(rows) == 0:
+        return CoverageReport(min(rate, 1.0), 0.0, np.zeros((0, 2), dtype=int))
+    cells = cell_polygons(grid, rows, cols)
+    cell_free_area = grid.coverage[rows, cols] * grid.cell_width * grid.cell_length
+    shapely.prepare(seen)
+    seen_area = cell_free_area.copy()  # cells inside the seen region: all their free part
+    part = ~shapely.contains_properly(seen, cells)
+    if part.any():
+        shapely.prepare(seen_free)
+        seen_area[part] = shapely.area(shapely.intersection(cells[part], seen_free))
+    covered = seen_area >= CELL_COVERED_FRACTION * cell_free_area - 1e-9
+    ratio = float(covered.mean())
+    unc = np.column_stack([rows[~covered], cols[~covered]]).astype(int)
+    return CoverageReport(min(rate, 1.0), ratio, unc)
+
+
+def coverage_rate(path: Path, scenario, grid) -> float:
+    """Area of (area − no-fly zones) seen by the camera along `path` / that area (SPEC §7)."""
+    return coverage_report(path, scenario, grid).rate
+
+
+# ----------------------------------------------------------------------------------------------
+# all metrics
+
+
+@dataclass(frozen=True)
+class Metrics:
+    """The metrics of one path (paper §4.1, SPEC §7).
+
+    Attributes
+    ----------
+    length_m : T, path length [m]
+    turn_deg : ΣΦ, sum of the turn angles (Eq. 9–10) [deg]
+    time_s : τ, completion time (Eq. 11) [s]
+    energy_kj : E under the scenario's energy model [kJ]
+    energy_by_kind : E per kind ("sweep", "transition", "detour", "turn") [kJ]
+    waypoints : number of vertices (zero-length segments merged)
+    coverage : coverage rate in [0, 1] (None when not computed)
+    cells_covered_ratio : kept cells covered / kept cells (None when not computed)
+    energy_model : name of the energy model
+    min_altitude_m, max_altitude_m : altitude band of the path [m]
+    """
+
+    length_m: float
+    turn_deg: float
+    time_s: float
+    energy_kj: float
+    energy_by_kind: Mapping[str, float]
+    waypoints: int
+    coverage: float | None = None
+    cells_covered_ratio: float | None = None
+    energy_model: str = "linear"
+    min_altitude_m: float = float("nan")
+    max_altitude_m: float = float("nan")
+
+
+def evaluate(path: Path, scenario, coverage_plan=None, *, with_coverage: bool = True) -> Metrics:
+    """All metrics of `path` flown in `scenario` (SPEC §7).
+
+    Parameters
+    ----------
+    path : the path to evaluate [m]
+    scenario : gives the speed v, rotation rate ω, altitude H, energy model and the free area
+    coverage_plan : phase 1's plan (its grid sizes the footprint and lists the kept cells); when
+        None it is planned with `eaoa.topview.plan.plan_coverage` (an ``auto`` sweep angle is
+        then resolved to the longest side: only the grid is needed here)
+    with_coverage : False to skip the coverage computation (coverage fields None)
+    """
+    from eaoa.energy import get_model
+
+    uav = scenario.uav
+    merged = path.merged()
+    length = merged.length_m
+    turns = float(turn_angles(merged.points).sum())
+    tau = completion_time(length, turns, uav.speed, uav.rotation_rate)
+    model = get_model(scenario.energy.model, scenario.energy.params)
+    energy = model.breakdown(merged, uav.speed, uav.rotation_rate)
+    cov = ratio = None
+    if with_coverage and len(merged) > 0:
+        if coverage_plan is None:
+            from eaoa.topview.plan import plan_coverage
+
+            angle = scenario.grid.sweep_angle
+            coverage_plan = plan_coverage(
+                scenario, sweep_angle="longest" if angle == "auto" else None
+            )
+        rep = coverage_report(merged, scenario, coverage_plan.grid)
+        cov, ratio = rep.rate, rep.cells_covered_ratio
+    z = merged.points[:, 2] if len(merged) else np.array([np.nan])
+    return Metrics(
+        length_m=length,
+        turn_deg=turns,
+        time_s=tau,
+        energy_kj=energy.total_kj,
+        energy_by_kind=dict(energy.by_kind),
+        waypoints=len(merged),
+        coverage=cov,
+        cells_covered_ratio=ratio,
+        energy_model=model.name,
+        min_altitude_m=float(np.min(z)),
+        max_altitude_m=float(np.max(z)),
+    )

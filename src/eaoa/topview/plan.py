@@ -1,0 +1,103 @@
+"""Phase 1 for a scenario: grid + boustrophedon, with the scenario's cell size and sweep angle."""
+
+from __future__ import annotations
+
+import math
+
+from eaoa.errors import ScenarioError
+from eaoa.topview.grid import build_grid, cell_size, sweep_angle_longest_side
+from eaoa.topview.sweep import NoFlyRouter, plan_boustrophedon, sweep_candidates
+from eaoa.topview.types import CoveragePlan
+
+__all__ = ["AUTO_ANGLES", "plan_coverage", "scenario_cell_size"]
+
+#: Angles tried by ``sweep_angle="auto"`` (after the longest-side angle). [deg]
+AUTO_ANGLES: tuple[float, ...] = tuple(float(a) for a in range(180))
+
+
+def scenario_cell_size(scenario) -> tuple[float, float]:
+    """(width, length) of the grid cell [m]: the scenario's ``grid`` block, else the camera."""
+    g = scenario.grid
+    if g.cell_width is not None and g.cell_length is not None:
+        return float(g.cell_width), float(g.cell_length)
+    if (g.cell_width is None) != (g.cell_length is None):
+        missing = "grid.cell_length" if g.cell_length is None else "grid.cell_width"
+        raise ScenarioError(f"{missing}: must be given together with the other cell size")
+    cam = scenario.camera
+    return cell_size(scenario.uav.altitude, cam.footprint_fov, cam.aspect)
+
+
+def _resolve(angle) -> float | str:
+    if angle is None or angle == "longest":
+        return "longest"
+    if angle == "auto":
+        return "auto"
+    if isinstance(angle, str):
+        try:
+            angle = float(angle)
+        except ValueError:
+            raise ScenarioError(
+                f"grid.sweep_angle: must be a number [deg], 'auto' or null, got {angle!r}"
+            ) from None
+    a = float(angle)
+    if not math.isfinite(a):
+        raise ScenarioError(f"grid.sweep_angle: must be a finite angle [deg], got {angle!r}")
+    return a
+
+
+def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
+    """Phase 1: the top-view grid and the least-energy boustrophedon path (SPEC §2).
+
+    Parameters
+    ----------
+    scenario : `eaoa.scenario.types.Scenario`
+    sweep_angle : overrides ``scenario.grid.sweep_angle`` when not None —
+        a number = the track direction, counter-clockwise from east [deg];
+        ``"longest"`` = parallel to the longer side of the area's minimum rotated rectangle
+        (also what a scenario's null means: the paper's choice);
+        ``"auto"`` (beyond the paper) = the longest-side angle and every whole degree 0…179 are
+        tried and the plan of least energy kept (ties: the longest side, then the smaller
+        angle). Each angle costs one grid and four candidate paths.
+
+    Notes
+    -----
+    The energy model, speed and rotation rate are the scenario's (``energy``, ``uav``); a fixed
+    start corner ``grid.start`` overrides the least-energy choice of the start.
+    """
+    from eaoa.energy import get_model
+
+    width, length = scenario_cell_size(scenario)
+    angle = _resolve(sweep_angle if sweep_angle is not None else scenario.grid.sweep_angle)
+    model = get_model(scenario.energy.model, scenario.energy.params)
+    uav = scenario.uav
+    nfz = tuple(scenario.no_fly_zones)
+
+    def one(a: float) -> CoveragePlan:
+        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage)
+        return plan_boustrophedon(
+            grid, uav.altitude, no_fly_zones=nfz, energy_model=model, speed=uav.speed,
+            rotation_rate=uav.rotation_rate, start=scenario.grid.start,
+        )
+
+    longest = sweep_angle_longest_side(scenario.area)
+    if angle == "longest":
+        return one(longest)
+    if angle != "auto":
+        return one(float(angle))
+    best, best_e = None, math.inf
+    router = NoFlyRouter(nfz)  # shared: its routes do not depend on the grid
+    for a in (longest, *AUTO_ANGLES):
+        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage)
+        if not grid.kept.any():
+            continue
+        if scenario.grid.start is not None:
+            plans = [one(a)]
+        else:
+            plans = sweep_candidates(grid, uav.altitude, no_fly_zones=nfz, router=router)
+        for p in plans:
+            e = model.breakdown(p.path, uav.speed, uav.rotation_rate).total_kj
+            if e < best_e - 1e-9 * max(1.0, abs(best_e) if math.isfinite(best_e) else 1.0):
+                best, best_e = p, e
+    if best is None:
+        raise ScenarioError("grid: no cell is kept at any sweep angle")
+    return best

@@ -1,0 +1,336 @@
+"""Phase 1, the boustrophedon coverage path through the kept cells (SPEC §2, paper §3.2, [14]).
+
+The path visits the kept cells column after column (columns are sweep lines), alternating the
+direction. Four candidates — start at the first or the last column × first direction along the
+track u or against it, i.e. the four corners of the grid — are built and the one of least energy
+under the given energy model is kept ([14] chooses the start point and the scan direction).
+Ties go to the first in the order (first column, +u), (first column, −u), (last column, +u),
+(last column, −u).
+
+Segments:
+- ``SWEEP`` — between the centres of two kept cells adjacent on one sweep line;
+- ``TRANSITION`` — from the end of one sweep line to the start of the next, between the pieces
+  of a sweep line split by non-kept cells, a hole or a no-fly zone, and every segment routed
+  round a no-fly zone.
+
+A segment that would enter a no-fly zone (meet its interior) is replaced by the shortest path
+round the zones: a visibility graph over the vertices of the zones buffered outwards by
+`NFZ_MARGIN`, solved with `scipy.sparse.csgraph.dijkstra`. Flying over the bounding rectangle
+outside the area is allowed. A kept cell whose centre lies inside a no-fly zone (it is kept for
+its free part) is visited at the point of its free part nearest to its centre, pulled
+`NFZ_MARGIN` away from the zone when the free part is wide enough.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+
+import numpy as np
+import shapely
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+from shapely.geometry import Polygon
+from shapely.ops import nearest_points
+
+from eaoa.errors import InfeasibleError, ScenarioError
+from eaoa.path import Path, SegmentKind
+from eaoa.topview.grid import cell_polygons
+from eaoa.topview.types import CoveragePlan, Grid
+
+__all__ = ["CORNERS", "NFZ_MARGIN", "NoFlyRouter", "plan_boustrophedon", "sweep_candidates"]
+
+log = logging.getLogger(__name__)
+
+#: Distance kept from the no-fly zones by routed transitions (the graph's vertex buffer). [m]
+NFZ_MARGIN = 0.05
+
+#: Compass names of the start corners and their directions (x east, y north).
+CORNERS: dict[str, tuple[float, float]] = {
+    "sw": (-1.0, -1.0), "se": (1.0, -1.0), "nw": (-1.0, 1.0), "ne": (1.0, 1.0),
+}
+
+_SWEEP, _TRANS = int(SegmentKind.SWEEP), int(SegmentKind.TRANSITION)
+
+
+class NoFlyRouter:
+    """Straight-line tests against the no-fly zones and shortest routes round them.
+
+    Parameters
+    ----------
+    no_fly_zones : polygons never to be entered (their interiors) [m]
+    margin : outward buffer of the zones' vertices used as the graph's nodes [m]
+    """
+
+    def __init__(self, no_fly_zones: Sequence[Polygon], margin: float = NFZ_MARGIN) -> None:
+        self.margin = float(margin)
+        zones = [z for z in no_fly_zones if z is not None and not z.is_empty]
+        self.blocked = shapely.union_all(zones) if zones else None
+        if self.blocked is not None:
+            shapely.prepare(self.blocked)
+        self._nodes: np.ndarray | None = None
+        self._adj: np.ndarray | None = None
+        self._cache: dict[tuple, np.ndarray] = {}
+
+    @property
+    def active(self) -> bool:
+        return self.blocked is not None and not self.blocked.is_empty
+
+    def enters(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Whether each segment a[i] → b[i] meets a zone's interior. (K,) bool"""
+        a = np.atleast_2d(np.asarray(a, dtype=float))
+        b = np.atleast_2d(np.asarray(b, dtype=float))
+        out = np.zeros(len(a), dtype=bool)
+        if not self.active or len(a) == 0:
+            return out
+        same = np.all(np.abs(a - b) <= 1e-12, axis=1)
+        geoms = np.empty(len(a), dtype=object)
+        if (~same).any():
+            geoms[~same] = shapely.linestrings(np.stack([a[~same], b[~same]], axis=1))
+        if same.any():
+            geoms[same] = shapely.points(a[same])
+        near = shapely.intersects(self.blocked, geoms)  # prepared: cheap filter
+        if near.any():
+            out[near] = shapely.relate_pattern(geoms[near], self.blocked, "T********")
+        return out
+
+    def inside(self, pts: np.ndarray) -> np.ndarray:
+        """Whether each point lies in a zone's interior. (K,) bool"""
+        pts = np.atleast_2d(np.asarray(pts, dtype=float))
+        if not self.active or len(pts) == 0:
+            return np.zeros(len(pts), dtype=bool)
+        return shapely.contains_properly(self.blocked, shapely.points(pts))
+
+    def _graph(self) -> tuple[np.ndarray, np.ndarray]:
+        if self._nodes is None:
+            grown = shapely.buffer(self.blocked, self.margin, join_style="mitre", mitre_limit=2.0)
+            rings = [shapely.get_exterior_ring(g) for g in shapely.get_parts(grown)]
+            for g in shapely.get_parts(grown):
+                rings.extend(shapely.get_interior_ring(g, i) for i in range(shapely.get_num_interior_rings(g)))
+            nodes = np.vstack([shapely.get_coordinates(r)[:-1] for r in rings])
+            nodes = nodes[~self.inside(nodes)]
+            n = len(nodes)
+            i, j = np.triu_indices(n, 1)
+            vis = ~self.enters(nodes[i], nodes[j])
+            adj = np.zeros((n, n))
+            d = np.linalg.norm(nodes[i] - nodes[j], axis=1)
+            adj[i[vis], j[vis]] = d[vis]
+            adj[j[vis], i[vis]] = d[vis]
+            self._nodes, self._adj = nodes, adj
+        return self._nodes, self._adj
+
+    def route(self, a, b) -> np.ndarray:
+        """Shortest polyline from a to b avoiding the zones' interiors, (M, 2) with a and b. [m]
+
+        Raises
+        ------
+        InfeasibleError
+            b cannot be reached from a (one of them is enclosed by no-fly zones).
+        """
+        a = np.asarray(a, dtype=float)
+        b = np.asarray(b, dtype=float)
+        key = (*a.round(9), *b.round(9))
+        if key in self._cache:
+            return self._cache[key]
+        if not self.enters(a[None], b[None])[0]:
+            out = np.vstack([a, b])
+        else:
+            nodes, adj = self._graph()
+            n = len(nodes)
+            full = np.zeros((n + 2, n + 2))
+            full[:n, :n] = adj
+            for k, p in ((n, a), (n + 1, b)):
+                vis = ~self.enters(np.repeat(p[None], n, axis=0), nodes)
+                d = np.linalg.norm(nodes - p, axis=1)
+                full[k, :n] = np.where(vis, d, 0.0)
+                full[:n, k] = full[k, :n]
+            dist, pred = dijkstra(csr_matrix(full), indices=n, return_predecessors=True)
+            if not np.isfinite(dist[n + 1]):
+                raise InfeasibleError(
+                    f"no route from ({a[0]:.3f}, {a[1]:.3f}) to ({b[0]:.3f}, {b[1]:.3f}) "
+                    "outside the no-fly zones"
+                )
+            chain = [n + 1]
+            while chain[-1] != n:
+                chain.append(int(pred[chain[-1]]))
+            allpts = np.vstack([nodes, a, b])
+            out = allpts[chain[::-1]]
+        self._cache[key] = out
+        self._cache[(*b.round(9), *a.round(9))] = out[::-1]
+        return out
+
+
+def _visit_points(grid: Grid, rows: np.ndarray, cols: np.ndarray, router: NoFlyRouter) -> np.ndarray:
+    """Where each kept cell is visited: its centre, or the nearest free point (module doc)."""
+    pts = grid.centres(rows, cols).reshape(-1, 2)
+    bad = np.flatnonzero(router.inside(pts))
+    if len(bad):
+        polys = cell_polygons(grid, rows[bad], cols[bad])
+        keep_off = shapely.buffer(router.blocked, router.margin)
+        for k, poly in zip(bad, polys, strict=True):
+            target = shapely.difference(poly, keep_off)
+            if target.is_empty:
+                target = shapely.difference(poly, router.blocked)
+            q = nearest_points(target, shapely.Point(pts[k]))[0]
+            pts[k] = (q.x, q.y)
+            log.debug("cell (%d, %d): centre in a no-fly zone, visited at (%.3f, %.3f)",
+                      rows[k], cols[k], q.x, q.y)
+    return pts
+
+
+def _corner_name(grid: Grid, col_side: int, direction: int) -> str:
+    """Compass name of the grid-rectangle corner a candidate starts from."""
+    cw = 0.0 if col_side == 0 else grid.n_cols * grid.cell_width
+    cl = 0.0 if direction > 0 else grid.n_rows * grid.cell_length
+    corner = np.asarray(grid.origin) + cw * grid.w + cl * grid.u
+    centre = (np.asarray(grid.origin) + 0.5 * grid.n_cols * grid.cell_width * grid.w
+              + 0.5 * grid.n_rows * grid.cell_length * grid.u)
+    d = corner - centre
+    scores = {name: float(np.dot(d, v)) for name, v in CORNERS.items()}
+    best = max(scores.values())
+    return next(n for n, s in scores.items() if s >= best - 1e-9 * (1 + abs(best)))
+
+
+#: candidate order: (column side 0 = first / 1 = last, first direction)
+_CANDIDATES: tuple[tuple[int, int], ...] = ((0, 1), (0, -1), (1, 1), (1, -1))
+
+
+def sweep_candidates(
+    grid: Grid,
+    altitude: float,
+    *,
+    no_fly_zones: Sequence[Polygon] = (),
+    router: NoFlyRouter | None = None,
+) -> list[CoveragePlan]:
+    """The four boustrophedon candidates, in the order of the module docstring.
+
+    Parameters
+    ----------
+    grid : the top-view grid (kept cells)
+    altitude : H, height of the whole path [m]
+    no_fly_zones : polygons never to be entered [m]
+    router : reuse a `NoFlyRouter` (built from `no_fly_zones` when None)
+
+    Raises
+    ------
+    ScenarioError
+        No cell is kept.
+    InfeasibleError
+        A kept cell cannot be reached outside the no-fly zones.
+    """
+    if router is None:
+        router = NoFlyRouter(no_fly_zones)
+    kept = np.asarray(grid.kept, dtype=bool)
+    if not kept.any():
+        raise ScenarioError(
+            "grid: no cell is kept (area too small for the cell, covered by no-fly zones, "
+            "or min_coverage too high)"
+        )
+    cols_present = np.flatnonzero(kept.any(axis=0))
+    rows_all, cols_all = np.nonzero(kept)
+    visit_xy = np.zeros((grid.n_rows, grid.n_cols, 2))
+    visit_xy[rows_all, cols_all] = _visit_points(grid, rows_all, cols_all, router)
+
+    plans = []
+    for side, first_dir in _CANDIDATES:
+        order = cols_present if side == 0 else cols_present[::-1]
+        rows_l, cols_l, line_l = [], [], []
+        for i, c in enumerate(order):
+            r = np.flatnonzero(kept[:, c])
+            direction = first_dir if i % 2 == 0 else -first_dir
+            if direction < 0:
+                r = r[::-1]
+            rows_l.append(r)
+            cols_l.append(np.full(len(r), c))
+            line_l.append(np.full(len(r), i))
+        rows = np.concatenate(rows_l)
+        cols = np.concatenate(cols_l)
+        line = np.concatenate(line_l)
+        xy = visit_xy[rows, cols]
+        kinds = np.where((line[1:] == line[:-1]) & (np.abs(np.diff(rows)) == 1), _SWEEP, _TRANS)
+        blocked = router.enters(xy[:-1], xy[1:]) if len(xy) > 1 else np.zeros(0, dtype=bool)
+
+        pts: list[np.ndarray] = [xy[:1]]
+        kind_parts: list[np.ndarray] = []
+        vertex = np.zeros(len(xy), dtype=int)
+        n_pts = 1
+        # chunks of consecutive straight segments are appended at once; blocked ones are routed
+        bad = np.flatnonzero(blocked)
+        start = 0
+        for k in [*bad.tolist(), len(xy) - 1]:
+            # straight segments start..k-1 (visits start+1..k)
+            if k > start:
+                pts.append(xy[start + 1 : k + 1])
+                kind_parts.append(kinds[start:k])
+                vertex[start + 1 : k + 1] = n_pts + np.arange(k - start)
+                n_pts += k - start
+            if k < len(xy) - 1 and blocked[k]:
+                via = router.route(xy[k], xy[k + 1])[1:]
+                pts.append(via)
+                kind_parts.append(np.full(len(via), _TRANS))
+                n_pts += len(via)
+                vertex[k + 1] = n_pts - 1
+                start = k + 1
+            else:
+                start = k
+        p2 = np.vstack(pts)
+        p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
+        kinds_all = np.concatenate(kind_parts) if kind_parts else np.zeros(0, dtype=np.int8)
+        path = Path(p3, kinds_all)
+        plans.append(CoveragePlan(
+            grid=grid,
+            path=path,
+            cells=np.column_stack([rows, cols]).astype(int),
+            cell_vertex=vertex,
+            line=line.astype(int),
+            start_corner=_corner_name(grid, side, first_dir),
+            first_direction=int(first_dir),
+        ))
+    return plans
+
+
+def plan_boustrophedon(
+    grid: Grid,
+    altitude: float,
+    *,
+    no_fly_zones: Sequence[Polygon] = (),
+    energy_model=None,
+    speed: float = 8.0,
+    rotation_rate: float = 30.0,
+    start: str | None = None,
+) -> CoveragePlan:
+    """The boustrophedon coverage path of least energy among the four candidates (SPEC §2).
+
+    Parameters
+    ----------
+    grid : the top-view grid
+    altitude : H [m]
+    no_fly_zones : polygons never to be entered [m]
+    energy_model : an `eaoa.energy.EnergyModel` (default: ``linear`` with the paper's λ, γ)
+    speed, rotation_rate : v [m/s] and ω [deg/s] given to the energy model
+    start : a fixed start corner (``"sw"``, ``"se"``, ``"nw"``, ``"ne"``): the candidate whose
+        grid corner lies furthest in that compass direction; None = least energy
+    """
+    from eaoa.energy import get_model
+
+    if start is not None and start not in CORNERS:
+        raise ScenarioError(f"grid.start: must be one of {', '.join(CORNERS)}, got {start!r}")
+    plans = sweep_candidates(grid, altitude, no_fly_zones=no_fly_zones)
+    if start is not None:
+        v = np.asarray(CORNERS[start])
+        centre = (np.asarray(grid.origin) + 0.5 * grid.n_cols * grid.cell_width * grid.w
+                  + 0.5 * grid.n_rows * grid.cell_length * grid.u)
+        scores = []
+        for (side, d) in _CANDIDATES:
+            cw = 0.0 if side == 0 else grid.n_cols * grid.cell_width
+            cl = 0.0 if d > 0 else grid.n_rows * grid.cell_length
+            corner = np.asarray(grid.origin) + cw * grid.w + cl * grid.u
+            scores.append(float(np.dot(corner - centre, v)))
+        best = max(scores)
+        idx = next(i for i, s in enumerate(scores) if s >= best - 1e-9 * (1 + abs(best)))
+        return plans[idx]
+    model = energy_model if energy_model is not None else get_model("linear")
+    energies = [model.breakdown(p.path, speed, rotation_rate).total_kj for p in plans]
+    least = min(energies)
+    idx = next(i for i, e in enumerate(energies) if e <= least + 1e-9 * max(1.0, abs(least)))
+    return plans[idx]
