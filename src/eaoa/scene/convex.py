@@ -1,0 +1,345 @@
+"""Convex parts of the obstacle solids and their vectorised distance kernels (SPEC §3).
+
+Every analytic solid of :mod:`eaoa.scene.solids` is a union of convex parts of three kinds:
+
+- *prisms*: convex polygon (counter-clockwise, padded to a common vertex count) × [z0, z1];
+- *cylinders*: vertical, centre (cx, cy), radius r, z ∈ [z0, z1];
+- *spheroids*: ellipsoids with a vertical axis, centre (cx, cy, cz), horizontal semi-axis a and
+  vertical semi-axis c (tree crowns).
+
+The distance to a union is the least distance to its parts, so every query reduces to
+"distance from point m to part ``idx[m]``", evaluated for many (point, part) pairs at once:
+
+- prism and cylinder: the part is a Cartesian product (planar convex set) × (interval), so the
+  distance is exactly √(d_xy² + d_z²);
+- spheroid: the nearest point lies in the meridian plane through the axis, where the problem is
+  the point–ellipse distance in Eberly's formulation ("Distance from a point to an ellipse, an
+  ellipsoid, or a hyperellipsoid", 2013), its root found by a fixed number of monotone Newton
+  steps (Eberly's robust bisection is kept as the reference).
+
+Along a segment p(t) = p0 + t (p1 − p0), the distance to a convex set is a convex function of
+t ∈ [0, 1]; :func:`segment_distance` minimises it by a vectorised golden-section search whose
+iteration count is fixed per call (from the longest segment) so that the error in t times the
+segment length stays below ``tol`` [m].
+
+All lengths are in metres.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "ConvexParts",
+    "aabb_distance",
+    "golden_min",
+    "point_distance",
+    "segment_distance",
+]
+
+_GOLD = (np.sqrt(5.0) - 1.0) / 2.0  # 0.618…
+_ELLIPSE_ITERS = 72  # bisection steps of Eberly's root finder (2^-72 of the bracket)
+_NEWTON_ITERS = 24  # Newton steps (converged to 1e-13 m after 12 over aspect ratios 1:300)
+
+
+@dataclass(frozen=True, eq=False)
+class ConvexParts:
+    """Arrays of convex parts, grouped by kind, each part tagged with its ``owner`` index.
+
+    Attributes
+    ----------
+    prism_xy : (P, K, 2) float
+        Convex footprints, counter-clockwise, padded by repeating the last vertex [m].
+    prism_z : (P, 2) float
+        [z0, z1] of each prism [m].
+    prism_owner : (P,) int
+    cyl : (C, 5) float
+        Rows (cx, cy, r, z0, z1) [m].
+    cyl_owner : (C,) int
+    sph : (S, 5) float
+        Rows (cx, cy, cz, a, c): horizontal semi-axis a, vertical semi-axis c [m].
+    sph_owner : (S,) int
+    """
+
+    prism_xy: np.ndarray
+    prism_z: np.ndarray
+    prism_owner: np.ndarray
+    cyl: np.ndarray
+    cyl_owner: np.ndarray
+    sph: np.ndarray
+    sph_owner: np.ndarray
+
+    @staticmethod
+    def build(
+        prisms: list[tuple[np.ndarray, float, float, int]],
+        cylinders: list[tuple[float, float, float, float, float, int]],
+        spheroids: list[tuple[float, float, float, float, float, int]],
+    ) -> ConvexParts:
+        """Pack lists of parts: prisms ``(xy (K, 2) CCW, z0, z1, owner)``, cylinders
+        ``(cx, cy, r, z0, z1, owner)``, spheroids ``(cx, cy, cz, a, c, owner)``."""
+        kmax = max((len(p[0]) for p in prisms), default=3)
+        pxy = np.zeros((len(prisms), kmax, 2))
+        for i, (xy, _, _, _) in enumerate(prisms):
+            xy = np.asarray(xy, dtype=float)
+            pxy[i, : len(xy)] = xy
+            pxy[i, len(xy) :] = xy[-1]
+        pz = np.array([(p[1], p[2]) for p in prisms], dtype=float).reshape(-1, 2)
+        pown = np.array([p[3] for p in prisms], dtype=np.intp)
+        cyl = np.array([c[:5] for c in cylinders], dtype=float).reshape(-1, 5)
+        cown = np.array([c[5] for c in cylinders], dtype=np.intp)
+        sph = np.array([s[:5] for s in spheroids], dtype=float).reshape(-1, 5)
+        sown = np.array([s[5] for s in spheroids], dtype=np.intp)
+        return ConvexParts(pxy, pz, pown, cyl, cown, sph, sown)
+
+    @property
+    def groups(self) -> tuple[str, ...]:
+        return ("prism", "cyl", "sph")
+
+    def owner(self, group: str) -> np.ndarray:
+        return {"prism": self.prism_owner, "cyl": self.cyl_owner, "sph": self.sph_owner}[group]
+
+    def count(self, group: str) -> int:
+        return len(self.owner(group))
+
+    def aabb(self, group: str) -> np.ndarray:
+        """(n, 6) axis-aligned boxes (xmin, ymin, zmin, xmax, ymax, zmax) of a group's parts [m]."""
+        if group == "prism":
+            lo = self.prism_xy.min(axis=1)
+            hi = self.prism_xy.max(axis=1)
+            return np.column_stack([lo, self.prism_z[:, 0], hi, self.prism_z[:, 1]])
+        if group == "cyl":
+            c = self.cyl
+            return np.column_stack(
+                [c[:, 0] - c[:, 2], c[:, 1] - c[:, 2], c[:, 3], c[:, 0] + c[:, 2],
+                 c[:, 1] + c[:, 2], c[:, 4]]
+            )
+        s = self.sph
+        return np.column_stack(
+            [s[:, 0] - s[:, 3], s[:, 1] - s[:, 3], s[:, 2] - s[:, 4], s[:, 0] + s[:, 3],
+             s[:, 1] + s[:, 3], s[:, 2] + s[:, 4]]
+        )
+
+    def distance_fn(self, group: str, idx: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:
+        """Function ``points (M, 3) -> (M,)`` distance from point m to part ``idx[m]`` [m]."""
+        idx = np.asarray(idx, dtype=np.intp)
+        if group == "prism":
+            xy = self.prism_xy[idx]
+            z = self.prism_z[idx]
+            e = np.roll(xy, -1, axis=1) - xy  # (M, K, 2) edges
+            ee = np.einsum("mkj,mkj->mk", e, e)
+            inv = np.divide(1.0, ee, out=np.zeros_like(ee), where=ee > 0)
+            return lambda p: _prism_distance(xy, e, inv, z, p)
+        if group == "cyl":
+            c = self.cyl[idx]
+            return lambda p: _cylinder_distance(c, p)
+        if group == "sph":
+            s = self.sph[idx]
+            return lambda p: _spheroid_distance(s, p)
+        raise ValueError(f"unknown part group {group!r}")
+
+    def contains_fn(self, group: str, idx: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:
+        """Function ``points (M, 3) -> (M,) bool``: point m inside (or on) part ``idx[m]``."""
+        idx = np.asarray(idx, dtype=np.intp)
+        if group == "prism":
+            xy = self.prism_xy[idx]
+            z = self.prism_z[idx]
+            e = np.roll(xy, -1, axis=1) - xy
+            return lambda p: _prism_contains(xy, e, z, p)
+        if group == "cyl":
+            c = self.cyl[idx]
+            return lambda p: (
+                (np.hypot(p[:, 0] - c[:, 0], p[:, 1] - c[:, 1]) <= c[:, 2])
+                & (p[:, 2] >= c[:, 3])
+                & (p[:, 2] <= c[:, 4])
+            )
+        if group == "sph":
+            s = self.sph[idx]
+            return lambda p: (
+                ((p[:, 0] - s[:, 0]) ** 2 + (p[:, 1] - s[:, 1]) ** 2) / s[:, 3] ** 2
+                + ((p[:, 2] - s[:, 2]) / s[:, 4]) ** 2
+                <= 1.0
+            )
+        raise ValueError(f"unknown part group {group!r}")
+
+
+def _interval_gap(z: np.ndarray, z0: np.ndarray, z1: np.ndarray) -> np.ndarray:
+    return np.maximum(np.maximum(z0 - z, z - z1), 0.0)
+
+
+def _prism_contains(xy, e, z, p) -> np.ndarray:
+    w = p[:, None, :2] - xy
+    cross = e[..., 0] * w[..., 1] - e[..., 1] * w[..., 0]
+    return np.all(cross >= 0.0, axis=1) & (p[:, 2] >= z[:, 0]) & (p[:, 2] <= z[:, 1])
+
+
+def _prism_distance(xy, e, inv, z, p) -> np.ndarray:
+    w = p[:, None, :2] - xy  # (M, K, 2)
+    cross = e[..., 0] * w[..., 1] - e[..., 1] * w[..., 0]
+    inside = np.all(cross >= 0.0, axis=1)
+    t = np.clip(np.einsum("mkj,mkj->mk", w, e) * inv, 0.0, 1.0)
+    r = w - t[..., None] * e
+    dxy = np.sqrt(np.min(np.einsum("mkj,mkj->mk", r, r), axis=1))
+    dxy = np.where(inside, 0.0, dxy)
+    dz = _interval_gap(p[:, 2], z[:, 0], z[:, 1])
+    return np.hypot(dxy, dz)
+
+
+def _cylinder_distance(c, p) -> np.ndarray:
+    dxy = np.maximum(np.hypot(p[:, 0] - c[:, 0], p[:, 1] - c[:, 1]) - c[:, 2], 0.0)
+    return np.hypot(dxy, _interval_gap(p[:, 2], c[:, 3], c[:, 4]))
+
+
+def ellipse_distance(
+    y0: np.ndarray, y1: np.ndarray, e0: np.ndarray, e1: np.ndarray, method: str = "newton"
+) -> np.ndarray:
+    """Distance from (y0, y1) to the ellipse (x0/e0)² + (x1/e1)² = 1, 0 inside [m].
+
+    Eberly's formulation for the first quadrant with e0 ≥ e1 > 0 (inputs are folded into the
+    first quadrant and the axes swapped where e0 < e1): with z = y/e and r0 = (e0/e1)², the
+    nearest point is x0 = r0·y0/(s + r0), x1 = y1/(s + 1) where s is the root of
+    F(s) = (r0·z0/(s + r0))² + (z1/(s + 1))² − 1. For a point outside the ellipse the root lies
+    in [max(z1 − 1, r0·z0 − r0), |(r0·z0, z1)| − 1], where F is convex and decreasing.
+
+    ``method="newton"`` (default) runs a fixed number of Newton steps from the left end of the
+    bracket: on a convex decreasing function they increase monotonically to the root, never
+    overshooting. ``method="bisect"`` is Eberly's robust bisection (72 fixed steps), kept as the
+    reference. Points inside or on the ellipse get 0.
+    """
+    y0 = np.abs(np.asarray(y0, dtype=float))
+    y1 = np.abs(np.asarray(y1, dtype=float))
+    e0 = np.broadcast_to(np.asarray(e0, dtype=float), y0.shape)
+    e1 = np.broadcast_to(np.asarray(e1, dtype=float), y0.shape)
+    swap = e0 < e1
+    y0, y1 = np.where(swap, y1, y0), np.where(swap, y0, y1)
+    e0, e1 = np.where(swap, e1, e0), np.where(swap, e0, e1)
+    z0 = y0 / e0
+    z1 = y1 / e1
+    outside = z0 * z0 + z1 * z1 > 1.0
+    r0 = (e0 / e1) ** 2
+    n0 = r0 * z0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if method == "newton":
+            s = _newton_root(r0, n0, z1)
+        elif method == "bisect":
+            s = _bisect_root(r0, n0, z1)
+        else:
+            raise ValueError(f"method must be 'newton' or 'bisect', got {method!r}")
+        x0 = r0 * y0 / (s + r0)
+        x1 = y1 / (s + 1.0)
+        return np.where(outside, np.hypot(x0 - y0, x1 - y1), 0.0)
+
+
+def _newton_root(r0, n0, z1) -> np.ndarray:
+    s = np.maximum(z1 - 1.0, n0 - r0)
+    for _ in range(_NEWTON_ITERS):
+        a = n0 / (s + r0)
+        b = z1 / (s + 1.0)
+        f = a * a + b * b - 1.0
+        df = -2.0 * (a * a / (s + r0) + b * b / (s + 1.0))
+        s = np.where(f > 0.0, s - f / df, s)
+    return s
+
+
+def _bisect_root(r0, n0, z1) -> np.ndarray:
+    s0 = z1 - 1.0
+    s1 = np.hypot(n0, z1) - 1.0
+    for _ in range(_ELLIPSE_ITERS):
+        s = 0.5 * (s0 + s1)
+        g = (n0 / (s + r0)) ** 2 + (z1 / (s + 1.0)) ** 2 - 1.0
+        pos = g > 0.0
+        s0 = np.where(pos, s, s0)
+        s1 = np.where(pos, s1, s)
+    return 0.5 * (s0 + s1)
+
+
+def _spheroid_distance(s, p) -> np.ndarray:
+    rho = np.hypot(p[:, 0] - s[:, 0], p[:, 1] - s[:, 1])
+    return ellipse_distance(rho, p[:, 2] - s[:, 2], s[:, 3], s[:, 4])
+
+
+def golden_min(
+    f: Callable[[np.ndarray], np.ndarray], n: int, iters: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Vectorised golden-section minimisation of ``n`` convex functions of t ∈ [0, 1].
+
+    ``f(t (n,)) -> (n,)`` evaluates function m at ``t[m]``. The end points are evaluated too;
+    returns ``(t_best, f_best)`` over every evaluated point, so ``f_best ≤ min(f(0), f(1))``.
+    """
+    a = np.zeros(n)
+    b = np.ones(n)
+    best_t = np.zeros(n)
+    best = f(a)
+    f_end = f(b)
+    better = f_end < best
+    best = np.where(better, f_end, best)
+    best_t = np.where(better, 1.0, best_t)
+    x1 = b - _GOLD * (b - a)
+    x2 = a + _GOLD * (b - a)
+    f1 = f(x1)
+    f2 = f(x2)
+    for _ in range(iters):
+        left = f1 < f2  # minimum in [a, x2]
+        b = np.where(left, x2, b)
+        a = np.where(left, a, x1)
+        keep_x = np.where(left, x1, x2)
+        keep_f = np.where(left, f1, f2)
+        xn = np.where(left, b - _GOLD * (b - a), a + _GOLD * (b - a))
+        fn = f(xn)
+        x1 = np.where(left, xn, keep_x)
+        f1 = np.where(left, fn, keep_f)
+        x2 = np.where(left, keep_x, xn)
+        f2 = np.where(left, keep_f, fn)
+    for xt, ft in ((x1, f1), (x2, f2)):
+        better = ft < best
+        best = np.where(better, ft, best)
+        best_t = np.where(better, xt, best_t)
+    return best_t, best
+
+
+def golden_iterations(max_length: float, tol: float = 1e-7) -> int:
+    """Golden-section steps so that the bracket, times ``max_length`` [m], is below ``tol`` [m]."""
+    if not np.isfinite(max_length) or max_length <= tol:
+        return 4
+    return int(np.ceil(np.log(tol / max_length) / np.log(_GOLD))) + 1
+
+
+def point_distance(parts: ConvexParts, group: str, idx: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Distance from ``points[m]`` to part ``idx[m]`` of ``group`` [m]."""
+    if len(idx) == 0:
+        return np.zeros(0)
+    return parts.distance_fn(group, idx)(np.asarray(points, dtype=float))
+
+
+def segment_distance(
+    parts: ConvexParts,
+    group: str,
+    idx: np.ndarray,
+    p0: np.ndarray,
+    p1: np.ndarray,
+    tol: float = 1e-7,
+) -> np.ndarray:
+    """Least distance from segment m (``p0[m]`` → ``p1[m]``) to part ``idx[m]`` of ``group`` [m].
+
+    Golden-section search on the convex function t ↦ dist(p0 + t (p1 − p0)); the iteration count
+    makes the t-bracket times the longest segment ≤ ``tol`` [m].
+    """
+    if len(idx) == 0:
+        return np.zeros(0)
+    p0 = np.asarray(p0, dtype=float)
+    d = np.asarray(p1, dtype=float) - p0
+    dist = parts.distance_fn(group, idx)
+    iters = golden_iterations(float(np.sqrt(np.max(np.einsum("ij,ij->i", d, d)))), tol)
+    _, best = golden_min(lambda t: dist(p0 + t[:, None] * d), len(idx), iters)
+    return best
+
+
+def aabb_distance(lo: np.ndarray, hi: np.ndarray, box: np.ndarray) -> np.ndarray:
+    """Distance between axis-aligned boxes [lo, hi] (M, 3) and ``box`` (M, 6) [m] (0 if they meet).
+
+    A lower bound of the distance between anything inside the two boxes.
+    """
+    gap = np.maximum(np.maximum(box[:, :3] - hi, lo - box[:, 3:]), 0.0)
+    return np.sqrt(np.einsum("ij,ij->i", gap, gap))

@@ -1,0 +1,295 @@
+"""A scene of many obstacles with a spatial index for clearance queries (SPEC §3, §8.1).
+
+`Scene` packs the convex parts of every analytic obstacle into one set of arrays (so a query
+over thousands of (segment, part) pairs is one vectorised golden-section search per part kind)
+and keeps a ``shapely.STRtree`` over the obstacles' top-view bounding boxes to find the candidate
+pairs. Meshes are queried one by one through their own methods.
+
+Exactness: the 2-D distance between a segment's and an obstacle's bounding boxes, and the 3-D
+distance between their axis-aligned boxes, are lower bounds of the true distance, so pruning by
+them never drops the nearest obstacle. Without ``max_distance`` the search radius of each segment
+is the exact distance to the obstacle whose box is nearest in the top view (an upper bound of
+the answer), so the result is the exact least distance to any obstacle.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+import numpy as np
+import shapely
+from shapely import STRtree
+
+from eaoa.scene import convex as cx
+from eaoa.scene.solids import Mesh, Obstacle
+
+__all__ = ["Scene"]
+
+_PAIR_CHUNK = 100_000
+
+
+def _points(a: Any) -> np.ndarray:
+    p = np.asarray(a, dtype=float)
+    if p.ndim == 1:
+        p = p.reshape(1, -1)
+    if p.ndim != 2 or p.shape[1] != 3:
+        raise ValueError(f"points must have shape (N, 3), got {np.shape(a)}")
+    return p
+
+
+class Scene:
+    """The static obstacles of a scenario with a spatial index.
+
+    Parameters
+    ----------
+    obstacles : iterable of solids from :mod:`eaoa.scene.solids`
+
+    Attributes
+    ----------
+    obstacles : tuple
+        The obstacles, in the given order; indices returned by the queries refer to it.
+    bounds : (M, 6) float array
+        (xmin, ymin, zmin, xmax, ymax, zmax) of each obstacle [m] (read-only).
+    tree : shapely.STRtree
+        Over the top-view bounding boxes of the obstacles.
+    """
+
+    def __init__(self, obstacles: Iterable[Obstacle]) -> None:
+        self._obstacles = tuple(obstacles)
+        m = len(self._obstacles)
+        self._bounds = np.array([o.bounds() for o in self._obstacles], dtype=float).reshape(m, 6)
+        self._bounds.setflags(write=False)
+        self._boxes = shapely.box(
+            self._bounds[:, 0], self._bounds[:, 1], self._bounds[:, 3], self._bounds[:, 4]
+        )
+        self._tree = STRtree(self._boxes)
+        self._mesh = np.array([isinstance(o, Mesh) for o in self._obstacles], dtype=bool)
+        pr: list = []
+        cy: list = []
+        sp: list = []
+        for j, o in enumerate(self._obstacles):
+            if self._mesh[j]:
+                continue
+            a, b, c = o._part_lists()
+            pr += [(*p, j) for p in a]
+            cy += [(*q, j) for q in b]
+            sp += [(*s, j) for s in c]
+        self._parts = cx.ConvexParts.build(pr, cy, sp)
+        # CSR: the parts of obstacle j in group g are order[g][start[g][j] : start[g][j + 1]]
+        self._csr: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        self._part_aabb: dict[str, np.ndarray] = {}
+        for g in self._parts.groups:
+            own = self._parts.owner(g)
+            order = np.argsort(own, kind="stable")
+            start = np.searchsorted(own[order], np.arange(m + 1))
+            self._csr[g] = (order, start)
+            self._part_aabb[g] = self._parts.aabb(g)
+        self._footprints: list[Any] | None = None
+
+    # ------------------------------------------------------------------ values
+
+    @property
+    def obstacles(self) -> tuple[Obstacle, ...]:
+        return self._obstacles
+
+    @property
+    def bounds(self) -> np.ndarray:
+        return self._bounds
+
+    @property
+    def tree(self) -> STRtree:
+        return self._tree
+
+    def __len__(self) -> int:
+        return len(self._obstacles)
+
+    def __repr__(self) -> str:
+        return f"Scene({len(self._obstacles)} obstacles)"
+
+    # ------------------------------------------------------------------ clearance
+
+    def segment_clearance(
+        self, p0: Any, p1: Any, max_distance: float | None = None
+    ) -> np.ndarray:
+        """Least distance from each segment p0[i] → p1[i] (N, 3) to any obstacle [m].
+
+        Parameters
+        ----------
+        p0, p1 : (N, 3) float
+            Segment end points [m].
+        max_distance : float, optional
+            Only distances up to this value matter [m]: obstacles farther are not examined and a
+            segment with none within reach gets ``inf``. Values ≤ ``max_distance`` are exact.
+            Without it the answer is the exact least distance to any obstacle (``inf`` for an
+            empty scene).
+
+        Returns
+        -------
+        (N,) float, 0 where a segment touches or enters an obstacle.
+        """
+        a = _points(p0)
+        b = _points(p1)
+        if a.shape != b.shape:
+            raise ValueError(f"p0 and p1 differ in shape: {a.shape} vs {b.shape}")
+        n = len(a)
+        out = np.full(n, np.inf)
+        if n == 0 or not self._obstacles:
+            return out
+        lo = np.minimum(a, b)
+        hi = np.maximum(a, b)
+        if max_distance is None:
+            lines = shapely.linestrings(np.stack([a[:, :2], b[:, :2]], axis=1))
+            si, oj = self._tree.query_nearest(lines, all_matches=False)
+            ub = np.full(n, np.inf)
+            ub[si] = self._pair_distance(si, oj, a, b, mode="bound")
+            radius = ub
+        else:
+            radius = np.full(n, float(max_distance))
+        qb = shapely.box(lo[:, 0] - radius, lo[:, 1] - radius, hi[:, 0] + radius, hi[:, 1] + radius)
+        si, oj = self._tree.query(qb, predicate="intersects")
+        keep = cx.aabb_distance(lo[si], hi[si], self._bounds[oj]) <= radius[si]
+        si, oj = si[keep], oj[keep]
+        if len(si):
+            np.minimum.at(out, si, self._pair_distance(si, oj, a, b, mode="min"))
+        if max_distance is not None:
+            out[out > max_distance] = np.inf
+        return out
+
+    def point_clearance(self, points: Any) -> np.ndarray:
+        """Least distance from each point (N, 3) to any obstacle [m] (0 inside one)."""
+        p = _points(points)
+        return self.segment_clearance(p, p)
+
+    def path_clearance(self, points: Any) -> float:
+        """Least clearance [m] of the polyline through ``points`` (N, 3) (``inf`` if no obstacle or
+        no point)."""
+        p = _points(points)
+        if len(p) == 0:
+            return float("inf")
+        if len(p) == 1:
+            return float(self.point_clearance(p)[0])
+        return float(np.min(self.segment_clearance(p[:-1], p[1:])))
+
+    def near(self, p0: Sequence[float], p1: Sequence[float], radius: float) -> list[int]:
+        """Indices (ascending) of the obstacles within ``radius`` [m] of the segment p0 → p1."""
+        a = _points(p0)[:1]
+        b = _points(p1)[:1]
+        if not self._obstacles:
+            return []
+        lo, hi = np.minimum(a, b)[0], np.maximum(a, b)[0]
+        q = shapely.box(lo[0] - radius, lo[1] - radius, hi[0] + radius, hi[1] + radius)
+        oj = np.sort(self._tree.query(q, predicate="intersects"))
+        if len(oj) == 0:
+            return []
+        lows = np.repeat(lo[None], len(oj), axis=0)
+        highs = np.repeat(hi[None], len(oj), axis=0)
+        oj = oj[cx.aabb_distance(lows, highs, self._bounds[oj]) <= radius]
+        si = np.zeros(len(oj), dtype=np.intp)
+        d = self._pair_distance(si, oj, a, b)
+        return [int(j) for j in oj[d <= radius]]
+
+    # ------------------------------------------------------------------ frontal view
+
+    def in_corridor(
+        self,
+        origin_xy: Sequence[float],
+        direction_xy: Sequence[float],
+        t0: float,
+        t1: float,
+        half_width: float,
+    ) -> list[int]:
+        """Indices (ascending) of the obstacles whose footprint meets the strip
+        {origin + t·d + s·r : t ∈ [t0, t1], |s| ≤ half_width} (d the unit direction, r its right
+        normal) [m]. Round footprints are tested exactly (centre-to-strip distance ≤ radius)."""
+        if not self._obstacles:
+            return []
+        d = np.asarray(direction_xy, dtype=float).reshape(2)
+        d = d / np.hypot(d[0], d[1])
+        r = np.array([d[1], -d[0]])
+        o = np.asarray(origin_xy, dtype=float).reshape(2)
+        corners = [o + t * d + s * r for t, s in ((t0, -half_width), (t1, -half_width),
+                                                   (t1, half_width), (t0, half_width))]
+        strip = shapely.Polygon(corners)
+        cand = np.sort(self._tree.query(strip, predicate="intersects"))
+        hit = []
+        for j in cand:
+            obs = self._obstacles[j]
+            if isinstance(obs, Mesh):
+                ok = obs.footprint().intersects(strip)
+            else:
+                polys, circles = obs._footprint_shapes()
+                ok = any(p.intersects(strip) for p in polys) or any(
+                    strip.distance(shapely.Point(x, y)) <= rad for x, y, rad in circles
+                )
+            if ok:
+                hit.append(int(j))
+        return hit
+
+    # ------------------------------------------------------------------ internals
+
+    def _pair_distance(
+        self,
+        si: np.ndarray,
+        oj: np.ndarray,
+        a: np.ndarray,
+        b: np.ndarray,
+        mode: str = "exact",
+    ) -> np.ndarray:
+        """Distance of segment si[k] to obstacle oj[k] for every pair k [m].
+
+        ``mode``: ``"exact"`` every pair exact; ``"min"`` only the least value per segment is
+        exact (a pair whose lower bound exceeds an upper bound of its segment's least distance
+        reports an upper bound of its own distance); ``"bound"`` an upper bound per pair (the
+        least end-point distance, no search along the segment).
+        """
+        res = np.full(len(si), np.inf)
+        if len(si) == 0:
+            return res
+        pair = np.arange(len(si))
+        work = []
+        for g in self._parts.groups:
+            order, start = self._csr[g]
+            cnt = start[oj + 1] - start[oj]
+            tot = int(cnt.sum())
+            if tot == 0:
+                continue
+            k = np.repeat(pair, cnt)
+            off = np.arange(tot) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+            part = order[np.repeat(start[oj], cnt) + off]
+            work.append((g, k, part, si[k]))
+        mesh_pairs = np.nonzero(self._mesh[oj])[0]
+        for j in np.unique(oj[mesh_pairs]):
+            sel = mesh_pairs[oj[mesh_pairs] == j]
+            res[sel] = self._obstacles[j].segment_distance(a[si[sel]], b[si[sel]])
+        if mode in ("min", "bound"):
+            seg_ub = np.full(len(a), np.inf)
+            np.minimum.at(seg_ub, si, res)
+            for g, k, part, s in work:
+                ub = np.empty(len(k))
+                for sl in _chunks(len(k)):
+                    ub[sl] = np.minimum(
+                        cx.point_distance(self._parts, g, part[sl], a[s[sl]]),
+                        cx.point_distance(self._parts, g, part[sl], b[s[sl]]),
+                    )
+                np.minimum.at(res, k, ub)
+                np.minimum.at(seg_ub, s, ub)
+            if mode == "bound":
+                return res
+        degenerate = np.all(a == b, axis=1)
+        for g, k, part, s in work:
+            if mode == "min":
+                lo = np.minimum(a[s], b[s])
+                hi = np.maximum(a[s], b[s])
+                keep = ~degenerate[s] & (
+                    cx.aabb_distance(lo, hi, self._part_aabb[g][part]) < seg_ub[s]
+                )
+                k, part, s = k[keep], part[keep], s[keep]
+            for sl in _chunks(len(k)):
+                d = cx.segment_distance(self._parts, g, part[sl], a[s[sl]], b[s[sl]])
+                np.minimum.at(res, k[sl], d)
+        return res
+
+
+def _chunks(n: int) -> list[slice]:
+    return [slice(c, min(n, c + _PAIR_CHUNK)) for c in range(0, n, _PAIR_CHUNK)]
