@@ -125,6 +125,7 @@ class GeoMission:
 
     Attributes
     ----------
+    scenario_name : str
     xyz : ndarray, shape (N, 3)
         The path's vertices in the local frame. [m]
     lon, lat : ndarray, shape (N,)
@@ -135,6 +136,8 @@ class GeoMission:
         Altitude above mean sea level (= home.alt + z). [m]
     home_lat, home_lon, home_alt : float
         The take-off point; ``home_alt`` above mean sea level. [deg], [deg], [m]
+    speed : float
+        The UAV's cruise speed v. [m/s]
     area : list of ndarray (K, 2)
         Rings (exterior first, then holes) of the area of interest as (lon, lat), open (the
         closing vertex dropped). [deg]
