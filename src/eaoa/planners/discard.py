@@ -1,0 +1,157 @@
+"""Baseline `discard` (SPEC §6; the paper's refs. [10]/[31]): obstacle cells are removed.
+
+Phase 1's visit order is kept; every visit of a blocked cell is dropped. Between two consecutive
+remaining visits the phase-1 path is kept when it stays clear of every blocked cell's rectangle;
+otherwise the link is replaced by the least-energy route through neighbouring cell centres on
+the 8-connected grid of non-blocked cells (the whole bounding grid, kept or not: flying over the
+part of the rectangle outside the area is allowed), with no diagonal cutting a blocked cell's
+corner, and its collinear points removed. The removed cells stay uncovered (the paper, §2,
+criticises exactly this: "the whole cell won't be covered").
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+
+import numpy as np
+from scipy.sparse.csgraph import connected_components
+
+from eaoa.errors import InfeasibleError, UserInputError
+from eaoa.path import Path, SegmentKind
+from eaoa.planners.base import PlanResult
+from eaoa.planners.gridgraph import (
+    build_grid_graph,
+    energy_state_graph,
+    min_energy_routes,
+    route_cells,
+    segments_enter_no_fly,
+    segments_hit_cells,
+    simplify_collinear,
+)
+from eaoa.topview.types import CoveragePlan
+
+__all__ = ["plan_discard"]
+
+log = logging.getLogger(__name__)
+
+LAMBDA_KJ_PER_M = 0.1164
+GAMMA_KJ_PER_DEG = 0.0173
+
+
+def _check_inputs(coverage: CoveragePlan, blocked: np.ndarray, altitude: float) -> np.ndarray:
+    grid = coverage.grid
+    blocked = np.asarray(blocked)
+    if blocked.shape != (grid.n_rows, grid.n_cols):
+        raise UserInputError(
+            f"discard: blocked has shape {blocked.shape}, the grid is {grid.n_rows}x{grid.n_cols}"
+        )
+    if not (np.isfinite(altitude) and altitude > 0):
+        raise UserInputError(
+            f"discard: altitude must be a positive number of metres, got {altitude}"
+        )
+    return blocked.astype(bool)
+
+
+def plan_discard(
+    coverage: CoveragePlan,
+    blocked: np.ndarray,
+    altitude: float,
+    *,
+    no_fly=None,
+    lam: float = LAMBDA_KJ_PER_M,
+    gamma: float = GAMMA_KJ_PER_DEG,
+) -> PlanResult:
+    """Phase 1's sweep with the obstacle cells removed and routed around (method ``discard``).
+
+    Parameters
+    ----------
+    coverage : phase 1's coverage plan (visit order, sweep lines, path)
+    blocked : (n_rows, n_cols) bool, cells holding an obstacle footprint inflated by clearance
+    altitude : constant flight altitude of the whole path [m]
+    no_fly : optional no-fly polygons (shapely geometry or sequence of polygons) [m]; detours
+        and shortened links never enter them
+    lam, gamma : linear energy model of Eq. 12 used to choose the detour routes [kJ/m], [kJ/deg]
+
+    Returns
+    -------
+    PlanResult
+        ``method="discard"``; the path at ``altitude``, its segments SWEEP (along one sweep
+        line), TRANSITION (between lines) or DETOUR (routes round removed cells);
+        ``uncovered_cells`` the removed cells (row, col), sorted. ``info`` holds
+        ``removed`` (count) and ``detours`` (number of rerouted links). The path runs from the
+        first remaining cell centre to the last one (phase 1's path before its first and after
+        its last visit is not part of the sweep).
+    """
+    grid = coverage.grid
+    blocked = _check_inputs(coverage, blocked, altitude)
+    if not lam > 0 or gamma < 0:
+        raise UserInputError(f"discard: need lambda > 0 and gamma >= 0, got {lam}, {gamma}")
+    cells = np.asarray(coverage.cells, dtype=int).reshape(-1, 2)
+    lines = np.asarray(coverage.line, dtype=int).reshape(-1)
+    vertex = np.asarray(coverage.cell_vertex, dtype=int).reshape(-1)
+    phase1 = coverage.path
+    warnings: list[str] = []
+
+    graph = build_grid_graph(grid, ~blocked, forbidden=blocked, no_fly=no_fly)
+    keep = ~blocked[cells[:, 0], cells[:, 1]] if len(cells) else np.zeros(0, dtype=bool)
+    if keep.any():
+        # visits outside the largest connected part of the free grid cannot be reached
+        _, labels = connected_components(graph.csr(), directed=False)
+        comp = labels[graph.node_of[cells[keep, 0], cells[keep, 1]]]
+        counts = np.bincount(comp)
+        main = int(np.argmax(counts))  # ties: the lowest label, i.e. the first cell in row-major
+        unreachable = np.flatnonzero(keep)[comp != main]
+        if unreachable.size:
+            keep[unreachable] = False
+            msg = f"discard: {unreachable.size} cell(s) cut off by obstacles left uncovered"
+            warnings.append(msg)
+            log.warning(msg)
+    kept_idx = np.flatnonzero(keep)
+    removed = sorted({(int(r), int(c)) for r, c in cells[~keep]})
+    if kept_idx.size == 0:
+        raise InfeasibleError("discard: every cell of the coverage path is blocked")
+
+    blocked_rc = np.argwhere(blocked)
+    state_graph = None
+    z = float(altitude)
+    first = cells[kept_idx[0]]
+    pts: list[np.ndarray] = [np.append(grid.centres([first[0]], [first[1]])[0], z)]
+    kinds: list[int] = []
+    n_detours = 0
+    for a, b in itertools.pairwise(kept_idx):
+        # phase 1's own link, minus the centres of the visits dropped in between
+        dropped = set(vertex[a + 1 : b].tolist())
+        idx = [v for v in range(vertex[a], vertex[b] + 1) if v not in dropped]
+        cand = phase1.points[idx, :2]
+        if b == a + 1:
+            cand_kinds = phase1.kinds[vertex[a] : vertex[b]].tolist()
+        else:
+            kind = SegmentKind.SWEEP if lines[a] == lines[b] else SegmentKind.TRANSITION
+            cand_kinds = [int(kind)] * (len(idx) - 1)
+        bad = segments_hit_cells(grid, cand[:-1], cand[1:], blocked_rc)
+        if no_fly is not None and b != a + 1:
+            bad |= segments_enter_no_fly(cand[:-1], cand[1:], no_fly)
+        if not bad.any():
+            pts.extend(np.column_stack([cand[1:], np.full(len(cand) - 1, z)]))
+            kinds.extend(cand_kinds)
+            continue
+        if state_graph is None:
+            state_graph = energy_state_graph(graph, grid, lam, gamma)
+        s = int(graph.node_of[tuple(cells[a])])
+        t = int(graph.node_of[tuple(cells[b])])
+        _, last_dir, pred = min_energy_routes(state_graph, graph.n_nodes, s)
+        route = graph.cells[route_cells(pred, graph.n_nodes, s, t, int(last_dir[t]))]
+        route = simplify_collinear(route)
+        xy = grid.centres(route[1:, 0], route[1:, 1])
+        pts.extend(np.column_stack([xy, np.full(len(xy), z)]))
+        kinds.extend([int(SegmentKind.DETOUR)] * len(xy))
+        n_detours += 1
+    path = Path(np.array(pts).reshape(-1, 3), np.array(kinds, dtype=np.int8)).merged()
+    return PlanResult(
+        method="discard",
+        path=path,
+        uncovered_cells=tuple(removed),
+        warnings=tuple(warnings),
+        info={"removed": len(removed), "detours": n_detours},
+    )
