@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import sys
 
-import click
 import typer
 
 from eaoa.errors import UserInputError
@@ -44,12 +43,12 @@ def main(argv: list[str] | None = None) -> None:
         rc = app(args=argv, standalone_mode=False)
     except UserInputError as err:
         _fail(str(err), 2)
-    except click.exceptions.Exit as ex:
+    except typer.Exit as ex:
         sys.exit(ex.exit_code)
-    except click.exceptions.Abort:
+    except typer.Abort:
         _fail("aborted", 1)
-    except click.ClickException as err:  # usage errors: bad option, missing argument
-        _fail(err.format_message(), 2)
+    except typer.TyperException as err:  # usage errors: bad option, missing argument
+        _fail(err.format_message() if hasattr(err, "format_message") else str(err), 2)
     except (BrokenPipeError, KeyboardInterrupt):
         sys.exit(1)
     except Exception as err:  # internal error: keep it to one line as well, exit 1
