@@ -197,7 +197,7 @@ def decide(
                 growth=growth,
                 strategy=strategy,
                 objective=obj_name,
-                notes=(*notes, *cands.notes),
+                notes=tuple(dict.fromkeys((*notes, *cands.notes))),
             )
         notes.extend(cands.notes)
         if growth >= max_growth:
@@ -227,7 +227,8 @@ def decide(
             frame.h_max,
         )
 
-    log.warning("avoidance: no free position (%s)", "; ".join(notes))
+    notes = list(dict.fromkeys(notes))  # growth steps repeat the same remarks
+    log.info("avoidance: no free position (%s)", "; ".join(notes))
     return Decision(
         blocked=True,
         found=False,
