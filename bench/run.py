@@ -1,0 +1,193 @@
+"""Benchmarks of SPEC §12: `python bench/run.py [--quick] [--json]`.
+
+Every measurement is a function registered in `MEASUREMENTS` under the key it reports; only the
+registered keys are measured and printed, so a new figure (``plan_2km_s``, ``paper_all_s``,
+``scaling``…) is one more ``@measurement("key")`` function. All figures are medians of repeated
+calls (fewer with ``--quick``), timed with ``time.perf_counter`` after a warm-up.
+
+Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 5 × read_ms; heatmap ≤ 5 ms.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Options:
+    repeats: int  #: timed calls per figure
+    warmup: int  #: untimed calls first
+
+
+#: key of the JSON document -> function(options) -> value
+MEASUREMENTS: dict[str, Callable[[Options], Any]] = {}
+
+
+def measurement(key: str) -> Callable[[Callable[[Options], Any]], Callable[[Options], Any]]:
+    """Register a measurement under the JSON key it reports."""
+
+    def deco(fn: Callable[[Options], Any]) -> Callable[[Options], Any]:
+        MEASUREMENTS[key] = fn
+        return fn
+
+    return deco
+
+
+def median_ms(fn: Callable[[], Any], opts: Options) -> float:
+    """Median wall time of ``fn()`` over ``opts.repeats`` calls [ms]."""
+    for _ in range(opts.warmup):
+        fn()
+    times = []
+    for _ in range(opts.repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times) * 1e3
+
+
+# --- the frontal frame shared by the avoid / read figures ------------------------------------
+
+# The paper's Scenario 1 frame: b = 16.66 m, a = 15 m, Γ 40 × 24 cells of the 0.69 m × 0.375 m
+# UAV; the drone at the frame centre, 10.5 m (M = (12, 12)).
+FRAME_ARGS = (16.66, 0.0, 15.0, 0.69, 0.375)
+DRONE = (16.66 / 2, 10.5)
+IMAGE_SHAPE = (480, 640)  # rows (height) × columns (width) [px]
+
+
+def frame_image() -> np.ndarray:
+    """A 640 × 480 grayscale frame (float occupancy in [0, 1], as `load_frame_image` returns):
+    a tree crown and trunk in front of the drone, anti-aliased edges, so M is blocked."""
+    h, w = IMAGE_SHAPE
+    b, a = FRAME_ARGS[0], FRAME_ARGS[2]
+    y = (np.arange(w) + 0.5) * b / w  # lateral from the left edge [m]
+    z = a - (np.arange(h) + 0.5) * a / h  # altitude [m]
+    yy, zz = np.meshgrid(y, z)
+    crown = ((yy - 8.0) / 3.2) ** 2 + ((zz - 11.0) / 2.4) ** 2
+    img = np.clip((1.0 - crown) * 8.0, 0.0, 1.0)  # soft edge over a few pixels
+    trunk = (np.abs(yy - 8.0) < 0.35) & (zz < 9.0)
+    img[trunk] = 1.0
+    return np.round(img * 255.0) / 255.0  # 8-bit grey levels
+
+
+@measurement("avoid_ms")
+def avoid_ms(opts: Options) -> dict[str, float]:
+    """One decision on the 640 × 480 image, resampling to Γ and its sub-cells included."""
+    from eaoa.avoidance import decide
+    from eaoa.frontal.frame import make_frame
+    from eaoa.frontal.image import heatmap_from_array
+
+    frame = make_frame(*FRAME_ARGS)
+    img = frame_image()  # validated once, as `heatmap_from_file` does after reading
+    out = {}
+    for strategy in ("paper", "optimal"):
+
+        def once(strategy=strategy):
+            hm = heatmap_from_array(img, frame, check=False)
+            return decide(hm, *DRONE, strategy=strategy, max_growth=0)
+
+        d = once()
+        assert d.blocked and d.found, "the benchmark frame must need a detour"
+        out[strategy] = median_ms(once, opts)
+    return out
+
+
+@measurement("read_ms")
+def read_ms(opts: Options) -> float:
+    """One full read of the same image (``np.sum``), the yardstick of the avoid target."""
+    img = frame_image()
+    return median_ms(lambda: np.sum(img), opts)
+
+
+def _scene_obstacles() -> list:
+    """Ten obstacles in view of a frame on P = the plane y = 0, the track along +y through x = 0:
+    the paper's four kinds (palm, signboard, tree, building) and six more."""
+    from eaoa.scene.solids import Box, Cylinder, Palm, Plate, Tree
+
+    return [
+        Palm(x=0.5, y=2.0, top=15.0, trunk_radius=0.3, crown_radius=3.0, crown_base=12.0),
+        Plate(
+            x=-3.0,
+            y=5.0,
+            width=6.0,
+            thickness=0.2,
+            yaw=0.0,
+            bottom=9.0,
+            top=13.0,
+            posts=(-2.5, 2.5),
+        ),
+        Tree(x=4.0, y=-3.0, top=11.6, trunk_radius=0.25, crown_radius=2.0, crown_base=6.0),
+        Box(footprint_xy=((5.0, 6.0), (12.0, 6.0), (12.0, 14.0), (5.0, 14.0)), base=0.0, top=20.0),
+        Cylinder(x=-6.0, y=-5.0, radius=0.15, base=0.0, top=9.0),
+        Cylinder(x=-1.5, y=8.0, radius=0.2, base=0.0, top=7.0),
+        Tree(x=-7.0, y=3.0, top=8.0, trunk_radius=0.2, crown_radius=1.5, crown_base=4.0),
+        Palm(x=6.5, y=-8.0, top=12.0, trunk_radius=0.25, crown_radius=2.5, crown_base=10.0),
+        Box(
+            footprint_xy=((-8.0, -10.0), (-5.0, -10.0), (-5.0, -7.0), (-8.0, -7.0)),
+            base=0.0,
+            top=5.0,
+        ),
+        Plate(x=2.0, y=-6.0, width=3.0, thickness=0.1, yaw=10.0, bottom=2.0, top=4.0),
+    ]
+
+
+@measurement("heatmap_ms")
+def heatmap_ms(opts: Options) -> float:
+    """One heatmap rendered from the scene (10 obstacles in view, 2×2 sub-cells, exact areas)."""
+    from eaoa.frontal.frame import make_frame
+    from eaoa.frontal.heatmap import heatmap_from_scene
+
+    frame = make_frame(*FRAME_ARGS)
+    obstacles = _scene_obstacles()
+    args = dict(origin_xy=(0.0, 0.0), direction_xy=(0.0, 1.0), span=(-11.5, 11.5), clearance=0.5)
+    hm = heatmap_from_scene(frame, obstacles, **args)
+    assert np.count_nonzero(hm.values) > 0, "the obstacles must be in view"
+    return median_ms(lambda: heatmap_from_scene(frame, obstacles, **args), opts)
+
+
+def run(quick: bool = False) -> dict[str, Any]:
+    """Every registered measurement, in registration order."""
+    opts = Options(repeats=30, warmup=3) if quick else Options(repeats=300, warmup=20)
+    return {key: fn(opts) for key, fn in MEASUREMENTS.items()}
+
+
+def _targets(doc: dict[str, Any]) -> list[str]:
+    lines = []
+    if "avoid_ms" in doc:
+        worst = max(doc["avoid_ms"].values())
+        lines.append(f"avoid ≤ 1 ms: {'ok' if worst <= 1.0 else 'MISSED'} ({worst:.3f} ms)")
+        if "read_ms" in doc:
+            ratio = worst / doc["read_ms"]
+            lines.append(f"avoid ≤ 5 × read: {'ok' if ratio <= 5.0 else 'MISSED'} ({ratio:.2f} ×)")
+    if "heatmap_ms" in doc:
+        ok = doc["heatmap_ms"] <= 5.0
+        lines.append(f"heatmap ≤ 5 ms: {'ok' if ok else 'MISSED'} ({doc['heatmap_ms']:.3f} ms)")
+    return lines
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer repetitions")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    args = parser.parse_args(argv)
+    doc = run(quick=args.quick)
+    if args.json:
+        sys.stdout.write(json.dumps(doc) + "\n")
+        return 0
+    for key, value in doc.items():
+        print(f"{key}: {json.dumps(value)}")
+    for line in _targets(doc):
+        print(line)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
