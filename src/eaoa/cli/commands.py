@@ -6,7 +6,7 @@ import typer
 
 
 def register(app: typer.Typer) -> None:
-    from eaoa.cli import cmd_avoid, cmd_metrics, cmd_scenarios
+    from eaoa.cli import cmd_avoid, cmd_metrics, cmd_plan, cmd_scenarios
 
-    for module in (cmd_scenarios, cmd_metrics, cmd_avoid):
+    for module in (cmd_scenarios, cmd_plan, cmd_metrics, cmd_avoid):
         module.register(app)

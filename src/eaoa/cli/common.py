@@ -39,3 +39,41 @@ def print_json(doc: Any) -> None:
     """Print one JSON document on stdout (no colour, no wrapping)."""
     sys.stdout.write(json.dumps(to_jsonable(doc), indent=2, allow_nan=False) + "\n")
     sys.stdout.flush()
+
+
+def quiet_logging() -> None:
+    """Library warnings go to the result's `warnings`; keep them off the terminal."""
+    import logging
+
+    logging.getLogger("eaoa").setLevel(logging.ERROR)
+
+
+class progress_bar:
+    """A rich progress bar for long work; yields ``tick(task, done, total)``."""
+
+    def __init__(self, enabled: bool = True) -> None:
+        self.enabled = enabled and err_console.is_terminal
+        self._progress = None
+        self._tasks: dict[str, int] = {}
+
+    def __enter__(self):
+        if self.enabled:
+            from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+            self._progress = Progress(
+                TextColumn("{task.description}"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
+                TimeElapsedColumn(), console=err_console, transient=True,
+            )
+            self._progress.__enter__()
+        return self.tick
+
+    def tick(self, task: str, done: int, total: int) -> None:
+        if self._progress is None:
+            return
+        if task not in self._tasks:
+            self._tasks[task] = self._progress.add_task(task, total=total)
+        self._progress.update(self._tasks[task], completed=done, total=total)
+
+    def __exit__(self, *exc) -> None:
+        if self._progress is not None:
+            self._progress.__exit__(*exc)

@@ -1,0 +1,88 @@
+"""Method `eaoa` / `eaoa-optimal` / `eaoa-energy`: the frontal-view bypass (paper §3.3–3.4).
+
+Before each blocked run the UAV at A builds the frame F on the plane P one cell ahead
+(Eq. 1–2, or the scenario's ``frame.width``), renders the heatmap of the obstacles between A and
+A″ (inflated by the clearance; no-fly zones drawn as full-height walls) and decides where to
+move (Algorithms 1–4, `eaoa.avoidance.decide`). The decision becomes the first target; the
+paper's 2-D basic detour follows as the fallback (SPEC §5: grow the frame, then the 2-D detour,
+then leave the cell uncovered).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from eaoa.avoidance.decide import decide
+from eaoa.avoidance.objective import energy_objective, linear_detour_cost
+from eaoa.frontal.frame import frame_width, make_frame
+from eaoa.frontal.heatmap import heatmap_from_scene
+from eaoa.planners.basic import basic_targets
+from eaoa.planners.detour import Target
+from eaoa.planners.walk import Proposal, RunContext, corridor
+from eaoa.scene.solids import Box
+
+__all__ = ["EaoaPolicy", "frame_for"]
+
+#: Height of the wall that stands for a no-fly zone in the frontal view [m].
+NFZ_WALL_TOP = 1.0e4
+
+
+def frame_for(ctx: RunContext):
+    """The frame F of a run: width b (Eq. 1–2 with h = the cell length, or ``frame.width``)."""
+    sc = ctx.scenario
+    b = sc.frame.width or frame_width(ctx.run.cell_length, sc.camera.front_fov)
+    return make_frame(b, sc.frame.h_min, sc.frame.h_max, sc.uav.width, sc.uav.height)
+
+
+def _nfz_walls(ctx: RunContext) -> list[Box]:
+    walls = []
+    for z in ctx.scenario.no_fly_zones:
+        ring = tuple((float(x), float(y)) for x, y in z.exterior.coords[:-1])
+        walls.append(Box(footprint_xy=ring, base=0.0, top=NFZ_WALL_TOP, name="no-fly zone"))
+    return walls
+
+
+@dataclass(frozen=True)
+class EaoaPolicy:
+    """The frontal-view decision; ``strategy`` "paper" or "optimal", ``objective`` "nearest" or
+    "energy" (the detour priced by the linear model of Eq. 12)."""
+
+    name: str = "eaoa"
+    strategy: str = "paper"
+    objective: str = "nearest"
+    mode: str = "3d"
+
+    def propose(self, ctx: RunContext) -> Proposal:
+        sc, run = ctx.scenario, ctx.run
+        c = sc.uav.clearance
+        frame = frame_for(ctx)
+        walls = _nfz_walls(ctx)
+        growth = max(sc.frame.max_growth, 0)
+
+        def render(fr):
+            reach = 0.5 * fr.width
+            idx = corridor(ctx.scene, run, reach, c)
+            obstacles = [ctx.scene.obstacles[i] for i in idx] + walls
+            return heatmap_from_scene(fr, obstacles, run.a, run.u, (0.0, run.t_end), c)
+
+        objective = None
+        if self.objective == "energy":
+            lam = float(sc.energy.params.get("lambda", 0.1164))
+            gamma = float(sc.energy.params.get("gamma", 0.0173))
+            objective = energy_objective(linear_detour_cost(run.cell_length, lam, gamma))
+        decision = decide(
+            render(frame),
+            0.5 * frame.width,
+            sc.uav.altitude,
+            strategy=self.strategy,
+            objective=objective,
+            render=render,
+            max_growth=growth,
+            max_altitude=sc.uav.max_altitude,
+        )
+        targets: list[Target] = []
+        if decision.blocked and decision.found and decision.offset is not None:
+            ds, dz = decision.offset
+            targets.append(Target(self.name, float(ds), float(sc.uav.altitude + dz)))
+        targets.extend(basic_targets(ctx))
+        return Proposal(tuple(targets), decision)

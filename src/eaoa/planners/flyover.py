@@ -1,0 +1,31 @@
+"""Method `flyover`: climb above the run's tallest obstacle + clearance, then descend (SPEC §6)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import shapely
+
+from eaoa.planners.detour import MARGIN, Target
+from eaoa.planners.walk import Proposal, RunContext
+
+__all__ = ["FlyoverPolicy"]
+
+
+@dataclass(frozen=True)
+class FlyoverPolicy:
+    name: str = "flyover"
+    mode: str = "3d"
+
+    def propose(self, ctx: RunContext) -> Proposal:
+        sc = ctx.scenario
+        run, c = ctx.run, sc.uav.clearance
+        track = shapely.LineString([run.a, run.a2])
+        over = [i for i in ctx.in_way if ctx.scene.obstacles[i].footprint(inflate=c).intersects(track)]
+        if not over:
+            return Proposal(())
+        top = max(float(ctx.scene.obstacles[i].bounds()[5]) for i in over)
+        z = max(top + sc.uav.clearance + MARGIN, ctx.altitude)
+        if z > sc.uav.max_altitude:
+            return Proposal((), notes=(f"the obstacles reach {top:.1f} m: too tall to fly over",))
+        return Proposal((Target("flyover", 0.0, z),))
