@@ -112,41 +112,56 @@ def plan_discard(
     if kept_idx.size == 0:
         raise InfeasibleError("discard: every cell of the coverage path is blocked")
 
-    blocked_rc = np.argwhere(blocked)
-    state_graph = None
+    # phase 1's own links between consecutive remaining visits, minus the dropped centres
+    links = []
+    for a, b in itertools.pairwise(kept_idx):
+        dropped = set(vertex[a + 1 : b].tolist())
+        idx = [v for v in range(vertex[a], vertex[b] + 1) if v not in dropped]
+        if b == a + 1:
+            link_kinds = phase1.kinds[vertex[a] : vertex[b]].tolist()
+        else:
+            kind = SegmentKind.SWEEP if lines[a] == lines[b] else SegmentKind.TRANSITION
+            link_kinds = [int(kind)] * (len(idx) - 1)
+        links.append((a, b, phase1.points[idx, :2], link_kinds))
+    # one vectorised test of every link segment
+    seg_link = np.concatenate(
+        [np.full(len(p) - 1, i) for i, (_, _, p, _) in enumerate(links)] or [[]]
+    )
+    seg_a = np.concatenate([p[:-1] for _, _, p, _ in links] or [np.zeros((0, 2))])
+    seg_b = np.concatenate([p[1:] for _, _, p, _ in links] or [np.zeros((0, 2))])
+    bad = segments_hit_cells(grid, seg_a, seg_b, np.argwhere(blocked))
+    if no_fly is not None:
+        shortened = np.array([b != a + 1 for a, b, _, _ in links], dtype=bool)
+        test = shortened[seg_link.astype(int)] if seg_link.size else np.zeros(0, dtype=bool)
+        bad[test] |= segments_enter_no_fly(seg_a[test], seg_b[test], no_fly)
+    link_bad = np.zeros(len(links), dtype=bool)
+    link_bad[seg_link[bad].astype(int)] = True
+
+    state_graph = energy_state_graph(graph, grid, lam, gamma) if link_bad.any() else None
+    step = max(grid.cell_length, grid.cell_width)
     z = float(altitude)
     first = cells[kept_idx[0]]
     pts: list[np.ndarray] = [np.append(grid.centres([first[0]], [first[1]])[0], z)]
     kinds: list[int] = []
-    n_detours = 0
-    for a, b in itertools.pairwise(kept_idx):
-        # phase 1's own link, minus the centres of the visits dropped in between
-        dropped = set(vertex[a + 1 : b].tolist())
-        idx = [v for v in range(vertex[a], vertex[b] + 1) if v not in dropped]
-        cand = phase1.points[idx, :2]
-        if b == a + 1:
-            cand_kinds = phase1.kinds[vertex[a] : vertex[b]].tolist()
-        else:
-            kind = SegmentKind.SWEEP if lines[a] == lines[b] else SegmentKind.TRANSITION
-            cand_kinds = [int(kind)] * (len(idx) - 1)
-        bad = segments_hit_cells(grid, cand[:-1], cand[1:], blocked_rc)
-        if no_fly is not None and b != a + 1:
-            bad |= segments_enter_no_fly(cand[:-1], cand[1:], no_fly)
-        if not bad.any():
+    for (a, b, cand, link_kinds), is_bad in zip(links, link_bad, strict=True):
+        if not is_bad:
             pts.extend(np.column_stack([cand[1:], np.full(len(cand) - 1, z)]))
-            kinds.extend(cand_kinds)
+            kinds.extend(link_kinds)
             continue
-        if state_graph is None:
-            state_graph = energy_state_graph(graph, grid, lam, gamma)
         s = int(graph.node_of[tuple(cells[a])])
         t = int(graph.node_of[tuple(cells[b])])
-        _, last_dir, pred = min_energy_routes(state_graph, graph.n_nodes, s)
+        # search a neighbourhood first (a local detour), the whole grid if the target is farther
+        gap = float(np.linalg.norm(cand[-1] - cand[0]))
+        limit = lam * (2.0 * gap + 6.0 * step) + gamma * 720.0
+        energy, last_dir, pred = min_energy_routes(state_graph, graph.n_nodes, s, limit=limit)
+        if not np.isfinite(energy[t]):
+            energy, last_dir, pred = min_energy_routes(state_graph, graph.n_nodes, s)
         route = graph.cells[route_cells(pred, graph.n_nodes, s, t, int(last_dir[t]))]
         route = simplify_collinear(route)
         xy = grid.centres(route[1:, 0], route[1:, 1])
         pts.extend(np.column_stack([xy, np.full(len(xy), z)]))
         kinds.extend([int(SegmentKind.DETOUR)] * len(xy))
-        n_detours += 1
+    n_detours = int(link_bad.sum())
     path = Path(np.array(pts).reshape(-1, 3), np.array(kinds, dtype=np.int8)).merged()
     return PlanResult(
         method="discard",

@@ -279,8 +279,10 @@ def energy_state_graph(graph: GridGraph, grid: Grid, lam: float, gamma: float) -
     )
 
 
-def min_energy_routes(state_graph: csr_matrix, n_nodes: int, source: int):
+def min_energy_routes(state_graph: csr_matrix, n_nodes: int, source: int, limit: float = np.inf):
     """Least-energy routes from node ``source`` (no initial heading) to every node.
+
+    ``limit`` [kJ] stops the search at that energy (nodes beyond it are reported unreachable).
 
     Returns
     -------
@@ -290,7 +292,9 @@ def min_energy_routes(state_graph: csr_matrix, n_nodes: int, source: int):
     """
     from scipy.sparse.csgraph import dijkstra
 
-    dist, pred = dijkstra(state_graph, indices=8 * n_nodes + source, return_predecessors=True)
+    dist, pred = dijkstra(
+        state_graph, indices=8 * n_nodes + source, return_predecessors=True, limit=limit
+    )
     per_node = dist[: 8 * n_nodes].reshape(n_nodes, 8)
     last_dir = np.argmin(per_node, axis=1)
     energy = per_node[np.arange(n_nodes), last_dir]
