@@ -146,6 +146,7 @@ class Scene:
             radius = ub
         else:
             radius = np.full(n, float(max_distance))
+        radius = _slack(radius)  # the bounds are computed differently from the distances
         qb = shapely.box(lo[:, 0] - radius, lo[:, 1] - radius, hi[:, 0] + radius, hi[:, 1] + radius)
         si, oj = self._tree.query(qb, predicate="intersects")
         keep = cx.aabb_distance(lo[si], hi[si], self._bounds[oj]) <= radius[si]
@@ -178,13 +179,14 @@ class Scene:
         if not self._obstacles:
             return []
         lo, hi = np.minimum(a, b)[0], np.maximum(a, b)[0]
-        q = shapely.box(lo[0] - radius, lo[1] - radius, hi[0] + radius, hi[1] + radius)
+        reach = float(_slack(np.array([radius]))[0])
+        q = shapely.box(lo[0] - reach, lo[1] - reach, hi[0] + reach, hi[1] + reach)
         oj = np.sort(self._tree.query(q, predicate="intersects"))
         if len(oj) == 0:
             return []
         lows = np.repeat(lo[None], len(oj), axis=0)
         highs = np.repeat(hi[None], len(oj), axis=0)
-        oj = oj[cx.aabb_distance(lows, highs, self._bounds[oj]) <= radius]
+        oj = oj[cx.aabb_distance(lows, highs, self._bounds[oj]) <= reach]
         si = np.zeros(len(oj), dtype=np.intp)
         d = self._pair_distance(si, oj, a, b)
         return [int(j) for j in oj[d <= radius]]
@@ -289,6 +291,11 @@ class Scene:
                 d = cx.segment_distance(self._parts, g, part[sl], a[s[sl]], b[s[sl]])
                 np.minimum.at(res, k[sl], d)
         return res
+
+
+def _slack(radius: np.ndarray) -> np.ndarray:
+    """A search radius grown by a few ulps' worth (1e-9 relative + 1e-9 m) against rounding."""
+    return radius * (1.0 + 1e-9) + 1e-9
 
 
 def _chunks(n: int) -> list[slice]:
