@@ -104,7 +104,10 @@ def plan_discard(
         unreachable = np.flatnonzero(keep)[comp != main]
         if unreachable.size:
             keep[unreachable] = False
-            msg = f"discard: {unreachable.size} cell(s) cut off by obstacles left uncovered"
+            msg = (
+                f"discard: {unreachable.size} cell(s) cut off by obstacles or no-fly zones"
+                " left uncovered"
+            )
             warnings.append(msg)
             log.warning(msg)
     kept_idx = np.flatnonzero(keep)
@@ -140,8 +143,7 @@ def plan_discard(
     state_graph = energy_state_graph(graph, grid, lam, gamma) if link_bad.any() else None
     step = max(grid.cell_length, grid.cell_width)
     z = float(altitude)
-    first = cells[kept_idx[0]]
-    pts: list[np.ndarray] = [np.append(grid.centres([first[0]], [first[1]])[0], z)]
+    pts: list[np.ndarray] = [np.append(phase1.points[vertex[kept_idx[0]], :2], z)]
     kinds: list[int] = []
     for (a, b, cand, link_kinds), is_bad in zip(links, link_bad, strict=True):
         if not is_bad:
