@@ -202,3 +202,24 @@ def test_report_extra_and_missing_images(plan, tmp_path):
             metrics,
             {"top_view": str(tmp_path / "not.png")},
         )
+
+
+def test_decision_obstacle_found_from_the_run_cells(plan, tmp_path):
+    scenario, coverage, results, metrics, images, _ = plan
+    eaoa = dataclasses.replace(
+        results["eaoa"], info={"runs": [{"cells": [[3, 0]]}, {"cells": [[5, 1], [6, 1]]}]}
+    )
+    page = write_report(
+        tmp_path / "r", scenario, coverage, dict(results, eaoa=eaoa), metrics, images
+    ).read_text(encoding="utf-8")
+    first, second = (
+        s.text_content() for s in lxml.html.fromstring(page).xpath('//section[@class="decision"]')
+    )
+    assert "palm 'palm'" in first and "plate" not in first and "(3, 0)" in first
+    assert "plate 'sign'" in second and "palm" not in second and "(5, 1), (6, 1)" in second
+    # runs not one per decision: no guess
+    eaoa = dataclasses.replace(results["eaoa"], info={"runs": [{"cells": [[3, 0]]}]})
+    page = write_report(
+        tmp_path / "s", scenario, coverage, dict(results, eaoa=eaoa), metrics, images
+    ).read_text(encoding="utf-8")
+    assert "palm 'palm'" not in page

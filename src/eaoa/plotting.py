@@ -280,15 +280,15 @@ def _segments(points: np.ndarray) -> np.ndarray:
 def _north_arrow(ax) -> None:
     ax.annotate(
         "N",
-        xy=(0.965, 0.97),
-        xytext=(0.965, 0.86),
+        xy=(1.06, 0.0),
+        xytext=(1.06, 0.15),
         xycoords="axes fraction",
         textcoords="axes fraction",
         ha="center",
-        va="top",
+        va="bottom",
         fontsize=10,
         fontweight="bold",
-        arrowprops={"arrowstyle": "-|>", "color": "black", "lw": 1.5},
+        arrowprops={"arrowstyle": "<|-", "color": "black", "lw": 1.5},
         bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8},
         zorder=10,
     )
@@ -296,6 +296,9 @@ def _north_arrow(ax) -> None:
 
 def plot_top_view(scenario, grid=None, results=None, ax=None, *, title: str | None = None):
     """Top view of the mission: area, grid, kept cells, no-fly zones, obstacles and paths.
+
+    Methods are drawn in the given order, the first widest at the bottom; detour segments are
+    emphasised with the first method's on top (pass EAOA first to see its detours best).
 
     Parameters
     ----------
@@ -315,6 +318,7 @@ def plot_top_view(scenario, grid=None, results=None, ax=None, *, title: str | No
     matplotlib Figure.
     """
     _mpl()
+    from matplotlib import patheffects
     from matplotlib.collections import LineCollection, PolyCollection
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
@@ -420,10 +424,9 @@ def plot_top_view(scenario, grid=None, results=None, ax=None, *, title: str | No
                 LineCollection(
                     seg,
                     colors=st["color"],
-                    linewidths=lw + 2.6,
-                    zorder=5 + 0.01 * i,
+                    linewidths=lw + 1.8,
+                    zorder=5 + 0.01 * (len(res) - i),  # the first method's detours on top
                     capstyle="round",
-                    alpha=0.9,
                 )
             )
         s = (round(float(pts[0, 0]), 3), round(float(pts[0, 1]), 3))
@@ -443,6 +446,7 @@ def plot_top_view(scenario, grid=None, results=None, ax=None, *, title: str | No
                 color=st["color"],
                 zorder=7,
                 label=f"uncovered ({method})",
+                path_effects=[patheffects.withStroke(linewidth=4.5, foreground="white")],
             )
             handles.append(sc)
     if any_detour:
@@ -462,7 +466,7 @@ def plot_top_view(scenario, grid=None, results=None, ax=None, *, title: str | No
         )
         handles.append(sc)
 
-    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_aspect("equal", adjustable="box")
     ax.autoscale_view()
     ax.margins(0.04)
     ax.set_xlabel("x east [m]")
@@ -622,7 +626,7 @@ def plot_3d(
     title: str | None = None,
     elev: float = 28.0,
     azim: float = -62.0,
-    min_height_ratio: float = 0.3,
+    min_height_ratio: float = 0.25,
 ):
     """3-D view of one planned path (coloured by segment kind) among the obstacle solids.
 
@@ -720,7 +724,7 @@ def plot_3d(
     ax.set_zlim(0.0, zhi)
     horiz = max(span[0], span[1])
     exag = max(1.0, min_height_ratio * horiz / zhi)
-    ax.set_box_aspect((span[0] + 2 * pad[0], span[1] + 2 * pad[1], zhi * exag))
+    ax.set_box_aspect((span[0] + 2 * pad[0], span[1] + 2 * pad[1], zhi * exag), zoom=1.12)
     ax.set_xlabel("x east [m]")
     ax.set_ylabel("y north [m]")
     ax.set_zlabel("z up [m]" if exag <= 1.0 + 1e-9 else f"z up [m] (×{exag:.1f})")

@@ -13,6 +13,11 @@ Image keys understood by `write_report` (the values are paths of PNG files):
 - any other key — shown under "More figures", so every image given is in the page.
 
 `render_figures` draws all of these with `eaoa.plotting` and returns that dict.
+
+The obstacle named in a decision's section comes from, in order: ``result.info
+["decision_obstacles"][i]``, a note ``"obstacle: ..."`` of the decision, or the obstacles whose
+footprint (inflated by the clearance) meets the grid cells of ``result.info["runs"][i]["cells"]``
+when that list has one entry per decision.
 """
 
 from __future__ import annotations
@@ -109,9 +114,13 @@ def _data_uri(key: str, path) -> str:
     return f"data:{mime};base64,{base64.b64encode(data).decode('ascii')}"
 
 
+def _anchor(key: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_" else "-" for c in key)
+
+
 def _figure(key: str, path, caption: str) -> str:
     return (
-        f'<figure id="fig-{_e(key)}"><img src="{_data_uri(key, path)}" alt="{_e(caption)}">'
+        f'<figure id="fig-{_e(_anchor(key))}"><img src="{_data_uri(key, path)}" alt="{_e(caption)}">'
         f"<figcaption>{_e(caption)}</figcaption></figure>"
     )
 
@@ -211,7 +220,42 @@ def _fmt_pair(p, unit: str = "") -> str:
     return f"({float(p[0]):.2f}, {float(p[1]):.2f}){unit}"
 
 
-def _decision_section(method: str, i: int, d, result, images: Mapping[str, Any]) -> str:
+def _run_cells(result, i: int) -> list[tuple[int, int]] | None:
+    """Grid cells of the blocked run behind decision i, when the planner's ``info["runs"]`` has
+    one entry per decision."""
+    runs = result.info.get("runs") if isinstance(result.info, Mapping) else None
+    if not isinstance(runs, list | tuple) or len(runs) != len(result.decisions):
+        return None
+    cells = runs[i].get("cells") if isinstance(runs[i], Mapping) else None
+    try:
+        return [(int(r), int(c)) for r, c in cells] if cells else None
+    except (TypeError, ValueError):
+        return None
+
+
+def _obstacles_in_cells(scenario, grid, cells) -> str | None:
+    """The obstacles whose footprint meets the given grid cells, e.g. "tree 'oak', box"."""
+    if grid is None or not cells:
+        return None
+    import shapely
+    from shapely.geometry import Polygon
+
+    from eaoa.plotting import _footprint  # shapely only, no matplotlib
+
+    region = shapely.union_all([Polygon(grid.cell_corners(r, c)) for r, c in cells])
+    region = region.buffer(float(scenario.uav.clearance))
+    names = []
+    for ob in scenario.obstacles:
+        fp = _footprint(ob)
+        if fp is not None and fp.intersects(region):
+            name = getattr(ob, "name", "")
+            names.append(f"{ob.kind} {name!r}" if name else str(ob.kind))
+    return ", ".join(names) or None
+
+
+def _decision_section(
+    method: str, i: int, d, result, images: Mapping[str, Any], scenario, grid
+) -> str:
     from eaoa.plotting import decision_summary  # no matplotlib import: plain text
 
     obstacles = result.info.get("decision_obstacles") if isinstance(result.info, Mapping) else None
@@ -220,11 +264,15 @@ def _decision_section(method: str, i: int, d, result, images: Mapping[str, Any])
         obstacle = obstacles[i]
     if obstacle is None:
         obstacle = next(
-            (n.split(":", 1)[1].strip() for n in d.notes if n.lower().startswith("obstacle:")), "—"
+            (n.split(":", 1)[1].strip() for n in d.notes if n.lower().startswith("obstacle:")), None
         )
+    cells = _run_cells(result, i)
+    if obstacle is None:
+        obstacle = _obstacles_in_cells(scenario, grid, cells) or "—"
     off = d.offset
     items: list[tuple[str, Any]] = [
         ("Obstacle", obstacle),
+        ("Blocked grid cells", ", ".join(f"({r}, {c})" for r, c in cells) if cells else "—"),
         ("Decision", decision_summary(d)),
         ("Drone M (cell)", _fmt_pair(d.drone_cell)),
         ("Drone (lateral, altitude)", _fmt_pair(d.drone, " m")),
@@ -247,7 +295,7 @@ def _decision_section(method: str, i: int, d, result, images: Mapping[str, Any])
         else ""
     )
     return (
-        f'<section class="decision" id="{_e(key.replace(":", "-"))}">'
+        f'<section class="decision" id="{_e(_anchor(f"decision-{method}-{i + 1}"))}">'
         f"<h3>{_e(method)} — decision {i + 1}: {_e(decision_summary(d))}</h3>{_kv(items)}{fig}</section>"
     )
 
@@ -322,7 +370,7 @@ def write_report(
         if r is None or not r.decisions:
             continue
         for i, d in enumerate(r.decisions):
-            parts.append(_decision_section(m, i, d, r, images))
+            parts.append(_decision_section(m, i, d, r, images, scenario, _grid_of(coverage)))
             used.add(decision_image_key(m, i))
             n_dec += 1
     if not n_dec:
