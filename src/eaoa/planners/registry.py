@@ -77,7 +77,7 @@ class EgcppPlanner:
             grid, grid.kept & ~blocked, scenario.uav.altitude,
             node_budget=None if budget is None else int(budget),
             lam=float(energy.get("lambda", 0.1164)), gamma=float(energy.get("gamma", 0.0173)),
-            no_fly=list(scenario.no_fly_zones) or None, blocked=blocked & grid.kept,
+            no_fly=list(scenario.no_fly_zones) or None, blocked=blocked,
             phase1_start=start, progress=progress,
         )
 
