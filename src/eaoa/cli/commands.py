@@ -6,7 +6,18 @@ import typer
 
 
 def register(app: typer.Typer) -> None:
-    from eaoa.cli import cmd_avoid, cmd_metrics, cmd_plan, cmd_scenarios
+    from eaoa.cli import (
+        cmd_avoid,
+        cmd_export,
+        cmd_metrics,
+        cmd_plan,
+        cmd_reproduce,
+        cmd_scenarios,
+        cmd_sweep,
+    )
 
-    for module in (cmd_scenarios, cmd_plan, cmd_metrics, cmd_avoid):
+    for module in (
+        cmd_scenarios, cmd_plan, cmd_metrics, cmd_avoid, cmd_export, cmd_reproduce,
+        cmd_sweep,
+    ):
         module.register(app)

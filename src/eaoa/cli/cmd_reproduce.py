@@ -1,0 +1,78 @@
+"""`eaoa reproduce` — the paper's Tables 1 and 2 beside ours, with the gains (SPEC §10)."""
+
+from __future__ import annotations
+
+import typer
+
+from eaoa.errors import UserInputError
+
+
+def register(app: typer.Typer) -> None:
+    app.command("reproduce")(reproduce)
+
+
+def reproduce(
+    scenario: str = typer.Option("all", "--scenario", "-s", help="1, 2 or all."),
+    json_out: bool = typer.Option(False, "--json", help="Print the comparison as JSON."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+) -> None:
+    """Rebuild the paper's two scenarios and compare our figures with its tables.
+
+    Scenario 1 compares EAOA with the 2-D basic approach (Table 1), Scenario 2 with ref. [31]
+    (EG-CPP, Table 2; an anytime search of about 10 s). Gains are (baseline − eaoa)/baseline.
+
+    Example: eaoa reproduce --scenario 1 --json
+    """
+    if scenario not in ("1", "2", "all"):
+        raise UserInputError(f"--scenario: must be 1, 2 or all, got {scenario!r}")
+    from eaoa.cli.common import console, print_json, progress_bar, quiet_logging
+    from eaoa.reproduce import reproduce as run
+
+    quiet_logging()
+    with progress_bar(enabled=not (quiet or json_out)) as tick:
+        doc = run(scenario, progress=tick)
+    if json_out:
+        print_json(doc)
+        return
+    from rich.markup import escape
+    from rich.table import Table
+
+    for key, rep in doc.items():
+        table = Table(title=f"{key} ({rep['table']}, built-in {rep['scenario']})")
+        for col in ("", "T [m]", "ΣΦ [deg]", "τ [s]", "E [kJ]", "coverage"):
+            table.add_column(escape(col), justify="left" if not col else "right")
+        for who in ("paper", "ours"):
+            for m in (rep["baseline"], "eaoa"):
+                r = rep[who][m]
+                cov = r.get("coverage")
+                table.add_row(f"{who}: {m}", f"{r['length_m']:.3f}", f"{r['turn_deg']:.1f}",
+                              f"{r['time_s']:.3f}", f"{r['energy_kj']:.3f}",
+                              "" if cov is None else f"{100 * cov:.2f}%")
+        for who, g in (("paper", rep["paper_gain"]), ("ours", rep["gain"])):
+            table.add_row(f"gain ({who})", "", "", f"{g['time_pct']:.2f}%", f"{g['energy_pct']:.2f}%", "")
+        console.print(table)
+        dec = Table(title=f"{key}: per-obstacle decisions")
+        for col in ("obstacle", "paper", "ours"):
+            dec.add_column(col)
+        ours = {d["obstacle"]: d for d in rep["decisions"]["ours"]}
+        for p in rep["decisions"]["paper"]:
+            o = ours.get(p["obstacle"])
+            desc = "no detour (not in the way in 3-D)" if o is None else _describe(o)
+            leg = "" if p.get("leg_m") is None else f" (leg {p['leg_m']} m)"
+            dec.add_row(p["obstacle"], p["paper"] + leg, desc)
+        console.print(dec)
+
+
+def _describe(d: dict) -> str:
+    parts = []
+    if d.get("lateral_m"):
+        side = "right" if d["lateral_m"] > 0 else "left"
+        parts.append(f"{abs(d['lateral_m']):.2f} m {side}")
+    if d.get("vertical_m"):
+        parts.append(f"{abs(d['vertical_m']):.2f} m {'up' if d['vertical_m'] > 0 else 'down'}")
+    text = ", ".join(parts) or d["shape"]
+    if d.get("leg_m"):
+        text += f", leg {d['leg_m']:.3f} m"
+    if d.get("angle_deg") is not None:
+        text += f", {d['angle_deg']:.1f} deg"
+    return f"{text} ({d['shape']})"
