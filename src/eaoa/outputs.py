@@ -1,4 +1,4 @@
-"""What `eaoa plan --out DIR` writes: one CSV per method, the pictures and ``index.html``."""
+"""What `eaoa plan --out DIR` and `eaoa plot` write: CSV per method, the pictures, ``index.html``."""
 
 from __future__ import annotations
 
@@ -7,12 +7,40 @@ from pathlib import Path as FsPath
 from eaoa.pathio import write_path_csv
 from eaoa.pipeline import Comparison
 
-__all__ = ["write_outputs"]
+__all__ = ["write_outputs", "write_pictures"]
+
+
+def write_pictures(out_dir, comparison: Comparison, *, what=None) -> list[FsPath]:
+    """Draw the pictures of ``comparison`` into ``out_dir`` and the ``index.html`` report.
+
+    Parameters
+    ----------
+    out_dir : folder (created if needed).
+    comparison : eaoa.pipeline.Comparison
+    what : str or iterable of str, optional
+        Groups of `eaoa.report.FIGURE_GROUPS` (``top``, ``3d``, ``decisions``, ``comparison``);
+        None = all. The decisions group includes the overview ``decisions.png``.
+
+    Returns
+    -------
+    The PNG files, then ``index.html`` (last).
+    """
+    from eaoa.report import render_figures, write_report
+
+    out = FsPath(out_dir)
+    results = {k: o.result for k, o in comparison.outcomes.items()}
+    metrics = {k: o.summary() for k, o in comparison.outcomes.items()}
+    images = render_figures(
+        out, comparison.scenario, comparison.coverage, results, metrics, what=what, overview=True
+    )
+    index = write_report(out, comparison.scenario, comparison.coverage, results, metrics, images)
+    return [FsPath(p) for p in images.values()] + [index]
 
 
 def write_outputs(out_dir, comparison: Comparison, *, pictures: bool = True) -> list[FsPath]:
     """Write ``DIR/<method>.csv`` (header ``x,y,z``) for every method, and with ``pictures`` the
-    top view, 3-D view, decision heatmaps, comparison bars and the ``index.html`` report."""
+    top view, 3-D view, decision heatmaps and overview, comparison bars and the ``index.html``
+    report (`write_pictures`)."""
     out = FsPath(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = []
@@ -21,10 +49,5 @@ def write_outputs(out_dir, comparison: Comparison, *, pictures: bool = True) -> 
         write_path_csv(outcome.result.path, target)
         written.append(target)
     if pictures:
-        from eaoa.report import render_figures, write_report
-
-        results = {k: o.result for k, o in comparison.outcomes.items()}
-        metrics = {k: o.summary() for k, o in comparison.outcomes.items()}
-        images = render_figures(out, comparison.scenario, comparison.coverage, results, metrics)
-        written.append(write_report(out, comparison.scenario, comparison.coverage, results, metrics, images))
+        written += write_pictures(out, comparison)
     return written

@@ -949,7 +949,19 @@ def _zoom_window(decision, pad_cells: float = 2.0, min_cells: float = 8.0):
     hw = max((x1 - x0) / 2 + pad_cells * f.cell_w, min_cells * f.cell_w / 2)
     hh = max((y1 - y0) / 2 + pad_cells * f.cell_h, min_cells * f.cell_h / 2)
     hw = hh = max(hw, hh)  # a square window (equal aspect in metres)
-    return cx - hw, cx + hw, cy - hh, cy + hh
+    # Slide the window inside the frame (a window past the frame's edge shows nothing there and
+    # its inset box overlaps the panel's title); clip it only if it is larger than the frame.
+    x0, x1 = _slide_inside(cx - hw, cx + hw, 0.0, f.width)
+    y0, y1 = _slide_inside(cy - hh, cy + hh, f.h_min, f.h_max)
+    return x0, x1, y0, y1
+
+
+def _slide_inside(a: float, b: float, lo: float, hi: float) -> tuple[float, float]:
+    """The interval [a, b] moved (not resized) to lie within [lo, hi]; clipped if longer."""
+    if b - a >= hi - lo:
+        return lo, hi
+    shift = max(lo - a, 0.0) - max(b - hi, 0.0)
+    return a + shift, b + shift
 
 
 def plot_decision(

@@ -33,7 +33,14 @@ import numpy as np
 
 from eaoa.errors import UserInputError
 
-__all__ = ["FIGURE_KEYS", "decision_image_key", "render_figures", "write_report"]
+__all__ = [
+    "FIGURE_GROUPS",
+    "FIGURE_KEYS",
+    "decision_image_key",
+    "figure_groups",
+    "render_figures",
+    "write_report",
+]
 
 log = logging.getLogger(__name__)
 
@@ -390,6 +397,45 @@ def write_report(
     return index
 
 
+#: The picture groups of `render_figures` (``eaoa plot --what``): name -> what is drawn.
+FIGURE_GROUPS: dict[str, str] = {
+    "top": "top_view.png",
+    "3d": "view_3d.png",
+    "decisions": "decision-<method>-<i>.png, and decisions.png with the overview",
+    "comparison": "comparison.png",
+}
+
+#: Panels of the decisions overview at most (the index page shows every decision anyway).
+MAX_OVERVIEW_PANELS = 24
+
+
+def figure_groups(what) -> tuple[str, ...]:
+    """The groups named by ``what`` (a comma-separated string or names; None or "all" = every
+    group), in the order of `FIGURE_GROUPS`; `UserInputError` on an unknown name."""
+    if what is None:
+        return tuple(FIGURE_GROUPS)
+    names = (
+        what.split(",") if isinstance(what, str) else [n for w in what for n in str(w).split(",")]
+    )
+    names = [n.strip().lower() for n in names if n.strip()]
+    if not names:
+        raise UserInputError(
+            f"--what {what!r} names no picture: choose from {', '.join(FIGURE_GROUPS)} or all"
+        )
+    if "all" in names:
+        return tuple(FIGURE_GROUPS)
+    bad = [n for n in names if n not in FIGURE_GROUPS]
+    if bad:
+        raise UserInputError(
+            f"--what: unknown picture {bad[0]!r}: choose from {', '.join(FIGURE_GROUPS)} or all"
+        )
+    return tuple(g for g in FIGURE_GROUPS if g in names)
+
+
+def _safe(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_" else "_" for c in name)
+
+
 def render_figures(
     out_dir,
     scenario,
@@ -398,25 +444,38 @@ def render_figures(
     metrics: Mapping[str, Mapping[str, Any]] | None = None,
     *,
     view_3d_method: str | None = None,
+    what=None,
+    overview: bool = False,
 ) -> dict[str, str]:
     """Draw every picture of a plan into ``out_dir`` and return the ``images`` dict of `write_report`.
 
     Files: ``top_view.png``, ``view_3d.png`` (method ``view_3d_method``, default ``eaoa`` when
     present, else the first), ``comparison.png`` (when metrics are given), and
-    ``decision-<method>-<i>.png`` for every decision (1-based i in the name).
+    ``decision-<method>-<i>.png`` for every decision (1-based i in the name); with ``overview``
+    also ``decisions.png``, every method's decisions side by side (at most
+    `MAX_OVERVIEW_PANELS` panels).
+
+    Parameters
+    ----------
+    what : str or iterable of str, optional
+        The groups of `FIGURE_GROUPS` to draw (``"top,3d"``...); None or ``"all"`` = all.
+    overview : bool
+        Also draw the decisions overview (with the ``decisions`` group).
     """
     from eaoa import plotting
 
+    groups = figure_groups(what)
     out = FsPath(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     results = dict(results or {})
     images: dict[str, str] = {}
-    images["top_view"] = str(
-        plotting.save_figure(
-            plotting.plot_top_view(scenario, coverage, results), out / "top_view.png"
+    if "top" in groups:
+        images["top_view"] = str(
+            plotting.save_figure(
+                plotting.plot_top_view(scenario, coverage, results), out / "top_view.png"
+            )
         )
-    )
-    if results:
+    if results and "3d" in groups:
         m3 = (
             view_3d_method
             if view_3d_method in results
@@ -425,16 +484,30 @@ def render_figures(
         images["view_3d"] = str(
             plotting.save_figure(plotting.plot_3d(scenario, results[m3]), out / "view_3d.png")
         )
-    if metrics:
+    if metrics and "comparison" in groups:
         images["comparison"] = str(
             plotting.save_figure(plotting.plot_comparison(metrics), out / "comparison.png")
         )
-    for m, r in results.items():
-        for i, d in enumerate(r.decisions):
-            name = (
-                f"decision-{''.join(c if c.isalnum() or c in '-_' else '_' for c in m)}-{i + 1}.png"
+    if "decisions" not in groups:
+        return images
+    every = [(m, i, d) for m, r in results.items() for i, d in enumerate(r.decisions)]
+    if overview and every:
+        shown = every[:MAX_OVERVIEW_PANELS]
+        several = len({m for m, _, _ in every}) > 1
+        titles = [
+            (f"{m} " if several else "") + f"#{i + 1}: {plotting.decision_summary(d)}"
+            for m, i, d in shown
+        ]
+        fig = plotting.plot_decisions(
+            [d for _, _, d in shown], ncols=min(4, len(shown)), titles=titles
+        )
+        if len(shown) < len(every):
+            fig.suptitle(f"the first {len(shown)} of {len(every)} decisions")
+        images["decisions"] = str(plotting.save_figure(fig, out / "decisions.png"))
+    for m, i, d in every:
+        images[decision_image_key(m, i)] = str(
+            plotting.save_figure(
+                plotting.plot_decision(d), out / f"decision-{_safe(m)}-{i + 1}.png"
             )
-            images[decision_image_key(m, i)] = str(
-                plotting.save_figure(plotting.plot_decision(d), out / name)
-            )
+        )
     return images

@@ -11,6 +11,7 @@ def register(app: typer.Typer) -> None:
         cmd_export,
         cmd_metrics,
         cmd_plan,
+        cmd_plot,
         cmd_reproduce,
         cmd_scenarios,
         cmd_sweep,
@@ -18,6 +19,6 @@ def register(app: typer.Typer) -> None:
 
     for module in (
         cmd_scenarios, cmd_plan, cmd_metrics, cmd_avoid, cmd_export, cmd_reproduce,
-        cmd_sweep,
+        cmd_sweep, cmd_plot,
     ):
         module.register(app)
