@@ -25,7 +25,7 @@ from eaoa.cli.main import app
 from eaoa.errors import ExportError, UserInputError
 
 sys.path.insert(0, str(FsPath(__file__).parent / "export"))
-from qgc_rules import plan_errors  # noqa: E402
+from qgc_rules import plan_errors
 
 runner = CliRunner()
 EAOA = FsPath(sys.executable).parent / "eaoa"
