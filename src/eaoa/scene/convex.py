@@ -42,7 +42,8 @@ __all__ = [
 
 _GOLD = (np.sqrt(5.0) - 1.0) / 2.0  # 0.618…
 _ELLIPSE_ITERS = 72  # bisection steps of Eberly's root finder (2^-72 of the bracket)
-_NEWTON_ITERS = 24  # Newton steps (converged to 1e-13 m after 12 over aspect ratios 1:300)
+_NEWTON_ITERS = 24  # Newton steps at most (converged to 1e-13 m after 15 over aspect ratios 1:300)
+_NEWTON_STOP = 1e-8  # relative step below which Newton stops (the next would be ~1e-16)
 
 
 @dataclass(frozen=True, eq=False)
@@ -233,13 +234,19 @@ def ellipse_distance(
 
 
 def _newton_root(r0, n0, z1) -> np.ndarray:
+    """Newton steps from the left end of the bracket, stopped once every step is below
+    `_NEWTON_STOP` relative to max(1, |s|) (the next one would be at rounding level: the
+    convergence is quadratic there), or after `_NEWTON_ITERS` steps."""
     s = np.maximum(z1 - 1.0, n0 - r0)
     for _ in range(_NEWTON_ITERS):
         a = n0 / (s + r0)
         b = z1 / (s + 1.0)
         f = a * a + b * b - 1.0
         df = -2.0 * (a * a / (s + r0) + b * b / (s + 1.0))
-        s = np.where(f > 0.0, s - f / df, s)
+        step = np.where(f > 0.0, f / df, 0.0)
+        s = s - step
+        if not np.any(np.abs(step) > _NEWTON_STOP * np.maximum(np.abs(s), 1.0)):
+            break
     return s
 
 
@@ -261,12 +268,39 @@ def _spheroid_distance(s, p) -> np.ndarray:
 
 
 def golden_min(
-    f: Callable[[np.ndarray], np.ndarray], n: int, iters: int
+    f: Callable[[np.ndarray], np.ndarray],
+    n: int,
+    iters: int,
+    *,
+    length: np.ndarray | None = None,
+    tol: float = 1e-7,
+    cutoff: np.ndarray | float | None = None,
+    accept: np.ndarray | float | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Vectorised golden-section minimisation of ``n`` convex functions of t ∈ [0, 1].
 
     ``f(t (n,)) -> (n,)`` evaluates function m at ``t[m]``. The end points are evaluated too;
     returns ``(t_best, f_best)`` over every evaluated point, so ``f_best ≤ min(f(0), f(1))``.
+
+    Parameters
+    ----------
+    f, n, iters
+        The functions, their count and the most golden-section steps.
+    length : (n,) float, optional
+        When given, function m is ``t ↦ dist(p0 + t·(p1 − p0), K)`` for a convex set K and a
+        segment of this length [m], so it is ``length``-Lipschitz in t with
+        f''(t) ≤ length² / f(t) outside K (the Hessian of the distance to a convex set is at
+        most 1/distance). The search then stops as soon as every function is settled to
+        ``tol`` [m]: with w the t-bracket and f_in the best value inside it, the minimum is
+        ≥ lb = f_in − w·length, and f_in exceeds it by at most min(w·length,
+        (w·length)² / (2·lb)) (Taylor at the interior minimiser, f' = 0 there); a zero value
+        is final.
+    cutoff : float or (n,), optional
+        With ``length``: function m is also settled once lb > cutoff[m] (its minimum exceeds
+        the cutoff; f_best is then only an upper bound of it, itself > cutoff).
+    accept : float or (n,), optional
+        With ``length``: function m is also settled once f_best ≤ accept[m] (enough to know
+        that its minimum is ≤ accept; f_best is then only an upper bound of it).
     """
     a = np.zeros(n)
     b = np.ones(n)
@@ -280,7 +314,13 @@ def golden_min(
     x2 = a + _GOLD * (b - a)
     f1 = f(x1)
     f2 = f(x2)
-    for _ in range(iters):
+    if length is not None:
+        length = np.asarray(length, dtype=float)
+    for it in range(iters):
+        if length is not None and it % 2 == 0 and _settled(
+            b - a, f1, f2, best, length, tol, cutoff, accept
+        ):
+            break
         left = f1 < f2  # minimum in [a, x2]
         b = np.where(left, x2, b)
         a = np.where(left, a, x1)
@@ -297,6 +337,18 @@ def golden_min(
         best = np.where(better, ft, best)
         best_t = np.where(better, xt, best_t)
     return best_t, best
+
+
+def _settled(w, f1, f2, best, length, tol, cutoff, accept) -> bool:
+    """Every function of `golden_min` settled (see its ``length``, ``cutoff``, ``accept``)."""
+    wl = w * length
+    lb = np.minimum(f1, f2) - wl
+    done = (wl <= tol) | (np.minimum(best, np.minimum(f1, f2)) <= 0.0) | (wl * wl <= 2.0 * tol * lb)
+    if cutoff is not None:
+        done |= lb > cutoff
+    if accept is not None:
+        done |= np.minimum(best, np.minimum(f1, f2)) <= accept
+    return bool(done.all())
 
 
 def golden_iterations(max_length: float, tol: float = 1e-7) -> int:
@@ -320,19 +372,32 @@ def segment_distance(
     p0: np.ndarray,
     p1: np.ndarray,
     tol: float = 1e-7,
+    cutoff: np.ndarray | float | None = None,
+    accept: np.ndarray | float | None = None,
 ) -> np.ndarray:
     """Least distance from segment m (``p0[m]`` → ``p1[m]``) to part ``idx[m]`` of ``group`` [m].
 
-    Golden-section search on the convex function t ↦ dist(p0 + t (p1 − p0)); the iteration count
-    makes the t-bracket times the longest segment ≤ ``tol`` [m].
+    Golden-section search on the convex function t ↦ dist(p0 + t (p1 − p0)), stopped once every
+    value is within ``tol`` [m] of its minimum (`golden_min` with ``length``: at most as many
+    steps as make the t-bracket times the longest segment ≤ ``tol``, far fewer away from the
+    parts thanks to the curvature bound of the distance).
+
+    ``cutoff`` (scalar or per pair): a pair whose distance is certainly above it may stop early
+    and report a value > cutoff (an upper bound of its own distance). ``accept``: a pair may stop
+    as soon as a value ≤ accept is found (an upper bound of its distance, ≤ accept). Without
+    them every value is exact to ``tol``.
     """
     if len(idx) == 0:
         return np.zeros(0)
     p0 = np.asarray(p0, dtype=float)
     d = np.asarray(p1, dtype=float) - p0
     dist = parts.distance_fn(group, idx)
-    iters = golden_iterations(float(np.sqrt(np.max(np.einsum("ij,ij->i", d, d)))), tol)
-    _, best = golden_min(lambda t: dist(p0 + t[:, None] * d), len(idx), iters)
+    length = np.sqrt(np.einsum("ij,ij->i", d, d))
+    iters = golden_iterations(float(np.max(length)), tol)
+    _, best = golden_min(
+        lambda t: dist(p0 + t[:, None] * d), len(idx), iters,
+        length=length, tol=tol, cutoff=cutoff, accept=accept,
+    )
     return best
 
 

@@ -152,7 +152,8 @@ class Scene:
         keep = cx.aabb_distance(lo[si], hi[si], self._bounds[oj]) <= radius[si]
         si, oj = si[keep], oj[keep]
         if len(si):
-            np.minimum.at(out, si, self._pair_distance(si, oj, a, b, mode="min"))
+            cut = None if max_distance is None else float(_slack(np.array([max_distance]))[0])
+            np.minimum.at(out, si, self._pair_distance(si, oj, a, b, mode="min", cutoff=cut))
         if max_distance is not None:
             out[out > max_distance] = np.inf
         return out
@@ -188,7 +189,7 @@ class Scene:
         highs = np.repeat(hi[None], len(oj), axis=0)
         oj = oj[cx.aabb_distance(lows, highs, self._bounds[oj]) <= reach]
         si = np.zeros(len(oj), dtype=np.intp)
-        d = self._pair_distance(si, oj, a, b)
+        d = self._pair_distance(si, oj, a, b, cutoff=radius, accept=radius)
         return [int(j) for j in oj[d <= radius]]
 
     # ------------------------------------------------------------------ frontal view
@@ -237,6 +238,8 @@ class Scene:
         a: np.ndarray,
         b: np.ndarray,
         mode: str = "exact",
+        cutoff: float | None = None,
+        accept: float | None = None,
     ) -> np.ndarray:
         """Distance of segment si[k] to obstacle oj[k] for every pair k [m].
 
@@ -244,6 +247,10 @@ class Scene:
         exact (a pair whose lower bound exceeds an upper bound of its segment's least distance
         reports an upper bound of its own distance); ``"bound"`` an upper bound per pair (the
         least end-point distance, no search along the segment).
+
+        ``cutoff``: only values ≤ cutoff need be exact (a pair certainly farther reports some
+        value > cutoff). ``accept``: a pair may report any value ≤ accept once one is found
+        (for "within accept" tests). Meshes ignore both and are always exact.
         """
         res = np.full(len(si), np.inf)
         if len(si) == 0:
@@ -288,7 +295,14 @@ class Scene:
                 )
                 k, part, s = k[keep], part[keep], s[keep]
             for sl in _chunks(len(k)):
-                d = cx.segment_distance(self._parts, g, part[sl], a[s[sl]], b[s[sl]])
+                cut = None
+                if mode == "min":  # a pair above its segment's upper bound is not the least
+                    cut = seg_ub[s[sl]] if cutoff is None else np.minimum(seg_ub[s[sl]], cutoff)
+                elif cutoff is not None:
+                    cut = cutoff
+                d = cx.segment_distance(
+                    self._parts, g, part[sl], a[s[sl]], b[s[sl]], cutoff=cut, accept=accept
+                )
                 np.minimum.at(res, k[sl], d)
         return res
 
