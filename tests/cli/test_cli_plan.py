@@ -1,0 +1,114 @@
+"""`eaoa plan` through the CLI (SPEC §10): the JSON contract, outputs, and user mistakes
+(one line on stderr, exit code 2, nothing written)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from eaoa.cli.main import app
+
+EAOA = str(Path(sys.executable).with_name("eaoa"))
+SPEC_KEYS = {"length_m", "turn_deg", "time_s", "energy_kj", "coverage", "min_clearance_m",
+             "uncovered_cells"}
+
+
+def test_json_contract_on_the_default_scenario():
+    res = CliRunner().invoke(app, ["plan", "--json", "-m", "eaoa", "-m", "basic"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    assert doc["scenario"] == "paper-1"  # the default
+    assert list(doc["methods"]) == ["eaoa", "basic"]
+    for m in doc["methods"].values():
+        assert SPEC_KEYS <= set(m)
+        assert isinstance(m["uncovered_cells"], int)
+        assert 0.0 <= m["coverage"] <= 1.0
+        assert m["min_clearance_m"] >= 0.5 - 1e-6
+
+
+def test_default_method_is_eaoa():
+    res = CliRunner().invoke(app, ["plan", "demo", "--json"])
+    assert res.exit_code == 0, res.output
+    assert list(json.loads(res.stdout)["methods"]) == ["eaoa"]
+
+
+def test_out_writes_one_csv_per_method_with_header(tmp_path):
+    out = tmp_path / "o"
+    res = CliRunner().invoke(app, ["plan", "demo", "-m", "eaoa", "-m", "flyover", "--out",
+                                   str(out), "--no-pictures", "--quiet"])
+    assert res.exit_code == 0, res.output
+    assert sorted(p.name for p in out.iterdir()) == ["eaoa.csv", "flyover.csv"]
+    for p in out.iterdir():
+        assert p.read_text().splitlines()[0] == "x,y,z"
+
+
+def test_table_is_printed(tmp_path):
+    res = CliRunner().invoke(app, ["plan", "demo", "-m", "eaoa"])
+    assert res.exit_code == 0
+    assert "eaoa" in res.stdout and "E [kJ]" in res.stdout
+
+
+BAD = {
+    "empty.yaml": "",
+    "syntax.yaml": "name: x\narea: {polygon: [[0, 0], [1, 0]\n",
+    "not_mapping.yaml": "- 1\n- 2\n",
+    "unknown_key.yaml": "area: {polygon: [[0,0],[100,0],[100,100],[0,100]]}\nuav: {altitute: 10}\n",
+    "negative_speed.yaml": "area: {polygon: [[0,0],[100,0],[100,100],[0,100]]}\nuav: {speed: -3}\n",
+    "bowtie.yaml": "area: {polygon: [[0,0],[100,100],[100,0],[0,100]]}\n",
+    "two_points.yaml": "area: {polygon: [[0,0],[100,0]]}\n",
+    "bad_model.yaml": "area: {polygon: [[0,0],[100,0],[100,100],[0,100]]}\nenergy: {model: quadratic}\n",
+    "bad_obstacle.yaml": ("area: {polygon: [[0,0],[100,0],[100,100],[0,100]]}\n"
+                          "obstacles: [{type: tree, x: 5, y: 5, top: 3, trunk_radius: 0.2,"
+                          " crown_radius: 1, crown_base: 6}]\n"),
+    "wrong_type.yaml": "area: {polygon: [[0,0],[100,0],[100,100],[0,100]]}\nuav: {altitude: high}\n",
+    "missing_area_file.yaml": "area: {file: nowhere.geojson}\n",
+    "band.yaml": "area: {polygon: [[0,0],[100,0],[100,100],[0,100]]}\nframe: {h_min: 10, h_max: 5}\n",
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD))
+def test_bad_scenario_one_line_exit_2_nothing_written(tmp_path, name):
+    f = tmp_path / name
+    f.write_text(BAD[name])
+    out = tmp_path / "out"
+    proc = subprocess.run([EAOA, "plan", str(f), "--out", str(out), "--json"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1, proc.stderr
+    assert lines[0].startswith("eaoa: error: ")
+    assert "Traceback" not in proc.stderr
+    assert proc.stdout == ""
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("args", [
+    ["plan", "no-such-scenario"],
+    ["plan", "demo", "--method", "teleport"],
+    ["plan", "demo", "--bogus-option"],
+])
+def test_bad_arguments_one_line_exit_2(tmp_path, args):
+    proc = subprocess.run([EAOA, *args, "--out", str(tmp_path / "o")], capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode == 2
+    assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+    assert not (tmp_path / "o").exists()
+
+
+def test_unknown_method_lists_the_choices():
+    proc = subprocess.run([EAOA, "plan", "demo", "-m", "teleport"], capture_output=True, text=True)
+    assert "eaoa-optimal" in proc.stderr and "egcpp" in proc.stderr
+
+
+def test_same_input_same_bytes(tmp_path):
+    for d in ("a", "b"):
+        res = CliRunner().invoke(app, ["plan", "paper-1", "-m", "eaoa", "-m", "basic", "--out",
+                                       str(tmp_path / d), "--no-pictures", "--quiet"])
+        assert res.exit_code == 0
+    for name in ("eaoa.csv", "basic.csv"):
+        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes()
