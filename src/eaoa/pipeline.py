@@ -94,7 +94,9 @@ def compare(
     coverage = plan_coverage(scenario)
     scene = scene_of(scenario)
     outcomes: dict[str, Outcome] = {}
-    for name in names:
+    for k, name in enumerate(names):
+        if progress is not None:
+            progress("methods", k, len(names))
         kwargs = {}
         if progress is not None and name == "egcpp":
             kwargs["progress"] = lambda done, total, _n=name: progress(_n, done, total)
@@ -102,4 +104,6 @@ def compare(
         metrics = evaluate(result.path, scenario, coverage, with_coverage=with_coverage)
         clearance = scene.path_clearance(result.path.points) if len(scene) else None
         outcomes[name] = Outcome(result, metrics, clearance)
+    if progress is not None:
+        progress("methods", len(names), len(names))
     return Comparison(scenario, coverage, outcomes)
