@@ -12,6 +12,8 @@ from rich.console import Console
 __all__ = ["console", "err_console", "print_json", "to_jsonable"]
 
 console = Console()
+if not console.is_terminal:  # piped or captured: wide enough for the comparison table
+    console = Console(width=max(console.width, 110))
 err_console = Console(stderr=True)
 
 
