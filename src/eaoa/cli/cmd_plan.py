@@ -51,6 +51,6 @@ def plan(
         console.print(comparison_table(result))
         for name, o in result.outcomes.items():
             for w in o.result.warnings:
-                console.print(f"[yellow]{name}: {w}[/yellow]")
+                console.print(f"{name}: {w}", style="yellow")
         if out:
             console.print(f"written: {out}/<method>.csv" + ("" if no_pictures else f", {out}/index.html"))

@@ -34,13 +34,12 @@ def reproduce(
     if json_out:
         print_json(doc)
         return
-    from rich.markup import escape
     from rich.table import Table
 
     for key, rep in doc.items():
         table = Table(title=f"{key} ({rep['table']}, built-in {rep['scenario']})")
         for col in ("", "T [m]", "ΣΦ [deg]", "τ [s]", "E [kJ]", "coverage"):
-            table.add_column(escape(col), justify="left" if not col else "right")
+            table.add_column(col, justify="left" if not col else "right")
         for who in ("paper", "ours"):
             for m in (rep["baseline"], "eaoa"):
                 r = rep[who][m]

@@ -70,12 +70,11 @@ def sweep(
         return
     if quiet:
         return
-    from rich.markup import escape
     from rich.table import Table
 
     table = Table(title=f"{sc.name}: gain in completion time over {base} [%]")
     for col in ("v [m/s]", "(a) ω [deg/s]", "(a) gain", "(b) ω [deg/s]", "(b) gain"):
-        table.add_column(escape(col), justify="right")
+        table.add_column(col, justify="right")
     k = len(result.speeds)
     for i in range(k):
         table.add_row(f"{result.speeds[i]:.0f}", f"{result.rates[i]:.0f}", f"{result.gains_a[i]:.2f}",

@@ -11,10 +11,11 @@ from rich.console import Console
 
 __all__ = ["console", "err_console", "print_json", "to_jsonable"]
 
-console = Console()
+# markup off: units in brackets ("T [m]") are text, not rich style tags
+console = Console(markup=False)
 if not console.is_terminal:  # piped or captured: wide enough for the comparison table
-    console = Console(width=max(console.width, 110))
-err_console = Console(stderr=True)
+    console = Console(markup=False, width=max(console.width, 110))
+err_console = Console(stderr=True, markup=False)
 
 
 def to_jsonable(obj: Any) -> Any:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from rich.markup import escape
 from rich.table import Table
 
 from eaoa.pipeline import Comparison
@@ -17,7 +16,7 @@ def comparison_table(result: Comparison) -> Table:
     table = Table(title=f"{result.scenario.name}: methods compared")
     for col in ("method", "T [m]", "ΣΦ [°]", "τ [s]", "E [kJ]", "cover",
                 "clear [m]", "uncov"):
-        table.add_column(escape(col), justify="left" if col == "method" else "right")
+        table.add_column(col, justify="left" if col == "method" else "right")
     for name, o in result.outcomes.items():
         s = o.summary()
         cov = None if s["coverage"] is None else 100.0 * s["coverage"]
