@@ -33,7 +33,9 @@ from eaoa.planners.runs import Run
 from eaoa.scene.index import Scene
 from eaoa.topview.sweep import NoFlyRouter
 
-__all__ = ["Bypass", "PathChecker", "Target", "bypass_run", "route_2d", "splice"]
+__all__ = [
+    "Bypass", "PathChecker", "Target", "bypass_run", "level_route", "route_2d", "splice",
+]
 
 log = logging.getLogger(__name__)
 
@@ -61,6 +63,8 @@ class Bypass:
     target: Target | None
     points: np.ndarray
     uncovered: bool = False
+    use_a: bool = True  #: a virtual A is flown through (False: the leg goes straight to S)
+    use_a2: bool = True  #: a virtual A″ is flown through (False: straight on from the last S)
 
 
 class PathChecker:
@@ -128,6 +132,14 @@ def _shapes(run: Run, target: Target, extent: tuple[float, float] | None, c: flo
     yield "boxed", pts([0.0, t_end])
 
 
+def _anchor_options(run: Run, before, after, chained: bool):
+    """(use_a, use_a2) in order of preference: a virtual A/A″ may be skipped (it can stand in
+    an obstacle beyond the line's end); the leg then goes from ``before`` / to ``after``."""
+    heads = [True] + ([False] if run.a_virtual and before is not None else [])
+    tails = [True] + ([False] if run.a2_virtual and (after is not None or chained) else [])
+    return [(h, t) for h in heads for t in tails]
+
+
 def bypass_run(
     run: Run,
     targets: Sequence[Target],
@@ -136,22 +148,83 @@ def bypass_run(
     obstacles_in_way: Sequence[int],
     before: np.ndarray | None = None,
     after: np.ndarray | None = None,
+    chained: bool = False,
 ) -> Bypass | None:
     """The first admissible shape of the first admissible target, or None.
 
     ``before``/``after`` are the path vertices just before a virtual A and after a virtual A″
-    (the legs to them are checked too).
+    (the legs to them are checked too). ``chained``: the vertex after a virtual A″ starts the
+    next run, which checks the leg from this bypass's last point itself.
     """
     a3 = np.array([*run.a, altitude])
     a23 = np.array([*run.a2, altitude])
     extent = _extent(run, checker.scene, obstacles_in_way)
-    head = [before] if (run.a_virtual and before is not None) else []
-    tail = [after] if (run.a2_virtual and after is not None) else []
+    options = _anchor_options(run, before, after, chained)
     for target in targets:
         for shape, interior in _shapes(run, target, extent, checker.clearance):
-            poly = np.vstack([*head, a3, interior, a23, *tail])
-            if checker.polyline_ok(poly):
-                return Bypass(run, shape, target, interior)
+            for use_a, use_a2 in options:
+                head = [before] if (run.a_virtual and before is not None) else []
+                tail = [after] if (run.a2_virtual and after is not None) else []
+                mid = [*([a3] if use_a else []), interior, *([a23] if use_a2 else [])]
+                poly = np.vstack([*head, *mid, *tail])
+                if checker.polyline_ok(poly):
+                    return Bypass(run, shape, target, interior, use_a=use_a, use_a2=use_a2)
+    return None
+
+
+def _level_obstacles(scene: Scene, idx, altitude: float, c: float) -> list[int]:
+    """Those of ``idx`` whose height range meets the layer ``altitude`` ± (c + MARGIN): the only
+    ones a level route at that altitude must go round."""
+    out = []
+    for i in idx:
+        b = scene.obstacles[i].bounds()
+        if b[2] <= altitude + c + MARGIN and b[5] >= altitude - c - MARGIN:
+            out.append(i)
+    return out
+
+
+def level_route(
+    checker: PathChecker, p: np.ndarray, q: np.ndarray, altitude: float, reach: float,
+    rounds: int = 4,
+) -> np.ndarray | None:
+    """A level polyline (M, 3) from xy ``p`` to xy ``q`` at ``altitude``, with both ends, round
+    the footprints (inflated by clearance + `MARGIN`) of the obstacles that reach that altitude
+    and the no-fly zones; None when there is none.
+
+    Footprints holding an end point are left out (an end point is known to be clear: the
+    footprint of a tree's crown is wider than its trunk at that height); obstacles the route
+    then passes too close to are added and the route computed again, up to ``rounds`` times.
+    """
+    scene = checker.scene
+    c = checker.clearance + MARGIN
+    p, q = np.asarray(p, dtype=float)[:2], np.asarray(q, dtype=float)[:2]
+    idx = set(scene.near([*p, altitude], [*q, altitude], reach)) if len(scene) else set()
+    idx = set(_level_obstacles(scene, idx, altitude, checker.clearance))
+    ends = shapely.points([p, q])
+    for _ in range(rounds):
+        zones = []
+        for i in sorted(idx):
+            fp = scene.obstacles[i].footprint(inflate=c)
+            if fp.is_empty or shapely.intersects(fp, ends).any():
+                continue
+            zones.append(fp)
+        if checker.router.active:
+            zones.append(checker.router.blocked)
+        try:
+            xy = NoFlyRouter(zones, margin=MARGIN).route(p, q) if zones else np.vstack([p, q])
+        except InfeasibleError:
+            return None
+        poly = np.column_stack([xy, np.full(len(xy), altitude)])
+        if checker.polyline_ok(poly):
+            return poly
+        bad = ~checker.segments_ok(poly[:-1], poly[1:])
+        extra = set()
+        for k in np.flatnonzero(bad):
+            extra |= set(scene.near(poly[k], poly[k + 1], checker.clearance)) if len(scene) else set()
+        extra = set(_level_obstacles(scene, extra, altitude, checker.clearance)) - idx
+        if not extra:
+            return None
+        idx |= extra
     return None
 
 
@@ -161,30 +234,29 @@ def route_2d(
     altitude: float,
     before: np.ndarray | None = None,
     after: np.ndarray | None = None,
+    chained: bool = False,
 ) -> Bypass | None:
-    """The 2-D detour: the shortest route from A to A″ at ``altitude`` round the footprints of
-    the obstacles near the run (inflated by the clearance and `MARGIN`) and the no-fly zones."""
-    scene = checker.scene
-    c = checker.clearance + MARGIN
+    """The 2-D detour: the shortest route at ``altitude`` round the footprints of the obstacles
+    that reach that altitude (inflated by the clearance and `MARGIN`) and the no-fly zones, from
+    A to A″ — or from the vertex before a virtual A / to the vertex after a virtual A″, when the
+    virtual point itself is not reachable."""
     reach = run.t_end + 4.0 * run.cell_length
-    near = scene.near([*run.a, altitude], [*run.a2, altitude], reach) if len(scene) else []
-    zones = [ob_fp for i in near if not (ob_fp := scene.obstacles[i].footprint(inflate=c)).is_empty]
-    if checker.router.active:
-        zones.append(checker.router.blocked)
-    if not zones:
-        return None
-    router = NoFlyRouter(zones, margin=MARGIN)
-    try:
-        xy = router.route(run.a, run.a2)
-    except InfeasibleError:
-        return None
-    interior = np.column_stack([xy[1:-1], np.full(len(xy) - 2, altitude)])
-    head = [before] if (run.a_virtual and before is not None) else []
-    tail = [after] if (run.a2_virtual and after is not None) else []
-    poly = np.vstack([*head, [*run.a, altitude], interior, [*run.a2, altitude], *tail])
-    if not checker.polyline_ok(poly):
-        return None
-    return Bypass(run, "route-2d", None, interior)
+    a3 = np.array([*run.a, altitude])
+    a23 = np.array([*run.a2, altitude])
+    level = lambda v: v is not None and abs(float(v[2]) - altitude) <= 1e-9  # noqa: E731
+    starts = [(True, a3)] + ([(False, before)] if run.a_virtual and level(before) else [])
+    ends = [(True, a23)] + ([(False, after)] if run.a2_virtual and level(after) else [])
+    for use_a, p in starts:
+        for use_a2, q in ends:
+            poly = level_route(checker, p, q, altitude, reach)
+            if poly is None:
+                continue
+            head = [before] if (run.a_virtual and before is not None and use_a) else []
+            tail = [after] if (run.a2_virtual and after is not None and use_a2) else []
+            if not checker.polyline_ok(np.vstack([*head, poly, *tail])):
+                continue
+            return Bypass(run, "route-2d", None, poly[1:-1], use_a=use_a, use_a2=use_a2)
+    return None
 
 
 def run_vertices(run: Run, cell_vertex: np.ndarray, n_points: int) -> tuple[int, int]:
@@ -213,22 +285,24 @@ def splice(path: Path, cell_vertex: np.ndarray, bypasses: Sequence[Bypass], alti
             out_kinds.append(kinds[pos: i0])
         new = []
         new_kinds = []
-        if run.a_virtual:
+        if run.a_virtual and bp.use_a:
             new.append([*run.a, altitude])
             new_kinds.append(kinds[i0] if 0 <= i0 < len(kinds) else int(SegmentKind.TRANSITION))
         for p in bp.points:
             new.append(p)
             new_kinds.append(int(SegmentKind.DETOUR))
-        if run.a2_virtual:
+        if run.a2_virtual and bp.use_a2:
             new.append([*run.a2, altitude])
             new_kinds.append(int(SegmentKind.DETOUR))
         # the segment into points[i1]
         if i1 < len(pts):
-            if run.a2_virtual:
+            if run.a2_virtual and bp.use_a2:
                 new_kinds.append(kinds[i1 - 1] if i1 - 1 < len(kinds) else int(SegmentKind.TRANSITION))
             else:
                 new_kinds.append(int(SegmentKind.DETOUR))
-        if i0 < 0:  # the path starts at the virtual A: no segment leads into it
+        if (i0 < 0 or i0 < pos) and new_kinds:
+            # the path starts at the bypass, or the previous bypass (ending at a virtual A″ just
+            # before this run) already gave the kind of the segment that leads into it
             new_kinds = new_kinds[1:]
         if new:
             out_pts.append(np.asarray(new, dtype=float).reshape(-1, 3))

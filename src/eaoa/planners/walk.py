@@ -16,14 +16,15 @@ from typing import Protocol
 import numpy as np
 
 from eaoa.avoidance.types import Decision
+from eaoa.errors import InfeasibleError
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.base import PlanResult
 from eaoa.planners.detour import (
-    MARGIN,
     Bypass,
     PathChecker,
     Target,
     bypass_run,
+    level_route,
     route_2d,
     run_vertices,
     splice,
@@ -31,7 +32,6 @@ from eaoa.planners.detour import (
 from eaoa.planners.runs import Run, blocked_runs, blocked_visits
 from eaoa.scenario.types import Scenario
 from eaoa.scene.index import Scene
-from eaoa.topview.sweep import NoFlyRouter
 from eaoa.topview.types import CoveragePlan
 
 __all__ = ["Proposal", "RunContext", "TargetPolicy", "corridor", "mend", "scene_of", "walk"]
@@ -102,18 +102,30 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
     uncovered: list[tuple[int, int]] = []
     warnings: list[str] = []
     run_info: list[dict] = []
+    in_way: list[list[dict]] = []
     pts = base.points
-    for run in runs:
-        i0, i1 = run_vertices(run, coverage.cell_vertex, len(pts))
-        before = pts[i0] if run.a_virtual and i0 >= 0 else None
-        after = pts[i1] if run.a2_virtual and i1 < len(pts) else None
+    spans = [run_vertices(run, coverage.cell_vertex, len(pts)) for run in runs]
+    last_point: np.ndarray | None = None  # where the previous bypass left the UAV
+    prev_i1 = -1
+    for k, run in enumerate(runs):
+        i0, i1 = spans[k]
+        # the vertex flown just before a virtual A: a phase-1 vertex, or the end of the
+        # previous bypass when that one ends at a virtual A″ right before this run
+        before = None
+        if run.a_virtual and i0 >= 0:
+            before = pts[i0] if i0 >= prev_i1 or last_point is None else last_point
+        # the vertex after a virtual A″, unless it belongs to the next run (which checks the
+        # leg from this bypass's end itself)
+        chained = k + 1 < len(runs) and runs[k + 1].a_virtual and spans[k + 1][0] < i1
+        after = pts[i1] if run.a2_virtual and i1 < len(pts) and not chained else None
         ctx = RunContext(scenario, scene, run, H, corridor(scene, run, half_width, c))
         proposal = policy.propose(ctx)
         if proposal.decision is not None:
             decisions.append(proposal.decision)
-        bp = bypass_run(run, proposal.targets, checker, H, ctx.in_way, before, after)
+            in_way.append(_label(scene, _blockers(scene, run, ctx.in_way, H, c)))
+        bp = bypass_run(run, proposal.targets, checker, H, ctx.in_way, before, after, chained)
         if bp is None:
-            bp = route_2d(run, checker, H, before, after)
+            bp = route_2d(run, checker, H, before, after, chained)
             if bp is not None:
                 warnings.append(f"run at cells {_cells(coverage, run)}: 2-D detour (no 3-D bypass fits)")
         if bp is None:
@@ -122,7 +134,16 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
             uncovered.extend(cells)
             warnings.append(f"cells {cells} left uncovered: no admissible bypass")
         bypasses.append(bp)
-        run_info.append(_describe(coverage, run, bp, proposal))
+        run_info.append(
+            _describe(coverage, run, bp, proposal, _names(scene, _blockers(scene, run, ctx.in_way, H, c)))
+        )
+        if run.a2_virtual and bp.use_a2:
+            last_point = np.array([*run.a2, H])
+        elif len(bp.points) and not bp.use_a2:
+            last_point = np.asarray(bp.points[-1], dtype=float)
+        else:
+            last_point = np.array([*run.a2, H])
+        prev_i1 = i1
     path = splice(base, coverage.cell_vertex, bypasses, H).merged()
     return PlanResult(
         method=policy.name,
@@ -130,7 +151,8 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
         uncovered_cells=tuple(uncovered),
         decisions=tuple(decisions),
         warnings=tuple(warnings),
-        info={"runs": run_info, "blocked_cells": int(blocked.sum())},
+        info={"runs": run_info, "blocked_cells": int(blocked.sum()),
+              "decision_obstacles": in_way},
     )
 
 
@@ -138,9 +160,36 @@ def _cells(coverage: CoveragePlan, run: Run) -> list[tuple[int, int]]:
     return [tuple(int(v) for v in coverage.cells[k]) for k in range(run.first, run.last + 1)]
 
 
-def _describe(coverage: CoveragePlan, run: Run, bp: Bypass, proposal: Proposal) -> dict:
+def _blockers(scene: Scene, run: Run, idx, H: float, c: float) -> tuple[int, ...]:
+    """Those of ``idx`` within ``c`` of the straight track A → A″ at H (all of ``idx`` when
+    none is: a 2-D method's run blocked by a footprint below the flight)."""
+    if not idx:
+        return ()
+    a = np.array([[*run.a, H]])
+    b = np.array([[*run.a2, H]])
+    near = tuple(i for i in idx if float(scene.obstacles[i].segment_distance(a, b)[0]) < c)
+    return near or tuple(idx)
+
+
+def _label(scene: Scene, idx) -> str:
+    """E.g. "tree 'oak', box" — the obstacles of ``idx`` for reports."""
+    out = []
+    for d in _names(scene, idx):
+        out.append(f"{d['kind']} {d['name']!r}" if d["name"] else d["kind"])
+    return ", ".join(out) or "—"
+
+
+def _names(scene: Scene, idx) -> list[dict]:
+    """Name and kind of each obstacle of ``idx`` (indices in scene)."""
+    return [{"name": getattr(scene.obstacles[i], "name", "") or "",
+             "kind": getattr(scene.obstacles[i], "kind", "")} for i in idx]
+
+
+def _describe(coverage: CoveragePlan, run: Run, bp: Bypass, proposal: Proposal,
+              obstacles: list[dict]) -> dict:
     out = {
         "cells": [list(c) for c in _cells(coverage, run)],
+        "obstacles": obstacles,
         "shape": bp.shape,
         "target": None if bp.target is None else bp.target.label,
         "lateral_m": None if bp.target is None else float(bp.target.s),
@@ -152,25 +201,32 @@ def _describe(coverage: CoveragePlan, run: Run, bp: Bypass, proposal: Proposal) 
 
 
 def _skip(run: Run, checker: PathChecker, H: float, before, after) -> Bypass:
-    """Leave the run uncovered: pass it at the ceiling when that is clear, else stop short of
-    it at A and resume at A″ through the 2-D route of the no-fly zones only."""
-    top = checker.z_max
-    interior = np.array([[*run.a, top], [*run.a2, top]])
+    """Leave the run uncovered: pass it at the ceiling when that is clear (straight up at A,
+    across, down at A″), else at any lower level of the band, from the top down."""
+    a3, a23 = np.array([*run.a, H]), np.array([*run.a2, H])
     head = [before] if (run.a_virtual and before is not None) else []
     tail = [after] if (run.a2_virtual and after is not None) else []
-    poly = np.vstack([*head, [*run.a, H], interior, [*run.a2, H], *tail])
-    if checker.polyline_ok(poly):
-        return Bypass(run, "ceiling", None, interior, uncovered=True)
-    from eaoa.errors import InfeasibleError
-
+    step = max(checker.clearance, 0.5)
+    levels = np.arange(checker.z_max, checker.z_min - 1e-9, -step)
+    for z in levels:
+        interior = np.array([[*run.a, z], [*run.a2, z]])
+        poly = np.vstack([*head, a3, interior, a23, *tail])
+        if checker.polyline_ok(poly):
+            return Bypass(run, "ceiling", None, interior, uncovered=True)
     raise InfeasibleError(
-        f"no admissible way past the blocked cells near ({run.a[0]:.1f}, {run.a[1]:.1f}): "
-        "raise uav.max_altitude or move the obstacle"
+        f"no admissible way past the blocked cells from ({run.a[0]:.1f}, {run.a[1]:.1f}) to "
+        f"({run.a2[0]:.1f}, {run.a2[1]:.1f}): obstacles and no-fly zones close the way round them "
+        f"and they stand above uav.max_altitude ({checker.z_max:g} m)"
     )
 
 
 def mend(path: Path, checker: PathChecker, scene: Scene, c: float) -> tuple[Path, int]:
-    """Re-route (in 2-D, at the segment's altitude) every level segment that breaks the rules."""
+    """Re-route every segment that breaks the rules (SPEC §8) round the inflated footprints.
+
+    A level segment is replaced by a level route at its altitude (`level_route`); a climbing
+    or descending one by a vertical move at one end and a level route at the other end's
+    altitude (both orders are tried). Raises `InfeasibleError` when neither exists.
+    """
     pts, kinds = path.points, path.kinds
     if len(pts) < 2:
         return path, 0
@@ -183,21 +239,13 @@ def mend(path: Path, checker: PathChecker, scene: Scene, c: float) -> tuple[Path
     mended = 0
     for n, i in enumerate(bad):
         p, q = pts[i], pts[i + 1]
-        near = scene.near(p, q, np.linalg.norm(q - p) + 10 * c + 10.0)
-        zones = [scene.obstacles[j].footprint(inflate=c + MARGIN) for j in near]
-        if checker.router.active:
-            zones.append(checker.router.blocked)
-        from eaoa.errors import InfeasibleError
-
-        if abs(p[2] - q[2]) > 1e-9 or not zones:
-            raise InfeasibleError(f"segment {i} of the path cannot be mended")
-        try:
-            xy = NoFlyRouter(zones, margin=MARGIN).route(p[:2], q[:2])
-        except InfeasibleError as err:
-            raise InfeasibleError(f"segment {i} of the path cannot be mended: {err}") from err
-        mid = np.column_stack([xy[1:-1], np.full(len(xy) - 2, p[2])])
-        if not checker.polyline_ok(np.vstack([p, mid, q])):
-            raise InfeasibleError(f"segment {i} of the path cannot be mended")
+        mid = _mend_segment(checker, p, q, float(np.linalg.norm(q - p)) + 10 * c + 10.0)
+        if mid is None:
+            raise InfeasibleError(
+                f"segment {i} of the path, ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f}) → "
+                f"({q[0]:.1f}, {q[1]:.1f}, {q[2]:.1f}), cannot be re-routed round the obstacles "
+                "and no-fly zones"
+            )
         mended += 1
         out_pts.append(mid)
         out_pts.append(q[None])
@@ -206,4 +254,20 @@ def mend(path: Path, checker: PathChecker, scene: Scene, c: float) -> tuple[Path
         nxt = bad[n + 1] if n + 1 < len(bad) else len(pts) - 1
         out_pts.append(pts[i + 2: nxt + 1])
         out_kinds.append(kinds[i + 1: nxt])
-    return Path(np.vstack(out_pts), np.concatenate(out_kinds).astype(np.int8)), mended
+    out = Path(np.vstack(out_pts), np.concatenate(out_kinds).astype(np.int8)).merged()
+    return out, mended
+
+
+def _mend_segment(checker: PathChecker, p: np.ndarray, q: np.ndarray, reach: float):
+    """Interior vertices (M, 3) of an admissible replacement of p → q, or None."""
+    options = [p[2]] if abs(p[2] - q[2]) <= 1e-9 else [p[2], q[2]]
+    for z in options:
+        route = level_route(checker, p, q, z, reach)
+        if route is None:
+            continue
+        poly = np.vstack([p, route, q])  # vertical moves at the ends when z differs
+        if checker.polyline_ok(poly):
+            return np.vstack([route[0:1] if abs(p[2] - z) > 1e-9 else np.zeros((0, 3)),
+                              route[1:-1],
+                              route[-1:] if abs(q[2] - z) > 1e-9 else np.zeros((0, 3))])
+    return None
