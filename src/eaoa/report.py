@@ -260,11 +260,8 @@ def _obstacles_in_cells(scenario, grid, cells) -> str | None:
     return ", ".join(names) or None
 
 
-def _decision_section(
-    method: str, i: int, d, result, images: Mapping[str, Any], scenario, grid
-) -> str:
-    from eaoa.plotting import decision_summary  # no matplotlib import: plain text
-
+def _decision_obstacle(i: int, d, result, scenario, grid) -> str | None:
+    """The obstacle behind decision i (see the module docstring for where it comes from)."""
     obstacles = result.info.get("decision_obstacles") if isinstance(result.info, Mapping) else None
     obstacle = None
     if isinstance(obstacles, list | tuple) and i < len(obstacles):
@@ -273,9 +270,18 @@ def _decision_section(
         obstacle = next(
             (n.split(":", 1)[1].strip() for n in d.notes if n.lower().startswith("obstacle:")), None
         )
-    cells = _run_cells(result, i)
     if obstacle is None:
-        obstacle = _obstacles_in_cells(scenario, grid, cells) or "—"
+        obstacle = _obstacles_in_cells(scenario, grid, _run_cells(result, i))
+    return None if obstacle is None else str(obstacle)
+
+
+def _decision_section(
+    method: str, i: int, d, result, images: Mapping[str, Any], scenario, grid
+) -> str:
+    from eaoa.plotting import decision_summary  # no matplotlib import: plain text
+
+    cells = _run_cells(result, i)
+    obstacle = _decision_obstacle(i, d, result, scenario, grid) or "—"
     off = d.offset
     items: list[tuple[str, Any]] = [
         ("Obstacle", obstacle),
@@ -494,10 +500,14 @@ def render_figures(
     if overview and every:
         shown = every[:MAX_OVERVIEW_PANELS]
         several = len({m for m, _, _ in every}) > 1
-        titles = [
-            (f"{m} " if several else "") + f"#{i + 1}: {plotting.decision_summary(d)}"
-            for m, i, d in shown
-        ]
+        grid = _grid_of(coverage)
+        titles = []
+        for m, i, d in shown:
+            obstacle = _decision_obstacle(i, d, results[m], scenario, grid)
+            head = (
+                (f"{m} " if several else "") + f"#{i + 1}" + (f" — {obstacle}" if obstacle else "")
+            )
+            titles.append(f"{head}\n{plotting.decision_summary(d)}")
         fig = plotting.plot_decisions(
             [d for _, _, d in shown], ncols=min(4, len(shown)), titles=titles
         )
