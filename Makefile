@@ -21,7 +21,7 @@ demo: $(STAMP)
 	$(BIN)/eaoa plan paper-1 --method all --out demo-out
 
 lint: $(STAMP)
-	$(BIN)/ruff check src tests bench
+	$(BIN)/ruff check src tests bench examples
 
 test: lint
 	MPLBACKEND=Agg $(BIN)/python -m pytest -q
