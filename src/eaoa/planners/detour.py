@@ -134,9 +134,10 @@ def _shapes(run: Run, target: Target, extent: tuple[float, float] | None, c: flo
 
 def _anchor_options(run: Run, before, after, chained: bool):
     """(use_a, use_a2) in order of preference: a virtual A/A″ may be skipped (it can stand in
-    an obstacle beyond the line's end); the leg then goes from ``before`` / to ``after``."""
-    heads = [True] + ([False] if run.a_virtual and before is not None else [])
-    tails = [True] + ([False] if run.a2_virtual and (after is not None or chained) else [])
+    an obstacle beyond the line's end); the leg then goes from ``before`` / to ``after``, or
+    the path starts / ends at the bypass."""
+    heads = [True] + ([False] if run.a_virtual else [])  # no `before`: the path starts at S
+    tails = [True] + ([False] if run.a2_virtual else [])  # no `after`: chained, or ends at S
     return [(h, t) for h in heads for t in tails]
 
 
@@ -183,6 +184,35 @@ def _level_obstacles(scene: Scene, idx, altitude: float, c: float) -> list[int]:
     return out
 
 
+def level_footprint(ob, altitude: float, c: float):
+    """The top view of the part of ``ob`` within ``altitude`` ± c, inflated by c + `MARGIN`: what
+    a level flight at ``altitude`` must stay out of (tighter than the whole footprint for a
+    tree's crown above or a signboard's posts below the flight). [m]"""
+    from eaoa.scene.solids import Plate, Tree, circle_polygon
+
+    lo, hi = altitude - c - MARGIN, altitude + c + MARGIN
+    grow = c + MARGIN
+    if isinstance(ob, Tree):
+        parts = []
+        if ob.trunk_radius > 0 and ob.crown_base > 0 and lo <= ob.crown_base:
+            parts.append(circle_polygon(ob.x, ob.y, ob.trunk_radius + grow))
+        half = 0.5 * (ob.top - ob.crown_base)
+        if ob.crown_radius > 0 and half > 0 and lo <= ob.top and hi >= ob.crown_base:
+            zc = ob.crown_base + half
+            zz = min(max(zc, lo), hi)
+            r = ob.crown_radius * np.sqrt(max(0.0, 1.0 - ((zz - zc) / half) ** 2))
+            parts.append(circle_polygon(ob.x, ob.y, r + grow))
+        return shapely.union_all(parts) if parts else Polygon()
+    if isinstance(ob, Plate):
+        parts = []
+        if ob.bottom <= hi and ob.top >= lo:
+            parts.append(Polygon(ob._board_xy()).buffer(grow, quad_segs=16))
+        if lo <= ob.bottom:
+            parts += [circle_polygon(x, y, ob.post_radius + grow) for x, y in ob._post_xy()]
+        return shapely.union_all(parts) if parts else Polygon()
+    return ob.footprint(inflate=grow)
+
+
 def level_route(
     checker: PathChecker, p: np.ndarray, q: np.ndarray, altitude: float, reach: float,
     rounds: int = 4,
@@ -196,7 +226,6 @@ def level_route(
     then passes too close to are added and the route computed again, up to ``rounds`` times.
     """
     scene = checker.scene
-    c = checker.clearance + MARGIN
     p, q = np.asarray(p, dtype=float)[:2], np.asarray(q, dtype=float)[:2]
     idx = set(scene.near([*p, altitude], [*q, altitude], reach)) if len(scene) else set()
     idx = set(_level_obstacles(scene, idx, altitude, checker.clearance))
@@ -204,7 +233,7 @@ def level_route(
     for _ in range(rounds):
         zones = []
         for i in sorted(idx):
-            fp = scene.obstacles[i].footprint(inflate=c)
+            fp = level_footprint(scene.obstacles[i], altitude, checker.clearance)
             if fp.is_empty or shapely.intersects(fp, ends).any():
                 continue
             zones.append(fp)

@@ -5,6 +5,10 @@ clearance of an obstacle (3-D test, for the methods that see the frontal view), 
 obstacle's footprint inflated by the clearance meets it (2-D test, for the methods that only see
 the top view: they cannot tell a 4 m tree below a 10 m flight from a 15 m one). A *blocked run* is
 a maximal sequence of consecutive blocked cells, adjacent on one sweep line.
+
+A, A″ and the blocked stretches are taken at the points where phase 1 actually visits the
+cells (the path's vertices), not at the grid centres: a centre in a no-fly zone is visited at
+the nearest free point, and a bypass must join the path there.
 """
 
 from __future__ import annotations
@@ -17,7 +21,9 @@ import shapely
 from eaoa.scene.index import Scene
 from eaoa.topview.types import CoveragePlan
 
-__all__ = ["Run", "blocked_runs", "blocked_visits", "cell_obstacle_mask", "visit_directions"]
+__all__ = [
+    "Run", "blocked_runs", "blocked_visits", "cell_obstacle_mask", "visit_directions", "visit_points",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -74,6 +80,14 @@ def visit_directions(coverage: CoveragePlan) -> np.ndarray:
     return sign[:, None] * grid.u[None, :]
 
 
+def visit_points(coverage: CoveragePlan) -> np.ndarray:
+    """Where phase 1 visits each cell (K, 2): its centre, or the nearest point outside a no-fly
+    zone when the centre is in one (the path's own vertex, ``coverage.cell_vertex``). [m]"""
+    if len(coverage.cells) == 0:
+        return np.zeros((0, 2))
+    return np.asarray(coverage.path.points, dtype=float)[coverage.cell_vertex.astype(int), :2]
+
+
 def blocked_visits(
     coverage: CoveragePlan, scene: Scene, altitude: float, clearance: float, mode: str = "3d"
 ) -> np.ndarray:
@@ -84,7 +98,7 @@ def blocked_visits(
     if k == 0 or len(scene) == 0:
         return np.zeros(k, dtype=bool)
     grid = coverage.grid
-    centres = grid.centres(coverage.cells[:, 0], coverage.cells[:, 1]).reshape(-1, 2)
+    centres = visit_points(coverage)
     half = 0.5 * grid.cell_length * visit_directions(coverage)
     p0, p1 = centres - half, centres + half
     if mode == "3d":
@@ -134,7 +148,7 @@ def blocked_runs(coverage: CoveragePlan, blocked: np.ndarray) -> list[Run]:
         return []
     dirs = visit_directions(coverage)
     l = float(coverage.grid.cell_length)
-    centres = coverage.grid.centres(cells[:, 0], cells[:, 1]).reshape(-1, 2)
+    centres = visit_points(coverage)
 
     def adjacent(i: int, j: int) -> bool:
         """Visits i then j are consecutive cells of one sweep line."""

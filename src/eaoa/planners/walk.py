@@ -129,7 +129,7 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
             if bp is not None:
                 warnings.append(f"run at cells {_cells(coverage, run)}: 2-D detour (no 3-D bypass fits)")
         if bp is None:
-            bp = _skip(run, checker, H, before, after)
+            bp = _skip(run, checker, H, before, after, chained)
             cells = _cells(coverage, run)
             uncovered.extend(cells)
             warnings.append(f"cells {cells} left uncovered: no admissible bypass")
@@ -200,7 +200,7 @@ def _describe(coverage: CoveragePlan, run: Run, bp: Bypass, proposal: Proposal,
     return out
 
 
-def _skip(run: Run, checker: PathChecker, H: float, before, after) -> Bypass:
+def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool = False) -> Bypass:
     """Leave the run uncovered: pass it at the ceiling when that is clear (straight up at A,
     across, down at A″), else at any lower level of the band, from the top down."""
     a3, a23 = np.array([*run.a, H]), np.array([*run.a2, H])
@@ -213,6 +213,11 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after) -> Bypass:
         poly = np.vstack([*head, a3, interior, a23, *tail])
         if checker.polyline_ok(poly):
             return Bypass(run, "ceiling", None, interior, uncovered=True)
+    # a run at the very start (end) of the path: start (end) the mission after (before) it
+    if run.a_virtual and before is None and checker.polyline_ok(np.vstack([a23, *tail])):
+        return Bypass(run, "none", None, np.zeros((0, 3)), uncovered=True, use_a=False)
+    if run.a2_virtual and after is None and not chained and checker.polyline_ok(np.vstack([*head, a3])):
+        return Bypass(run, "none", None, np.zeros((0, 3)), uncovered=True, use_a2=False)
     raise InfeasibleError(
         f"no admissible way past the blocked cells from ({run.a[0]:.1f}, {run.a[1]:.1f}) to "
         f"({run.a2[0]:.1f}, {run.a2[1]:.1f}): obstacles and no-fly zones close the way round them "
