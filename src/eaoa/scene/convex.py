@@ -123,6 +123,27 @@ class ConvexParts:
              s[:, 1] + s[:, 3], s[:, 2] + s[:, 4]]
         )
 
+    def probe(self, group: str, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Bounding data of parts ``idx``: centre (M, 3), ``vertical`` (M,) bool, radius (M,) [m].
+
+        A vertical part (prism, cylinder) lies within ``radius`` of its centre's vertical line in
+        the top view; a spheroid lies within ``radius`` of its centre in 3-D.
+        """
+        idx = np.asarray(idx, dtype=np.intp)
+        if group == "prism":
+            xy = self.prism_xy[idx]
+            cxy = 0.5 * (xy.min(axis=1) + xy.max(axis=1))
+            rad = np.sqrt(np.max(np.sum((xy - cxy[:, None, :]) ** 2, axis=2), axis=1))
+            z = self.prism_z[idx]
+            centre = np.column_stack([cxy, 0.5 * (z[:, 0] + z[:, 1])])
+            return centre, np.ones(len(idx), dtype=bool), rad
+        if group == "cyl":
+            c = self.cyl[idx]
+            centre = np.column_stack([c[:, :2], 0.5 * (c[:, 3] + c[:, 4])])
+            return centre, np.ones(len(idx), dtype=bool), c[:, 2].copy()
+        sph = self.sph[idx]
+        return sph[:, :3].copy(), np.zeros(len(idx), dtype=bool), np.maximum(sph[:, 3], sph[:, 4])
+
     def distance_fn(self, group: str, idx: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:
         """Function ``points (M, 3) -> (M,)`` distance from point m to part ``idx[m]`` [m]."""
         idx = np.asarray(idx, dtype=np.intp)
@@ -276,6 +297,8 @@ def golden_min(
     tol: float = 1e-7,
     cutoff: np.ndarray | float | None = None,
     accept: np.ndarray | float | None = None,
+    t_guess: np.ndarray | None = None,
+    lower: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Vectorised golden-section minimisation of ``n`` convex functions of t ∈ [0, 1].
 
@@ -301,6 +324,10 @@ def golden_min(
     accept : float or (n,), optional
         With ``length``: function m is also settled once f_best ≤ accept[m] (enough to know
         that its minimum is ≤ accept; f_best is then only an upper bound of it).
+    t_guess : (n,) float in [0, 1], optional
+        A likely minimiser, evaluated first (with ``accept`` it may settle a function at once).
+    lower : (n,) float, optional
+        A known lower bound of each minimum, used with ``cutoff`` before any search step.
     """
     a = np.zeros(n)
     b = np.ones(n)
@@ -310,6 +337,20 @@ def golden_min(
     better = f_end < best
     best = np.where(better, f_end, best)
     best_t = np.where(better, 1.0, best_t)
+    if t_guess is not None:
+        t_guess = np.asarray(t_guess, dtype=float)
+        f_g = f(t_guess)
+        better = f_g < best
+        best = np.where(better, f_g, best)
+        best_t = np.where(better, t_guess, best_t)
+    if length is not None and (cutoff is not None or accept is not None):
+        done = best <= 0.0
+        if cutoff is not None and lower is not None:
+            done |= lower > cutoff
+        if accept is not None:
+            done |= best <= accept
+        if done.all():
+            return best_t, best
     x1 = b - _GOLD * (b - a)
     x2 = a + _GOLD * (b - a)
     f1 = f(x1)
@@ -318,7 +359,7 @@ def golden_min(
         length = np.asarray(length, dtype=float)
     for it in range(iters):
         if length is not None and it % 2 == 0 and _settled(
-            b - a, f1, f2, best, length, tol, cutoff, accept
+            b - a, f1, f2, best, length, tol, cutoff, accept, lower
         ):
             break
         left = f1 < f2  # minimum in [a, x2]
@@ -339,10 +380,12 @@ def golden_min(
     return best_t, best
 
 
-def _settled(w, f1, f2, best, length, tol, cutoff, accept) -> bool:
+def _settled(w, f1, f2, best, length, tol, cutoff, accept, lower=None) -> bool:
     """Every function of `golden_min` settled (see its ``length``, ``cutoff``, ``accept``)."""
     wl = w * length
     lb = np.minimum(f1, f2) - wl
+    if lower is not None:
+        lb = np.maximum(lb, lower)
     done = (wl <= tol) | (np.minimum(best, np.minimum(f1, f2)) <= 0.0) | (wl * wl <= 2.0 * tol * lb)
     if cutoff is not None:
         done |= lb > cutoff
@@ -394,11 +437,51 @@ def segment_distance(
     dist = parts.distance_fn(group, idx)
     length = np.sqrt(np.einsum("ij,ij->i", d, d))
     iters = golden_iterations(float(np.max(length)), tol)
+    t_guess = lower = None
+    if cutoff is not None or accept is not None:
+        t_guess, lower = _probe_segment(parts, group, idx, p0, d)
     _, best = golden_min(
         lambda t: dist(p0 + t[:, None] * d), len(idx), iters,
-        length=length, tol=tol, cutoff=cutoff, accept=accept,
+        length=length, tol=tol, cutoff=cutoff, accept=accept, t_guess=t_guess, lower=lower,
     )
     return best
+
+
+def _probe_segment(parts: ConvexParts, group: str, idx, p0, d) -> tuple[np.ndarray, np.ndarray]:
+    """(t_guess, lower) of segments p0 + t·d, t ∈ [0, 1], against parts ``idx``: the point of
+    the segment nearest the part's centre (its vertical line for vertical parts; in the
+    spheroid's own normalised metric for spheroids) and a lower bound of the distance (that
+    nearest approach minus the bounding radius, or the gap in z if larger) [m]."""
+    centre, vertical, rad = parts.probe(group, idx)
+    wgt = np.ones_like(centre)
+    wgt[vertical, 2] = 0.0
+    q = p0 - centre
+
+    def nearest(w):
+        dd = d * w
+        den = np.einsum("ij,ij->i", d, dd)
+        num = -np.einsum("ij,ij->i", q, dd)
+        t = np.divide(num, den, out=np.full(len(den), 0.5), where=den > 0)
+        return np.clip(t, 0.0, 1.0)
+
+    t_near = nearest(wgt)
+    r = q + t_near[:, None] * d
+    lower = np.sqrt(np.einsum("ij,ij->i", r * wgt, r)) - rad
+    zlo = np.minimum(p0[:, 2], p0[:, 2] + d[:, 2])
+    zhi = np.maximum(p0[:, 2], p0[:, 2] + d[:, 2])
+    idx = np.asarray(idx, dtype=np.intp)
+    if group == "prism":
+        z0, z1 = parts.prism_z[idx, 0], parts.prism_z[idx, 1]
+    elif group == "cyl":
+        z0, z1 = parts.cyl[idx, 3], parts.cyl[idx, 4]
+    else:
+        z0, z1 = parts.sph[idx, 2] - parts.sph[idx, 4], parts.sph[idx, 2] + parts.sph[idx, 4]
+    lower = np.maximum(lower, np.maximum(np.maximum(z0 - zhi, zlo - z1), 0.0))
+    if group == "sph":
+        sph = parts.sph[idx]
+        norm = np.column_stack([sph[:, 3], sph[:, 3], sph[:, 4]]) ** -2.0
+        t_near = nearest(norm)
+    return t_near, lower
 
 
 def aabb_distance(lo: np.ndarray, hi: np.ndarray, box: np.ndarray) -> np.ndarray:

@@ -234,13 +234,19 @@ class _ConvexSolid:
         b = _as_points(p1)
         if a.shape != b.shape:
             raise ValueError(f"p0 and p1 differ in shape: {a.shape} vs {b.shape}")
-        out = np.full(len(a), np.inf)
         parts = self._parts
+        # an upper bound first (the end points), so a part certainly farther than the best
+        # found so far stops its search early (its value is then not the least one)
+        out = np.minimum(self.distance(a), self.distance(b))
         for g in parts.groups:
             n = parts.count(g)
             if n and len(a):
                 d = _pair_min(
-                    len(a), n, lambda pi, ki, g=g: cx.segment_distance(parts, g, ki, a[pi], b[pi])
+                    len(a),
+                    n,
+                    lambda pi, ki, g=g, ub=out: cx.segment_distance(
+                        parts, g, ki, a[pi], b[pi], cutoff=ub[pi]
+                    ),
                 )
                 out = np.minimum(out, d)
         return out
