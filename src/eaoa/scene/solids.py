@@ -193,7 +193,15 @@ class _ConvexSolid:
         """Top view of the solid, grown by ``inflate`` [m] (Minkowski sum with a disk).
 
         Round outlines are circumscribed polygons (the result contains the true footprint).
+        The result is cached per ``inflate`` (shapely geometries are immutable).
         """
+        cache = self.__dict__.setdefault("_footprint_cache", {})
+        key = float(inflate)
+        if key not in cache:
+            cache[key] = self._footprint(key)
+        return cache[key]
+
+    def _footprint(self, inflate: float) -> Any:
         polys, circles = self._footprint_shapes()
         geoms = [p.buffer(inflate, quad_segs=_QUAD_SEGS) if inflate > 0 else p for p in polys]
         geoms += [circle_polygon(x, y, r + inflate) for x, y, r in circles]
