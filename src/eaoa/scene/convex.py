@@ -299,6 +299,7 @@ def golden_min(
     accept: np.ndarray | float | None = None,
     t_guess: np.ndarray | None = None,
     lower: np.ndarray | None = None,
+    f_ends: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Vectorised golden-section minimisation of ``n`` convex functions of t ∈ [0, 1].
 
@@ -328,29 +329,31 @@ def golden_min(
         A likely minimiser, evaluated first (with ``accept`` it may settle a function at once).
     lower : (n,) float, optional
         A known lower bound of each minimum, used with ``cutoff`` before any search step.
+    f_ends : ((n,), (n,)) float, optional
+        f(0) and f(1) when the caller has them already.
     """
     a = np.zeros(n)
     b = np.ones(n)
-    best_t = np.zeros(n)
-    best = f(a)
-    f_end = f(b)
-    better = f_end < best
-    best = np.where(better, f_end, best)
-    best_t = np.where(better, 1.0, best_t)
-    if t_guess is not None:
-        t_guess = np.asarray(t_guess, dtype=float)
-        f_g = f(t_guess)
-        better = f_g < best
-        best = np.where(better, f_g, best)
-        best_t = np.where(better, t_guess, best_t)
-    if length is not None and (cutoff is not None or accept is not None):
-        done = best <= 0.0
-        if cutoff is not None and lower is not None:
-            done |= lower > cutoff
-        if accept is not None:
-            done |= best <= accept
-        if done.all():
-            return best_t, best
+    f_start, f_end = (f(a), f(b)) if f_ends is None else f_ends
+    better = f_end < f_start
+    best = np.where(better, f_end, f_start)
+    best_t = np.where(better, 1.0, 0.0)
+    screen = length is not None and (cutoff is not None or accept is not None)
+    for probe in ("ends", "guess"):
+        if probe == "guess" and t_guess is not None:
+            t_guess = np.asarray(t_guess, dtype=float)
+            f_g = f(t_guess)
+            better = f_g < best
+            best = np.where(better, f_g, best)
+            best_t = np.where(better, t_guess, best_t)
+        if screen:
+            done = best <= 0.0
+            if cutoff is not None and lower is not None:
+                done |= lower > cutoff
+            if accept is not None:
+                done |= best <= accept
+            if done.all():
+                return best_t, best
     x1 = b - _GOLD * (b - a)
     x2 = a + _GOLD * (b - a)
     f1 = f(x1)
@@ -417,6 +420,7 @@ def segment_distance(
     tol: float = 1e-7,
     cutoff: np.ndarray | float | None = None,
     accept: np.ndarray | float | None = None,
+    f_ends: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> np.ndarray:
     """Least distance from segment m (``p0[m]`` → ``p1[m]``) to part ``idx[m]`` of ``group`` [m].
 
@@ -428,7 +432,8 @@ def segment_distance(
     ``cutoff`` (scalar or per pair): a pair whose distance is certainly above it may stop early
     and report a value > cutoff (an upper bound of its own distance). ``accept``: a pair may stop
     as soon as a value ≤ accept is found (an upper bound of its distance, ≤ accept). Without
-    them every value is exact to ``tol``.
+    them every value is exact to ``tol``. ``f_ends``: the distances of the end points to their
+    parts, when the caller has them.
     """
     if len(idx) == 0:
         return np.zeros(0)
@@ -443,6 +448,7 @@ def segment_distance(
     _, best = golden_min(
         lambda t: dist(p0 + t[:, None] * d), len(idx), iters,
         length=length, tol=tol, cutoff=cutoff, accept=accept, t_guess=t_guess, lower=lower,
+        f_ends=f_ends,
     )
     return best
 

@@ -274,19 +274,20 @@ class Scene:
         if mode in ("min", "bound"):
             seg_ub = np.full(len(a), np.inf)
             np.minimum.at(seg_ub, si, res)
-            for g, k, part, s in work:
-                ub = np.empty(len(k))
+            for w, (g, k, part, s) in enumerate(work):
+                da = np.empty(len(k))
+                db = np.empty(len(k))
                 for sl in _chunks(len(k)):
-                    ub[sl] = np.minimum(
-                        cx.point_distance(self._parts, g, part[sl], a[s[sl]]),
-                        cx.point_distance(self._parts, g, part[sl], b[s[sl]]),
-                    )
+                    da[sl] = cx.point_distance(self._parts, g, part[sl], a[s[sl]])
+                    db[sl] = cx.point_distance(self._parts, g, part[sl], b[s[sl]])
+                ub = np.minimum(da, db)
                 np.minimum.at(res, k, ub)
                 np.minimum.at(seg_ub, s, ub)
+                work[w] = (g, k, part, s, da, db)
             if mode == "bound":
                 return res
         degenerate = np.all(a == b, axis=1)
-        for g, k, part, s in work:
+        for g, k, part, s, *ends in work:
             if mode == "min":
                 lo = np.minimum(a[s], b[s])
                 hi = np.maximum(a[s], b[s])
@@ -294,6 +295,7 @@ class Scene:
                     cx.aabb_distance(lo, hi, self._part_aabb[g][part]) < seg_ub[s]
                 )
                 k, part, s = k[keep], part[keep], s[keep]
+                ends = [e[keep] for e in ends]
             for sl in _chunks(len(k)):
                 cut = None
                 if mode == "min":  # a pair above its segment's upper bound is not the least
@@ -301,7 +303,8 @@ class Scene:
                 elif cutoff is not None:
                     cut = cutoff
                 d = cx.segment_distance(
-                    self._parts, g, part[sl], a[s[sl]], b[s[sl]], cutoff=cut, accept=accept
+                    self._parts, g, part[sl], a[s[sl]], b[s[sl]], cutoff=cut, accept=accept,
+                    f_ends=(ends[0][sl], ends[1][sl]) if ends else None,
                 )
                 np.minimum.at(res, k[sl], d)
         return res
