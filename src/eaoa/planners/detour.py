@@ -187,35 +187,50 @@ def _level_obstacles(scene: Scene, idx, altitude: float, c: float) -> list[int]:
 def level_footprint(ob, altitude: float, c: float):
     """The top view of the part of ``ob`` within ``altitude`` ± c, inflated by c + `MARGIN`: what
     a level flight at ``altitude`` must stay out of (tighter than the whole footprint for a
-    tree's crown above or a signboard's posts below the flight). [m]"""
-    from eaoa.scene.solids import Plate, Tree, circle_polygon
+    tree's crown above or a signboard's posts below the flight). [m]
+
+    Outlines are kept coarse (12-gons circumscribing the circles, mitred offsets of polygons,
+    both containing the exact inflated outline) so the visibility graph of a route stays small.
+    """
+    from eaoa.scene.solids import Box, Cylinder, Plate, Tree, circle_polygon
 
     lo, hi = altitude - c - MARGIN, altitude + c + MARGIN
     grow = c + MARGIN
+
+    def disk(x, y, r):
+        return circle_polygon(x, y, r + grow, n=12)
+
+    def offset(poly):
+        return poly.buffer(grow, join_style="mitre", mitre_limit=2.0)
+
     if isinstance(ob, Tree):
         parts = []
         if ob.trunk_radius > 0 and ob.crown_base > 0 and lo <= ob.crown_base:
-            parts.append(circle_polygon(ob.x, ob.y, ob.trunk_radius + grow))
+            parts.append(disk(ob.x, ob.y, ob.trunk_radius))
         half = 0.5 * (ob.top - ob.crown_base)
         if ob.crown_radius > 0 and half > 0 and lo <= ob.top and hi >= ob.crown_base:
             zc = ob.crown_base + half
             zz = min(max(zc, lo), hi)
-            r = ob.crown_radius * np.sqrt(max(0.0, 1.0 - ((zz - zc) / half) ** 2))
-            parts.append(circle_polygon(ob.x, ob.y, r + grow))
+            parts.append(disk(ob.x, ob.y,
+                              ob.crown_radius * np.sqrt(max(0.0, 1.0 - ((zz - zc) / half) ** 2))))
         return shapely.union_all(parts) if parts else Polygon()
     if isinstance(ob, Plate):
         parts = []
         if ob.bottom <= hi and ob.top >= lo:
-            parts.append(Polygon(ob._board_xy()).buffer(grow, quad_segs=16))
+            parts.append(offset(Polygon(ob._board_xy())))
         if lo <= ob.bottom:
-            parts += [circle_polygon(x, y, ob.post_radius + grow) for x, y in ob._post_xy()]
+            parts += [disk(x, y, ob.post_radius) for x, y in ob._post_xy()]
         return shapely.union_all(parts) if parts else Polygon()
+    if isinstance(ob, Cylinder):
+        return disk(ob.x, ob.y, ob.radius)
+    if isinstance(ob, Box):
+        return offset(ob._polygon)
     return ob.footprint(inflate=grow)
 
 
 def level_route(
     checker: PathChecker, p: np.ndarray, q: np.ndarray, altitude: float, reach: float,
-    rounds: int = 4,
+    rounds: int = 8,
 ) -> np.ndarray | None:
     """A level polyline (M, 3) from xy ``p`` to xy ``q`` at ``altitude``, with both ends, round
     the footprints (inflated by clearance + `MARGIN`) of the obstacles that reach that altitude
@@ -333,6 +348,9 @@ def splice(path: Path, cell_vertex: np.ndarray, bypasses: Sequence[Bypass], alti
             # the path starts at the bypass, or the previous bypass (ending at a virtual A″ just
             # before this run) already gave the kind of the segment that leads into it
             new_kinds = new_kinds[1:]
+        elif i0 < pos and not new and i1 >= len(pts) and out_kinds and len(out_kinds[-1]):
+            # the path ends with the previous bypass: nothing follows its last point
+            out_kinds[-1] = out_kinds[-1][:-1]
         if new:
             out_pts.append(np.asarray(new, dtype=float).reshape(-1, 3))
         out_kinds.append(np.asarray(new_kinds, dtype=np.int8))

@@ -137,12 +137,14 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
         run_info.append(
             _describe(coverage, run, bp, proposal, _names(scene, _blockers(scene, run, ctx.in_way, H, c)))
         )
-        if run.a2_virtual and bp.use_a2:
+        if bp.use_a2 or not run.a2_virtual:
             last_point = np.array([*run.a2, H])
-        elif len(bp.points) and not bp.use_a2:
+        elif len(bp.points):
             last_point = np.asarray(bp.points[-1], dtype=float)
+        elif bp.use_a and run.a_virtual:
+            last_point = np.array([*run.a, H])
         else:
-            last_point = np.array([*run.a2, H])
+            last_point = before
         prev_i1 = i1
     path = splice(base, coverage.cell_vertex, bypasses, H).merged()
     return PlanResult(
@@ -208,16 +210,25 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool
     tail = [after] if (run.a2_virtual and after is not None) else []
     step = max(checker.clearance, 0.5)
     levels = np.arange(checker.z_max, checker.z_min - 1e-9, -step)
+    options = [(True, True)]
+    options += [(False, True)] if run.a_virtual and before is not None else []
+    options += [(True, False)] if run.a2_virtual and after is not None else []
     for z in levels:
         interior = np.array([[*run.a, z], [*run.a2, z]])
-        poly = np.vstack([*head, a3, interior, a23, *tail])
-        if checker.polyline_ok(poly):
-            return Bypass(run, "ceiling", None, interior, uncovered=True)
+        for use_a, use_a2 in options:
+            mid = [*([a3] if use_a else []), interior, *([a23] if use_a2 else [])]
+            if checker.polyline_ok(np.vstack([*head, *mid, *tail])):
+                return Bypass(run, "ceiling", None, interior, uncovered=True, use_a=use_a,
+                              use_a2=use_a2)
     # a run at the very start (end) of the path: start (end) the mission after (before) it
-    if run.a_virtual and before is None and checker.polyline_ok(np.vstack([a23, *tail])):
-        return Bypass(run, "none", None, np.zeros((0, 3)), uncovered=True, use_a=False)
-    if run.a2_virtual and after is None and not chained and checker.polyline_ok(np.vstack([*head, a3])):
-        return Bypass(run, "none", None, np.zeros((0, 3)), uncovered=True, use_a2=False)
+    if run.a_virtual and before is None and not (run.a2_virtual and chained):
+        if not run.a2_virtual or after is None or checker.polyline_ok(np.vstack([a23, after])):
+            return Bypass(run, "none", None, np.zeros((0, 3)), uncovered=True, use_a=False)
+        return Bypass(run, "none", None, np.zeros((0, 3)), uncovered=True, use_a=False,
+                      use_a2=False)
+    if run.a2_virtual and after is None and not chained:
+        return Bypass(run, "none", None, np.zeros((0, 3)), uncovered=True, use_a=False,
+                      use_a2=False)
     raise InfeasibleError(
         f"no admissible way past the blocked cells from ({run.a[0]:.1f}, {run.a[1]:.1f}) to "
         f"({run.a2[0]:.1f}, {run.a2[1]:.1f}): obstacles and no-fly zones close the way round them "
