@@ -5,7 +5,12 @@ registered keys are measured and printed, so a new figure (``plan_2km_s``, ``pap
 ``scaling``…) is one more ``@measurement("key")`` function. All figures are medians of repeated
 calls (fewer with ``--quick``), timed with ``time.perf_counter`` after a warm-up.
 
-Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 5 × read_ms; heatmap ≤ 5 ms.
+Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 5 × read_ms; heatmap ≤ 5 ms; the 2 km × 2 km
+square with 1 000 obstacles (``plan_2km_s``, method eaoa) ≤ 2 s; both paper scenarios with every
+method but egcpp (``paper_all_s``) ≤ 0.5 s; ``scaling`` reports [kept cells, obstacles, seconds]
+over four squares (0.5, 1, 1.5, 2 km). Mission figures are medians of 7 calls (3 with
+``--quick``; ``paper_all_s`` 21 / 9) after one warm-up call; scenario generation and loading
+are not timed. ``--only KEY`` (repeatable) measures a subset.
 """
 
 from __future__ import annotations
@@ -17,9 +22,12 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # bench/scenarios.py
 
 
 @dataclass(frozen=True)
@@ -153,39 +161,134 @@ def heatmap_ms(opts: Options) -> float:
     return median_ms(lambda: heatmap_from_scene(frame, obstacles, **args), opts)
 
 
-def run(quick: bool = False) -> dict[str, Any]:
-    """Every registered measurement, in registration order."""
+# --- whole missions ------------------------------------------------------------------------
+
+PAPER_METHODS = ("eaoa", "eaoa-optimal", "basic", "discard", "flyover")  #: all but egcpp
+SCALING = ((500.0, 62), (1000.0, 250), (1500.0, 562), (2000.0, 1000))  #: (side [m], obstacles)
+SEED = 2020
+
+
+def median_s(fn: Callable[[], Any], repeats: int, warmup: int = 1) -> float:
+    """Median wall time of ``fn()`` over ``repeats`` calls after ``warmup`` calls [s]."""
+    return median_ms(fn, Options(repeats=repeats, warmup=warmup)) / 1e3
+
+
+def _mission_repeats(opts: Options) -> int:
+    return 3 if opts.repeats < 100 else 7
+
+
+_SQUARE_S: dict[tuple[float, int, int], float] = {}  #: (side, obstacles, repeats) -> seconds
+
+
+def _square_s(side: float, count: int, repeats: int) -> tuple[int, float]:
+    """(kept cells, median seconds) of `compare(square, ["eaoa"])`, measured once per run."""
+    from scenarios import square_scenario
+
+    sc = square_scenario(side, count, SEED)
+    res = _plan(sc, ["eaoa"])
+    assert res.outcomes["eaoa"].result.info["blocked_cells"] > 0, "the obstacles must be met"
+    key = (side, count, repeats)
+    if key not in _SQUARE_S:
+        _SQUARE_S[key] = median_s(lambda: _plan(sc, ["eaoa"]), repeats)
+    return int(res.coverage.grid.kept.sum()), _SQUARE_S[key]
+
+
+def _plan(scenario, methods) -> Any:
+    from eaoa.pipeline import compare
+
+    return compare(scenario, list(methods))
+
+
+@measurement("plan_2km_s")
+def plan_2km_s(opts: Options) -> float:
+    """`compare(scenario, ["eaoa"])` on the 2 km × 2 km square, 20 m cells, 1 000 obstacles:
+    phase 1 + planning + metrics with coverage (scenario generation excluded)."""
+    return _square_s(2000.0, 1000, _mission_repeats(opts))[1]
+
+
+@measurement("paper_all_s")
+def paper_all_s(opts: Options) -> float:
+    """Both built-in paper scenarios, every method but egcpp, each `compare` call including
+    phase 1 and the metrics with coverage (loading the scenario files excluded)."""
+    from eaoa.scenario.load import load_scenario
+
+    scenarios = [load_scenario("paper-1"), load_scenario("paper-2")]
+
+    def once():
+        for sc in scenarios:
+            _plan(sc, PAPER_METHODS)
+
+    return median_s(once, 3 * _mission_repeats(opts), warmup=2)
+
+
+@measurement("scaling")
+def scaling(opts: Options) -> list[list[float]]:
+    """[kept cells, obstacles, seconds] of `plan_2km_s`'s job over squares of growing side,
+    obstacles scaled with the area (the 2 km figure is `plan_2km_s`'s own)."""
+    out = []
+    for side, count in SCALING:
+        cells, secs = _square_s(side, count, _mission_repeats(opts))
+        out.append([cells, count, secs])
+    return out
+
+
+def run(quick: bool = False, only: list[str] | None = None) -> dict[str, Any]:
+    """Every registered measurement (or the ``only`` ones), in registration order."""
     opts = Options(repeats=30, warmup=3) if quick else Options(repeats=300, warmup=20)
-    return {key: fn(opts) for key, fn in MEASUREMENTS.items()}
+    return {key: fn(opts) for key, fn in MEASUREMENTS.items() if not only or key in only}
 
 
-def _targets(doc: dict[str, Any]) -> list[str]:
-    lines = []
+def _targets(doc: dict[str, Any]) -> list[tuple[str, float, str, bool]]:
+    """(target, measured, unit, passed) of every SPEC §12 target whose figure is in ``doc``."""
+    rows = []
     if "avoid_ms" in doc:
         worst = max(doc["avoid_ms"].values())
-        lines.append(f"avoid ≤ 1 ms: {'ok' if worst <= 1.0 else 'MISSED'} ({worst:.3f} ms)")
+        rows.append(("avoid ≤ 1 ms (worse strategy)", worst, "ms", worst <= 1.0))
         if "read_ms" in doc:
             ratio = worst / doc["read_ms"]
-            lines.append(f"avoid ≤ 5 × read: {'ok' if ratio <= 5.0 else 'MISSED'} ({ratio:.2f} ×)")
+            rows.append(("avoid ≤ 5 × read", ratio, "×", ratio <= 5.0))
     if "heatmap_ms" in doc:
-        ok = doc["heatmap_ms"] <= 5.0
-        lines.append(f"heatmap ≤ 5 ms: {'ok' if ok else 'MISSED'} ({doc['heatmap_ms']:.3f} ms)")
-    return lines
+        rows.append(("heatmap ≤ 5 ms", doc["heatmap_ms"], "ms", doc["heatmap_ms"] <= 5.0))
+    if "plan_2km_s" in doc:
+        rows.append(("2 km, 1 000 obstacles, eaoa ≤ 2 s", doc["plan_2km_s"], "s",
+                     doc["plan_2km_s"] <= 2.0))
+    if "paper_all_s" in doc:
+        rows.append(("both paper scenarios, all but egcpp ≤ 0.5 s", doc["paper_all_s"], "s",
+                     doc["paper_all_s"] <= 0.5))
+    return rows
+
+
+def _table(doc: dict[str, Any]) -> str:
+    lines = ["figure            value"]
+    for key, value in doc.items():
+        if key == "scaling":
+            lines.append("scaling           cells  obstacles  seconds")
+            lines += [f"                  {c:>5}  {o:>9}  {t:7.3f}" for c, o, t in value]
+        elif isinstance(value, dict):
+            inner = ", ".join(f"{k} {v:.4g}" for k, v in value.items())
+            lines.append(f"{key:<17} {inner}")
+        else:
+            lines.append(f"{key:<17} {value:.4g}")
+    lines.append("")
+    lines.append(f"{'target':<46} {'measured':>10}  result")
+    for name, value, unit, ok in _targets(doc):
+        lines.append(f"{name:<46} {value:>8.3f} {unit:<2} {'PASS' if ok else 'FAIL'}")
+    return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repetitions")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument(
+        "--only", action="append", choices=list(MEASUREMENTS), help="measure only this key"
+    )
     args = parser.parse_args(argv)
-    doc = run(quick=args.quick)
+    doc = run(quick=args.quick, only=args.only)
     if args.json:
         sys.stdout.write(json.dumps(doc) + "\n")
         return 0
-    for key, value in doc.items():
-        print(f"{key}: {json.dumps(value)}")
-    for line in _targets(doc):
-        print(line)
+    print(_table(doc))
     return 0
 
 
