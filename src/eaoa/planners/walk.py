@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field
+from itertools import pairwise
 from typing import Protocol
 
 import numpy as np
@@ -239,8 +240,8 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool
 def mend(path: Path, checker: PathChecker, scene: Scene, c: float) -> tuple[Path, int]:
     """Re-route every segment that breaks the rules (SPEC §8) round the inflated footprints.
 
-    A level segment is replaced by a level route at its altitude (`level_route`); a climbing
-    or descending one by a vertical move at one end and a level route at the other end's
+    Inner vertices that break the rules themselves are dropped first. A level segment is
+    replaced by a level route at its altitude (`level_route`); a climbing or descending one by a vertical move at one end and a level route at the other end's
     altitude (both orders are tried). Raises `InfeasibleError` when neither exists.
     """
     pts, kinds = path.points, path.kinds
@@ -249,6 +250,8 @@ def mend(path: Path, checker: PathChecker, scene: Scene, c: float) -> tuple[Path
     ok = checker.segments_ok(pts[:-1], pts[1:])
     if ok.all():
         return path, 0
+    pts, kinds = _drop_bad_vertices(pts, kinds, checker)
+    ok = checker.segments_ok(pts[:-1], pts[1:])
     bad = np.flatnonzero(~ok)
     out_pts = [pts[: bad[0] + 1]]
     out_kinds = [kinds[: bad[0]]]
@@ -272,6 +275,23 @@ def mend(path: Path, checker: PathChecker, scene: Scene, c: float) -> tuple[Path
         out_kinds.append(kinds[i + 1: nxt])
     out = Path(np.vstack(out_pts), np.concatenate(out_kinds).astype(np.int8)).merged()
     return out, mended
+
+
+def _drop_bad_vertices(pts: np.ndarray, kinds: np.ndarray, checker: PathChecker):
+    """The path without its inner vertices that break the rules themselves (a transition vertex
+    of phase 1's no-fly-zone routing, or a visit moved out of a zone, within clearance of an
+    obstacle): no re-routing of the segments next to such a vertex can help. The segment that
+    replaces two is a detour if either was, else keeps the first one's kind."""
+    vertex_ok = checker.segments_ok(pts, pts)
+    vertex_ok[0] = vertex_ok[-1] = True
+    if vertex_ok.all():
+        return pts, kinds
+    keep = np.flatnonzero(vertex_ok)
+    new_kinds = []
+    for a, b in pairwise(keep):
+        ks = kinds[a:b]
+        new_kinds.append(SegmentKind.DETOUR if (ks == SegmentKind.DETOUR).any() else ks[0])
+    return pts[keep], np.asarray(new_kinds, dtype=np.int8)
 
 
 def _mend_segment(checker: PathChecker, p: np.ndarray, q: np.ndarray, reach: float):
