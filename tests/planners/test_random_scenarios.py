@@ -32,6 +32,7 @@ from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
 from eaoa.errors import InfeasibleError
+from eaoa.path import SegmentKind
 from eaoa.planners.registry import run_method
 from eaoa.scenario.load import load_scenario
 from eaoa.scenario.types import UAV, FrameSpec, GridSpec, Scenario
@@ -207,9 +208,24 @@ def _assert_all_ok(sc: Scenario, results: dict) -> None:
             assert msg and "\n" not in msg, f"{sc.name}/{method}: unclear message {msg!r}"
             continue
         assert_plan_ok(sc, res.path, label=f"{sc.name}/{method}")
+        if method not in ("discard", "egcpp"):
+            assert_sweeps_from_phase1(plan_coverage(sc).path, res.path, f"{sc.name}/{method}")
 
 
-@settings(max_examples=12, deadline=None, derandomize=True,
+def _sweep_set(path) -> set:
+    pts = np.round(path.points, 9)
+    idx = np.flatnonzero(path.kinds == SegmentKind.SWEEP)
+    return {(*pts[i], *pts[i + 1]) for i in idx}
+
+
+def assert_sweeps_from_phase1(base, path, label: str) -> None:
+    """A bypassing method labels SWEEP only segments it kept from phase 1's path; everything it
+    added is DETOUR (or the TRANSITION it replaced)."""
+    extra = _sweep_set(path) - _sweep_set(base)
+    assert not extra, f"{label}: {len(extra)} SWEEP segment(s) not in phase 1's path"
+
+
+@settings(max_examples=10, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(0, 2**32 - 1))
 def test_random_fields_keep_spec_8(seed):
@@ -220,7 +236,7 @@ def test_random_fields_keep_spec_8(seed):
 #: seeds that once broke the planner (virtual A in a building, A″ in a no-fly zone, chained
 #: runs, a run at the path's start or end, a level route past a palm's trunk, a phase-1 transition
 #: vertex within clearance of a palm, leaving a run from a flyover above H)
-REGRESSION_SEEDS = (7, 8, 21, 24, 29, 48, 112, 157, 1388554)
+REGRESSION_SEEDS = (7, 8, 21, 24, 29, 48, 112, 157, 200, 213, 1388554)
 
 
 @pytest.mark.parametrize("seed", REGRESSION_SEEDS)

@@ -15,6 +15,21 @@ The method gives its targets in order of preference; the first shape of the firs
 passes all checks is used. When none does, the planner falls back to the 2-D detour round the
 obstacles' footprints (``route-2d``), then to leaving the run's cells uncovered; it never emits
 a segment that fails the checks.
+
+Joining a run to the path. A virtual A (A″) — one cell before (after) a run that starts (ends)
+its sweep line — may stand inside an obstacle beyond the line's end; every shape is therefore
+also tried without it (``Bypass.use_a`` / ``use_a2`` False: the leg goes straight from the vertex
+before to S, or from the last S to the vertex after; at the path's very start or end the path
+simply starts or ends at the bypass). When a run ending at a virtual A″ is followed at once by a
+run starting at a virtual A (``chained``), the second run checks the leg between them from the
+first one's actual last point, and `splice` writes one segment kind for it.
+
+Level routes (`level_route`, used by ``route-2d`` and by `eaoa.planners.walk.mend`) go round the
+top view of each obstacle's part within the flight level ± clearance (`level_footprint`: a
+tree's trunk only when the crown is above, a signboard's board only when its posts are below),
+inflated by clearance + `MARGIN` with coarse outlines that contain the exact ones; an outline
+holding an end point of the route (which is clear in 3-D) is shrunk to leave it outside, and
+obstacles the route then passes too close to are added, up to 8 rounds.
 """
 
 from __future__ import annotations
@@ -184,10 +199,11 @@ def _level_obstacles(scene: Scene, idx, altitude: float, c: float) -> list[int]:
     return out
 
 
-def level_footprint(ob, altitude: float, c: float):
+def level_footprint(ob, altitude: float, c: float, grow: float | None = None):
     """The top view of the part of ``ob`` within ``altitude`` ± c, inflated by c + `MARGIN`: what
     a level flight at ``altitude`` must stay out of (tighter than the whole footprint for a
-    tree's crown above or a signboard's posts below the flight). [m]
+    tree's crown above or a signboard's posts below the flight). ``grow`` overrides the
+    inflation (the height band stays ± c + `MARGIN`). [m]
 
     Outlines are kept coarse (12-gons circumscribing the circles, mitred offsets of polygons,
     both containing the exact inflated outline) so the visibility graph of a route stays small.
@@ -195,13 +211,13 @@ def level_footprint(ob, altitude: float, c: float):
     from eaoa.scene.solids import Box, Cylinder, Plate, Tree, circle_polygon
 
     lo, hi = altitude - c - MARGIN, altitude + c + MARGIN
-    grow = c + MARGIN
+    grow = c + MARGIN if grow is None else float(grow)
 
     def disk(x, y, r):
         return circle_polygon(x, y, r + grow, n=12)
 
     def offset(poly):
-        return poly.buffer(grow, join_style="mitre", mitre_limit=2.0)
+        return poly.buffer(grow, join_style="mitre", mitre_limit=2.0) if grow > 0 else poly
 
     if isinstance(ob, Tree):
         parts = []
@@ -248,9 +264,20 @@ def level_route(
     for _ in range(rounds):
         zones = []
         for i in sorted(idx):
-            fp = level_footprint(scene.obstacles[i], altitude, checker.clearance)
-            if fp.is_empty or shapely.intersects(fp, ends).any():
+            ob = scene.obstacles[i]
+            fp = level_footprint(ob, altitude, checker.clearance)
+            if fp.is_empty:
                 continue
+            if shapely.intersects(fp, ends).any():
+                # an end point (clear in 3-D) stands in the coarse outline: go round the outline
+                # shrunk to leave it just outside; the checks decide on the real clearance
+                core = level_footprint(ob, altitude, checker.clearance, grow=0.0)
+                d = float(shapely.distance(core, ends).min())
+                if d <= 2 * MARGIN:
+                    continue
+                fp = level_footprint(ob, altitude, checker.clearance, grow=d - 2 * MARGIN)
+                if shapely.intersects(fp, ends).any():
+                    continue
             zones.append(fp)
         if checker.router.active:
             zones.append(checker.router.blocked)
@@ -287,19 +314,25 @@ def route_2d(
     reach = run.t_end + 4.0 * run.cell_length
     a3 = np.array([*run.a, altitude])
     a23 = np.array([*run.a2, altitude])
-    level = lambda v: v is not None and abs(float(v[2]) - altitude) <= 1e-9  # noqa: E731
-    starts = [(True, a3)] + ([(False, before)] if run.a_virtual and level(before) else [])
-    ends = [(True, a23)] + ([(False, after)] if run.a2_virtual and level(after) else [])
+    level = lambda v: abs(float(v[2]) - altitude) <= 1e-9  # noqa: E731
+    starts = [(True, a3)] + ([(False, before)] if run.a_virtual and before is not None else [])
+    ends = [(True, a23)] + ([(False, after)] if run.a2_virtual and after is not None else [])
     for use_a, p in starts:
         for use_a2, q in ends:
             poly = level_route(checker, p, q, altitude, reach)
             if poly is None:
                 continue
-            head = [before] if (run.a_virtual and before is not None and use_a) else []
-            tail = [after] if (run.a2_virtual and after is not None and use_a2) else []
-            if not checker.polyline_ok(np.vstack([*head, poly, *tail])):
+            # from / to a vertex off the flight level (a previous bypass's end): a vertical
+            # move at its xy joins the level route
+            keep_first = not use_a and not level(p)
+            keep_last = not use_a2 and not level(q)
+            interior = poly[(0 if keep_first else 1): (len(poly) if keep_last else -1)]
+            head = [before] if (run.a_virtual and before is not None) else []
+            tail = [after] if (run.a2_virtual and after is not None) else []
+            mid = [*([a3] if use_a else []), interior, *([a23] if use_a2 else [])]
+            if not checker.polyline_ok(np.vstack([*head, *mid, *tail])):
                 continue
-            return Bypass(run, "route-2d", None, poly[1:-1], use_a=use_a, use_a2=use_a2)
+            return Bypass(run, "route-2d", None, interior, use_a=use_a, use_a2=use_a2)
     return None
 
 

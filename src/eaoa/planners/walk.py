@@ -5,6 +5,16 @@ splices the first admissible bypass (`eaoa.planners.detour`) and falls back, in 
 2-D detour round the footprints and to leaving the run's cells uncovered. It then checks the
 whole path once more and re-routes, round the inflated footprints, any other segment (a
 transition between sweep lines, a leg to a virtual A) that comes too close to an obstacle.
+
+Runs are walked in path order and each one's "vertex before" is where the previous bypass
+really left the UAV (its last S when it skipped a virtual A″). Leaving a run uncovered
+(`_skip`) tries every level of the altitude band from the ceiling down, with or without the
+virtual A/A″, and at the path's start (end) starts (ends) the mission after (before) the run;
+only when none of these is admissible does it raise `InfeasibleError`. `mend` first drops inner
+vertices that break the rules themselves, then re-routes level segments at their altitude and
+climbing/descending ones as a vertical move plus a level route. ``info["decision_obstacles"]``
+names, for each decision, the obstacles within clearance of the straight track A → A″ (all
+those in the corridor when none is); ``info["runs"][i]["obstacles"]`` lists their names/kinds.
 """
 
 from __future__ import annotations
