@@ -35,7 +35,7 @@ obstacles the route then passes too close to are added, up to 8 rounds.
 from __future__ import annotations
 
 import logging
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -49,7 +49,14 @@ from eaoa.scene.index import Scene
 from eaoa.topview.sweep import NoFlyRouter
 
 __all__ = [
-    "Bypass", "PathChecker", "Target", "bypass_run", "level_route", "route_2d", "splice",
+    "Bypass",
+    "PathChecker",
+    "Target",
+    "bypass_run",
+    "first_candidate",
+    "level_route",
+    "route_2d",
+    "splice",
 ]
 
 log = logging.getLogger(__name__)
@@ -156,9 +163,28 @@ def _anchor_options(run: Run, before, after, chained: bool):
     return [(h, t) for h in heads for t in tails]
 
 
+def first_candidate(
+    run: Run,
+    target: Target,
+    checker: PathChecker,
+    altitude: float,
+    obstacles_in_way: Sequence[int],
+    before: np.ndarray | None = None,
+    after: np.ndarray | None = None,
+) -> tuple[Bypass, np.ndarray]:
+    """The first shape `bypass_run` would try for ``target`` (with both anchors), and the
+    polyline (M, 3) to check for it — so many runs can be checked in one query."""
+    extent = _extent(run, checker.scene, obstacles_in_way)
+    shape, interior = next(_shapes(run, target, extent, checker.clearance))
+    head = [before] if (run.a_virtual and before is not None) else []
+    tail = [after] if (run.a2_virtual and after is not None) else []
+    poly = np.vstack([*head, [*run.a, altitude], interior, [*run.a2, altitude], *tail])
+    return Bypass(run, shape, target, interior, use_a=True, use_a2=True), poly
+
+
 def bypass_run(
     run: Run,
-    targets: Sequence[Target],
+    targets: Iterable[Target],
     checker: PathChecker,
     altitude: float,
     obstacles_in_way: Sequence[int],

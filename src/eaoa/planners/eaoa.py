@@ -84,5 +84,4 @@ class EaoaPolicy:
         if decision.blocked and decision.found and decision.offset is not None:
             ds, dz = decision.offset
             targets.append(Target(self.name, float(ds), float(sc.uav.altitude + dz)))
-        targets.extend(basic_targets(ctx))
-        return Proposal(tuple(targets), decision)
+        return Proposal(tuple(targets), decision, fallback=lambda: basic_targets(ctx))

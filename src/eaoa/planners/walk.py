@@ -20,6 +20,7 @@ those in the corridor when none is); ``info["runs"][i]["obstacles"]`` lists thei
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from itertools import pairwise
 from typing import Protocol
@@ -35,6 +36,7 @@ from eaoa.planners.detour import (
     PathChecker,
     Target,
     bypass_run,
+    first_candidate,
     level_route,
     route_2d,
     run_vertices,
@@ -63,11 +65,22 @@ class RunContext:
 
 @dataclass(frozen=True, eq=False)
 class Proposal:
-    """A policy's answer: targets in order of preference, and its decision (for reports)."""
+    """A policy's answer: targets in order of preference, and its decision (for reports).
+
+    ``fallback`` computes further targets, tried only when none of ``targets`` fits (the 2-D
+    detour behind EAOA's decision costs a few shapely operations: most runs never need it).
+    """
 
     targets: tuple[Target, ...]
     decision: Decision | None = None
     notes: tuple[str, ...] = field(default=())
+    fallback: Callable[[], Sequence[Target]] | None = None
+
+    def all_targets(self) -> Iterator[Target]:
+        """``targets``, then the fallback's, computed on first need."""
+        yield from self.targets
+        if self.fallback is not None:
+            yield from self.fallback()
 
 
 class TargetPolicy(Protocol):
@@ -116,6 +129,11 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
     in_way: list[list[dict]] = []
     pts = base.points
     spans = [run_vertices(run, coverage.cell_vertex, len(pts)) for run in runs]
+    corridors = [corridor(scene, run, half_width, c) for run in runs]
+    blockers = _blockers(scene, runs, corridors, H, c)
+    contexts = [RunContext(scenario, scene, run, H, corridors[k]) for k, run in enumerate(runs)]
+    proposals = [policy.propose(ctx) for ctx in contexts]
+    quick = _first_choices(runs, spans, proposals, contexts, checker, pts, H)
     last_point: np.ndarray | None = None  # where the previous bypass left the UAV
     prev_i1 = -1
     for k, run in enumerate(runs):
@@ -129,12 +147,13 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
         # leg from this bypass's end itself)
         chained = k + 1 < len(runs) and runs[k + 1].a_virtual and spans[k + 1][0] < i1
         after = pts[i1] if run.a2_virtual and i1 < len(pts) and not chained else None
-        ctx = RunContext(scenario, scene, run, H, corridor(scene, run, half_width, c))
-        proposal = policy.propose(ctx)
+        ctx, proposal = contexts[k], proposals[k]
         if proposal.decision is not None:
             decisions.append(proposal.decision)
-            in_way.append(_label(scene, _blockers(scene, run, ctx.in_way, H, c)))
-        bp = bypass_run(run, proposal.targets, checker, H, ctx.in_way, before, after, chained)
+            in_way.append(_label(scene, blockers[k]))
+        bp = quick[k]
+        if bp is None:
+            bp = bypass_run(run, proposal.all_targets(), checker, H, ctx.in_way, before, after, chained)
         if bp is None:
             bp = route_2d(run, checker, H, before, after, chained)
             if bp is not None:
@@ -146,7 +165,7 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
             warnings.append(f"cells {cells} left uncovered: no admissible bypass")
         bypasses.append(bp)
         run_info.append(
-            _describe(coverage, run, bp, proposal, _names(scene, _blockers(scene, run, ctx.in_way, H, c)))
+            _describe(coverage, run, bp, proposal, _names(scene, blockers[k]))
         )
         if bp.use_a2 or not run.a2_virtual:
             last_point = np.array([*run.a2, H])
@@ -169,19 +188,58 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
     )
 
 
+def _first_choices(runs, spans, proposals, contexts, checker: PathChecker, pts, H: float):
+    """Each run's first choice (first target, first shape, both anchors) checked in ONE
+    vectorised clearance query over all runs; None where it fails or depends on the bypass
+    before (a run chained to the previous one), which the walk then settles run by run."""
+    out: list[Bypass | None] = [None] * len(runs)
+    cands = []
+    for k, run in enumerate(runs):
+        i0, i1 = spans[k]
+        if not proposals[k].targets:
+            continue
+        if run.a_virtual and i0 >= 0 and k > 0 and i0 < spans[k - 1][1]:
+            continue  # its `before` is where the previous bypass leaves the UAV
+        chained = k + 1 < len(runs) and runs[k + 1].a_virtual and spans[k + 1][0] < i1
+        before = pts[i0] if run.a_virtual and i0 >= 0 else None
+        after = pts[i1] if run.a2_virtual and i1 < len(pts) and not chained else None
+        bp, poly = first_candidate(run, proposals[k].targets[0], checker, H,
+                                   contexts[k].in_way, before, after)
+        cands.append((k, bp, poly))
+    if not cands:
+        return out
+    p0 = np.vstack([poly[:-1] for _, _, poly in cands])
+    p1 = np.vstack([poly[1:] for _, _, poly in cands])
+    ok = checker.segments_ok(p0, p1)
+    ends = np.cumsum([len(poly) - 1 for _, _, poly in cands])
+    for (k, bp, _), good in zip(cands, np.split(ok, ends[:-1]), strict=True):
+        if good.all():
+            out[k] = bp
+    return out
+
+
 def _cells(coverage: CoveragePlan, run: Run) -> list[tuple[int, int]]:
     return [tuple(int(v) for v in coverage.cells[k]) for k in range(run.first, run.last + 1)]
 
 
-def _blockers(scene: Scene, run: Run, idx, H: float, c: float) -> tuple[int, ...]:
-    """Those of ``idx`` within ``c`` of the straight track A → A″ at H (all of ``idx`` when
-    none is: a 2-D method's run blocked by a footprint below the flight)."""
-    if not idx:
-        return ()
-    a = np.array([[*run.a, H]])
-    b = np.array([[*run.a2, H]])
-    near = tuple(i for i in idx if float(scene.obstacles[i].segment_distance(a, b)[0]) < c)
-    return near or tuple(idx)
+def _blockers(
+    scene: Scene, runs: list[Run], corridors: list[tuple[int, ...]], H: float, c: float
+) -> list[tuple[int, ...]]:
+    """Per run, those of its corridor's obstacles within ``c`` of the straight track A → A″ at
+    H (all of them when none is: a 2-D method's run blocked by a footprint below the flight);
+    one vectorised query over every (run, obstacle) pair."""
+    seg = np.repeat(np.arange(len(runs)), [len(idx) for idx in corridors])
+    obs = np.fromiter((i for idx in corridors for i in idx), dtype=np.intp, count=len(seg))
+    if len(seg) == 0:
+        return [() for _ in runs]
+    a = np.array([[*run.a, H] for run in runs])
+    b = np.array([[*run.a2, H] for run in runs])
+    near = scene.pairs_within(a, b, seg, obs, c)
+    out = []
+    for k, idx in enumerate(corridors):
+        hit = tuple(int(i) for i in obs[(seg == k) & near])
+        out.append(hit or tuple(idx))
+    return out
 
 
 def _label(scene: Scene, idx) -> str:

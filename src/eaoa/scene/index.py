@@ -192,6 +192,20 @@ class Scene:
         d = self._pair_distance(si, oj, a, b, cutoff=radius, accept=radius)
         return [int(j) for j in oj[d <= radius]]
 
+    def pairs_within(
+        self, p0: Any, p1: Any, seg: Any, obs: Any, radius: float
+    ) -> np.ndarray:
+        """For each pair k, whether obstacle ``obs[k]`` lies within ``radius`` [m] of segment
+        ``p0[seg[k]] → p1[seg[k]]`` (p0, p1: (N, 3)) — one vectorised pass over all pairs."""
+        a = _points(p0)
+        b = _points(p1)
+        si = np.asarray(seg, dtype=np.intp).reshape(-1)
+        oj = np.asarray(obs, dtype=np.intp).reshape(-1)
+        if len(si) == 0:
+            return np.zeros(0, dtype=bool)
+        d = self._pair_distance(si, oj, a, b, cutoff=radius, accept=radius)
+        return d <= radius
+
     # ------------------------------------------------------------------ frontal view
 
     def in_corridor(
