@@ -132,10 +132,12 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
     corridors = [corridor(scene, run, half_width, c) for run in runs]
     blockers = _blockers(scene, runs, corridors, H, c)
     contexts = [RunContext(scenario, scene, run, H, corridors[k]) for k, run in enumerate(runs)]
+    energy = _bypass_cost(scenario)
     proposals = [policy.propose(ctx) for ctx in contexts]
     quick = _first_choices(runs, spans, proposals, contexts, checker, pts, H)
     last_point: np.ndarray | None = None  # where the previous bypass left the UAV
     prev_i1 = -1
+    ends: list[tuple] = []  # (before, after, chained) of each run
     for k, run in enumerate(runs):
         i0, i1 = spans[k]
         # the vertex flown just before a virtual A: a phase-1 vertex, or the end of the
@@ -164,6 +166,7 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
             uncovered.extend(cells)
             warnings.append(f"cells {cells} left uncovered: no admissible bypass")
         bypasses.append(bp)
+        ends.append((before, after, chained))
         run_info.append(
             _describe(coverage, run, bp, proposal, _names(scene, blockers[k]))
         )
@@ -176,6 +179,12 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
         else:
             last_point = before
         prev_i1 = i1
+    for k, bp in _cheaper_fallbacks(runs, spans, bypasses, proposals, contexts, ends, checker,
+                                    energy, pts).items():
+        bypasses[k] = bp
+        run_info[k] = _describe(coverage, runs[k], bp, proposals[k], _names(scene, blockers[k]))
+        run_info[k]["notes"] = [*run_info[k].get("notes", []),
+                                "2-D detour flown: cheaper than holding S over the obstacle"]
     path = splice(base, coverage.cell_vertex, bypasses, H).merged()
     return PlanResult(
         method=policy.name,
@@ -186,6 +195,71 @@ def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> Pl
         info={"runs": run_info, "blocked_cells": int(blocked.sum()),
               "decision_obstacles": in_way},
     )
+
+
+def _bypass_cost(scenario: Scenario) -> Callable[[np.ndarray], float]:
+    """Energy [kJ] of a short polyline (M, 3) under the scenario's model, turns included."""
+    from eaoa.energy import get_model
+
+    model = get_model(scenario.energy.model, scenario.energy.params)
+    v, w = scenario.uav.speed, scenario.uav.rotation_rate
+
+    def cost(points: np.ndarray) -> float:
+        return float(model.breakdown(Path.from_points(points).merged(), v, w).total_kj)
+
+    return cost
+
+
+def _flown(bp: Bypass, pts: np.ndarray, span: tuple[int, int], before, after, H: float):
+    """The polyline a bypass makes the UAV fly, from the vertex before A to the one after A″
+    (so the turns at A and A″ count)."""
+    run = bp.run
+    i0, i1 = span
+    head = [before] if run.a_virtual else ([pts[i0 - 1]] if i0 >= 1 else [])
+    tail = [after] if run.a2_virtual else ([pts[i1 + 1]] if i1 + 1 < len(pts) else [])
+    mid = [*([[*run.a, H]] if bp.use_a else []), *bp.points, *([[*run.a2, H]] if bp.use_a2 else [])]
+    return np.array([p for p in (*head, *mid, *tail) if p is not None], dtype=float)
+
+
+def _cheaper_fallbacks(runs, spans, bypasses, proposals, contexts, ends, checker, energy, pts):
+    """Runs whose EAOA bypass is better flown as the 2-D detour behind it: {k: Bypass}.
+
+    The frontal decision's window is the nearest free one, and a ``direct`` bypass to it costs
+    no more than a direct one to a farther position; but when its straight legs would graze the
+    obstacle so that S is held over the obstacle's depth, stepping aside in 2-D can cost less
+    energy. Energy-aware, the planner then flies the cheaper one (the run's info says so; the
+    decision is kept for the reports). Runs chained to a neighbour keep their bypass; the 2-D
+    alternatives are checked in one query.
+    """
+    cands = []
+    for k, (run, bp) in enumerate(zip(runs, bypasses, strict=True)):
+        proposal, (before, after, chained) = proposals[k], ends[k]
+        if (proposal.fallback is None or not proposal.targets or bp.shape == "direct"
+                or bp.target is not proposal.targets[0] or chained):
+            continue
+        i0 = spans[k][0]
+        if run.a_virtual and i0 >= 0 and k > 0 and i0 < spans[k - 1][1]:
+            continue
+        alt_targets = proposal.fallback()
+        if not alt_targets:
+            continue
+        H = contexts[k].altitude
+        alt, poly = first_candidate(run, alt_targets[0], checker, H, contexts[k].in_way,
+                                    before, after)
+        cands.append((k, alt, poly))
+    out: dict[int, Bypass] = {}
+    if not cands:
+        return out
+    p0 = np.vstack([poly[:-1] for _, _, poly in cands])
+    p1 = np.vstack([poly[1:] for _, _, poly in cands])
+    ok = np.split(checker.segments_ok(p0, p1), np.cumsum([len(p) - 1 for _, _, p in cands])[:-1])
+    for (k, alt, _), good in zip(cands, ok, strict=True):
+        before, after, _ = ends[k]
+        H = contexts[k].altitude
+        if good.all() and energy(_flown(alt, pts, spans[k], before, after, H)) < energy(
+                _flown(bypasses[k], pts, spans[k], before, after, H)):
+            out[k] = alt
+    return out
 
 
 def _first_choices(runs, spans, proposals, contexts, checker: PathChecker, pts, H: float):
