@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from types import MappingProxyType
 from typing import Any, ClassVar, Protocol, runtime_checkable
 
@@ -181,10 +181,8 @@ class ZengModel:
     k: float = 0.1
     delta: float = 0.012
     name: ClassVar[str] = "zeng"
-    DEFAULTS: ClassVar[Mapping[str, float]] = MappingProxyType(
-        {"W": 20.0, "rho": 1.225, "R": 0.4, "A": 0.503, "Omega": 300.0, "U_tip": 120.0,
-         "s": 0.05, "d0": 0.6, "k": 0.1, "delta": 0.012}
-    )
+    #: the parameters a scenario may set, with their defaults: every field above
+    DEFAULTS: ClassVar[Mapping[str, float]]
 
     @classmethod
     def from_params(cls, params: Mapping[str, Any] | None = None) -> ZengModel:
@@ -234,6 +232,9 @@ class ZengModel:
 # ----------------------------------------------------------------------------------------------
 # Di Franco & Buttazzo
 
+
+
+ZengModel.DEFAULTS = MappingProxyType({f.name: f.default for f in fields(ZengModel)})
 
 @dataclass(frozen=True)
 class DiFrancoModel:

@@ -23,19 +23,11 @@ from shapely import STRtree
 
 from eaoa.scene import convex as cx
 from eaoa.scene.solids import Mesh, Obstacle
+from eaoa.scene.solids import as_points as _points
 
 __all__ = ["Scene"]
 
 _PAIR_CHUNK = 100_000
-
-
-def _points(a: Any) -> np.ndarray:
-    p = np.asarray(a, dtype=float)
-    if p.ndim == 1:
-        p = p.reshape(1, -1)
-    if p.ndim != 2 or p.shape[1] != 3:
-        raise ValueError(f"points must have shape (N, 3), got {np.shape(a)}")
-    return p
 
 
 class Scene:

@@ -102,7 +102,8 @@ def ellipse_polygon(cx_: float, cy_: float, a: float, b: float, n: int = _ELLIPS
     return Polygon(np.column_stack([cx_ + a * k * np.cos(th), cy_ + b * k * np.sin(th)]))
 
 
-def _as_points(points: Any) -> np.ndarray:
+def as_points(points: Any) -> np.ndarray:
+    """``points`` as a float (N, 3) array (one point may be given flat); ValueError otherwise."""
     p = np.asarray(points, dtype=float)
     if p.ndim == 1:
         p = p.reshape(1, -1)
@@ -211,7 +212,7 @@ class _ConvexSolid:
 
     def distance(self, points: Any) -> np.ndarray:
         """Euclidean distance from each point (N, 3) to the solid, 0 inside or on it [m]."""
-        p = _as_points(points)
+        p = as_points(points)
         out = np.full(len(p), np.inf)
         parts = self._parts
         for g in parts.groups:
@@ -223,7 +224,7 @@ class _ConvexSolid:
 
     def contains(self, points: Any) -> np.ndarray:
         """(N,) bool: each point (N, 3) inside the closed solid."""
-        p = _as_points(points)
+        p = as_points(points)
         out = np.zeros(len(p), dtype=bool)
         parts = self._parts
         for g in parts.groups:
@@ -238,8 +239,8 @@ class _ConvexSolid:
         segment parameter and is minimised by golden-section search; the least over parts is
         taken. Never more than the distance of either end point.
         """
-        a = _as_points(p0)
-        b = _as_points(p1)
+        a = as_points(p0)
+        b = as_points(p1)
         if a.shape != b.shape:
             raise ValueError(f"p0 and p1 differ in shape: {a.shape} vs {b.shape}")
         parts = self._parts
@@ -611,19 +612,19 @@ class Mesh:
 
     def distance(self, points: Any) -> np.ndarray:
         """Euclidean distance from each point (N, 3) to the mesh solid, 0 inside [m]."""
-        p = _as_points(points)
+        p = as_points(points)
         d = _mesh_surface_distance(self._triangles, p)
         return np.where(self.contains(p), 0.0, d)
 
     def contains(self, points: Any) -> np.ndarray:
         """(N,) bool: generalised winding number |w| > 0.5 (inside a closed mesh)."""
-        return np.abs(_winding_number(self._triangles, _as_points(points))) > 0.5
+        return np.abs(_winding_number(self._triangles, as_points(points))) > 0.5
 
     def segment_distance(self, p0: Any, p1: Any) -> np.ndarray:
         """Least distance along each segment (N, 3) → (N, 3) [m]: samples every 0.05 m, then a
         golden-section refinement around the best sample (see the class docstring)."""
-        a = _as_points(p0)
-        b = _as_points(p1)
+        a = as_points(p0)
+        b = as_points(p1)
         if len(a) == 0:
             return np.zeros(0)
         seg = b - a
