@@ -32,6 +32,7 @@ from eaoa.errors import InfeasibleError
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.base import PlanResult
 from eaoa.planners.detour import (
+    MARGIN,
     Bypass,
     PathChecker,
     Target,
@@ -383,8 +384,10 @@ def mend(path: Path, checker: PathChecker, scene: Scene, c: float) -> tuple[Path
     """Re-route every segment that breaks the rules (SPEC §8) round the inflated footprints.
 
     Inner vertices that break the rules themselves are dropped first. A level segment is
-    replaced by a level route at its altitude (`level_route`); a climbing or descending one by a vertical move at one end and a level route at the other end's
-    altitude (both orders are tried). Raises `InfeasibleError` when neither exists.
+    replaced by a level route at its altitude (`level_route`); a climbing or descending one by
+    a vertical move at one end and a level route at the other end's altitude (both orders are
+    tried); failing those, by a climb over the obstacles near it (`_climb_over`). Raises
+    `InfeasibleError` when none exists.
     """
     pts, kinds = path.points, path.kinds
     if len(pts) < 2:
@@ -448,4 +451,21 @@ def _mend_segment(checker: PathChecker, p: np.ndarray, q: np.ndarray, reach: flo
             return np.vstack([route[0:1] if abs(p[2] - z) > 1e-9 else np.zeros((0, 3)),
                               route[1:-1],
                               route[-1:] if abs(q[2] - z) > 1e-9 else np.zeros((0, 3))])
-    return None
+    return _climb_over(checker, p, q)
+
+
+def _climb_over(checker: PathChecker, p: np.ndarray, q: np.ndarray):
+    """p → p↑ → q↑ → q over the obstacles near the segment (their top + clearance + `MARGIN`),
+    when that stays under the ceiling and keeps every rule; interior (2, 3) or None."""
+    scene = checker.scene
+    if len(scene) == 0:
+        return None
+    near = scene.near(p, q, checker.clearance + MARGIN)
+    if not near:
+        return None
+    top = max(float(scene.obstacles[i].bounds()[5]) for i in near)
+    z = max(top + checker.clearance + MARGIN, p[2], q[2])
+    if z > checker.z_max:
+        return None
+    mid = np.array([[p[0], p[1], z], [q[0], q[1], z]])
+    return mid if checker.polyline_ok(np.vstack([p, mid, q])) else None
