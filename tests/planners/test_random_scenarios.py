@@ -236,8 +236,9 @@ def test_random_fields_keep_spec_8(seed):
 #: seeds that once broke the planner (virtual A in a building, A″ in a no-fly zone, chained
 #: runs, a run at the path's start or end, a level route past a palm's trunk, a phase-1 transition
 #: vertex within clearance of a palm, leaving a run from a flyover above H, a transition through
-#: a pole whose end lies within the route's margin: climbed over)
-REGRESSION_SEEDS = (7, 8, 21, 24, 29, 48, 112, 157, 200, 213, 344, 1388554)
+#: a pole whose end lies within the route's margin: climbed over; a long low building beside a
+#: no-fly zone: passed above it, round the zone)
+REGRESSION_SEEDS = (7, 8, 21, 24, 29, 48, 112, 157, 200, 213, 344, 479, 1388554)
 
 
 @pytest.mark.parametrize("seed", REGRESSION_SEEDS)

@@ -348,7 +348,8 @@ def _describe(coverage: CoveragePlan, run: Run, bp: Bypass, proposal: Proposal,
 
 def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool = False) -> Bypass:
     """Leave the run uncovered: pass it at the ceiling when that is clear (straight up at A,
-    across, down at A″), else at any lower level of the band, from the top down."""
+    across, down at A″), else at any lower level of the band, from the top down, else along a
+    level route round the no-fly zones above the obstacles near the run (or at the ceiling)."""
     a3, a23 = np.array([*run.a, H]), np.array([*run.a2, H])
     head = [before] if (run.a_virtual and before is not None) else []
     tail = [after] if (run.a2_virtual and after is not None) else []
@@ -364,6 +365,25 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool
             if checker.polyline_ok(np.vstack([*head, *mid, *tail])):
                 return Bypass(run, "ceiling", None, interior, uncovered=True, use_a=use_a,
                               use_a2=use_a2)
+    # a level route round the no-fly zones (and what still stands that high), above the
+    # obstacles near the run or at the ceiling
+    reach = run.t_end + 4.0 * run.cell_length
+    near = scene_near(checker, a3, a23, reach)
+    levels = {checker.z_max}
+    if near:
+        top = max(float(checker.scene.obstacles[i].bounds()[5]) for i in near)
+        levels.add(min(top + checker.clearance + MARGIN, checker.z_max))
+    for z in sorted(levels):
+        if z < H:
+            continue
+        route = level_route(checker, a3, a23, z, reach)
+        if route is None:
+            continue
+        for use_a, use_a2 in options:
+            mid = [*([a3] if use_a else []), route, *([a23] if use_a2 else [])]
+            if checker.polyline_ok(np.vstack([*head, *mid, *tail])):
+                return Bypass(run, "ceiling", None, route, uncovered=True, use_a=use_a,
+                              use_a2=use_a2)
     # a run at the very start (end) of the path: start (end) the mission after (before) it
     if run.a_virtual and before is None and not (run.a2_virtual and chained):
         if not run.a2_virtual or after is None or checker.polyline_ok(np.vstack([a23, after])):
@@ -378,6 +398,11 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool
         f"({run.a2[0]:.1f}, {run.a2[1]:.1f}): obstacles and no-fly zones close the way round them "
         f"and they stand above uav.max_altitude ({checker.z_max:g} m)"
     )
+
+
+def scene_near(checker: PathChecker, p: np.ndarray, q: np.ndarray, reach: float) -> list[int]:
+    """Obstacles within ``reach`` of the segment p → q (none in an empty scene)."""
+    return checker.scene.near(p, q, reach) if len(checker.scene) else []
 
 
 def mend(path: Path, checker: PathChecker, scene: Scene, c: float) -> tuple[Path, int]:
