@@ -10,7 +10,7 @@ from eaoa.errors import UserInputError
 
 
 def register(app: typer.Typer) -> None:
-    app.command("metrics")(metrics)
+    app.command("metrics", short_help="Length, turns, completion time and energy of a path CSV.")(metrics)
 
 
 def _check(option: str, value: float, *, strict: bool) -> None:
