@@ -5,7 +5,6 @@ from __future__ import annotations
 import base64
 import subprocess
 import sys
-from html.parser import HTMLParser
 from io import BytesIO
 from pathlib import Path as FsPath
 
@@ -15,31 +14,14 @@ from PIL import Image
 from typer.testing import CliRunner
 
 from eaoa.cli.main import app
+from html_checks import StrictHTML
 
 runner = CliRunner()
 EAOA = FsPath(sys.executable).parent / "eaoa"
 METHODS = ("eaoa", "basic")
 
 
-class _Strict(HTMLParser):
-    """Every non-void element closed, in order."""
-
-    VOID = frozenset({"meta", "img", "br", "hr", "link", "input"})
-
-    def __init__(self):
-        super().__init__()
-        self.stack: list[str] = []
-        self.errors: list[str] = []
-
-    def handle_starttag(self, tag, attrs):
-        if tag not in self.VOID:
-            self.stack.append(tag)
-
-    def handle_endtag(self, tag):
-        if not self.stack or self.stack[-1] != tag:
-            self.errors.append(f"unexpected </{tag}> with open {self.stack[-3:]}")
-        else:
-            self.stack.pop()
+_Strict = StrictHTML
 
 
 def _png_ok(path) -> tuple[int, int]:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import base64
 import dataclasses
 import re
-from html.parser import HTMLParser
 from io import BytesIO
 
 import lxml.html
@@ -14,6 +13,7 @@ from PIL import Image
 
 from eaoa.errors import UserInputError
 from eaoa.report import decision_image_key, render_figures, write_report
+from html_checks import StrictHTML
 from test_plotting import (
     make_coverage,
     make_decision,
@@ -23,26 +23,7 @@ from test_plotting import (
     make_scenario,
 )
 
-
-class _Strict(HTMLParser):
-    """Checks that every non-void element is closed in order."""
-
-    VOID = frozenset({"meta", "img", "br", "hr", "link", "input"})
-
-    def __init__(self):
-        super().__init__()
-        self.stack: list[str] = []
-        self.errors: list[str] = []
-
-    def handle_starttag(self, tag, attrs):
-        if tag not in self.VOID:
-            self.stack.append(tag)
-
-    def handle_endtag(self, tag):
-        if not self.stack or self.stack[-1] != tag:
-            self.errors.append(f"unexpected </{tag}> with open {self.stack[-3:]}")
-        else:
-            self.stack.pop()
+_Strict = StrictHTML
 
 
 @pytest.fixture(scope="module")
