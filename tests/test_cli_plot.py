@@ -21,7 +21,6 @@ EAOA = FsPath(sys.executable).parent / "eaoa"
 METHODS = ("eaoa", "basic")
 
 
-_Strict = StrictHTML
 
 
 def _png_ok(path) -> tuple[int, int]:
@@ -35,7 +34,7 @@ def _png_ok(path) -> tuple[int, int]:
 
 def _page(index: FsPath):
     text = index.read_text(encoding="utf-8")
-    p = _Strict()
+    p = StrictHTML()
     p.feed(text)
     p.close()
     assert p.errors == [] and p.stack == []

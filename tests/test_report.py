@@ -23,8 +23,6 @@ from test_plotting import (
     make_scenario,
 )
 
-_Strict = StrictHTML
-
 
 @pytest.fixture(scope="module")
 def plan(tmp_path_factory):
@@ -74,7 +72,7 @@ def test_render_figures_names_every_picture(plan):
 def test_report_is_valid_html(plan):
     text = _write(plan).read_text(encoding="utf-8")
     assert text.startswith("<!DOCTYPE html>")
-    p = _Strict()
+    p = StrictHTML()
     p.feed(text)
     p.close()
     assert p.errors == [] and p.stack == []
