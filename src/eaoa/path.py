@@ -88,12 +88,3 @@ class Path:
         pts = np.vstack([self.points, other.points])
         kinds = np.concatenate([self.kinds, [int(kind)], other.kinds]).astype(np.int8)
         return Path(pts, kinds)
-
-    @staticmethod
-    def concat(parts: list[Path], joins: list[int] | None = None) -> Path:
-        """Chain paths; ``joins[i]`` is the kind of the segment between part i and i + 1."""
-        out = Path.empty()
-        for i, part in enumerate(parts):
-            kind = SegmentKind.TRANSITION if joins is None or i == 0 else joins[i - 1]
-            out = out.append(part, kind)
-        return out

@@ -417,8 +417,3 @@ def splice(path: Path, cell_vertex: np.ndarray, bypasses: Sequence[Bypass], alti
     out_pts.append(pts[pos:])
     out_kinds.append(kinds[pos:])
     return Path(np.vstack(out_pts), np.concatenate(out_kinds).astype(np.int8))
-
-
-def footprints_union(scene: Scene, indices: Sequence[int], inflate: float):
-    """Union of the obstacles' footprints, each buffered by ``inflate`` [m]."""
-    return shapely.union_all([scene.obstacles[i].footprint(inflate=inflate) for i in indices])
