@@ -107,7 +107,7 @@ def blocked_visits(
         return d < clearance
     if mode == "2d":
         lines = shapely.linestrings(np.stack([p0, p1], axis=1))
-        feet = shapely.buffer(_footprints(scene), clearance)
+        feet = _footprints(scene, clearance)
         tree = shapely.STRtree(feet)
         li, _ = tree.query(lines, predicate="intersects")
         out = np.zeros(k, dtype=bool)
@@ -116,8 +116,9 @@ def blocked_visits(
     raise ValueError(f"mode must be '3d' or '2d', got {mode!r}")
 
 
-def _footprints(scene: Scene) -> np.ndarray:
-    return np.array([ob.footprint() for ob in scene.obstacles], dtype=object)
+def _footprints(scene: Scene, inflate: float) -> np.ndarray:
+    """The obstacles' footprints inflated by ``inflate`` (cached by the solids) [m]."""
+    return np.array([ob.footprint(inflate=inflate) for ob in scene.obstacles], dtype=object)
 
 
 def cell_obstacle_mask(grid, scene: Scene, clearance: float) -> np.ndarray:
@@ -133,7 +134,7 @@ def cell_obstacle_mask(grid, scene: Scene, clearance: float) -> np.ndarray:
     du, dw = grid.cell_length * grid.u, grid.cell_width * grid.w
     rings = np.stack([lo, lo + du, lo + du + dw, lo + dw], axis=1)
     cells = shapely.polygons(rings)
-    feet = shapely.buffer(_footprints(scene), clearance)
+    feet = _footprints(scene, clearance)
     ci, _ = shapely.STRtree(feet).query(cells, predicate="intersects")
     mask.ravel()[np.unique(ci)] = True
     return mask
