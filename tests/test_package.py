@@ -27,3 +27,11 @@ def test_user_errors_are_value_errors():
     assert issubclass(eaoa.ScenarioError, eaoa.UserInputError)
     assert issubclass(eaoa.UserInputError, ValueError)
     assert not issubclass(eaoa.InfeasibleError, eaoa.UserInputError)
+
+
+def test_method_help_names_every_method():
+    from eaoa.cli.common import METHOD_HELP
+    from eaoa.planners.registry import EXTRA_METHODS, PLANNERS
+
+    for name in [*PLANNERS, *EXTRA_METHODS]:
+        assert name in METHOD_HELP.replace(",", " ").replace(".", " ").split()

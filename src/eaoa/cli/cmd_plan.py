@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import typer
 
+from eaoa.cli.common import METHOD_HELP
+
 DEFAULT_SCENARIO = "paper-1"
 
 
@@ -17,8 +19,7 @@ def plan(
     ),
     method: list[str] = typer.Option(
         None, "--method", "-m",
-        help="Method (repeatable): eaoa, eaoa-optimal, basic, discard, egcpp, flyover, "
-        "eaoa-energy, or 'all'. Default: eaoa.",
+        help=f"{METHOD_HELP} Default: eaoa.",
     ),
     out: str = typer.Option(None, "--out", "-o", help="Write DIR/<method>.csv, pictures, index.html."),
     json_out: bool = typer.Option(False, "--json", help="Print the comparison as JSON."),

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import typer
 
+from eaoa.cli.common import METHOD_HELP
+
 DEFAULT_SCENARIO = "paper-1"
 
 
@@ -36,8 +38,7 @@ def plot(
     ),
     method: list[str] = typer.Option(
         None, "--method", "-m",
-        help="Method (repeatable): eaoa, eaoa-optimal, basic, discard, egcpp, flyover, "
-        "eaoa-energy, or 'all'. Default: eaoa (none with --path).",
+        help=f"{METHOD_HELP} Default: eaoa (none with --path).",
     ),
     out: str = typer.Option(..., "--out", "-o", help="The folder of the PNGs and index.html."),
     what: str = typer.Option(
