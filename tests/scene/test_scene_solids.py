@@ -26,6 +26,7 @@ SOLIDS = {
     "plate": Plate(0.0, 0.0, 1.2, 0.06, 35.0, 0.5, 1.0, (-0.4, 0.4), 0.04),
 }
 H = 0.005  # oracle sample spacing [m]
+SEGMENT_TOL = 1e-7  # precision of Solid.segment_distance (its docstring: exact to ~1e-7 m) [m]
 
 
 @pytest.fixture(scope="module")
@@ -210,7 +211,7 @@ def test_segment_distance_matches_the_sampling_oracle(oracles, name, a, b):
     ends = o.distance(np.vstack([p0, p1]))
     assert d <= ends.min() + 1e-12
     ref, seg_slack = oracles[name].segment(p0[0], p1[0], 0.004)
-    assert d <= ref + 1e-9
+    assert d <= ref + SEGMENT_TOL  # the golden-section search is exact to its documented tol
     assert d >= ref - oracles[name].slack - seg_slack
 
 
