@@ -1,0 +1,105 @@
+"""An independent check of SPEC §8's invariants on any planned path.
+
+It uses none of the planner's machinery (no `Scene` index, no `PathChecker`, no no-fly router),
+only each obstacle solid's own exact functions and shapely, so that it can judge the planners:
+
+1. collision-free — every segment's distance to every obstacle solid by brute force over ALL
+   obstacles with the solid's own ``segment_distance``, and a dense-sampling cross-check (points
+   every `SAMPLE_STEP` along each segment: ``distance`` ≥ clearance − tol and never ``contains``);
+2. never inside a no-fly zone — each segment's 2-D line must not meet a zone's interior
+   (``relate_pattern(line, zone, 'T********')``);
+3. altitude within [frame.h_min, uav.max_altitude];
+
+plus: at least 2 points, all finite, kinds aligned and valid. The batch runs it on every plan
+(`eaoa.batch`) and the tests on every method's output.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from eaoa.path import Path, SegmentKind
+from eaoa.scenario.types import Scenario
+
+__all__ = ["SAMPLE_STEP", "check_plan"]
+
+SAMPLE_STEP = 0.1  #: spacing of the dense-sampling cross-check [m]
+
+
+def _points_of(path) -> np.ndarray:
+    pts = path.points if isinstance(path, Path) else path
+    return np.asarray(pts, dtype=float).reshape(-1, 3)
+
+
+def _samples(p0: np.ndarray, p1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Points every ≤ `SAMPLE_STEP` along each segment, both ends included, and their segment."""
+    seg = np.linalg.norm(p1 - p0, axis=1)
+    counts = np.maximum(np.ceil(seg / SAMPLE_STEP).astype(int), 1)
+    idx = np.repeat(np.arange(len(seg)), counts + 1)
+    starts = np.concatenate([[0], np.cumsum(counts + 1)[:-1]])
+    frac = (np.arange(len(idx)) - np.repeat(starts, counts + 1)) / np.repeat(counts, counts + 1)
+    return p0[idx] + frac[:, None] * (p1 - p0)[idx], idx
+
+
+def check_plan(scenario: Scenario, path, *, tol: float = 1e-6) -> list[str]:
+    """Every violation of SPEC §8.1–8.3 by ``path`` (a `Path` or an (N, 3) array [m]); [] = ok.
+
+    ``tol`` [m] absorbs rounding (a path written with 1e-9 m digits still passes).
+    """
+    problems: list[str] = []
+    pts = _points_of(path)
+    if len(pts) < 2:
+        return [f"path has {len(pts)} point(s), needs at least 2"]
+    if not np.all(np.isfinite(pts)):
+        return ["path has non-finite coordinates"]
+    if isinstance(path, Path):
+        kinds = np.asarray(path.kinds)
+        valid = {int(k) for k in SegmentKind}
+        if len(kinds) != len(pts) - 1:
+            problems.append(f"{len(kinds)} kinds for {len(pts)} points")
+        elif not set(kinds.tolist()) <= valid:
+            problems.append(f"unknown segment kinds {sorted(set(kinds.tolist()) - valid)}")
+    uav = scenario.uav
+    c = float(uav.clearance)
+    z_lo, z_hi = float(scenario.frame.h_min), float(uav.max_altitude)
+    z = pts[:, 2]
+    low = np.flatnonzero((z < z_lo - tol) | (z > z_hi + tol))
+    for i in low[:5]:
+        problems.append(f"point {i} at altitude {z[i]:.4f} m outside [{z_lo}, {z_hi}]")
+    p0, p1 = pts[:-1], pts[1:]
+    # (1) brute force over every obstacle with its own exact segment distance
+    for ob in scenario.obstacles:
+        name = f"{ob.kind} {getattr(ob, 'name', '')!r}"
+        d = np.asarray(ob.segment_distance(p0, p1), dtype=float)
+        bad = np.flatnonzero(~(d >= c - tol))
+        for i in bad[:3]:
+            problems.append(
+                f"segment {i} {p0[i].round(3).tolist()}→{p1[i].round(3).tolist()} is "
+                f"{d[i]:.4f} m from {name} (clearance {c})"
+            )
+    # (1') dense sampling: distance and containment at points every SAMPLE_STEP
+    if scenario.obstacles:
+        samples, idx = _samples(p0, p1)
+        for ob in scenario.obstacles:
+            name = f"{ob.kind} {getattr(ob, 'name', '')!r}"
+            d = np.asarray(ob.distance(samples), dtype=float)
+            inside = np.asarray(ob.contains(samples), dtype=bool)
+            bad = np.flatnonzero(~(d >= c - tol) | inside)
+            if len(bad):
+                k = bad[0]
+                problems.append(
+                    f"sample {samples[k].round(3).tolist()} of segment {idx[k]} is {d[k]:.4f} m "
+                    f"from {name}{' (inside)' if inside[k] else ''}"
+                )
+    # (2) no-fly zones: the 2-D line must not meet a zone's interior
+    if scenario.no_fly_zones:
+        a, b = p0[:, :2], p1[:, :2]
+        still = np.all(np.abs(a - b) <= 1e-12, axis=1)
+        geoms = np.where(still, shapely.points(a), shapely.linestrings(np.stack([a, b], axis=1)))
+        for zi, zone in enumerate(scenario.no_fly_zones):
+            hit = np.flatnonzero(shapely.relate_pattern(geoms, zone, "T********"))
+            for i in hit:
+                problems.append(f"segment {i} {a[i].round(3).tolist()}→{b[i].round(3).tolist()} "
+                                f"enters no-fly zone {zi}")
+    return problems
