@@ -13,10 +13,10 @@ import yaml
 from scenario_testdata import AREA_WPL, DATA_DIR, OBST_WPL, SQUARE
 
 from eaoa.geo import LocalProjection
-from eaoa.readers import read_wpl_polygon
 from eaoa.scenario import load_scenario, parse_scenario
 from eaoa.scenario import types as T
 from eaoa.scenario.builtin import BUILTIN_DIR, builtin_descriptions, builtin_names
+from eaoa.scenario.readers import read_wpl_polygon
 from eaoa.scene.solids import Box, Cylinder, Mesh, Palm, Plate, Tree
 
 PISA = {"lat": 43.7160, "lon": 10.4613, "alt": 7.2}

@@ -8,7 +8,7 @@ import pytest
 from scenario_testdata import AREA_WPL, OBST_WPL
 
 from eaoa.errors import ScenarioError
-from eaoa.readers import (
+from eaoa.scenario.readers import (
     read_geojson_features,
     read_geojson_polygons,
     read_kml_polygons,

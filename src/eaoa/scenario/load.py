@@ -37,12 +37,12 @@ from shapely.validation import explain_validity
 
 from eaoa.errors import ScenarioError
 from eaoa.geo import LocalProjection
-from eaoa.readers import (
+from eaoa.scenario import schema as S
+from eaoa.scenario.readers import (
     LonLatPolygon,
     read_geojson_features,
     read_polygon_file,
 )
-from eaoa.scenario import schema as S
 from eaoa.scenario.types import (
     UAV,
     Camera,
