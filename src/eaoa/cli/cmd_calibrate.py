@@ -1,0 +1,94 @@
+"""`eaoa calibrate` — fit a vehicle profile to real flight logs (SPEC §13)."""
+
+from __future__ import annotations
+
+import typer
+
+
+def register(app: typer.Typer) -> None:
+    app.command("calibrate", short_help="Fit a vehicle profile to real flight logs.")(calibrate)
+
+
+def calibrate(
+    logs: list[str] = typer.Argument(..., metavar="LOG...", help="Flight logs: .bin/.log, .mat, .ulg, .gpx, CMU .csv."),
+    mission: list[str] = typer.Option(None, "--mission", help="Mission file of each log, in order (default: found beside the log)."),
+    out: str = typer.Option(..., "--out", "-o", help="Write the fitted profile (YAML) here."),
+    vehicle: str = typer.Option("iris-plus", "--vehicle", help="Starting profile: its fixed parameters are kept."),
+    payload: list[float] = typer.Option(None, "--payload", help="Payload of each log [kg], in order (default: 0, or the CMU table's)."),
+    folds: int = typer.Option(0, "--folds", help="Also cross-validate: k folds (0: none; 1: leave-one-out)."),
+    json_out: bool = typer.Option(False, "--json", help="Print residuals (and held-out errors) as JSON."),
+) -> None:
+    """Fit the power and kinematic parameters of --vehicle on LOG... by least squares, print each
+    flight's residual and write the profile to --out.
+
+    Example: eaoa calibrate logs/*.csv --vehicle m100 --out my-m100.yaml --folds 8
+    """
+    from pathlib import Path as FsPath
+
+    from eaoa.errors import UserInputError
+    from eaoa.flight.calibrate import cross_validate, fit, load_case, residuals, summary
+    from eaoa.flight.vehicle import dump_vehicle, load_vehicle
+
+    if mission and len(mission) != len(logs):
+        raise UserInputError(f"--mission: give one per log ({len(logs)}), got {len(mission)}")
+    if payload and len(payload) != len(logs):
+        raise UserInputError(f"--payload: give one per log ({len(logs)}), got {len(payload)}")
+    if folds < 0:
+        raise UserInputError(f"--folds: must be >= 0, got {folds}")
+    outp = FsPath(out)
+    if not outp.parent.exists():
+        raise UserInputError(f"--out: folder {outp.parent} does not exist")
+    base = load_vehicle(vehicle)
+    cases = [load_case(lg, mission[i] if mission else None, payload[i] if payload else None)
+             for i, lg in enumerate(logs)]
+    fitted = fit(cases, base)
+    res = residuals(cases, fitted)
+    cv = None
+    if folds:
+        if len(cases) < 2:
+            raise UserInputError("--folds: cross-validation needs at least 2 logs")
+        cv = cross_validate(cases, base, folds=None if folds == 1 else folds)
+    text = dump_vehicle(fitted)
+    tmp = outp.with_name(outp.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(outp)
+
+    def rows(rs):
+        return [{"flight": r.name, "window": r.window, "payload_kg": r.payload_kg,
+                 "time_s": r.time_s, "time_measured_s": r.time_meas_s,
+                 "energy_kj": r.energy_kj, "energy_measured_kj": r.energy_meas_kj,
+                 "time_error_pct": 100 * r.time_err, "energy_error_pct": 100 * r.energy_err}
+                for r in rs]
+
+    from eaoa.cli.common import console, print_json
+
+    if json_out:
+        doc = {"vehicle": fitted.name, "out": str(outp), "fit": rows(res), "fit_summary": summary(res)}
+        if cv is not None:
+            doc["cross_validation"] = rows(cv)
+            doc["cross_validation_summary"] = summary(cv)
+        print_json(doc)
+        return
+    from rich.table import Table
+
+    def table(title, rs):
+        t = Table("flight", "window", "payload [kg]", "time [s]", "measured [s]", "error",
+                  "energy [kJ]", "measured [kJ]", "error", title=title)
+        for r in rs:
+            t.add_row(r.name, r.window, f"{r.payload_kg:g}", f"{r.time_s:.1f}", f"{r.time_meas_s:.1f}",
+                      f"{100 * r.time_err:+.2f} %", f"{r.energy_kj:.2f}", f"{r.energy_meas_kj:.2f}",
+                      f"{100 * r.energy_err:+.2f} %")
+        return t
+
+    def line(name, rs):
+        s = summary(rs)
+        return (f"{name}: |energy error| median {s['energy_median_pct']:.2f} %, p90 "
+                f"{s['energy_p90_pct']:.2f} %; |time error| median {s['time_median_pct']:.2f} %, "
+                f"p90 {s['time_p90_pct']:.2f} %")
+
+    console.print(table("fit residuals (flights the profile was fitted on)", res))
+    console.print(line("fit", res))
+    if cv is not None:
+        console.print(table("held-out predictions (cross-validation)", cv))
+        console.print(line("cross-validation", cv))
+    console.print(f"written: {outp}")

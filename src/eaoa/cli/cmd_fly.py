@@ -1,0 +1,160 @@
+"""`eaoa fly` — time, energy and battery share of a mission as a real multirotor flies it
+(SPEC §13)."""
+
+from __future__ import annotations
+
+from pathlib import Path as FsPath
+
+import typer
+
+from eaoa.cli.common import METHOD_HELP
+
+_MISSION_ENDINGS = (".txt", ".waypoints", ".plan", ".mission", ".wpl")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("fly", short_help="Fly a mission or a planned scenario as a real drone does.")(fly)
+
+
+def _is_mission_file(arg: str) -> bool:
+    p = FsPath(arg)
+    if not p.is_file():
+        return False
+    if p.suffix.lower() in _MISSION_ENDINGS:
+        return True
+    head = p.read_text("utf-8", errors="replace")[:4000].lstrip()
+    return head.startswith("QGC WPL") or (head.startswith("{") and '"mission"' in head)
+
+
+def _scenario_mission(arg: str, method: str):
+    """The mission of a scenario: its planned path flown from home (take-off, coverage, RTL)."""
+    from eaoa.flight.mission import mission_from_path
+    from eaoa.pipeline import compare, resolve_methods
+    from eaoa.scenario.load import load_scenario
+
+    names = resolve_methods([method])
+    if len(names) != 1:
+        from eaoa.errors import UserInputError
+
+        raise UserInputError("--method: give one method for eaoa fly")
+    sc = load_scenario(arg)
+    outcome = compare(sc, names, with_coverage=False).outcomes[names[0]]
+    points = outcome.result.path.merged().points
+    mission = mission_from_path(points, home=sc.home_xy, speed=sc.uav.speed,
+                                source=f"{sc.name} ({names[0]})")
+    return mission, sc
+
+
+def fly(
+    mission: str = typer.Argument(..., metavar="MISSION|SCENARIO",
+                                  help="Mission file (QGC WPL 110, .plan) or scenario (file or built-in name)."),
+    method: str = typer.Option("eaoa", "--method", "-m", help=f"For a scenario: {METHOD_HELP}"),
+    vehicle: str = typer.Option(..., "--vehicle", help="Vehicle: iris-plus, m100, or a profile YAML file."),
+    payload: float = typer.Option(0.0, "--payload", help="Payload carried [kg]."),
+    json_out: bool = typer.Option(False, "--json", help="Print the figures as JSON."),
+    log: str = typer.Option(None, "--log", help="A real log of this flight: measured figures beside the predicted."),
+    picture: str = typer.Option(None, "--picture", help="Write speed and power over time (PNG) here."),
+) -> None:
+    """Predict the flight time, energy and battery share of MISSION (or of SCENARIO planned with
+    --method) flown by --vehicle: take-off, mission and return, and every leg.
+
+    Example: eaoa fly mission.waypoints --vehicle m100 --payload 0.5 --log flight.csv
+    """
+    import math
+
+    from eaoa.errors import UserInputError
+    from eaoa.flight.fly import compare_with_log, fly_mission
+    from eaoa.flight.logs import read_log
+    from eaoa.flight.mission import read_mission
+    from eaoa.flight.vehicle import load_vehicle
+
+    if not (math.isfinite(payload) and payload >= 0):
+        raise UserInputError(f"--payload: must be a finite number >= 0 kg, got {payload!r}")
+    v = load_vehicle(vehicle)
+    if picture and not FsPath(picture).parent.exists():
+        raise UserInputError(f"--picture: folder {FsPath(picture).parent} does not exist")
+    if _is_mission_file(mission):
+        m = read_mission(mission)
+    else:
+        from eaoa.cli.common import quiet_logging
+
+        quiet_logging()
+        m, _ = _scenario_mission(mission, method)
+    lg = read_log(log) if log else None
+    if lg is not None:
+        lg.require_battery()
+    report = fly_mission(m, v, payload)
+    measured = compare_with_log(report, lg) if lg is not None else None
+    if picture:
+        from eaoa.flight.plot import plot_flight
+
+        plot_flight(picture, report, lg, measured)
+    doc = report.as_json()
+    if measured is not None:
+        for name, ph in doc["phases"].items():
+            got = measured.phases.get(name)
+            ph["measured"] = None if got is None else {"time_s": got[0], "energy_kj": got[1]}
+        for leg, got in zip(doc["legs"], measured.legs, strict=True):
+            leg["measured"] = None if got is None else {"time_s": got[0], "energy_kj": got[1]}
+        t, e = measured.phases["flight"]
+        doc["measured"] = {"time_s": t, "energy_kj": e}
+    from eaoa.cli.common import console, print_json
+
+    if json_out:
+        print_json(doc)
+        return
+    _print_tables(console, doc, v.name, payload, m.source)
+    if picture:
+        console.print(f"written: {picture}")
+
+
+def _fmt(x, spec: str = ".1f") -> str:
+    return "–" if x is None else format(x, spec)
+
+
+def _err(pred: float, meas: dict | None, key: str) -> str:
+    if not meas or not meas.get(key):
+        return "–"
+    return f"{100 * (pred - meas[key]) / meas[key]:+.1f} %"
+
+
+def _print_tables(console, doc: dict, vehicle: str, payload: float, source: str) -> None:
+    from rich.table import Table
+
+    has_log = "measured" in doc
+    console.print(f"{source}: vehicle {vehicle}, payload {payload:g} kg")
+    summary = f"time {doc['time_s']:.1f} s, energy {doc['energy_kj']:.2f} kJ, battery {doc['battery_pct']:.1f} %"
+    if has_log:
+        ms = doc["measured"]
+        summary += f"   (measured flight: {ms['time_s']:.1f} s, {ms['energy_kj']:.2f} kJ)"
+    console.print(summary)
+    cols = ["phase", "time [s]", "energy [kJ]"]
+    if has_log:
+        cols += ["measured time [s]", "measured energy [kJ]", "time error", "energy error"]
+    t = Table(*cols, title="phases")
+    for name, ph in doc["phases"].items():
+        row = [name, f"{ph['time_s']:.1f}", f"{ph['energy_kj']:.2f}"]
+        if has_log:
+            m = ph.get("measured")
+            row += [_fmt(m and m["time_s"]), _fmt(m and m["energy_kj"], ".2f"),
+                    _err(ph["time_s"], m, "time_s"), _err(ph["energy_kj"], m, "energy_kj")]
+        t.add_row(*row)
+    console.print(t)
+    legs = doc["legs"]
+    cols = ["leg", "length [m]", "time [s]", "energy [kJ]", "v_max [m/s]"]
+    if has_log:
+        cols += ["measured time [s]", "measured energy [kJ]"]
+    t = Table(*cols, title="legs")
+    shown = legs if len(legs) <= 400 else legs[:200]
+    for i, leg in enumerate(shown, start=1):
+        row = [str(i), f"{leg['length_m']:.1f}", f"{leg['time_s']:.1f}", f"{leg['energy_kj']:.3f}",
+               f"{leg['v_max']:.2f}"]
+        if has_log:
+            m = leg.get("measured")
+            row += [_fmt(m and m["time_s"]), _fmt(m and m["energy_kj"], ".3f")]
+        t.add_row(*row)
+    console.print(t)
+    if len(shown) < len(legs):
+        console.print(f"… {len(legs) - len(shown)} more legs (all of them with --json)")
+    for w in doc["warnings"]:
+        console.print(f"warning: {w}", style="yellow")

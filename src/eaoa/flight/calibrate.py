@@ -1,0 +1,390 @@
+"""Fit a vehicle profile to real flights by least squares (SPEC §13).
+
+Two stages, both on the flights given and nothing else:
+
+1. **kinematics** (times): `scipy.optimize.least_squares` over a few limits of the autopilot
+   (acceleration, jerk, climb/descent speeds, settling at stops, or speed cap and corner radius
+   for pass-through waypoints) so that the predicted window times — and, where the log records
+   the mission items reached, every leg's time — match the measured ones;
+2. **power** (energy): with the trajectories fixed, the energy of a window is linear in the power
+   parameters θ (`eaoa.flight.power`), so `scipy.optimize.lsq_linear` fits them, with physical
+   bounds, on the relative energy errors (and per-leg energies where the log times the legs).
+
+`residuals` reports each flight's predicted vs measured figures; `cross_validate` refits on all
+but a fold of flights and predicts the held-out ones, so a held-out error is never a fit residual.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path as FsPath
+
+import numpy as np
+from scipy.optimize import least_squares, lsq_linear
+
+from eaoa.errors import UserInputError
+from eaoa.flight.logs import FlightLog, Window, read_log
+from eaoa.flight.mission import NAV_WAYPOINT, Mission, read_mission
+from eaoa.flight.power import THETA, theta
+from eaoa.flight.trajectory import Trajectory, build_route, solve
+from eaoa.flight.vehicle import Vehicle
+
+__all__ = [
+    "CaseResult",
+    "FlightCase",
+    "cross_validate",
+    "find_mission",
+    "fit",
+    "load_case",
+    "predict_case",
+    "residuals",
+    "summary",
+]
+
+#: bounds of every fitted parameter (physical ranges) in the units of `PARAMETERS`
+BOUNDS: dict[str, tuple[float, float]] = {
+    "max_speed": (1.0, 30.0), "accel": (0.2, 8.0), "accel_z": (0.2, 5.0), "jerk": (0.2, 20.0),
+    "climb_speed": (0.3, 8.0), "descent_speed": (0.3, 6.0), "land_speed": (0.2, 3.0),
+    "stop_settle": (0.0, 10.0), "takeoff_delay": (0.0, 15.0), "corner_radius": (0.2, 20.0), "yaw_rate": (10.0, 300.0),
+    "induced_factor": (1.0, 8.0), "profile_power": (0.0, 500.0), "drag_area": (0.0, 1.0),
+    "climb_efficiency": (0.2, 1.0), "descent_factor": (0.0, 1.0), "accel_factor": (0.0, 3.0),
+    "avionics_power": (0.0, 200.0),
+}
+
+
+@dataclass(frozen=True)
+class FlightCase:
+    """A real flight: its log, the mission flown, the payload [kg] and the measured window
+    (``window`` = ``mission`` or ``flight``); ``reach`` the measured times [s] at which each
+    NAV_WAYPOINT was reached (empty when the log does not record them)."""
+
+    name: str
+    log: FlightLog
+    mission: Mission
+    payload_kg: float
+    window: str
+    measured: Window
+    reach: np.ndarray
+    climb_s: float = math.nan
+    descent_s: float = math.nan
+
+
+@dataclass(frozen=True)
+class CaseResult:
+    """Predicted vs measured figures of one flight's window."""
+
+    name: str
+    window: str
+    payload_kg: float
+    time_s: float
+    time_meas_s: float
+    energy_kj: float
+    energy_meas_kj: float
+
+    @property
+    def time_err(self) -> float:
+        """Relative time error (predicted − measured) / measured."""
+        return (self.time_s - self.time_meas_s) / self.time_meas_s
+
+    @property
+    def energy_err(self) -> float:
+        return (self.energy_kj - self.energy_meas_kj) / self.energy_meas_kj
+
+
+def find_mission(log_path: str) -> str | None:
+    """The mission file beside a log, by the data sets' conventions: ``X.mission.txt`` for
+    ``X.mat``/``X.bin``, or ``../missions/N.waypoints`` for a CMU ``logs/N.csv``."""
+    p = FsPath(log_path)
+    for cand in (p.with_suffix(".mission.txt"), p.with_suffix(".waypoints"),
+                 p.parent.parent / "missions" / f"{p.stem}.waypoints", p.with_suffix(".plan")):
+        if cand.is_file():
+            return str(cand)
+    return None
+
+
+def _cmu_payload(log_path: str) -> float | None:
+    """Payload [kg] of a CMU flight from the data set's parameters.csv (grams) beside logs/."""
+    p = FsPath(log_path)
+    table = p.parent.parent / "parameters.csv"
+    if not table.is_file():
+        return None
+    with table.open(newline="") as fh:
+        for row in csv.DictReader(fh):
+            if row.get("flight") == p.stem:
+                try:
+                    g = float(row["payload"])
+                except (KeyError, ValueError):
+                    return None
+                return g / 1000.0 if g > 20 else g  # the table gives grams (0, 500)
+    return None
+
+
+def _reach_times(log: FlightLog) -> np.ndarray:
+    ev = log.events
+    out = [ev[k + 1][0] for k, e in enumerate(ev[:-1]) if e[2] == NAV_WAYPOINT]
+    return np.asarray(out, dtype=float)
+
+
+def load_case(log_path: str, mission_path: str | None = None, payload_kg: float | None = None) -> FlightCase:
+    """A flight from its log file and mission file (found beside the log when not given).
+
+    Raises
+    ------
+    UserInputError
+        A log without battery data, no mission file, or a mission without waypoints.
+    """
+    log = read_log(log_path)
+    log.require_battery()
+    mpath = mission_path or find_mission(log_path)
+    if mpath is None:
+        raise UserInputError(f"{log_path}: no mission file given (--mission) nor found beside the log")
+    mission = read_mission(mpath)
+    if payload_kg is None:
+        payload_kg = (_cmu_payload(log_path) if log.layout == "cmu" else None) or 0.0
+    reach = _reach_times(log)
+    window = "mission" if len(reach) >= 2 else "flight"
+    measured = log.window(window)
+    climb = descent = math.nan
+    if window == "flight":
+        climb, descent = _vertical_marks(log.t_pos, log.z, measured, _mission_height(mission))
+    return FlightCase(FsPath(log_path).stem, log, mission, float(payload_kg), window,
+                      measured, reach, climb, descent)
+
+
+#: share of the mission height that marks the end of the climb and the start of the descent
+MARK = 0.6
+
+
+def _mission_height(mission: Mission) -> float:
+    zs = [i.z for i in mission.items if math.isfinite(i.z)]
+    return max(zs) if zs else 0.0
+
+
+def _vertical_marks(t, z, w: Window, height: float) -> tuple[float, float]:
+    """Time [s] from the window start until the height first reaches MARK·height, and from
+    the last time it is there to the window end (NaN when the track does not tell)."""
+    if height < 5.0 or len(t) < 10:
+        return math.nan, math.nan
+    inside = (t >= w.t0) & (t <= w.t1)
+    tt, zz = t[inside], z[inside] - np.median(z[inside][:5]) if inside.sum() >= 5 else z[inside]
+    above = np.flatnonzero(zz >= MARK * height)
+    if len(above) < 2:
+        return math.nan, math.nan
+    return float(tt[above[0]] - w.t0), float(w.t1 - tt[above[-1]])
+
+
+def _solve(case: FlightCase, v: Vehicle) -> Trajectory:
+    return solve(build_route(case.mission, v), v, case.payload_kg)
+
+
+def _window_legs(tr: Trajectory, window: str) -> np.ndarray:
+    if window == "mission":
+        return tr.route.phase == 1
+    return np.ones(len(tr.length), dtype=bool)
+
+
+def predict_case(case: FlightCase, v: Vehicle) -> CaseResult:
+    """The predicted figures of the case's window flown by `v`."""
+    tr = _solve(case, v)
+    sel = _window_legs(tr, case.window)
+    return CaseResult(case.name, case.window, case.payload_kg, float(tr.leg_time[sel].sum()),
+                      case.measured.time_s, float(tr.energy_j[sel].sum() / 1000.0),
+                      case.measured.energy_kj)
+
+
+def residuals(cases: Sequence[FlightCase], v: Vehicle) -> list[CaseResult]:
+    """Predicted vs measured for every case (with `v` as it is: fit residuals if `v` was fitted
+    on these cases)."""
+    return [predict_case(c, v) for c in cases]
+
+
+def _leg_intervals(case: FlightCase, tr: Trajectory) -> tuple[np.ndarray, np.ndarray] | None:
+    """Cumulative predicted time and features at the reached waypoints, if they match the log."""
+    wv = np.flatnonzero(tr.route.waypoint)
+    if len(case.reach) < 2 or len(wv) != len(case.reach):
+        return None
+    t_end = np.cumsum(tr.leg_time)
+    f_end = np.cumsum(tr.features, axis=0)
+    return t_end[wv - 1], f_end[wv - 1]
+
+
+def _predicted_marks(tr: Trajectory, height: float) -> tuple[float, float]:
+    """Predicted climb and descent marks of `_vertical_marks` [s], from the vertical legs."""
+    pts = tr.route.points
+    t_end = np.cumsum(tr.leg_time)
+    t_begin = t_end - tr.leg_time
+    level = MARK * height
+    up = np.flatnonzero((pts[:-1, 2] < level) & (pts[1:, 2] >= level))
+    down = np.flatnonzero((pts[:-1, 2] >= level) & (pts[1:, 2] < level))
+    if not len(up) or not len(down):
+        return math.nan, math.nan
+    i, k = int(up[0]), int(down[-1])
+
+    def crossing(leg: int) -> float:
+        """Time into `leg` [s] at which it crosses `level` (speed profile sampled)."""
+        from eaoa.flight.trajectory import _profile_at
+
+        L = tr.length[leg]
+        tau = np.linspace(0.0, tr.t_move[leg], 200)
+        spd, _ = _profile_at(tau, tr.v_in[leg], tr.v_peak[leg], tr.v_out[leg], tr.accel[leg],
+                             tr.jerk[leg], L)
+        s = np.concatenate([[0.0], np.cumsum(0.5 * (spd[1:] + spd[:-1]) * np.diff(tau))])
+        s *= L / s[-1] if s[-1] > 0 else 0.0
+        z = pts[leg, 2] + s / L * (pts[leg + 1, 2] - pts[leg, 2])
+        j = int(np.argmax(z >= level)) if pts[leg + 1, 2] > pts[leg, 2] else int(np.argmax(z < level))
+        return float(tau[j])
+
+    pre = tr.t_pre if i == 0 else 0.0
+    t_up = t_begin[i] + pre + crossing(i)
+    t_down = t_begin[k] + crossing(k)
+    return t_up, tr.time_s - t_down
+
+
+def _kin_residuals(cases, v: Vehicle) -> np.ndarray:
+    out = []
+    for c in cases:
+        tr = _solve(c, v)
+        if math.isfinite(c.climb_s):
+            up, down = _predicted_marks(tr, _mission_height(c.mission))
+            if math.isfinite(up):
+                out.append((up - c.climb_s) / c.measured.time_s)
+                out.append((down - c.descent_s) / c.measured.time_s)
+        sel = _window_legs(tr, c.window)
+        t_meas = c.measured.time_s
+        legs = _leg_intervals(c, tr)
+        if legs is not None:
+            dp = np.diff(legs[0])
+            dm = np.diff(c.reach)
+            out.extend((dp - dm) / t_meas)
+            out.append(math.sqrt(len(dp)) * (tr.leg_time[sel].sum() - t_meas) / t_meas)
+        else:
+            out.append((tr.leg_time[sel].sum() - t_meas) / t_meas)
+    return np.asarray(out)
+
+
+def _power_system(cases, v: Vehicle) -> tuple[np.ndarray, np.ndarray]:
+    rows, rhs = [], []
+    for c in cases:
+        tr = _solve(c, v)
+        sel = _window_legs(tr, c.window)
+        e_meas = c.measured.energy_kj * 1000.0
+        legs = _leg_intervals(c, tr)
+        if legs is not None:
+            seg_f = np.diff(legs[1], axis=0)
+            seg_e = np.array([c.log.energy_kj(a, b) * 1000.0 for a, b in
+                              zip(c.reach[:-1], c.reach[1:], strict=True)])
+            rows.append(seg_f / e_meas)
+            rhs.append(seg_e / e_meas)
+            w = math.sqrt(len(seg_e))
+            rows.append(w * tr.features[sel].sum(axis=0)[None] / e_meas)
+            rhs.append(np.array([w]))
+        else:
+            rows.append(tr.features[sel].sum(axis=0)[None] / e_meas)
+            rhs.append(np.ones(1))
+    return np.vstack(rows), np.concatenate(rhs)
+
+
+_THETA_BOUNDS = {
+    "induced_factor": BOUNDS["induced_factor"], "profile_power": BOUNDS["profile_power"],
+    "drag_area": BOUNDS["drag_area"], "climb_efficiency": (1.0, 1.0 / BOUNDS["climb_efficiency"][0]),
+    "descent_factor": (-BOUNDS["descent_factor"][1], 0.0), "accel_factor": BOUNDS["accel_factor"],
+    "avionics_power": BOUNDS["avionics_power"],
+}
+
+
+def default_fit_params(cases: Sequence[FlightCase], v: Vehicle) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """Which parameters the data can identify: kinematics by waypoint mode; the power split
+    between induced and constant terms only when the flights carry different payloads."""
+    if v.waypoint_mode == "stop":
+        kin = ("accel", "jerk", "accel_z", "climb_speed", "descent_speed", "land_speed",
+               "stop_settle", "takeoff_delay")
+    else:
+        kin = ("max_speed", "accel")  # jerk and corner radius: autopilot defaults (LOO-checked)
+    payloads = {round(c.payload_kg, 3) for c in cases}
+    windows = {c.window for c in cases}
+    if len(payloads) > 1:
+        power = ("induced_factor", "profile_power", "drag_area", "climb_efficiency", "accel_factor")
+    else:  # one mass: the constant terms cannot be told from the induced one
+        power = ("induced_factor",)
+    if windows == {"mission"}:  # no climbs in a mission window: climb power is not seen
+        power = tuple(p for p in power if p != "climb_efficiency")
+    return kin, power
+
+
+def fit(cases: Sequence[FlightCase], v: Vehicle, *, kinematics: Sequence[str] | None = None,
+        power: Sequence[str] | None = None, label: str | None = None) -> Vehicle:
+    """`v` with the chosen parameters fitted on `cases` (the others kept)."""
+    if not cases:
+        raise UserInputError("calibrate: no flights given")
+    dk, dp = default_fit_params(cases, v)
+    kinematics = tuple(dk if kinematics is None else kinematics)
+    power = tuple(dp if power is None else power)
+    label = label or f"fitted on {len(cases)} flight(s): " + ", ".join(c.name for c in cases[:8]) + (
+        " …" if len(cases) > 8 else "")
+    if kinematics:
+        lo = np.array([BOUNDS[k][0] for k in kinematics])
+        hi = np.array([BOUNDS[k][1] for k in kinematics])
+        x0 = np.array([getattr(v, k) for k in kinematics])
+        # solve in z = 1 + (x − lo)/(hi − lo) ∈ [1, 2]: comparable steps for every parameter
+        z0 = 1.0 + np.clip((x0 - lo) / (hi - lo), 0.01, 0.99)
+
+        def to_x(z):
+            return lo + (z - 1.0) * (hi - lo)
+
+        def f(z):
+            return _kin_residuals(cases, v.with_params(**dict(zip(kinematics, to_x(z), strict=True))))
+
+        sol = least_squares(f, z0, bounds=(1.0, 2.0), diff_step=1e-3, max_nfev=300)
+        sol.x = to_x(sol.x)
+        v = v.with_params(source=f"{label} (times, least squares)",
+                          **dict(zip(kinematics, sol.x, strict=True)))
+    if power:
+        A, b = _power_system(cases, v)
+        th = theta(v)
+        free = [THETA.index(k) for k in power]
+        fixed = [i for i in range(len(THETA)) if i not in free]
+        b = b - A[:, fixed] @ th[fixed]
+        lo = np.array([_THETA_BOUNDS[THETA[i]][0] for i in free])
+        hi = np.array([_THETA_BOUNDS[THETA[i]][1] for i in free])
+        sol = lsq_linear(A[:, free], b, bounds=(lo, hi))
+        th[free] = sol.x
+        vals = {THETA[i]: th[i] for i in free}
+        if "climb_efficiency" in vals:
+            vals["climb_efficiency"] = 1.0 / vals["climb_efficiency"]
+        if "descent_factor" in vals:
+            vals["descent_factor"] = -vals["descent_factor"]
+        v = v.with_params(source=f"{label} (energies, linear least squares)", **vals)
+    return v
+
+
+def cross_validate(cases: Sequence[FlightCase], v: Vehicle, *, folds: int | None = None,
+                   progress: Callable[[int, int], None] | None = None, **fit_kw) -> list[CaseResult]:
+    """Held-out predictions: `folds`-fold (default leave-one-out) over `cases`, each fold
+    predicted by a profile fitted on the other flights only (from `v`'s starting values)."""
+    n = len(cases)
+    if n < 2:
+        raise UserInputError("calibrate: cross-validation needs at least 2 flights")
+    k = n if folds is None else max(2, min(folds, n))
+    order = np.arange(n)
+    groups = [order[i::k] for i in range(k)]
+    out: list[CaseResult | None] = [None] * n
+    for g, held in enumerate(groups):
+        train = [cases[i] for i in order if i not in set(held.tolist())]
+        fitted = fit(train, v, **fit_kw)
+        for i in held:
+            out[i] = predict_case(cases[i], fitted)
+        if progress:
+            progress(g + 1, k)
+    return [r for r in out if r is not None]
+
+
+def summary(results: Sequence[CaseResult]) -> dict[str, float]:
+    """Median and 90th percentile of |error| [%] of energy and time, and their worst."""
+    e = np.abs([r.energy_err for r in results]) * 100
+    t = np.abs([r.time_err for r in results]) * 100
+    return {"energy_median_pct": float(np.median(e)), "energy_p90_pct": float(np.percentile(e, 90)),
+            "energy_max_pct": float(e.max()), "time_median_pct": float(np.median(t)),
+            "time_p90_pct": float(np.percentile(t, 90)), "time_max_pct": float(t.max())}

@@ -1,0 +1,124 @@
+"""The whole prediction: mission → route → trajectory → time, energy, battery share, phases and
+legs (SPEC §13), and its comparison with a measured log.
+
+`predict_path` is the small entry point other parts call (``eaoa plan``, the energy model of a
+scenario): a planned path, home, speed, vehicle and payload → a `FlightReport`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from eaoa.flight.logs import FlightLog
+from eaoa.flight.mission import Mission, mission_from_path
+from eaoa.flight.trajectory import PHASES, Trajectory, build_route, solve
+from eaoa.flight.vehicle import Vehicle, load_vehicle
+
+__all__ = ["FlightReport", "compare_with_log", "fly_mission", "predict_path"]
+
+
+@dataclass(frozen=True)
+class FlightReport:
+    """A predicted flight: the trajectory and its figures; `warnings` from mission and route."""
+
+    vehicle: Vehicle
+    payload_kg: float
+    trajectory: Trajectory
+    warnings: tuple[str, ...]
+
+    @property
+    def time_s(self) -> float:
+        """Whole flight (take-off + mission + return) [s]."""
+        return self.trajectory.time_s
+
+    @property
+    def energy_kj(self) -> float:
+        """Whole flight energy [kJ]."""
+        return self.trajectory.energy_kj
+
+    @property
+    def battery_pct(self) -> float:
+        """Energy as a share of the usable battery energy [%]."""
+        return 100.0 * self.energy_kj / self.vehicle.usable_energy_kj
+
+    def legs(self) -> list[dict]:
+        tr = self.trajectory
+        cols = zip(tr.length.tolist(), tr.leg_time.tolist(), (tr.energy_j / 1000.0).tolist(),
+                   tr.v_peak.tolist(), strict=True)
+        return [{"length_m": a, "time_s": b, "energy_kj": c, "v_max": d} for a, b, c, d in cols]
+
+    def as_json(self) -> dict:
+        """The document of ``eaoa fly --json`` (SPEC §13 keys)."""
+        return {
+            "time_s": self.time_s,
+            "energy_kj": self.energy_kj,
+            "battery_pct": self.battery_pct,
+            "phases": {name: {"time_s": t, "energy_kj": e}
+                       for name, (t, e) in self.trajectory.phases.items()},
+            "legs": self.legs(),
+            "vehicle": self.vehicle.name,
+            "warnings": list(self.warnings),
+        }
+
+
+def fly_mission(mission: Mission, vehicle: Vehicle | str, payload_kg: float = 0.0) -> FlightReport:
+    """Predict the flight of `mission` by `vehicle` (profile or name/file) with `payload_kg`."""
+    v = load_vehicle(vehicle)
+    route = build_route(mission, v)
+    tr = solve(route, v, payload_kg)
+    warnings = list(route.warnings)
+    if v.reserve_fraction > 0 and tr.energy_kj > v.usable_energy_kj * (1 - v.reserve_fraction):
+        warnings.append("the flight eats into the battery reserve")
+    elif tr.energy_kj > v.usable_energy_kj:
+        warnings.append("the flight needs more than the usable battery energy")
+    return FlightReport(v, float(payload_kg), tr, tuple(warnings))
+
+
+def predict_path(points, *, vehicle: Vehicle | str, home_xy=(0.0, 0.0), speed: float | None = None,
+                 payload_kg: float = 0.0, rtl: bool = True) -> FlightReport:
+    """The whole flight of a planned path (local metres): take-off at `home_xy`, the path's
+    waypoints at `speed` [m/s] (the vehicle's cruise speed when None), then RTL."""
+    mission = mission_from_path(points, home=home_xy, speed=speed, rtl=rtl)
+    return fly_mission(mission, vehicle, payload_kg)
+
+
+@dataclass(frozen=True)
+class Measured:
+    """Measured figures of a log beside the prediction: per phase and per leg, where the log
+    tells them (None where it does not)."""
+
+    phases: dict[str, tuple[float, float] | None]
+    legs: list[tuple[float, float] | None]
+    t0: float  #: the log time [s] matching the prediction's t = 0 (lift-off)
+
+
+def compare_with_log(report: FlightReport, log: FlightLog) -> Measured:
+    """Measured time [s] and energy [kJ] per phase and per leg of `log`.
+
+    The prediction's t = 0 is lift-off, matched to the log's flight window start. With the
+    autopilot's mission events (DataFlash CMD) the legs are timed by the waypoints reached; the
+    phases then are take-off = lift-off → first waypoint reached, mission, return = last
+    waypoint reached → touch-down. Without them only the whole flight is measured.
+    """
+    log.require_battery()
+    fw = log.flight_window()
+    tr = report.trajectory
+    ev = log.events
+    reach = [ev[k + 1][0] for k, e in enumerate(ev[:-1]) if e[2] == 16]
+    wv = np.flatnonzero(tr.route.waypoint)
+    phases: dict[str, tuple[float, float] | None] = dict.fromkeys(PHASES)
+    legs: list[tuple[float, float] | None] = [None] * len(tr.length)
+    if len(reach) >= 2 and len(reach) == len(wv):
+        bounds = {"takeoff": (fw.t0, reach[0]), "mission": (reach[0], reach[-1]),
+                  "return": (reach[-1], fw.t1)}
+        for name, (a, b) in bounds.items():
+            if b > a:
+                phases[name] = (b - a, log.energy_kj(a, b))
+        for k in range(1, len(wv)):
+            a, b = reach[k - 1], reach[k]
+            if wv[k] - wv[k - 1] == 1:  # one leg between the two waypoints
+                legs[wv[k] - 1] = (b - a, log.energy_kj(a, b))
+    phases["flight"] = (fw.time_s, fw.energy_kj)
+    return Measured(phases, legs, fw.t0)

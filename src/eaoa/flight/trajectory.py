@@ -1,0 +1,492 @@
+"""The flown trajectory: a jerk- and acceleration-limited speed profile along the mission's legs
+(SPEC §13).
+
+`build_route` turns a `Mission` into straight legs between vertices (take-off climb, waypoints,
+RTL climb, flight home, descent, landing) with, per vertex, whether the vehicle stops there, how
+long it dwells (hold, settling, yawing to the next leg) and the corner radius it may cut a
+pass-through corner with; per leg the commanded speed and the vertical limits.
+
+`solve` gives every leg a symmetric S-curve speed profile, in closed form and vectorised over the
+legs: speed changes take T(Δv) = Δv/a + a/j (or 2√(Δv/j) when the acceleration limit is not
+reached) over the distance (u + w)/2·T; a leg too short to reach its cruise speed peaks below it;
+a pass-through corner of deflection δ with corner radius r is taken at √(a·r/tan(δ/2)) at most.
+Energy = ∫P dt by Gauss–Legendre quadrature of `power.power_w` on every piece of the profile.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from eaoa.errors import UserInputError
+from eaoa.flight.mission import (
+    DO_CHANGE_SPEED,
+    NAV_LAND,
+    NAV_LOITER_TIME,
+    NAV_RTL,
+    NAV_TAKEOFF,
+    NAV_WAYPOINT,
+    Mission,
+)
+from eaoa.flight.power import power_features, theta
+from eaoa.flight.vehicle import Vehicle
+
+__all__ = ["PHASES", "Route", "Trajectory", "build_route", "solve"]
+
+#: phase names, indexed by `Route.phase`
+PHASES: tuple[str, ...] = ("takeoff", "mission", "return")
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(3)
+
+
+@dataclass(frozen=True)
+class Route:
+    """Straight legs between vertices, local east/north/up [m] from home.
+
+    points (N, 3) [m]; stop (N,) the vehicle comes to rest at the vertex; hold (N,) [s] dwell
+    there (mission holds, RTL loiter); radius (N,) [m] corner radius of a pass-through vertex;
+    speed (N-1,) commanded horizontal speed per leg [m/s]; climb/descent (N-1,) vertical speed
+    limits per leg [m/s]; phase (N-1,) index into `PHASES`; waypoint (N,) True at the mission's
+    NAV_WAYPOINT vertices.
+    """
+
+    points: np.ndarray
+    stop: np.ndarray
+    hold: np.ndarray
+    radius: np.ndarray
+    speed: np.ndarray
+    climb: np.ndarray
+    descent: np.ndarray
+    phase: np.ndarray
+    waypoint: np.ndarray
+    warnings: tuple[str, ...] = ()
+
+
+class _Builder:
+    """Collects vertices as rows (x, y, z, stop, hold, radius, wp, speed, descent); rows that do
+    not move the vehicle are merged into the vertex before them by `arrays`."""
+
+    def __init__(self, v: Vehicle):
+        self.v = v
+        self.rows: list[tuple] = [(0.0, 0.0, 0.0, True, v.takeoff_delay, v.corner_radius, False,
+                                   0.0, v.descent_speed)]
+        self.cur = (0.0, 0.0, 0.0)
+
+    def go(self, x: float, y: float, z: float, *, speed: float, stop: bool, hold: float = 0.0,
+           radius: float | None = None, wp: bool = False, descent: float | None = None) -> None:
+        self.rows.append((x, y, z, stop, hold, self.v.corner_radius if radius is None else radius,
+                          wp, speed, self.v.descent_speed if descent is None else descent))
+        self.cur = (x, y, z)
+
+    def land(self, speed: float) -> None:
+        x, y, z = self.cur
+        slow = min(self.v.land_slow_alt, z)
+        if z > slow:
+            self.go(x, y, slow, speed=speed, stop=False)
+        self.go(x, y, 0.0, speed=speed, stop=True, descent=self.v.land_speed)
+
+    def arrays(self):
+        a = np.array(self.rows, dtype=float)
+        pts = a[:, :3]
+        moved = np.ones(len(a), dtype=bool)
+        moved[1:] = np.linalg.norm(np.diff(pts, axis=0), axis=1) >= 1e-6
+        group = np.cumsum(moved) - 1  # vertex index of every row
+        n = int(group[-1]) + 1
+        keep = np.flatnonzero(moved)
+        hold = np.bincount(group, weights=a[:, 4], minlength=n)
+        stop = np.bincount(group, weights=a[:, 3], minlength=n) > 0
+        wp = np.bincount(group, weights=a[:, 6], minlength=n) > 0
+        return (pts[keep], stop, hold, a[keep, 5], wp, a[keep[1:], 7], a[keep[1:], 8])
+
+
+def build_route(mission: Mission, v: Vehicle) -> Route:
+    """The legs the vehicle `v` flies for `mission` (ArduPilot semantics, SPEC §13).
+
+    Raises
+    ------
+    UserInputError
+        A mission with no NAV_WAYPOINT.
+    """
+    if not mission.waypoints:
+        raise UserInputError(f"{mission.source or 'mission'}: the mission has no waypoints")
+    b = _Builder(v)
+    warnings = list(mission.warnings)
+    speed = min(v.cruise_speed, v.max_speed)
+    pass_mode = v.waypoint_mode == "pass"
+    # the next item that moves the vehicle, after each item (a waypoint before RTL/LAND stops)
+    items = mission.items
+    next_nav: list[int | None] = [None] * len(items)
+    upcoming = None
+    for k in range(len(items) - 1, -1, -1):
+        next_nav[k] = upcoming
+        if items[k].command != DO_CHANGE_SPEED:
+            upcoming = items[k].command
+    ended = False
+    for k, item in enumerate(items):
+        if ended:
+            warnings.append(f"item {item.seq}: after the landing, skipped")
+            continue
+        cx, cy, cz = b.cur
+        if item.command == DO_CHANGE_SPEED:
+            if item.p2 > 0:
+                speed = min(item.p2, v.max_speed)
+            continue
+        if item.command == NAV_TAKEOFF:
+            z = item.z if math.isfinite(item.z) and item.z > 0 else max(cz, 1.0)
+            b.go(cx, cy, max(z, cz), speed=speed, stop=True)
+            continue
+        if item.command in (NAV_WAYPOINT, NAV_LOITER_TIME):
+            x = item.x if math.isfinite(item.x) else cx
+            y = item.y if math.isfinite(item.y) else cy
+            z = item.z if math.isfinite(item.z) else cz
+            if cz <= 0.0 and len(b.rows) == 1:  # on the ground: take off first
+                warnings.append(f"item {item.seq}: no NAV_TAKEOFF before it: climbing vertically")
+                b.go(cx, cy, max(z, 1.0), speed=speed, stop=True)
+            hold = max(item.p1, 0.0)
+            last = next_nav[k] not in (NAV_WAYPOINT, NAV_LOITER_TIME)
+            radius = item.p2 if item.command == NAV_WAYPOINT and item.p2 > 0 else None
+            b.go(x, y, z, speed=speed, stop=(not pass_mode) or hold > 0 or last, hold=hold,
+                 radius=radius, wp=True)
+            continue
+        if item.command == NAV_RTL:
+            alt = max(cz, v.rtl_alt)
+            b.go(cx, cy, alt, speed=speed, stop=True)
+            b.go(0.0, 0.0, alt, speed=speed, stop=True, hold=v.rtl_loiter)
+            b.land(speed)
+            ended = True
+            continue
+        if item.command == NAV_LAND:
+            x = item.x if math.isfinite(item.x) else cx
+            y = item.y if math.isfinite(item.y) else cy
+            b.go(x, y, cz, speed=speed, stop=True)
+            b.land(speed)
+            ended = True
+            continue
+    pts, stop, hold, radius, wp, leg_speed, leg_descent = b.arrays()
+    n_leg = len(pts) - 1
+    if n_leg < 1:
+        raise UserInputError(f"{mission.source or 'mission'}: the mission does not move the vehicle")
+    idx = np.flatnonzero(wp)
+    first, last = int(idx[0]), int(idx[-1])
+    leg_end = np.arange(1, n_leg + 1)
+    phase = np.where(leg_end <= first, 0, np.where(leg_end <= last, 1, 2))
+    stop[-1] = True
+    return Route(pts, stop, hold, radius, leg_speed, np.full(n_leg, v.climb_speed), leg_descent,
+                 phase.astype(int), wp, tuple(warnings))
+
+
+# ----------------------------------------------------------------------------------------------
+# S-curve pieces
+
+
+def _ramp_time(dv, a, j):
+    """Duration [s] of a symmetric S-curve speed change of |dv| under accel a and jerk j."""
+    dv = np.abs(dv)
+    full = dv >= a * a / j
+    return np.where(full, dv / a + a / j, 2.0 * np.sqrt(dv / j))
+
+
+def _ramp_dist(u, w, a, j):
+    """Distance [m] of a speed change u → w (symmetric: mean speed · duration)."""
+    return 0.5 * (u + w) * _ramp_time(w - u, a, j)
+
+
+def _reach(u: float, dist: float, a: float, j: float) -> float:
+    """Highest speed reachable from u within `dist` [m] (closed form of _ramp_dist = dist)."""
+    if dist <= 0:
+        return u
+    c = a * a / j
+    # full ramp: w² + w·c + (u·c − u² − 2a·dist) = 0
+    disc = c * c - 4.0 * (u * c - u * u - 2.0 * a * dist)
+    w = 0.5 * (-c + math.sqrt(max(disc, 0.0)))
+    if w - u >= c:
+        return w
+    # partial ramp: s³ + 2u·s − dist·√j = 0, s = √(w − u)
+    p, q = 2.0 * u, -dist * math.sqrt(j)
+    r = math.sqrt(q * q / 4.0 + p**3 / 27.0)
+    s = math.copysign(abs(-q / 2 + r) ** (1 / 3), -q / 2 + r) + math.copysign(
+        abs(-q / 2 - r) ** (1 / 3), -q / 2 - r)
+    return u + s * s
+
+
+def _reach_v(u, dist, a, j):
+    """`_reach` for arrays."""
+    c = a * a / j
+    disc = c * c - 4.0 * (u * c - u * u - 2.0 * a * dist)
+    w_full = 0.5 * (-c + np.sqrt(np.maximum(disc, 0.0)))
+    p, q = 2.0 * u, -dist * np.sqrt(j)
+    r = np.sqrt(q * q / 4.0 + p**3 / 27.0)
+    s = np.cbrt(-q / 2 + r) + np.cbrt(-q / 2 - r)
+    w = np.where(w_full - u >= c, w_full, u + s * s)
+    return np.where(dist > 0, w, u)
+
+
+def _limit_passes(cap: np.ndarray, L: np.ndarray, a: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """Vertex speeds no leg's S-curve can violate: forward (accelerating) and backward (braking)
+    passes, as vectorised relaxation sweeps (a sequential sweep when chains run long)."""
+    cap = cap.copy()
+    for _ in range(30):
+        fwd = np.minimum(cap[1:], _reach_v(cap[:-1], L, a, j))
+        bwd = np.minimum(cap[:-1], _reach_v(cap[1:], L, a, j))
+        new = cap.copy()
+        new[1:] = np.minimum(new[1:], fwd)
+        new[:-1] = np.minimum(new[:-1], bwd)
+        if np.array_equal(new, cap):
+            return cap
+        cap = new
+    capl, Ll, al, jl = cap.tolist(), L.tolist(), a.tolist(), j.tolist()
+    for i in range(len(Ll)):
+        r = _reach(capl[i], Ll[i], al[i], jl[i])
+        if r < capl[i + 1]:
+            capl[i + 1] = r
+    for i in range(len(Ll) - 1, -1, -1):
+        r = _reach(capl[i + 1], Ll[i], al[i], jl[i])
+        if r < capl[i]:
+            capl[i] = r
+    return np.asarray(capl)
+
+
+def _ramp_nodes(u, w, a, j):
+    """Gauss–Legendre nodes of u → w ramps (per leg): (weights [s], speed [m/s], accel [m/s²])
+    each of shape (n_legs, 9)."""
+    dv = np.abs(w - u)
+    sgn = np.where(w >= u, 1.0, -1.0)
+    full = dv >= a * a / j
+    tj = np.where(full, a / j, np.sqrt(dv / j))
+    am = j * tj
+    ta = np.where(full, dv / a - a / j, 0.0)
+    x = 0.5 * (_GL_X + 1.0)  # nodes on [0, 1]
+    wts, spd, acc = [], [], []
+    # jerk up
+    tau = tj[:, None] * x
+    wts.append(0.5 * tj[:, None] * _GL_W)
+    spd.append(u[:, None] + sgn[:, None] * j[:, None] * tau**2 / 2)
+    acc.append(sgn[:, None] * j[:, None] * tau)
+    v1 = u + sgn * j * tj**2 / 2
+    # constant acceleration
+    tau = ta[:, None] * x
+    wts.append(0.5 * ta[:, None] * _GL_W)
+    spd.append(v1[:, None] + sgn[:, None] * am[:, None] * tau)
+    acc.append(np.broadcast_to(sgn[:, None] * am[:, None], tau.shape))
+    v2 = v1 + sgn * am * ta
+    # jerk down
+    tau = tj[:, None] * x
+    wts.append(0.5 * tj[:, None] * _GL_W)
+    spd.append(v2[:, None] + sgn[:, None] * (am[:, None] * tau - j[:, None] * tau**2 / 2))
+    acc.append(sgn[:, None] * (am[:, None] - j[:, None] * tau))
+    return np.hstack(wts), np.hstack(spd), np.hstack(acc)
+
+
+# ----------------------------------------------------------------------------------------------
+# the solved trajectory
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A solved flight: per leg (arrays of length N-1) and per vertex (N).
+
+    length [m], v_in / v_peak / v_out along-track speeds [m/s], t_move [s] motion time,
+    dwell [s] time at the leg's end vertex (holds, settling, yaw), energy_j [J] (motion + dwell;
+    the first leg's also the wait before it), t_start [s] when each leg starts; t_pre [s] the
+    wait on the ground before the first leg (take-off delay); ``phases`` name → (time [s],
+    energy [kJ]).
+    """
+
+    route: Route
+    vehicle: Vehicle
+    payload_kg: float
+    length: np.ndarray
+    v_in: np.ndarray
+    v_peak: np.ndarray
+    v_out: np.ndarray
+    accel: np.ndarray
+    jerk: np.ndarray
+    t_move: np.ndarray
+    dwell: np.ndarray
+    energy_j: np.ndarray
+    t_start: np.ndarray
+    features: np.ndarray
+    t_pre: float = 0.0
+    phases: Mapping[str, tuple[float, float]] = field(default_factory=dict)
+
+    @property
+    def time_s(self) -> float:
+        return float(self.t_pre + self.t_move.sum() + self.dwell.sum())
+
+    @property
+    def energy_kj(self) -> float:
+        return float(self.energy_j.sum() / 1000.0)
+
+    @property
+    def leg_time(self) -> np.ndarray:
+        """Time of every leg [s]: motion, dwell at its end (and the first, the wait before it)."""
+        out = self.t_move + self.dwell
+        out[0] += self.t_pre
+        return out
+
+    def samples(self, dt: float = 0.2) -> dict[str, np.ndarray]:
+        """Time-parameterised samples every `dt` [s]: t [s], x, y, z [m], speed [m/s],
+        power [W], leg index. Dwell periods appear at the vertex with speed 0."""
+        from eaoa.flight.power import power_w
+
+        pts = self.route.points
+        d = np.diff(pts, axis=0)
+        out: dict[str, list[np.ndarray]] = {k: [] for k in ("t", "x", "y", "z", "speed", "power", "leg")}
+        for i in range(len(self.length)):
+            L = self.length[i]
+            n = max(math.ceil(self.t_move[i] / dt), 2)
+            tau = np.linspace(0.0, self.t_move[i], n)
+            spd, acc = _profile_at(tau, self.v_in[i], self.v_peak[i], self.v_out[i],
+                                   self.accel[i], self.jerk[i], L)
+            s = np.concatenate([[0.0], np.cumsum(0.5 * (spd[1:] + spd[:-1]) * np.diff(tau))])
+            s *= L / s[-1] if s[-1] > 0 else 0.0
+            f = s / L
+            fh, fz = math.hypot(d[i, 0], d[i, 1]) / L, d[i, 2] / L
+            p = power_w(self.vehicle, self.payload_kg, spd * fh, acc * fh, spd * fz, acc * fz)
+            t0 = self.t_start[i]
+            cols = [t0 + tau, pts[i, 0] + f * d[i, 0], pts[i, 1] + f * d[i, 1], pts[i, 2] + f * d[i, 2],
+                    spd, p, np.full(n, i)]
+            if self.dwell[i] > 0:
+                m = max(math.ceil(self.dwell[i] / dt), 2)
+                td = np.linspace(0.0, self.dwell[i], m)[1:]
+                ph = float(power_w(self.vehicle, self.payload_kg, 0.0, 0.0, 0.0))
+                extra = [t0 + self.t_move[i] + td, np.full(m - 1, pts[i + 1, 0]),
+                         np.full(m - 1, pts[i + 1, 1]), np.full(m - 1, pts[i + 1, 2]),
+                         np.zeros(m - 1), np.full(m - 1, ph), np.full(m - 1, i)]
+                cols = [np.concatenate([c, e]) for c, e in zip(cols, extra, strict=True)]
+            for k, c in zip(out, cols, strict=True):
+                out[k].append(c)
+        if self.t_pre > 0:  # the wait on the ground before lift-off
+            m = max(math.ceil(self.t_pre / dt), 2)
+            tp = np.linspace(0.0, self.t_pre, m)[:-1]
+            ph = float(power_w(self.vehicle, self.payload_kg, 0.0, 0.0, 0.0))
+            pre = [tp, np.full(m - 1, pts[0, 0]), np.full(m - 1, pts[0, 1]), np.full(m - 1, pts[0, 2]),
+                   np.zeros(m - 1), np.full(m - 1, ph), np.zeros(m - 1)]
+            for k, c in zip(out, pre, strict=True):
+                out[k].insert(0, c)
+        return {k: np.concatenate(v) for k, v in out.items()}
+
+
+def _profile_at(tau, u, vp, w, a, j, L):
+    """Speed and acceleration along one leg at times `tau` [s] from its start."""
+    t1 = float(_ramp_time(vp - u, a, j))
+    d1 = float(_ramp_dist(u, vp, a, j))
+    d3 = float(_ramp_dist(vp, w, a, j))
+    t2 = max(L - d1 - d3, 0.0) / vp if vp > 0 else 0.0
+
+    def ramp(t, v0, v1):
+        dv = abs(v1 - v0)
+        sg = 1.0 if v1 >= v0 else -1.0
+        if dv <= 0:
+            return np.full_like(t, v0), np.zeros_like(t)
+        full = dv >= a * a / j
+        tj = a / j if full else math.sqrt(dv / j)
+        am = j * tj
+        ta = dv / a - a / j if full else 0.0
+        t = np.clip(t, 0.0, 2 * tj + ta)
+        v = np.where(t < tj, v0 + sg * j * t**2 / 2,
+                     np.where(t < tj + ta, v0 + sg * (j * tj**2 / 2 + am * (t - tj)),
+                              v1 - sg * j * (2 * tj + ta - t) ** 2 / 2))
+        acc = np.where(t < tj, sg * j * t, np.where(t < tj + ta, sg * am,
+                                                    sg * j * (2 * tj + ta - t)))
+        return v, acc
+
+    v_a, a_a = ramp(tau, u, vp)
+    v_d, a_d = ramp(tau - t1 - t2, vp, w)
+    in_acc = tau < t1
+    in_cru = (tau >= t1) & (tau < t1 + t2)
+    spd = np.where(in_acc, v_a, np.where(in_cru, vp, v_d))
+    acc = np.where(in_acc, a_a, np.where(in_cru, 0.0, a_d))
+    return spd, acc
+
+
+def solve(route: Route, v: Vehicle, payload_kg: float = 0.0) -> Trajectory:
+    """The speed profile, times and energy of `route` flown by `v` carrying `payload_kg` [kg]."""
+    if not (math.isfinite(payload_kg) and payload_kg >= 0):
+        raise UserInputError(f"--payload must be a finite number >= 0 kg, got {payload_kg!r}")
+    pts = route.points
+    d = np.diff(pts, axis=0)
+    L = np.linalg.norm(d, axis=1)
+    Lh = np.hypot(d[:, 0], d[:, 1])
+    dz = d[:, 2]
+    fh = Lh / L
+    fz = dz / L
+    with np.errstate(divide="ignore"):
+        vmax = np.minimum.reduce([
+            np.where(fh > 1e-9, route.speed / np.maximum(fh, 1e-12), np.inf),
+            np.where(fz > 1e-9, route.climb / np.maximum(fz, 1e-12), np.inf),
+            np.where(fz < -1e-9, route.descent / np.maximum(-fz, 1e-12), np.inf),
+        ])
+        amax = np.minimum(np.where(fh > 1e-9, v.accel / np.maximum(fh, 1e-12), np.inf),
+                          np.where(np.abs(fz) > 1e-9, v.accel_z / np.maximum(np.abs(fz), 1e-12),
+                                   np.inf))
+    jmax = amax * (v.jerk / v.accel)
+    n = len(pts)
+    # corner speed caps at the vertices
+    cap = np.zeros(n)
+    if n > 2:
+        u_in, u_out = d[:-1] / L[:-1, None], d[1:] / L[1:, None]
+        cosd = np.clip(np.einsum("ij,ij->i", u_in, u_out), -1.0, 1.0)
+        half = 0.5 * np.arccos(cosd)
+        with np.errstate(divide="ignore"):
+            radius = np.where(half > 1e-6, route.radius[1:-1] / np.tan(half), np.inf)
+        corner = np.sqrt(v.accel * radius)
+        cap[1:-1] = np.minimum.reduce([corner, vmax[:-1], vmax[1:]])
+    cap[route.stop] = 0.0
+    # forward and backward passes: what the S-curve can reach over each leg
+    cap = _limit_passes(cap, L, amax, jmax)
+    u, w = cap[:-1], cap[1:]
+    # the peak speed of every leg: largest vp <= vmax with ramps fitting in L (bisection)
+    lo = np.maximum(u, w)
+    hi = np.maximum(vmax, lo)
+    fits = _ramp_dist(u, hi, amax, jmax) + _ramp_dist(hi, w, amax, jmax) <= L
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        ok = _ramp_dist(u, mid, amax, jmax) + _ramp_dist(mid, w, amax, jmax) <= L
+        lo = np.where(ok, mid, lo)
+        hi = np.where(ok, hi, mid)
+    vp = np.where(fits, np.maximum(vmax, np.maximum(u, w)), lo)
+    t1 = _ramp_time(vp - u, amax, jmax)
+    t3 = _ramp_time(vp - w, amax, jmax)
+    rest = np.maximum(L - _ramp_dist(u, vp, amax, jmax) - _ramp_dist(vp, w, amax, jmax), 0.0)
+    t2 = np.where(vp > 0, rest / np.maximum(vp, 1e-12), 0.0)
+    t_move = t1 + t2 + t3
+    # dwell at each leg's end vertex: hold, settling and yawing at stops
+    head = np.degrees(np.arctan2(d[:, 0], d[:, 1]))
+    yaw = np.zeros(n)
+    if n > 2:
+        turn = np.abs((head[1:] - head[:-1] + 180.0) % 360.0 - 180.0)
+        both = (Lh[:-1] > 0.5) & (Lh[1:] > 0.5)
+        yaw[1:-1] = np.where(both, turn / v.yaw_rate, 0.0)
+    stop_extra = np.where(route.stop, v.stop_settle + yaw, 0.0)
+    stop_extra[-1] = 0.0  # touch-down / end of the flight
+    dwell = (route.hold + stop_extra)[1:]
+    t_pre = float(route.hold[0])
+    # energy: quadrature of P over the ramps, cruise at vp, hover over the dwell
+    wa, sa, aa = _ramp_nodes(u, vp, amax, jmax)
+    wd, sd, ad = _ramp_nodes(vp, w, amax, jmax)
+    wts = np.hstack([wa, t2[:, None], wd, dwell[:, None]])
+    spd = np.hstack([sa, vp[:, None], sd, np.zeros((len(L), 1))])
+    acc = np.hstack([aa, np.zeros((len(L), 1)), ad, np.zeros((len(L), 1))])
+    feats = power_features(v, payload_kg, spd * fh[:, None], acc * fh[:, None],
+                           spd * fz[:, None], acc * fz[:, None])
+    # per-leg integrated features (for calibration) and energy, P clipped at the avionics draw
+    th = theta(v)
+    p = np.maximum(feats @ th, v.avionics_power)
+    energy = (p * wts).sum(axis=1)
+    leg_feats = np.einsum("lk,lkf->lf", wts, feats)
+    if t_pre > 0:  # on the ground, motors at hover power, before lift-off
+        f0 = power_features(v, payload_kg, 0.0, 0.0, 0.0)
+        energy[0] += t_pre * max(float(f0 @ th), v.avionics_power)
+        leg_feats[0] += t_pre * f0
+    t_leg = t_move + dwell
+    t_leg[0] += t_pre
+    t_start = np.concatenate([[t_pre], t_pre + np.cumsum(t_move + dwell)[:-1]])
+    phases = {}
+    for k, name in enumerate(PHASES):
+        sel = route.phase == k
+        phases[name] = (float(t_leg[sel].sum()), float(energy[sel].sum() / 1000.0))
+    return Trajectory(route, v, float(payload_kg), L, u, vp, w, amax, jmax, t_move, dwell,
+                      energy, t_start, leg_feats, t_pre, phases)

@@ -1,0 +1,125 @@
+"""Calibration: recovers known parameters from flights the model itself flew (an oracle), and
+meets SPEC §13's targets on the real flights (when ../shared is present)."""
+
+from __future__ import annotations
+
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from eaoa.errors import UserInputError
+from eaoa.flight.calibrate import cross_validate, fit, load_case, residuals, summary
+from eaoa.flight.fly import fly_mission
+from eaoa.flight.mission import read_mission
+from eaoa.flight.vehicle import load_vehicle
+
+from .flight_data import CMU, SHARED, needs_shared
+
+
+def _synthetic_log(path, mission_path, vehicle, payload, lat0, lon0):
+    """A CMU-layout log of the flight the model predicts (22 V, 60 W on the ground 5 s each side)."""
+    rep = fly_mission(read_mission(mission_path), vehicle, payload)
+    s = rep.trajectory.samples(0.2)
+    t = np.concatenate([[-5.0, -0.2], s["t"], s["t"][-1] + [0.2, 5.0]])
+    p = np.concatenate([[60.0, 60.0], s["power"], [60.0, 60.0]])
+    x = np.concatenate([[0, 0], s["x"], [s["x"][-1]] * 2])
+    y = np.concatenate([[0, 0], s["y"], [s["y"][-1]] * 2])
+    z = np.concatenate([[0, 0], s["z"], [0, 0]])
+    r = 6_371_008.8
+    lat = lat0 + np.degrees(y / r)
+    lon = lon0 + np.degrees(x / (r * math.cos(math.radians(lat0))))
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["time", "battery_voltage", "battery_current", "position_x", "position_y", "position_z"])
+        for row in zip(t + 10, np.full_like(t, 22.0), p / 22.0, lon, lat, z + 268.0, strict=True):
+            w.writerow([f"{v:.9f}" for v in row])
+    return rep
+
+
+def test_fit_recovers_known_parameters(tmp_path):
+    truth = load_vehicle("m100").with_params(accel=1.6, climb_speed=2.5, induced_factor=2.3)
+    cases = []
+    for k, (flight, payload) in enumerate((("12", 0.0), ("98", 0.5))):
+        mpath = CMU / "missions" / f"{flight}.waypoints"
+        m = read_mission(mpath)
+        log = tmp_path / f"s{k}.csv"
+        _synthetic_log(log, mpath, truth, payload, m.home_lat, m.home_lon)
+        cases.append(load_case(str(log), str(mpath), payload))
+    start = truth.with_params(accel=2.5, climb_speed=3.5, induced_factor=1.5)
+    got = fit(cases, start, kinematics=("accel", "climb_speed"), power=("induced_factor",))
+    assert got.accel == pytest.approx(1.6, rel=0.03)
+    assert got.climb_speed == pytest.approx(2.5, rel=0.03)
+    assert got.induced_factor == pytest.approx(2.3, rel=0.01)
+    for r in residuals(cases, got):
+        assert abs(r.energy_err) < 0.01 and abs(r.time_err) < 0.01
+    assert "fitted on 2 flight(s)" in got.sources["induced_factor"]
+
+
+def test_load_case_finds_mission_and_payload():
+    c = load_case(str(CMU / "logs" / "98.csv"))
+    assert c.payload_kg == 0.5 and c.window == "flight"
+    assert c.measured.energy_kj == pytest.approx(53.076, rel=2e-4)
+    assert 5 < c.climb_s < 15 and 10 < c.descent_s < 25
+
+
+def test_builtin_m100_on_the_copied_flights():
+    v = load_vehicle("m100")
+    for r in residuals([load_case(str(CMU / "logs" / f"{n}.csv")) for n in ("12", "98")], v):
+        assert abs(r.energy_err) < 0.06 and abs(r.time_err) < 0.05
+
+
+def test_log_without_battery(tmp_path):
+    p = tmp_path / "n.csv"
+    p.write_text("time,position_x,position_y,position_z\n0,-79,40,0\n1,-79,40,1\n")
+    with pytest.raises(UserInputError, match="no battery data"):
+        load_case(str(p), str(CMU / "missions" / "12.waypoints"))
+
+
+def test_cross_validation_needs_two():
+    with pytest.raises(UserInputError, match="at least 2"):
+        cross_validate([load_case(str(CMU / "logs" / "12.csv"))], load_vehicle("m100"))
+
+
+# ---------------------------------------------------------------- full data sets (SPEC §13)
+
+
+def _iris_cases():
+    return [load_case(str(SHARED / "egcpp-pisa" / f"2017-10-18_{n}.mat")) for n in ("energy14", "normal29")]
+
+
+def _m100_cases():
+    with (SHARED / "cmu-m100" / "flights.csv").open(newline="") as fh:
+        ids = [r["flight"] for r in csv.DictReader(fh)]
+    return [load_case(str(SHARED / "cmu-m100" / "logs" / f"{i}.csv")) for i in ids]
+
+
+@needs_shared
+def test_iris_mission_phase_within_5_percent():
+    for r in residuals(_iris_cases(), load_vehicle("iris-plus")):
+        assert r.window == "mission"
+        assert abs(r.energy_err) <= 0.05 and abs(r.time_err) <= 0.05, r
+
+
+@needs_shared
+def test_iris_leave_one_out_within_5_percent():
+    for r in cross_validate(_iris_cases(), load_vehicle("iris-plus")):
+        assert abs(r.energy_err) <= 0.05 and abs(r.time_err) <= 0.05, r
+
+
+@needs_shared
+def test_m100_flight_window_targets():
+    s = summary(residuals(_m100_cases(), load_vehicle("m100")))
+    assert s["energy_median_pct"] <= 2.5 and s["energy_p90_pct"] <= 5.0, s
+    assert s["time_median_pct"] <= 2.5 and s["time_p90_pct"] <= 5.0, s
+
+
+@needs_shared
+def test_m100_measured_windows_match_the_table():
+    with (SHARED / "cmu-m100" / "flights.csv").open(newline="") as fh:
+        table = {r["flight"]: r for r in csv.DictReader(fh)}
+    for c in _m100_cases()[:12]:
+        assert c.measured.energy_kj == pytest.approx(float(table[c.name]["energy_kj"]), rel=1e-3)
+        assert c.measured.time_s == pytest.approx(float(table[c.name]["time_s"]), abs=0.05)
+        assert c.payload_kg == pytest.approx(float(table[c.name]["payload_kg"]))

@@ -1,0 +1,113 @@
+"""Mission readers: WPL 110 with comma decimals, QGC .plan, planned paths."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from eaoa.errors import UserInputError
+from eaoa.flight.mission import (
+    DO_CHANGE_SPEED,
+    NAV_RTL,
+    NAV_TAKEOFF,
+    NAV_WAYPOINT,
+    lonlat_to_local,
+    mission_from_path,
+    read_mission,
+)
+
+from .flight_data import CMU, WPL_COMMA
+
+
+def test_wpl_with_comma_decimals(tmp_path):
+    p = tmp_path / "m.txt"
+    p.write_text(WPL_COMMA)
+    m = read_mission(p)
+    cmds = [i.command for i in m.items]
+    assert cmds == [NAV_TAKEOFF, DO_CHANGE_SPEED, NAV_WAYPOINT, NAV_WAYPOINT, DO_CHANGE_SPEED,
+                    NAV_WAYPOINT, NAV_RTL]
+    assert m.items[1].p2 == pytest.approx(5.180342)
+    assert m.home_lat == pytest.approx(43.71595) and m.home_lon == pytest.approx(10.4613)
+    wp = m.waypoints
+    # 10.46293 − 10.46164 deg of longitude at 43.7157° N ≈ 103.7 m
+    assert math.hypot(wp[2].x - wp[1].x, wp[2].y - wp[1].y) == pytest.approx(103.7, abs=0.3)
+    assert all(w.z == 10 for w in wp)
+
+
+def test_home_item_and_global_frame(tmp_path):
+    text = ("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t40.0\t-79.0\t300.0\t1\n"
+            "1\t0\t0\t16\t2\t3\t0\t0\t40.001\t-79.0\t325.0\t1\n")
+    p = tmp_path / "g.waypoints"
+    p.write_text(text)
+    m = read_mission(p)
+    (w,) = m.waypoints
+    assert w.z == pytest.approx(25.0)  # MSL 325 − home 300
+    assert w.y == pytest.approx(111.2, abs=0.2) and abs(w.x) < 1e-6
+    assert (w.p1, w.p2) == (2.0, 3.0)
+
+
+def test_unknown_items_warn_and_are_skipped(tmp_path):
+    text = WPL_COMMA.replace("7\t0\t3\t20", "7\t0\t3\t206")  # DO_SET_CAM_TRIGG_DIST
+    p = tmp_path / "m.txt"
+    p.write_text(text)
+    m = read_mission(p)
+    assert any("command 206" in w for w in m.warnings)
+    assert all(i.command != 206 for i in m.items)
+
+
+def test_mission_without_waypoints(tmp_path):
+    p = tmp_path / "m.txt"
+    p.write_text("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t40\t-79\t0\t1\n1\t0\t3\t22\t0\t0\t0\t0\t0\t0\t10\t1\n")
+    with pytest.raises(UserInputError, match="no waypoints"):
+        read_mission(p)
+
+
+def test_not_a_mission(tmp_path):
+    p = tmp_path / "m.txt"
+    p.write_text("hello\n")
+    with pytest.raises(UserInputError, match="QGC WPL"):
+        read_mission(p)
+
+
+def test_qgc_plan_with_survey_items(tmp_path):
+    plan = {"fileType": "Plan", "mission": {
+        "plannedHomePosition": [40.0, -79.0, 300],
+        "items": [
+            {"type": "SimpleItem", "command": 22, "frame": 3, "params": [0, 0, 0, None, 0, 0, 15]},
+            {"type": "ComplexItem", "complexItemType": "survey", "TransectStyleComplexItem": {"Items": [
+                {"type": "SimpleItem", "command": 16, "frame": 3, "params": [0, 0, 0, None, 40.0005, -79.0, 15]},
+                {"type": "SimpleItem", "command": 16, "frame": 3, "params": [1, 0, 0, None, 40.0005, -79.001, 15]},
+            ]}},
+            {"type": "SimpleItem", "command": 20, "frame": 2, "params": [0, 0, 0, 0, 0, 0, 0]},
+        ]}}
+    p = tmp_path / "m.plan"
+    p.write_text(json.dumps(plan))
+    m = read_mission(p)
+    assert [i.command for i in m.items] == [22, 16, 16, 20]
+    assert m.waypoints[1].p1 == 1.0
+    assert m.waypoints[0].y == pytest.approx(55.6, abs=0.1)
+
+
+def test_cmu_mission_file():
+    m = read_mission(CMU / "missions" / "12.waypoints")
+    assert [i.command for i in m.items] == [22, 178, 16, 16, 16, 21]
+    assert m.items[1].p2 == 10.0
+    assert (m.waypoints[-1].x, m.waypoints[-1].y) == pytest.approx((0.0, 0.0), abs=1e-6)
+
+
+def test_mission_from_path_adds_takeoff_and_rtl():
+    pts = np.array([[10.0, 0, 12], [50, 0, 12], [50, 20, 12]])
+    m = mission_from_path(pts, home=(5.0, -5.0), speed=6.0)
+    assert [i.command for i in m.items] == [NAV_TAKEOFF, DO_CHANGE_SPEED, 16, 16, 16, NAV_RTL]
+    assert m.items[0].z == 12.0
+    assert (m.waypoints[0].x, m.waypoints[0].y) == (5.0, 5.0)  # relative to home
+    with pytest.raises(UserInputError, match="no waypoints"):
+        mission_from_path(np.zeros((0, 3)))
+
+
+def test_local_projection_is_metric():
+    x, y = lonlat_to_local(45.0, 7.001, 45.0, 7.0)
+    assert float(x) == pytest.approx(78.7, abs=0.2) and float(y) == 0.0

@@ -1,0 +1,151 @@
+"""The jerk-limited trajectory: closed forms against brute force, limits, holds, corners."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from eaoa.errors import UserInputError
+from eaoa.flight.mission import mission_from_path
+from eaoa.flight.power import hover_power_w
+from eaoa.flight.trajectory import _ramp_dist, _reach, build_route, solve
+from eaoa.flight.vehicle import load_vehicle
+
+IRIS = load_vehicle("iris-plus")
+M100 = load_vehicle("m100")
+
+
+def _line(L: float, v=M100, speed=8.0, hold=0.0):
+    pts = np.array([[0.0, 0.0, 20.0], [L, 0.0, 20.0]])
+    return solve(build_route(mission_from_path(pts, speed=speed, hold_s=hold, rtl=False), v), v)
+
+
+@settings(max_examples=60, deadline=None)
+@given(u=st.floats(0, 15), dist=st.floats(0.01, 300), a=st.floats(0.3, 5), j=st.floats(0.3, 20))
+def test_reach_inverts_the_ramp_distance(u, dist, a, j):
+    w = _reach(u, dist, a, j)
+    assert w >= u
+    got = float(_ramp_dist(np.array(u), np.array(w), np.array(a), np.array(j)))
+    assert got == pytest.approx(dist, rel=1e-6, abs=1e-6)
+
+
+def _brute_time(L, v, a, j, dt=1e-3):
+    """Rest-to-rest along L under |speed| ≤ v, |accel| ≤ a, |jerk| ≤ j: time-stepped bang-bang
+    jerk with the braking distance checked every step."""
+    x = s = acc = t = 0.0
+    while True:
+        # braking distance from (s, acc) with a jerk-limited stop (conservative symmetric ramp)
+        stop = float(_ramp_dist(np.array(s), np.array(0.0), np.array(a), np.array(j)))
+        if x + stop >= L and s > 0:
+            break
+        target = a if s < v - acc**2 / (2 * j) else 0.0
+        acc = min(acc + j * dt, target) if acc < target else max(acc - j * dt, target)
+        s = min(s + acc * dt, v)
+        x += s * dt
+        t += dt
+    # then the symmetric stop
+    return t + float(2 * math.sqrt(s / j) if s < a * a / j else s / a + a / j)
+
+
+@pytest.mark.parametrize("L", [3.0, 20.0, 150.0])
+def test_rest_to_rest_profile_is_feasible_and_not_slower_than_brute_force(L):
+    tr = _line(L)
+    leg = len(tr.length) - 1  # the level leg (the first is the take-off climb)
+    assert tr.length[leg] == L
+    from eaoa.flight.trajectory import _profile_at
+
+    tau = np.linspace(0.0, tr.t_move[leg], 20001)
+    spd, acc = _profile_at(tau, 0.0, tr.v_peak[leg], 0.0, M100.accel, M100.jerk, L)
+    dist = float(np.trapezoid(spd, tau))
+    assert dist == pytest.approx(L, rel=1e-4)
+    assert np.abs(acc).max() <= M100.accel + 1e-9
+    jerk = np.abs(np.diff(acc) / np.diff(tau))
+    assert jerk.max() <= M100.jerk * 1.001
+    assert spd.max() <= 8.0 + 1e-9
+    # a feasible time-stepped strategy never beats the closed form
+    assert tr.t_move[leg] <= _brute_time(L, min(8.0, tr.v_peak[leg]), M100.accel, M100.jerk) * 1.001
+
+
+def test_long_leg_closed_form():
+    L = 400.0
+    tr = _line(L, speed=8.0)
+    leg = len(tr.length) - 1
+    a, j, v = M100.accel, M100.jerk, 8.0
+    assert tr.v_peak[leg] == pytest.approx(v)
+    assert tr.t_move[leg] == pytest.approx(L / v + v / a + a / j, rel=1e-9)
+
+
+def test_short_leg_never_reaches_cruise():
+    tr = _line(4.0, speed=12.0)
+    leg = len(tr.length) - 1
+    assert tr.v_peak[leg] < 12.0
+    assert tr.t_move[leg] > 4.0 / tr.v_peak[leg]
+
+
+def test_samples_respect_limits_and_lengths():
+    pts = np.array([[0, 0, 10.0], [60, 0, 10], [60, 3, 10], [0, 3, 14], [0, 40, 14]])
+    for v in (IRIS, M100):
+        tr = solve(build_route(mission_from_path(pts, speed=9.0), v), v, 0.3)
+        s = tr.samples(0.05)
+        assert np.all(s["speed"] >= -1e-9)
+        for i in range(len(tr.length)):
+            sel = s["leg"] == i
+            assert s["speed"][sel].max() <= tr.v_peak[i] + 1e-6
+        d = np.diff(tr.route.points, axis=0)
+        fh = np.hypot(d[:, 0], d[:, 1]) / tr.length
+        assert np.all(tr.v_peak * fh <= min(9.0, v.max_speed) + 1e-6)
+        assert np.all(tr.v_peak * np.maximum(d[:, 2], 0) / tr.length <= v.climb_speed + 1e-6)
+        xyz = np.column_stack([s["x"], s["y"], s["z"]])
+        assert np.allclose(xyz[-1], tr.route.points[-1])
+        assert s["t"][-1] == pytest.approx(tr.time_s)
+        assert np.all(np.diff(s["t"]) >= -1e-9)
+
+
+def test_quadrature_energy_matches_fine_sampling():
+    pts = np.array([[0, 0, 10.0], [80, 0, 10], [80, 6, 10], [0, 6, 18]])
+    tr = solve(build_route(mission_from_path(pts, speed=7.0), IRIS), IRIS, 0.2)
+    s = tr.samples(0.01)
+    e = float(np.trapezoid(s["power"], s["t"])) / 1000.0
+    assert tr.energy_kj == pytest.approx(e, rel=2e-3)
+
+
+def test_hold_adds_its_time_at_hover_power():
+    a, b = _line(50.0), _line(50.0, hold=7.0)  # two waypoints, 7 s each
+    assert b.time_s - a.time_s == pytest.approx(14.0, abs=1e-9)
+    assert (b.energy_kj - a.energy_kj) * 1000 == pytest.approx(14.0 * hover_power_w(M100), rel=1e-9)
+
+
+def test_pass_through_corner_speed():
+    pts = np.array([[0, 0, 10.0], [100, 0, 10], [100, 100, 10]])
+    route = build_route(mission_from_path(pts, speed=IRIS.max_speed), IRIS)
+    tr = solve(route, IRIS)
+    k = int(np.flatnonzero((route.points == [100, 0, 10]).all(axis=1))[0])
+    expect = math.sqrt(IRIS.accel * IRIS.corner_radius / math.tan(math.radians(45)))
+    assert tr.v_out[k - 1] == pytest.approx(min(expect, IRIS.max_speed))
+    stop = solve(route.__class__(**{**route.__dict__, "stop": np.ones_like(route.stop)}), IRIS)
+    assert stop.time_s > tr.time_s  # stopping at the corner costs time
+
+
+def test_phases_cover_the_flight():
+    pts = np.array([[30, 0, 15.0], [60, 0, 15], [60, 30, 15]])
+    tr = solve(build_route(mission_from_path(pts, home=(0, 0), speed=6), M100), M100)
+    assert sum(t for t, _ in tr.phases.values()) == pytest.approx(tr.time_s)
+    assert sum(e for _, e in tr.phases.values()) == pytest.approx(tr.energy_kj)
+    assert all(t > 0 for t, _ in tr.phases.values())
+    assert tr.route.points[-1].tolist() == [0.0, 0.0, 0.0]  # RTL lands at home
+
+
+def test_payload_costs_energy_not_time():
+    a = _line(120.0)
+    heavy = solve(a.route, M100, 1.0)
+    assert heavy.time_s == pytest.approx(a.time_s)
+    assert heavy.energy_kj > a.energy_kj * 1.2
+
+
+def test_negative_payload():
+    with pytest.raises(UserInputError, match="payload"):
+        solve(_line(10.0).route, M100, -1.0)
