@@ -8,7 +8,8 @@ calls (fewer with ``--quick``), timed with ``time.perf_counter`` after a warm-up
 Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 5 × read_ms; heatmap ≤ 5 ms; the 2 km × 2 km
 square with 1 000 obstacles (``plan_2km_s``, method eaoa) ≤ 2 s; both paper scenarios with every
 method but egcpp (``paper_all_s``) ≤ 0.5 s; ``scaling`` reports [kept cells, obstacles, seconds]
-over four squares (0.5, 1, 1.5, 2 km). Mission figures are medians of 7 calls (3 with
+over four squares (0.5, 1, 1.5, 2 km); ``pictures_1km_s`` (every picture of ``plan --out`` for
+the 1 km square with 200 obstacles) ≤ 5 s (issue #13). Mission figures are medians of 7 calls (3 with
 ``--quick``; ``paper_all_s`` 21 / 9) after one warm-up call; scenario generation and loading
 are not timed. ``--only KEY`` (repeatable) measures a subset.
 """
@@ -232,6 +233,20 @@ def scaling(opts: Options) -> list[list[float]]:
     return out
 
 
+@measurement("pictures_1km_s")
+def pictures_1km_s(opts: Options) -> float:
+    """Every picture and ``index.html`` of `plan --out` (`write_pictures`) for the 1 km × 1 km
+    square with 200 obstacles, method eaoa (planning excluded; issue #13: ≤ 5 s)."""
+    import tempfile
+
+    from eaoa.export.outputs import write_pictures
+    from scenarios import square_scenario
+
+    comparison = _plan(square_scenario(1000.0, 200, SEED), ["eaoa"])
+    with tempfile.TemporaryDirectory() as tmp:
+        return median_s(lambda: write_pictures(tmp, comparison), 1 if opts.repeats < 100 else 3)
+
+
 def run(quick: bool = False, only: list[str] | None = None) -> dict[str, Any]:
     """Every registered measurement (or the ``only`` ones), in registration order."""
     opts = Options(repeats=30, warmup=3) if quick else Options(repeats=300, warmup=20)
@@ -255,6 +270,9 @@ def _targets(doc: dict[str, Any]) -> list[tuple[str, float, str, bool]]:
     if "paper_all_s" in doc:
         rows.append(("both paper scenarios, all but egcpp ≤ 0.5 s", doc["paper_all_s"], "s",
                      doc["paper_all_s"] <= 0.5))
+    if "pictures_1km_s" in doc:
+        rows.append(("pictures of 1 km², 200 obstacles ≤ 5 s", doc["pictures_1km_s"], "s",
+                     doc["pictures_1km_s"] <= 5.0))
     return rows
 
 

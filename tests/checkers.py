@@ -19,8 +19,8 @@ import io
 import numpy as np
 import shapely
 
+from eaoa.export.pathio import read_path_csv, write_path_csv
 from eaoa.path import Path, SegmentKind
-from eaoa.pathio import read_path_csv, write_path_csv
 from eaoa.scenario.types import Scenario
 
 __all__ = ["assert_plan_ok", "check_plan", "csv_bytes", "csv_length"]
@@ -104,7 +104,7 @@ def assert_plan_ok(scenario: Scenario, path, *, tol: float = 1e-6, label: str = 
 
 
 def csv_bytes(path: Path) -> bytes:
-    """The bytes `eaoa.pathio.write_path_csv` writes for ``path``."""
+    """The bytes `eaoa.export.pathio.write_path_csv` writes for ``path``."""
     buf = io.StringIO()
     write_path_csv(path, buf)
     return buf.getvalue().encode()

@@ -118,7 +118,7 @@ def test_what_decisions_only(tmp_path, planned):
 
 
 def test_path_file_is_drawn_alone(tmp_path, planned):
-    from eaoa.pathio import write_path_csv
+    from eaoa.export.pathio import write_path_csv
 
     csv_file = tmp_path / "survey.csv"
     write_path_csv(planned.outcomes["basic"].result.path, csv_file)

@@ -8,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
+from eaoa.paper.reproduce import decisions_of
 from eaoa.pipeline import compare
-from eaoa.reproduce import decisions_of
 from eaoa.scenario.load import load_scenario
 
 

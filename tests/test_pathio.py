@@ -10,8 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from eaoa.errors import PathFileError
+from eaoa.export.pathio import read_path_csv, write_path_csv
 from eaoa.path import Path, SegmentKind
-from eaoa.pathio import read_path_csv, write_path_csv
 
 
 def test_exact_format(tmp_path):

@@ -1,4 +1,4 @@
-"""Tests of eaoa.plotting on synthetic inputs (headless, Agg canvas, no pyplot)."""
+"""Tests of eaoa.viz on synthetic inputs (headless, Agg canvas, no pyplot)."""
 
 from __future__ import annotations
 
@@ -322,7 +322,7 @@ def results(grid):
 
 
 def test_import_does_not_pull_matplotlib():
-    code = "import sys, eaoa.plotting, eaoa.report; print('matplotlib' in sys.modules)"
+    code = "import sys, eaoa.viz, eaoa.viz.figures; print('matplotlib' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
 
@@ -331,7 +331,7 @@ def test_no_pyplot_after_plotting(scenario, grid, results, tmp_path):
     code = (
         "import sys; sys.path.insert(0, {!r})\n"
         "import test_plotting as t\n"
-        "from eaoa import plotting\n"
+        "from eaoa import viz as plotting\n"
         "g = t.make_grid(); fig = plotting.plot_top_view(t.make_scenario(), g, t.make_results(g))\n"
         "plotting.plot_decision(t.make_decision())\n"
         "print('matplotlib.pyplot' in sys.modules)\n"
@@ -341,7 +341,7 @@ def test_no_pyplot_after_plotting(scenario, grid, results, tmp_path):
 
 
 def test_top_view_one_line_per_method(scenario, grid, results, tmp_path):
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     fig = plotting.plot_top_view(scenario, grid, results)
     ax = fig.axes[0]
@@ -376,7 +376,7 @@ def test_top_view_cells_and_uncovered_markers(scenario, grid, results):
     from matplotlib.collections import LineCollection, PathCollection, PolyCollection
     from matplotlib.colors import to_rgb
 
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     ax = plotting.plot_top_view(scenario, grid, results).axes[0]
     (cells,) = [
@@ -411,7 +411,7 @@ def test_top_view_cells_and_uncovered_markers(scenario, grid, results):
 def test_top_view_accepts_list_coverage_plan_and_axes(scenario, grid, results):
     from matplotlib.figure import Figure
 
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     fig = Figure()
     ax = fig.add_subplot()
@@ -426,7 +426,7 @@ def test_top_view_accepts_list_coverage_plan_and_axes(scenario, grid, results):
 
 
 def test_footprint_fallbacks_and_preference():
-    from eaoa.plotting import _footprint
+    from eaoa.viz import footprint_of as _footprint
 
     tree = Tree(x=1, y=2, top=10, trunk_radius=0.3, crown_radius=2.0, crown_base=6)
     assert _footprint(tree).area == pytest.approx(np.pi * 4, rel=0.01)
@@ -453,7 +453,7 @@ def test_footprint_fallbacks_and_preference():
 def test_plot_3d_solids_and_aspect(scenario, results, tmp_path):
     from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     fig = plotting.plot_3d(scenario, results["eaoa"])
     fig.canvas.draw()  # 3-D collections hold their projected 2-D segments after a draw
@@ -479,7 +479,7 @@ def test_plot_3d_solids_and_aspect(scenario, results, tmp_path):
 def test_plot_3d_rejects_2d_axes(scenario, results):
     from matplotlib.figure import Figure
 
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     with pytest.raises(UserInputError, match="3-D"):
         plotting.plot_3d(scenario, results["eaoa"], ax=Figure().add_subplot())
@@ -487,7 +487,7 @@ def test_plot_3d_rejects_2d_axes(scenario, results):
 
 @pytest.mark.parametrize("kind", ["tree", "board"])
 def test_decision_marks(kind, tmp_path):
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     d = make_decision(kind)
     assert d.blocked and d.found and d.b_m and d.s_n
@@ -526,7 +526,7 @@ def test_decision_marks(kind, tmp_path):
 
 
 def test_decision_cells_values_and_not_blocked():
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     d = make_decision("none")
     assert not d.blocked
@@ -539,7 +539,7 @@ def test_decision_cells_values_and_not_blocked():
 
 
 def test_decision_summary_words():
-    from eaoa.plotting import decision_summary
+    from eaoa.viz import decision_summary
 
     f = Frame(width=10, h_min=0, h_max=10, rows=10, cols=10, uav_w=1, uav_h=1)
 
@@ -563,7 +563,7 @@ def test_decision_summary_words():
 
 
 def test_plot_decisions_small_multiples(tmp_path):
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     ds = [
         make_decision("tree"),
@@ -585,7 +585,7 @@ def test_plot_decisions_small_multiples(tmp_path):
 
 
 def test_comparison_bars_annotated(tmp_path):
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     metrics = make_metrics()
     fig = plotting.plot_comparison(metrics)
@@ -605,7 +605,7 @@ def test_comparison_bars_annotated(tmp_path):
 
 
 def test_sweep_lines_follow_input(tmp_path):
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     ga, gb = sweep_gains()
     fig = plotting.plot_sweep(SWEEP_SPEEDS, SWEEP_RATES, ga, gb)
@@ -631,7 +631,7 @@ def test_sweep_lines_follow_input(tmp_path):
 
 
 def test_save_figure_deterministic(scenario, grid, results, tmp_path):
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     a = plotting.save_figure(plotting.plot_top_view(scenario, grid, results), tmp_path / "a.png")
     b = plotting.save_figure(
@@ -650,7 +650,7 @@ def test_save_figure_closes_pyplot_figures(tmp_path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from eaoa import plotting
+    from eaoa import viz as plotting
 
     fig, ax = plt.subplots()
     plotting.plot_decision(make_decision(), ax=ax, colorbar=False)

@@ -1,4 +1,4 @@
-"""Tests of eaoa.report: a valid, self-contained, escaped HTML page holding every picture."""
+"""Tests of eaoa.viz.report: a valid, self-contained, escaped HTML page holding every picture."""
 
 from __future__ import annotations
 
@@ -12,7 +12,8 @@ import pytest
 from PIL import Image
 
 from eaoa.errors import UserInputError
-from eaoa.report import decision_image_key, render_figures, write_report
+from eaoa.viz.figures import render_figures
+from eaoa.viz.report import decision_image_key, write_report
 from html_checks import StrictHTML
 from test_plotting import (
     make_coverage,

@@ -8,7 +8,7 @@ import pytest
 from typer.testing import CliRunner
 
 from eaoa.cli.main import app
-from eaoa.reproduce import PAPER, paper_row_check, reproduce
+from eaoa.paper.reproduce import PAPER, paper_row_check, reproduce
 
 KEYS = {"length_m", "turn_deg", "time_s", "energy_kj"}
 

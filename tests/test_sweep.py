@@ -11,7 +11,7 @@ from PIL import Image
 from typer.testing import CliRunner
 
 from eaoa.cli.main import app
-from eaoa.sensitivity import RATES, SPEEDS, time_gain_sweep
+from eaoa.paper.sensitivity import RATES, SPEEDS, time_gain_sweep
 
 
 def _tau(T, phi, v, w):  # Eq. 11, written again here on purpose

@@ -29,7 +29,7 @@ _LAZY = {
     "decide": "eaoa.avoidance.decide",
     "evaluate": "eaoa.metrics",
     "export_mission": "eaoa.export",
-    "reproduce": "eaoa.reproduce",
+    "reproduce": "eaoa.paper.reproduce",
 }
 
 __all__ = [

@@ -20,8 +20,8 @@ from typer.testing import CliRunner
 
 sys.path.insert(0, str(FsPath(__file__).resolve().parents[1]))
 from checkers import assert_plan_ok, check_plan, csv_bytes, csv_length
+from eaoa.export.pathio import read_path_csv
 from eaoa.metrics import evaluate
-from eaoa.pathio import read_path_csv
 from eaoa.planners.registry import run_method
 from eaoa.scenario.builtin import builtin_path
 from eaoa.scenario.load import load_scenario

@@ -38,8 +38,8 @@ def metrics(
     _check("--gamma", gamma, strict=False)
 
     from eaoa.energy import LinearModel
+    from eaoa.export.pathio import read_path_csv
     from eaoa.metrics import completion_time, turn_angles
-    from eaoa.pathio import read_path_csv
 
     path = read_path_csv(path_csv).merged()
     length = path.length_m

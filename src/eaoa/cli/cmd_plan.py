@@ -40,7 +40,7 @@ def plan(
     with progress_bar(enabled=not (quiet or json_out)) as tick:
         result = compare(sc, methods, progress=tick)
     if out:
-        from eaoa.outputs import write_outputs
+        from eaoa.export.outputs import write_outputs
 
         write_outputs(out, result, pictures=not no_pictures)
     if json_out:

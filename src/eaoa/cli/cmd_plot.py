@@ -60,8 +60,8 @@ def plot(
     """
     from eaoa.cli.common import err_console, progress_bar, quiet_logging
     from eaoa.pipeline import Comparison, Outcome, compare, resolve_methods
-    from eaoa.report import figure_groups
     from eaoa.scenario.load import load_scenario
+    from eaoa.viz.figures import figure_groups
 
     quiet_logging()
     # Everything is validated before planning, and nothing is written on a bad input.
@@ -69,7 +69,7 @@ def plot(
     groups = figure_groups(what)
     given = None
     if path_file:
-        from eaoa.pathio import read_path_csv
+        from eaoa.export.pathio import read_path_csv
 
         given = read_path_csv(path_file)
     check_out_dir(out)
@@ -96,7 +96,7 @@ def plot(
         )
         comparison = Comparison(sc, comparison.coverage, {**comparison.outcomes, name: outcome})
 
-    from eaoa.outputs import write_pictures
+    from eaoa.export.outputs import write_pictures
 
     written = write_pictures(out, comparison, what=groups)
     if not quiet:

@@ -26,7 +26,7 @@ def reproduce(
     if scenario not in ("1", "2", "all"):
         raise UserInputError(f"--scenario: must be 1, 2 or all, got {scenario!r}")
     from eaoa.cli.common import console, print_json, progress_bar, quiet_logging
-    from eaoa.reproduce import reproduce as run
+    from eaoa.paper.reproduce import reproduce as run
 
     quiet_logging()
     with progress_bar(enabled=not (quiet or json_out)) as tick:

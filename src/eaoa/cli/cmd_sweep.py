@@ -31,9 +31,9 @@ def sweep(
     Example: eaoa sweep paper-2 --out figures/
     """
     from eaoa.cli.common import console, print_json, progress_bar, quiet_logging
+    from eaoa.paper.sensitivity import time_gain_sweep
     from eaoa.pipeline import compare, resolve_methods
     from eaoa.scenario.load import load_scenario
-    from eaoa.sensitivity import time_gain_sweep
 
     quiet_logging()
     sc = load_scenario(scenario)
@@ -56,7 +56,7 @@ def sweep(
     lines = ["panel,speed_mps,rotation_rate_dps,time_gain_pct"]
     lines += [f"{p},{v:.3f},{w:.3f},{g:.6f}" for p, v, w, g in result.rows()]
     csv_path.write_text("\n".join(lines) + "\n")
-    from eaoa.plotting import plot_sweep, save_figure
+    from eaoa.viz import plot_sweep, save_figure
 
     fig = plot_sweep(result.speeds, result.rates, result.gains_a, result.gains_b, baseline=base,
                      title=f"{sc.name}: gain in completion time of EAOA over {base}")

@@ -181,6 +181,12 @@ class _ConvexSolid:
             [(*p, 0) for p in pr], [(*c, 0) for c in cy], [(*s, 0) for s in sp]
         )
 
+    def parts(self) -> tuple[list, list, list]:
+        """The convex parts whose union is the solid [m]: prisms ``[(xy (K, 2) CCW, z0, z1)]``,
+        cylinders ``[(cx, cy, r, z0, z1)]``, spheroids ``[(cx, cy, cz, a, c)]`` (a horizontal,
+        c vertical semi-axis). Pictures draw each solid from these."""
+        return self._part_lists()
+
     # -- top view -----------------------------------------------------------------------------
 
     def bounds(self) -> tuple[float, float, float, float, float, float]:

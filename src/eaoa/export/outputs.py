@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path as FsPath
 
-from eaoa.pathio import write_path_csv
+from eaoa.export.pathio import write_path_csv
 from eaoa.pipeline import Comparison
 
 __all__ = ["write_outputs", "write_pictures"]
@@ -18,14 +18,15 @@ def write_pictures(out_dir, comparison: Comparison, *, what=None) -> list[FsPath
     out_dir : folder (created if needed).
     comparison : eaoa.pipeline.Comparison
     what : str or iterable of str, optional
-        Groups of `eaoa.report.FIGURE_GROUPS` (``top``, ``3d``, ``decisions``, ``comparison``);
+        Groups of `eaoa.viz.figures.FIGURE_GROUPS` (``top``, ``3d``, ``decisions``, ``comparison``);
         None = all. The decisions group includes the overview ``decisions.png``.
 
     Returns
     -------
     The PNG files, then ``index.html`` (last).
     """
-    from eaoa.report import render_figures, write_report
+    from eaoa.viz.figures import render_figures
+    from eaoa.viz.report import write_report
 
     out = FsPath(out_dir)
     results = {k: o.result for k, o in comparison.outcomes.items()}

@@ -12,7 +12,8 @@ Image keys understood by `write_report` (the values are paths of PNG files):
   in that decision's section;
 - any other key — shown under "More figures", so every image given is in the page.
 
-`render_figures` draws all of these with `eaoa.plotting` and returns that dict.
+`eaoa.viz.figures.render_figures` draws all of these and returns that dict. This module only
+writes the page: another page (a map) can replace it without touching the pictures.
 
 The obstacle named in a decision's section comes from, in order: ``result.info
 ["decision_obstacles"][i]``, a note ``"obstacle: ..."`` of the decision, or the obstacles whose
@@ -32,13 +33,13 @@ from typing import Any
 import numpy as np
 
 from eaoa.errors import UserInputError
+from eaoa.viz.decisions import decision_summary
+from eaoa.viz.shapes import footprint_of
 
 __all__ = [
-    "FIGURE_GROUPS",
     "FIGURE_KEYS",
     "decision_image_key",
-    "figure_groups",
-    "render_figures",
+    "decision_obstacle",
     "write_report",
 ]
 
@@ -247,20 +248,18 @@ def _obstacles_in_cells(scenario, grid, cells) -> str | None:
     import shapely
     from shapely.geometry import Polygon
 
-    from eaoa.plotting import _footprint  # shapely only, no matplotlib
-
     region = shapely.union_all([Polygon(grid.cell_corners(r, c)) for r, c in cells])
     region = region.buffer(float(scenario.uav.clearance))
     names = []
     for ob in scenario.obstacles:
-        fp = _footprint(ob)
+        fp = footprint_of(ob)
         if fp is not None and fp.intersects(region):
             name = getattr(ob, "name", "")
             names.append(f"{ob.kind} {name!r}" if name else str(ob.kind))
     return ", ".join(names) or None
 
 
-def _decision_obstacle(i: int, d, result, scenario, grid) -> str | None:
+def decision_obstacle(i: int, d, result, scenario, grid) -> str | None:
     """The obstacle behind decision i (see the module docstring for where it comes from)."""
     obstacles = result.info.get("decision_obstacles") if isinstance(result.info, Mapping) else None
     obstacle = None
@@ -278,10 +277,8 @@ def _decision_obstacle(i: int, d, result, scenario, grid) -> str | None:
 def _decision_section(
     method: str, i: int, d, result, images: Mapping[str, Any], scenario, grid
 ) -> str:
-    from eaoa.plotting import decision_summary  # no matplotlib import: plain text
-
     cells = _run_cells(result, i)
-    obstacle = _decision_obstacle(i, d, result, scenario, grid) or "—"
+    obstacle = decision_obstacle(i, d, result, scenario, grid) or "—"
     off = d.offset
     items: list[tuple[str, Any]] = [
         ("Obstacle", obstacle),
@@ -382,6 +379,13 @@ def write_report(
         r = results.get(m)
         if r is None or not r.decisions:
             continue
+        drawn = sum(decision_image_key(m, i) in images for i in range(len(r.decisions)))
+        if 0 < drawn < len(r.decisions):
+            parts.append(
+                f'<p class="muted">{_e(m)}: heatmap pictures of the first {drawn} of '
+                f"{len(r.decisions)} decisions (a cap that keeps large fields fast to draw); "
+                "every decision is listed below.</p>"
+            )
         for i, d in enumerate(r.decisions):
             parts.append(_decision_section(m, i, d, r, images, scenario, _grid_of(coverage)))
             used.add(decision_image_key(m, i))
@@ -401,123 +405,3 @@ def write_report(
     index = out / "index.html"
     index.write_text("\n".join(parts), encoding="utf-8", newline="\n")
     return index
-
-
-#: The picture groups of `render_figures` (``eaoa plot --what``): name -> what is drawn.
-FIGURE_GROUPS: dict[str, str] = {
-    "top": "top_view.png",
-    "3d": "view_3d.png",
-    "decisions": "decision-<method>-<i>.png, and decisions.png with the overview",
-    "comparison": "comparison.png",
-}
-
-#: Panels of the decisions overview at most (the index page shows every decision anyway).
-MAX_OVERVIEW_PANELS = 24
-
-
-def figure_groups(what) -> tuple[str, ...]:
-    """The groups named by ``what`` (a comma-separated string or names; None or "all" = every
-    group), in the order of `FIGURE_GROUPS`; `UserInputError` on an unknown name."""
-    if what is None:
-        return tuple(FIGURE_GROUPS)
-    names = (
-        what.split(",") if isinstance(what, str) else [n for w in what for n in str(w).split(",")]
-    )
-    names = [n.strip().lower() for n in names if n.strip()]
-    if not names:
-        raise UserInputError(
-            f"--what {what!r} names no picture: choose from {', '.join(FIGURE_GROUPS)} or all"
-        )
-    if "all" in names:
-        return tuple(FIGURE_GROUPS)
-    bad = [n for n in names if n not in FIGURE_GROUPS]
-    if bad:
-        raise UserInputError(
-            f"--what: unknown picture {bad[0]!r}: choose from {', '.join(FIGURE_GROUPS)} or all"
-        )
-    return tuple(g for g in FIGURE_GROUPS if g in names)
-
-
-def _safe(name: str) -> str:
-    return "".join(c if c.isalnum() or c in "-_" else "_" for c in name)
-
-
-def render_figures(
-    out_dir,
-    scenario,
-    coverage,
-    results: Mapping[str, Any],
-    metrics: Mapping[str, Mapping[str, Any]] | None = None,
-    *,
-    view_3d_method: str | None = None,
-    what=None,
-    overview: bool = False,
-) -> dict[str, str]:
-    """Draw every picture of a plan into ``out_dir`` and return the ``images`` dict of `write_report`.
-
-    Files: ``top_view.png``, ``view_3d.png`` (method ``view_3d_method``, default ``eaoa`` when
-    present, else the first), ``comparison.png`` (when metrics are given), and
-    ``decision-<method>-<i>.png`` for every decision (1-based i in the name); with ``overview``
-    also ``decisions.png``, every method's decisions side by side (at most
-    `MAX_OVERVIEW_PANELS` panels).
-
-    Parameters
-    ----------
-    what : str or iterable of str, optional
-        The groups of `FIGURE_GROUPS` to draw (``"top,3d"``...); None or ``"all"`` = all.
-    overview : bool
-        Also draw the decisions overview (with the ``decisions`` group).
-    """
-    from eaoa import plotting
-
-    groups = figure_groups(what)
-    out = FsPath(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    results = dict(results or {})
-    images: dict[str, str] = {}
-    if "top" in groups:
-        images["top_view"] = str(
-            plotting.save_figure(
-                plotting.plot_top_view(scenario, coverage, results), out / "top_view.png"
-            )
-        )
-    if results and "3d" in groups:
-        m3 = (
-            view_3d_method
-            if view_3d_method in results
-            else ("eaoa" if "eaoa" in results else next(iter(results)))
-        )
-        images["view_3d"] = str(
-            plotting.save_figure(plotting.plot_3d(scenario, results[m3]), out / "view_3d.png")
-        )
-    if metrics and "comparison" in groups:
-        images["comparison"] = str(
-            plotting.save_figure(plotting.plot_comparison(metrics), out / "comparison.png")
-        )
-    if "decisions" not in groups:
-        return images
-    every = [(m, i, d) for m, r in results.items() for i, d in enumerate(r.decisions)]
-    if overview and every:
-        shown = every[:MAX_OVERVIEW_PANELS]
-        several = len({m for m, _, _ in every}) > 1
-        grid = _grid_of(coverage)
-        titles = []
-        for m, i, d in shown:
-            obstacle = _decision_obstacle(i, d, results[m], scenario, grid)
-            head = (
-                (f"{m} " if several else "") + f"#{i + 1}" + (f" — {obstacle}" if obstacle else "")
-            )
-            titles.append(f"{head}\n{plotting.decision_summary(d)}")
-        fig = plotting.plot_decisions(
-            [d for _, _, d in shown], ncols=min(4, len(shown)), titles=titles
-        )
-        if len(shown) < len(every):
-            fig.suptitle(f"the first {len(shown)} of {len(every)} decisions")
-        images["decisions"] = str(plotting.save_figure(fig, out / "decisions.png"))
-    for m, i, d in every:
-        images[decision_image_key(m, i)] = str(
-            plotting.save_figure(
-                plotting.plot_decision(d), out / f"decision-{_safe(m)}-{i + 1}.png"
-            )
-        )
-    return images

@@ -1,0 +1,242 @@
+"""The 3-D view: a planned path, coloured by segment kind, among the obstacle solids (SPEC §3).
+
+Each solid is drawn from its own convex parts (``parts()``: prisms, cylinders, spheroids); a
+solid without parts (a mesh, a raster) is drawn as the prism of its ``footprint()`` over its
+height. Round parts get fewer facets when the scene holds many obstacles (they are small in
+the picture then).
+"""
+
+from __future__ import annotations
+
+import logging
+from typing import Any
+
+import numpy as np
+
+from eaoa.errors import UserInputError
+from eaoa.viz.canvas import mpl, new_figure, root_figure
+from eaoa.viz.shapes import footprint_of, polygons
+from eaoa.viz.styles import AREA_EDGE, KIND_STYLES, NFZ_COLOR, TRUNK_COLOR, obstacle_style
+from eaoa.viz.topview import segments
+
+__all__ = ["draw_cylinder", "draw_prism", "draw_solid", "draw_spheroid", "plot_3d"]
+
+log = logging.getLogger(__name__)
+
+#: Facets around a round part: (few obstacles, many obstacles) and the count between them.
+FACETS = (24, 10)
+MANY_OBSTACLES = 40
+
+
+#: Direction the light comes from (unit vector, from above the south-west).
+_LIGHT = np.array([-0.45, -0.45, 0.77])
+
+
+def _shaded(faces: np.ndarray, color: str, alpha: float) -> np.ndarray:
+    """RGBA (M, 4) of quads (M, 4, 3) lit from `_LIGHT` (brightness 0.55 … 1)."""
+    from matplotlib.colors import to_rgba
+
+    n = np.cross(faces[:, 2] - faces[:, 0], faces[:, 3] - faces[:, 1])
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+    k = 0.55 + 0.45 * np.abs(n @ _LIGHT)
+    rgba = np.tile(to_rgba(color, alpha), (len(faces), 1))
+    rgba[:, :3] *= k[:, None]
+    return rgba
+
+
+def _faces3d(ax, faces, color: str, edge: str | None, alpha: float, shade: bool):
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    colors = _shaded(np.asarray(faces), color, alpha) if shade else color
+    coll = Poly3DCollection(
+        faces, facecolors=colors, edgecolors=edge if edge else "none",
+        linewidths=0.6 if edge else 0.0, alpha=None if shade else alpha,
+    )
+    ax.add_collection3d(coll)
+    return coll
+
+
+def draw_prism(xy, z0: float, z1: float, ax, *, color: str, edge: str | None = None,
+               alpha: float = 0.8):
+    """A vertical prism over the ring ``xy`` (K, 2) from ``z0`` to ``z1`` [m]: walls and top."""
+    xy = np.asarray(xy, dtype=float)
+    if np.allclose(xy[0], xy[-1]):
+        xy = xy[:-1]
+    nxt = np.roll(xy, -1, axis=0)
+    lo, hi = np.full(len(xy), z0), np.full(len(xy), z1)
+    walls = np.stack([np.c_[xy, lo], np.c_[nxt, lo], np.c_[nxt, hi], np.c_[xy, hi]], axis=1)
+    return _faces3d(ax, [*walls, np.c_[xy, hi]], color, edge, alpha, shade=False)
+
+
+def _quads(X, Y, Z) -> np.ndarray:
+    """The quads (M, 4, 3) of a parametric surface sampled on a (n, m) grid."""
+    P = np.stack([X, Y, Z], axis=-1)
+    q = np.stack([P[:-1, :-1], P[:-1, 1:], P[1:, 1:], P[1:, :-1]], axis=2)
+    return q.reshape(-1, 4, 3)
+
+
+def draw_cylinder(cx, cy, r, z0, z1, ax, *, color: str, facets: int = FACETS[0],
+                  alpha: float = 0.8):
+    """A vertical cylinder (centre, radius, z0 → z1) [m], shaded."""
+    t = np.linspace(0.0, 2.0 * np.pi, facets + 1)
+    X = cx + r * np.cos(t)[None, :].repeat(2, axis=0)
+    Y = cy + r * np.sin(t)[None, :].repeat(2, axis=0)
+    Z = np.array([[z0], [z1]]).repeat(len(t), axis=1)
+    return _faces3d(ax, _quads(X, Y, Z), color, None, alpha, shade=True)
+
+
+def draw_spheroid(cx, cy, cz, a, c, ax, *, color: str, facets: int = FACETS[0],
+                  alpha: float = 0.75):
+    """A spheroid (centre, horizontal semi-axis ``a``, vertical ``c``) [m], shaded."""
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, facets + 1), np.linspace(0, np.pi, facets // 2 + 1))
+    X, Y = cx + a * np.cos(u) * np.sin(v), cy + a * np.sin(u) * np.sin(v)
+    return _faces3d(ax, _quads(X, Y, cz + c * np.cos(v)), color, None, alpha, shade=True)
+
+
+def draw_solid(ob, ax, *, facets: int = FACETS[0]) -> list:
+    """Draw one obstacle solid from its parts; returns the collections (empty: not drawable).
+
+    Cylinders standing under a spheroid (a tree's trunk) take the trunk colour.
+    """
+    st = obstacle_style(str(getattr(ob, "kind", "mesh")))
+    parts = getattr(ob, "parts", None)
+    if callable(parts):
+        prisms, cylinders, spheroids = parts()
+        out = [draw_prism(xy, z0, z1, ax, color=st["color"], edge=st["edge"], alpha=0.85)
+               for xy, z0, z1 in prisms]
+        trunk = TRUNK_COLOR if spheroids else st["color"]
+        out += [draw_cylinder(*c, ax, color=trunk, facets=facets, alpha=0.9) for c in cylinders]
+        out += [draw_spheroid(*s, ax, color=st["color"], facets=facets) for s in spheroids]
+        return out
+    fp = footprint_of(ob)
+    bounds = getattr(ob, "bounds", None)
+    if fp is None or not callable(bounds):
+        return []
+    b = bounds()
+    return [draw_prism(np.asarray(p.exterior.coords), b[2], b[5], ax, color=st["color"],
+                       edge=st["edge"], alpha=0.5) for p in polygons(fp)]
+
+
+def _extent(ob) -> np.ndarray | None:
+    """(xmin, ymin, 0, xmax, ymax, top) of an obstacle for the axes limits [m]."""
+    fp = footprint_of(ob)
+    if fp is None:
+        return None
+    bounds = getattr(ob, "bounds", None)
+    top = float(bounds()[5]) if callable(bounds) else float(getattr(ob, "top", 0.0))
+    x0, y0, x1, y1 = fp.bounds
+    return np.array([x0, y0, 0.0, x1, y1, top])
+
+
+def _draw_ground(scenario, ax) -> list:
+    from matplotlib.lines import Line2D
+
+    for poly in polygons(scenario.area):
+        ring = np.asarray(poly.exterior.coords)
+        ax.plot(ring[:, 0], ring[:, 1], np.zeros(len(ring)), color=AREA_EDGE, lw=1.4)
+    handles = [Line2D([], [], color=AREA_EDGE, lw=1.4, label="area (ground)")]
+    nfz = [p for z in scenario.no_fly_zones for p in polygons(z)]
+    for poly in nfz:
+        ring = np.asarray(poly.exterior.coords)
+        ax.plot(ring[:, 0], ring[:, 1], np.zeros(len(ring)), color=NFZ_COLOR, lw=1.4,
+                linestyle="--")
+    if nfz:
+        handles.append(Line2D([], [], color=NFZ_COLOR, lw=1.4, linestyle="--", label="no-fly zone"))
+    return handles
+
+
+def draw_path_3d(path, ax) -> list:
+    """The path's segments coloured by kind (`KIND_STYLES`) and its start; the legend handles."""
+    from matplotlib.lines import Line2D
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection
+
+    pts = np.asarray(path.points, dtype=float)
+    if len(pts) < 2:
+        return []
+    kinds = np.asarray(path.kinds, dtype=int)
+    styles = [KIND_STYLES.get(int(k), KIND_STYLES[0]) for k in kinds]
+    ax.add_collection3d(Line3DCollection(segments(pts), colors=[s["color"] for s in styles],
+                                         linewidths=[s["lw"] for s in styles]))
+    handles = []
+    for k in sorted(set(kinds.tolist())):
+        ks = KIND_STYLES.get(int(k), KIND_STYLES[0])
+        handles.append(Line2D([], [], color=ks["color"], lw=ks["lw"], label=f"path: {ks['label']}"))
+    ax.scatter([pts[0, 0]], [pts[0, 1]], [pts[0, 2]], marker="^", s=70, color="black",
+               depthshade=False)
+    handles.append(Line2D([], [], marker="^", color="black", linestyle="", markersize=8,
+                          label="start"))
+    return handles
+
+
+def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float = 28.0,
+            azim: float = -62.0, min_height_ratio: float = 0.25):
+    """3-D view of one planned path (coloured by segment kind) among the obstacle solids.
+
+    The box aspect follows the data extents [m]; when the scene is flat (height <
+    ``min_height_ratio`` × the larger horizontal extent) the height is exaggerated to that ratio
+    and the factor is written on the z label.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    result : PlanResult or eaoa.path.Path
+    ax : a 3-D matplotlib Axes (``projection="3d"``), optional
+    title : str, optional; default "<scenario> — <method> in 3-D".
+
+    Returns
+    -------
+    matplotlib Figure.
+    """
+    mpl()
+    from matplotlib.patches import Patch
+
+    path = result.path if hasattr(result, "path") else result
+    method = getattr(result, "method", "path")
+    if ax is None:
+        fig = new_figure((9.0, 7.0))
+        ax = fig.add_subplot(projection="3d")
+    else:
+        fig = root_figure(ax)
+        if not hasattr(ax, "get_zlim"):
+            raise UserInputError("plot_3d: ax must be a 3-D axes (projection='3d')")
+
+    handles: list[Any] = _draw_ground(scenario, ax)
+    ext = [np.asarray(scenario.area.bounds)[[0, 1, 0, 2, 3, 2]] * np.array([1, 1, 0, 1, 1, 0])]
+    facets = FACETS[0] if len(scenario.obstacles) <= MANY_OBSTACLES else FACETS[1]
+    kinds_seen: list[str] = []
+    for ob in scenario.obstacles:
+        if not draw_solid(ob, ax, facets=facets):
+            log.warning("obstacle %r cannot be drawn in 3-D", getattr(ob, "name", ""))
+            continue
+        e = _extent(ob)
+        if e is not None:
+            ext.append(e)
+        if ob.kind not in kinds_seen:
+            kinds_seen.append(ob.kind)
+    for kind in kinds_seen:
+        st = obstacle_style(kind)
+        handles.append(Patch(facecolor=st["color"], edgecolor=st["edge"], label=st["label"]))
+    handles += draw_path_3d(path, ax)
+    pts = np.asarray(path.points, dtype=float)
+    if len(pts):
+        ext.append(np.r_[pts.min(axis=0), pts.max(axis=0)])
+
+    e = np.asarray(ext)
+    lo = np.minimum(e[:, :3].min(axis=0), [np.inf, np.inf, 0.0])
+    hi = e[:, 3:].max(axis=0)
+    span = np.maximum(hi - lo, 1e-6)
+    pad = 0.03 * span[:2]
+    ax.set_xlim(lo[0] - pad[0], hi[0] + pad[0])
+    ax.set_ylim(lo[1] - pad[1], hi[1] + pad[1])
+    zhi = hi[2] * 1.05 if hi[2] > 0 else 1.0
+    ax.set_zlim(0.0, zhi)
+    exag = max(1.0, min_height_ratio * max(span[0], span[1]) / zhi)
+    ax.set_box_aspect((span[0] + 2 * pad[0], span[1] + 2 * pad[1], zhi * exag), zoom=1.12)
+    ax.set_xlabel("x east [m]")
+    ax.set_ylabel("y north [m]")
+    ax.set_zlabel("z up [m]" if exag <= 1.0 + 1e-9 else f"z up [m] (×{exag:.1f})")
+    ax.view_init(elev=elev, azim=azim)
+    ax.set_title(title if title is not None else f"{scenario.name} — {method} in 3-D")
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.06), ncol=4,
+              fontsize=9, frameon=False)
+    return fig
