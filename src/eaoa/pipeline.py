@@ -7,12 +7,13 @@ delegates to phase 1 (`eaoa.topview`), the planners (`eaoa.planners`) and `eaoa.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from eaoa.metrics import Metrics, evaluate
 from eaoa.planners.base import PlanResult
 from eaoa.planners.registry import ALL_METHODS, get_planner, run_method
 from eaoa.planners.walk import scene_of
+from eaoa.scenario.sanity import waypoint_warnings
 from eaoa.scenario.types import Scenario
 from eaoa.topview.plan import plan_coverage
 from eaoa.topview.types import CoveragePlan
@@ -65,6 +66,7 @@ class Comparison:
         return {
             "scenario": self.scenario.name,
             "methods": {name: o.summary() for name, o in self.outcomes.items()},
+            "warnings": list(self.scenario.warnings),  # the scenario's own (SPEC §14)
         }
 
 
@@ -101,6 +103,8 @@ def compare(
         if progress is not None and name == "egcpp":
             kwargs["progress"] = lambda done, total, _n=name: progress(_n, done, total)
         result = run_method(scenario, coverage, name, **kwargs)
+        if extra := waypoint_warnings(len(result.path)):  # SPEC §14: what a station can load
+            result = replace(result, warnings=(*result.warnings, *extra))
         metrics = evaluate(result.path, scenario, coverage, with_coverage=with_coverage)
         clearance = scene.path_clearance(result.path.points) if len(scene) else None
         outcomes[name] = Outcome(result, metrics, clearance)

@@ -224,8 +224,8 @@ CASES = [
     (
         "box-half-centre-form",
         {"obstacles": [{"type": "box", "x": 1, "y": 1, "top": 5}]},
-        "obstacles[0].length",
-        "missing",
+        "obstacles[0]",
+        "missing length, width: give 'footprint' or all of",
     ),
     (
         "palm-too-low",
@@ -338,7 +338,8 @@ def test_geojson_obstacles_need_a_geographic_reference(write, tmp_path):
             "features[0].radius: Input should be greater than 0",
         ),
         ({"radius": 1, "top": 3}, "Point", "features[0].properties.type: required"),
-        ({"type": "tree", "top": 3}, "Point", "features[0].trunk_radius: required"),
+        ({"type": "tree"}, "Point", "features[0].top: required"),
+        ({"type": "plate", "top": 3}, "Point", "required keys are missing: width, bottom"),
         (
             {"type": "cylinder", "radius": 1, "top": 3, "colour": "red"},
             "Point",

@@ -125,7 +125,10 @@ def test_box_centre_form_is_rotated_by_yaw(write):
 
 
 def test_palm_defaults_and_other_solids(write, tmp_path):
-    (tmp_path / "rock.stl").write_text("solid rock\nendsolid rock\n")
+    (tmp_path / "rock.stl").write_text(
+        "solid rock\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+        "vertex 0 1 1\nendloop\nendfacet\nendsolid rock\n"
+    )
     obstacles = [
         {"type": "palm", "x": 1, "y": 2, "top": 15},
         {
@@ -362,9 +365,11 @@ def test_outside_nfz_and_obstacle_only_warn(write, caplog):
             )
         )
     assert len(s.no_fly_zones) == 1 and len(s.obstacles) == 1
-    text = caplog.text
-    assert "no_fly_zones[0] lies entirely outside the area" in text
-    assert "obstacle 0 (cylinder) lies entirely outside the area" in text
+    assert len(s.warnings) == 2
+    assert s.warnings[0].startswith("no_fly_zones[0] lies wholly outside the area")
+    assert s.warnings[1].startswith("obstacles[0] (cylinder) lies wholly outside the area")
+    for w in s.warnings:  # logged as well, for library users
+        assert w in caplog.text
 
 
 def test_demo_builtin_loads_and_is_listed():

@@ -34,3 +34,20 @@ def test_distance_and_azimuth_from_the_centre_are_geodesic(centre, az, dist):
     x, y = LocalProjection(lat0, lon0).to_local(lon, lat)
     a = np.radians(az)
     assert np.hypot(x - dist * np.sin(a), y - dist * np.cos(a)) < 0.01
+
+
+@settings(max_examples=20, deadline=None)
+@given(centre=centres, xy=st.lists(offsets, min_size=1, max_size=10))
+def test_the_pipeline_matches_pyproj_crs_transformer(centre, xy):
+    # the projection as pyproj builds it from the CRS database (the slow way) is the oracle
+    from pyproj import CRS, Transformer
+
+    lat0, lon0 = centre
+    crs = CRS.from_proj4(f"+proj=aeqd +lat_0={lat0!r} +lon_0={lon0!r} +x_0=0 +y_0=0 "
+                         "+ellps=WGS84 +units=m +no_defs")
+    ref = Transformer.from_crs("EPSG:4326", crs, always_xy=True)
+    proj = LocalProjection(lat0, lon0)
+    x, y = np.array(xy, dtype=float).T
+    lon, lat = proj.to_lonlat(x, y)
+    rx, ry = ref.transform(lon, lat)
+    np.testing.assert_allclose(proj.to_local(lon, lat), (rx, ry), atol=1e-6)

@@ -62,12 +62,10 @@ def check_out_file(out: str) -> None:
 def check_exportable(scenario) -> None:
     """`ExportError` unless the scenario has a geographic origin and home (SPEC §10)."""
     from eaoa.errors import ExportError
+    from eaoa.scenario.sanity import missing_home_reason
 
-    if scenario.projection_origin is None or scenario.home is None:
-        raise ExportError(
-            f"scenario '{scenario.name}' is in local metres without origin: add "
-            "origin: {lat, lon, alt} (home, alt above mean sea level) to export it"
-        )
+    if (reason := missing_home_reason(scenario)) is not None:
+        raise ExportError(reason)
 
 
 def export(
@@ -109,6 +107,8 @@ def export(
     check_out_file(out)
     sc = load_scenario(scenario)
     check_exportable(sc)
+    for w in sc.warnings:
+        err_console.print(f"warning: {w}", markup=False, highlight=False, soft_wrap=True)
 
     with progress_bar(enabled=not quiet) as tick:
         outcome = compare(sc, [name], progress=tick).outcomes[name]

@@ -30,13 +30,16 @@ def plan(
 
     Example: eaoa plan paper-1 --method all --out out/
     """
-    from eaoa.cli.common import console, print_json, progress_bar, quiet_logging
+    from eaoa.cli.common import console, err_console, print_json, progress_bar, quiet_logging
     from eaoa.pipeline import compare, resolve_methods
     from eaoa.scenario.load import load_scenario
 
     quiet_logging()
     methods = resolve_methods(method)  # validated before anything is written
     sc = load_scenario(scenario)
+    if not json_out:  # with --json they are the document's "warnings"
+        for w in sc.warnings:
+            err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     with progress_bar(enabled=not (quiet or json_out)) as tick:
         result = compare(sc, methods, progress=tick)
     if out:

@@ -14,6 +14,14 @@ Frames (SPEC §1):
 - A local-metre area with ``origin:`` is centred on the origin: ``projection_origin = home =
   origin`` and ``home_xy = (0, 0)``; geographic no-fly zones and obstacles are then projected
   with it. Without either, geographic inputs are refused.
+- Local ``x, y`` obstacles and local no-fly zone vertices [m] are always measured from the home
+  (``origin:``, else the home row of a ``.waypoints`` area): x east, y north of it, in the home's
+  own azimuthal equidistant frame, carried exactly into the scenario's frame. A lon/lat scenario
+  without any home measures them from the area's centroid (local (0, 0)), with a warning.
+- Geographic sanity (SPEC §14, rules in `eaoa.scenario.sanity`): an area more than 50 km from
+  its origin, or whose coordinates look swapped, is refused; so are no-fly zones and obstacle
+  files whose coordinates look swapped. Obstacles and no-fly zones wholly outside the area by
+  more than one cell (its diagonal) are warned about in ``Scenario.warnings``.
 - Relative paths inside a scenario resolve against the scenario file's folder.
 """
 
@@ -23,22 +31,27 @@ import json
 import logging
 import math
 import os
-from collections.abc import Iterable
+import re
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+import shapely
 import yaml
-from pydantic import ValidationError
+from pydantic import TypeAdapter, ValidationError
 from shapely import make_valid
-from shapely.geometry import MultiPoint, Point, Polygon
+from shapely.geometry import MultiPoint, Polygon
 from shapely.geometry.polygon import orient
 from shapely.ops import unary_union
 from shapely.validation import explain_validity
 
 from eaoa.errors import ScenarioError
 from eaoa.geo import LocalProjection
+from eaoa.scenario import sanity
 from eaoa.scenario import schema as S
 from eaoa.scenario.readers import (
+    ORDER_GEOJSON,
     LonLatPolygon,
     read_geojson_features,
     read_polygon_file,
@@ -52,7 +65,18 @@ from eaoa.scenario.types import (
     Origin,
     Scenario,
 )
-from eaoa.scene.solids import Box, Cylinder, Mesh, Obstacle, Palm, Plate, Tree
+from eaoa.scene.solids import (
+    Box,
+    Cylinder,
+    Mesh,
+    MeshSupportError,
+    Obstacle,
+    Palm,
+    Plate,
+    Tree,
+)
+
+Move = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 __all__ = ["format_validation_error", "load_scenario", "parse_scenario", "read_document"]
 
@@ -161,7 +185,7 @@ def _key_path(parts: Iterable[Any]) -> str:
     prev: Any = None
     for p in parts:
         skip = isinstance(p, str) and (
-            p.startswith("<") or (p in S.OBSTACLE_TYPES and isinstance(prev, int))
+            p.startswith("<") or (p in S.OBSTACLE_KINDS and isinstance(prev, int))
         )
         prev = p
         if skip:
@@ -182,9 +206,21 @@ def _show(value: Any) -> str:
 
 def format_validation_error(err: ValidationError, prefix: Iterable[Any] = ()) -> str:
     """One line ``"<key path>: <problem>"`` from the first error of a pydantic ValidationError."""
-    first = err.errors(include_url=False)[0]
+    errors = err.errors(include_url=False)
+    first = errors[0]
     loc = [*prefix, *first["loc"]]
     ctx = first.get("ctx") or {}
+    if first["type"] == "missing":
+        parent = tuple(first["loc"][:-1])
+        keys = [
+            str(e["loc"][-1])
+            for e in errors
+            if e["type"] == "missing" and tuple(e["loc"][:-1]) == parent
+        ]
+        if len(keys) > 1:
+            kind = parent[-1] if parent and str(parent[-1]) in S.OBSTACLE_KINDS else None
+            where = _key_path([*prefix, *parent]) + (f" ({kind})" if kind else "")
+            return f"{where}: required keys are missing: {', '.join(keys)}"
     if first["type"] == "eaoa":
         if ctx.get("key"):
             loc += ctx["key"].split(".")
@@ -199,17 +235,27 @@ def format_validation_error(err: ValidationError, prefix: Iterable[Any] = ()) ->
     elif first["type"] in ("model_type", "model_attributes_type", "dict_type"):
         msg = f"must be a mapping of keys, got {type(first.get('input')).__name__}"
     elif first["type"] in ("union_tag_invalid", "union_tag_not_found"):
-        loc.append("type")
-        got = first.get("input", {}).get("type") if isinstance(first.get("input"), dict) else None
-        hint = S.suggest(got, S.OBSTACLE_TYPES) if isinstance(got, str) else ""
-        msg = (
-            (
-                f"{_show(got)} is not a valid obstacle type{hint}; valid: "
-                + ", ".join(S.OBSTACLE_TYPES)
+        item = first.get("input") if isinstance(first.get("input"), dict) else {}
+        if "type" not in item and "source" in item:
+            loc.append("source")
+            got = item["source"]
+            hint = S.suggest(got, S.OBSTACLE_SOURCES) if isinstance(got, str) else ""
+            msg = (
+                f"{_show(got)} is not a valid obstacle source{hint}; valid: "
+                + (", ".join(S.OBSTACLE_SOURCES) or "none in this version")
             )
-            if got is not None
-            else ("missing 'type'; valid: " + ", ".join(S.OBSTACLE_TYPES))
-        )
+        else:
+            loc.append("type")
+            got = item.get("type")
+            hint = S.suggest(got, S.OBSTACLE_TYPES) if isinstance(got, str) else ""
+            msg = (
+                (
+                    f"{_show(got)} is not a valid obstacle type{hint}; valid: "
+                    + ", ".join(S.OBSTACLE_TYPES)
+                )
+                if got is not None
+                else ("missing 'type'; valid: " + ", ".join(S.OBSTACLE_TYPES))
+            )
     elif "input" in first and not isinstance(first["input"], dict | list):
         msg = f"{msg} (got {_show(first['input'])})"
     elif isinstance(first.get("input"), dict | list):
@@ -220,8 +266,29 @@ def format_validation_error(err: ValidationError, prefix: Iterable[Any] = ()) ->
 # --------------------------------------------------------------------------- geometry
 
 
-def _polygon(key: str, exterior, holes=()) -> Polygon:
-    """A valid shapely polygon [m] (oriented counter-clockwise) or a _Fail naming ``key``."""
+_WHERE = re.compile(r"\[(-?[0-9.eE+-]+) (-?[0-9.eE+-]+)\]")
+
+
+def _explain(poly: Polygon, to_lonlat: Move | None) -> str:
+    """shapely's reason why ``poly`` is invalid, its position in lon/lat when ``to_lonlat`` is
+    given (the file's own coordinates), else in local metres."""
+    text = explain_validity(poly)
+    m = _WHERE.search(text)
+    if m is None:
+        return text
+    x, y = float(m.group(1)), float(m.group(2))
+    if to_lonlat is None:
+        return f"{text[: m.start()]} at x {x:.2f} m, y {y:.2f} m (local metres)"
+    lon, lat = to_lonlat(np.array([x]), np.array([y]))
+    return f"{text[: m.start()]} at lon {float(lon[0]):.7f}, lat {float(lat[0]):.7f}"
+
+
+def _polygon(key: str, exterior, holes=(), to_lonlat: Move | None = None) -> Polygon:
+    """A valid shapely polygon [m] (oriented counter-clockwise) or a _Fail naming ``key``.
+
+    ``to_lonlat`` maps local metres back to the lon/lat the polygon was given in, so that a
+    problem is located in the file's own coordinates.
+    """
     ext = [tuple(map(float, p)) for p in exterior]
     if len(ext) >= 2 and ext[0] == ext[-1]:
         ext.pop()
@@ -238,7 +305,7 @@ def _polygon(key: str, exterior, holes=()) -> Polygon:
     if not MultiPoint(ext).convex_hull.area > 0:  # all vertices on one line
         raise _Fail(key, f"the polygon has zero area (shapely: {explain_validity(poly)})")
     if not poly.is_valid:
-        raise _Fail(key, f"invalid polygon: {explain_validity(poly)}")
+        raise _Fail(key, f"invalid polygon: {_explain(poly, to_lonlat)}")
     return orient(poly, 1.0)
 
 
@@ -247,7 +314,13 @@ def _project_polygon(proj: LocalProjection, p: LonLatPolygon, key: str) -> Polyg
         x, y = proj.to_local([q[0] for q in r], [q[1] for q in r])
         return list(zip(x.tolist(), y.tolist(), strict=True))
 
-    return _polygon(key, ring(p.exterior), [ring(h) for h in p.holes])
+    return _polygon(key, ring(p.exterior), [ring(h) for h in p.holes], to_lonlat=proj.to_lonlat)
+
+
+def _lonlat_arrays(polys: Iterable[LonLatPolygon]) -> tuple[np.ndarray, np.ndarray]:
+    pts = [q for p in polys for r in (p.exterior, *p.holes) for q in r]
+    a = np.asarray(pts, dtype=float).reshape(-1, 2)
+    return a[:, 0], a[:, 1]
 
 
 class _Ctx:
@@ -257,6 +330,26 @@ class _Ctx:
         self.path = path
         self.folder = path.parent
         self.proj: LocalProjection | None = None
+        #: local metres measured from the home → the scenario's frame (None = the same frame)
+        self.from_home: Move | None = None
+        #: lon/lat [deg] that geographic zones and obstacles must lie near, and its name
+        self.ref: tuple[float, float] | None = None
+        self.ref_name = ""
+        self.warnings: list[str] = []
+
+    def warn(self, msg: str) -> None:
+        log.warning("%s: %s", self.path, msg)
+        self.warnings.append(msg)
+
+    def check_swapped(self, key: str, lon, lat, what: str, order: str) -> None:
+        """Refuse geographic points whose coordinates look swapped against the reference."""
+        if self.ref is None:
+            return
+        found = sanity.far_or_swapped(
+            lon, lat, self.ref, what=what, ref_name=self.ref_name, order=order
+        )
+        if found is not None and found[0] == "swapped":
+            raise _Fail(key, found[1])
 
     def resolve(self, name: str) -> Path:
         p = Path(os.path.expanduser(name))
@@ -279,7 +372,18 @@ def _read_area_file(ctx: _Ctx, key: str, spec: S.AreaSpec):
         raise _Fail(f"{key}.file", str(e)) from e
 
 
-def _area_lonlat(ctx: _Ctx, spec: S.AreaSpec) -> tuple[LonLatPolygon, Any] | None:
+def _check_lonlat_vertices(key: str, ll: LonLatPolygon) -> None:
+    for k, (lon, lat) in enumerate(ll.exterior):
+        if not (-180 <= lon <= 180 and -90 <= lat <= 90):
+            hint = (
+                "; the coordinates look swapped: write each vertex as [lon, lat]"
+                if -90 <= lon <= 90 and -180 <= lat <= 180
+                else ""
+            )
+            raise _Fail(f"{key}[{k}]", f"[{lon:g}, {lat:g}] is not a lon/lat position{hint}")
+
+
+def _area_lonlat(ctx: _Ctx, spec: S.AreaSpec) -> tuple[LonLatPolygon, Any, str] | None:
     """The lon/lat area polygon and the file's home, or None for a local-metre area."""
     if spec.file is None and not spec.lonlat:
         return None
@@ -288,32 +392,44 @@ def _area_lonlat(ctx: _Ctx, spec: S.AreaSpec) -> tuple[LonLatPolygon, Any] | Non
             tuple((p[0], p[1]) for p in spec.polygon),
             tuple(tuple((p[0], p[1]) for p in h) for h in spec.holes),
         )
-        for k, (lon, lat) in enumerate(ll.exterior):
-            if not (-180 <= lon <= 180 and -90 <= lat <= 90):
-                raise _Fail(f"area.polygon[{k}]", f"[{lon:g}, {lat:g}] is not a lon/lat position")
-        return ll, None
+        _check_lonlat_vertices("area.polygon", ll)
+        return ll, None, ORDER_GEOJSON
     pf = _read_area_file(ctx, "area", spec)
     if len(pf.polygons) != 1:
         raise _Fail("area.file", f"{pf.path}: holds {len(pf.polygons)} polygons; the area is one")
-    return pf.polygons[0], pf.home
+    return pf.polygons[0], pf.home, pf.order
 
 
 def _zone_polygons(ctx: _Ctx, key: str, spec: S.AreaSpec) -> list[Polygon]:
     if spec.file is None and not spec.lonlat:
-        return [_polygon(f"{key}.polygon", spec.polygon, spec.holes)]
+        ext, holes = spec.polygon, spec.holes
+        if ctx.from_home is not None:  # local vertices are measured from the home
+            ext, holes = _moved_ring(ctx.from_home, ext), [_moved_ring(ctx.from_home, h) for h in holes]
+        return [_polygon(f"{key}.polygon", ext, holes)]
     if spec.file is None:
         proj = ctx.need_proj(f"{key}.lonlat", "these vertices")
         ll = LonLatPolygon(
             tuple((p[0], p[1]) for p in spec.polygon),
             tuple(tuple((p[0], p[1]) for p in h) for h in spec.holes),
         )
+        _check_lonlat_vertices(f"{key}.polygon", ll)
+        ctx.check_swapped(f"{key}.polygon", *_lonlat_arrays([ll]), "the zone", ORDER_GEOJSON)
         return [_project_polygon(proj, ll, f"{key}.polygon")]
     pf = _read_area_file(ctx, key, spec)
     proj = ctx.need_proj(f"{key}.file", f"the polygons of {pf.path}")
+    ctx.check_swapped(
+        f"{key}.file", *_lonlat_arrays(pf.polygons), f"the zone of {pf.path}", pf.order
+    )
     return [
         _project_polygon(proj, p, f"{key}.file ({pf.path}, polygon {i + 1})")
         for i, p in enumerate(pf.polygons)
     ]
+
+
+def _moved_ring(move: Move, ring) -> list[tuple[float, float]]:
+    a = np.asarray(ring, dtype=float).reshape(-1, 2)
+    x, y = move(a[:, 0], a[:, 1])
+    return list(zip(np.asarray(x).tolist(), np.asarray(y).tolist(), strict=True))
 
 
 # --------------------------------------------------------------------------- obstacles
@@ -365,32 +481,10 @@ def _construct(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
     raise AssertionError(type(spec))  # pragma: no cover
 
 
-def _plan_footprint(o: Obstacle) -> Any:
-    """A conservative top-view footprint, only to warn about obstacles outside the area."""
-    if isinstance(o, Box):
-        return Polygon(o.footprint_xy)
-    if isinstance(o, Cylinder):
-        return Point(o.x, o.y).buffer(o.radius)
-    if isinstance(o, Tree):
-        return Point(o.x, o.y).buffer(max(o.trunk_radius, o.crown_radius))
-    if isinstance(o, Plate):
-        return Point(o.x, o.y).buffer(math.hypot(o.width, o.thickness) / 2)
-    return None
+_OBSTACLE_ADAPTER = TypeAdapter(S.ObstacleSpec)
 
 
-_OBSTACLE_ADAPTER = None
-
-
-def _obstacle_adapter():
-    global _OBSTACLE_ADAPTER
-    if _OBSTACLE_ADAPTER is None:
-        from pydantic import TypeAdapter
-
-        _OBSTACLE_ADAPTER = TypeAdapter(S.ObstacleSpec)
-    return _OBSTACLE_ADAPTER
-
-
-def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[Obstacle]:
+def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[tuple[str, Obstacle]]:
     """Obstacles of a GeoJSON FeatureCollection (lon/lat): Point features are centres of
     cylinder/tree/palm/plate/mesh, Polygon features box footprints; ``height`` = ``top``."""
     path = ctx.resolve(spec.file)
@@ -399,6 +493,18 @@ def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[Obstacle]:
     except ScenarioError as e:
         raise _Fail("obstacles.file", str(e)) from e
     proj = ctx.need_proj("obstacles.file", f"the obstacles of {path}")
+    pts = [
+        q
+        for f in features
+        for q in ((f.coordinates,) if f.geometry == "Point" else f.coordinates.exterior)
+    ]
+    ctx.check_swapped(
+        "obstacles.file",
+        [q[0] for q in pts],
+        [q[1] for q in pts],
+        f"the obstacles of {path}",
+        ORDER_GEOJSON,
+    )
     out = []
     for f in features:
         where = f"features[{f.index}].properties"
@@ -440,13 +546,97 @@ def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[Obstacle]:
             x, y = proj.to_local(f.coordinates[0], f.coordinates[1])
             props["x"], props["y"] = float(x), float(y)
         try:
-            ob = _obstacle_adapter().validate_python(props)
+            ob = _OBSTACLE_ADAPTER.validate_python(props)
         except ValidationError as e:
             raise _Fail(
                 "obstacles.file", f"{path}: {format_validation_error(e, ['features', f.index])}"
             ) from e
-        out.append(_solid(ob, ctx, "obstacles.file"))
+        out.append((f"obstacles.file features[{f.index}]", _solid(ob, ctx, "obstacles.file")))
     return out
+
+
+# --------------------------------------------------------------------------- sanity (SPEC §14)
+
+
+def _check_local_area_near_origin(spec: S.AreaSpec) -> None:
+    """A local-metre area lies within 50 km of its origin (local (0, 0))."""
+    a = np.asarray(spec.polygon, dtype=float)
+    d = np.hypot(a[:, 0], a[:, 1])
+    k = int(np.argmax(d))
+    if d[k] > sanity.MAX_ORIGIN_DISTANCE_M:
+        raise _Fail(
+            f"area.polygon[{k}]",
+            f"vertex [{a[k, 0]:g}, {a[k, 1]:g}] m lies {d[k] / 1000:.1f} km from origin, more "
+            f"than {sanity.MAX_ORIGIN_DISTANCE_M / 1000:g} km",
+        )
+
+
+def _local_inputs(spec: S.ScenarioSpec) -> list[str]:
+    """Key paths of the local-metre zones and obstacles of a scenario."""
+    keys = [
+        f"no_fly_zones[{i}]"
+        for i, z in enumerate(spec.no_fly_list())
+        if z.file is None and not z.lonlat
+    ]
+    if not isinstance(spec.obstacles, S.ObstacleFileSpec):
+        keys += [f"obstacles[{i}]" for i in range(len(spec.obstacles))]
+    return keys
+
+
+def _cell_diagonal(spec: S.ScenarioSpec) -> float:
+    """The diagonal of a grid cell [m]: of the given cell, else the camera footprint's diameter
+    2·H·tan(fov/2) (the inscribed cell's diagonal, SPEC §2)."""
+    g = spec.grid
+    if g.cell_width is not None and g.cell_length is not None:
+        return math.hypot(g.cell_width, g.cell_length)
+    return 2 * spec.uav.altitude * math.tan(math.radians(spec.camera.footprint_fov) / 2)
+
+
+def _bounds(key: str, o: Obstacle) -> tuple[float, ...]:
+    """(xmin, ymin, zmin, xmax, ymax, zmax) [m] of a solid, NaN when it cannot tell (a mesh
+    without the optional trimesh); a mesh file that holds nothing is refused here."""
+    try:
+        return tuple(o.bounds()) if hasattr(o, "bounds") else (math.nan,) * 6
+    except MeshSupportError:
+        return (math.nan,) * 6
+    except ScenarioError as e:
+        raise _Fail(key, str(e)) from e
+
+
+def _warn_outside(
+    ctx: _Ctx,
+    spec: S.ScenarioSpec,
+    area: Polygon,
+    zones: list[tuple[str, Polygon]],
+    obstacles: list[tuple[str, Obstacle]],
+    *,
+    measured_from_home: bool,
+) -> None:
+    """Warn about each no-fly zone and obstacle wholly outside the area grown by one cell."""
+    cell = _cell_diagonal(spec)
+    near = area.buffer(cell)
+    shapely.prepare(near)
+    hint = " (local x, y are measured from origin)" if measured_from_home else ""
+    for key, z in zones:
+        if not near.intersects(z):
+            ctx.warn(
+                f"{key} lies wholly outside the area, more than one cell ({cell:.1f} m) from it"
+            )
+    if not obstacles:
+        return
+    bounds = np.array([_bounds(key, o) for key, o in obstacles], dtype=float)
+    known = np.isfinite(bounds).all(axis=1)
+    boxes = shapely.box(bounds[:, 0], bounds[:, 1], bounds[:, 3], bounds[:, 4])
+    inside = np.ones(len(obstacles), dtype=bool)
+    inside[known] = shapely.intersects(near, boxes[known])
+    for k in np.flatnonzero(~inside):
+        key, o = obstacles[k]
+        label = f"{o.kind}{f' {o.name!r}' if o.name else ''}"
+        local = hint if key.startswith("obstacles[") else ""
+        ctx.warn(
+            f"{key} ({label}) lies wholly outside the area, more than one cell ({cell:.1f} m) "
+            f"from it{local}"
+        )
 
 
 # --------------------------------------------------------------------------- the loader
@@ -494,34 +684,59 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
         proj_origin = origin
         if origin is not None:
             ctx.proj = LocalProjection(origin.lat, origin.lon)
+            ctx.ref, ctx.ref_name = (origin.lon, origin.lat), "origin"
+            _check_local_area_near_origin(spec.area)
     else:
-        ll, file_home = geo
+        ll, file_home, order = geo
         key = "area.file" if spec.area.file else "area.polygon"
-        c = Polygon(ll.exterior, ll.holes).centroid
-        ctx.proj = LocalProjection(float(c.y), float(c.x))
-        area = _project_polygon(ctx.proj, ll, key)
         if origin is not None:
-            home = origin
+            home, ref_name = origin, "origin"
         elif file_home is not None:
             home = Origin(lat=file_home[1], lon=file_home[0], alt=file_home[2])
+            ref_name = "the home row of the area file"
         else:
-            home = None
+            home, ref_name = None, ""
+        if home is not None:
+            found = sanity.far_or_swapped(
+                *_lonlat_arrays([ll]),
+                (home.lon, home.lat),
+                what="the area",
+                ref_name=ref_name,
+                order=order,
+            )
+            if found is not None:
+                raise _Fail(key, found[1])
+        c = Polygon(ll.exterior, ll.holes)
+        # an invalid polygon (refused just below, in its own coordinates) has no centroid
+        c = c.centroid if c.is_valid and c.area > 0 else MultiPoint(ll.exterior).centroid
+        ctx.proj = LocalProjection(float(c.y), float(c.x))
+        area = _project_polygon(ctx.proj, ll, key)
         if home is not None:
             hx, hy = ctx.proj.to_local(home.lon, home.lat)
             home_xy = (float(hx), float(hy))
+            ctx.ref, ctx.ref_name = (home.lon, home.lat), ref_name
+            at_home = LocalProjection(home.lat, home.lon)
+            proj = ctx.proj
+            ctx.from_home = lambda x, y: proj.to_local(*at_home.to_lonlat(x, y))
         else:
             home_xy = (0.0, 0.0)
+            ctx.ref, ctx.ref_name = (float(c.x), float(c.y)), "the area's centre"
         proj_origin = Origin(lat=float(c.y), lon=float(c.x), alt=home.alt if home else 0.0)
+        local = _local_inputs(spec)
+        if home is None and local:
+            ctx.warn(
+                f"{', '.join(local)}: local x, y [m] in a lon/lat scenario without origin are "
+                f"measured from the area's centre (lat {c.y:.7f}, lon {c.x:.7f}); give "
+                "origin: {lat, lon, alt} to measure them from home"
+            )
 
-    zones: list[Polygon] = []
+    zones: list[tuple[str, Polygon]] = []
     for i, z in enumerate(spec.no_fly_list()):
         key = f"no_fly_zones[{i}]"
         for poly in _zone_polygons(ctx, key, z):
-            if not poly.intersects(area):
-                log.warning("%s: %s lies entirely outside the area", path, key)
-            zones.append(poly)
+            zones.append((key, poly))
     if zones:
-        free = area.difference(unary_union(zones))
+        free = area.difference(unary_union([z for _, z in zones]))
         if free.is_empty or free.area <= 0:
             raise _Fail("no_fly_zones", "the no-fly zones cover the whole area")
         if not free.is_valid:  # pragma: no cover - shapely's overlay output is valid
@@ -533,24 +748,18 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
     if isinstance(spec.obstacles, S.ObstacleFileSpec):
         obstacles = _geojson_obstacles(ctx, spec.obstacles)
     else:
-        obstacles = [_solid(o, ctx, f"obstacles[{i}]") for i, o in enumerate(spec.obstacles)]
-    for i, o in enumerate(obstacles):
-        fp = _plan_footprint(o)
-        if fp is not None and not fp.intersects(area):
-            log.warning(
-                "%s: obstacle %d (%s%s) lies entirely outside the area",
-                path,
-                i,
-                o.kind,
-                f" {o.name!r}" if o.name else "",
-            )
+        obstacles = []
+        for i, o in enumerate(spec.obstacles):
+            placed = o.placed(ctx.from_home) if ctx.from_home is not None else o
+            obstacles.append((f"obstacles[{i}]", _solid(placed, ctx, f"obstacles[{i}]")))
+    _warn_outside(ctx, spec, area, zones, obstacles, measured_from_home=geo is not None)
 
     u, cam, g, fr, en = spec.uav, spec.camera, spec.grid, spec.frame, spec.energy
     return Scenario(
         name=spec.name or default_name,
         area=area,
-        no_fly_zones=tuple(zones),
-        obstacles=tuple(obstacles),
+        no_fly_zones=tuple(z for _, z in zones),
+        obstacles=tuple(o for _, o in obstacles),
         uav=UAV(
             u.altitude, u.speed, u.rotation_rate, u.width, u.height, u.clearance, u.max_altitude
         ),
@@ -569,6 +778,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
         home_xy=home_xy,
         description=" ".join(spec.description.split()),
         extra=extra,
+        warnings=tuple(ctx.warnings),
     )
 
 

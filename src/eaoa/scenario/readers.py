@@ -35,6 +35,12 @@ log = logging.getLogger(__name__)
 
 Ring = tuple[tuple[float, float], ...]
 
+#: How each format orders the two numbers of a position (named in messages).
+ORDER_GEOJSON = "[lon, lat]"
+ORDER_KML = "lon,lat[,alt]"
+ORDER_WPL = "lat, lon (columns 9 and 10)"
+
+
 #: File suffixes of polygon files and the reader of each.
 POLYGON_SUFFIXES: tuple[str, ...] = (".geojson", ".json", ".kml", ".waypoints")
 
@@ -57,6 +63,7 @@ class PolygonFile:
     path: Path
     polygons: tuple[LonLatPolygon, ...]
     home: tuple[float, float, float] | None = None
+    order: str = ORDER_GEOJSON  #: the format's order of a position's numbers, for messages
 
 
 @dataclass(frozen=True)
@@ -92,7 +99,9 @@ def _read_text(path: Path) -> str:
     return text
 
 
-def _lonlat(path: Path, where: str, lon: Any, lat: Any) -> tuple[float, float]:
+def _lonlat(
+    path: Path, where: str, lon: Any, lat: Any, order: str = ORDER_GEOJSON
+) -> tuple[float, float]:
     try:
         lon_f, lat_f = float(lon), float(lat)
     except (TypeError, ValueError):
@@ -102,13 +111,18 @@ def _lonlat(path: Path, where: str, lon: Any, lat: Any) -> tuple[float, float]:
     if not -180 <= lon_f <= 180:
         raise _err(path, f"{where}: longitude {lon_f:g} is outside [-180, 180]")
     if not -90 <= lat_f <= 90:
-        raise _err(path, f"{where}: latitude {lat_f:g} is outside [-90, 90]")
+        hint = (
+            f"; the coordinates look swapped (this format's order is {order})"
+            if -90 <= lon_f <= 90
+            else ""
+        )
+        raise _err(path, f"{where}: latitude {lat_f:g} is outside [-90, 90]{hint}")
     return lon_f, lat_f
 
 
-def _ring(path: Path, where: str, points) -> Ring:
+def _ring(path: Path, where: str, points, order: str = ORDER_GEOJSON) -> Ring:
     """A ring of (lon, lat), closing vertex dropped, at least 3 distinct vertices."""
-    ring = [_lonlat(path, f"{where}[{i}]", *p[:2]) for i, p in enumerate(points)]
+    ring = [_lonlat(path, f"{where}[{i}]", *p[:2], order=order) for i, p in enumerate(points)]
     if len(ring) >= 2 and ring[0] == ring[-1]:
         ring.pop()
     if len(set(ring)) < 3:
@@ -248,7 +262,7 @@ def _kml_coords(path: Path, where: str, text: str | None) -> Ring:
         if len(parts) < 2:
             raise _err(path, f"{where}: coordinate {k} {tup!r} is not lon,lat[,alt]")
         points.append(parts[:2])
-    return _ring(path, where, points)
+    return _ring(path, where, points, order=ORDER_KML)
 
 
 def read_kml_polygons(path: os.PathLike | str) -> PolygonFile:
@@ -286,7 +300,7 @@ def read_kml_polygons(path: os.PathLike | str) -> PolygonFile:
         polys.append(LonLatPolygon(outer[0], tuple(r for b, r in rings if b == "innerBoundaryIs")))
     if not polys:
         raise _err(path, "no <Polygon> in the KML file")
-    return PolygonFile(path, tuple(polys))
+    return PolygonFile(path, tuple(polys), order=ORDER_KML)
 
 
 # --------------------------------------------------------------------------- QGC WPL 110
@@ -323,7 +337,7 @@ def read_wpl_polygon(path: os.PathLike | str) -> PolygonFile:
             lat, lon, alt = float(fields[8]), float(fields[9]), float(fields[10])
         except ValueError:
             raise _err(path, f"line {n}: command, lat, lon, alt must be numbers") from None
-        lon, lat = _lonlat(path, f"line {n}", lon, lat)
+        lon, lat = _lonlat(path, f"line {n}", lon, lat, order=ORDER_WPL)
         if home is None:
             home = (lon, lat, alt)
         elif command in _POSITIONAL_COMMANDS and not (lat == 0 and lon == 0):
@@ -338,7 +352,7 @@ def read_wpl_polygon(path: os.PathLike | str) -> PolygonFile:
         raise _err(
             path, f"a polygon needs at least 3 vertices after the home row, got {len(set(ring))}"
         )
-    return PolygonFile(path, (LonLatPolygon(tuple(ring)),), home)
+    return PolygonFile(path, (LonLatPolygon(tuple(ring)),), home, order=ORDER_WPL)
 
 
 _READERS = {

@@ -19,8 +19,10 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import math
-from typing import Annotated, Any, Literal
+from collections.abc import Callable
+from typing import Annotated, Any, Literal, Union
 
+import numpy as np
 from pydantic import (
     BaseModel,
     ConfigDict,
@@ -38,10 +40,14 @@ __all__ = [
     "ENERGY_MODELS",
     "ENERGY_PARAMS",
     "GRID_STARTS",
+    "OBSTACLE_KINDS",
+    "OBSTACLE_SOURCES",
     "OBSTACLE_TYPES",
     "PALM_CROWN_DEPTH",
     "PALM_CROWN_RADIUS",
     "PALM_TRUNK_RADIUS",
+    "PLATE_THICKNESS",
+    "TREE_FRACTIONS",
     "AreaSpec",
     "BoxSpec",
     "CameraSpec",
@@ -77,9 +83,6 @@ ENERGY_PARAMS: dict[str, tuple[str, ...]] = {
 }
 ENERGY_MODELS: tuple[str, ...] = tuple(ENERGY_PARAMS)
 
-#: Obstacle ``type`` values (SPEC §3).
-OBSTACLE_TYPES: tuple[str, ...] = ("box", "cylinder", "tree", "palm", "plate", "mesh")
-
 #: Fixed start corners accepted by ``grid.start`` (None = chosen for least energy).
 GRID_STARTS: tuple[str, ...] = ("sw", "se", "nw", "ne")
 
@@ -88,6 +91,14 @@ GRID_STARTS: tuple[str, ...] = ("sw", "se", "nw", "ne")
 PALM_TRUNK_RADIUS = 0.25
 PALM_CROWN_RADIUS = 3.0
 PALM_CROWN_DEPTH = 2.5
+
+#: Tree defaults as fractions of ``top`` (a generic broadleaf tree, the proportions of the demo's
+#: 12 m oak rounded): ``trunk_radius`` 0.025·top, ``crown_radius`` 0.25·top, ``crown_base``
+#: 0.4·top (so a 12 m tree has a 0.3 m trunk, a 3 m crown radius and its crown from 4.8 m up).
+TREE_FRACTIONS: dict[str, float] = {"trunk_radius": 0.025, "crown_radius": 0.25, "crown_base": 0.4}
+
+#: Default board thickness of a ``plate`` (a signboard with its frame) [m].
+PLATE_THICKNESS = 0.2
 
 
 def _default(cls: type, name: str) -> Any:
@@ -294,8 +305,28 @@ class EnergySchema(BaseModel):
 # --------------------------------------------------------------------------- obstacles (SPEC §3)
 
 
+Move = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
+
+
+def _moved_point(move: Move, x: float, y: float, yaw_deg: float) -> tuple[float, float, float]:
+    """(x, y, yaw) [m, m, deg] carried by ``move``: the yaw follows a point 1 m along it."""
+    a = math.radians(yaw_deg)
+    xs, ys = move(np.array([x, x + math.cos(a)]), np.array([y, y + math.sin(a)]))
+    yaw = math.degrees(math.atan2(ys[1] - ys[0], xs[1] - xs[0]))
+    return float(xs[0]), float(ys[0]), yaw
+
+
 class _ObstacleBase(_Strict):
     name: str = ""
+
+    def placed(self, move: Move) -> _ObstacleBase:
+        """The same obstacle with its position carried into another frame by ``move``
+        ((x, y) arrays [m] → (x, y) arrays [m]); sizes are kept, yaws turn with the frame."""
+        x, y, yaw = _moved_point(move, self.x, self.y, getattr(self, "yaw", 0.0))
+        update = {"x": x, "y": y}
+        if "yaw" in type(self).model_fields:
+            update["yaw"] = yaw
+        return self.model_copy(update=update)
 
 
 class BoxSpec(_ObstacleBase):
@@ -326,8 +357,9 @@ class BoxSpec(_ObstacleBase):
             missing = [k for k, v in centre.items() if v is None]
             if missing:
                 raise _fail(
-                    missing[0],
-                    "missing: give 'footprint' or all of x, y, length, width (and yaw)",
+                    missing[0] if len(missing) == 1 else "",
+                    f"missing {', '.join(missing)}: give 'footprint' or all of x, y, length, "
+                    "width (and yaw)",
                 )
         if self.top <= self.base:
             raise _fail("top", f"top ({self.top:g}) must be > base ({self.base:g})")
@@ -344,6 +376,16 @@ class BoxSpec(_ObstacleBase):
         return tuple(
             (self.x + su * hl * u[0] + sw * hw * w[0], self.y + su * hl * u[1] + sw * hw * w[1])
             for su, sw in ((-1, -1), (1, -1), (1, 1), (-1, 1))
+        )
+
+    def placed(self, move: Move) -> BoxSpec:
+        """The box with its footprint carried by ``move`` (always in the footprint form)."""
+        fp = np.asarray(self.footprint_xy())
+        xs, ys = move(fp[:, 0], fp[:, 1])
+        footprint = [[float(a), float(b)] for a, b in zip(xs, ys, strict=True)]
+        return self.model_copy(
+            update={"footprint": footprint, "x": None, "y": None, "length": None,
+                    "width": None, "yaw": 0.0}
         )
 
 
@@ -363,7 +405,11 @@ class CylinderSpec(_ObstacleBase):
 
 
 class TreeSpec(_ObstacleBase):
-    """Trunk cylinder z ∈ [0, crown_base] ∪ crown ellipsoid over [crown_base, top] [m]."""
+    """Trunk cylinder z ∈ [0, crown_base] ∪ crown ellipsoid over [crown_base, top] [m].
+
+    Only ``x, y, top`` are required: ``trunk_radius``, ``crown_radius`` and ``crown_base``
+    default to `TREE_FRACTIONS` of ``top`` (0.025, 0.25 and 0.4).
+    """
 
     type: Literal["tree"]
     x: Finite
@@ -372,6 +418,27 @@ class TreeSpec(_ObstacleBase):
     trunk_radius: NonNeg  #: 0 = no trunk (a hedge or bush)
     crown_radius: Positive
     crown_base: NonNeg
+
+    @classmethod
+    def defaults(cls, top: float) -> dict[str, float]:
+        """The values of the keys left out, for a tree of height ``top`` [m]."""
+        return {k: f * top for k, f in TREE_FRACTIONS.items()}
+
+    @model_validator(mode="before")
+    @classmethod
+    def _fill_defaults(cls, data: Any) -> Any:
+        if not isinstance(data, dict):
+            return data
+        missing = [k for k in TREE_FRACTIONS if k not in data]
+        top = data.get("top")
+        if isinstance(top, bool) or not isinstance(top, int | float) or not math.isfinite(top):
+            # no usable top: its own error is the one to report, not the defaulted keys
+            return {**{k: 1.0 for k in missing}, **data}
+        filled = {k: v for k, v in cls.defaults(float(top)).items() if k in missing}
+        for k, v in filled.items():
+            if v < 0:
+                raise _fail(k, f"the default {v:g} m for top {top:g} m is negative; give {k}")
+        return {**data, **filled}
 
     @model_validator(mode="after")
     def _crown(self) -> TreeSpec:
@@ -387,35 +454,27 @@ class PalmSpec(TreeSpec):
     crown_base = top - 2.5 m (a flat crown 2.5 m deep)."""
 
     type: Literal["palm"]
-    trunk_radius: NonNeg = PALM_TRUNK_RADIUS
-    crown_radius: Positive = PALM_CROWN_RADIUS
 
-    @model_validator(mode="before")
     @classmethod
-    def _palm_defaults(cls, data: Any) -> Any:
-        if isinstance(data, dict) and "crown_base" not in data:
-            top = data.get("top")
-            if isinstance(top, int | float) and not isinstance(top, bool):
-                if top - PALM_CROWN_DEPTH < 0:
-                    raise _fail(
-                        "crown_base",
-                        f"the default top - {PALM_CROWN_DEPTH:g} m is negative for top "
-                        f"{top:g} m; give crown_base",
-                    )
-                data = {**data, "crown_base": float(top) - PALM_CROWN_DEPTH}
-        return data
+    def defaults(cls, top: float) -> dict[str, float]:
+        return {
+            "trunk_radius": PALM_TRUNK_RADIUS,
+            "crown_radius": PALM_CROWN_RADIUS,
+            "crown_base": top - PALM_CROWN_DEPTH,
+        }
 
 
 class PlateSpec(_ObstacleBase):
     """Signboard: board ``width`` × ``thickness`` [m] centred at (x, y), its width axis at
     ``yaw`` [deg] CCW from east, z ∈ [bottom, top]; ``posts`` = lateral offsets [m] of posts
-    (cylinders of ``post_radius`` from the ground to ``bottom``)."""
+    (cylinders of ``post_radius`` from the ground to ``bottom``). ``thickness`` defaults to
+    `PLATE_THICKNESS` (0.2 m)."""
 
     type: Literal["plate"]
     x: Finite
     y: Finite
     width: Positive
-    thickness: Positive
+    thickness: Positive = PLATE_THICKNESS
     yaw: Finite = 0.0
     bottom: NonNeg
     top: Positive
@@ -447,9 +506,44 @@ class MeshSpec(_ObstacleBase):
     yaw: Finite = 0.0
 
 
+#: Every kind of ``obstacles:`` item, by its tag: a solid's ``type`` (SPEC §3). An item may
+#: instead name a ``source`` (SPEC §16: ``{source: dsm, ...}``); its tag is then
+#: ``"source=<name>"``. A new kind joins the schema with one entry here (and its builder in
+#: `eaoa.scenario.load`).
+OBSTACLE_KINDS: dict[str, type[_ObstacleBase]] = {
+    "box": BoxSpec,
+    "cylinder": CylinderSpec,
+    "tree": TreeSpec,
+    "palm": PalmSpec,
+    "plate": PlateSpec,
+    "mesh": MeshSpec,
+}
+
+#: Obstacle ``type`` values (SPEC §3).
+OBSTACLE_TYPES: tuple[str, ...] = tuple(k for k in OBSTACLE_KINDS if not k.startswith("source="))
+
+#: Obstacle ``source`` values (SPEC §16).
+OBSTACLE_SOURCES: tuple[str, ...] = tuple(
+    k.removeprefix("source=") for k in OBSTACLE_KINDS if k.startswith("source=")
+)
+
+
+def obstacle_tag(v: Any) -> str | None:
+    """The union tag of an ``obstacles:`` item: its ``type``, or ``source=<source>``."""
+    if isinstance(v, dict):
+        if "type" in v or "source" not in v:
+            t = v.get("type")
+            return t if isinstance(t, str) else None
+        src = v.get("source")
+        return f"source={src}" if isinstance(src, str) else None
+    if isinstance(v, _ObstacleBase):
+        return obstacle_tag(v.model_dump())
+    return None
+
+
 ObstacleSpec = Annotated[
-    BoxSpec | CylinderSpec | TreeSpec | PalmSpec | PlateSpec | MeshSpec,
-    Field(discriminator="type"),
+    Union[tuple(Annotated[cls, Tag(tag)] for tag, cls in OBSTACLE_KINDS.items())],  # noqa: UP007
+    Discriminator(obstacle_tag),
 ]
 
 
@@ -469,7 +563,7 @@ ObstaclesField = Annotated[
 ]
 
 #: Loc parts that name a union branch, not a key (dropped from error key paths).
-UNION_TAGS = frozenset({"<list>", "<file>", "<one>", "<many>", *OBSTACLE_TYPES})
+UNION_TAGS = frozenset({"<list>", "<file>", "<one>", "<many>", *OBSTACLE_KINDS})
 
 
 def _nfz_form(v: Any) -> str:

@@ -70,7 +70,8 @@ class Scenario:
 
     ``projection_origin`` is the lon/lat of local (0, 0) (the azimuthal equidistant projection
     centre, SPEC §1); ``home`` is the take-off point used by exports. Both are None for a
-    local-metre scenario without ``origin``.
+    local-metre scenario without ``origin``. ``warnings`` are the loader's (SPEC §14: zones or
+    obstacles wholly outside the area, local positions without a home...).
     """
 
     name: str
@@ -87,3 +88,5 @@ class Scenario:
     home_xy: tuple[float, float] = (0.0, 0.0)  #: home in the local frame [m]
     description: str = ""
     extra: dict[str, Any] = field(default_factory=dict)  #: keys added beyond SPEC §9
+    #: what the loader found worth a word but not a refusal (SPEC §14), one line each
+    warnings: tuple[str, ...] = ()
