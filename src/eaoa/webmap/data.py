@@ -1,0 +1,325 @@
+"""The map page's data: one JSON document of everything the page draws (no HTML here).
+
+Coordinates are Leaflet ``[lat, lng]`` pairs. A scenario with an ``origin`` is projected to WGS84
+lat/lon [deg] through its own azimuthal equidistant projection (`eaoa.geo.LocalProjection`, SPEC
+§1), rounded to 1e-7° (about 1 cm). A scenario in local metres without an origin is drawn in
+Leaflet's ``CRS.Simple`` with ``[y, x]`` in metres (rounded to 1 mm); the page says so.
+
+Detours: every blocked run a planner reports in ``result.info["runs"]`` is one detour, placed at
+the centre of its blocked grid cells; when the method also made one `Decision` per run (EAOA),
+the detour carries that decision's numbers and the key of its heatmap picture
+(``images["decision:<method>:<i>"]``, as the report draws them). Each contiguous piece of the path flown as `SegmentKind.DETOUR` is
+matched to the detour nearest its midpoint, so clicking the piece or the marker shows the same.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from eaoa.path import SegmentKind
+
+__all__ = ["METHOD_COLOURS", "METRIC_COLUMNS", "map_data"]
+
+#: Line colour and SVG dash pattern of each planner method (as in the pictures); others cycle.
+METHOD_COLOURS: dict[str, tuple[str, str]] = {
+    "eaoa": ("#d62728", ""),
+    "eaoa-optimal": ("#7b3294", "9 3"),
+    "basic": ("#1f5fbf", "12 3 3 3"),
+    "discard": ("#e08214", "3 2"),
+    "egcpp": ("#0f9b8e", "6 2 1.5 2"),
+    "flyover": ("#8c510a", "15 4"),
+}
+_EXTRA_COLOURS = ("#e7298a", "#66a61e", "#386cb0", "#bf5b17", "#666666")
+
+#: The comparison table: metrics key -> (column title, format, best is "min"/"max"/None).
+METRIC_COLUMNS: tuple[tuple[str, str, str, str | None], ...] = (
+    ("length_m", "Length [m]", "{:.1f}", "min"),
+    ("turn_deg", "Turns [deg]", "{:.0f}", "min"),
+    ("time_s", "Time [s]", "{:.1f}", "min"),
+    ("energy_kj", "Energy [kJ]", "{:.2f}", "min"),
+    ("coverage", "Coverage [%]", "{:.1f}", "max"),
+    ("min_clearance_m", "Least clearance [m]", "{:.2f}", None),
+    ("uncovered_cells", "Uncovered cells", "{:.0f}", "min"),
+)
+
+
+class _Projector:
+    """Local metres (x east, y north) -> Leaflet [lat, lng] pairs, geographic or CRS.Simple."""
+
+    def __init__(self, scenario) -> None:
+        origin = scenario.projection_origin
+        self.geographic = origin is not None
+        if self.geographic:
+            from eaoa.geo import LocalProjection
+
+            self._proj = LocalProjection(float(origin.lat), float(origin.lon))
+
+    def __call__(self, xy) -> list[list[float]]:
+        """(N, 2+) local points [m] -> [[lat, lng], ...]."""
+        p = np.atleast_2d(np.asarray(xy, dtype=float))
+        if not p.size:
+            return []
+        if self.geographic:
+            lon, lat = self._proj.to_lonlat(p[:, 0], p[:, 1])
+            out = np.column_stack([lat, lon]).round(7)
+        else:
+            out = np.column_stack([p[:, 1], p[:, 0]]).round(3)
+        return out.tolist()
+
+
+def _polygons(geom) -> list:
+    """The polygon parts of a shapely geometry (empty for None / empty / non-areal)."""
+    if geom is None or geom.is_empty:
+        return []
+    if geom.geom_type == "Polygon":
+        return [geom]
+    return [p for g in getattr(geom, "geoms", ()) for p in _polygons(g)]
+
+
+def _rings(geom, project: _Projector) -> list[list[list[list[float]]]]:
+    """Leaflet multi-polygon coordinates: [polygon [ring [lat, lng]...]...]; the closing vertex
+    of each ring is dropped (Leaflet closes rings itself)."""
+    out = []
+    for poly in _polygons(geom):
+        rings = [poly.exterior, *poly.interiors]
+        out.append([project(np.asarray(r.coords)[:-1, :2]) for r in rings])
+    return out
+
+
+def _footprint(ob):
+    """The obstacle's top-view footprint [m], or its bounds rectangle when it cannot say."""
+    try:
+        geom = ob.footprint()
+    except (NotImplementedError, AttributeError, TypeError, ValueError, ImportError, OSError):
+        geom = None
+    if geom is not None and not geom.is_empty:
+        return geom
+    try:
+        from shapely.geometry import box
+
+        b = ob.bounds()
+        return box(b[0], b[1], b[3], b[4])
+    except (NotImplementedError, AttributeError, TypeError, ValueError, ImportError, OSError):
+        return None
+
+
+def _height_range(ob) -> tuple[float | None, float | None]:
+    """(base, top) of an obstacle [m above take-off ground], None where unknown."""
+    try:
+        b = ob.bounds()
+        return float(b[2]), float(b[5])
+    except (NotImplementedError, AttributeError, TypeError, ValueError, ImportError, OSError):
+        return None, None
+
+
+def _num(v: Any) -> float | None:
+    if isinstance(v, list | tuple | set):
+        return float(len(v))
+    try:
+        f = float(v)
+    except (TypeError, ValueError):
+        return None
+    return f if np.isfinite(f) else None
+
+
+def _detour_pieces(path) -> list[tuple[int, int]]:
+    """(first, last) point index of each contiguous run of DETOUR segments of ``path``."""
+    kinds = np.asarray(path.kinds)
+    if not len(kinds):
+        return []
+    is_d = np.concatenate([[False], kinds == int(SegmentKind.DETOUR), [False]]).astype(np.int8)
+    edges = np.flatnonzero(np.diff(is_d))
+    return [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2], strict=True)]
+
+
+def _summary(decision, tol: float = 0.05) -> str:
+    """A short text of the move a decision picks: "left 1.3 m, climb 0.4 m", larger first."""
+    if not decision.blocked:
+        return "not blocked"
+    off = decision.offset
+    if not decision.found or off is None:
+        return "no free position"
+    parts = []
+    dl, dv = float(off[0]), float(off[1])
+    if abs(dl) >= tol:
+        parts.append((abs(dl), f"{'right' if dl > 0 else 'left'} {abs(dl):.1f} m"))
+    if abs(dv) >= tol:
+        parts.append((abs(dv), f"{'climb' if dv > 0 else 'descend'} {abs(dv):.1f} m"))
+    if not parts:
+        return f"stay (offset < {tol:g} m)"
+    return ", ".join(t for _, t in sorted(parts, key=lambda p: -p[0]))
+
+
+def _obstacle_names(run: Mapping, decision_obstacles, i: int) -> str | None:
+    if isinstance(decision_obstacles, list | tuple) and i < len(decision_obstacles):
+        if decision_obstacles[i]:
+            return str(decision_obstacles[i])
+    names = []
+    for ob in run.get("obstacles") or ():
+        if isinstance(ob, Mapping):
+            names.append(str(ob.get("name") or ob.get("kind") or "?"))
+        else:
+            names.append(str(ob))
+    return ", ".join(names) or None
+
+
+def _fmt(v: float | None, unit: str = " m", digits: int = 2) -> str:
+    return "—" if v is None else f"{v:.{digits}f}{unit}"
+
+
+def _detours(method: str, result, comparison, project: _Projector, images) -> list[dict]:
+    """One entry per blocked run of ``result`` (see the module docstring)."""
+    info = result.info if isinstance(result.info, Mapping) else {}
+    runs = info.get("runs")
+    if not isinstance(runs, list | tuple):
+        return []
+    grid = comparison.coverage.grid
+    H = float(comparison.scenario.uav.altitude)
+    decisions = result.decisions if len(result.decisions) == len(runs) else ()
+    out = []
+    for i, run in enumerate(runs):
+        if not isinstance(run, Mapping):
+            continue
+        cells = np.asarray(run.get("cells") or [], dtype=int).reshape(-1, 2)
+        if not len(cells):
+            continue
+        centres = grid.centres(cells[:, 0], cells[:, 1])
+        lateral = _num(run.get("lateral_m"))
+        altitude = _num(run.get("altitude_m"))
+        vertical = None if altitude is None else altitude - H
+        offset = None if lateral is None else float(np.hypot(lateral, vertical or 0.0))
+        shape = str(run.get("shape") or "—")
+        # the leg from A to the bypass point S, one cell ahead of the blocked cell (paper §4)
+        leg = float(np.hypot(grid.cell_length, offset)) if (offset is not None and shape == "direct") else None
+        items = [
+            ("Obstacle", _obstacle_names(run, info.get("decision_obstacles"), i) or "—"),
+            ("Shape", shape),
+            ("Offset (lateral, vertical)", f"{_fmt(lateral)}, {_fmt(vertical)}"),
+            ("Offset |S − M|", _fmt(offset)),
+            ("Leg A → S", _fmt(leg, digits=3)),
+            ("Blocked cells", ", ".join(f"({r}, {c})" for r, c in cells.tolist())),
+        ]
+        entry: dict[str, Any] = {
+            "id": f"{method}-{i + 1}",
+            "index": i,
+            "at": project(centres.mean(axis=0))[0],
+            "cells": [project(grid.cell_corners(int(r), int(c))) for r, c in cells.tolist()],
+            "title": f"{method} — detour {i + 1}",
+            "image_key": None,
+        }
+        if decisions:
+            d = decisions[i]
+            entry["title"] += f": {_summary(d)}"
+            items.insert(1, ("Decision", _summary(d)))
+            items += [
+                ("Frame", f"{d.frame.width:.2f} m × {d.frame.height:.2f} m, "
+                          f"Γ {d.frame.rows} × {d.frame.cols}"
+                          + (f", grown {d.growth}×" if d.growth else "")),
+                ("Strategy", f"{d.strategy} ({d.objective})"),
+            ]
+            key = f"decision:{method}:{i}"
+            if key in images:
+                entry["image_key"] = key
+        items += [("Note", str(n)) for n in run.get("notes") or ()]
+        entry["items"] = items
+        entry["_xy"] = centres.mean(axis=0)
+        out.append(entry)
+    return out
+
+
+def _pieces(path, detours: list[dict], project: _Projector) -> list[dict]:
+    """The detour pieces of ``path``: their points, flown length [m], highest point [m] and the
+    detour (index into ``detours``) nearest their midpoint, or None."""
+    pts = np.asarray(path.points, dtype=float)
+    out = []
+    at = np.array([d["_xy"] for d in detours]) if detours else np.zeros((0, 2))
+    for a, b in _detour_pieces(path):
+        seg = pts[a : b + 1]
+        mid = seg[:, :2].mean(axis=0)
+        near = int(np.argmin(np.hypot(*(at - mid).T))) if len(at) else None
+        out.append(
+            {
+                "points": project(seg[:, :2]),
+                "length_m": round(float(np.linalg.norm(np.diff(seg, axis=0), axis=1).sum()), 3),
+                "top_m": round(float(seg[:, 2].max()), 3),
+                "detour": near,
+            }
+        )
+    return out
+
+
+def _metrics_row(summary: Mapping[str, Any]) -> dict[str, float | None]:
+    row = {key: _num(summary.get(key)) for key, *_ in METRIC_COLUMNS}
+    if row["coverage"] is not None and row["coverage"] <= 1.0 + 1e-9:
+        row["coverage"] *= 100.0  # a ratio, shown in %
+    return row
+
+
+def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
+    """The JSON document the map page draws, for a `eaoa.pipeline.Comparison`.
+
+    Keys: ``crs`` ("geographic" or "local-metres"), ``origin`` ({lat, lon} or None), ``bounds``
+    ([[south, west], [north, east]] of the area), ``area``, ``zones`` and ``obstacles`` (each
+    with ``rings``), ``home``, and ``methods`` (name, colour, dash, the 2-D ``path``, its detour
+    ``pieces``, ``detours`` with their numbers and the ``image_key`` of their heatmap in ``images``, and
+    ``metrics``). ``images`` maps ``"decision:<method>:<i>"`` (0-based) to PNG files; only its
+    keys are used here.
+    """
+    sc = comparison.scenario
+    images = dict(images or {})
+    project = _Projector(sc)
+    x0, y0, x1, y1 = sc.area.bounds
+    corners = project([[x0, y0], [x1, y1], [x0, y1], [x1, y0]])
+    lat = [c[0] for c in corners]
+    lng = [c[1] for c in corners]
+    obstacles = []
+    for ob in sc.obstacles:
+        base, top = _height_range(ob)
+        obstacles.append(
+            {
+                "kind": str(getattr(ob, "kind", "?")),
+                "name": str(getattr(ob, "name", "") or ""),
+                "base_m": None if base is None else round(base, 2),
+                "top_m": None if top is None else round(top, 2),
+                "rings": _rings(_footprint(ob), project),
+            }
+        )
+    methods = []
+    for k, (name, outcome) in enumerate(comparison.outcomes.items()):
+        colour, dash = METHOD_COLOURS.get(name, (_EXTRA_COLOURS[k % len(_EXTRA_COLOURS)], ""))
+        result = outcome.result
+        detours = _detours(name, result, comparison, project, images)
+        pieces = _pieces(result.path, detours, project)
+        for d in detours:
+            del d["_xy"]
+        pts = np.asarray(result.path.points, dtype=float)
+        methods.append(
+            {
+                "name": name,
+                "colour": colour,
+                "dash": dash,
+                "path": project(pts[:, :2]) if len(pts) else [],
+                "altitude_m": [round(float(pts[:, 2].min()), 2), round(float(pts[:, 2].max()), 2)]
+                if len(pts)
+                else None,
+                "pieces": pieces,
+                "detours": detours,
+                "metrics": _metrics_row(outcome.summary()),
+                "warnings": [str(w) for w in result.warnings],
+            }
+        )
+    origin = sc.projection_origin
+    return {
+        "scenario": sc.name,
+        "crs": "geographic" if project.geographic else "local-metres",
+        "origin": None if origin is None else {"lat": origin.lat, "lon": origin.lon},
+        "bounds": [[min(lat), min(lng)], [max(lat), max(lng)]],
+        "area": _rings(sc.area, project),
+        "zones": [{"rings": _rings(z, project)} for z in sc.no_fly_zones],
+        "obstacles": obstacles,
+        "home": project([sc.home_xy])[0],
+        "methods": methods,
+    }
