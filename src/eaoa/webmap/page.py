@@ -187,7 +187,7 @@ def write_map_page(
     ----------
     comparison : eaoa.pipeline.Comparison
     out_dir : folder (created if needed).
-    images : {key: PNG file}, optional, as `eaoa.report.render_figures` returns it: the heatmap
+    images : {key: PNG file}, optional, as `eaoa.viz.figures.render_figures` returns it: the heatmap
         of decision i (0-based) of a method under ``"decision:<method>:<i>"`` (shown when that
         detour is clicked and in its section), the other pictures below the map.
     title : page title; default "EAOA plan — <scenario>".
