@@ -247,6 +247,45 @@ def pictures_1km_s(opts: Options) -> float:
         return median_s(lambda: write_pictures(tmp, comparison), 1 if opts.repeats < 100 else 3)
 
 
+def _survey_wpl(path: Path, n: int = 10_000) -> None:
+    """A QGC WPL 110 lawnmower survey of `n` waypoints (200 m sweeps 5 m apart, 30 m up)
+    near Pisa, with take-off, one speed change and RTL."""
+    k = np.arange(n)
+    east = np.where((k // 2) % 2 == 0, np.where(k % 2 == 0, 0.0, 200.0), np.where(k % 2 == 0, 200.0, 0.0))
+    north = (k // 2) * 5.0
+    lat0, lon0 = 43.7159, 10.4613
+    lat = lat0 + np.degrees(north / 6_371_008.8)
+    lon = lon0 + np.degrees(east / (6_371_008.8 * np.cos(np.radians(lat0))))
+    lines = ["QGC WPL 110", f"0\t1\t0\t16\t0\t0\t0\t0\t{lat0:.8f}\t{lon0:.8f}\t0\t1",
+             "1\t0\t3\t22\t0\t0\t0\t0\t0\t0\t30\t1", "2\t0\t3\t178\t1\t8\t-1\t0\t0\t0\t0\t1"]
+    lines += [f"{i + 3}\t0\t3\t16\t0\t0\t0\t0\t{a:.8f}\t{b:.8f}\t30\t1" for i, (a, b) in enumerate(zip(lat, lon, strict=True))]
+    lines.append(f"{n + 3}\t0\t3\t20\t0\t0\t0\t0\t0\t0\t0\t1")
+    path.write_text("\n".join(lines) + "\n")
+
+
+@measurement("fly_10k_ms")
+def fly_10k_ms(opts: Options) -> dict[str, float]:
+    """`eaoa fly` on a 10 000-waypoint mission (SPEC §13 target ≤ 50 ms): reading the WPL file,
+    the route, the jerk-limited trajectory, the energy integral and the JSON document, per
+    built-in vehicle (pass-through iris-plus, stop-at-waypoints m100). The file is written once."""
+    import tempfile
+
+    from eaoa.flight.fly import fly_mission
+    from eaoa.flight.mission import read_mission
+    from eaoa.flight.vehicle import load_vehicle
+
+    repeats = max(3, opts.repeats // 30)
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        wpl = Path(tmp) / "survey.waypoints"
+        _survey_wpl(wpl)
+        for name in ("iris-plus", "m100"):
+            v = load_vehicle(name)
+            out[name] = median_ms(lambda v=v: fly_mission(read_mission(wpl), v).as_json(),
+                                  Options(repeats=repeats, warmup=1))
+    return out
+
+
 def run(quick: bool = False, only: list[str] | None = None) -> dict[str, Any]:
     """Every registered measurement (or the ``only`` ones), in registration order."""
     opts = Options(repeats=30, warmup=3) if quick else Options(repeats=300, warmup=20)
@@ -267,6 +306,9 @@ def _targets(doc: dict[str, Any]) -> list[tuple[str, float, str, bool]]:
     if "plan_2km_s" in doc:
         rows.append(("2 km, 1 000 obstacles, eaoa ≤ 2 s", doc["plan_2km_s"], "s",
                      doc["plan_2km_s"] <= 2.0))
+    if "fly_10k_ms" in doc:
+        worst = max(doc["fly_10k_ms"].values())
+        rows.append(("eaoa fly, 10 000 waypoints ≤ 50 ms", worst, "ms", worst <= 50.0))
     if "paper_all_s" in doc:
         rows.append(("both paper scenarios, all but egcpp ≤ 0.5 s", doc["paper_all_s"], "s",
                      doc["paper_all_s"] <= 0.5))

@@ -27,6 +27,7 @@ from typing import Any, ClassVar, Protocol, runtime_checkable
 import numpy as np
 
 from eaoa.errors import UserInputError
+from eaoa.flight.energy_model import FlightEnergyModel  # SPEC §13 (eaoa.flight)
 from eaoa.path import Path, SegmentKind
 
 __all__ = [
@@ -295,7 +296,8 @@ class DiFrancoModel:
 
 #: name → model class (each has ``from_params(params)``).
 MODELS: Mapping[str, Any] = MappingProxyType(
-    {"linear": LinearModel, "zeng": ZengModel, "difranco": DiFrancoModel}
+    {"linear": LinearModel, "zeng": ZengModel, "difranco": DiFrancoModel,
+     "flight": FlightEnergyModel}
 )
 
 

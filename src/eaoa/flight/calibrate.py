@@ -159,8 +159,9 @@ MARK = 0.6
 
 
 def _mission_height(mission: Mission) -> float:
-    zs = [i.z for i in mission.items if math.isfinite(i.z)]
-    return max(zs) if zs else 0.0
+    z = mission.table[:, 6]
+    z = z[np.isfinite(z)]
+    return float(z.max()) if len(z) else 0.0
 
 
 def _vertical_marks(t, z, w: Window, height: float) -> tuple[float, float]:
@@ -176,8 +177,8 @@ def _vertical_marks(t, z, w: Window, height: float) -> tuple[float, float]:
     return float(tt[above[0]] - w.t0), float(w.t1 - tt[above[-1]])
 
 
-def _solve(case: FlightCase, v: Vehicle) -> Trajectory:
-    return solve(build_route(case.mission, v), v, case.payload_kg)
+def _solve(case: FlightCase, v: Vehicle, features: bool = False) -> Trajectory:
+    return solve(build_route(case.mission, v), v, case.payload_kg, features=features)
 
 
 def _window_legs(tr: Trajectory, window: str) -> np.ndarray:
@@ -201,14 +202,14 @@ def residuals(cases: Sequence[FlightCase], v: Vehicle) -> list[CaseResult]:
     return [predict_case(c, v) for c in cases]
 
 
-def _leg_intervals(case: FlightCase, tr: Trajectory) -> tuple[np.ndarray, np.ndarray] | None:
+def _leg_intervals(case: FlightCase, tr: Trajectory) -> tuple[np.ndarray, np.ndarray | None] | None:
     """Cumulative predicted time and features at the reached waypoints, if they match the log."""
     wv = np.flatnonzero(tr.route.waypoint)
     if len(case.reach) < 2 or len(wv) != len(case.reach):
         return None
-    t_end = np.cumsum(tr.leg_time)
-    f_end = np.cumsum(tr.features, axis=0)
-    return t_end[wv - 1], f_end[wv - 1]
+    t_end = np.cumsum(tr.leg_time)[wv - 1]
+    f_end = None if tr.features is None else np.cumsum(tr.features, axis=0)[wv - 1]
+    return t_end, f_end
 
 
 def _predicted_marks(tr: Trajectory, height: float) -> tuple[float, float]:
@@ -268,7 +269,7 @@ def _kin_residuals(cases, v: Vehicle) -> np.ndarray:
 def _power_system(cases, v: Vehicle) -> tuple[np.ndarray, np.ndarray]:
     rows, rhs = [], []
     for c in cases:
-        tr = _solve(c, v)
+        tr = _solve(c, v, features=True)
         sel = _window_legs(tr, c.window)
         e_meas = c.measured.energy_kj * 1000.0
         legs = _leg_intervals(c, tr)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from types import MappingProxyType
 from typing import Any, ClassVar
 
 import numpy as np
@@ -42,6 +43,8 @@ class FlightEnergyModel:
     vehicle: Vehicle
     payload: float = 0.0
     name: ClassVar[str] = "flight"
+    #: the parameters a scenario may set, with their defaults
+    DEFAULTS: ClassVar[Mapping[str, Any]] = MappingProxyType({"vehicle": "iris-plus", "payload": 0.0})
 
     @classmethod
     def from_params(cls, params: Mapping[str, Any] | None = None) -> FlightEnergyModel:
@@ -50,7 +53,7 @@ class FlightEnergyModel:
         if unknown:
             raise UserInputError(
                 f"energy.{sorted(unknown)[0]}: unknown parameter of model 'flight' (valid: payload, vehicle)")
-        vehicle = p.get("vehicle", "iris-plus")
+        vehicle = p.get("vehicle", cls.DEFAULTS["vehicle"])
         if not isinstance(vehicle, str):
             raise UserInputError(f"energy.vehicle: a vehicle name or profile file, got {vehicle!r}")
         try:
@@ -63,8 +66,6 @@ class FlightEnergyModel:
 
     def breakdown(self, path, speed: float, rotation_rate: float):
         """Energy of `path` at `speed` [m/s] [kJ], per segment kind (``turn`` = 0)."""
-        from types import MappingProxyType
-
         from eaoa.energy import KINDS, EnergyBreakdown
         from eaoa.path import SegmentKind
 

@@ -16,7 +16,7 @@ from eaoa.flight.mission import Mission, mission_from_path
 from eaoa.flight.trajectory import PHASES, Trajectory, build_route, solve
 from eaoa.flight.vehicle import Vehicle, load_vehicle
 
-__all__ = ["FlightReport", "compare_with_log", "fly_mission", "predict_path"]
+__all__ = ["FlightReport", "compare_with_log", "fly_mission", "predict_path", "scenario_flight"]
 
 
 @dataclass(frozen=True)
@@ -122,3 +122,19 @@ def compare_with_log(report: FlightReport, log: FlightLog) -> Measured:
                 legs[wv[k] - 1] = (b - a, log.energy_kj(a, b))
     phases["flight"] = (fw.time_s, fw.energy_kj)
     return Measured(phases, legs, fw.t0)
+
+
+def scenario_flight(scenario, path, vehicle: Vehicle | str | None = None,
+                    payload_kg: float | None = None) -> FlightReport | None:
+    """The whole flight of a planned `path` of `scenario` (take-off at its home, the path at
+    its speed, RTL), for `vehicle` — by default the scenario's own ``energy: {model: flight,
+    vehicle, payload}``; None when neither names a vehicle. What ``eaoa plan`` shows as the
+    predicted flight time and battery share."""
+    params = scenario.energy.params if scenario.energy.model == "flight" else {}
+    vehicle = vehicle if vehicle is not None else params.get("vehicle")
+    if vehicle is None:
+        return None
+    payload = float(params.get("payload", 0.0)) if payload_kg is None else payload_kg
+    points = path.merged().points if hasattr(path, "merged") else np.asarray(path, dtype=float)
+    return predict_path(points, vehicle=vehicle, home_xy=scenario.home_xy, speed=scenario.uav.speed,
+                        payload_kg=payload)

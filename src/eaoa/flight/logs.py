@@ -108,6 +108,17 @@ class FlightLog:
         return self.mission_window() if name == "mission" else self.flight_window()
 
 
+def _need(module: str, what: str):
+    """Import an optional reader library, or say which extra brings it."""
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise UserInputError(
+            f"reading {what} needs the package {module.split('.')[0]} (pip install 'eaoa[flight]')") from None
+
+
 def _local(source, layout, tp, p, tg, lat, lon, alt, events=()) -> FlightLog:
     tp, p = np.asarray(tp, float), np.asarray(p, float)
     tg, lat, lon, alt = (np.asarray(a, float) for a in (tg, lat, lon, alt))
@@ -165,7 +176,7 @@ def _read_mat(path: str) -> FlightLog:
 
 
 def _read_dataflash(path: str) -> FlightLog:
-    from pymavlink import mavutil
+    mavutil = _need("pymavlink.mavutil", "DataFlash logs")
 
     try:
         mlog = mavutil.mavlink_connection(path)
@@ -203,7 +214,7 @@ def _read_dataflash(path: str) -> FlightLog:
 
 
 def _read_ulog(path: str) -> FlightLog:
-    from pyulog import ULog
+    ULog = _need("pyulog", "ULog files").ULog
 
     try:
         ulog = ULog(path, ["battery_status", "vehicle_gps_position", "sensor_gps"])
@@ -224,7 +235,7 @@ def _read_ulog(path: str) -> FlightLog:
 
 
 def _read_gpx(path: str) -> FlightLog:
-    import gpxpy
+    gpxpy = _need("gpxpy", "GPX tracks")
 
     try:
         with open(path, encoding="utf-8") as fh:

@@ -23,7 +23,9 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path as FsPath
+from typing import NamedTuple
 
 import numpy as np
 
@@ -55,8 +57,7 @@ _NAV = {NAV_WAYPOINT, NAV_LOITER_TIME}
 _EARTH_R = 6_371_008.8  #: mean Earth radius [m]
 
 
-@dataclass(frozen=True)
-class MissionItem:
+class MissionItem(NamedTuple):
     """One mission item; x, y, z [m] east/north/up of home (NaN where the item has no position)."""
 
     seq: int
@@ -70,17 +71,36 @@ class MissionItem:
 
 @dataclass(frozen=True)
 class Mission:
-    """A mission: home (lat/lon [deg], NaN for a local path) and its items in flight order."""
+    """A mission: home (lat/lon [deg], NaN for a local path) and its items in flight order, as
+    a table (n, 7) with the columns of `MissionItem` (seq, command, p1, p2, x, y, z)."""
 
-    items: tuple[MissionItem, ...]
+    table: np.ndarray
     home_lat: float = math.nan
     home_lon: float = math.nan
     warnings: tuple[str, ...] = ()
     source: str = ""
 
+    @classmethod
+    def of_items(cls, items, **kw) -> Mission:
+        table = np.array([tuple(i) for i in items], dtype=float).reshape(-1, 7)
+        return cls(table, **kw)
+
+    @property
+    def commands(self) -> np.ndarray:
+        return self.table[:, 1].astype(int)
+
+    @cached_property
+    def items(self) -> tuple[MissionItem, ...]:
+        rows = self.table.tolist()
+        return tuple(MissionItem(int(r[0]), int(r[1]), r[2], r[3], r[4], r[5], r[6]) for r in rows)
+
+    def item(self, k: int) -> MissionItem:
+        r = self.table[k].tolist()
+        return MissionItem(int(r[0]), int(r[1]), r[2], r[3], r[4], r[5], r[6])
+
     @property
     def waypoints(self) -> tuple[MissionItem, ...]:
-        return tuple(i for i in self.items if i.command in _NAV)
+        return tuple(self.item(k) for k in np.flatnonzero(np.isin(self.commands, list(_NAV))))
 
 
 def lonlat_to_local(lat, lon, lat0: float, lon0: float) -> tuple[np.ndarray, np.ndarray]:
@@ -92,15 +112,8 @@ def lonlat_to_local(lat, lon, lat0: float, lon0: float) -> tuple[np.ndarray, np.
     return x, y
 
 
-@dataclass(frozen=True)
-class _Raw:
-    seq: int
-    frame: int
-    command: int
-    params: tuple[float, float, float, float]
-    lat: float
-    lon: float
-    alt: float
+#: columns of the raw item table the parsers produce
+_SEQ, _FRAME, _CMD, _P1, _P2, _P3, _P4, _LAT, _LON, _ALT = range(10)
 
 
 def _num(text: str, where: str) -> float:
@@ -110,32 +123,47 @@ def _num(text: str, where: str) -> float:
         raise UserInputError(f"{where}: {text!r} is not a number") from None
 
 
-def _parse_wpl(text: str, where: str) -> tuple[list[_Raw], _Raw | None]:
-    lines = [ln for ln in text.splitlines() if ln.strip()]
-    if not lines or not lines[0].startswith("QGC WPL"):
-        raise UserInputError(f"{where}: not a QGC WPL mission (first line must be 'QGC WPL 110')")
-    rows: list[_Raw] = []
-    home = None
-    for n, ln in enumerate(lines[1:], start=2):
+def _wpl_rows_slow(lines: list[str], where: str) -> np.ndarray:
+    """Line by line, naming the first malformed line."""
+    rows = []
+    for n, ln in enumerate(lines, start=2):
         f = ln.split("\t") if "\t" in ln else ln.split()
         if len(f) < 12:
             raise UserInputError(f"{where}:{n}: a WPL item has 12 tab-separated fields, got {len(f)}")
         w = f"{where}:{n}"
         try:
-            seq, current, frame, cmd = int(f[0]), int(f[1]), int(f[2]), int(f[3])
+            ints = [int(f[k]) for k in range(4)]
         except ValueError:
             raise UserInputError(f"{w}: index, current, frame and command must be integers") from None
-        p = tuple(_num(v, w) for v in f[4:8])
-        lat, lon, alt = (_num(v, w) for v in f[8:11])
-        raw = _Raw(seq, frame, cmd, p, lat, lon, alt)  # type: ignore[arg-type]
-        if seq == 0 and (current == 1 or cmd == NAV_WAYPOINT) and home is None and not rows:
-            home = raw  # Mission Planner writes home as item 0
-            continue
-        rows.append(raw)
+        rows.append([*ints, *(_num(v, w) for v in f[4:12])])
+    return np.asarray(rows, dtype=float).reshape(-1, 12)
+
+
+def _parse_wpl(text: str, where: str) -> tuple[np.ndarray, np.ndarray | None]:
+    lines = [ln for ln in text.splitlines() if ln.strip()]
+    if not lines or not lines[0].startswith("QGC WPL"):
+        raise UserInputError(f"{where}: not a QGC WPL mission (first line must be 'QGC WPL 110')")
+    body = lines[1:]
+    table = None
+    if body:
+        import warnings as _w
+
+        with _w.catch_warnings():
+            _w.simplefilter("ignore")
+            flat = np.fromstring("\n".join(body).replace(",", "."), sep=" ")  # fast path
+        if flat.size == 12 * len(body) and np.all(flat.reshape(-1, 12)[:, :4] % 1 == 0):
+            table = flat.reshape(-1, 12)
+    if table is None:
+        table = _wpl_rows_slow(body, where)
+    # columns: index, current, frame, command, p1..p4, lat, lon, alt, autocontinue
+    rows = table[:, [0, 2, 3, 4, 5, 6, 7, 8, 9, 10]]
+    home = None
+    if len(rows) and rows[0, _SEQ] == 0 and (table[0, 1] == 1 or rows[0, _CMD] == NAV_WAYPOINT):
+        home, rows = rows[0], rows[1:]  # Mission Planner writes home as item 0
     return rows, home
 
 
-def _parse_plan(text: str, where: str) -> tuple[list[_Raw], _Raw | None]:
+def _parse_plan(text: str, where: str) -> tuple[np.ndarray, np.ndarray | None]:
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as exc:
@@ -143,14 +171,17 @@ def _parse_plan(text: str, where: str) -> tuple[list[_Raw], _Raw | None]:
     mission = doc.get("mission") if isinstance(doc, dict) else None
     if not isinstance(mission, dict) or not isinstance(mission.get("items"), list):
         raise UserInputError(f"{where}: a QGC .plan needs mission.items")
-    rows: list[_Raw] = []
+    rows: list[list[float]] = []
 
     def add(item: dict) -> None:
         params = list(item.get("params") or []) + [0.0] * 7
-        vals = [0.0 if v is None else float(v) for v in params[:7]]
-        rows.append(_Raw(int(item.get("doJumpId", len(rows) + 1)), int(item.get("frame", 3)),
-                         int(item.get("command", 0)), tuple(vals[:4]),  # type: ignore[arg-type]
-                         vals[4], vals[5], vals[6]))
+        try:
+            vals = [0.0 if v is None else float(v) for v in params[:7]]
+            head = [float(item.get("doJumpId", len(rows) + 1)), float(item.get("frame", 3)),
+                    float(item.get("command", 0))]
+        except (TypeError, ValueError):
+            raise UserInputError(f"{where}: item {len(rows) + 1} has a non-numeric field") from None
+        rows.append(head + vals)
 
     for item in mission["items"]:
         if not isinstance(item, dict):
@@ -165,40 +196,40 @@ def _parse_plan(text: str, where: str) -> tuple[list[_Raw], _Raw | None]:
     home = None
     hp = mission.get("plannedHomePosition")
     if isinstance(hp, list) and len(hp) >= 2:
-        home = _Raw(0, 0, NAV_WAYPOINT, (0.0, 0.0, 0.0, 0.0), float(hp[0]), float(hp[1]),
-                    float(hp[2]) if len(hp) > 2 and hp[2] is not None else 0.0)
-    return rows, home
+        alt = float(hp[2]) if len(hp) > 2 and hp[2] is not None else 0.0
+        home = np.array([0, 0, NAV_WAYPOINT, 0, 0, 0, 0, float(hp[0]), float(hp[1]), alt])
+    return np.asarray(rows, dtype=float).reshape(-1, 10), home
 
 
-def _to_mission(rows: list[_Raw], home: _Raw | None, where: str) -> Mission:
+def _to_mission(rows: np.ndarray, home: np.ndarray | None, where: str) -> Mission:
     warnings: list[str] = []
-    if home is None or (home.lat == 0 and home.lon == 0):
-        cand = [r for r in rows if r.command in (*_NAV, NAV_TAKEOFF) and (r.lat or r.lon)]
-        if not cand:
+    cmd = rows[:, _CMD].astype(int)
+    has_pos = (rows[:, _LAT] != 0) | (rows[:, _LON] != 0)
+    if home is None or (home[_LAT] == 0 and home[_LON] == 0):
+        cand = np.flatnonzero(np.isin(cmd, (*_NAV, NAV_TAKEOFF)) & has_pos)
+        if not len(cand):
             raise UserInputError(f"{where}: the mission has no waypoints")
-        home = cand[0]
-        warnings.append(f"no home position: home taken at item {home.seq}")
-    lat0, lon0, alt0 = home.lat, home.lon, home.alt
-    items: list[MissionItem] = []
-    for r in rows:
-        if r.command not in KNOWN:
-            warnings.append(f"item {r.seq}: command {r.command} is not modelled, skipped")
-            continue
-        x = y = z = math.nan
-        if r.lat or r.lon:
-            xs, ys = lonlat_to_local(r.lat, r.lon, lat0, lon0)
-            x, y = float(xs), float(ys)
-        if r.command in (*_NAV, NAV_TAKEOFF, NAV_LAND):
-            if r.frame in (0, 5):  # global (MSL) altitude
-                z = r.alt - alt0
-            else:
-                if r.frame not in (3, 6):
-                    warnings.append(f"item {r.seq}: frame {r.frame} read as relative altitude")
-                z = r.alt
-        items.append(MissionItem(r.seq, r.command, r.params[0], r.params[1], x, y, z))
-    if not any(i.command in _NAV for i in items):
+        home = rows[cand[0]]
+        warnings.append(f"no home position: home taken at item {int(home[_SEQ])}")
+    lat0, lon0, alt0 = float(home[_LAT]), float(home[_LON]), float(home[_ALT])
+    known = np.isin(cmd, list(KNOWN))
+    for k in np.flatnonzero(~known):
+        warnings.append(f"item {int(rows[k, _SEQ])}: command {cmd[k]} is not modelled, skipped")
+    x, y = lonlat_to_local(rows[:, _LAT], rows[:, _LON], lat0, lon0)
+    x = np.where(has_pos, x, np.nan)
+    y = np.where(has_pos, y, np.nan)
+    frame = rows[:, _FRAME].astype(int)
+    positioned = np.isin(cmd, (*_NAV, NAV_TAKEOFF, NAV_LAND))
+    glob = np.isin(frame, (0, 5))
+    z = np.where(positioned, np.where(glob, rows[:, _ALT] - alt0, rows[:, _ALT]), np.nan)
+    for k in np.flatnonzero(positioned & known & ~glob & ~np.isin(frame, (3, 6))):
+        warnings.append(f"item {int(rows[k, _SEQ])}: frame {frame[k]} read as relative altitude")
+    sel = np.flatnonzero(known)
+    table = np.column_stack([rows[sel, _SEQ], cmd[sel], rows[sel, _P1], rows[sel, _P2], x[sel],
+                             y[sel], z[sel]])
+    if not np.isin(cmd[sel], list(_NAV)).any():
         raise UserInputError(f"{where}: the mission has no waypoints")
-    return Mission(tuple(items), lat0, lon0, tuple(warnings), where)
+    return Mission(table, lat0, lon0, tuple(warnings), where)
 
 
 def read_mission(path: str | FsPath) -> Mission:
@@ -236,14 +267,15 @@ def mission_from_path(points, *, home=(0.0, 0.0), speed: float | None = None,
     if not np.all(np.isfinite(pts)):
         raise UserInputError(f"{source}: the path has non-finite coordinates")
     hx, hy = float(home[0]), float(home[1])
-    items = [MissionItem(1, NAV_TAKEOFF, 0.0, 0.0, math.nan, math.nan, float(max(pts[0, 2], 1.0)))]
+    head = [(1, NAV_TAKEOFF, 0.0, 0.0, math.nan, math.nan, float(max(pts[0, 2], 1.0)))]
     if speed is not None:
-        items.append(MissionItem(2, DO_CHANGE_SPEED, 1.0, float(speed)))
-    seq0 = len(items) + 1
-    items.extend(MissionItem(seq0 + i, NAV_WAYPOINT, float(hold_s), 0.0,
-                             float(p[0] - hx), float(p[1] - hy), float(p[2]))
-                 for i, p in enumerate(pts))
+        head.append((2, DO_CHANGE_SPEED, 1.0, float(speed), math.nan, math.nan, math.nan))
+    seq0 = len(head) + 1
+    n = len(pts)
+    body = np.column_stack([seq0 + np.arange(n), np.full(n, NAV_WAYPOINT), np.full(n, float(hold_s)),
+                            np.zeros(n), pts[:, 0] - hx, pts[:, 1] - hy, pts[:, 2]])
+    parts = [np.array(head, dtype=float), body]
     if rtl:
-        items.append(MissionItem(seq0 + len(pts), NAV_RTL))
-    return Mission(tuple(items), source=source)
+        parts.append(np.array([[seq0 + n, NAV_RTL, 0, 0, math.nan, math.nan, math.nan]], dtype=float))
+    return Mission(np.vstack(parts), source=source)
 

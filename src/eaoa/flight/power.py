@@ -76,8 +76,26 @@ def power_features(v: Vehicle, payload_kg: float, speed_h, accel_h, speed_z, acc
 
 
 def power_w(v: Vehicle, payload_kg: float, speed_h, accel_h, speed_z, accel_z=0.0) -> np.ndarray:
-    """Electrical power drawn from the battery [W], never below the avionics draw."""
-    p = power_features(v, payload_kg, speed_h, accel_h, speed_z, accel_z) @ theta(v)
+    """Electrical power drawn from the battery [W] (= `power_features`·θ), never below the
+    avionics draw."""
+    vh = np.asarray(speed_h, dtype=float)
+    ah = np.asarray(accel_h, dtype=float)
+    vz = np.asarray(speed_z, dtype=float)
+    az = np.asarray(accel_z, dtype=float)
+    m = v.mass + payload_kg
+    thrust = m * np.sqrt((G + az) ** 2 + ah**2)
+    vh2 = vh * vh
+    v_hover2 = thrust / (2.0 * v.air_density * v.rotor_area)
+    r = vh2 / (2.0 * v_hover2)
+    vi = np.sqrt(v_hover2 * np.maximum(np.sqrt(1.0 + r * r) - r, 0.0))
+    mg = m * G
+    p = (v.induced_factor * thrust * vi
+         + v.profile_power * (1.0 + 3.0 * vh2 / v.tip_speed**2)
+         + (0.5 * v.air_density * v.drag_area) * vh2 * vh
+         + (mg / v.climb_efficiency) * np.maximum(vz, 0.0)
+         - (v.descent_factor * mg) * np.maximum(-vz, 0.0)
+         + (v.accel_factor * m) * np.maximum(ah * vh + az * vz, 0.0)
+         + v.avionics_power)
     return np.maximum(p, v.avionics_power)
 
 

@@ -31,7 +31,7 @@ from eaoa.flight.mission import (
     NAV_WAYPOINT,
     Mission,
 )
-from eaoa.flight.power import power_features, theta
+from eaoa.flight.power import power_features, power_w
 from eaoa.flight.vehicle import Vehicle
 
 __all__ = ["PHASES", "Route", "Trajectory", "build_route", "solve"]
@@ -80,6 +80,11 @@ class _Builder:
                           wp, speed, self.v.descent_speed if descent is None else descent))
         self.cur = (x, y, z)
 
+    def extend(self, chunk: np.ndarray) -> None:
+        """Append rows given as an (n, 9) array."""
+        self.rows.append(chunk)
+        self.cur = tuple(float(c) for c in chunk[-1, :3])
+
     def land(self, speed: float) -> None:
         x, y, z = self.cur
         slow = min(self.v.land_slow_alt, z)
@@ -88,7 +93,7 @@ class _Builder:
         self.go(x, y, 0.0, speed=speed, stop=True, descent=self.v.land_speed)
 
     def arrays(self):
-        a = np.array(self.rows, dtype=float)
+        a = np.vstack([np.atleast_2d(np.asarray(r, dtype=float)) for r in self.rows])
         pts = a[:, :3]
         moved = np.ones(len(a), dtype=bool)
         moved[1:] = np.linalg.norm(np.diff(pts, axis=0), axis=1) >= 1e-6
@@ -101,6 +106,44 @@ class _Builder:
         return (pts[keep], stop, hold, a[keep, 5], wp, a[keep[1:], 7], a[keep[1:], 8])
 
 
+def _ffill(a: np.ndarray, first: float) -> np.ndarray:
+    """NaNs replaced by the last finite value before them (`first` before any)."""
+    idx = np.where(np.isfinite(a), np.arange(len(a)), -1)
+    np.maximum.accumulate(idx, out=idx)
+    return np.where(idx >= 0, a[np.maximum(idx, 0)], first)
+
+
+def _waypoint_run(b: _Builder, run: np.ndarray, speed: float, pass_mode: bool,
+                  warnings: list[str]) -> float:
+    """Append a run (table rows) of NAV_WAYPOINT / NAV_LOITER_TIME / DO_CHANGE_SPEED items;
+    the speed after it."""
+    v = b.v
+    cmds = run[:, 1].astype(int)
+    p1, p2 = run[:, 2], run[:, 3]
+    is_speed = (cmds == DO_CHANGE_SPEED) & (p2 > 0)
+    spd = _ffill(np.where(is_speed, np.minimum(p2, v.max_speed), np.nan), speed)
+    wps = np.flatnonzero(cmds != DO_CHANGE_SPEED)
+    if not len(wps):
+        return float(spd[-1])
+    cx, cy, cz = b.cur
+    x = _ffill(run[wps, 4], cx)
+    y = _ffill(run[wps, 5], cy)
+    z = _ffill(run[wps, 6], cz)
+    if cz <= 0.0 and len(b.rows) == 1:  # on the ground: take off first
+        warnings.append(f"item {int(run[wps[0], 0])}: no NAV_TAKEOFF before it: climbing vertically")
+        b.go(cx, cy, max(float(z[0]), 1.0), speed=float(spd[wps[0]]), stop=True)
+    hold = np.maximum(p1[wps], 0.0)
+    radius = np.where((cmds[wps] == NAV_WAYPOINT) & (p2[wps] > 0), p2[wps], v.corner_radius)
+    stop = (not pass_mode) | (hold > 0)
+    stop = np.broadcast_to(stop, hold.shape).copy()
+    stop[-1] = True  # the next item does not continue the run: stop there
+    n = len(wps)
+    chunk = np.column_stack([x, y, z, stop, hold, radius, np.ones(n), spd[wps],
+                             np.full(n, v.descent_speed)])
+    b.extend(chunk)
+    return float(spd[-1])
+
+
 def build_route(mission: Mission, v: Vehicle) -> Route:
     """The legs the vehicle `v` flies for `mission` (ArduPilot semantics, SPEC §13).
 
@@ -109,61 +152,47 @@ def build_route(mission: Mission, v: Vehicle) -> Route:
     UserInputError
         A mission with no NAV_WAYPOINT.
     """
-    if not mission.waypoints:
+    if not np.isin(mission.commands, (NAV_WAYPOINT, NAV_LOITER_TIME)).any():
         raise UserInputError(f"{mission.source or 'mission'}: the mission has no waypoints")
     b = _Builder(v)
     warnings = list(mission.warnings)
     speed = min(v.cruise_speed, v.max_speed)
     pass_mode = v.waypoint_mode == "pass"
-    # the next item that moves the vehicle, after each item (a waypoint before RTL/LAND stops)
-    items = mission.items
-    next_nav: list[int | None] = [None] * len(items)
-    upcoming = None
-    for k in range(len(items) - 1, -1, -1):
-        next_nav[k] = upcoming
-        if items[k].command != DO_CHANGE_SPEED:
-            upcoming = items[k].command
+    table = mission.table
+    cmds = mission.commands
+    in_run = np.isin(cmds, (NAV_WAYPOINT, NAV_LOITER_TIME, DO_CHANGE_SPEED))
     ended = False
-    for k, item in enumerate(items):
+    k = 0
+    while k < len(table):
+        item = mission.item(k)
         if ended:
             warnings.append(f"item {item.seq}: after the landing, skipped")
+            k += 1
             continue
         cx, cy, cz = b.cur
-        if item.command == DO_CHANGE_SPEED:
-            if item.p2 > 0:
-                speed = min(item.p2, v.max_speed)
+        if in_run[k]:  # a run of waypoints and speed changes, vectorised
+            j = k
+            while j < len(table) and in_run[j]:
+                j += 1
+            speed = _waypoint_run(b, table[k:j], speed, pass_mode, warnings)
+            k = j
             continue
         if item.command == NAV_TAKEOFF:
             z = item.z if math.isfinite(item.z) and item.z > 0 else max(cz, 1.0)
             b.go(cx, cy, max(z, cz), speed=speed, stop=True)
-            continue
-        if item.command in (NAV_WAYPOINT, NAV_LOITER_TIME):
-            x = item.x if math.isfinite(item.x) else cx
-            y = item.y if math.isfinite(item.y) else cy
-            z = item.z if math.isfinite(item.z) else cz
-            if cz <= 0.0 and len(b.rows) == 1:  # on the ground: take off first
-                warnings.append(f"item {item.seq}: no NAV_TAKEOFF before it: climbing vertically")
-                b.go(cx, cy, max(z, 1.0), speed=speed, stop=True)
-            hold = max(item.p1, 0.0)
-            last = next_nav[k] not in (NAV_WAYPOINT, NAV_LOITER_TIME)
-            radius = item.p2 if item.command == NAV_WAYPOINT and item.p2 > 0 else None
-            b.go(x, y, z, speed=speed, stop=(not pass_mode) or hold > 0 or last, hold=hold,
-                 radius=radius, wp=True)
-            continue
-        if item.command == NAV_RTL:
+        elif item.command == NAV_RTL:
             alt = max(cz, v.rtl_alt)
             b.go(cx, cy, alt, speed=speed, stop=True)
             b.go(0.0, 0.0, alt, speed=speed, stop=True, hold=v.rtl_loiter)
             b.land(speed)
             ended = True
-            continue
-        if item.command == NAV_LAND:
+        elif item.command == NAV_LAND:
             x = item.x if math.isfinite(item.x) else cx
             y = item.y if math.isfinite(item.y) else cy
             b.go(x, y, cz, speed=speed, stop=True)
             b.land(speed)
             ended = True
-            continue
+        k += 1
     pts, stop, hold, radius, wp, leg_speed, leg_descent = b.arrays()
     n_leg = len(pts) - 1
     if n_leg < 1:
@@ -307,7 +336,7 @@ class Trajectory:
     dwell: np.ndarray
     energy_j: np.ndarray
     t_start: np.ndarray
-    features: np.ndarray
+    features: np.ndarray | None
     t_pre: float = 0.0
     phases: Mapping[str, tuple[float, float]] = field(default_factory=dict)
 
@@ -402,8 +431,9 @@ def _profile_at(tau, u, vp, w, a, j, L):
     return spd, acc
 
 
-def solve(route: Route, v: Vehicle, payload_kg: float = 0.0) -> Trajectory:
-    """The speed profile, times and energy of `route` flown by `v` carrying `payload_kg` [kg]."""
+def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool = False) -> Trajectory:
+    """The speed profile, times and energy of `route` flown by `v` carrying `payload_kg` [kg];
+    with `features`, also each leg's integrated `power_features` (for calibration)."""
     if not (math.isfinite(payload_kg) and payload_kg >= 0):
         raise UserInputError(f"--payload must be a finite number >= 0 kg, got {payload_kg!r}")
     pts = route.points
@@ -470,17 +500,16 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0) -> Trajectory:
     wts = np.hstack([wa, t2[:, None], wd, dwell[:, None]])
     spd = np.hstack([sa, vp[:, None], sd, np.zeros((len(L), 1))])
     acc = np.hstack([aa, np.zeros((len(L), 1)), ad, np.zeros((len(L), 1))])
-    feats = power_features(v, payload_kg, spd * fh[:, None], acc * fh[:, None],
-                           spd * fz[:, None], acc * fz[:, None])
-    # per-leg integrated features (for calibration) and energy, P clipped at the avionics draw
-    th = theta(v)
-    p = np.maximum(feats @ th, v.avionics_power)
+    args = (spd * fh[:, None], acc * fh[:, None], spd * fz[:, None], acc * fz[:, None])
+    p = power_w(v, payload_kg, *args)  # clipped at the avionics draw
     energy = (p * wts).sum(axis=1)
-    leg_feats = np.einsum("lk,lkf->lf", wts, feats)
+    leg_feats = None
+    if features:  # per-leg integrated features, for calibration
+        leg_feats = np.einsum("lk,lkf->lf", wts, power_features(v, payload_kg, *args))
     if t_pre > 0:  # on the ground, motors at hover power, before lift-off
-        f0 = power_features(v, payload_kg, 0.0, 0.0, 0.0)
-        energy[0] += t_pre * max(float(f0 @ th), v.avionics_power)
-        leg_feats[0] += t_pre * f0
+        energy[0] += t_pre * float(power_w(v, payload_kg, 0.0, 0.0, 0.0))
+        if leg_feats is not None:
+            leg_feats[0] += t_pre * power_features(v, payload_kg, 0.0, 0.0, 0.0)
     t_leg = t_move + dwell
     t_leg[0] += t_pre
     t_start = np.concatenate([[t_pre], t_pre + np.cumsum(t_move + dwell)[:-1]])

@@ -80,7 +80,10 @@ ENERGY_PARAMS: dict[str, tuple[str, ...]] = {
         "descent_power",
         "descent_speed",
     ),
+    "flight": ("vehicle", "payload"),  # SPEC §13: vehicle NAME|FILE (text), payload [kg]
 }
+#: parameters given as text, not numbers (the flight model's vehicle name or profile file)
+ENERGY_TEXT_PARAMS: dict[str, tuple[str, ...]] = {"flight": ("vehicle",)}
 ENERGY_MODELS: tuple[str, ...] = tuple(ENERGY_PARAMS)
 
 #: Fixed start corners accepted by ``grid.start`` (None = chosen for least energy).
@@ -266,7 +269,7 @@ class EnergySchema(BaseModel):
     model_config = ConfigDict(frozen=True)
 
     model: str = _default(T.EnergySpec, "model")
-    params: dict[str, float] = Field(default_factory=dict)
+    params: dict[str, float | str] = Field(default_factory=dict)
 
     @model_validator(mode="before")
     @classmethod
@@ -284,7 +287,7 @@ class EnergySchema(BaseModel):
         if not isinstance(nested, dict):
             raise _fail("params", "must be a mapping of parameter names to numbers")
         allowed = ENERGY_PARAMS[model]
-        params: dict[str, float] = {}
+        params: dict[str, float | str] = {}
         for prefix, source in (("params.", nested), ("", data)):
             for key, value in source.items():
                 if key not in allowed:
@@ -294,6 +297,11 @@ class EnergySchema(BaseModel):
                         f"not a parameter of energy model {model!r}"
                         f"{suggest(key, allowed)}; valid: {valid}",
                     )
+                if key in ENERGY_TEXT_PARAMS.get(model, ()):
+                    if not isinstance(value, str) or not value.strip():
+                        raise _fail(prefix + key, f"must be a name or a file, got {value!r}")
+                    params[key] = value
+                    continue
                 if isinstance(value, bool) or not isinstance(value, int | float):
                     raise _fail(prefix + key, f"must be a number, got {value!r}")
                 if not math.isfinite(value) or value < 0:

@@ -54,7 +54,7 @@ class FrameSpec:
 @dataclass(frozen=True)
 class EnergySpec:
     model: str = "linear"
-    params: dict[str, float] = field(default_factory=dict)  #: e.g. {"lambda": .., "gamma": ..}
+    params: dict[str, float | str] = field(default_factory=dict)  #: e.g. {"lambda": .., "gamma": ..}
 
 
 @dataclass(frozen=True)
