@@ -149,3 +149,32 @@ def test_payload_costs_energy_not_time():
 def test_negative_payload():
     with pytest.raises(UserInputError, match="payload"):
         solve(_line(10.0).route, M100, -1.0)
+
+
+def test_flown_path_cuts_pass_through_corners_only():
+    from eaoa.flight.trajectory import flown_path
+
+    pts = np.array([[0, 0, 10.0], [100, 0, 10], [100, 100, 10]])
+    route = build_route(mission_from_path(pts, speed=6.0), IRIS)
+    fp = flown_path(route, n_arc=9)
+    corner = np.array([100.0, 0, 10])
+    r = IRIS.corner_radius
+    near = fp[np.linalg.norm(fp - corner, axis=1) <= r + 1e-9]
+    assert len(near) == 9  # the arc replaced the vertex
+    assert not np.any(np.all(np.isclose(fp, corner), axis=1))
+    mid = near[4]  # Bézier middle: (A + 2P + C)/4, inside the corner
+    assert mid == pytest.approx([100 - r / 4, r / 4, 10])
+    assert np.all((fp[:, 0] <= 100 + 1e-9) & (fp[:, 1] >= -1e-9))  # never outside the corner
+    stops = build_route(mission_from_path(pts, speed=6.0), M100)  # M100 stops: no cut
+    assert len(flown_path(stops)) == len(stops.points)
+
+
+@settings(max_examples=40, deadline=None)
+@given(u=st.lists(st.floats(0, 15), min_size=1, max_size=5), dist=st.floats(0.0, 300),
+       a=st.floats(0.3, 5), j=st.floats(0.3, 20))
+def test_vectorised_reach_matches_the_scalar_one(u, dist, a, j):
+    from eaoa.flight.trajectory import _reach_v
+
+    n = len(u)
+    got = _reach_v(np.array(u), np.full(n, dist), np.full(n, a), np.full(n, j))
+    assert got == pytest.approx([_reach(x, dist, a, j) for x in u], rel=1e-9, abs=1e-9)

@@ -34,7 +34,7 @@ from eaoa.flight.mission import (
 from eaoa.flight.power import power_features, power_w
 from eaoa.flight.vehicle import Vehicle
 
-__all__ = ["PHASES", "Route", "Trajectory", "build_route", "solve"]
+__all__ = ["PHASES", "Route", "Trajectory", "build_route", "flown_path", "solve"]
 
 #: phase names, indexed by `Route.phase`
 PHASES: tuple[str, ...] = ("takeoff", "mission", "return")
@@ -237,6 +237,8 @@ def _reach(u: float, dist: float, a: float, j: float) -> float:
     r = math.sqrt(q * q / 4.0 + p**3 / 27.0)
     s = math.copysign(abs(-q / 2 + r) ** (1 / 3), -q / 2 + r) + math.copysign(
         abs(-q / 2 - r) ** (1 / 3), -q / 2 - r)
+    for _ in range(2):  # Newton polish (Cardano's cancellation when u is tiny)
+        s -= (s**3 + p * s + q) / (3 * s * s + p)
     return u + s * s
 
 
@@ -248,6 +250,9 @@ def _reach_v(u, dist, a, j):
     p, q = 2.0 * u, -dist * np.sqrt(j)
     r = np.sqrt(q * q / 4.0 + p**3 / 27.0)
     s = np.cbrt(-q / 2 + r) + np.cbrt(-q / 2 - r)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for _ in range(2):  # Newton polish (Cardano's cancellation when u is tiny)
+            s = np.where(s > 0, s - (s**3 + p * s + q) / (3 * s * s + p), s)
     w = np.where(w_full - u >= c, w_full, u + s * s)
     return np.where(dist > 0, w, u)
 
@@ -519,3 +524,32 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
         phases[name] = (float(t_leg[sel].sum()), float(energy[sel].sum() / 1000.0))
     return Trajectory(route, v, float(payload_kg), L, u, vp, w, amax, jmax, t_move, dwell,
                       energy, t_start, leg_feats, t_pre, phases)
+
+
+def flown_path(route: Route, n_arc: int = 8) -> np.ndarray:
+    """The polyline the vehicle actually flies (M, 3) [m]: every pass-through vertex replaced by
+    a corner cut that leaves each leg at the tangent distance d = min(corner radius, half of
+    either leg) — a quadratic Bézier with the vertex as control point, `n_arc` points — while
+    stops keep the vertex. The cut lies inside the corner (its middle (A + 2P + C)/4): check
+    clearance on this, not only on the waypoints' polyline (SPEC §13). The arcs are computed at
+    once; the loop only picks, per vertex, the arc or the vertex."""
+    pts = route.points
+    n = len(pts)
+    if n < 3:
+        return pts.copy()
+    d = np.diff(pts, axis=0)
+    L = np.linalg.norm(d, axis=1)
+    u = d / L[:, None]
+    inner = np.arange(1, n - 1)
+    cosd = np.einsum("ij,ij->i", u[:-1], u[1:])
+    cut = ~route.stop[inner] & (cosd < 1.0 - 1e-9)
+    dist = np.minimum.reduce([route.radius[inner], L[:-1] / 2, L[1:] / 2])
+    a = pts[inner] - dist[:, None] * u[:-1]
+    c = pts[inner] + dist[:, None] * u[1:]
+    t = np.linspace(0.0, 1.0, n_arc)[None, :, None]
+    arcs = ((1 - t) ** 2 * a[:, None] + 2 * (1 - t) * t * pts[inner][:, None] + t**2 * c[:, None])
+    pieces = [pts[:1]]
+    for k in range(len(inner)):
+        pieces.append(arcs[k] if cut[k] else pts[inner[k]][None])
+    pieces.append(pts[-1:])
+    return np.vstack(pieces)
