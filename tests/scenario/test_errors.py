@@ -120,7 +120,7 @@ CASES = [
     ("sweep-word", {"grid": {"sweep_angle": "north"}}, "grid.sweep_angle", "'auto' or null"),
     ("one-cell-size", {"grid": {"cell_width": 5}}, "grid.cell_length", "give both"),
     ("bad-start", {"grid": {"start": "south"}}, "grid.start", "not one of sw, se, nw, ne"),
-    ("lat-range", {"origin": {"lat": 95, "lon": 0}}, "origin.lat", "less than or equal to 90"),
+    ("lat-range", {"origin": {"lat": 95, "lon": 120}}, "origin.lat", "less than or equal to 90"),
     ("lon-range", {"origin": {"lat": 0, "lon": -181}}, "origin.lon", "greater than or equal"),
     ("origin-missing-lat", {"origin": {"lon": 0}}, "origin.lat", "required key is missing"),
     ("growth-float", {"frame": {"max_growth": 1.5}}, "frame.max_growth", "valid integer"),

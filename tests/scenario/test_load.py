@@ -402,3 +402,13 @@ def test_energy_parameter_names_match_the_energy_registry():
     assert set(ENERGY_PARAMS) == set(energy.MODELS)
     for name, cls in energy.MODELS.items():
         assert set(ENERGY_PARAMS[name]) == set(cls.DEFAULTS), name
+
+
+def test_every_obstacle_kind_has_a_builder_and_a_tag():
+    from eaoa.scenario import schema as S
+    from eaoa.scenario.load import OBSTACLE_BUILDERS
+
+    assert set(OBSTACLE_BUILDERS) == set(S.OBSTACLE_KINDS.values())
+    for tag, cls in S.OBSTACLE_KINDS.items():
+        field = "source" if tag.startswith("source=") else "type"
+        assert field in cls.model_fields, (tag, cls)

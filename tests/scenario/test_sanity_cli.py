@@ -125,6 +125,14 @@ def test_latitude_beyond_90_without_a_swap_is_refused(capsys, tmp_path):
     assert "latitude 95 is outside [-90, 90]" in line and "swapped" not in line
 
 
+def test_origin_with_lat_and_lon_swapped_is_refused(capsys, tmp_path):
+    sc = _scenario(tmp_path, {"area": {"polygon": [[0, 0], [100, 0], [100, 100], [0, 100]]},
+                              "origin": {"lat": 121.47, "lon": 31.23}})
+    line = _refused(capsys, tmp_path, sc)
+    assert line.endswith("origin.lat: 121.47 is outside [-90, 90]: lat and lon look swapped "
+                         "(lon 31.23)")
+
+
 def test_inline_lonlat_area_beyond_90_is_named_swapped(capsys, tmp_path):
     ring = [[43.716, 100.4613], [43.717, 100.4613], [43.717, 100.4623]]
     sc = _scenario(tmp_path, {"area": {"polygon": ring, "lonlat": True}})
@@ -212,6 +220,14 @@ def test_every_missing_key_of_the_second_obstacle(capsys, tmp_path):
                               "obstacles": [{"type": "cylinder", "name": "pole"}]})
     line = _refused(capsys, tmp_path, sc)
     assert line.endswith("obstacles[0] (cylinder): required keys are missing: x, y, radius, top")
+
+
+def test_missing_keys_are_named_after_a_bad_value(capsys, tmp_path):
+    sc = _scenario(tmp_path, {"area": {"polygon": [[0, 0], [100, 0], [100, 100], [0, 100]]},
+                              "obstacles": [{"type": "cylinder", "x": "ten", "radius": 1}]})
+    line = _refused(capsys, tmp_path, sc)
+    assert "obstacles[0].x: Input should be a valid number" in line
+    assert line.endswith("; also missing: y, top")
 
 
 def test_unknown_obstacle_source_is_named(capsys, tmp_path):

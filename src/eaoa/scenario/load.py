@@ -204,23 +204,39 @@ def _show(value: Any) -> str:
     return text if len(text) <= 40 else text[:37] + "..."
 
 
+def _missing_keys(errors: list[dict], parent: tuple) -> list[str]:
+    """The required keys missing directly under the pydantic loc ``parent``."""
+    return [
+        str(e["loc"][-1])
+        for e in errors
+        if e["type"] == "missing" and tuple(e["loc"][:-1]) == parent
+    ]
+
+
 def format_validation_error(err: ValidationError, prefix: Iterable[Any] = ()) -> str:
-    """One line ``"<key path>: <problem>"`` from the first error of a pydantic ValidationError."""
+    """One line ``"<key path>: <problem>"`` from the first error of a pydantic ValidationError.
+
+    Every required key missing from the same mapping is named at once: ``"obstacles[0] (tree):
+    required keys are missing: x, y"``, or after the first problem of that mapping (``"...;
+    also missing: top"``).
+    """
     errors = err.errors(include_url=False)
     first = errors[0]
+    parent = tuple(first["loc"][:-1])
+    missing = _missing_keys(errors, parent)
+    if first["type"] == "missing" and len(missing) > 1:
+        kind = parent[-1] if parent and str(parent[-1]) in S.OBSTACLE_KINDS else None
+        where = _key_path([*prefix, *parent]) + (f" ({kind})" if kind else "")
+        return f"{where}: required keys are missing: {', '.join(missing)}"
+    line = _format_one(first, prefix)
+    if first["type"] != "missing" and missing:
+        line += f"; also missing: {', '.join(missing)}"
+    return line
+
+
+def _format_one(first: dict, prefix: Iterable[Any]) -> str:
     loc = [*prefix, *first["loc"]]
     ctx = first.get("ctx") or {}
-    if first["type"] == "missing":
-        parent = tuple(first["loc"][:-1])
-        keys = [
-            str(e["loc"][-1])
-            for e in errors
-            if e["type"] == "missing" and tuple(e["loc"][:-1]) == parent
-        ]
-        if len(keys) > 1:
-            kind = parent[-1] if parent and str(parent[-1]) in S.OBSTACLE_KINDS else None
-            where = _key_path([*prefix, *parent]) + (f" ({kind})" if kind else "")
-            return f"{where}: required keys are missing: {', '.join(keys)}"
     if first["type"] == "eaoa":
         if ctx.get("key"):
             loc += ctx["key"].split(".")
@@ -435,23 +451,28 @@ def _moved_ring(move: Move, ring) -> list[tuple[float, float]]:
 # --------------------------------------------------------------------------- obstacles
 
 
-def _solid(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
-    """Construct the solid of `eaoa.scene.solids` from a validated obstacle spec."""
+def _solids(spec: Any, ctx: _Ctx, key: str) -> list[Obstacle]:
+    """The solids of `eaoa.scene.solids` that a validated ``obstacles:`` item stands for (one
+    for a solid's spec; a source may give many)."""
     try:
-        return _construct(spec, ctx, key)
+        return OBSTACLE_BUILDERS[type(spec)](spec, ctx, key)
     except ScenarioError as e:  # the solids' own checks
         raise _Fail(key, str(e)) from e
 
 
-def _construct(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
-    if isinstance(spec, S.BoxSpec):
-        _polygon(f"{key}.footprint", spec.footprint_xy())
-        return Box(spec.footprint_xy(), spec.base, spec.top, name=spec.name)
-    if isinstance(spec, S.CylinderSpec):
-        return Cylinder(spec.x, spec.y, spec.radius, spec.base, spec.top, name=spec.name)
-    if isinstance(spec, S.TreeSpec):  # PalmSpec too
-        cls = Palm if isinstance(spec, S.PalmSpec) else Tree
-        return cls(
+def _box(spec: S.BoxSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
+    _polygon(f"{key}.footprint", spec.footprint_xy())
+    return [Box(spec.footprint_xy(), spec.base, spec.top, name=spec.name)]
+
+
+def _cylinder(spec: S.CylinderSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
+    return [Cylinder(spec.x, spec.y, spec.radius, spec.base, spec.top, name=spec.name)]
+
+
+def _tree(spec: S.TreeSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
+    cls = Palm if isinstance(spec, S.PalmSpec) else Tree
+    return [
+        cls(
             spec.x,
             spec.y,
             spec.top,
@@ -460,8 +481,12 @@ def _construct(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
             spec.crown_base,
             name=spec.name,
         )
-    if isinstance(spec, S.PlateSpec):
-        return Plate(
+    ]
+
+
+def _plate(spec: S.PlateSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
+    return [
+        Plate(
             spec.x,
             spec.y,
             spec.width,
@@ -473,12 +498,26 @@ def _construct(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
             spec.post_radius,
             name=spec.name,
         )
-    if isinstance(spec, S.MeshSpec):
-        path = ctx.resolve(spec.file)
-        if not path.is_file():
-            raise _Fail(f"{key}.file", f"{path}: no such file")
-        return Mesh(str(path), spec.x, spec.y, spec.z, spec.scale, spec.yaw, name=spec.name)
-    raise AssertionError(type(spec))  # pragma: no cover
+    ]
+
+
+def _mesh(spec: S.MeshSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
+    path = ctx.resolve(spec.file)
+    if not path.is_file():
+        raise _Fail(f"{key}.file", f"{path}: no such file")
+    return [Mesh(str(path), spec.x, spec.y, spec.z, spec.scale, spec.yaw, name=spec.name)]
+
+
+#: The builder of each obstacle spec class of `schema.OBSTACLE_KINDS`: (spec, resolution context
+#: — files, projection —, key path) → solids. A new kind adds its builder here.
+OBSTACLE_BUILDERS: dict[type, Callable[[Any, _Ctx, str], list[Obstacle]]] = {
+    S.BoxSpec: _box,
+    S.CylinderSpec: _cylinder,
+    S.TreeSpec: _tree,
+    S.PalmSpec: _tree,
+    S.PlateSpec: _plate,
+    S.MeshSpec: _mesh,
+}
 
 
 _OBSTACLE_ADAPTER = TypeAdapter(S.ObstacleSpec)
@@ -551,7 +590,9 @@ def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[tuple[str, O
             raise _Fail(
                 "obstacles.file", f"{path}: {format_validation_error(e, ['features', f.index])}"
             ) from e
-        out.append((f"obstacles.file features[{f.index}]", _solid(ob, ctx, "obstacles.file")))
+        out += [
+            (f"obstacles.file features[{f.index}]", o) for o in _solids(ob, ctx, "obstacles.file")
+        ]
     return out
 
 
@@ -751,8 +792,8 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
         obstacles = []
         for i, o in enumerate(spec.obstacles):
             placed = o.placed(ctx.from_home) if ctx.from_home is not None else o
-            obstacles.append((f"obstacles[{i}]", _solid(placed, ctx, f"obstacles[{i}]")))
-    _warn_outside(ctx, spec, area, zones, obstacles, measured_from_home=geo is not None)
+            obstacles += [(f"obstacles[{i}]", s) for s in _solids(placed, ctx, f"obstacles[{i}]")]
+    _warn_outside(ctx, spec, area, zones, obstacles, measured_from_home=ctx.from_home is not None)
 
     u, cam, g, fr, en = spec.uav, spec.camera, spec.grid, spec.frame, spec.energy
     return Scenario(

@@ -183,6 +183,18 @@ class OriginSpec(_Strict):
     lon: Annotated[float, Field(ge=-180, le=180, allow_inf_nan=False)]
     alt: Finite = _default(T.Origin, "alt")
 
+    @model_validator(mode="before")
+    @classmethod
+    def _swapped(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            lat, lon = data.get("lat"), data.get("lon")
+            numbers = all(isinstance(v, int | float) and not isinstance(v, bool) for v in (lat, lon))
+            if numbers and 90 < abs(lat) <= 180 and abs(lon) <= 90:
+                raise _fail(
+                    "lat", f"{lat:g} is outside [-90, 90]: lat and lon look swapped (lon {lon:g})"
+                )
+        return data
+
 
 # --------------------------------------------------------------------------- vehicle, sensors
 
@@ -322,6 +334,8 @@ class _ObstacleBase(_Strict):
     def placed(self, move: Move) -> _ObstacleBase:
         """The same obstacle with its position carried into another frame by ``move``
         ((x, y) arrays [m] → (x, y) arrays [m]); sizes are kept, yaws turn with the frame."""
+        if "x" not in type(self).model_fields:  # not placed by x, y (e.g. a file source)
+            return self
         x, y, yaw = _moved_point(move, self.x, self.y, getattr(self, "yaw", 0.0))
         update = {"x": x, "y": y}
         if "yaw" in type(self).model_fields:
@@ -509,7 +523,7 @@ class MeshSpec(_ObstacleBase):
 #: Every kind of ``obstacles:`` item, by its tag: a solid's ``type`` (SPEC §3). An item may
 #: instead name a ``source`` (SPEC §16: ``{source: dsm, ...}``); its tag is then
 #: ``"source=<name>"``. A new kind joins the schema with one entry here (and its builder in
-#: `eaoa.scenario.load`).
+#: `eaoa.scenario.load.OBSTACLE_BUILDERS`).
 OBSTACLE_KINDS: dict[str, type[_ObstacleBase]] = {
     "box": BoxSpec,
     "cylinder": CylinderSpec,
