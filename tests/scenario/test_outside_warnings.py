@@ -1,0 +1,86 @@
+"""SPEC §14: no-fly zones and obstacles wholly outside the area by more than one cell are warned
+about (and only those), against a brute-force distance oracle; a .waypoints home row is the
+origin the 50 km rule measures from."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from shapely.geometry import Point, Polygon
+
+from eaoa.errors import ScenarioError
+from eaoa.geo import LocalProjection
+from eaoa.scenario import parse_scenario
+
+AREA = [[0, 0], [120, 0], [120, 80], [60, 50], [0, 80]]  # a concave field [m]
+GRID = {"cell_width": 15.0, "cell_length": 12.0}
+CELL = math.hypot(15.0, 12.0)  # the cell's diagonal [m]
+
+positions = st.tuples(st.floats(-200, 320), st.floats(-200, 280))
+
+
+def _load(doc: dict, tmp: Path | None = None):
+    return parse_scenario({"area": {"polygon": AREA}, "grid": GRID, **doc},
+                          (tmp or Path.cwd()) / "s.yaml")
+
+
+@settings(max_examples=60, deadline=None)
+@given(positions, st.floats(1, 20))
+def test_a_zone_is_warned_about_iff_more_than_one_cell_from_the_area(xy, size):
+    x, y = xy
+    ring = [[x, y], [x + size, y], [x + size, y + size], [x, y + size]]
+    area = Polygon(AREA)
+    zone = Polygon(ring)
+    if area.difference(zone).area <= 0:  # pragma: no cover - a 20 m square cannot cover it
+        return
+    sc = _load({"no_fly_zones": [{"polygon": ring}]})
+    d = area.distance(zone)  # the oracle: shapely's exact distance
+    if abs(d - CELL) < 0.1:  # the buffer is a polygon: leave the razor's edge alone
+        return
+    warned = any(w.startswith("no_fly_zones[0] lies wholly outside") for w in sc.warnings)
+    assert warned == (d > CELL), (d, sc.warnings)
+
+
+@settings(max_examples=60, deadline=None)
+@given(positions, st.floats(0.1, 5), st.floats(1, 30))
+def test_an_obstacle_is_warned_about_iff_more_than_one_cell_from_the_area(xy, radius, top):
+    x, y = xy
+    sc = _load({"obstacles": [{"type": "cylinder", "x": x, "y": y, "radius": radius,
+                               "top": top}]})
+    d = Polygon(AREA).distance(Point(x, y).buffer(radius, 64))
+    if abs(d - CELL) < 0.2:  # round outlines are polygons: leave the razor's edge alone
+        return
+    warned = any(w.startswith("obstacles[0] (cylinder) lies wholly outside") for w in sc.warnings)
+    assert warned == (d > CELL), (d, sc.warnings)
+
+
+def _wpl(home, ring) -> str:
+    rows = ["QGC WPL 110"]
+    for i, (lat, lon) in enumerate([home, *ring]):
+        rows.append("\t".join(map(str, [i, int(i == 0), 0, 16, 0, 0, 0, 0, f"{lat:.8f}",
+                                        f"{lon:.8f}", 10.0, 1])))
+    return "\n".join(rows) + "\n"
+
+
+def _ring_latlon(lat0, lon0):
+    lon, lat = LocalProjection(lat0, lon0).to_lonlat([0, 200, 200, 0], [0, 0, 130, 130])
+    return list(zip(lat.tolist(), lon.tolist(), strict=True))
+
+
+def test_a_waypoints_home_row_far_from_its_polygon_is_refused(tmp_path):
+    (tmp_path / "area.waypoints").write_text(_wpl((44.4, 10.46), _ring_latlon(43.716, 10.4613)))
+    with pytest.raises(ScenarioError) as ei:
+        parse_scenario({"area": {"file": "area.waypoints"}}, tmp_path / "s.yaml")
+    assert "area.file: the area lies 76 km from the home row of the area file, more than 50 km" \
+        in str(ei.value)
+
+
+def test_a_waypoints_home_row_near_its_polygon_is_home(tmp_path):
+    (tmp_path / "area.waypoints").write_text(
+        _wpl((43.7159, 10.4612), _ring_latlon(43.716, 10.4613)))
+    sc = parse_scenario({"area": {"file": "area.waypoints"}, "grid": GRID}, tmp_path / "s.yaml")
+    assert (sc.home.lat, sc.home.lon) == (43.7159, 10.4612) and sc.warnings == ()
