@@ -1,0 +1,202 @@
+"""Run a batch on Dask and keep its results (SPEC §15).
+
+Each (scene, method) is one Dask task (`eaoa.batch.tasks.run_task`). By default the command
+starts a `distributed.LocalCluster` on this machine — worker processes of one thread each,
+listening on the loopback interface only, no dashboard — and stops it at the end; with
+``scheduler`` it connects to a running cluster instead.
+
+Results are kept as they arrive in ``DIR/progress.jsonl`` (one row a line, flushed), so a run
+that was stopped resumes where it was: tasks whose key is there already are not run again.
+At the end ``DIR/results.parquet`` holds one row per task IN TASK ORDER (the order of the
+config, never the order of completion), so the table does not depend on how many workers ran
+it; only the ``seconds`` column (run time) differs between two runs. ``results_digest`` in the
+summary is the SHA-256 of the table without that column. Failing tasks (an error, or a plan
+that breaks SPEC §8) are written to ``DIR/failures/`` as scenario files that reproduce them.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import logging
+import os
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pyarrow as pa
+import pyarrow.parquet as pq
+import yaml
+
+from eaoa.batch.config import BatchConfig
+from eaoa.batch.tasks import COLUMNS, Task, build_tasks, file_stem, run_task, standalone
+from eaoa.errors import UserInputError
+
+__all__ = ["BatchRun", "read_results", "results_digest", "run_batch", "table_of"]
+
+log = logging.getLogger(__name__)
+
+PROGRESS = "progress.jsonl"
+RESULTS = "results.parquet"
+FAILURES = "failures"
+
+
+@dataclass(frozen=True, eq=False)
+class BatchRun:
+    """What a batch run produced."""
+
+    out_dir: Path
+    table: pa.Table  #: one row per task, in task order
+    ran: int  #: tasks run now (the others were found done in progress.jsonl)
+    failures: tuple[Path, ...]  #: the scenario files written for failing tasks
+
+
+def table_of(rows: list[dict[str, Any]]) -> pa.Table:
+    """The result table of ``rows`` with the fixed schema of `COLUMNS`."""
+    schema = pa.schema([(name, getattr(pa, kind)()) for name, kind in COLUMNS.items()])
+    return pa.Table.from_pylist([{c: r.get(c) for c in COLUMNS} for r in rows], schema=schema)
+
+
+def results_digest(table: pa.Table) -> str:
+    """SHA-256 of the table without its ``seconds`` column (equal for equal results)."""
+    stable = table.drop_columns([c for c in ("seconds",) if c in table.column_names])
+    buf = io.BytesIO()
+    pq.write_table(stable, buf)
+    return hashlib.sha256(buf.getvalue()).hexdigest()
+
+
+def read_results(out_dir: str | os.PathLike) -> pa.Table:
+    """The result table of a finished batch."""
+    path = Path(out_dir) / RESULTS
+    if not path.is_file():
+        raise UserInputError(f"{out_dir}: no {RESULTS} here (run `eaoa batch CONFIG --out DIR` first)")
+    return pq.read_table(path)
+
+
+def _done(out_dir: Path) -> dict[str, dict[str, Any]]:
+    """Rows already kept, by task key (a torn last line is ignored)."""
+    path = out_dir / PROGRESS
+    out: dict[str, dict[str, Any]] = {}
+    if not path.exists():
+        return out
+    for line in path.read_text(encoding="utf-8").splitlines():
+        try:
+            item = json.loads(line)
+        except json.JSONDecodeError:
+            continue
+        if isinstance(item, dict) and "key" in item and "row" in item:
+            out[item["key"]] = item["row"]
+    return out
+
+
+def _write_failure(out_dir: Path, task: Task, row: dict[str, Any]) -> Path:
+    folder = out_dir / FAILURES
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"{file_stem(task.scenario)}--{task.method}.yaml"
+    doc = standalone(task.doc, task.doc_path)
+    extra = dict(doc.get("extra") or {})
+    extra["batch"] = {"method": task.method, "error": row.get("error") or "",
+                      "check_problems": row.get("check_problems") or "", "seed": task.seed}
+    doc = {**doc, "extra": extra}
+    head = (f"# Reproduce: eaoa plan {path.name} --method {task.method}\n"
+            f"# {row.get('error') or row.get('check_problems')}\n")
+    tmp = path.with_suffix(".yaml.tmp")
+    tmp.write_text(head + yaml.safe_dump(doc, sort_keys=False, allow_unicode=True), encoding="utf-8")
+    os.replace(tmp, path)
+    return path
+
+
+def _client(scheduler: str | None, workers: int | None):
+    """A Dask client: to ``scheduler`` when given, else on a new loopback LocalCluster."""
+    from distributed import Client, LocalCluster
+
+    if scheduler:
+        try:
+            return Client(scheduler, timeout="10s"), None
+        except OSError as err:
+            raise UserInputError(f"--scheduler: cannot reach {scheduler}: {err}") from None
+    n = workers or os.cpu_count() or 1
+    cluster = LocalCluster(
+        n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+        dashboard_address=None, worker_dashboard_address=None, silence_logs=logging.ERROR,
+        scheduler_kwargs={"dashboard": False},
+    )
+    return Client(cluster), cluster
+
+
+def run_batch(
+    cfg: BatchConfig,
+    out_dir: str | os.PathLike,
+    *,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    fresh: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+) -> BatchRun:
+    """Run every task of ``cfg`` not yet done in ``out_dir`` and write the result table.
+
+    ``workers``: processes of the LocalCluster (default: the machine's cores); ``scheduler``:
+    the address of a running Dask scheduler instead; ``fresh``: forget earlier progress;
+    ``progress(done, total)`` is called as tasks finish.
+    """
+    if workers is not None and workers < 1:
+        raise UserInputError(f"--workers: must be at least 1, got {workers}")
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise UserInputError(f"--out: {out} exists and is not a folder")
+    tasks = build_tasks(cfg)
+    out.mkdir(parents=True, exist_ok=True)
+    if fresh:
+        for stale in (out / PROGRESS, out / RESULTS):
+            stale.unlink(missing_ok=True)
+    done = _done(out)
+    todo = [t for t in tasks if t.key not in done]
+    total = len(tasks)
+    if progress is not None:
+        progress(total - len(todo), total)
+    if todo:
+        _run(todo, out, done, workers, scheduler, progress, total)
+    rows = [done[t.key] for t in tasks]
+    table = table_of(rows)
+    tmp = out / (RESULTS + ".tmp")
+    pq.write_table(table, tmp)
+    os.replace(tmp, out / RESULTS)
+    failures = tuple(_write_failure(out, t, done[t.key]) for t in tasks
+                     if done[t.key].get("error") or done[t.key].get("check_ok") is False)
+    return BatchRun(out, table, len(todo), failures)
+
+
+def _run(todo: list[Task], out: Path, done: dict, workers, scheduler, progress, total) -> None:
+    from distributed import as_completed
+
+    client, cluster = _client(scheduler, workers)
+    by_key = {f"eaoa-task-{t.key}": t for t in todo}
+    finished = total - len(todo)
+    try:
+        futures = client.map(run_task, todo, key=list(by_key), pure=False)
+        with (out / PROGRESS).open("a+", encoding="utf-8") as fh:
+            if fh.tell() > 0:  # a run stopped mid-line left a torn row: start on a new line
+                fh.seek(fh.tell() - 1)
+                if fh.read(1) != "\n":
+                    fh.write("\n")
+            for fut in as_completed(futures):
+                task = by_key[fut.key]
+                try:
+                    row = fut.result()
+                except Exception as err:  # a worker lost: the row says so
+                    row = {c: None for c in COLUMNS}
+                    row.update(scenario=task.scenario, method=task.method, seed=task.seed,
+                               field=task.field, params=task.params,
+                               error=f"task failed on its worker: {type(err).__name__}: {err}")
+                done[task.key] = row
+                fh.write(json.dumps({"key": task.key, "row": row}, sort_keys=True) + "\n")
+                fh.flush()
+                finished += 1
+                if progress is not None:
+                    progress(finished, total)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()

@@ -1,0 +1,122 @@
+"""What a batch shows: paired gains with bootstrap confidence intervals, and where EAOA loses.
+
+For the reference method (``eaoa``) against each other method B, over the scenes where both
+planned without error:
+
+- energy and time gains, per scene ``(B − eaoa) / B × 100`` [%] (the paper's gain, §4);
+- the coverage gain, ``(eaoa − B) × 100`` [percentage points];
+
+each with its mean, median and a 95 % percentile-bootstrap interval of the mean (``resamples``
+draws of the scenes with replacement, seeded: the same table gives the same interval). The share
+of scenes where EAOA needs more than B's energy + 1 % is reported with, for each such scene,
+EAOA's runs that were not a plain ``direct`` bypass (which cells, which shape, which obstacles) —
+the decisions that cost it.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from typing import Any
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.compute as pc
+
+__all__ = ["LOSS_MARGIN", "bootstrap_ci", "paired", "summarize"]
+
+LOSS_MARGIN = 0.01  #: EAOA "loses" to B on a scene when E_eaoa > (1 + margin)·E_B
+
+
+def bootstrap_ci(values: np.ndarray, resamples: int = 2000, seed: int = 0,
+                 level: float = 0.95) -> tuple[float, float]:
+    """Percentile-bootstrap interval of the mean of ``values`` (vectorised, seeded)."""
+    x = np.asarray(values, dtype=float)
+    if len(x) == 0:
+        return (float("nan"), float("nan"))
+    rng = np.random.default_rng(seed)
+    means = np.empty(resamples)
+    step = max(1, 4_000_000 // max(len(x), 1))  # draws per block: bounded memory
+    for lo in range(0, resamples, step):
+        hi = min(lo + step, resamples)
+        idx = rng.integers(0, len(x), size=(hi - lo, len(x)))
+        means[lo:hi] = x[idx].mean(axis=1)
+    a = (1.0 - level) / 2.0
+    lo_q, hi_q = np.quantile(means, [a, 1.0 - a])
+    return (float(lo_q), float(hi_q))
+
+
+def _stats(x: np.ndarray, resamples: int, seed: int) -> dict[str, Any]:
+    lo, hi = bootstrap_ci(x, resamples, seed)
+    return {"mean": float(np.mean(x)) if len(x) else None,
+            "median": float(np.median(x)) if len(x) else None,
+            "ci95": [lo, hi] if len(x) else None}
+
+
+def _by_scene(table: pa.Table, method: str) -> dict[str, dict[str, Any]]:
+    rows = table.filter(pc.equal(table["method"], method)).to_pylist()
+    return {r["scenario"]: r for r in rows if not r["error"]}
+
+
+def paired(table: pa.Table, ref: str, other: str, resamples: int = 2000,
+           seed: int = 0) -> dict[str, Any]:
+    """Paired gains of ``ref`` over ``other`` (module doc)."""
+    a, b = _by_scene(table, ref), _by_scene(table, other)
+    scenes = [s for s in a if s in b]
+    ea = np.array([a[s]["energy_kj"] for s in scenes], dtype=float)
+    eb = np.array([b[s]["energy_kj"] for s in scenes], dtype=float)
+    ta = np.array([a[s]["time_s"] for s in scenes], dtype=float)
+    tb = np.array([b[s]["time_s"] for s in scenes], dtype=float)
+    ca = np.array([a[s]["coverage"] for s in scenes], dtype=float)
+    cb = np.array([b[s]["coverage"] for s in scenes], dtype=float)
+    ok = (eb > 0) & (tb > 0)
+    e_gain = 100.0 * (eb - ea)[ok] / eb[ok]
+    t_gain = 100.0 * (tb - ta)[ok] / tb[ok]
+    c_gain = 100.0 * (ca - cb)
+    loses = [s for s, x, y in zip(scenes, ea, eb, strict=True) if x > (1.0 + LOSS_MARGIN) * y]
+    shapes: Counter[str] = Counter()
+    examples = []
+    for s in loses:
+        runs = [r for r in json.loads(a[s]["runs"] or "[]") if r.get("shape") != "direct"]
+        shapes.update(str(r.get("shape")) for r in runs)
+        if len(examples) < 20:
+            examples.append({"scenario": s, "energy_kj": a[s]["energy_kj"],
+                             f"{other}_energy_kj": b[s]["energy_kj"], "runs": runs[:5]})
+    return {
+        "scenes": len(scenes),
+        "energy_gain_pct": _stats(e_gain, resamples, seed),
+        "time_gain_pct": _stats(t_gain, resamples, seed + 1),
+        "coverage_gain_pp": _stats(c_gain, resamples, seed + 2),
+        "eaoa_loses_share": (len(loses) / len(scenes)) if scenes else None,
+        "eaoa_covers_less_share": (float(np.mean(ca < cb - 1e-9)) if scenes else None),
+        "loss_shapes": dict(sorted(shapes.items())),
+        "losses": examples,
+    }
+
+
+def summarize(table: pa.Table, *, ref: str = "eaoa", resamples: int = 2000,
+              seed: int = 0) -> dict[str, Any]:
+    """The summary of a result table: counts, failures and paired gains of ``ref``."""
+    methods = list(dict.fromkeys(table["method"].to_pylist()))
+    rows = table.to_pylist()
+    per_method: dict[str, dict[str, int]] = {}
+    for m in methods:
+        mine = [r for r in rows if r["method"] == m]
+        per_method[m] = {
+            "rows": len(mine),
+            "errors": sum(1 for r in mine if r["error"]),
+            "check_failures": sum(1 for r in mine if r["check_ok"] is False),
+            "error_messages": dict(Counter(r["error"] for r in mine if r["error"]).most_common(5)),
+        }
+    out: dict[str, Any] = {
+        "scenes": len(set(table["scenario"].to_pylist())),
+        "rows": table.num_rows,
+        "methods": per_method,
+        "violations": sum(v["check_failures"] for v in per_method.values()),
+        "errors": sum(v["errors"] for v in per_method.values()),
+        "reference": ref if ref in methods else None,
+        "paired": {},
+    }
+    if ref in methods:
+        out["paired"] = {m: paired(table, ref, m, resamples, seed) for m in methods if m != ref}
+    return out

@@ -1,0 +1,152 @@
+"""`eaoa batch` end to end on a 2-worker LocalCluster (loopback): checked plans, identical tables
+whatever the number of workers, resumable, failures written as scenarios that reproduce them."""
+
+from __future__ import annotations
+
+import json
+
+import pyarrow.parquet as pq
+import pytest
+import yaml
+
+from eaoa import batch as B
+from eaoa.batch.engine import PROGRESS, results_digest
+from eaoa.cli.main import main
+from eaoa.errors import EaoaError
+from eaoa.scenario.load import load_scenario
+
+METHODS = ["eaoa", "basic", "discard", "egcpp"]
+
+
+def _config(tmp_path, n=6, **extra):
+    doc = {"name": "small", "generate": {"fields": ["demo", "paper-2"], "n": n, "seed": 11},
+           "methods": METHODS, "egcpp_node_budget": 3000, **extra}
+    path = tmp_path / "small.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+@pytest.fixture(scope="module")
+def two_workers(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("batch")
+    report = B.run(_config(tmp), tmp / "two", workers=2)
+    return tmp, report
+
+
+def test_every_plan_is_checked_and_none_breaks_spec_8(two_workers):
+    _, report = two_workers
+    table = report.run.table
+    assert table.num_rows == 6 * len(METHODS)
+    rows = table.to_pylist()
+    assert all(r["error"] == "" for r in rows), [r["error"] for r in rows if r["error"]]
+    assert all(r["check_ok"] is True for r in rows)
+    assert report.summary["violations"] == 0 and report.summary["errors"] == 0
+    # one row per (scene, method), in config order, with the SPEC §15 columns
+    assert [r["method"] for r in rows[: len(METHODS)]] == METHODS
+    for col in ("scenario", "method", "seed", "length_m", "turn_deg", "time_s", "energy_kj",
+                "coverage", "min_clearance_m", "uncovered_cells", "check_ok", "error", "seconds"):
+        assert col in table.column_names
+    assert all(r["seconds"] > 0 for r in rows)
+    assert {r["seed"] for r in rows if r["method"] == "eaoa"} == {
+        r["seed"] for r in rows if r["method"] == "basic"}
+
+
+def test_summary_pairs_eaoa_with_every_other_method(two_workers):
+    tmp, report = two_workers
+    s = json.loads((tmp / "two" / "summary.json").read_text())
+    assert s == json.loads(json.dumps(report.summary))
+    assert set(s["paired"]) == set(METHODS) - {"eaoa"}
+    for p in s["paired"].values():
+        assert p["scenes"] == 6
+        lo, hi = p["energy_gain_pct"]["ci95"]
+        assert lo <= p["energy_gain_pct"]["mean"] <= hi
+    assert (tmp / "two" / "summary.png").stat().st_size > 10_000
+
+
+def test_one_worker_gives_the_same_table(two_workers):
+    tmp, report = two_workers
+    one = B.run(_config(tmp), tmp / "one", workers=1)
+    assert results_digest(one.run.table) == results_digest(report.run.table)
+    a = pq.read_table(tmp / "one" / "results.parquet").drop_columns(["seconds"])
+    b = pq.read_table(tmp / "two" / "results.parquet").drop_columns(["seconds"])
+    assert a.equals(b)
+
+
+def test_a_stopped_run_resumes_where_it_was(two_workers):
+    tmp, report = two_workers
+    out = tmp / "resume"
+    out.mkdir()
+    lines = (tmp / "two" / PROGRESS).read_text().splitlines()
+    kept = lines[:15]
+    # a run stopped while writing leaves a torn last line: it is ignored and redone
+    (out / PROGRESS).write_text("\n".join(kept) + "\n" + lines[15][: len(lines[15]) // 2])
+    again = B.run(_config(tmp), out, workers=2)
+    assert again.run.ran == len(lines) - len(kept)
+    assert results_digest(again.run.table) == results_digest(report.run.table)
+    assert B.run(_config(tmp), out, workers=1).run.ran == 0  # nothing left to do
+
+
+def test_a_failing_scene_is_written_as_a_scenario_that_reproduces_it(tmp_path):
+    bad = tmp_path / "scenes" / "broken.yaml"
+    bad.parent.mkdir()
+    # an obstacle file that is not there: each method's task fails on loading it
+    bad.write_text(yaml.safe_dump({"area": {"polygon": [[0, 0], [80, 0], [80, 60], [0, 60]]},
+                                   "obstacles": {"file": "trees.geojson"}}))
+    cfg = tmp_path / "bad.yaml"
+    cfg.write_text(yaml.safe_dump({"scenarios": ["scenes/*.yaml", "demo"],
+                                   "methods": ["eaoa", "basic"]}))
+    report = B.run(cfg, tmp_path / "out", workers=1)
+    rows = report.run.table.to_pylist()
+    failed = [r for r in rows if r["error"]]
+    assert {r["scenario"] for r in failed} == {"broken"} and len(failed) == 2
+    assert all("trees.geojson" in r["error"] for r in failed)
+    assert all(r["error"] == "" for r in rows if r["scenario"] == "demo")
+    files = sorted((tmp_path / "out" / "failures").glob("*.yaml"))
+    assert [f.name for f in files] == ["broken--basic.yaml", "broken--eaoa.yaml"]
+    with pytest.raises(EaoaError, match=r"trees\.geojson"):  # the same failure, from anywhere
+        load_scenario(files[0])
+
+
+def _cli(capsys, *args):
+    with pytest.raises(SystemExit) as ex:
+        main(list(args))
+    cap = capsys.readouterr()
+    return ex.value.code, cap.out, cap.err
+
+
+@pytest.mark.parametrize("doc, needle", [
+    ({"generate": {"fields": ["demo"], "n": 2}, "methods": ["teleport"]}, "unknown method"),
+    ({"generate": {"fields": ["demo"], "n": 2}, "metods": ["eaoa"]}, "did you mean 'methods'"),
+    ({"methods": ["eaoa"]}, "nothing to run"),
+    ({"generate": {"fields": ["demo"], "n": 0}}, "generate.n"),
+    ({"generate": {"fields": ["demo"], "n": 2, "altitude": [15, 8]}}, "not a range"),
+    ({"generate": {"fields": ["nowhere.geojson"], "n": 2}}, "no such field file"),
+    ({"scenarios": ["missing/*.yaml"]}, "no file matches"),
+    ({"generate": {"fields": ["demo"], "n": 2, "obstacles": {"kinds": {"tre": 1}}}},
+     "did you mean 'tree'"),
+    ({"generate": {"fields": ["demo"], "n": 2}, "parameters": {"uav.speed": []}},
+     "at least one value"),
+])
+def test_bad_config_is_one_line_exit_2_and_nothing_written(tmp_path, capsys, doc, needle):
+    cfg = tmp_path / "cfg.yaml"
+    cfg.write_text(yaml.safe_dump(doc))
+    code, out, err = _cli(capsys, "batch", str(cfg), "--out", str(tmp_path / "o"), "--workers", "1")
+    assert code == 2, err
+    assert len(err.strip().splitlines()) == 1 and needle in err, err
+    assert out == "" and not (tmp_path / "o").exists()
+
+
+def test_summary_of_a_folder_without_results_is_one_line(tmp_path, capsys):
+    code, _, err = _cli(capsys, "batch", "--summary", str(tmp_path))
+    assert code == 2 and "no results.parquet" in err
+
+
+def test_generate_writes_scenes_that_plan(tmp_path, capsys):
+    code, out, err = _cli(capsys, "generate", "--field", "paper-1", "--n", "3", "--seed", "4",
+                          "--out", str(tmp_path / "scenes"))
+    assert code == 0, err
+    files = sorted((tmp_path / "scenes").glob("*.yaml"))
+    assert len(files) == 3 and "3 scenario file(s)" in out
+    code, out, err = _cli(capsys, "plan", str(files[0]), "--json", "-m", "eaoa")
+    assert code == 0, err
+    assert json.loads(out)["methods"]["eaoa"]["length_m"] > 0

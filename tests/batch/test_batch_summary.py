@@ -1,0 +1,76 @@
+"""Paired gains and their bootstrap intervals against oracles: brute force and scipy."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from eaoa.batch.engine import table_of
+from eaoa.batch.summary import LOSS_MARGIN, bootstrap_ci, paired, summarize
+
+
+def _naive_ci(x, resamples, seed, level=0.95):
+    """The percentile bootstrap written out: one resample at a time, same draws."""
+    rng = np.random.default_rng(seed)
+    means = [x[rng.integers(0, len(x), size=(1, len(x)))[0]].mean() for _ in range(resamples)]
+    a = (1 - level) / 2
+    return tuple(np.quantile(means, [a, 1 - a]))
+
+
+def test_bootstrap_equals_the_one_at_a_time_oracle():
+    x = np.random.default_rng(3).normal(5.0, 2.0, 40)
+    # the vectorised version draws block by block: same stream as one row at a time
+    assert bootstrap_ci(x, 500, seed=9) == pytest.approx(_naive_ci(x, 500, 9), abs=1e-12)
+
+
+def test_bootstrap_agrees_with_scipy_and_the_normal_theory():
+    x = np.random.default_rng(4).exponential(3.0, 400)
+    lo, hi = bootstrap_ci(x, 4000, seed=1)
+    ref = stats.bootstrap((x,), np.mean, n_resamples=4000, method="percentile",
+                          random_state=np.random.default_rng(2)).confidence_interval
+    width = hi - lo
+    assert abs(lo - ref.low) < 0.1 * width and abs(hi - ref.high) < 0.1 * width
+    se = x.std(ddof=1) / np.sqrt(len(x))
+    assert width == pytest.approx(2 * 1.96 * se, rel=0.1)
+
+
+def test_bootstrap_of_constant_data_is_that_constant():
+    assert bootstrap_ci(np.full(7, 2.5), 300) == (2.5, 2.5)
+
+
+def _row(scene, method, energy, time, coverage, runs=()):
+    return {"scenario": scene, "method": method, "energy_kj": energy, "time_s": time,
+            "coverage": coverage, "error": "", "check_ok": True, "runs": json.dumps(list(runs))}
+
+
+def test_paired_gains_by_hand():
+    held = {"cells": [[1, 2]], "shape": "held", "obstacles": [{"name": "barn", "kind": "box"}]}
+    rows = [
+        _row("a", "eaoa", 90.0, 45.0, 0.99), _row("a", "basic", 100.0, 50.0, 0.97),
+        _row("b", "eaoa", 103.0, 60.0, 0.98, [held, {"shape": "direct"}]),
+        _row("b", "basic", 100.0, 50.0, 0.98),
+        _row("c", "eaoa", 50.0, 10.0, 1.0), {**_row("c", "basic", 1, 1, 1), "error": "boom"},
+    ]
+    p = paired(table_of(rows), "eaoa", "basic", resamples=200)
+    assert p["scenes"] == 2  # c: basic failed, not paired
+    assert p["energy_gain_pct"]["mean"] == pytest.approx((10.0 - 3.0) / 2)
+    assert p["time_gain_pct"]["mean"] == pytest.approx((10.0 - 20.0) / 2)
+    assert p["coverage_gain_pp"]["mean"] == pytest.approx((2.0 + 0.0) / 2)
+    # b: 103 > 100·(1 + 1 %): a loss, explained by its held bypass of the barn
+    assert 103.0 > 100.0 * (1 + LOSS_MARGIN)
+    assert p["eaoa_loses_share"] == 0.5
+    assert p["loss_shapes"] == {"held": 1}
+    assert p["losses"][0]["scenario"] == "b" and p["losses"][0]["runs"] == [held]
+
+
+def test_summary_counts_errors_and_violations():
+    rows = [_row("a", "eaoa", 1, 1, 1), {**_row("a", "basic", 1, 1, 1), "check_ok": False},
+            {**_row("b", "eaoa", 1, 1, 1), "error": "no way", "check_ok": None},
+            _row("b", "basic", 1, 1, 1)]
+    s = summarize(table_of(rows), resamples=100)
+    assert s["violations"] == 1 and s["errors"] == 1
+    assert s["methods"]["eaoa"]["error_messages"] == {"no way": 1}
+    assert s["paired"]["basic"]["scenes"] == 1
