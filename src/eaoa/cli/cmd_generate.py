@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import typer
 
+from eaoa.errors import UserInputError
+
 
 def register(app: typer.Typer) -> None:
     app.command("generate")(generate)
@@ -24,9 +26,8 @@ def generate(
 
     Example: eaoa generate --field paper-2 --field demo --n 20 --seed 7 --out scenes/
     """
-    from eaoa import batch as B
+    B = _batch()
     from eaoa.cli.common import console, quiet_logging
-    from eaoa.errors import UserInputError
 
     quiet_logging()
     if config is None:
@@ -38,3 +39,13 @@ def generate(
     written = B.write_scenes(config, out)
     if not quiet:
         console.print(f"written: {len(written)} scenario file(s) in {out}")
+
+
+def _batch():
+    """`eaoa.batch`, or one clear line when its extra (dask, pyarrow) is not installed."""
+    try:
+        from eaoa import batch
+    except ImportError as err:
+        raise UserInputError(f"batch runs need the 'batch' extra ({err.name} is missing): "
+                             "pip install 'eaoa[batch]'") from None
+    return batch
