@@ -23,6 +23,7 @@ from typer.testing import CliRunner
 
 from eaoa.cli.main import app
 from eaoa.errors import ExportError, UserInputError
+from eaoa.export.merge import merge_straight_runs
 
 sys.path.insert(0, str(FsPath(__file__).parent / "export"))
 from qgc_rules import plan_errors
@@ -57,6 +58,11 @@ def exported(tmp_path_factory):
         assert res.exit_code == 0, res.output
         files[fmt], stdout[fmt] = target, res.stdout
     return files, stdout
+
+
+def _mission(outcome):
+    """The waypoints a mission holds: the planned path with its straight runs merged."""
+    return merge_straight_runs(outcome.result.path).points
 
 
 def _wpl(file):
@@ -102,26 +108,30 @@ def _plan_waypoints(file):
 
 def test_every_format_written_with_a_one_line_summary(exported, reference):
     files, stdout = exported
-    n = len(reference[1].result.path)
+    n, vertices = len(_mission(reference[1])), len(reference[1].result.path)
+    assert n < vertices / 2  # straight runs merged
     for fmt in FORMATS:
         assert files[fmt].stat().st_size > 0
         lines = stdout[fmt].strip().splitlines()
         assert len(lines) == 1, stdout[fmt]
-        assert f"{n} waypoints" in lines[0] and str(files[fmt]) in lines[0]
+        assert f"{n} waypoints ({vertices} path vertices)" in lines[0]
+        assert str(files[fmt]) in lines[0]
     assert not list(files["plan"].parent.glob(".*"))  # no temporary file left behind
 
 
 def test_waypoints_read_back_by_pymavlink(exported, reference):
     sc, outcome = reference
-    pts = outcome.result.path.points
+    pts = _mission(outcome)
     wps = _wpl(exported[0]["waypoints"])
-    assert len(wps) == len(pts) + 3  # home, takeoff, one per vertex, return to launch
+    # home, takeoff, speed, one per mission waypoint, return to launch
+    assert len(wps) == len(pts) + 4
     assert wps[0].frame == MAV.MAV_FRAME_GLOBAL
     assert (wps[0].x, wps[0].y) == pytest.approx((sc.home.lat, sc.home.lon), abs=1e-8)
     assert wps[0].z == pytest.approx(sc.home.alt, abs=1e-3)  # AMSL, millimetres
     assert wps[1].command == MAV.MAV_CMD_NAV_TAKEOFF
+    assert wps[2].command == MAV.MAV_CMD_DO_CHANGE_SPEED and wps[2].param2 == sc.uav.speed
     assert wps[-1].command == MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH
-    body = wps[2:-1]
+    body = wps[3:-1]
     assert all(w.command == MAV.MAV_CMD_NAV_WAYPOINT for w in body)
     assert all(w.frame == MAV.MAV_FRAME_GLOBAL_RELATIVE_ALT for w in body)
     np.testing.assert_allclose([w.z for w in body], pts[:, 2], atol=1e-3)  # relative to home
@@ -134,7 +144,7 @@ def test_kml_valid_against_the_schema_and_read_by_fastkml(exported, reference):
     schema = etree.XMLSchema(etree.parse(str(KML_SCHEMA)))
     assert schema.validate(etree.parse(str(file))), schema.error_log
     coords = _kml_line(file)
-    pts = outcome.result.path.points
+    pts = _mission(outcome)
     assert coords.shape == pts.shape
     np.testing.assert_allclose(coords[:, 2], sc.home.alt + pts[:, 2], atol=1e-3)  # AMSL
 
@@ -143,7 +153,7 @@ def test_geojson_read_by_shapely_with_the_metrics(exported, reference):
     _, outcome = reference
     line, props = _geojson_line(exported[0]["geojson"])
     assert isinstance(line, LineString) and line.has_z and line.is_valid
-    pts = outcome.result.path.points
+    pts = _mission(outcome)
     assert len(line.coords) == len(pts)
     np.testing.assert_allclose(np.array(line.coords)[:, 2], pts[:, 2], atol=1e-3)
     lon, lat = np.array(line.coords)[:, 0], np.array(line.coords)[:, 1]
@@ -159,7 +169,7 @@ def test_plan_obeys_qgroundcontrol_rules(exported, reference):
     sc, outcome = reference
     doc, wps = _plan_waypoints(exported[0]["plan"])
     assert plan_errors(doc) == []
-    pts = outcome.result.path.points
+    pts = _mission(outcome)
     assert len(wps) == len(pts)
     items = doc["mission"]["items"]
     assert items[0]["command"] == MAV.MAV_CMD_NAV_TAKEOFF
@@ -172,7 +182,7 @@ def test_plan_obeys_qgroundcontrol_rules(exported, reference):
 
 def test_csv_holds_the_planned_path(exported, reference):
     rows = _csv_rows(exported[0]["csv"])
-    pts = reference[1].result.path.points
+    pts = _mission(reference[1])
     assert rows.shape == (len(pts), 6)
     np.testing.assert_allclose(rows[:, :3], pts, atol=1e-3)
 
@@ -180,7 +190,7 @@ def test_csv_holds_the_planned_path(exported, reference):
 def test_formats_agree_to_1e7_degrees(exported, reference):
     sc, _ = reference
     files = exported[0]
-    wpl = np.array([[w.y, w.x, w.z] for w in _wpl(files["waypoints"])[2:-1]])
+    wpl = np.array([[w.y, w.x, w.z] for w in _wpl(files["waypoints"])[1:] if w.command == 16])
     kml = _kml_line(files["kml"])
     geo = np.array(_geojson_line(files["geojson"])[0].coords)
     plan = _plan_waypoints(files["plan"])[1]
@@ -196,7 +206,7 @@ def test_formats_agree_to_1e7_degrees(exported, reference):
 def test_geodesic_lengths_match_the_local_path(exported, reference):
     """The WGS84 geodesics between the exported waypoints (with the height changes) have the
     local path's segment lengths: the projection keeps distances over a 200 m field."""
-    pts = reference[1].result.path.points
+    pts = _mission(reference[1])
     geo = np.array(_geojson_line(exported[0]["geojson"])[0].coords)
     _, _, horiz = WGS84.inv(geo[:-1, 0], geo[:-1, 1], geo[1:, 0], geo[1:, 1])
     seg = np.hypot(horiz, np.diff(geo[:, 2]))
@@ -214,7 +224,7 @@ def test_format_option_overrides_the_suffix_and_stdout(tmp_path, reference):
     res = runner.invoke(app, ["export", "paper-2", "-f", "geojson", "-o", "-", "-q"])
     assert res.exit_code == 0
     line, _ = _geojson_line_text(res.stdout)
-    assert len(line.coords) == len(reference[1].result.path)
+    assert len(line.coords) == len(_mission(reference[1]))
 
 
 def _geojson_line_text(text):
@@ -229,7 +239,7 @@ def test_other_method_exports_its_own_path(tmp_path):
     out = tmp_path / "basic.csv"
     res = runner.invoke(app, ["export", "paper-2", "--method", "basic", "--out", str(out), "-q"])
     assert res.exit_code == 0
-    pts = compare(load_scenario("paper-2"), ["basic"]).outcomes["basic"].result.path.points
+    pts = _mission(compare(load_scenario("paper-2"), ["basic"]).outcomes["basic"])
     np.testing.assert_allclose(_csv_rows(out)[:, :3], pts, atol=1e-3)
 
 

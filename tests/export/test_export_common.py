@@ -19,6 +19,7 @@ import eaoa.export.common as common
 from eaoa.errors import ExportError, UserInputError
 from eaoa.export import (
     EXPORT_FORMATS,
+    MissionOptions,
     export_mission,
     format_for_suffix,
     mission_geodetic,
@@ -29,7 +30,9 @@ from eaoa.geo import LocalProjection
 from eaoa.path import Path
 from eaoa.scenario.types import Origin
 
-ALL = ("plan", "waypoints", "kml", "geojson", "csv")
+ALL = ("dji-wpml", "litchi", "plan", "waypoints", "kml", "geojson", "csv")
+COMPARED = ("litchi", "plan", "waypoints", "kml", "geojson", "csv")
+VERTEX = MissionOptions(merge=False)  #: one waypoint per path vertex
 
 
 def _read_all(folder, path, scenario):
@@ -37,17 +40,22 @@ def _read_all(folder, path, scenario):
     import fastkml
 
     out = {}
-    for fmt in ALL:
-        f = folder / f"m{EXPORT_FORMATS[fmt].suffix}"
-        export_mission(path, scenario, fmt, f)
+    for fmt in COMPARED:
+        f = folder / f"m-{fmt}{EXPORT_FORMATS[fmt].suffix}"
+        export_mission(path, scenario, fmt, f, options=VERTEX)
         if fmt == "plan":
-            items = json.loads(f.read_text())["mission"]["items"][1:-1]
-            out[fmt] = np.array([[it["params"][5], it["params"][4]] for it in items])
+            items = json.loads(f.read_text())["mission"]["items"]
+            out[fmt] = np.array(
+                [[it["params"][5], it["params"][4]] for it in items if it["command"] == 16]
+            )
         elif fmt == "waypoints":
             loader = mavwp.MAVWPLoader()
             loader.load(str(f))
-            wps = [loader.wp(i) for i in range(2, loader.count() - 1)]
+            wps = [loader.wp(i) for i in range(1, loader.count()) if loader.wp(i).command == 16]
             out[fmt] = np.array([[w.y, w.x] for w in wps])
+        elif fmt == "litchi":
+            rows = list(csv.DictReader(f.open(newline="")))
+            out[fmt] = np.array([[float(r["longitude"]), float(r["latitude"])] for r in rows])
         elif fmt == "kml":
             doc = fastkml.KML.parse(f)
             mark = next(p for p in doc.features[0].features if p.name == "mission (eaoa)")
@@ -80,7 +88,7 @@ def test_formats_agree_with_home_away_from_projection_origin(tmp_path, path):
     lon, lat = proj.to_lonlat(path.points[:, 0], path.points[:, 1])
     for fmt, ll in got.items():
         assert np.max(np.abs(ll - np.column_stack([lon, lat]))) < 1e-7, fmt
-    plan = json.loads((tmp_path / "m.plan").read_text())["mission"]
+    plan = json.loads((tmp_path / "m-plan.plan").read_text())["mission"]
     assert plan["plannedHomePosition"][:2] == pytest.approx([HOME.lat, HOME.lon], abs=1e-9)
     assert plan["items"][0]["params"][4:6] == pytest.approx([HOME.lat, HOME.lon], abs=1e-9)
 
@@ -88,7 +96,7 @@ def test_formats_agree_with_home_away_from_projection_origin(tmp_path, path):
 def test_geodesic_segment_lengths_match_the_local_path(tmp_path, path, scenario):
     """WGS84 geodesic between exported lon/lat, with the altitude change, = local 3-D length."""
     f = tmp_path / "m.geojson"
-    export_mission(path, scenario, "geojson", f)
+    export_mission(path, scenario, "geojson", f, options=VERTEX)
     c = np.array(json.loads(f.read_text())["features"][0]["geometry"]["coordinates"])
     _, _, dist = Geod(ellps="WGS84").inv(c[:-1, 0], c[:-1, 1], c[1:, 0], c[1:, 1])
     geo_len = np.hypot(dist, np.diff(c[:, 2]))
@@ -113,7 +121,7 @@ def test_round_trip_local_lonlat_local_within_1cm(xy, lat0, lon0):
     origin = Origin(lat0, lon0, 12.0)
     sc = make_scenario(projection_origin=origin, home=origin)
     pts = np.array([[x, y, 10.0] for x, y in xy])
-    text = render_mission(Path.from_points(pts), sc, "csv")
+    text = render_mission(Path.from_points(pts), sc, "csv", options=VERTEX)
     rows = np.array([r.split(",") for r in text.strip().split("\n")[1:]], dtype=float)
     proj = LocalProjection(lat0, lon0)
     x, y = proj.to_local(rows[:, 3], rows[:, 4])
@@ -220,7 +228,9 @@ def test_stream_output_equals_file_output(tmp_path, path, scenario):
 def test_registry_and_suffixes():
     assert tuple(EXPORT_FORMATS) == ALL
     for name, spec in EXPORT_FORMATS.items():
-        assert format_for_suffix(f"out/mission{spec.suffix}") == name
+        if name != "litchi":  # .csv names the plain CSV; Litchi's is asked for by name
+            assert format_for_suffix(f"out/mission{spec.suffix}") == name
+    assert format_for_suffix("m.csv") == "csv"
     assert format_for_suffix("x.JSON") == "geojson" and format_for_suffix("x.txt") is None
     with pytest.raises(TypeError):
         EXPORT_FORMATS["gpx"] = None  # read-only registry

@@ -6,12 +6,14 @@ import csv
 
 import numpy as np
 
-from eaoa.export import export_mission, mission_geodetic
+from eaoa.export import MissionOptions, export_mission, mission_geodetic
+
+VERTEX = MissionOptions(merge=False)
 
 
 def test_csv_columns(tmp_path, path, scenario):
     out = tmp_path / "mission.csv"
-    export_mission(path, scenario, "csv", out)
+    export_mission(path, scenario, "csv", out, options=VERTEX)
     with out.open(newline="") as fh:
         rows = list(csv.reader(fh))
     assert rows[0] == ["x", "y", "z", "lon", "lat", "alt"]

@@ -9,13 +9,17 @@ import numpy as np
 import pytest
 from shapely.geometry import shape
 
-from eaoa.export import export_mission, mission_geodetic
+from eaoa.export import MissionOptions, export_mission, mission_geodetic
+
+VERTEX = MissionOptions(merge=False)
 
 
 @pytest.fixture
 def gjfile(tmp_path, path, scenario, metrics):
     out = tmp_path / "mission.geojson"
-    export_mission(path, scenario, "geojson", out, method="eaoa-optimal", metrics=metrics)
+    export_mission(
+        path, scenario, "geojson", out, method="eaoa-optimal", metrics=metrics, options=VERTEX
+    )
     return out
 
 
@@ -58,7 +62,7 @@ def test_geojson_numbers_have_8_decimals_and_no_exponent(gjfile):
 
 def test_geojson_without_metrics_still_has_the_length(tmp_path, path, scenario):
     out = tmp_path / "m.geojson"
-    export_mission(path, scenario, "geojson", out)
+    export_mission(path, scenario, "geojson", out, options=VERTEX)
     props = json.loads(out.read_text())["features"][0]["properties"]
     assert props["length_m"] == pytest.approx(path.length_m, abs=1e-6)
     assert props["energy_kj"] is None and props["method"] == "eaoa"
@@ -66,7 +70,9 @@ def test_geojson_without_metrics_still_has_the_length(tmp_path, path, scenario):
 
 def test_geojson_nan_metric_becomes_null(tmp_path, path, scenario):
     out = tmp_path / "m.geojson"
-    export_mission(path, scenario, "geojson", out, metrics={"coverage": float("nan")})
+    export_mission(
+        path, scenario, "geojson", out, metrics={"coverage": float("nan")}, options=VERTEX
+    )
     text = out.read_text()
     assert "NaN" not in text
     assert json.loads(text)["features"][0]["properties"]["coverage"] is None

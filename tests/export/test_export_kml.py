@@ -11,7 +11,9 @@ from fastkml import validator
 from fastkml.enums import AltitudeMode
 from lxml import etree
 
-from eaoa.export import export_mission, mission_geodetic
+from eaoa.export import MissionOptions, export_mission, mission_geodetic
+
+VERTEX = MissionOptions(merge=False)
 
 SCHEMA = pathlib.Path(fastkml.__file__).parent / "schema" / "ogckml22.xsd"
 
@@ -19,7 +21,7 @@ SCHEMA = pathlib.Path(fastkml.__file__).parent / "schema" / "ogckml22.xsd"
 @pytest.fixture
 def kmlfile(tmp_path, path, scenario, metrics):
     out = tmp_path / "mission.kml"
-    export_mission(path, scenario, "kml", out, method="eaoa", metrics=metrics)
+    export_mission(path, scenario, "kml", out, method="eaoa", metrics=metrics, options=VERTEX)
     return out
 
 

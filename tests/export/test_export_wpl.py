@@ -7,7 +7,7 @@ import re
 import pytest
 from pymavlink import mavutil, mavwp
 
-from eaoa.export import export_mission, mission_geodetic
+from eaoa.export import MissionOptions, export_mission, mission_geodetic
 
 MAV = mavutil.mavlink
 
@@ -15,22 +15,23 @@ MAV = mavutil.mavlink
 @pytest.fixture
 def wpfile(tmp_path, path, scenario):
     out = tmp_path / "mission.waypoints"
-    export_mission(path, scenario, "waypoints", out)
+    export_mission(path, scenario, "waypoints", out, options=MissionOptions(merge=False))
     return out
 
 
 def test_pymavlink_reads_the_mission_back(wpfile, path, scenario):
     loader = mavwp.MAVWPLoader()
     n = len(path)
-    assert loader.load(str(wpfile)) == n + 3
+    assert loader.load(str(wpfile)) == n + 4
     wps = [loader.wp(i) for i in range(loader.count())]
-    assert [w.seq for w in wps] == list(range(n + 3))
+    assert [w.seq for w in wps] == list(range(n + 4))
     assert [w.command for w in wps] == (
-        [MAV.MAV_CMD_NAV_WAYPOINT, MAV.MAV_CMD_NAV_TAKEOFF]
+        [MAV.MAV_CMD_NAV_WAYPOINT, MAV.MAV_CMD_NAV_TAKEOFF, MAV.MAV_CMD_DO_CHANGE_SPEED]
         + [MAV.MAV_CMD_NAV_WAYPOINT] * n
         + [MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH]
     )
-    assert [w.current for w in wps] == [1] + [0] * (n + 2)
+    assert wps[2].param2 == pytest.approx(8.0)
+    assert [w.current for w in wps] == [1] + [0] * (n + 3)
     assert all(w.autocontinue == 1 for w in wps)
     home = wps[0]
     assert home.frame == MAV.MAV_FRAME_GLOBAL
@@ -39,7 +40,7 @@ def test_pymavlink_reads_the_mission_back(wpfile, path, scenario):
     assert wps[1].frame == MAV.MAV_FRAME_GLOBAL_RELATIVE_ALT
     assert wps[1].z == pytest.approx(path.points[0, 2], abs=1e-3)
     lon, lat, alt_rel, _ = mission_geodetic(path, scenario)
-    for w, lo, la, al in zip(wps[2:-1], lon, lat, alt_rel, strict=True):
+    for w, lo, la, al in zip(wps[3:-1], lon, lat, alt_rel, strict=True):
         assert w.frame == MAV.MAV_FRAME_GLOBAL_RELATIVE_ALT
         assert w.x == pytest.approx(la, abs=1e-8)
         assert w.y == pytest.approx(lo, abs=1e-8)
@@ -51,7 +52,7 @@ def test_wpl_layout(wpfile, path):
     assert lines[0] == "QGC WPL 110"  # QGroundControl splits this line on spaces
     assert lines[-1] == ""  # one newline at the end, no blank lines inside
     body = lines[1:-1]
-    assert len(body) == len(path) + 3
+    assert len(body) == len(path) + 4
     for i, line in enumerate(body):
         fields = line.split("\t")
         assert len(fields) == 12  # QGroundControl needs exactly 12 tab-separated fields

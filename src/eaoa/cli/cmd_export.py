@@ -81,28 +81,79 @@ def export(
     ),
     fmt: str = typer.Option(
         None, "--format", "-f",
-        help="plan (QGroundControl), waypoints (QGC WPL 110), kml, geojson or csv. "
-        "Default: from the suffix of --out.",
+        help="dji-wpml (DJI Pilot 2 KMZ), litchi (Litchi CSV), plan (QGroundControl), "
+        "waypoints (QGC WPL 110), kml, geojson or csv. Default: from the suffix of --out.",
     ),
     out: str = typer.Option(..., "--out", "-o", help="The file to write ('-' = stdout)."),
+    firmware: str = typer.Option(
+        "px4", "--firmware", help="plan/waypoints: the autopilot, px4 or ardupilot."
+    ),
+    front_overlap: float = typer.Option(
+        None, "--front-overlap",
+        help="Photo front overlap (0-1): camera triggering by distance, d = L(1 - overlap).",
+    ),
+    side_overlap: float = typer.Option(
+        None, "--side-overlap",
+        help="Photo side overlap (0-1) the grid's line spacing must give (checked).",
+    ),
+    gimbal_pitch: float = typer.Option(
+        None, "--gimbal-pitch", help="Gimbal pitch set at the start [deg], -90 = nadir."
+    ),
+    hover: float = typer.Option(0.0, "--hover", help="Hold at every waypoint [s]."),
+    detour_speed: float = typer.Option(
+        None, "--detour-speed", help="Speed on detour legs [m/s] (default: uav.speed)."
+    ),
+    drone: str = typer.Option(
+        None, "--drone",
+        help="dji-wpml: m300, m350, m30, m30t, m3e (default), m3t, m3m, m3d, m3td.",
+    ),
+    payload: str = typer.Option(
+        None, "--payload", help="dji-wpml: the payload (default: the drone's own camera)."
+    ),
+    height_mode: str = typer.Option(
+        "relativeToStartPoint", "--height-mode",
+        help="dji-wpml: relativeToStartPoint or EGM96.",
+    ),
+    max_waypoints: int = typer.Option(
+        None, "--max-waypoints",
+        help="Split into files of at most N waypoints (name-1.ext, ...; litchi: 99).",
+    ),
+    every_vertex: bool = typer.Option(
+        False, "--every-vertex", help="One waypoint per path vertex (no merging of straight runs)."
+    ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar, no summary line."),
 ) -> None:
-    """Plan SCENARIO with one method and export its mission for a ground station.
+    """Plan SCENARIO with one method and export its mission for a ground station or app.
 
-    One waypoint per path vertex, in order. A scenario in local metres needs
-    origin: {lat, lon, alt} to be exported.
+    Waypoints on straight runs are merged (turn, height-change and detour vertices kept). A
+    scenario in local metres needs origin: {lat, lon, alt} to be exported.
 
-    Example: eaoa export paper-2 --method eaoa --out mission.plan
+    Example: eaoa export paper-2 --method eaoa --format plan --firmware ardupilot --out mission.plan
     """
     from eaoa.cli.common import err_console, progress_bar, quiet_logging
     from eaoa.errors import UserInputError
-    from eaoa.export import EXPORT_FORMATS, export_mission
+    from eaoa.export import EXPORT_FORMATS, MissionOptions, export_mission, validate_options
+    from eaoa.path import SegmentKind
     from eaoa.pipeline import compare, resolve_methods
     from eaoa.scenario.load import load_scenario
 
     quiet_logging()
     # Everything is validated before planning, and nothing is written on a bad input.
     key = resolve_format(fmt, out)
+    options = MissionOptions(
+        merge=not every_vertex,
+        firmware=firmware,
+        front_overlap=front_overlap,
+        side_overlap=side_overlap,
+        gimbal_pitch_deg=gimbal_pitch,
+        hover_s=hover,
+        speeds={} if detour_speed is None else {int(SegmentKind.DETOUR): detour_speed},
+        drone=drone,
+        payload=payload,
+        height_mode=height_mode,
+        max_waypoints=max_waypoints,
+    )
+    validate_options(key, options)
     if method == "all":
         raise UserInputError("--method 'all': export takes one method, e.g. --method eaoa")
     (name,) = resolve_methods([method])
@@ -115,19 +166,31 @@ def export(
     summary = outcome.summary()
     metrics = {k: summary[k] for k in EXPORT_METRIC_KEYS if k in summary}
     path = outcome.result.path
+    spec = EXPORT_FORMATS[key]
     if out == "-":
         import sys
 
-        export_mission(path, sc, key, sys.stdout, method=name, metrics=metrics)
-        sys.stdout.flush()
+        stream = sys.stdout.buffer if spec.binary else sys.stdout
+        export_mission(path, sc, key, stream, method=name, metrics=metrics, options=options)
+        stream.flush()
+        written = []
     else:
-        export_mission(path, sc, key, out, method=name, metrics=metrics)
+        written = export_mission(path, sc, key, out, method=name, metrics=metrics, options=options)
     if not quiet:
-        target = "stdout" if out == "-" else out
+        from eaoa.export import mission_parts
+
+        parts = mission_parts(path, sc, key, options=options)
+        n_wp = sum(len(p) for p in parts) - (len(parts) - 1)
+        target = "stdout" if out == "-" else ", ".join(str(w) for w in written)
+        split = ""
+        if len(parts) > 1:
+            limit = options.max_waypoints or spec.max_waypoints
+            split = f", split into {len(parts)} files of at most {limit} waypoints"
         # On stderr when the mission itself goes to stdout, so that a pipe gets the file only.
         line = (
-            f"{sc.name}: {name} mission, {len(path)} waypoints, {metrics['length_m']:.1f} m, "
-            f"{metrics['energy_kj']:.2f} kJ -> {target} ({EXPORT_FORMATS[key].description})"
+            f"{sc.name}: {name} mission, {n_wp} waypoints ({len(path)} path vertices), "
+            f"{metrics['length_m']:.1f} m, {metrics['energy_kj']:.2f} kJ{split} -> {target} "
+            f"({spec.description})"
         )
         if out == "-":
             err_console.print(line, markup=False, highlight=False, soft_wrap=True)

@@ -1,23 +1,28 @@
-"""Mission exports for ground stations (SPEC §1, §10 ``eaoa export``).
+"""Mission exports for ground stations and flight apps (SPEC §1, §10, §17 ``eaoa export``).
 
-``export_mission(path, scenario, fmt, out_file)`` writes the planned path in one of the formats
-of `EXPORT_FORMATS`:
+``export_mission(path, scenario, fmt, out_file, options=...)`` writes the planned mission in one
+of the formats of `EXPORT_FORMATS`:
 
-========== ============== ================================================================
-name       suffix         what
-========== ============== ================================================================
-plan       ``.plan``      QGroundControl Plan (JSON): takeoff, waypoints at altitude relative
-                          to home, return to launch; no-fly zones as exclusion geofences
-waypoints  ``.waypoints`` ``QGC WPL 110`` (tab-separated; line 0 = home, AMSL)
-kml        ``.kml``       KML 2.2 LineString, altitudeMode absolute (AMSL), home, zones
-geojson    ``.geojson``   RFC 7946 FeatureCollection, 3-D LineString (alt relative to home),
-                          metrics in properties
-csv        ``.csv``       ``x,y,z,lon,lat,alt`` (local metres, WGS84, alt AMSL)
-========== ============== ================================================================
+=========== ============== =============================================================
+name        suffix         what
+=========== ============== =============================================================
+dji-wpml    ``.kmz``       DJI WPML 1.0.6 KMZ (template.kml + waylines.wpml; DJI Pilot 2)
+litchi      ``.csv``       Litchi mission CSV (split into files of at most 99 waypoints)
+plan        ``.plan``      QGroundControl Plan (JSON) for PX4 or ArduPilot: takeoff, speed,
+                           gimbal, camera triggering, waypoints at altitude relative to home,
+                           return to launch; the area as inclusion fence, no-fly zones excluded
+waypoints   ``.waypoints`` ``QGC WPL 110`` (tab-separated; line 0 = home, AMSL; the .plan's items)
+kml         ``.kml``       KML 2.2 LineString, altitudeMode absolute (AMSL), home, zones
+geojson     ``.geojson``   RFC 7946 FeatureCollection, 3-D LineString (alt relative to home),
+                           metrics in properties
+csv         ``.csv``       ``x,y,z,lon,lat,alt`` (local metres, WGS84, alt AMSL)
+=========== ============== =============================================================
 
-One waypoint per path vertex, in order. Lon/lat come from the scenario's projection (SPEC §1),
-the same numbers in every format (9 decimals), so the formats agree with each other. The output
-is deterministic (no timestamps, fixed decimals, sorted keys) and written atomically.
+Waypoints on straight runs are merged (`eaoa.export.merge`; ``MissionOptions(merge=False)`` for
+one per path vertex). Lon/lat come from the scenario's projection (SPEC §1), the same numbers in
+every format (9 decimals), so the formats agree with each other. The output is deterministic (no
+timestamps, fixed decimals, sorted keys) and written atomically — all files of a split mission
+or none.
 """
 
 from __future__ import annotations
@@ -25,14 +30,24 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from pathlib import Path as FsPath
 from types import MappingProxyType
 from typing import IO, Any
 
 from eaoa.errors import ExportError
-from eaoa.export.common import GeoMission, atomic_write, geo_mission, mission_geodetic
+from eaoa.export.common import (
+    GeoMission,
+    MissionOptions,
+    atomic_write_many,
+    geo_mission,
+    mission_geodetic,
+    split_mission,
+)
 from eaoa.export.csv import render_csv
+from eaoa.export.dji_wpml import render_dji_wpml
 from eaoa.export.geojson import render_geojson
 from eaoa.export.kml import render_kml
+from eaoa.export.litchi import LITCHI_MAX_WAYPOINTS, render_litchi
 from eaoa.export.qgc_plan import render_plan
 from eaoa.export.wpl import render_waypoints
 from eaoa.path import Path
@@ -41,27 +56,39 @@ from eaoa.scenario.types import Scenario
 __all__ = [
     "EXPORT_FORMATS",
     "ExportFormat",
+    "MissionOptions",
     "export_mission",
     "format_for_suffix",
+    "mission_files",
     "mission_geodetic",
     "render_mission",
+    "validate_options",
 ]
 
 
 @dataclass(frozen=True)
 class ExportFormat:
-    """One export format: its name, usual file suffix and text renderer."""
+    """One export format: its name, usual file suffix, renderer and waypoint limit."""
 
     name: str
     suffix: str
     description: str
-    render: Callable[..., str]  #: ``render(GeoMission, *, method, metrics) -> str``
+    render: Callable[..., str | bytes]  #: ``render(GeoMission, *, method, metrics)``
+    max_waypoints: int | None = None  #: the target app's limit of waypoints in one mission
+
+    @property
+    def binary(self) -> bool:
+        return self.suffix == ".kmz"
 
 
 EXPORT_FORMATS: Mapping[str, ExportFormat] = MappingProxyType(
     {
         f.name: f
         for f in (
+            ExportFormat("dji-wpml", ".kmz", "DJI WPML 1.0.6 KMZ", render_dji_wpml, 65536),
+            ExportFormat(
+                "litchi", ".csv", "Litchi mission CSV", render_litchi, LITCHI_MAX_WAYPOINTS
+            ),
             ExportFormat("plan", ".plan", "QGroundControl Plan (JSON)", render_plan),
             ExportFormat("waypoints", ".waypoints", "QGC WPL 110 mission", render_waypoints),
             ExportFormat("kml", ".kml", "KML 2.2 (Google Earth)", render_kml),
@@ -86,7 +113,52 @@ def format_for_suffix(filename: str | os.PathLike[str]) -> str | None:
     suffix = os.path.splitext(os.fspath(filename))[1].lower()
     if suffix == ".json":
         return "geojson"
+    if suffix == ".csv":
+        return "csv"  # the plain CSV; Litchi's is chosen with --format litchi
     return next((f.name for f in EXPORT_FORMATS.values() if f.suffix == suffix), None)
+
+
+def validate_options(fmt: str, options: MissionOptions) -> None:
+    """Check what can be checked before planning (`ExportError` naming the choices): the
+    format, the firmware, the DJI drone, payload and height mode, the waypoint limit, overlaps,
+    hold time and speeds."""
+    import math
+
+    from eaoa.export.dji_wpml import _check_height_mode, resolve_drone
+    from eaoa.export.mavlink import check_firmware
+
+    spec = _format(fmt)
+    check_firmware(options.firmware)
+    if spec.name == "dji-wpml" or options.drone is not None or options.payload is not None:
+        resolve_drone(options.drone, options.payload)
+    _check_height_mode(options.height_mode)
+    if options.max_waypoints is not None and int(options.max_waypoints) < 2:
+        raise ExportError(
+            f"--max-waypoints {options.max_waypoints} cannot be met: a mission needs at least 2 "
+            "waypoints per file (each file starts where the one before ended)"
+        )
+    _limit(spec, options)
+    for name, v in (("--front-overlap", options.front_overlap),
+                    ("--side-overlap", options.side_overlap)):
+        if v is not None and not (0.0 <= float(v) < 1.0):
+            raise ExportError(f"{name} {v!r}: must be a fraction in [0, 1), e.g. 0.75")
+    if not (math.isfinite(float(options.hover_s)) and float(options.hover_s) >= 0):
+        raise ExportError(f"--hover {options.hover_s!r}: must be a time >= 0 s")
+    for v in options.speeds.values():
+        if v is not None and not (math.isfinite(float(v)) and float(v) > 0):
+            raise ExportError(f"speed {v!r}: must be > 0 m/s")
+
+
+def _limit(spec: ExportFormat, options: MissionOptions) -> int | None:
+    limit = options.max_waypoints
+    if limit is None:
+        return spec.max_waypoints
+    limit = int(limit)
+    if spec.max_waypoints is not None and limit > spec.max_waypoints:
+        raise ExportError(
+            f"--max-waypoints {limit}: {spec.description} takes at most {spec.max_waypoints}"
+        )
+    return limit
 
 
 def render_mission(
@@ -96,11 +168,55 @@ def render_mission(
     *,
     method: str = "eaoa",
     metrics: dict[str, Any] | None = None,
-) -> str:
-    """The text `export_mission` would write (same arguments, no file)."""
+    options: MissionOptions | None = None,
+) -> str | bytes:
+    """The content `export_mission` would write for a mission of one file (same arguments, no
+    file); `ExportError` when the mission must be split (use `mission_files`)."""
+    parts = mission_parts(path, scenario, fmt, options=options)
+    if len(parts) > 1:
+        raise ExportError(
+            f"the mission has {sum(len(p) for p in parts) - len(parts) + 1} waypoints, more than "
+            f"{_format(fmt).description} takes in one file: write it to a file to split it"
+        )
+    return _format(fmt).render(parts[0], method=method, metrics=metrics)
+
+
+def mission_parts(
+    path: Path, scenario: Scenario, fmt: str, *, options: MissionOptions | None = None
+) -> list[GeoMission]:
+    """The mission split at the format's (or ``options.max_waypoints``') waypoint limit."""
     spec = _format(fmt)
-    mission: GeoMission = geo_mission(path, scenario)
-    return spec.render(mission, method=method, metrics=metrics)
+    options = options or MissionOptions()
+    mission: GeoMission = geo_mission(path, scenario, options)
+    return split_mission(mission, _limit(spec, options))
+
+
+def part_file_names(out_file: str | os.PathLike[str], n_parts: int) -> list[FsPath]:
+    """``name.ext`` for one part, else ``name-1.ext``, ``name-2.ext``, ..."""
+    target = FsPath(os.fspath(out_file))
+    if n_parts == 1:
+        return [target]
+    return [target.with_name(f"{target.stem}-{k}{target.suffix}") for k in range(1, n_parts + 1)]
+
+
+def mission_files(
+    path: Path,
+    scenario: Scenario,
+    fmt: str,
+    out_file: str | os.PathLike[str],
+    *,
+    method: str = "eaoa",
+    metrics: dict[str, Any] | None = None,
+    options: MissionOptions | None = None,
+) -> dict[FsPath, str | bytes]:
+    """The files `export_mission` writes: {file name: content}, in flight order."""
+    spec = _format(fmt)
+    parts = mission_parts(path, scenario, fmt, options=options)
+    names = part_file_names(out_file, len(parts))
+    return {
+        name: spec.render(part, method=method, metrics=metrics)
+        for name, part in zip(names, parts, strict=True)
+    }
 
 
 def export_mission(
@@ -111,35 +227,51 @@ def export_mission(
     *,
     method: str = "eaoa",
     metrics: dict[str, Any] | None = None,
-) -> None:
-    """Write the planned mission for a ground station (SPEC §10 ``eaoa export``).
+    options: MissionOptions | None = None,
+) -> list[FsPath]:
+    """Write the planned mission for a ground station or flight app (SPEC §10, §17).
 
     Parameters
     ----------
     path : Path
         The planned path in the local frame (x east, y north, z = height above the take-off
-        ground). [m]
+        ground), with the kind of each segment. [m]
     scenario : Scenario
-        Gives the projection (``projection_origin``), home (``home``, alt AMSL [m]), no-fly
-        zones and UAV speed [m/s]. A scenario without origin cannot be exported.
+        Gives the projection (``projection_origin``), home (``home``, alt AMSL [m]), area,
+        no-fly zones, camera and UAV speed [m/s]. A scenario without origin cannot be exported.
     fmt : str
-        One of `EXPORT_FORMATS`: ``plan``, ``waypoints``, ``kml``, ``geojson``, ``csv``.
-    out_file : path-like or text stream
-        A file name (written atomically: a temporary file in the same folder, then
-        `os.replace`; nothing half-written on error) or an open text stream (e.g. stdout).
+        One of `EXPORT_FORMATS`.
+    out_file : path-like or stream
+        A file name, or an open stream (text; binary for ``dji-wpml``) for a one-file mission.
+        A mission over the format's waypoint limit (``options.max_waypoints``, else the app's:
+        Litchi 99) goes to ``name-1.ext``, ``name-2.ext``, ... (consecutive files share the
+        point where one ends and the next starts). Files are written atomically, all or none.
     method : str
         The planner's method name, recorded in the file where the format has room for it.
     metrics : dict, optional
-        The mission's metrics (SPEC §7: ``length_m``, ``turn_deg``, ``time_s``,
-        ``energy_kj``, ``coverage``, ...) for the GeoJSON properties and KML ExtendedData.
+        The mission's metrics (SPEC §7) for the GeoJSON properties and KML ExtendedData.
+    options : MissionOptions, optional
+        Firmware, overlaps, gimbal, holds, speeds, DJI drone/payload/height mode, waypoint limit.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written (empty for a stream).
 
     Raises
     ------
     ExportError
-        Unknown format, no origin, empty path, or a folder that does not exist.
+        Unknown format or option, no origin, empty path, a limit that cannot be met, a folder
+        that does not exist.
     """
-    text = render_mission(path, scenario, fmt, method=method, metrics=metrics)
     if hasattr(out_file, "write"):
-        out_file.write(text)
-        return
-    atomic_write(out_file, text)
+        content = render_mission(
+            path, scenario, fmt, method=method, metrics=metrics, options=options
+        )
+        out_file.write(content)
+        return []
+    files = mission_files(
+        path, scenario, fmt, out_file, method=method, metrics=metrics, options=options
+    )
+    atomic_write_many(files)
+    return list(files)

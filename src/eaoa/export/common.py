@@ -15,16 +15,18 @@ import logging
 import math
 import os
 import tempfile
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
 from pathlib import Path as FsPath
 from typing import Any
 
 import numpy as np
+from pyproj import Geod
 from shapely.geometry import Polygon
 
 from eaoa.errors import ExportError
 from eaoa.geo import LocalProjection
-from eaoa.path import Path
+from eaoa.path import Path, SegmentKind
 from eaoa.scenario.types import Scenario
 
 __all__ = [
@@ -33,11 +35,15 @@ __all__ = [
     "XYZ_DECIMALS",
     "GeoMission",
     "JsonNumber",
+    "MissionOptions",
     "atomic_write",
+    "atomic_write_many",
     "dumps_json",
     "fixed",
     "geo_mission",
+    "headings_deg",
     "mission_geodetic",
+    "split_mission",
 ]
 
 log = logging.getLogger(__name__)
@@ -119,6 +125,47 @@ def dumps_json(obj: Any, indent: int = 2) -> str:
     return _json_lines(obj, " " * indent, 0) + "\n"
 
 
+@dataclass(frozen=True)
+class MissionOptions:
+    """What a mission carries beyond the path (SPEC §17); every format uses what it can hold.
+
+    Attributes
+    ----------
+    merge : bool
+        Merge the waypoints of straight runs (`eaoa.export.merge`); False = one per vertex.
+    firmware : str
+        ``px4`` or ``ardupilot``: the autopilot a ``.plan``/``.waypoints`` mission is for.
+    front_overlap, side_overlap : float or None
+        Photo overlaps, fractions in [0, 1): camera triggering by distance
+        (`eaoa.export.survey`). None = no camera triggering (the side overlap is only checked).
+    gimbal_pitch_deg : float or None
+        Gimbal pitch set at the start [deg] (−90 = nadir); None = gimbal left alone.
+    hover_s : float
+        Hold at every waypoint [s] (0 = fly through).
+    speeds : mapping of segment kind to speed, optional
+        Speed flown on the segments of each kind [m/s]; kinds not named fly ``uav.speed``.
+    drone, payload : str or None
+        DJI WPML drone and payload names (`eaoa.export.dji_wpml.DRONES`, ``PAYLOADS``).
+    height_mode : str
+        DJI WPML height mode: ``relativeToStartPoint`` or ``EGM96``.
+    max_waypoints : int or None
+        Split the mission into files of at most this many waypoints (None = the format's own
+        limit, e.g. Litchi's 99).
+    """
+
+    merge: bool = True
+    firmware: str = "px4"
+    front_overlap: float | None = None
+    side_overlap: float | None = None
+    gimbal_pitch_deg: float | None = None
+    hover_s: float = 0.0
+    speeds: Mapping[int, float] = field(default_factory=dict)
+    drone: str | None = None
+    payload: str | None = None
+    height_mode: str = "relativeToStartPoint"
+    max_waypoints: int | None = None
+
+
 @dataclass(frozen=True, eq=False)
 class GeoMission:
     """The mission in geographic coordinates, shared by every format.
@@ -127,9 +174,10 @@ class GeoMission:
     ----------
     scenario_name : str
     xyz : ndarray, shape (N, 3)
-        The path's vertices in the local frame. [m]
+        The mission's waypoints in the local frame (the path's vertices, straight runs merged
+        unless ``MissionOptions.merge`` is False). [m]
     lon, lat : ndarray, shape (N,)
-        WGS84 longitude and latitude of each vertex. [deg]
+        WGS84 longitude and latitude of each waypoint. [deg]
     alt_rel : ndarray, shape (N,)
         Altitude relative to home (= z, height above the take-off ground). [m]
     alt_amsl : ndarray, shape (N,)
@@ -143,6 +191,21 @@ class GeoMission:
         closing vertex dropped). [deg]
     no_fly_zones : list of list of ndarray (K, 2)
         The same for each no-fly zone. [deg]
+    kinds : ndarray, shape (N - 1,)
+        `SegmentKind` of each leg.
+    speeds : ndarray, shape (N,)
+        Speed flown from waypoint i to i + 1 (the last repeats the one before). [m/s]
+    hold_s : ndarray, shape (N,)
+        Hold at each waypoint. [s]
+    yaw_deg : ndarray, shape (N,)
+        Heading at each waypoint: the geodesic azimuth of the leg leaving it (the last: of the
+        leg reaching it), clockwise from north in [0, 360). [deg]
+    photo : PhotoPlan or None
+        Camera triggering by distance (`eaoa.export.survey`), None = no triggering.
+    options : MissionOptions
+    first_index : int
+        Index of the first waypoint in the whole mission (a part of a split mission starts
+        later; see `split_mission`).
     """
 
     scenario_name: str
@@ -157,9 +220,95 @@ class GeoMission:
     speed: float
     area: list[np.ndarray]
     no_fly_zones: list[list[np.ndarray]]
+    kinds: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int8))
+    speeds: np.ndarray | None = None
+    hold_s: np.ndarray | None = None
+    yaw_deg: np.ndarray | None = None
+    photo: Any = None
+    options: MissionOptions = field(default_factory=MissionOptions)
+    first_index: int = 0
+
+    def __post_init__(self) -> None:
+        n = len(self.lon)
+        if self.speeds is None:
+            object.__setattr__(self, "speeds", np.full(n, float(self.speed)))
+        if self.hold_s is None:
+            object.__setattr__(self, "hold_s", np.zeros(n))
+        if self.yaw_deg is None:
+            object.__setattr__(self, "yaw_deg", headings_deg(self.lon, self.lat))
+        if len(self.kinds) != max(n - 1, 0):
+            object.__setattr__(self, "kinds", np.zeros(max(n - 1, 0), dtype=np.int8))
 
     def __len__(self) -> int:
         return len(self.lon)
+
+    @property
+    def leg_lengths_m(self) -> np.ndarray:
+        """3-D length of each leg, shape (N - 1,). [m]"""
+        return np.linalg.norm(np.diff(self.xyz, axis=0), axis=1)
+
+    def part(self, start: int, stop: int) -> GeoMission:
+        """Waypoints ``start`` to ``stop`` inclusive, as a mission of their own."""
+        sl = slice(start, stop + 1)
+        return replace(
+            self,
+            xyz=self.xyz[sl],
+            lon=self.lon[sl],
+            lat=self.lat[sl],
+            alt_rel=self.alt_rel[sl],
+            alt_amsl=self.alt_amsl[sl],
+            kinds=self.kinds[start:stop],
+            speeds=self.speeds[sl],
+            hold_s=self.hold_s[sl],
+            yaw_deg=self.yaw_deg[sl],
+            first_index=self.first_index + start,
+        )
+
+
+_GEOD = Geod(ellps="WGS84")
+
+
+def headings_deg(lon: np.ndarray, lat: np.ndarray) -> np.ndarray:
+    """Heading at each waypoint [deg, clockwise from north, in [0, 360)]: the geodesic azimuth
+    of the leg leaving it; the last waypoint and vertical legs keep the heading before them."""
+    lon, lat = np.asarray(lon, dtype=float), np.asarray(lat, dtype=float)
+    n = len(lon)
+    out = np.zeros(n)
+    if n < 2:
+        return out
+    az, _, dist = _GEOD.inv(lon[:-1], lat[:-1], lon[1:], lat[1:])
+    az = np.mod(np.round(np.asarray(az, dtype=float), 6), 360.0)
+    moving = np.asarray(dist) > 1e-3
+    if not moving.any():
+        return out
+    # carry the last horizontal heading over vertical legs (forward, then back for the start)
+    idx = np.where(moving, np.arange(n - 1), -1)
+    idx = np.maximum.accumulate(idx)
+    first = int(np.flatnonzero(moving)[0])
+    idx[idx < 0] = first
+    out[:-1] = az[idx]
+    out[-1] = out[-2]
+    return out
+
+
+def split_mission(mission: GeoMission, max_waypoints: int | None) -> list[GeoMission]:
+    """The mission in parts of at most ``max_waypoints`` waypoints each.
+
+    Consecutive parts share one waypoint: the last of part k is the first of part k + 1 (its
+    resume point), so that the parts fly the whole line. ``None`` or a mission within the limit
+    gives one part. Raises `ExportError` for a limit below 2 (no part could move on).
+    """
+    n = len(mission)
+    if max_waypoints is None or n <= max_waypoints:
+        return [mission]
+    if max_waypoints < 2:
+        raise ExportError(
+            f"a waypoint limit of {max_waypoints} cannot be met: the mission has {n} waypoints "
+            "and each part needs at least 2 (it starts where the one before ended)"
+        )
+    step = max_waypoints - 1
+    starts = range(0, n - 1, step)
+    return [mission.part(a, min(a + step, n - 1)) for a in starts]
 
 
 def _projection(scenario: Scenario) -> LocalProjection:
@@ -211,11 +360,42 @@ def mission_geodetic(
     return np.atleast_1d(lon), np.atleast_1d(lat), alt_rel, alt_amsl
 
 
-def geo_mission(path: Path, scenario: Scenario) -> GeoMission:
-    """Everything the writers need, converted once (`mission_geodetic` plus home and zones)."""
+def _segment_speeds(path: Path, scenario: Scenario, options: MissionOptions) -> np.ndarray:
+    cruise = float(scenario.uav.speed)
+    seg = np.full(len(path.kinds), cruise)
+    for kind, v in options.speeds.items():
+        if v is None:
+            continue
+        if not (math.isfinite(float(v)) and float(v) > 0):
+            raise ExportError(f"speed of {SegmentKind(kind).name.lower()} legs: must be > 0 m/s")
+        seg[np.asarray(path.kinds) == int(kind)] = float(v)
+    return seg
+
+
+def geo_mission(
+    path: Path, scenario: Scenario, options: MissionOptions | None = None
+) -> GeoMission:
+    """Everything the writers need, converted once (`mission_geodetic` plus home and zones).
+
+    With ``options.merge`` (the default) the straight runs are merged first
+    (`eaoa.export.merge.merge_straight_runs`).
+    """
+    from eaoa.export.merge import merge_straight_runs
+    from eaoa.export.survey import photo_plan
+
+    options = options or MissionOptions()
     if len(path) == 0:
         raise ExportError(f"nothing to export: the path of scenario '{scenario.name}' is empty")
     proj = _projection(scenario)
+    if options.merge:
+        path = merge_straight_runs(path)
+    if not (math.isfinite(float(options.hover_s)) and float(options.hover_s) >= 0):
+        raise ExportError(f"--hover {options.hover_s!r}: must be a time >= 0 s")
+    photo = None
+    if options.front_overlap is not None:
+        photo = photo_plan(scenario, options.front_overlap, options.side_overlap)
+    elif options.side_overlap is not None:
+        photo_plan(scenario, 0.0, options.side_overlap)  # checked even without triggering
     lon, lat, alt_rel, alt_amsl = mission_geodetic(path, scenario)
     home = scenario.home
     hx, hy = proj.to_local(home.lon, home.lat)
@@ -225,6 +405,8 @@ def geo_mission(path: Path, scenario: Scenario) -> GeoMission:
             "scenario '%s': home (%.7f, %.7f) projects %.1f m away from home_xy %s",
             scenario.name, home.lat, home.lon, off, scenario.home_xy,
         )  # fmt: skip
+    seg = _segment_speeds(path, scenario, options)
+    speeds = np.append(seg, seg[-1]) if len(seg) else np.full(len(path), float(scenario.uav.speed))
     return GeoMission(
         scenario_name=scenario.name,
         xyz=np.asarray(path.points, dtype=float).reshape(-1, 3),
@@ -238,29 +420,35 @@ def geo_mission(path: Path, scenario: Scenario) -> GeoMission:
         speed=float(scenario.uav.speed),
         area=_rings_lonlat(scenario.area, proj),
         no_fly_zones=[_rings_lonlat(z, proj) for z in scenario.no_fly_zones],
+        kinds=np.asarray(path.kinds, dtype=np.int8),
+        speeds=speeds,
+        hold_s=np.full(len(path), float(options.hover_s)),
+        yaw_deg=headings_deg(lon, lat),
+        photo=photo,
+        options=options,
     )
 
 
-def atomic_write(out_file: str | os.PathLike[str], text: str) -> None:
-    """Write ``text`` (UTF-8, ``\\n`` line ends) to ``out_file`` atomically.
-
-    The bytes go to a temporary file in the same folder, which then replaces ``out_file``
-    (`os.replace`): a reader sees either the old file or the complete new one, and nothing is
-    left behind on error.
-    """
-    target = FsPath(os.fspath(out_file))
+def _check_target(target: FsPath) -> FsPath:
     folder = target.parent if str(target.parent) else FsPath(".")
     if not folder.is_dir():
         raise ExportError(f"cannot write '{target}': folder '{folder}' does not exist")
     if target.is_dir():
         raise ExportError(f"cannot write '{target}': it is a folder")
-    data = text.encode("utf-8")
+    return folder
+
+
+def _new_file_mode(target: FsPath) -> int:
     if target.exists():
-        mode = target.stat().st_mode & 0o777
-    else:
-        umask = os.umask(0)
-        os.umask(umask)
-        mode = 0o666 & ~umask
+        return target.stat().st_mode & 0o777
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
+def _write_temp(target: FsPath, data: bytes) -> str:
+    folder = _check_target(target)
+    mode = _new_file_mode(target)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
     try:
         with os.fdopen(fd, "wb") as fh:
@@ -268,10 +456,55 @@ def atomic_write(out_file: str | os.PathLike[str], text: str) -> None:
             fh.flush()
             os.fsync(fh.fileno())
         os.chmod(tmp, mode)  # mkstemp makes 0600; give the file the mode a plain write would
-        os.replace(tmp, target)
     except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
+        _unlink(tmp)
         raise
+    return tmp
+
+
+def _unlink(name: str | os.PathLike[str]) -> None:
+    try:
+        os.unlink(name)
+    except FileNotFoundError:
+        pass
+
+
+def atomic_write_many(files: Mapping[str | os.PathLike[str], str | bytes]) -> None:
+    """Write several files all or none: every file goes to a temporary file first; only when all
+    are written do they replace their targets. Should a replace fail, the targets already placed
+    that did not exist before are removed again and the temporary files deleted."""
+    targets = [FsPath(os.fspath(t)) for t in files]
+    for t in targets:
+        _check_target(t)
+    temps: list[tuple[str, FsPath]] = []
+    try:
+        for t, data in zip(targets, files.values(), strict=True):
+            blob = data.encode("utf-8") if isinstance(data, str) else bytes(data)
+            temps.append((_write_temp(t, blob), t))
+    except BaseException:
+        for tmp, _ in temps:
+            _unlink(tmp)
+        raise
+    placed: list[FsPath] = []
+    existed = {t: t.exists() for t in targets}
+    try:
+        for tmp, t in temps:
+            os.replace(tmp, t)
+            placed.append(t)
+    except BaseException:
+        for tmp, _ in temps:
+            _unlink(tmp)
+        for t in placed:
+            if not existed[t]:
+                _unlink(t)
+        raise
+
+
+def atomic_write(out_file: str | os.PathLike[str], text: str | bytes) -> None:
+    """Write ``text`` (UTF-8, ``\\n`` line ends; or bytes) to ``out_file`` atomically.
+
+    The bytes go to a temporary file in the same folder, which then replaces ``out_file``
+    (`os.replace`): a reader sees either the old file or the complete new one, and nothing is
+    left behind on error.
+    """
+    atomic_write_many({out_file: text})

@@ -1,4 +1,4 @@
-"""QGroundControl ``.plan`` (JSON) export (SPEC §10).
+"""QGroundControl ``.plan`` (JSON) export (SPEC §10, §17).
 
 The layout follows QGroundControl's Plan file format (fileType ``Plan``, version 1; mission
 version 2; geoFence and rallyPoints version 2) and the keys its loader checks: ``mission`` needs
@@ -6,18 +6,22 @@ version 2; geoFence and rallyPoints version 2) and the keys its loader checks: `
 ``type``, ``frame``, ``command``, ``params`` (exactly 7, the first four numbers or null),
 ``autoContinue``; an item that sets an altitude carries ``AltitudeMode``, ``Altitude`` and
 ``AMSLAltAboveTerrain`` together; a fence polygon needs ``version`` 1, ``inclusion`` and
-``polygon`` [[lat, lon], ...] (open ring). JSON has no NaN: an unset value (yaw, terrain
-altitude) is ``null``, as QGroundControl itself writes it.
+``polygon`` [[lat, lon], ...] (open ring). JSON has no NaN: an unset value is ``null``, as
+QGroundControl itself writes it.
 
-Mission: takeoff (MAV_CMD_NAV_TAKEOFF, 22) at home, climbing to the first waypoint's relative
-altitude; one MAV_CMD_NAV_WAYPOINT (16) per path vertex, in order, frame
-MAV_FRAME_GLOBAL_RELATIVE_ALT (3), altitude = height above home; MAV_CMD_NAV_RETURN_TO_LAUNCH
-(20). Each no-fly zone becomes an exclusion polygon of the geofence (its exterior ring: a fence
-polygon has no holes, so a zone with a hole is excluded whole — the safe side).
+Mission items: `eaoa.export.mavlink.mission_items` (takeoff, DO_CHANGE_SPEED at every speed
+change, gimbal pitch as the firmware supports it, camera triggering by distance, one
+NAV_WAYPOINT per mission waypoint, return to launch), the same items as the ``.waypoints`` file.
+``firmwareType`` is MAV_AUTOPILOT_PX4 (12) or MAV_AUTOPILOT_ARDUPILOTMEGA (3).
+
+Geofence: the area of interest as an inclusion polygon (its exterior ring; its holes as exclusion
+polygons) and every no-fly zone as an exclusion polygon (its exterior ring: a fence polygon has
+no holes, so a zone with a hole is excluded whole — the safe side).
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from eaoa.export.common import (
@@ -26,6 +30,17 @@ from eaoa.export.common import (
     GeoMission,
     JsonNumber,
     dumps_json,
+)
+from eaoa.export.mavlink import (
+    MAV_AUTOPILOT,
+    MAV_CMD_NAV_RETURN_TO_LAUNCH,
+    MAV_CMD_NAV_TAKEOFF,
+    MAV_CMD_NAV_WAYPOINT,
+    MAV_FRAME_GLOBAL_RELATIVE_ALT,
+    MAV_FRAME_MISSION,
+    MissionItem,
+    check_firmware,
+    mission_items,
 )
 
 __all__ = [
@@ -40,11 +55,6 @@ __all__ = [
     "render_plan",
 ]
 
-MAV_CMD_NAV_WAYPOINT = 16
-MAV_CMD_NAV_RETURN_TO_LAUNCH = 20
-MAV_CMD_NAV_TAKEOFF = 22
-MAV_FRAME_MISSION = 2  #: frame of items without a position (QGroundControl writes RTL so)
-MAV_FRAME_GLOBAL_RELATIVE_ALT = 3
 FIRMWARE_PX4 = 12  #: MAV_AUTOPILOT_PX4 — QGroundControl's reference firmware
 MAV_TYPE_QUADROTOR = 2  #: the paper's UAV is a multirotor
 ALTITUDE_MODE_RELATIVE = 1  #: QGroundControl's AltitudeModeRelative (altitude above home)
@@ -59,62 +69,50 @@ def _alt(v: float) -> JsonNumber:
     return JsonNumber.of(v, ALT_DECIMALS)
 
 
-def _nav_item(command: int, jump_id: int, lat: float, lon: float, alt_rel: float) -> dict:
-    alt = _alt(alt_rel)
+def _param(v: float) -> JsonNumber | None:
+    return None if math.isnan(float(v)) else JsonNumber.of(float(v), 6)
+
+
+def _simple_item(item: MissionItem, jump_id: int) -> dict:
+    p = [_param(v) for v in item.params]
+    if item.positional:
+        alt = _alt(item.alt)
+        return {
+            "AMSLAltAboveTerrain": None,
+            "Altitude": alt,
+            "AltitudeMode": ALTITUDE_MODE_RELATIVE,
+            "autoContinue": True,
+            "command": item.command,
+            "doJumpId": jump_id,
+            "frame": item.frame,
+            "params": [*p, _lat(item.lat), _lat(item.lon), alt],
+            "type": "SimpleItem",
+        }
     return {
-        "AMSLAltAboveTerrain": None,
-        "Altitude": alt,
-        "AltitudeMode": ALTITUDE_MODE_RELATIVE,
         "autoContinue": True,
-        "command": command,
+        "command": item.command,
         "doJumpId": jump_id,
-        "frame": MAV_FRAME_GLOBAL_RELATIVE_ALT,
-        # hold [s], acceptance radius [m], pass radius [m], yaw [deg] (null = unchanged)
-        "params": [0, 0, 0, None, _lat(lat), _lat(lon), alt],
+        "frame": item.frame,
+        "params": [*p, *[_param(v) for v in item.p5_p7]],
         "type": "SimpleItem",
     }
 
 
-def plan_document(
-    mission: GeoMission,
-    *,
-    firmware_type: int = FIRMWARE_PX4,
-    vehicle_type: int = MAV_TYPE_QUADROTOR,
-) -> dict[str, Any]:
+def _fence(rings, inclusion: bool) -> dict:
+    return {
+        "inclusion": inclusion,
+        "polygon": [[_lat(lat), _lat(lon)] for lon, lat in rings],
+        "version": 1,
+    }
+
+
+def plan_document(mission: GeoMission, *, vehicle_type: int = MAV_TYPE_QUADROTOR) -> dict[str, Any]:
     """The ``.plan`` content as a dict (numbers as `JsonNumber`; see the module docstring)."""
-    items = [
-        _nav_item(
-            MAV_CMD_NAV_TAKEOFF, 1, mission.home_lat, mission.home_lon, float(mission.alt_rel[0])
-        )
-    ]
-    for i in range(len(mission)):
-        items.append(
-            _nav_item(
-                MAV_CMD_NAV_WAYPOINT,
-                i + 2,
-                float(mission.lat[i]),
-                float(mission.lon[i]),
-                float(mission.alt_rel[i]),
-            )
-        )
-    items.append(
-        {
-            "autoContinue": True,
-            "command": MAV_CMD_NAV_RETURN_TO_LAUNCH,
-            "doJumpId": len(items) + 1,
-            "frame": MAV_FRAME_MISSION,
-            "params": [0, 0, 0, 0, 0, 0, 0],
-            "type": "SimpleItem",
-        }
-    )
-    polygons = [
-        {
-            "inclusion": False,
-            "polygon": [[_lat(lat), _lat(lon)] for lon, lat in rings[0]],
-            "version": 1,
-        }
-        for rings in mission.no_fly_zones
-    ]
+    firmware = check_firmware(mission.options.firmware)
+    items = [_simple_item(it, k + 1) for k, it in enumerate(mission_items(mission))]
+    polygons = [_fence(mission.area[0], True)]
+    polygons += [_fence(hole, False) for hole in mission.area[1:]]
+    polygons += [_fence(rings[0], False) for rings in mission.no_fly_zones]
     speed = JsonNumber.of(mission.speed, 3)
     return {
         "fileType": "Plan",
@@ -122,7 +120,7 @@ def plan_document(
         "groundStation": GROUND_STATION,
         "mission": {
             "cruiseSpeed": speed,
-            "firmwareType": firmware_type,
+            "firmwareType": MAV_AUTOPILOT[firmware],
             "globalPlanAltitudeMode": ALTITUDE_MODE_RELATIVE,
             "hoverSpeed": speed,
             "items": items,

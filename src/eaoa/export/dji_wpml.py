@@ -1,0 +1,420 @@
+"""DJI WPML mission export (SPEC §17): a KMZ holding ``wpmz/template.kml`` and
+``wpmz/waylines.wpml``, WPML 1.0.6 (namespace ``http://www.dji.com/wpmz/1.0.6``), as DJI's
+reference (Cloud API docs, DJI WPML) and DJI Pilot 2's own 1.0.6 export write them.
+
+- ``wpml:missionConfig`` (both files): ``flyToWaylineMode`` safely, ``finishAction`` goHome,
+  ``exitOnRCLost`` executeLostAction with ``executeRCLostAction`` goBack,
+  ``takeOffSecurityHeight`` = the first waypoint's height (within DJI's [1.2, 1500] m),
+  ``globalTransitionalSpeed`` = the cruise speed, ``droneInfo`` / ``payloadInfo`` from the
+  chosen enums (`DRONES`, `PAYLOADS`).
+- template.kml: a ``waypoint`` template, ``waylineCoordinateSysParam`` (WGS84, the height mode,
+  GPS), one Placemark per waypoint with its own height (``useGlobalHeight`` 0, ``height`` and
+  ``ellipsoidHeight``) and its own speed (``useGlobalSpeed`` 0, ``waypointSpeed``).
+- waylines.wpml: the executable wayline: ``executeHeightMode``, ``distance`` [m] and
+  ``duration`` [s] of the wayline, one Placemark per waypoint (``executeHeight``,
+  ``waypointSpeed``, heading followWayline, turn mode
+  ``toPointAndStopWithDiscontinuityCurvature`` — straight legs through every waypoint, so the
+  planned line is flown and SPEC §8's clearance holds, ``waypointGimbalHeadingParam``) and the
+  actions:
+  waypoint 0 ``gimbalRotate`` to the gimbal pitch (when set); photos every d metres from the first
+  waypoint to the last (``multipleDistance`` trigger with ``takePhoto``, when a front overlap is
+  set; `eaoa.export.survey`); ``hover`` for the hold time at each waypoint (when holding).
+
+Height modes: ``relativeToStartPoint`` (heights above the take-off point, exact: the planner's z)
+or ``EGM96`` (template ``height`` above the EGM96 geoid = home.alt + z, with home.alt AMSL;
+waylines ``WGS84`` ellipsoid heights = that + the geoid undulation from PROJ's EGM96 grid, which
+must be installed — the export is refused otherwise rather than guess it).
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import zipfile
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+from lxml import etree
+
+from eaoa.errors import ExportError
+from eaoa.export.common import LATLON_DECIMALS, GeoMission, fixed
+
+__all__ = [
+    "DEFAULT_DRONE",
+    "DRONES",
+    "HEIGHT_MODES",
+    "KML_NS",
+    "PAYLOADS",
+    "WPML_NS",
+    "DjiDrone",
+    "render_dji_wpml",
+    "wpml_documents",
+]
+
+KML_NS = "http://www.opengis.net/kml/2.2"
+WPML_NS = "http://www.dji.com/wpmz/1.0.6"
+_NSMAP = {None: KML_NS, "wpml": WPML_NS}
+MAX_SPEED_MPS = 15.0  #: the highest wayline speed DJI accepts (globalTransitionalSpeed [0, 15])
+MAX_WAYPOINTS = 65536  #: wpml:index is in [0, 65535]
+HEIGHT_MODES: tuple[str, ...] = ("relativeToStartPoint", "EGM96")
+
+
+@dataclass(frozen=True)
+class DjiDrone:
+    """A drone of DJI's WPML enum table (Common Elements, ``wpml:droneInfo``)."""
+
+    label: str
+    enum: int
+    sub_enum: int
+    payloads: tuple[str, ...]  #: the payloads it carries; the first is the default
+
+
+#: payload name -> wpml:payloadEnumValue (DJI WPML Common Elements, ``wpml:payloadInfo``)
+PAYLOADS: Mapping[str, int] = MappingProxyType(
+    {
+        "h20": 42,
+        "h20t": 43,
+        "m30": 52,
+        "m30t": 53,
+        "h20n": 61,
+        "m3e": 66,
+        "m3t": 67,
+        "m3m": 68,
+        "m3d": 80,
+        "m3td": 81,
+        "h30": 82,
+        "h30t": 83,
+        "psdk": 65534,
+    }
+)
+_GIMBAL_PAYLOADS = ("h20", "h20t", "h20n", "h30", "h30t", "psdk")
+
+#: drone name -> its enum values (DJI WPML Common Elements, ``wpml:droneInfo``)
+DRONES: Mapping[str, DjiDrone] = MappingProxyType(
+    {
+        "m300": DjiDrone("M300 RTK", 60, 0, _GIMBAL_PAYLOADS),
+        "m350": DjiDrone("M350 RTK", 89, 0, _GIMBAL_PAYLOADS),
+        "m30": DjiDrone("M30", 67, 0, ("m30",)),
+        "m30t": DjiDrone("M30T", 67, 1, ("m30t",)),
+        "m3e": DjiDrone("Mavic 3E", 77, 0, ("m3e",)),
+        "m3t": DjiDrone("Mavic 3T", 77, 1, ("m3t",)),
+        "m3m": DjiDrone("Mavic 3M", 77, 2, ("m3m",)),
+        "m3d": DjiDrone("Matrice 3D", 91, 0, ("m3d",)),
+        "m3td": DjiDrone("Matrice 3TD", 91, 1, ("m3td",)),
+    }
+)
+DEFAULT_DRONE = "m3e"
+
+
+def resolve_drone(drone: str | None, payload: str | None) -> tuple[DjiDrone, str]:
+    """The drone and payload names checked against DJI's enum tables; `ExportError` naming the
+    valid choices otherwise."""
+    key = (drone or DEFAULT_DRONE).strip().lower()
+    if key not in DRONES:
+        raise ExportError(f"--drone {drone!r} is unknown: choose one of {', '.join(DRONES)}")
+    d = DRONES[key]
+    if payload is None:
+        return d, d.payloads[0]
+    pkey = payload.strip().lower()
+    if pkey not in PAYLOADS:
+        raise ExportError(f"--payload {payload!r} is unknown: choose one of {', '.join(PAYLOADS)}")
+    if pkey not in d.payloads:
+        raise ExportError(
+            f"--payload {payload!r} does not fit the {d.label}: choose {', '.join(d.payloads)}"
+        )
+    return d, pkey
+
+
+def _check_height_mode(mode: str) -> str:
+    for m in HEIGHT_MODES:
+        if str(mode).strip().lower() == m.lower():
+            return m
+    raise ExportError(f"--height-mode {mode!r} is unknown: choose one of {', '.join(HEIGHT_MODES)}")
+
+
+def geoid_undulation_m(lon: np.ndarray, lat: np.ndarray) -> np.ndarray:
+    """EGM96 geoid height above the WGS84 ellipsoid N [m] at each point (PROJ's EGM96 grid).
+
+    Raises `ExportError` when PROJ has no EGM96 grid (it would silently return N = 0)."""
+    from pyproj import Transformer
+
+    t = Transformer.from_crs("EPSG:4326+5773", "EPSG:4979", always_xy=True)
+    _, _, h = t.transform(np.asarray(lon), np.asarray(lat), np.zeros(len(lon)))
+    n = np.asarray(h, dtype=float)
+    if np.all(n == 0.0):
+        raise ExportError(
+            "--height-mode EGM96 needs PROJ's EGM96 geoid grid (projsync --file "
+            "us_nga_egm96_15.tif); use --height-mode relativeToStartPoint"
+        )
+    return n
+
+
+def _num(v: float, decimals: int = 3) -> str:
+    text = fixed(v, decimals).rstrip("0").rstrip(".")
+    return text if text not in ("", "-") else "0"
+
+
+class _Writer:
+    def __init__(self) -> None:
+        self.root = etree.Element(f"{{{KML_NS}}}kml", nsmap=_NSMAP)
+        self.doc = etree.SubElement(self.root, f"{{{KML_NS}}}Document")
+
+    @staticmethod
+    def kml(parent, tag: str, text: str | None = None):
+        el = etree.SubElement(parent, f"{{{KML_NS}}}{tag}")
+        if text is not None:
+            el.text = text
+        return el
+
+    @staticmethod
+    def w(parent, tag: str, text: Any = None):
+        el = etree.SubElement(parent, f"{{{WPML_NS}}}{tag}")
+        if text is not None:
+            el.text = str(text)
+        return el
+
+    def tostring(self) -> bytes:
+        return etree.tostring(self.root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
+
+
+def _mission_config(w: _Writer, mission: GeoMission, drone: DjiDrone, payload: str) -> None:
+    mc = w.w(w.doc, "missionConfig")
+    w.w(mc, "flyToWaylineMode", "safely")
+    w.w(mc, "finishAction", "goHome")
+    w.w(mc, "exitOnRCLost", "executeLostAction")
+    w.w(mc, "executeRCLostAction", "goBack")
+    w.w(mc, "takeOffSecurityHeight", _num(min(max(float(mission.alt_rel[0]), 1.2), 1500.0)))
+    w.w(mc, "globalTransitionalSpeed", _num(mission.speed))
+    di = w.w(mc, "droneInfo")
+    w.w(di, "droneEnumValue", drone.enum)
+    w.w(di, "droneSubEnumValue", drone.sub_enum)
+    pi = w.w(mc, "payloadInfo")
+    w.w(pi, "payloadEnumValue", PAYLOADS[payload])
+    w.w(pi, "payloadSubEnumValue", 0)
+    w.w(pi, "payloadPositionIndex", 0)
+
+
+def _point(w: _Writer, pm, lon: float, lat: float) -> None:
+    pt = w.kml(pm, "Point")
+    coords = f"{fixed(lon, LATLON_DECIMALS)},{fixed(lat, LATLON_DECIMALS)}"
+    w.kml(pt, "coordinates", f"\n            {coords}\n          ")
+
+
+def _heights(mission: GeoMission, mode: str) -> tuple[np.ndarray, np.ndarray]:
+    """(height in the template's mode, ellipsoid height) per waypoint [m]."""
+    if mode == "relativeToStartPoint":
+        # DJI Pilot 2 writes ellipsoidHeight = height in this mode (its 1.0.6 sample does).
+        return mission.alt_rel, mission.alt_rel
+    amsl = mission.alt_amsl
+    return amsl, amsl + geoid_undulation_m(mission.lon, mission.lat)
+
+
+def _template(mission, drone, payload, mode, heights, ellipsoid) -> bytes:
+    w = _Writer()
+    _mission_config(w, mission, drone, payload)
+    f = w.kml(w.doc, "Folder")
+    w.w(f, "templateType", "waypoint")
+    w.w(f, "templateId", 0)
+    cs = w.w(f, "waylineCoordinateSysParam")
+    w.w(cs, "coordinateMode", "WGS84")
+    w.w(cs, "heightMode", mode)
+    w.w(cs, "positioningType", "GPS")
+    w.w(f, "autoFlightSpeed", _num(mission.speed))
+    w.w(f, "globalHeight", _num(heights[0]))
+    w.w(f, "caliFlightEnable", 0)
+    w.w(f, "gimbalPitchMode", "manual")
+    gh = w.w(f, "globalWaypointHeadingParam")
+    w.w(gh, "waypointHeadingMode", "followWayline")
+    w.w(gh, "waypointHeadingAngle", 0)
+    w.w(gh, "waypointPoiPoint", "0.000000,0.000000,0.000000")
+    w.w(gh, "waypointHeadingPoiIndex", 0)
+    w.w(f, "globalWaypointTurnMode", "toPointAndStopWithDiscontinuityCurvature")
+    w.w(f, "globalUseStraightLine", 1)
+    for i in range(len(mission)):
+        pm = w.kml(f, "Placemark")
+        _point(w, pm, mission.lon[i], mission.lat[i])
+        w.w(pm, "index", i)
+        w.w(pm, "ellipsoidHeight", _num(ellipsoid[i]))
+        w.w(pm, "height", _num(heights[i]))
+        w.w(pm, "waypointSpeed", _num(mission.speeds[i]))
+        w.w(pm, "useGlobalHeight", 0)
+        w.w(pm, "useGlobalSpeed", 0)
+        w.w(pm, "useGlobalHeadingParam", 1)
+        w.w(pm, "useGlobalTurnParam", 1)
+        w.w(pm, "useStraightLine", 1)
+        w.w(pm, "isRisky", 0)
+    pp = w.w(f, "payloadParam")
+    w.w(pp, "payloadPositionIndex", 0)
+    w.w(
+        pp,
+        "imageFormat",
+        "visible" if payload not in ("h20t", "h30t", "m30t", "m3t", "m3td") else "wide,ir",
+    )
+    return w.tostring()
+
+
+def _action_group(
+    w,
+    pm,
+    group_id: int,
+    start: int,
+    end: int,
+    trigger: str,
+    trigger_param: float | None,
+    actions: list[tuple[str, dict]],
+) -> None:
+    ag = w.w(pm, "actionGroup")
+    w.w(ag, "actionGroupId", group_id)
+    w.w(ag, "actionGroupStartIndex", start)
+    w.w(ag, "actionGroupEndIndex", end)
+    w.w(ag, "actionGroupMode", "sequence")
+    tr = w.w(ag, "actionTrigger")
+    w.w(tr, "actionTriggerType", trigger)
+    if trigger_param is not None:
+        w.w(tr, "actionTriggerParam", _num(trigger_param, 2))
+    for k, (func, params) in enumerate(actions):
+        a = w.w(ag, "action")
+        w.w(a, "actionId", k)
+        w.w(a, "actionActuatorFunc", func)
+        p = w.w(a, "actionActuatorFuncParam")
+        for key, val in params.items():
+            w.w(p, key, val)
+
+
+def _gimbal_params(pitch: float) -> dict:
+    return {
+        "gimbalRotateMode": "absoluteAngle",
+        "gimbalPitchRotateEnable": 1,
+        "gimbalPitchRotateAngle": _num(pitch, 1),
+        "gimbalRollRotateEnable": 0,
+        "gimbalRollRotateAngle": 0,
+        "gimbalYawRotateEnable": 0,
+        "gimbalYawRotateAngle": 0,
+        "gimbalRotateTimeEnable": 0,
+        "gimbalRotateTime": 0,
+        "payloadPositionIndex": 0,
+    }
+
+
+def _waylines(mission, drone, payload, mode, ellipsoid) -> bytes:
+    w = _Writer()
+    _mission_config(w, mission, drone, payload)
+    f = w.kml(w.doc, "Folder")
+    w.w(f, "templateId", 0)
+    w.w(
+        f,
+        "executeHeightMode",
+        "relativeToStartPoint" if mode == "relativeToStartPoint" else "WGS84",
+    )
+    w.w(f, "waylineId", 0)
+    legs = mission.leg_lengths_m
+    duration = float(np.sum(legs / mission.speeds[:-1])) + float(np.sum(mission.hold_s))
+    w.w(f, "distance", _num(float(legs.sum())))
+    w.w(f, "duration", _num(duration))
+    w.w(f, "autoFlightSpeed", _num(mission.speed))
+    pitch = mission.options.gimbal_pitch_deg
+    n = len(mission)
+    group = 0
+    for i in range(n):
+        pm = w.kml(f, "Placemark")
+        _point(w, pm, mission.lon[i], mission.lat[i])
+        w.w(pm, "index", i)
+        w.w(pm, "executeHeight", _num(ellipsoid[i]))
+        w.w(pm, "waypointSpeed", _num(mission.speeds[i]))
+        hp = w.w(pm, "waypointHeadingParam")
+        w.w(hp, "waypointHeadingMode", "followWayline")
+        w.w(hp, "waypointHeadingAngle", 0)
+        w.w(hp, "waypointPoiPoint", "0.000000,0.000000,0.000000")
+        w.w(hp, "waypointHeadingAngleEnable", 0)
+        w.w(hp, "waypointHeadingPoiIndex", 0)
+        tp = w.w(pm, "waypointTurnParam")
+        w.w(tp, "waypointTurnMode", "toPointAndStopWithDiscontinuityCurvature")
+        w.w(tp, "waypointTurnDampingDist", 0)
+        w.w(pm, "useStraightLine", 1)
+        if i == 0 and pitch is not None:
+            _action_group(
+                w,
+                pm,
+                group,
+                0,
+                0,
+                "reachPoint",
+                None,
+                [("gimbalRotate", _gimbal_params(float(pitch)))],
+            )
+            group += 1
+        if i == 0 and mission.photo is not None:
+            _action_group(
+                w,
+                pm,
+                group,
+                0,
+                n - 1,
+                "multipleDistance",
+                mission.photo.trigger_distance_m,
+                [
+                    (
+                        "takePhoto",
+                        {
+                            "payloadPositionIndex": 0,
+                            "fileSuffix": "eaoa",
+                            "useGlobalPayloadLensIndex": 1,
+                        },
+                    )
+                ],
+            )
+            group += 1
+        if mission.hold_s[i] > 0:
+            _action_group(
+                w,
+                pm,
+                group,
+                i,
+                i,
+                "reachPoint",
+                None,
+                [("hover", {"hoverTime": _num(mission.hold_s[i], 2)})],
+            )
+            group += 1
+        gp = w.w(pm, "waypointGimbalHeadingParam")
+        w.w(gp, "waypointGimbalPitchAngle", _num(pitch if pitch is not None else 0.0, 1))
+        w.w(gp, "waypointGimbalYawAngle", 0)
+        w.w(pm, "isRisky", 0)
+        w.w(pm, "waypointWorkType", 0)
+    return w.tostring()
+
+
+def wpml_documents(mission: GeoMission) -> dict[str, bytes]:
+    """``{"wpmz/template.kml": bytes, "wpmz/waylines.wpml": bytes}`` (see the module doc)."""
+    opts = mission.options
+    drone, payload = resolve_drone(opts.drone, opts.payload)
+    mode = _check_height_mode(opts.height_mode)
+    fast = float(np.max(mission.speeds))
+    if fast > MAX_SPEED_MPS or not math.isfinite(fast):
+        raise ExportError(
+            f"DJI waylines fly at most {MAX_SPEED_MPS:g} m/s; this mission asks {fast:g} m/s"
+        )
+    if len(mission) > MAX_WAYPOINTS:
+        raise ExportError(f"a DJI wayline holds at most {MAX_WAYPOINTS} waypoints")
+    heights, ellipsoid = _heights(mission, mode)
+    exec_heights = heights if mode == "relativeToStartPoint" else ellipsoid
+    return {
+        "wpmz/template.kml": _template(mission, drone, payload, mode, heights, ellipsoid),
+        "wpmz/waylines.wpml": _waylines(mission, drone, payload, mode, exec_heights),
+    }
+
+
+def render_dji_wpml(mission: GeoMission, **_: Any) -> bytes:
+    """The KMZ (a ZIP archive) bytes: ``wpmz/template.kml`` and ``wpmz/waylines.wpml``, with
+    fixed timestamps so that the same mission gives the same bytes."""
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        for name, data in wpml_documents(mission).items():
+            info = zipfile.ZipInfo(name, date_time=(2020, 1, 1, 0, 0, 0))
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.external_attr = 0o644 << 16
+            zf.writestr(info, data)
+    return buf.getvalue()

@@ -1,0 +1,87 @@
+"""Litchi mission CSV export (SPEC §17; Litchi flies consumer DJI drones).
+
+The header is Litchi's own (every column its mission hub reads, in its order, as in the sample
+``tests/data/formats/litchi-sample.csv``). One row per waypoint:
+
+- ``latitude``, ``longitude`` [deg, 9 decimals]; ``altitude(m)`` = height above the take-off
+  point with ``altitudemode`` 0 (Litchi: 0 = above take-off, 1 = above ground);
+- ``heading(deg)`` = the heading of the leg leaving the waypoint (the same as the ``.plan`` yaw),
+  ``curvesize(m)`` 0 (straight legs through the waypoints: the planned line is flown, so the
+  clearance of SPEC §8 holds), ``rotationdir`` 0;
+- ``gimbalmode`` 2 (interpolate) with ``gimbalpitchangle`` when a gimbal pitch is set, else 0;
+- actions: ``actiontype1`` 0 (stay, ``actionparam1`` in milliseconds) when the mission holds at
+  the waypoint, the 15 action slots otherwise -1 / 0 (Litchi's "none");
+- ``speed(m/s)`` the speed of the leg leaving the waypoint;
+- no point of interest (``poi_*`` 0, ``poi_altitudemode`` 0);
+- ``photo_timeinterval`` -1 and ``photo_distinterval`` d [m] (camera triggering by distance,
+  `eaoa.export.survey`) or -1 when no triggering.
+
+Litchi takes at most 99 waypoints a mission: a longer mission is split into several files by the
+exporter (`eaoa.export.common.split_mission`; consecutive files share their end / start point).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from eaoa.export.common import ALT_DECIMALS, LATLON_DECIMALS, GeoMission, fixed
+
+__all__ = ["LITCHI_HEADER", "LITCHI_MAX_WAYPOINTS", "render_litchi"]
+
+LITCHI_MAX_WAYPOINTS = 99  #: Litchi's limit of waypoints in one mission
+N_ACTIONS = 15
+LITCHI_HEADER: tuple[str, ...] = (
+    "latitude",
+    "longitude",
+    "altitude(m)",
+    "heading(deg)",
+    "curvesize(m)",
+    "rotationdir",
+    "gimbalmode",
+    "gimbalpitchangle",
+    *[f"action{k}{n}" for n in range(1, N_ACTIONS + 1) for k in ("type", "param")],
+    "altitudemode",
+    "speed(m/s)",
+    "poi_latitude",
+    "poi_longitude",
+    "poi_altitude(m)",
+    "poi_altitudemode",
+    "photo_timeinterval",
+    "photo_distinterval",
+)
+ACTION_STAY = 0  #: Litchi action "stay for" (param in ms)
+GIMBAL_INTERPOLATE = 2
+ALTITUDE_ABOVE_TAKEOFF = 0
+
+
+def render_litchi(mission: GeoMission, **_: Any) -> str:
+    """The CSV text of one Litchi mission (at most `LITCHI_MAX_WAYPOINTS` rows expected)."""
+    pitch = mission.options.gimbal_pitch_deg
+    gimbal = ("0", "0.0") if pitch is None else (str(GIMBAL_INTERPOLATE), fixed(pitch, 1))
+    dist = "-1.0" if mission.photo is None else fixed(mission.photo.trigger_distance_m, 2)
+    rows = [",".join(LITCHI_HEADER)]
+    for i in range(len(mission)):
+        actions = [["-1", "0"] for _ in range(N_ACTIONS)]
+        hold_ms = round(float(mission.hold_s[i]) * 1000.0)
+        if hold_ms > 0:
+            actions[0] = [str(ACTION_STAY), str(hold_ms)]
+        row = [
+            fixed(mission.lat[i], LATLON_DECIMALS),
+            fixed(mission.lon[i], LATLON_DECIMALS),
+            fixed(mission.alt_rel[i], ALT_DECIMALS),
+            fixed(mission.yaw_deg[i], 2),
+            "0.0",
+            "0",
+            *gimbal,
+            *[v for pair in actions for v in pair],
+            str(ALTITUDE_ABOVE_TAKEOFF),
+            fixed(mission.speeds[i], 2),
+            "0.0",
+            "0.0",
+            "0.0",
+            "0",
+            "-1.0",
+            dist,
+        ]
+        rows.append(",".join(row))
+    return "\n".join(rows) + "\n"
