@@ -36,4 +36,7 @@ def test_plan_compare_export(tmp_path):
     assert methods["eaoa"]["coverage"] >= methods["discard"]["coverage"]
     loader = mavwp.MAVWPLoader()
     n = loader.load(str(tmp_path / "paper-1-eaoa.waypoints"))
-    assert n == methods["eaoa"]["waypoints"] + 3  # home, takeoff, the waypoints, RTL
+    cmds = [loader.wp(i).command for i in range(n)]
+    assert cmds[1] == 22 and cmds[-1] == 20  # home, takeoff, ..., RTL
+    # straight runs merged: at most one waypoint per path vertex, at least the two ends
+    assert 2 <= cmds[1:].count(16) <= methods["eaoa"]["waypoints"]

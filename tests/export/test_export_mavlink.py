@@ -4,6 +4,7 @@ MAVSDK's own QGroundControl plan importer (two MAVSDK instances on loopback: one
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import os
@@ -137,7 +138,7 @@ def test_yaw_is_the_heading_of_the_next_leg(tmp_path):
     from pyproj import Geod
 
     g = Geod(ellps="WGS84")
-    for a, b in zip(wps[:-1], wps[1:], strict=True):
+    for a, b in itertools.pairwise(wps):
         az, _, dist = g.inv(a[5], a[4], b[5], b[4])
         if dist > 1:
             assert abs((a[3] - az % 360 + 180) % 360 - 180) < 1e-3
@@ -168,7 +169,7 @@ def test_split_mission_parts_share_their_resume_point(tmp_path):
         assert doc["mission"]["items"][0]["command"] == 22  # each takes off from home
         assert doc["mission"]["items"][-1]["command"] == 20  # and returns to launch
         parts.append(wp)
-    for a, b in zip(parts[:-1], parts[1:], strict=True):
+    for a, b in itertools.pairwise(parts):
         assert a[-1] == b[0]  # the resume point
     joined = parts[0] + [w for p in parts[1:] for w in p[1:]]
     assert len(joined) == len(make_path())

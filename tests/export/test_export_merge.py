@@ -3,6 +3,8 @@ height change and change of segment kind, and a 2 ha field needs a few dozen way
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 from export_fixtures import make_path
 from hypothesis import given, settings
@@ -36,7 +38,7 @@ def _check_invariants(path: Path) -> Path:
     assert keep[0] and keep[-1]
     # every dropped vertex lies on the merged leg that replaces it, of its own kind
     idx = np.flatnonzero(keep)
-    for k, (a, b) in enumerate(zip(idx[:-1], idx[1:], strict=True)):
+    for k, (a, b) in enumerate(itertools.pairwise(idx)):
         assert np.all(src.kinds[a:b] == merged.kinds[k])
         for i in range(a + 1, b):
             d = _distance_to_polyline(src.points[i][None], src.points[[a, b]])
