@@ -80,9 +80,7 @@ def _kml_line(file):
                 yield f
             yield from marks(f)
 
-    (line,) = [
-        p.kml_geometry for p in marks(doc) if isinstance(p.kml_geometry, fastkml.LineString)
-    ]
+    (line,) = [p.kml_geometry for p in marks(doc) if isinstance(p.kml_geometry, fastkml.LineString)]
     return np.array(line.geometry.coords)
 
 
@@ -218,7 +216,9 @@ def test_geodesic_lengths_match_the_local_path(exported, reference):
 
 def test_format_option_overrides_the_suffix_and_stdout(tmp_path, reference):
     out = tmp_path / "mission.txt"
-    res = runner.invoke(app, ["export", "paper-2", "--format", "waypoints", "--out", str(out), "-q"])
+    res = runner.invoke(
+        app, ["export", "paper-2", "--format", "waypoints", "--out", str(out), "-q"]
+    )
     assert res.exit_code == 0 and res.stdout == ""
     assert out.read_text().startswith("QGC WPL 110\n")
     res = runner.invoke(app, ["export", "paper-2", "-f", "geojson", "-o", "-", "-q"])
@@ -266,6 +266,31 @@ area: {polygon: [[0, 0], [60, 0], [60, 50], [0, 50]]}
         ("no-origin", ["{d}/local.yaml", "--out", "{d}/m.plan"], "origin"),
         ("no-folder", ["paper-2", "--out", "{d}/missing/m.plan"], "does not exist"),
         ("out-is-folder", ["paper-2", "-f", "kml", "--out", "{d}/sub"], "folder"),
+        (
+            "unknown-firmware",
+            ["paper-2", "--firmware", "inav", "--out", "{d}/m.plan"],
+            "choose one of ardupilot, px4",
+        ),
+        (
+            "unknown-drone",
+            ["paper-2", "-f", "dji-wpml", "--drone", "p4", "--out", "{d}/m.kmz"],
+            "--drone 'p4' is unknown: choose one of m300",
+        ),
+        (
+            "limit-unmet",
+            ["paper-2", "-f", "litchi", "--max-waypoints", "1", "--out", "{d}/m.csv"],
+            "cannot be met",
+        ),
+        (
+            "side-overlap",
+            ["paper-2", "--side-overlap", "0.6", "--out", "{d}/m.plan"],
+            "grid.cell_width",
+        ),
+        (
+            "split-to-stdout",
+            ["paper-2", "-f", "litchi", "--max-waypoints", "4", "--out", "-"],
+            "write it to a file",
+        ),
     ],
 )
 def test_bad_input_exit_2_one_line_no_file(tmp_path, case, args, message):
@@ -273,9 +298,7 @@ def test_bad_input_exit_2_one_line_no_file(tmp_path, case, args, message):
     (tmp_path / "sub").mkdir()
     before = sorted(tmp_path.rglob("*"))
     argv = [a.format(d=tmp_path) for a in args]
-    proc = subprocess.run(
-        [str(EAOA), "export", *argv], capture_output=True, text=True, timeout=120
-    )
+    proc = subprocess.run([str(EAOA), "export", *argv], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2, (case, proc.stderr)
     assert proc.stdout == ""
     lines = proc.stderr.splitlines()
@@ -292,7 +315,9 @@ def test_no_origin_is_an_export_error_before_planning(tmp_path, monkeypatch):
         raise AssertionError("planned a scenario that cannot be exported")
 
     monkeypatch.setattr(eaoa.pipeline, "compare", boom)
-    res = runner.invoke(app, ["export", str(tmp_path / "local.yaml"), "-o", str(tmp_path / "m.kml")])
+    res = runner.invoke(
+        app, ["export", str(tmp_path / "local.yaml"), "-o", str(tmp_path / "m.kml")]
+    )
     assert isinstance(res.exception, ExportError) and isinstance(res.exception, UserInputError)
     assert "local-only" in str(res.exception) and "origin" in str(res.exception)
     assert not (tmp_path / "m.kml").exists()

@@ -160,6 +160,7 @@ def export(
     check_out_file(out)
     sc = load_scenario(scenario)
     check_exportable(sc)
+    validate_options(key, options, sc)
 
     with progress_bar(enabled=not quiet) as tick:
         outcome = compare(sc, [name], progress=tick).outcomes[name]

@@ -118,10 +118,10 @@ def format_for_suffix(filename: str | os.PathLike[str]) -> str | None:
     return next((f.name for f in EXPORT_FORMATS.values() if f.suffix == suffix), None)
 
 
-def validate_options(fmt: str, options: MissionOptions) -> None:
+def validate_options(fmt: str, options: MissionOptions, scenario: Scenario | None = None) -> None:
     """Check what can be checked before planning (`ExportError` naming the choices): the
     format, the firmware, the DJI drone, payload and height mode, the waypoint limit, overlaps,
-    hold time and speeds."""
+    hold time and speeds; with the scenario also the side overlap its grid gives."""
     import math
 
     from eaoa.export.dji_wpml import _check_height_mode, resolve_drone
@@ -147,6 +147,10 @@ def validate_options(fmt: str, options: MissionOptions) -> None:
     for v in options.speeds.values():
         if v is not None and not (math.isfinite(float(v)) and float(v) > 0):
             raise ExportError(f"speed {v!r}: must be > 0 m/s")
+    if scenario is not None and options.side_overlap is not None:
+        from eaoa.export.survey import photo_plan
+
+        photo_plan(scenario, options.front_overlap or 0.0, options.side_overlap)
 
 
 def _limit(spec: ExportFormat, options: MissionOptions) -> int | None:

@@ -181,7 +181,8 @@ class _Writer:
 
 
 def _mission_config(w: _Writer, mission: GeoMission, drone: DjiDrone, payload: str) -> None:
-    mc = w.w(w.doc, "missionConfig")
+    mc = w.w(w.doc, "missionConfig")  # (createTime/updateTime left out: not required, and the
+    # same mission must give the same bytes)
     w.w(mc, "flyToWaylineMode", "safely")
     w.w(mc, "finishAction", "goHome")
     w.w(mc, "exitOnRCLost", "executeLostAction")
@@ -214,6 +215,7 @@ def _heights(mission: GeoMission, mode: str) -> tuple[np.ndarray, np.ndarray]:
 
 def _template(mission, drone, payload, mode, heights, ellipsoid) -> bytes:
     w = _Writer()
+    w.w(w.doc, "author", "eaoa")
     _mission_config(w, mission, drone, payload)
     f = w.kml(w.doc, "Folder")
     w.w(f, "templateType", "waypoint")

@@ -69,7 +69,7 @@ def render_litchi(mission: GeoMission, **_: Any) -> str:
             fixed(mission.lat[i], LATLON_DECIMALS),
             fixed(mission.lon[i], LATLON_DECIMALS),
             fixed(mission.alt_rel[i], ALT_DECIMALS),
-            fixed(mission.yaw_deg[i], 2),
+            fixed(round(float(mission.yaw_deg[i]), 2) % 360.0, 2),
             "0.0",
             "0",
             *gimbal,

@@ -27,6 +27,7 @@ __all__ = [
     "read_geojson_features",
     "read_geojson_polygons",
     "read_kml_polygons",
+    "read_plan_polygons",
     "read_polygon_file",
     "read_wpl_polygon",
 ]
@@ -36,7 +37,7 @@ log = logging.getLogger(__name__)
 Ring = tuple[tuple[float, float], ...]
 
 #: File suffixes of polygon files and the reader of each.
-POLYGON_SUFFIXES: tuple[str, ...] = (".geojson", ".json", ".kml", ".waypoints")
+POLYGON_SUFFIXES: tuple[str, ...] = (".geojson", ".json", ".kml", ".waypoints", ".plan")
 
 
 @dataclass(frozen=True)
@@ -341,11 +342,74 @@ def read_wpl_polygon(path: os.PathLike | str) -> PolygonFile:
     return PolygonFile(path, (LonLatPolygon(tuple(ring)),), home)
 
 
+# --------------------------------------------------------------------------- QGC .plan
+
+#: ComplexItem types of a QGroundControl plan whose ``polygon`` is an area: survey (QGC's
+#: "Survey" pattern) and structure scan.
+_PLAN_AREA_ITEMS = ("survey", "StructureScan")
+
+
+def read_plan_polygons(path: os.PathLike | str) -> PolygonFile:
+    """The area from a QGroundControl ``.plan`` (JSON): the ``polygon`` of each survey (and
+    structure-scan) ComplexItem, ``[[lat, lon], ...]``; a plan without survey gives its geofence
+    inclusion polygons instead (so that an ``eaoa export`` plan reads back as its area). Home is
+    ``mission.plannedHomePosition`` [lat, lon, alt AMSL], which QGroundControl requires: a plan
+    without it is refused."""
+    path = Path(path)
+    try:
+        doc = json.loads(_read_text(path))
+    except json.JSONDecodeError as e:
+        raise _err(path, f"not JSON: {e.msg} at line {e.lineno} column {e.colno}") from None
+    if not isinstance(doc, dict) or doc.get("fileType") != "Plan":
+        raise _err(path, "not a QGroundControl plan (fileType 'Plan' is missing)")
+    mission = doc.get("mission")
+    if not isinstance(mission, dict):
+        raise _err(path, "mission: missing (a QGroundControl plan has one)")
+    home_v = mission.get("plannedHomePosition")
+    if not isinstance(home_v, list) or len(home_v) < 3 or home_v[2] is None:
+        raise _err(path, "mission.plannedHomePosition: missing or not [lat, lon, alt] (home)")
+    hlon, hlat = _lonlat(path, "mission.plannedHomePosition", home_v[1], home_v[0])
+    try:
+        halt = float(home_v[2])
+    except (TypeError, ValueError):
+        raise _err(path, "mission.plannedHomePosition: altitude must be a number") from None
+    polygons = []
+    items = mission.get("items") or []
+    for k, item in enumerate(items if isinstance(items, list) else []):
+        if not isinstance(item, dict) or item.get("type") != "ComplexItem":
+            continue
+        if item.get("complexItemType") not in _PLAN_AREA_ITEMS:
+            continue
+        where = f"mission.items[{k}].polygon"
+        poly = item.get("polygon")
+        if not isinstance(poly, list):
+            raise _err(path, f"{where}: missing")
+        pairs = _pairs(path, where, poly)
+        polygons.append(LonLatPolygon(_ring(path, where, [(q[1], q[0]) for q in pairs])))
+    if not polygons:
+        fence = (doc.get("geoFence") or {}).get("polygons") or []
+        for k, f in enumerate(fence):
+            if isinstance(f, dict) and f.get("inclusion") is True:
+                where = f"geoFence.polygons[{k}].polygon"
+                pairs = _pairs(path, where, f.get("polygon"))
+                polygons.append(LonLatPolygon(_ring(path, where, [(q[1], q[0]) for q in pairs])))
+    if not polygons:
+        raise _err(path, "no survey polygon (and no inclusion geofence) to take the area from")
+    return PolygonFile(path, tuple(polygons), (hlon, hlat, halt))
+
+
+def _pairs(path: Path, where: str, value: Any) -> list[tuple[Any, Any]]:
+    if not isinstance(value, list) or not all(isinstance(q, list) and len(q) >= 2 for q in value):
+        raise _err(path, f"{where}: must be a list of [lat, lon]")
+    return [(q[0], q[1]) for q in value]
+
+
 _READERS = {
     ".geojson": read_geojson_polygons,
     ".json": read_geojson_polygons,
     ".kml": read_kml_polygons,
     ".waypoints": read_wpl_polygon,
+    ".plan": read_plan_polygons,
 }
 
 

@@ -1,0 +1,240 @@
+"""DJI WPML KMZ, read back with lxml and checked element by element against the structure of DJI
+Pilot 2's own WPML 1.0.6 export (tests/data/formats/pilot2-seed-wpml-1.0.6.kmz)."""
+
+from __future__ import annotations
+
+import io
+import zipfile
+from pathlib import Path as FsPath
+
+import numpy as np
+import pytest
+from export_fixtures import make_path, make_scenario
+from lxml import etree
+
+from eaoa.errors import ExportError
+from eaoa.export import MissionOptions, export_mission, mission_geodetic, validate_options
+from eaoa.export.dji_wpml import DRONES, PAYLOADS, WPML_NS
+from eaoa.export.merge import merge_straight_runs
+from eaoa.path import SegmentKind
+
+SAMPLE = FsPath(__file__).resolve().parents[1] / "data" / "formats" / "pilot2-seed-wpml-1.0.6.kmz"
+NS = {"k": "http://www.opengis.net/kml/2.2", "wpml": WPML_NS}
+FILES = ("wpmz/template.kml", "wpmz/waylines.wpml")
+
+
+def _docs(kmz: bytes | FsPath) -> dict[str, etree._Element]:
+    data = kmz.read_bytes() if isinstance(kmz, FsPath) else kmz
+    with zipfile.ZipFile(io.BytesIO(data)) as zf:
+        assert zf.testzip() is None
+        return {n: etree.fromstring(zf.read(n)) for n in zf.namelist()}
+
+
+def _tags(el) -> list[str]:
+    return [etree.QName(c).localname for c in el if isinstance(c.tag, str)]
+
+
+def _export(tmp_path, **kw) -> dict[str, etree._Element]:
+    out = tmp_path / "m.kmz"
+    opts = MissionOptions(**kw)
+    export_mission(make_path(), make_scenario(), "dji-wpml", out, options=opts)
+    return _docs(out)
+
+
+@pytest.fixture(scope="module")
+def sample():
+    return _docs(SAMPLE)
+
+
+def test_the_kmz_holds_the_two_files_of_the_sample(tmp_path, sample):
+    ours = _export(tmp_path)
+    assert sorted(ours) == sorted(sample) == sorted(FILES)
+    for name in FILES:
+        assert ours[name].nsmap == sample[name].nsmap  # KML 2.2 + wpmz/1.0.6
+        assert etree.QName(ours[name]).localname == "kml"
+
+
+#: Elements of the sample DJI's reference marks "not required", which we leave out (timestamps
+#: would make the output differ from run to run).
+OPTIONAL = ("createTime", "updateTime")
+
+
+def _runs(tags: list[str]) -> list[str]:
+    return [t for k, t in enumerate(tags) if k == 0 or tags[k - 1] != t]
+
+
+def _children_as_in_sample(ours, theirs, where: str, allowed_extra=()):
+    """Every element the sample has here we have too, in the sample's order."""
+    a, b = _tags(ours), [t for t in _tags(theirs) if t not in OPTIONAL]
+    missing = [t for t in b if t not in a]
+    assert not missing, f"{where}: missing {missing}"
+    order = _runs([t for t in a if t in b])
+    assert order == [t for t in _runs(b) if t in order], f"{where}: order {order} vs {b}"
+    extra = [t for t in a if t not in b and t not in allowed_extra]
+    assert not extra, f"{where}: extra {extra}"
+
+
+#: What our Placemarks hold beyond the sample's: the per-waypoint speed in the template
+#: (useGlobalSpeed 0 needs it) and the action groups (the sample has no action).
+PLACEMARK_EXTRA = {"wpmz/template.kml": ("waypointSpeed",), "wpmz/waylines.wpml": ("actionGroup",)}
+
+
+@pytest.mark.parametrize("name", FILES)
+def test_structure_element_by_element(tmp_path, sample, name):
+    ours = _export(tmp_path, gimbal_pitch_deg=-90, front_overlap=0.7, hover_s=2)[name]
+    theirs = sample[name]
+    d_o, d_t = ours.find("k:Document", NS), theirs.find("k:Document", NS)
+    _children_as_in_sample(d_o, d_t, "Document", allowed_extra=("author",))
+    mc_o, mc_t = d_o.find("wpml:missionConfig", NS), d_t.find("wpml:missionConfig", NS)
+    _children_as_in_sample(mc_o, mc_t, "missionConfig")
+    for sub in ("droneInfo", "payloadInfo"):
+        _children_as_in_sample(mc_o.find(f"wpml:{sub}", NS), mc_t.find(f"wpml:{sub}", NS), sub)
+    f_o, f_t = d_o.find("k:Folder", NS), d_t.find("k:Folder", NS)
+    _children_as_in_sample(f_o, f_t, "Folder")
+    pm_t = f_t.find("k:Placemark", NS)
+    for pm in f_o.findall("k:Placemark", NS):
+        _children_as_in_sample(pm, pm_t, "Placemark", allowed_extra=PLACEMARK_EXTRA[name])  # fmt: skip
+        for sub in pm_t:
+            if len(sub):  # nested parameter blocks: the same children
+                got = pm.find(sub.tag)
+                assert got is not None, etree.QName(sub).localname
+                _children_as_in_sample(got, sub, etree.QName(sub).localname)
+        coords = pm.find("k:Point/k:coordinates", NS).text.strip().split(",")
+        assert len(coords) == 2  # lon,lat as in the sample
+
+
+def test_waypoints_heights_speeds(tmp_path):
+    sc, path = make_scenario(), make_path()
+    ours = _export(tmp_path, speeds={int(SegmentKind.DETOUR): 3.5})
+    mission = merge_straight_runs(path)
+    lon, lat, alt_rel, _ = mission_geodetic(mission, sc)
+    tmpl = ours["wpmz/template.kml"].findall(".//k:Placemark", NS)
+    wl = ours["wpmz/waylines.wpml"].findall(".//k:Placemark", NS)
+    assert len(tmpl) == len(wl) == len(mission)
+    want_speed = [3.5 if k == int(SegmentKind.DETOUR) else 8.0 for k in mission.kinds]
+    want_speed.append(want_speed[-1])
+    for i, (t, w) in enumerate(zip(tmpl, wl, strict=True)):
+        for pm in (t, w):
+            assert pm.findtext("wpml:index", namespaces=NS) == str(i)
+            x, y = map(float, pm.findtext("k:Point/k:coordinates", namespaces=NS).split(","))
+            assert (x, y) == pytest.approx((lon[i], lat[i]), abs=1e-9)
+            assert float(pm.findtext("wpml:waypointSpeed", namespaces=NS)) == want_speed[i]
+        assert t.findtext("wpml:useGlobalHeight", namespaces=NS) == "0"
+        assert t.findtext("wpml:useGlobalSpeed", namespaces=NS) == "0"
+        assert float(t.findtext("wpml:height", namespaces=NS)) == pytest.approx(alt_rel[i])
+        assert float(w.findtext("wpml:executeHeight", namespaces=NS)) == pytest.approx(alt_rel[i])
+    folder = ours["wpmz/waylines.wpml"].find(".//k:Folder", NS)
+    assert folder.findtext("wpml:executeHeightMode", namespaces=NS) == "relativeToStartPoint"
+    legs = np.linalg.norm(np.diff(mission.points, axis=0), axis=1)
+    assert float(folder.findtext("wpml:distance", namespaces=NS)) == pytest.approx(legs.sum(), 1e-3)
+    duration = float(np.sum(legs / np.array(want_speed[:-1])))
+    assert float(folder.findtext("wpml:duration", namespaces=NS)) == pytest.approx(duration, 1e-3)
+    assert len(set(want_speed)) == 2  # the test does see a speed change
+
+
+def test_actions_gimbal_photo_hover(tmp_path):
+    ours = _export(tmp_path, gimbal_pitch_deg=-90, front_overlap=0.75, hover_s=1.5)
+    groups = ours["wpmz/waylines.wpml"].findall(".//wpml:actionGroup", NS)
+    funcs = [g.findtext("wpml:action/wpml:actionActuatorFunc", namespaces=NS) for g in groups]
+    n = len(ours["wpmz/waylines.wpml"].findall(".//k:Placemark", NS))
+    assert funcs[:2] == ["gimbalRotate", "takePhoto"] and funcs[2:] == ["hover"] * n
+    assert [g.findtext("wpml:actionGroupId", namespaces=NS) for g in groups] == [
+        str(k) for k in range(len(groups))
+    ]
+    gimbal, photo = groups[0], groups[1]
+    assert gimbal.findtext(".//wpml:gimbalPitchRotateAngle", namespaces=NS) == "-90"
+    assert gimbal.findtext(".//wpml:gimbalPitchRotateEnable", namespaces=NS) == "1"
+    assert photo.findtext(".//wpml:actionTriggerType", namespaces=NS) == "multipleDistance"
+    assert photo.findtext("wpml:actionGroupEndIndex", namespaces=NS) == str(n - 1)
+    from eaoa.export.survey import photo_plan
+
+    d = photo_plan(make_scenario(), 0.75).trigger_distance_m
+    assert float(photo.findtext(".//wpml:actionTriggerParam", namespaces=NS)) == pytest.approx(
+        d, abs=0.005
+    )
+    assert groups[2].findtext(".//wpml:hoverTime", namespaces=NS) == "1.5"
+
+
+@pytest.mark.parametrize(("drone", "payload"), [("m3m", None), ("m30t", None), ("m350", "h30t")])
+def test_drone_and_payload_enums(tmp_path, drone, payload):
+    ours = _export(tmp_path, drone=drone, payload=payload)
+    d = DRONES[drone]
+    for doc in ours.values():
+        mc = doc.find(".//wpml:missionConfig", NS)
+        assert mc.findtext("wpml:droneInfo/wpml:droneEnumValue", namespaces=NS) == str(d.enum)
+        assert mc.findtext("wpml:droneInfo/wpml:droneSubEnumValue", namespaces=NS) == str(
+            d.sub_enum
+        )
+        want = PAYLOADS[payload or d.payloads[0]]
+        assert mc.findtext("wpml:payloadInfo/wpml:payloadEnumValue", namespaces=NS) == str(want)
+
+
+def test_the_sample_drone_is_m3m(sample):
+    mc = sample["wpmz/template.kml"].find(".//wpml:missionConfig", NS)
+    got = (mc.findtext(".//wpml:droneEnumValue", namespaces=NS),
+           mc.findtext(".//wpml:droneSubEnumValue", namespaces=NS),
+           mc.findtext(".//wpml:payloadEnumValue", namespaces=NS))  # fmt: skip
+    m3m = DRONES["m3m"]
+    assert got == (str(m3m.enum), str(m3m.sub_enum), str(PAYLOADS["m3m"]))
+
+
+@pytest.mark.parametrize(
+    ("kw", "message"),
+    [
+        ({"drone": "phantom4"}, "--drone 'phantom4' is unknown: choose one of m300, m350"),
+        ({"drone": "m3e", "payload": "h20"}, "does not fit the Mavic 3E: choose m3e"),
+        ({"payload": "zenmuse"}, "--payload 'zenmuse' is unknown: choose one of h20"),
+        ({"height_mode": "agl"}, "choose one of relativeToStartPoint, EGM96"),
+    ],
+)
+def test_bad_enums_name_the_choices(tmp_path, kw, message):
+    with pytest.raises(ExportError, match=message):
+        validate_options("dji-wpml", MissionOptions(**kw))
+    with pytest.raises(ExportError, match=message):
+        export_mission(make_path(), make_scenario(), "dji-wpml", tmp_path / "m.kmz",
+                       options=MissionOptions(**kw))  # fmt: skip
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_egm96_heights(tmp_path, monkeypatch):
+    import eaoa.export.dji_wpml as dji
+
+    monkeypatch.setattr(dji, "geoid_undulation_m", lambda lon, lat: np.full(len(lon), 47.5))
+    ours = _export(tmp_path, height_mode="EGM96")
+    t = ours["wpmz/template.kml"].find(".//k:Placemark", NS)
+    w = ours["wpmz/waylines.wpml"].find(".//k:Placemark", NS)
+    z0 = merge_straight_runs(make_path()).points[0, 2]
+    assert float(t.findtext("wpml:height", namespaces=NS)) == pytest.approx(7.2 + z0)
+    assert float(t.findtext("wpml:ellipsoidHeight", namespaces=NS)) == pytest.approx(54.7 + z0)
+    assert float(w.findtext("wpml:executeHeight", namespaces=NS)) == pytest.approx(54.7 + z0)
+    assert ours["wpmz/waylines.wpml"].findtext(".//wpml:executeHeightMode", namespaces=NS) == (
+        "WGS84"
+    )
+
+
+def test_egm96_without_the_geoid_grid_is_refused(tmp_path):
+    import eaoa.export.dji_wpml as dji
+
+    try:
+        dji.geoid_undulation_m(np.array([10.46]), np.array([43.71]))
+    except ExportError as e:
+        assert "geoid" in str(e)
+        with pytest.raises(ExportError, match="geoid"):
+            _export(tmp_path, height_mode="EGM96")
+        assert list(tmp_path.iterdir()) == []
+    else:
+        pytest.skip("PROJ has the EGM96 grid here: nothing to refuse")
+
+
+def test_too_fast_for_dji_is_refused(tmp_path):
+    with pytest.raises(ExportError, match="at most 15 m/s"):
+        export_mission(make_path(), make_scenario(uav=make_scenario().uav.__class__(speed=18)),
+                       "dji-wpml", tmp_path / "m.kmz")  # fmt: skip
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_kmz_is_byte_identical(tmp_path):
+    a, b = tmp_path / "a.kmz", tmp_path / "b.kmz"
+    export_mission(make_path(), make_scenario(), "dji-wpml", a)
+    export_mission(make_path(), make_scenario(), "dji-wpml", b)
+    assert a.read_bytes() == b.read_bytes()
