@@ -120,7 +120,7 @@ CASES = [
     ("sweep-word", {"grid": {"sweep_angle": "north"}}, "grid.sweep_angle", "'auto' or null"),
     ("one-cell-size", {"grid": {"cell_width": 5}}, "grid.cell_length", "give both"),
     ("bad-start", {"grid": {"start": "south"}}, "grid.start", "not one of sw, se, nw, ne"),
-    ("lat-range", {"origin": {"lat": 95, "lon": 0}}, "origin.lat", "less than or equal to 90"),
+    ("lat-range", {"origin": {"lat": 95, "lon": 120}}, "origin.lat", "less than or equal to 90"),
     ("lon-range", {"origin": {"lat": 0, "lon": -181}}, "origin.lon", "greater than or equal"),
     ("origin-missing-lat", {"origin": {"lon": 0}}, "origin.lat", "required key is missing"),
     ("growth-float", {"frame": {"max_growth": 1.5}}, "frame.max_growth", "valid integer"),
@@ -224,8 +224,8 @@ CASES = [
     (
         "box-half-centre-form",
         {"obstacles": [{"type": "box", "x": 1, "y": 1, "top": 5}]},
-        "obstacles[0].length",
-        "missing",
+        "obstacles[0]",
+        "missing length, width: give 'footprint' or all of",
     ),
     (
         "palm-too-low",
@@ -338,7 +338,8 @@ def test_geojson_obstacles_need_a_geographic_reference(write, tmp_path):
             "features[0].radius: Input should be greater than 0",
         ),
         ({"radius": 1, "top": 3}, "Point", "features[0].properties.type: required"),
-        ({"type": "tree", "top": 3}, "Point", "features[0].trunk_radius: required"),
+        ({"type": "tree"}, "Point", "features[0].top: required"),
+        ({"type": "plate", "top": 3}, "Point", "required keys are missing: width, bottom"),
         (
             {"type": "cylinder", "radius": 1, "top": 3, "colour": "red"},
             "Point",
