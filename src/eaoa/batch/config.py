@@ -32,7 +32,10 @@ from eaoa.errors import UserInputError
 from eaoa.scenario.load import format_validation_error, read_document
 from eaoa.scenario.schema import _Strict, suggest
 
-__all__ = ["DEFAULT_NODE_BUDGET", "BatchConfig", "load_config"]
+__all__ = ["CONFIG_DIR", "DEFAULT_NODE_BUDGET", "BatchConfig", "builtin_configs", "load_config"]
+
+#: the batch configs shipped with the package (the paper's experiments): ``eaoa batch NAME``
+CONFIG_DIR = Path(__file__).resolve().parent / "configs"
 
 #: egcpp's node budget in a batch: its 5 M default (≈ 10 s) would make it 99 % of a run
 DEFAULT_NODE_BUDGET = 20_000
@@ -143,11 +146,21 @@ class BatchConfig(_Strict):
         return self
 
 
+def builtin_configs() -> list[str]:
+    """Names of the shipped batch configs (``figure-19``, ``figure-23``, …)."""
+    return sorted(p.stem for p in CONFIG_DIR.glob("*.yaml"))
+
+
 def load_config(path: str | os.PathLike) -> BatchConfig:
-    """Read and validate a batch config; `UserInputError` with one line naming the key."""
+    """Read and validate a batch config (a file, or a shipped config's name); `UserInputError`
+    with one line naming the key."""
     p = Path(path)
+    if not p.is_file() and str(path) in builtin_configs():
+        p = CONFIG_DIR / f"{path}.yaml"
     if not p.is_file():
-        raise UserInputError(f"{p}: no such batch config file")
+        names = builtin_configs()
+        raise UserInputError(f"{p}: no such batch config file{suggest(str(path), names)}; "
+                             f"shipped configs: {', '.join(names)}")
     doc = read_document(p)
     try:
         cfg = BatchConfig.model_validate({**doc, "base_dir": str(p.resolve().parent)})
