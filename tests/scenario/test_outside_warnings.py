@@ -75,7 +75,7 @@ def test_a_waypoints_home_row_far_from_its_polygon_is_refused(tmp_path):
     (tmp_path / "area.waypoints").write_text(_wpl((44.4, 10.46), _ring_latlon(43.716, 10.4613)))
     with pytest.raises(ScenarioError) as ei:
         parse_scenario({"area": {"file": "area.waypoints"}}, tmp_path / "s.yaml")
-    assert "area.file: the area lies 76 km from the home row of the area file, more than 50 km" \
+    assert "area.file: the area lies 76 km from the home in the area file, more than 50 km" \
         in str(ei.value)
 
 
@@ -84,3 +84,21 @@ def test_a_waypoints_home_row_near_its_polygon_is_home(tmp_path):
         _wpl((43.7159, 10.4612), _ring_latlon(43.716, 10.4613)))
     sc = parse_scenario({"area": {"file": "area.waypoints"}, "grid": GRID}, tmp_path / "s.yaml")
     assert (sc.home.lat, sc.home.lon) == (43.7159, 10.4612) and sc.warnings == ()
+
+
+def test_a_qgc_plan_survey_polygon_swapped_against_its_home_is_refused(tmp_path):
+    import json
+
+    ring = _ring_latlon(43.716, 10.4613)  # (lat, lon) pairs, the .plan order
+    plan = {"fileType": "Plan", "version": 1, "groundStation": "QGroundControl",
+            "mission": {"version": 2, "plannedHomePosition": [43.7159, 10.4612, 7.2],
+                        "items": [{"type": "ComplexItem", "complexItemType": "survey",
+                                   "polygon": [[lon, lat] for lat, lon in ring]}]},
+            "geoFence": {"version": 2, "polygons": []}, "rallyPoints": {"version": 2,
+                                                                          "points": []}}
+    (tmp_path / "area.plan").write_text(json.dumps(plan))
+    with pytest.raises(ScenarioError) as ei:
+        parse_scenario({"area": {"file": "area.plan"}}, tmp_path / "s.yaml")
+    msg = str(ei.value)
+    assert "the coordinates look swapped: read as [lat, lon] the area lies" in msg
+    assert "from the home in the area file" in msg

@@ -734,7 +734,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
             home, ref_name = origin, "origin"
         elif file_home is not None:
             home = Origin(lat=file_home[1], lon=file_home[0], alt=file_home[2])
-            ref_name = "the home row of the area file"
+            ref_name = "the home in the area file"
         else:
             home, ref_name = None, ""
         if home is not None:

@@ -40,6 +40,7 @@ Ring = tuple[tuple[float, float], ...]
 ORDER_GEOJSON = "[lon, lat]"
 ORDER_KML = "lon,lat[,alt]"
 ORDER_WPL = "lat, lon (columns 9 and 10)"
+ORDER_PLAN = "[lat, lon]"
 
 
 #: File suffixes of polygon files and the reader of each.
@@ -382,7 +383,9 @@ def read_plan_polygons(path: os.PathLike | str) -> PolygonFile:
     home_v = mission.get("plannedHomePosition")
     if not isinstance(home_v, list) or len(home_v) < 3 or home_v[2] is None:
         raise _err(path, "mission.plannedHomePosition: missing or not [lat, lon, alt] (home)")
-    hlon, hlat = _lonlat(path, "mission.plannedHomePosition", home_v[1], home_v[0])
+    hlon, hlat = _lonlat(
+        path, "mission.plannedHomePosition", home_v[1], home_v[0], order=ORDER_PLAN
+    )
     try:
         halt = float(home_v[2])
     except (TypeError, ValueError):
@@ -399,17 +402,23 @@ def read_plan_polygons(path: os.PathLike | str) -> PolygonFile:
         if not isinstance(poly, list):
             raise _err(path, f"{where}: missing")
         pairs = _pairs(path, where, poly)
-        polygons.append(LonLatPolygon(_ring(path, where, [(q[1], q[0]) for q in pairs])))
+        polygons.append(
+            LonLatPolygon(_ring(path, where, [(q[1], q[0]) for q in pairs], order=ORDER_PLAN))
+        )
     if not polygons:
         fence = (doc.get("geoFence") or {}).get("polygons") or []
         for k, f in enumerate(fence):
             if isinstance(f, dict) and f.get("inclusion") is True:
                 where = f"geoFence.polygons[{k}].polygon"
                 pairs = _pairs(path, where, f.get("polygon"))
-                polygons.append(LonLatPolygon(_ring(path, where, [(q[1], q[0]) for q in pairs])))
+                polygons.append(
+                    LonLatPolygon(
+                        _ring(path, where, [(q[1], q[0]) for q in pairs], order=ORDER_PLAN)
+                    )
+                )
     if not polygons:
         raise _err(path, "no survey polygon (and no inclusion geofence) to take the area from")
-    return PolygonFile(path, tuple(polygons), (hlon, hlat, halt))
+    return PolygonFile(path, tuple(polygons), (hlon, hlat, halt), order=ORDER_PLAN)
 
 
 def _pairs(path: Path, where: str, value: Any) -> list[tuple[Any, Any]]:
