@@ -286,3 +286,41 @@ def test_more_waypoints_than_a_ground_station_loads_is_warned(capsys, tmp_path):
 def test_a_small_plan_has_no_waypoint_warning(capsys, tmp_path):
     sc = _scenario(tmp_path, {"area": {"polygon": [[0, 0], [100, 0], [100, 100], [0, 100]]}})
     assert _planned(capsys, sc)["methods"]["basic"]["warnings"] == []
+
+
+def test_self_intersecting_box_of_an_obstacle_file_is_located_in_lon_lat(capsys, tmp_path):
+    r = _field_lonlat(20, 20)
+    bowtie = [r[0], r[2], r[1], r[3], r[0]]
+    obstacles = json.dumps({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"top": 8},
+         "geometry": {"type": "Polygon", "coordinates": [bowtie]}}]})
+    sc = _scenario(tmp_path, {"area": {"file": "field.geojson"}, "origin": ORIGIN,
+                              "obstacles": {"file": "obstacles.geojson"}},
+                   {"field.geojson": _geojson(_field_lonlat()), "obstacles.geojson": obstacles})
+    line = _refused(capsys, tmp_path, sc)
+    assert "features[0].geometry: invalid polygon: Self-intersection at lon 10.4614" in line
+    assert "local metres" not in line
+
+
+def test_self_intersecting_local_box_is_located_where_it_was_written(capsys, tmp_path):
+    box = {"type": "box", "footprint": [[0, 0], [10, 10], [10, 0], [0, 10]], "top": 5}
+    sc = _scenario(tmp_path, {"area": {"file": "field.geojson"}, "origin": ORIGIN,
+                              "obstacles": [box]},
+                   {"field.geojson": _geojson(_field_lonlat())})
+    line = _refused(capsys, tmp_path, sc)
+    # measured from origin, so located from origin too (not in the area-centred frame)
+    assert line.endswith("obstacles[0].footprint: invalid polygon: Self-intersection at "
+                         "x 5.00 m, y 5.00 m (local metres)")
+
+
+def test_obstacle_file_swapped_against_the_area_without_origin(capsys, tmp_path):
+    r = _field_lonlat(20, 20)
+    pts = json.dumps({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"type": "tree", "top": 8},
+         "geometry": {"type": "Point", "coordinates": [r[2][1], r[2][0]]}}]})  # [lat, lon]
+    sc = _scenario(tmp_path, {"area": {"file": "field.geojson"},
+                              "obstacles": {"file": "obstacles.geojson"}},
+                   {"field.geojson": _geojson(_field_lonlat()), "obstacles.geojson": pts})
+    line = _refused(capsys, tmp_path, sc)
+    assert "obstacles.file: the coordinates look swapped: read as [lon, lat] the obstacles of" in line
+    assert "from the area's centre" in line and "(or the area's own order)" in line

@@ -361,8 +361,9 @@ class _Ctx:
         """Refuse geographic points whose coordinates look swapped against the reference."""
         if self.ref is None:
             return
+        other = "" if self.ref_name != "the area's centre" else "or the area's own order"
         found = sanity.far_or_swapped(
-            lon, lat, self.ref, what=what, ref_name=self.ref_name, order=order
+            lon, lat, self.ref, what=what, ref_name=self.ref_name, order=order, other=other
         )
         if found is not None and found[0] == "swapped":
             raise _Fail(key, found[1])
@@ -418,10 +419,13 @@ def _area_lonlat(ctx: _Ctx, spec: S.AreaSpec) -> tuple[LonLatPolygon, Any, str] 
 
 def _zone_polygons(ctx: _Ctx, key: str, spec: S.AreaSpec) -> list[Polygon]:
     if spec.file is None and not spec.lonlat:
-        ext, holes = spec.polygon, spec.holes
-        if ctx.from_home is not None:  # local vertices are measured from the home
-            ext, holes = _moved_ring(ctx.from_home, ext), [_moved_ring(ctx.from_home, h) for h in holes]
-        return [_polygon(f"{key}.polygon", ext, holes)]
+        # checked in the user's own frame (a problem is located where they wrote it)
+        poly = _polygon(f"{key}.polygon", spec.polygon, spec.holes)
+        if ctx.from_home is None:
+            return [poly]
+        move = ctx.from_home  # local vertices are measured from the home
+        ext = _moved_ring(move, spec.polygon)
+        return [_polygon(f"{key}.polygon", ext, [_moved_ring(move, h) for h in spec.holes])]
     if spec.file is None:
         proj = ctx.need_proj(f"{key}.lonlat", "these vertices")
         ll = LonLatPolygon(
@@ -574,6 +578,12 @@ def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[tuple[str, O
                 [p[0] for p in f.coordinates.exterior], [p[1] for p in f.coordinates.exterior]
             )
             props["footprint"] = [[a, b] for a, b in zip(x.tolist(), y.tolist(), strict=True)]
+            try:  # located in the file's lon/lat when invalid
+                _polygon("", props["footprint"], to_lonlat=proj.to_lonlat)
+            except _Fail as e:
+                raise _Fail(
+                    "obstacles.file", f"{path}: features[{f.index}].geometry: {e.msg}"
+                ) from None
         else:
             if props["type"] == "box":
                 for k in ("x", "y"):
@@ -791,6 +801,8 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
     else:
         obstacles = []
         for i, o in enumerate(spec.obstacles):
+            if isinstance(o, S.BoxSpec):  # checked where the user wrote it, before moving
+                _polygon(f"obstacles[{i}].footprint", o.footprint_xy())
             placed = o.placed(ctx.from_home) if ctx.from_home is not None else o
             obstacles += [(f"obstacles[{i}]", s) for s in _solids(placed, ctx, f"obstacles[{i}]")]
     _warn_outside(ctx, spec, area, zones, obstacles, measured_from_home=ctx.from_home is not None)

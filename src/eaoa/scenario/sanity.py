@@ -69,6 +69,7 @@ def far_or_swapped(
     what: str,
     ref_name: str,
     order: str,
+    other: str = "",
     limit_m: float = MAX_ORIGIN_DISTANCE_M,
 ) -> tuple[str, str] | None:
     """Whether the points (lon, lat) [deg] lie within ``limit_m`` of ``ref_lonlat``.
@@ -76,7 +77,8 @@ def far_or_swapped(
     Returns None when every point does, else ``(kind, message)`` with ``kind`` ``"swapped"``
     (the positions read as (lat, lon) lie within the limit) or ``"far"``. ``what`` names the
     points in the message ("the area"), ``ref_name`` the reference ("origin"), ``order`` the
-    file's own order of the two numbers ("[lon, lat]").
+    file's own order of the two numbers ("[lon, lat]"); ``other`` replaces the closing hint
+    "or check the lat and lon of <ref_name>" (the reference itself may be the swapped one).
     """
     lon_a = np.asarray(lon, dtype=float)
     lat_a = np.asarray(lat, dtype=float)
@@ -90,7 +92,7 @@ def far_or_swapped(
                 "swapped",
                 f"the coordinates look swapped: read as {order} {what} lies {_km(given)} from "
                 f"{ref_name}, read the other way round {_km(swapped)}; write each position as "
-                f"{order} (or check the lat and lon of {ref_name})",
+                f"{order} ({other or f'or check the lat and lon of {ref_name}'})",
             )
     return (
         "far",
