@@ -125,6 +125,14 @@ def test_latitude_beyond_90_without_a_swap_is_refused(capsys, tmp_path):
     assert "latitude 95 is outside [-90, 90]" in line and "swapped" not in line
 
 
+def test_origin_with_lat_and_lon_swapped_is_refused(capsys, tmp_path):
+    sc = _scenario(tmp_path, {"area": {"polygon": [[0, 0], [100, 0], [100, 100], [0, 100]]},
+                              "origin": {"lat": 121.47, "lon": 31.23}})
+    line = _refused(capsys, tmp_path, sc)
+    assert line.endswith("origin.lat: 121.47 is outside [-90, 90]: lat and lon look swapped "
+                         "(lon 31.23)")
+
+
 def test_inline_lonlat_area_beyond_90_is_named_swapped(capsys, tmp_path):
     ring = [[43.716, 100.4613], [43.717, 100.4613], [43.717, 100.4623]]
     sc = _scenario(tmp_path, {"area": {"polygon": ring, "lonlat": True}})
@@ -214,6 +222,14 @@ def test_every_missing_key_of_the_second_obstacle(capsys, tmp_path):
     assert line.endswith("obstacles[0] (cylinder): required keys are missing: x, y, radius, top")
 
 
+def test_missing_keys_are_named_after_a_bad_value(capsys, tmp_path):
+    sc = _scenario(tmp_path, {"area": {"polygon": [[0, 0], [100, 0], [100, 100], [0, 100]]},
+                              "obstacles": [{"type": "cylinder", "x": "ten", "radius": 1}]})
+    line = _refused(capsys, tmp_path, sc)
+    assert "obstacles[0].x: Input should be a valid number" in line
+    assert line.endswith("; also missing: y, top")
+
+
 def test_unknown_obstacle_source_is_named(capsys, tmp_path):
     sc = _scenario(tmp_path, {"area": {"polygon": [[0, 0], [100, 0], [100, 100], [0, 100]]},
                               "obstacles": [{"source": "radar", "file": "x.tif"}]})
@@ -270,3 +286,41 @@ def test_more_waypoints_than_a_ground_station_loads_is_warned(capsys, tmp_path):
 def test_a_small_plan_has_no_waypoint_warning(capsys, tmp_path):
     sc = _scenario(tmp_path, {"area": {"polygon": [[0, 0], [100, 0], [100, 100], [0, 100]]}})
     assert _planned(capsys, sc)["methods"]["basic"]["warnings"] == []
+
+
+def test_self_intersecting_box_of_an_obstacle_file_is_located_in_lon_lat(capsys, tmp_path):
+    r = _field_lonlat(20, 20)
+    bowtie = [r[0], r[2], r[1], r[3], r[0]]
+    obstacles = json.dumps({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"top": 8},
+         "geometry": {"type": "Polygon", "coordinates": [bowtie]}}]})
+    sc = _scenario(tmp_path, {"area": {"file": "field.geojson"}, "origin": ORIGIN,
+                              "obstacles": {"file": "obstacles.geojson"}},
+                   {"field.geojson": _geojson(_field_lonlat()), "obstacles.geojson": obstacles})
+    line = _refused(capsys, tmp_path, sc)
+    assert "features[0].geometry: invalid polygon: Self-intersection at lon 10.4614" in line
+    assert "local metres" not in line
+
+
+def test_self_intersecting_local_box_is_located_where_it_was_written(capsys, tmp_path):
+    box = {"type": "box", "footprint": [[0, 0], [10, 10], [10, 0], [0, 10]], "top": 5}
+    sc = _scenario(tmp_path, {"area": {"file": "field.geojson"}, "origin": ORIGIN,
+                              "obstacles": [box]},
+                   {"field.geojson": _geojson(_field_lonlat())})
+    line = _refused(capsys, tmp_path, sc)
+    # measured from origin, so located from origin too (not in the area-centred frame)
+    assert line.endswith("obstacles[0].footprint: invalid polygon: Self-intersection at "
+                         "x 5.00 m, y 5.00 m (local metres)")
+
+
+def test_obstacle_file_swapped_against_the_area_without_origin(capsys, tmp_path):
+    r = _field_lonlat(20, 20)
+    pts = json.dumps({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"type": "tree", "top": 8},
+         "geometry": {"type": "Point", "coordinates": [r[2][1], r[2][0]]}}]})  # [lat, lon]
+    sc = _scenario(tmp_path, {"area": {"file": "field.geojson"},
+                              "obstacles": {"file": "obstacles.geojson"}},
+                   {"field.geojson": _geojson(_field_lonlat()), "obstacles.geojson": pts})
+    line = _refused(capsys, tmp_path, sc)
+    assert "obstacles.file: the coordinates look swapped: read as [lon, lat] the obstacles of" in line
+    assert "from the area's centre" in line and "(or the area's own order)" in line
