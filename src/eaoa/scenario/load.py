@@ -381,6 +381,16 @@ class _Ctx:
         return self.proj
 
 
+def _anchor(ctx: _Ctx, a: Any) -> tuple[float, float] | None:
+    """``grid.anchor`` in local metres: [x, y] as given, {lat, lon} projected."""
+    if a is None:
+        return None
+    if isinstance(a, S.LatLonSpec):
+        x, y = ctx.need_proj("grid.anchor", "its coordinates").to_local(a.lon, a.lat)
+        return (float(x), float(y))
+    return (float(a[0]), float(a[1]))
+
+
 def _read_area_file(ctx: _Ctx, key: str, spec: S.AreaSpec):
     try:
         return read_polygon_file(ctx.resolve(spec.file))
@@ -811,6 +821,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
             float(g.sweep_angle) if isinstance(g.sweep_angle, int | float) else g.sweep_angle,
             g.min_coverage,
             g.start,
+            _anchor(ctx, g.anchor),
         ),
         frame=FrameSpec(fr.h_min, fr.h_max, fr.width, fr.max_growth),
         energy=EnergySpec(en.model, dict(en.params)),

@@ -199,6 +199,13 @@ class OriginSpec(_Strict):
 # --------------------------------------------------------------------------- vehicle, sensors
 
 
+class LatLonSpec(_Strict):
+    """A geographic point: lat, lon [deg]."""
+
+    lat: Annotated[float, Field(ge=-90, le=90, allow_inf_nan=False)]
+    lon: Annotated[float, Field(ge=-180, le=180, allow_inf_nan=False)]
+
+
 class UAVSpec(_Strict):
     altitude: Positive = _default(T.UAV, "altitude")  #: [m]
     speed: Positive = _default(T.UAV, "speed")  #: [m/s]
@@ -234,6 +241,8 @@ class GridSchema(_Strict):
         T.GridSpec, "min_coverage"
     )
     start: str | None = _default(T.GridSpec, "start")
+    #: a cell centre: [x, y] in local metres, or {lat, lon} [deg]
+    anchor: Point2 | LatLonSpec | None = None
 
     @field_validator("sweep_angle", mode="before")
     @classmethod

@@ -41,6 +41,9 @@ class GridSpec:
     sweep_angle: float | str | None = None  #: [deg] CCW from east; None = longest side; "auto"
     min_coverage: float = 0.1  #: least fraction of a cell inside the area to keep it
     start: str | None = None  #: optional fixed start corner, e.g. "sw" (None = least energy)
+    #: a point that is a cell centre [m] (e.g. another planner's grid); None = the grid starts
+    #: at the corner of the area's bounding rectangle
+    anchor: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True)

@@ -89,6 +89,12 @@ def cell_polygons(grid: Grid, rows=None, cols=None) -> np.ndarray:
     return shapely.polygons(ring)
 
 
+def _snap(lo: float, centre: float, step: float) -> float:
+    """The largest start ≤ ``lo`` of cells of size ``step`` with a cell centred on ``centre``."""
+    edge = centre - 0.5 * step
+    return edge - step * math.ceil((edge - lo) / step - 1e-9)
+
+
 def build_grid(
     area: Polygon,
     no_fly_zones: Sequence[Polygon] = (),
@@ -96,6 +102,7 @@ def build_grid(
     cell_length: float = 1.0,
     angle_deg: float = 0.0,
     min_coverage: float = 0.1,
+    anchor: tuple[float, float] | None = None,
 ) -> Grid:
     """The top-view grid tiling the area's bounding rectangle in the track frame (SPEC §2).
 
@@ -113,6 +120,8 @@ def build_grid(
     cell_width, cell_length : across / along track [m], > 0
     angle_deg : track direction, counter-clockwise from east [deg]
     min_coverage : least coverage to keep a cell, in [0, 1]
+    anchor : a point that must be a cell centre [m] (e.g. another planner's grid): the grid is
+        shifted back from the bounding rectangle's corner by less than a cell to put one there
     """
     if area is None or area.is_empty or area.area <= 0:
         raise ScenarioError("area: must be a polygon of positive area")
@@ -131,6 +140,9 @@ def build_grid(
     xy = shapely.get_coordinates(area.exterior)
     pu, pw = xy @ u, xy @ w
     umin, wmin = float(pu.min()), float(pw.min())
+    if anchor is not None:
+        umin = _snap(umin, float(np.dot(anchor, u)), cell_length)
+        wmin = _snap(wmin, float(np.dot(anchor, w)), cell_width)
     n_rows = max(1, math.ceil((pu.max() - umin) / cell_length - 1e-9))
     n_cols = max(1, math.ceil((pw.max() - wmin) / cell_width - 1e-9))
     origin = umin * u + wmin * w

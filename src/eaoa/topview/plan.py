@@ -73,7 +73,8 @@ def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
     nfz = tuple(scenario.no_fly_zones)
 
     def one(a: float) -> CoveragePlan:
-        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage)
+        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,
+                          scenario.grid.anchor)
         return plan_boustrophedon(
             grid, uav.altitude, no_fly_zones=nfz, energy_model=model, speed=uav.speed,
             rotation_rate=uav.rotation_rate, start=scenario.grid.start,
@@ -87,7 +88,8 @@ def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
     best, best_e = None, math.inf
     router = NoFlyRouter(nfz)  # shared: its routes do not depend on the grid
     for a in (longest, *AUTO_ANGLES):
-        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage)
+        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,
+                          scenario.grid.anchor)
         if not grid.kept.any():
             continue
         if scenario.grid.start is not None:
