@@ -52,10 +52,29 @@ def test_an_obstacle_is_warned_about_iff_more_than_one_cell_from_the_area(xy, ra
     sc = _load({"obstacles": [{"type": "cylinder", "x": x, "y": y, "radius": radius,
                                "top": top}]})
     d = Polygon(AREA).distance(Point(x, y).buffer(radius, 64))
-    if abs(d - CELL) < 0.2:  # round outlines are polygons: leave the razor's edge alone
+    if abs(d - CELL) < 0.05:  # round outlines are polygons: leave the razor's edge alone
         return
     warned = any(w.startswith("obstacles[0] (cylinder) lies wholly outside") for w in sc.warnings)
     assert warned == (d > CELL), (d, sc.warnings)
+
+
+def test_an_obstacle_off_a_corner_is_judged_by_its_footprint_not_its_box():
+    # the tree's bounding box reaches within one cell of the area's corner, its crown does not
+    r = 8.0
+    off = (CELL + r) / math.sqrt(2) + 0.5  # on the diagonal, just beyond one cell from the crown
+    sc = _load({"obstacles": [{"type": "tree", "x": -off, "y": -off, "top": 12,
+                               "crown_radius": r, "trunk_radius": 0.3, "crown_base": 4}]})
+    assert Polygon(AREA).distance(Point(-off, -off).buffer(r, 64)) > CELL
+    assert Polygon(AREA).distance(Point(-off, -off).buffer(r, 64).envelope) < CELL
+    assert len(sc.warnings) == 1 and sc.warnings[0].startswith("obstacles[0] (tree)")
+
+
+def test_many_obstacles_outside_are_summed_up_in_one_line():
+    far = [{"type": "cylinder", "x": 1000 + 10 * i, "y": 1000, "radius": 1, "top": 5}
+           for i in range(8)]
+    (w,) = _load({"obstacles": far}).warnings
+    assert w.startswith("8 obstacles lie wholly outside the area, more than one cell")
+    assert w.endswith("obstacles[0], obstacles[1], obstacles[2], obstacles[3], obstacles[4], ...")
 
 
 def _wpl(home, ring) -> str:

@@ -654,6 +654,10 @@ def _bounds(key: str, o: Obstacle) -> tuple[float, ...]:
         raise _Fail(key, str(e)) from e
 
 
+#: Most obstacles outside the area named one by one; past it one line sums them up.
+_MAX_OUTSIDE_LISTED = 5
+
+
 def _warn_outside(
     ctx: _Ctx,
     spec: S.ScenarioSpec,
@@ -680,14 +684,26 @@ def _warn_outside(
     boxes = shapely.box(bounds[:, 0], bounds[:, 1], bounds[:, 3], bounds[:, 4])
     inside = np.ones(len(obstacles), dtype=bool)
     inside[known] = shapely.intersects(near, boxes[known])
-    for k in np.flatnonzero(~inside):
+    # a bounding box that meets the grown area only at its corners: the footprint decides
+    edge = np.flatnonzero(known & inside & ~shapely.within(boxes, near))
+    for k in edge:
+        fp = getattr(obstacles[k][1], "footprint", None)
+        if fp is not None:
+            inside[k] = near.intersects(fp())
+    out = np.flatnonzero(~inside)
+    where = f"lies wholly outside the area, more than one cell ({cell:.1f} m) from it"
+    if len(out) > _MAX_OUTSIDE_LISTED:  # one line, not one per solid of a large source
+        keys = ", ".join(obstacles[k][0] for k in out[:_MAX_OUTSIDE_LISTED])
+        ctx.warn(
+            f"{len(out)} obstacles lie wholly outside the area, more than one cell "
+            f"({cell:.1f} m) from it: {keys}, ..."
+        )
+        return
+    for k in out:
         key, o = obstacles[k]
         label = f"{o.kind}{f' {o.name!r}' if o.name else ''}"
         local = hint if key.startswith("obstacles[") else ""
-        ctx.warn(
-            f"{key} ({label}) lies wholly outside the area, more than one cell ({cell:.1f} m) "
-            f"from it{local}"
-        )
+        ctx.warn(f"{key} ({label}) {where}{local}")
 
 
 # --------------------------------------------------------------------------- the loader
