@@ -50,4 +50,5 @@ def test_the_pipeline_matches_pyproj_crs_transformer(centre, xy):
     x, y = np.array(xy, dtype=float).T
     lon, lat = proj.to_lonlat(x, y)
     rx, ry = ref.transform(lon, lat)
-    np.testing.assert_allclose(proj.to_local(lon, lat), (rx, ry), atol=1e-6)
+    # 1 mm: the CRS route rounds a centre like lon 1e-9 deg to 0 (0.1 mm at the equator)
+    np.testing.assert_allclose(proj.to_local(lon, lat), (rx, ry), atol=1e-3)
