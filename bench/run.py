@@ -186,7 +186,7 @@ def _square_s(side: float, count: int, repeats: int) -> tuple[int, float]:
 
     sc = square_scenario(side, count, SEED)
     res = _plan(sc, ["eaoa"])
-    assert res.outcomes["eaoa"].result.info["blocked_cells"] > 0, "the obstacles must be met"
+    assert res.outcomes["eaoa"].result.blocked_cells > 0, "the obstacles must be met"
     key = (side, count, repeats)
     if key not in _SQUARE_S:
         _SQUARE_S[key] = median_s(lambda: _plan(sc, ["eaoa"]), repeats)

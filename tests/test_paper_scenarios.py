@@ -111,9 +111,9 @@ def test_paper2_trees_block_only_the_top_view():
     methods see the crowns (basic steps aside, discard drops the cells)."""
     sc = load_scenario("paper-2")
     cmp = compare(sc, ["eaoa", "basic", "discard"], with_coverage=False)
-    assert cmp.outcomes["eaoa"].result.info["blocked_cells"] == 0
+    assert cmp.outcomes["eaoa"].result.blocked_cells == 0
     np.testing.assert_allclose(
         cmp.outcomes["eaoa"].result.path.points, cmp.coverage.path.merged().points
     )
-    assert cmp.outcomes["basic"].result.info["blocked_cells"] > 0
+    assert cmp.outcomes["basic"].result.blocked_cells > 0
     assert len(cmp.outcomes["discard"].result.uncovered_cells) > 0

@@ -12,6 +12,7 @@ import pytest
 from PIL import Image
 
 from eaoa.errors import UserInputError
+from eaoa.planners.types import BypassShape, ObstacleRef, RunOutcome
 from eaoa.report import decision_image_key, render_figures, write_report
 from html_checks import StrictHTML
 from test_plotting import (
@@ -30,12 +31,14 @@ def plan(tmp_path_factory):
     scenario = dataclasses.replace(make_scenario(), name='demo <&> "quoted"')
     grid = make_grid(scenario)
     results = make_results(grid)
-    decisions = (make_decision("tree"), make_decision("board"))
+    runs = (
+        RunOutcome(((3, 0),), (ObstacleRef(0, "palm", "palm <p1>"),), BypassShape.DIRECT,
+                   decision=make_decision("tree")),
+        RunOutcome(((5, 1), (6, 1)), (ObstacleRef(1, "plate", "sign"),), BypassShape.HELD,
+                   decision=make_decision("board")),
+    )
     results["eaoa"] = dataclasses.replace(
-        results["eaoa"],
-        decisions=decisions,
-        warnings=("cell (9, 0) <left> uncovered",),
-        info={"decision_obstacles": ["palm <p1>", "sign"]},
+        results["eaoa"], runs=runs, warnings=("cell (9, 0) <left> uncovered",)
     )
     coverage = make_coverage(grid)
     out = tmp_path_factory.mktemp("report")
@@ -183,22 +186,9 @@ def test_report_extra_and_missing_images(plan, tmp_path):
         )
 
 
-def test_decision_obstacle_found_from_the_run_cells(plan, tmp_path):
-    scenario, coverage, results, metrics, images, _ = plan
-    eaoa = dataclasses.replace(
-        results["eaoa"], info={"runs": [{"cells": [[3, 0]]}, {"cells": [[5, 1], [6, 1]]}]}
-    )
-    page = write_report(
-        tmp_path / "r", scenario, coverage, dict(results, eaoa=eaoa), metrics, images
-    ).read_text(encoding="utf-8")
-    first, second = (
-        s.text_content() for s in lxml.html.fromstring(page).xpath('//section[@class="decision"]')
-    )
-    assert "palm 'palm'" in first and "plate" not in first and "(3, 0)" in first
-    assert "plate 'sign'" in second and "palm" not in second and "(5, 1), (6, 1)" in second
-    # runs not one per decision: no guess
-    eaoa = dataclasses.replace(results["eaoa"], info={"runs": [{"cells": [[3, 0]]}]})
-    page = write_report(
-        tmp_path / "s", scenario, coverage, dict(results, eaoa=eaoa), metrics, images
-    ).read_text(encoding="utf-8")
-    assert "palm 'palm'" not in page
+def test_decision_sections_name_their_run(plan):
+    """Each decision's section shows its run's obstacle label and cells (`RunOutcome`)."""
+    doc = lxml.html.fromstring(_write(plan).read_text(encoding="utf-8"))
+    first, second = (s.text_content() for s in doc.xpath('//section[@class="decision"]'))
+    assert "palm <p1>" in first and "sign" not in first and "(3, 0)" in first
+    assert "sign" in second and "palm" not in second and "(5, 1), (6, 1)" in second

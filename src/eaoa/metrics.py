@@ -1,7 +1,7 @@
 """The paper's evaluation metrics (§4.1, Eq. 9–12) and the coverage rate (SPEC §7).
 
-- `turn_angles` — Eq. 9–10, the turn at every interior vertex [deg];
-- `completion_time` — Eq. 11, τ = T/v + ΣΦ/ω [s];
+- `turn_angles` — Eq. 9–10, the turn at every interior vertex [deg] (`eaoa.kinematics`);
+- `completion_time` — Eq. 11, τ = T/v + ΣΦ/ω [s] (`eaoa.kinematics`);
 - energy — Eq. 12 and the other models of `eaoa.energy`;
 - `coverage_report` / `coverage_rate` — the fraction of (area − no-fly zones) seen by the camera
   footprint along the path, and the ratio of kept grid cells that are covered;
@@ -10,16 +10,17 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 import shapely
 
-from eaoa.errors import UserInputError
+from eaoa.energy import EnergyModel, get_model
+from eaoa.kinematics import completion_time, merge_points, turn_angles
 from eaoa.path import Path
 from eaoa.topview.grid import cell_polygons
+from eaoa.topview.plan import plan_coverage
 
 __all__ = [
     "CELL_COVERED_FRACTION",
@@ -36,60 +37,6 @@ __all__ = [
 
 #: A kept cell counts as covered when at least this fraction of its free area is seen.
 CELL_COVERED_FRACTION = 0.99
-
-
-def merge_points(points, tol: float = 1e-9) -> np.ndarray:
-    """The vertices of a polyline with zero-length segments merged (SPEC §7). (M, 3) [m]"""
-    pts = np.asarray(points, dtype=float).reshape(-1, 3)
-    if len(pts) < 2:
-        return pts
-    keep = np.concatenate([[True], np.linalg.norm(np.diff(pts, axis=0), axis=1) > tol])
-    return pts[keep]
-
-
-def turn_angles(points) -> np.ndarray:
-    """Turn angle at every interior vertex of a polyline (Eq. 9–10). [deg]
-
-    Φ₁₂₃ = π − arccos((e₁₂² + e₂₃² − e₁₃²) / (2·e₁₂·e₂₃)), with e the 3-D Euclidean distances
-    between consecutive vertices v₁, v₂, v₃ and the cosine clamped to [−1, 1]. Zero-length
-    segments (repeated waypoints) are merged first, so a polyline of M distinct consecutive
-    vertices gives M − 2 angles (N − 2 when no waypoint repeats).
-
-    Parameters
-    ----------
-    points : array-like, shape (N, 3)
-        Waypoints. [m]
-
-    Returns
-    -------
-    ndarray, shape (M - 2,)
-        Φ at vertices 1 … M − 2 of the merged polyline, in [0, 180]. [deg]
-    """
-    v = merge_points(points)
-    if len(v) < 3:
-        return np.zeros(0)
-    e12 = np.linalg.norm(v[1:-1] - v[:-2], axis=1)
-    e23 = np.linalg.norm(v[2:] - v[1:-1], axis=1)
-    e13 = np.linalg.norm(v[2:] - v[:-2], axis=1)
-    cos = np.clip((e12**2 + e23**2 - e13**2) / (2 * e12 * e23), -1.0, 1.0)
-    return np.degrees(np.pi - np.arccos(cos))
-
-
-def completion_time(length, turn_sum_deg, speed: float, rotation_rate: float) -> float:
-    """Mission completion time τ = T/v + ΣΦ/ω (Eq. 11). [s]
-
-    Parameters
-    ----------
-    length : T, path length [m]
-    turn_sum_deg : ΣΦ, sum of the turn angles [deg]
-    speed : v [m/s], > 0
-    rotation_rate : ω [deg/s], > 0
-    """
-    if not (math.isfinite(speed) and speed > 0):
-        raise UserInputError(f"speed must be a finite number > 0 m/s, got {speed!r}")
-    if not (math.isfinite(rotation_rate) and rotation_rate > 0):
-        raise UserInputError(f"rotation_rate must be a finite number > 0 deg/s, got {rotation_rate!r}")
-    return float(length) / speed + float(turn_sum_deg) / rotation_rate
 
 
 # ----------------------------------------------------------------------------------------------
@@ -257,7 +204,14 @@ class Metrics:
     max_altitude_m: float = float("nan")
 
 
-def evaluate(path: Path, scenario, coverage_plan=None, *, with_coverage: bool = True) -> Metrics:
+def evaluate(
+    path: Path,
+    scenario,
+    coverage_plan=None,
+    *,
+    with_coverage: bool = True,
+    model: EnergyModel | None = None,
+) -> Metrics:
     """All metrics of `path` flown in `scenario` (SPEC §7).
 
     Parameters
@@ -268,24 +222,22 @@ def evaluate(path: Path, scenario, coverage_plan=None, *, with_coverage: bool = 
         None it is planned with `eaoa.topview.plan.plan_coverage` (an ``auto`` sweep angle is
         then resolved to the longest side: only the grid is needed here)
     with_coverage : False to skip the coverage computation (coverage fields None)
+    model : the energy model (a `PlanContext`'s); default the scenario's ``energy`` block
     """
-    from eaoa.energy import get_model
-
     uav = scenario.uav
     merged = path.merged()
     length = merged.length_m
     turns = float(turn_angles(merged.points).sum())
     tau = completion_time(length, turns, uav.speed, uav.rotation_rate)
-    model = get_model(scenario.energy.model, scenario.energy.params)
+    if model is None:
+        model = get_model(scenario.energy.model, scenario.energy.params)
     energy = model.breakdown(merged, uav.speed, uav.rotation_rate)
     cov = ratio = None
     if with_coverage and len(merged) > 0:
         if coverage_plan is None:
-            from eaoa.topview.plan import plan_coverage
-
             angle = scenario.grid.sweep_angle
             coverage_plan = plan_coverage(
-                scenario, sweep_angle="longest" if angle == "auto" else None
+                scenario, sweep_angle="longest" if angle == "auto" else None, model=model
             )
         rep = coverage_report(merged, scenario, coverage_plan.grid)
         cov, ratio = rep.rate, rep.cells_covered_ratio

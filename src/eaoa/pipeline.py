@@ -1,23 +1,25 @@
 """The whole job on one scenario: phase 1 once, then each method, then its metrics (SPEC §10).
 
-This is the thin orchestrator behind `eaoa plan`, `eaoa reproduce` and the benchmarks; it only
-delegates to phase 1 (`eaoa.topview`), the planners (`eaoa.planners`) and `eaoa.metrics`.
+This is the thin orchestrator behind `eaoa plan`, `eaoa reproduce` and the benchmarks; it builds
+the `PlanContext` once and only delegates to phase 1 (`eaoa.topview`), the planners
+(`eaoa.planners`) and `eaoa.metrics`, handing each the context or the parts of it they need.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from eaoa.metrics import Metrics, evaluate
-from eaoa.planners.base import PlanResult
+from eaoa.planners.context import PlanContext, Progress
 from eaoa.planners.registry import ALL_METHODS, get_planner, run_method
-from eaoa.planners.walk import scene_of
+from eaoa.planners.types import PlanResult
 from eaoa.scenario.types import Scenario
 from eaoa.topview.plan import plan_coverage
 from eaoa.topview.types import CoveragePlan
 
-__all__ = ["Comparison", "Outcome", "compare", "resolve_methods"]
+__all__ = ["Comparison", "Outcome", "compare", "measure", "resolve_methods"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -48,8 +50,8 @@ class Outcome:
             "energy_by_kind_kj": dict(m.energy_by_kind),
             "warnings": list(r.warnings),
         }
-        if "proven_optimal" in r.info:
-            out["proven_optimal"] = bool(r.info["proven_optimal"])
+        if r.proven_optimal is not None:
+            out["proven_optimal"] = bool(r.proven_optimal)
         return out
 
 
@@ -87,23 +89,35 @@ def compare(
     methods: Sequence[str] | None = None,
     *,
     with_coverage: bool = True,
-    progress: Callable[[str, int, int], None] | None = None,
+    progress: Progress | None = None,
+    options: Mapping[str, Any] | None = None,
 ) -> Comparison:
-    """Plan ``scenario`` with each method and measure the results."""
+    """Plan ``scenario`` with each method and measure the results.
+
+    ``progress(task, done, total)`` hears of the methods ("methods", k, n) and of the long
+    searches (e.g. "egcpp", nodes, budget); ``options`` override the scenario's method options
+    (`eaoa.planners.context.METHOD_OPTIONS`, e.g. ``{"egcpp_node_budget": 20_000}``).
+    """
     names = resolve_methods(methods)
-    coverage = plan_coverage(scenario)
-    scene = scene_of(scenario)
+    ctx = PlanContext.build(scenario, options=options, progress=progress)
+    coverage = plan_coverage(scenario, model=ctx.energy)
     outcomes: dict[str, Outcome] = {}
     for k, name in enumerate(names):
         if progress is not None:
             progress("methods", k, len(names))
-        kwargs = {}
-        if progress is not None and name == "egcpp":
-            kwargs["progress"] = lambda done, total, _n=name: progress(_n, done, total)
-        result = run_method(scenario, coverage, name, **kwargs)
-        metrics = evaluate(result.path, scenario, coverage, with_coverage=with_coverage)
-        clearance = scene.path_clearance(result.path.points) if len(scene) else None
-        outcomes[name] = Outcome(result, metrics, clearance)
+        result = run_method(ctx, coverage, name)
+        outcomes[name] = measure(ctx, coverage, result, with_coverage=with_coverage)
     if progress is not None:
         progress("methods", len(names), len(names))
     return Comparison(scenario, coverage, outcomes)
+
+
+def measure(ctx: PlanContext, coverage: CoveragePlan, result: PlanResult, *,
+            with_coverage: bool = True) -> Outcome:
+    """A mission's figures: the metrics under the context's energy model and its least
+    clearance from the scene."""
+    metrics = evaluate(result.path, ctx.scenario, coverage, with_coverage=with_coverage,
+                       model=ctx.energy)
+    scene = ctx.scene
+    clearance = scene.path_clearance(result.path.points) if len(scene) else None
+    return Outcome(result, metrics, clearance)

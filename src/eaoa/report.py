@@ -14,10 +14,8 @@ Image keys understood by `write_report` (the values are paths of PNG files):
 
 `render_figures` draws all of these with `eaoa.plotting` and returns that dict.
 
-The obstacle named in a decision's section comes from, in order: ``result.info
-["decision_obstacles"][i]``, a note ``"obstacle: ..."`` of the decision, or the obstacles whose
-footprint (inflated by the clearance) meets the grid cells of ``result.info["runs"][i]["cells"]``
-when that list has one entry per decision.
+The obstacle and cells named in a decision's section are those of its run
+(``result.decision_runs[i]``: `eaoa.planners.types.RunOutcome`, ``label`` and ``cells``).
 """
 
 from __future__ import annotations
@@ -227,52 +225,10 @@ def _fmt_pair(p, unit: str = "") -> str:
     return f"({float(p[0]):.2f}, {float(p[1]):.2f}){unit}"
 
 
-def _run_cells(result, i: int) -> list[tuple[int, int]] | None:
-    """Grid cells of the blocked run behind decision i, when the planner's ``info["runs"]`` has
-    one entry per decision."""
-    runs = result.info.get("runs") if isinstance(result.info, Mapping) else None
-    if not isinstance(runs, list | tuple) or len(runs) != len(result.decisions):
-        return None
-    cells = runs[i].get("cells") if isinstance(runs[i], Mapping) else None
-    try:
-        return [(int(r), int(c)) for r, c in cells] if cells else None
-    except (TypeError, ValueError):
-        return None
-
-
-def _obstacles_in_cells(scenario, grid, cells) -> str | None:
-    """The obstacles whose footprint meets the given grid cells, e.g. "tree 'oak', box"."""
-    if grid is None or not cells:
-        return None
-    import shapely
-    from shapely.geometry import Polygon
-
-    from eaoa.plotting import _footprint  # shapely only, no matplotlib
-
-    region = shapely.union_all([Polygon(grid.cell_corners(r, c)) for r, c in cells])
-    region = region.buffer(float(scenario.uav.clearance))
-    names = []
-    for ob in scenario.obstacles:
-        fp = _footprint(ob)
-        if fp is not None and fp.intersects(region):
-            name = getattr(ob, "name", "")
-            names.append(f"{ob.kind} {name!r}" if name else str(ob.kind))
-    return ", ".join(names) or None
-
-
-def _decision_obstacle(i: int, d, result, scenario, grid) -> str | None:
-    """The obstacle behind decision i (see the module docstring for where it comes from)."""
-    obstacles = result.info.get("decision_obstacles") if isinstance(result.info, Mapping) else None
-    obstacle = None
-    if isinstance(obstacles, list | tuple) and i < len(obstacles):
-        obstacle = obstacles[i]
-    if obstacle is None:
-        obstacle = next(
-            (n.split(":", 1)[1].strip() for n in d.notes if n.lower().startswith("obstacle:")), None
-        )
-    if obstacle is None:
-        obstacle = _obstacles_in_cells(scenario, grid, _run_cells(result, i))
-    return None if obstacle is None else str(obstacle)
+def _run_of(result, i: int):
+    """The `RunOutcome` behind decision i (None when the result has no runs for it)."""
+    runs = result.decision_runs
+    return runs[i] if i < len(runs) else None
 
 
 def _decision_section(
@@ -280,8 +236,9 @@ def _decision_section(
 ) -> str:
     from eaoa.plotting import decision_summary  # no matplotlib import: plain text
 
-    cells = _run_cells(result, i)
-    obstacle = _decision_obstacle(i, d, result, scenario, grid) or "—"
+    run = _run_of(result, i)
+    cells = run.cells if run is not None else None
+    obstacle = run.label if run is not None else "—"
     off = d.offset
     items: list[tuple[str, Any]] = [
         ("Obstacle", obstacle),
@@ -500,10 +457,10 @@ def render_figures(
     if overview and every:
         shown = every[:MAX_OVERVIEW_PANELS]
         several = len({m for m, _, _ in every}) > 1
-        grid = _grid_of(coverage)
         titles = []
         for m, i, d in shown:
-            obstacle = _decision_obstacle(i, d, results[m], scenario, grid)
+            run = _run_of(results[m], i)
+            obstacle = run.label if run is not None else None
             head = (
                 (f"{m} " if several else "") + f"#{i + 1}" + (f" — {obstacle}" if obstacle else "")
             )

@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from eaoa.metrics import completion_time
+from eaoa.energy.parameters import PAPER_LINEAR
+from eaoa.kinematics import completion_time
 from eaoa.pipeline import Comparison, compare
 from eaoa.scenario.load import load_scenario
 
@@ -80,25 +81,6 @@ def _row(summary: dict) -> dict:
                                     "uncovered_cells")}
 
 
-def _obstacle_name(comparison: Comparison, cells: list) -> str:
-    """The obstacle standing in a run's first blocked cell (nearest to the cell centre)."""
-    grid = comparison.coverage.grid
-    r, c = cells[0]
-    centre = grid.centres([r], [c]).reshape(2)
-    obstacles = comparison.scenario.obstacles
-    if not obstacles:
-        return ""
-    d = [o.footprint().distance(_point(centre)) for o in obstacles]
-    ob = obstacles[int(np.argmin(d))]
-    return ob.name or ob.kind
-
-
-def _point(xy):
-    from shapely.geometry import Point
-
-    return Point(float(xy[0]), float(xy[1]))
-
-
 def decisions_of(comparison: Comparison, method: str = "eaoa") -> list[dict]:
     """Per blocked run of ``method``: the obstacle, the bypass shape, its offsets, the first leg
     (A to the first bypass point) and the turn into it."""
@@ -106,18 +88,18 @@ def decisions_of(comparison: Comparison, method: str = "eaoa") -> list[dict]:
     grid = comparison.coverage.grid
     H = comparison.scenario.uav.altitude
     out = []
-    for run in outcome.result.info.get("runs", []):
+    for run in outcome.result.runs:
         entry = {
-            "obstacle": _obstacle_name(comparison, run["cells"]),
-            "cells": run["cells"],
-            "shape": run["shape"],
-            "lateral_m": run["lateral_m"],
-            "vertical_m": None if run["altitude_m"] is None else run["altitude_m"] - H,
+            "obstacle": run.label,
+            "cells": [list(c) for c in run.cells],
+            "shape": str(run.shape),
+            "lateral_m": run.lateral_m,
+            "vertical_m": None if run.altitude_m is None else run.altitude_m - H,
         }
-        if run["lateral_m"] is not None:
-            off = float(np.hypot(run["lateral_m"], entry["vertical_m"]))
+        if run.lateral_m is not None:
+            off = float(np.hypot(run.lateral_m, entry["vertical_m"]))
             entry["offset_m"] = off
-            entry["leg_m"] = float(np.hypot(grid.cell_length, off)) if run["shape"] == "direct" else None
+            entry["leg_m"] = float(np.hypot(grid.cell_length, off)) if run.shape == "direct" else None
             entry["angle_deg"] = float(np.degrees(np.arctan2(off, grid.cell_length)))
         out.append(entry)
     return out
@@ -142,9 +124,9 @@ def scenario_report(
         "paper_gain": gains(paper[spec.baseline], paper["eaoa"]),
         "decisions": {"paper": list(spec.decisions), "ours": decisions_of(comparison)},
     }
-    info = comparison.outcomes[spec.baseline].result.info
-    if "proven_optimal" in info:
-        doc["baseline_proven_optimal"] = bool(info["proven_optimal"])
+    proven = comparison.outcomes[spec.baseline].result.proven_optimal
+    if proven is not None:
+        doc["baseline_proven_optimal"] = bool(proven)
     return doc
 
 
@@ -157,4 +139,4 @@ def reproduce(which: str = "all", *, progress=None) -> dict:
 def paper_row_check(row: PaperRow, speed: float = 8.0, rate: float = 30.0) -> tuple[float, float]:
     """τ (Eq. 11) and E (Eq. 12) recomputed from a printed row's T and ΣΦ [s], [kJ]."""
     tau = completion_time(row.length_m, row.turn_deg, speed, rate)
-    return tau, 0.1164 * row.length_m + 0.0173 * row.turn_deg
+    return tau, PAPER_LINEAR["lambda"] * row.length_m + PAPER_LINEAR["gamma"] * row.turn_deg

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 import shapely
 
+from eaoa.energy.parameters import PAPER_LINEAR
 from eaoa.errors import InfeasibleError, UserInputError
 from eaoa.path import SegmentKind
 from eaoa.planners.egcpp import EgcppSearchSpace, plan_egcpp
@@ -17,7 +18,7 @@ from eaoa.planners.gridgraph import build_grid_graph
 from eaoa.topview.types import Grid
 
 L, W, H = 11.5, 16.667, 10.0
-LAM, GAM = 0.1164, 0.0173
+LAM, GAM = PAPER_LINEAR["lambda"], PAPER_LINEAR["gamma"]
 
 
 def make_grid(n_rows, n_cols, kept=None, angle=90.0, cell=(W, L)) -> Grid:
@@ -68,7 +69,7 @@ def check_plan(grid, free, blocked, res):
         line = shapely.LineString(pts[:, :2])
         assert line.distance(blocked_union(grid, blocked)) > 1e-6
     assert set(res.uncovered_cells) == {tuple(map(int, c)) for c in np.argwhere(grid.kept & ~free)}
-    assert res.info["cost_kj"] == pytest.approx(energy(pts), rel=1e-12, abs=1e-12)
+    assert res.search.cost_kj == pytest.approx(energy(pts), rel=1e-12, abs=1e-12)
 
 
 # --- independent oracle pieces -------------------------------------------------------------
@@ -163,8 +164,8 @@ def test_rectangle_with_blocked_cells_covers_every_free_cell():
     res = plan_egcpp(grid, free, H, node_budget=20_000)
     assert res.method == "egcpp"
     check_plan(grid, free, blocked, res)
-    assert res.info["nodes"] <= 20_000
-    assert res.info["proven_optimal"] is False
+    assert res.search.nodes <= 20_000
+    assert res.proven_optimal is False
 
 
 def test_deterministic():
@@ -176,7 +177,7 @@ def test_deterministic():
     b = plan_egcpp(grid, free, H, node_budget=5_000)
     np.testing.assert_array_equal(a.path.points, b.path.points)
     np.testing.assert_array_equal(a.path.kinds, b.path.kinds)
-    assert a.info == b.info
+    assert a.search == b.search and a.proven_optimal == b.proven_optimal
 
 
 def test_l_shape_and_hole():
@@ -216,10 +217,10 @@ def test_optimum_matches_brute_force(shape, blocked_cells, kept_off):
         blocked[c] = True
     free = kept & ~blocked
     res = plan_egcpp(grid, free, H, node_budget=200_000)
-    assert res.info["proven_optimal"] is True
+    assert res.proven_optimal is True
     check_plan(grid, free, blocked, res)
-    starts = set(res.info["start_cells"])
-    assert res.info["cost_kj"] == pytest.approx(brute_force(grid, free, blocked, starts), rel=1e-12)
+    starts = set(res.search.start_cells)
+    assert res.search.cost_kj == pytest.approx(brute_force(grid, free, blocked, starts), rel=1e-12)
 
 
 def test_all_start_cells_brute_force_and_jumps():
@@ -230,9 +231,9 @@ def test_all_start_cells_brute_force_and_jumps():
     free = kept.copy()
     starts = [tuple(map(int, c)) for c in np.argwhere(free)]
     res = plan_egcpp(grid, free, H, start_cells=starts, node_budget=100_000)
-    assert res.info["proven_optimal"] is True
+    assert res.proven_optimal is True
     check_plan(grid, free, blocked, res)
-    assert res.info["cost_kj"] == pytest.approx(
+    assert res.search.cost_kj == pytest.approx(
         brute_force(grid, free, blocked, set(starts)), rel=1e-12
     )
 
@@ -268,10 +269,10 @@ def test_pruning_changes_nothing(shape, blocked_cells):
     free = grid.kept & ~blocked
     a = plan_egcpp(grid, free, H, node_budget=10**7)
     b = plan_egcpp(grid, free, H, node_budget=10**7, prune=False)
-    assert a.info["proven_optimal"] and b.info["proven_optimal"]
-    assert a.info["cost_kj"] == b.info["cost_kj"]
+    assert a.proven_optimal and b.proven_optimal
+    assert a.search.cost_kj == b.search.cost_kj
     np.testing.assert_array_equal(a.path.points, b.path.points)
-    assert a.info["nodes"] < b.info["nodes"]
+    assert a.search.nodes < b.search.nodes
 
 
 def test_bigger_budget_never_worse():
@@ -280,7 +281,7 @@ def test_bigger_budget_never_worse():
     blocked[[3, 5], [2, 4]] = True
     free = grid.kept & ~blocked
     costs = [
-        plan_egcpp(grid, free, H, node_budget=b).info["cost_kj"]
+        plan_egcpp(grid, free, H, node_budget=b).search.cost_kj
         for b in (5, 60, 400, 3_000, 20_000)
     ]
     assert all(b <= a for a, b in itertools.pairwise(costs))
@@ -290,7 +291,7 @@ def test_tiny_budget_still_gives_a_complete_path():
     grid = make_grid(6, 5)
     free = grid.kept.copy()
     res = plan_egcpp(grid, free, H, node_budget=1)
-    assert res.info["proven_optimal"] is False
+    assert res.proven_optimal is False
     check_plan(grid, free, np.zeros_like(free), res)
 
 
@@ -314,7 +315,7 @@ def test_disconnected_cells_reported_and_progress_called():
     res = plan_egcpp(grid, free, H, node_budget=3_000, progress=lambda n, b: calls.append((n, b)))
     assert res.warnings
     assert set(res.uncovered_cells) == {(r, c) for r in range(5) for c in (3, 4)}
-    assert calls[-1] == (res.info["nodes"], 3_000)
+    assert calls[-1] == (res.search.nodes, 3_000)
     kinds = set(res.path.kinds.tolist())
     assert kinds <= {int(SegmentKind.SWEEP), int(SegmentKind.TRANSITION)}
 
@@ -323,7 +324,7 @@ def test_phase1_start_added_to_default_starts():
     grid = make_grid(4, 4)
     free = grid.kept.copy()
     res = plan_egcpp(grid, free, H, node_budget=500, phase1_start=(1, 2))
-    assert res.info["start_cells"] == [(0, 0), (0, 3), (3, 0), (3, 3), (1, 2)]
+    assert res.search.start_cells == ((0, 0), (0, 3), (3, 0), (3, 3), (1, 2))
 
 
 def test_bad_inputs():

@@ -22,6 +22,7 @@ sys.path.insert(0, str(FsPath(__file__).resolve().parents[1]))
 from checkers import assert_plan_ok, check_plan, csv_bytes, csv_length
 from eaoa.metrics import evaluate
 from eaoa.pathio import read_path_csv
+from eaoa.planners.context import PlanContext
 from eaoa.planners.registry import run_method
 from eaoa.scenario.builtin import builtin_path
 from eaoa.scenario.load import load_scenario
@@ -38,10 +39,13 @@ def _setup(name: str):
     return sc, plan_coverage(sc)
 
 
+@cache
+def _context(name: str) -> PlanContext:
+    return PlanContext.build(_setup(name)[0], options={"egcpp_node_budget": BUDGET})
+
+
 def _plan(name: str, method: str):
-    sc, cov = _setup(name)
-    kwargs = {"node_budget": BUDGET} if method == "egcpp" else {}
-    return run_method(sc, cov, method, **kwargs)
+    return run_method(_context(name), _setup(name)[1], method)
 
 
 @cache
@@ -83,15 +87,18 @@ def test_eaoa_energy_not_above_basic(name):
 
 
 @pytest.mark.parametrize("name", SCENARIOS)
-def test_decision_obstacles_aligned_with_decisions(name):
+def test_every_run_names_the_obstacles_it_is_about(name):
     result = _result(name, "eaoa")
-    names = result.info["decision_obstacles"]
-    assert len(names) == len(result.decisions)
+    assert len(result.decision_runs) == len(result.decisions) == len(result.runs)
     if name != "paper-2":  # paper-2's trees (≤ 4 m) stand below the 10 m flight
         assert [d for d in result.decisions if d.blocked]
-    kinds = {ob.kind for ob in _setup(name)[0].obstacles}
-    for label in names:
-        assert isinstance(label, str) and any(k in label for k in kinds)
+    obstacles = _setup(name)[0].obstacles
+    for run in result.runs:
+        assert run.obstacles, run.cells
+        for ref in run.obstacles:
+            ob = obstacles[ref.index]
+            assert (ref.kind, ref.name) == (ob.kind, ob.name)
+            assert ref.label == (ob.name or ob.kind) and ref.label in run.label
 
 
 def _scenario_copy(name: str, tmp: FsPath) -> FsPath:

@@ -33,6 +33,7 @@ from shapely.geometry import Polygon
 
 from eaoa.errors import InfeasibleError
 from eaoa.path import SegmentKind
+from eaoa.planners.context import PlanContext
 from eaoa.planners.registry import run_method
 from eaoa.scenario.load import load_scenario
 from eaoa.scenario.types import UAV, FrameSpec, GridSpec, Scenario
@@ -189,11 +190,11 @@ METHODS = ("eaoa", "eaoa-optimal", "eaoa-energy", "basic", "discard", "egcpp", "
 
 def _plan_all(sc: Scenario) -> dict:
     cov = plan_coverage(sc)
+    ctx = PlanContext.build(sc, options={"egcpp_node_budget": 2000})
     out = {}
     for method in METHODS:
-        kwargs = {"node_budget": 2000} if method == "egcpp" else {}
         try:
-            out[method] = run_method(sc, cov, method, **kwargs)
+            out[method] = run_method(ctx, cov, method)
         except InfeasibleError as err:
             out[method] = err
     return out
@@ -297,7 +298,7 @@ def test_corridor_walled_off_is_infeasible_with_a_clear_message():
     for method in ("eaoa", "basic", "flyover"):
         cov = plan_coverage(sc)
         try:
-            res = run_method(sc, cov, method)
+            res = run_method(PlanContext.build(sc), cov, method)
         except InfeasibleError as err:
             assert "\n" not in str(err) and str(err)
         else:  # a plan that leaves the far side uncovered is admissible too

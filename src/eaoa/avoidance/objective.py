@@ -24,8 +24,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from eaoa.energy import EnergyModel, SegmentModel
+from eaoa.energy.parameters import PAPER_LINEAR
 from eaoa.errors import UserInputError
 from eaoa.frontal.types import Frame
+from eaoa.kinematics import vertex_turns
+from eaoa.path import Path
 
 __all__ = [
     "OBJECTIVES",
@@ -35,6 +39,7 @@ __all__ = [
     "Objective",
     "energy_objective",
     "linear_detour_cost",
+    "model_detour_cost",
     "nearest",
     "resolve_objective",
 ]
@@ -161,7 +166,9 @@ def energy_objective(cost: CostFn) -> Objective:
     return energy
 
 
-def linear_detour_cost(h: float, lam: float = 0.1164, gamma: float = 0.0173) -> CostFn:
+def linear_detour_cost(
+    h: float, lam: float = PAPER_LINEAR["lambda"], gamma: float = PAPER_LINEAR["gamma"]
+) -> CostFn:
     """The detour A → S → A″ priced by the paper's linear energy model (Eq. 12) [kJ].
 
     The drone leaves the track at A, reaches S on P (``h`` ahead, offset by (Δs, Δz)) and comes
@@ -184,9 +191,7 @@ def linear_detour_cost(h: float, lam: float = 0.1164, gamma: float = 0.0173) -> 
         ``cost(ds, dz)`` on scalars or arrays [kJ].
     """
 
-    h = float(h)
-    if not math.isfinite(h) or h <= 0.0:
-        raise UserInputError(f"linear_detour_cost: h must be a positive distance [m], got {h!r}")
+    h = _check_h(h, "linear_detour_cost")
 
     def cost(ds, dz):
         off = np.hypot(ds, dz)
@@ -197,6 +202,67 @@ def linear_detour_cost(h: float, lam: float = 0.1164, gamma: float = 0.0173) -> 
         return lam * 2.0 * leg + gamma * (2.0 * theta + phi_s)
 
     return cost
+
+
+def _check_h(h: float, who: str) -> float:
+    h = float(h)
+    if not math.isfinite(h) or h <= 0.0:
+        raise UserInputError(f"{who}: h must be a positive distance [m], got {h!r}")
+    return h
+
+
+def model_detour_cost(model: EnergyModel, h: float, speed: float, rotation_rate: float) -> CostFn:
+    """The detour A → S → A″ priced by any energy model (`eaoa.energy`) [kJ].
+
+    The polyline priced is A − h·u → A → S → A″ → A″ + h·u in the track frame (u along the
+    track, S at (h, Δs, Δz) from A, A″ at 2h): the legs of the detour and the turns at A, S
+    and A″ against the straight track on either side, each flown at ``speed`` [m/s] turning at
+    ``rotation_rate`` [deg/s]. Under the ``linear`` model this is `linear_detour_cost` plus the
+    constant 2λh of the two straight legs, so both pick the same window.
+
+    A `SegmentModel` prices every candidate in one vectorised call; any other model (one that
+    integrates a trajectory, say) is asked once per candidate through its ``breakdown``.
+
+    Parameters
+    ----------
+    model : the energy model
+    h : along-track distance from A to P (the cell length) [m]
+    speed : v [m/s]
+    rotation_rate : ω [deg/s]
+
+    Returns
+    -------
+    callable
+        ``cost(ds, dz)`` on scalars or arrays [kJ].
+    """
+    h = _check_h(h, "model_detour_cost")
+
+    def polylines(ds, dz) -> np.ndarray:
+        ds, dz = np.broadcast_arrays(np.asarray(ds, dtype=float), np.asarray(dz, dtype=float))
+        pts = np.zeros((*ds.shape, 5, 3))
+        pts[..., 0] = np.array([-h, 0.0, h, 2 * h, 3 * h])
+        pts[..., 2, 1] = ds
+        pts[..., 2, 2] = dz
+        return pts
+
+    if isinstance(model, SegmentModel):
+
+        def cost(ds, dz):
+            v = polylines(ds, dz)
+            d = np.diff(v, axis=-2)
+            length = np.linalg.norm(d, axis=-1)
+            legs = model.leg_kj(length, np.hypot(d[..., 0], d[..., 1]), d[..., 2], speed)
+            turns = vertex_turns(v).sum(axis=-1)
+            return legs.sum(axis=-1) + model.turn_kj(turns, rotation_rate)
+
+        return cost
+
+    def cost_one(ds, dz):
+        v = polylines(ds, dz).reshape(-1, 5, 3)
+        out = [model.breakdown(Path.from_points(p), speed, rotation_rate).total_kj for p in v]
+        return np.asarray(out, dtype=float).reshape(np.shape(ds))
+
+    return cost_one
 
 
 #: Objectives selectable by name.

@@ -6,6 +6,7 @@ import math
 
 import typer
 
+from eaoa.energy.parameters import PAPER_LINEAR
 from eaoa.errors import UserInputError
 
 
@@ -24,8 +25,8 @@ def metrics(
     path_csv: str = typer.Argument(..., metavar="PATH.csv", help="Path CSV (header x,y,z) [m]."),
     speed: float = typer.Option(8.0, "--speed", help="UAV speed v [m/s]."),
     rotation_rate: float = typer.Option(30.0, "--rotation-rate", help="Rotation rate ω [deg/s]."),
-    lam: float = typer.Option(0.1164, "--lambda", help="Energy per metre λ [kJ/m] (Eq. 12)."),
-    gamma: float = typer.Option(0.0173, "--gamma", help="Energy per degree γ [kJ/deg] (Eq. 12)."),
+    lam: float = typer.Option(PAPER_LINEAR["lambda"], "--lambda", help="Energy per metre λ [kJ/m] (Eq. 12)."),
+    gamma: float = typer.Option(PAPER_LINEAR["gamma"], "--gamma", help="Energy per degree γ [kJ/deg] (Eq. 12)."),
     json_out: bool = typer.Option(False, "--json", help="Print the metrics as JSON."),
 ) -> None:
     """Length T, turns ΣΦ (Eq. 9–10), time τ (Eq. 11) and energy E = λT + γΣΦ (Eq. 12) of a path.

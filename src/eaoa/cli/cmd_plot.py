@@ -59,7 +59,7 @@ def plot(
     Example: eaoa plot paper-1 --method all --out pics/ --what top,decisions
     """
     from eaoa.cli.common import err_console, progress_bar, quiet_logging
-    from eaoa.pipeline import Comparison, Outcome, compare, resolve_methods
+    from eaoa.pipeline import Comparison, compare, resolve_methods
     from eaoa.report import figure_groups
     from eaoa.scenario.load import load_scenario
 
@@ -83,17 +83,12 @@ def plot(
 
             comparison = Comparison(sc, plan_coverage(sc), {})
     if given is not None:
-        from eaoa.metrics import evaluate
-        from eaoa.planners.base import PlanResult
-        from eaoa.planners.walk import scene_of
+        from eaoa.pipeline import measure
+        from eaoa.planners.context import PlanContext
+        from eaoa.planners.types import PlanResult
 
         name = path_label(path_file, comparison.outcomes)
-        scene = scene_of(sc)
-        outcome = Outcome(
-            PlanResult(method=name, path=given),
-            evaluate(given, sc, comparison.coverage),
-            scene.path_clearance(given.points) if len(scene) else None,
-        )
+        outcome = measure(PlanContext.build(sc), comparison.coverage, PlanResult(name, given))
         comparison = Comparison(sc, comparison.coverage, {**comparison.outcomes, name: outcome})
 
     from eaoa.outputs import write_pictures

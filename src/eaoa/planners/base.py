@@ -2,32 +2,23 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import Protocol
 
-from eaoa.avoidance.types import Decision
-from eaoa.path import Path
-from eaoa.scenario.types import Scenario
+from eaoa.planners.context import PlanContext
+from eaoa.planners.types import PlanResult
 from eaoa.topview.types import CoveragePlan
 
 __all__ = ["PlanResult", "Planner"]
 
 
-@dataclass(frozen=True, eq=False)
-class PlanResult:
-    """A planned mission: the path and what the method has to say about it."""
-
-    method: str
-    path: Path
-    uncovered_cells: tuple[tuple[int, int], ...] = ()  #: grid cells left uncovered (row, col)
-    decisions: tuple[Decision, ...] = ()  #: one per blocked run (phase-2 methods)
-    warnings: tuple[str, ...] = ()
-    info: dict[str, Any] = field(default_factory=dict)  #: e.g. {"proven_optimal": True}
-
-
 class Planner(Protocol):
-    """A method of `eaoa plan --method`: turns phase 1's coverage plan into a mission."""
+    """A method of `eaoa plan --method`: turns phase 1's coverage plan into a mission.
+
+    ``plan`` takes everything from the context (`PlanContext`: scenario, scene, energy model,
+    checker, method options, progress) and returns a `PlanResult`; the registry then checks
+    the path against SPEC §8 (`eaoa.planners.registry.run_method`).
+    """
 
     name: str
 
-    def plan(self, scenario: Scenario, coverage: CoveragePlan) -> PlanResult: ...
+    def plan(self, ctx: PlanContext, coverage: CoveragePlan) -> PlanResult: ...

@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 import shapely
 
-from eaoa.planners.detour import MARGIN, Target
+from eaoa.planners.detour import MARGIN
+from eaoa.planners.types import BlockTest, Target
 from eaoa.planners.walk import Proposal, RunContext
 
 __all__ = ["BasicPolicy", "basic_targets"]
@@ -65,7 +66,7 @@ def basic_targets(ctx: RunContext) -> list[Target]:
 @dataclass(frozen=True)
 class BasicPolicy:
     name: str = "basic"
-    mode: str = "2d"
+    mode: BlockTest = BlockTest.TOP_VIEW
 
     def propose(self, ctx: RunContext) -> Proposal:
         return Proposal(tuple(basic_targets(ctx)))

@@ -45,13 +45,16 @@ from shapely.geometry import Polygon
 from eaoa.errors import InfeasibleError
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.runs import Run
+from eaoa.planners.types import BypassShape, Target
 from eaoa.scene.index import Scene
+from eaoa.scene.solids import Box, Cylinder, Plate, Tree, circle_polygon
 from eaoa.topview.sweep import NoFlyRouter
 
 __all__ = [
     "Bypass",
     "PathChecker",
     "Target",
+    "anchor_options",
     "bypass_run",
     "first_candidate",
     "level_route",
@@ -67,26 +70,31 @@ MARGIN = 0.05
 TOL = 1e-6
 
 
-@dataclass(frozen=True)
-class Target:
-    """Where a method wants the UAV on P: lateral ``s`` (right of the track) and altitude ``z``."""
-
-    label: str
-    s: float  #: [m]
-    z: float  #: [m]
-
-
 @dataclass(frozen=True, eq=False)
 class Bypass:
     """The waypoints (M, 3) that replace a run's blocked cell centres between A and A″."""
 
     run: Run
-    shape: str  #: "direct", "held", "boxed", "route-2d" or "none"
+    shape: BypassShape
     target: Target | None
     points: np.ndarray
-    uncovered: bool = False
     use_a: bool = True  #: a virtual A is flown through (False: the leg goes straight to S)
     use_a2: bool = True  #: a virtual A″ is flown through (False: straight on from the last S)
+
+    @property
+    def uncovered(self) -> bool:
+        """Whether the run's cells are left uncovered (``ceiling``, ``none``)."""
+        return not self.shape.covers
+
+    def polyline(self, altitude: float, before=None, after=None) -> np.ndarray:
+        """What the UAV flies (K, 3) [m]: ``before`` (when given), A (when flown), the bypass's
+        points, A″ (when flown), ``after`` (when given); A and A″ at ``altitude``."""
+        run = self.run
+        head = [] if before is None else [before]
+        tail = [] if after is None else [after]
+        a = [[*run.a, altitude]] if self.use_a else []
+        a2 = [[*run.a2, altitude]] if self.use_a2 else []
+        return np.vstack([*head, *a, np.reshape(self.points, (-1, 3)), *a2, *tail]).astype(float)
 
 
 class PathChecker:
@@ -139,22 +147,22 @@ def _extent(run: Run, scene: Scene, indices: Sequence[int]) -> tuple[float, floa
 
 
 def _shapes(run: Run, target: Target, extent: tuple[float, float] | None, c: float):
-    """Candidate interiors (label, (M, 3)) for a target, in order of preference."""
+    """Candidate interiors (shape, (M, 3)) for a target, in order of preference."""
     l, n, t_end = run.cell_length, run.n, run.t_end
     s, z = target.s, target.z
 
     def pts(ts):
         return np.array([[*run.point(t, s), z] for t in ts])
 
-    yield "direct", pts([l] if n == 1 else [l, n * l])
+    yield BypassShape.DIRECT, pts([l] if n == 1 else [l, n * l])
     if extent is not None:
         t_in = float(np.clip(extent[0] - c - MARGIN, 0.0, l))
         t_out = float(np.clip(extent[1] + c + MARGIN, n * l, t_end))
-        yield "held", pts([t_in, t_out])
-    yield "boxed", pts([0.0, t_end])
+        yield BypassShape.HELD, pts([t_in, t_out])
+    yield BypassShape.BOXED, pts([0.0, t_end])
 
 
-def _anchor_options(run: Run, before, after, chained: bool):
+def anchor_options(run: Run) -> list[tuple[bool, bool]]:
     """(use_a, use_a2) in order of preference: a virtual A/A″ may be skipped (it can stand in
     an obstacle beyond the line's end); the leg then goes from ``before`` / to ``after``, or
     the path starts / ends at the bypass."""
@@ -176,10 +184,8 @@ def first_candidate(
     polyline (M, 3) to check for it — so many runs can be checked in one query."""
     extent = _extent(run, checker.scene, obstacles_in_way)
     shape, interior = next(_shapes(run, target, extent, checker.clearance))
-    head = [before] if (run.a_virtual and before is not None) else []
-    tail = [after] if (run.a2_virtual and after is not None) else []
-    poly = np.vstack([*head, [*run.a, altitude], interior, [*run.a2, altitude], *tail])
-    return Bypass(run, shape, target, interior, use_a=True, use_a2=True), poly
+    bp = Bypass(run, shape, target, interior)
+    return bp, bp.polyline(altitude, before, after)
 
 
 def bypass_run(
@@ -198,19 +204,14 @@ def bypass_run(
     (the legs to them are checked too). ``chained``: the vertex after a virtual A″ starts the
     next run, which checks the leg from this bypass's last point itself.
     """
-    a3 = np.array([*run.a, altitude])
-    a23 = np.array([*run.a2, altitude])
     extent = _extent(run, checker.scene, obstacles_in_way)
-    options = _anchor_options(run, before, after, chained)
+    options = anchor_options(run)
     for target in targets:
         for shape, interior in _shapes(run, target, extent, checker.clearance):
             for use_a, use_a2 in options:
-                head = [before] if (run.a_virtual and before is not None) else []
-                tail = [after] if (run.a2_virtual and after is not None) else []
-                mid = [*([a3] if use_a else []), interior, *([a23] if use_a2 else [])]
-                poly = np.vstack([*head, *mid, *tail])
-                if checker.polyline_ok(poly):
-                    return Bypass(run, shape, target, interior, use_a=use_a, use_a2=use_a2)
+                bp = Bypass(run, shape, target, interior, use_a=use_a, use_a2=use_a2)
+                if checker.polyline_ok(bp.polyline(altitude, before, after)):
+                    return bp
     return None
 
 
@@ -234,8 +235,6 @@ def level_footprint(ob, altitude: float, c: float, grow: float | None = None):
     Outlines are kept coarse (12-gons circumscribing the circles, mitred offsets of polygons,
     both containing the exact inflated outline) so the visibility graph of a route stays small.
     """
-    from eaoa.scene.solids import Box, Cylinder, Plate, Tree, circle_polygon
-
     lo, hi = altitude - c - MARGIN, altitude + c + MARGIN
     grow = c + MARGIN if grow is None else float(grow)
 
@@ -353,12 +352,9 @@ def route_2d(
             keep_first = not use_a and not level(p)
             keep_last = not use_a2 and not level(q)
             interior = poly[(0 if keep_first else 1): (len(poly) if keep_last else -1)]
-            head = [before] if (run.a_virtual and before is not None) else []
-            tail = [after] if (run.a2_virtual and after is not None) else []
-            mid = [*([a3] if use_a else []), interior, *([a23] if use_a2 else [])]
-            if not checker.polyline_ok(np.vstack([*head, *mid, *tail])):
-                continue
-            return Bypass(run, "route-2d", None, interior, use_a=use_a, use_a2=use_a2)
+            bp = Bypass(run, BypassShape.ROUTE_2D, None, interior, use_a=use_a, use_a2=use_a2)
+            if checker.polyline_ok(bp.polyline(altitude, before, after)):
+                return bp
     return None
 
 

@@ -17,9 +17,9 @@ import logging
 import numpy as np
 from scipy.sparse.csgraph import connected_components
 
+from eaoa.energy.parameters import PAPER_LINEAR
 from eaoa.errors import InfeasibleError, UserInputError
 from eaoa.path import Path, SegmentKind
-from eaoa.planners.base import PlanResult
 from eaoa.planners.gridgraph import (
     build_grid_graph,
     energy_state_graph,
@@ -29,14 +29,15 @@ from eaoa.planners.gridgraph import (
     segments_hit_cells,
     simplify_collinear,
 )
+from eaoa.planners.types import PlanResult
 from eaoa.topview.types import CoveragePlan
 
 __all__ = ["plan_discard"]
 
 log = logging.getLogger(__name__)
 
-LAMBDA_KJ_PER_M = 0.1164
-GAMMA_KJ_PER_DEG = 0.0173
+LAMBDA_KJ_PER_M = PAPER_LINEAR["lambda"]  #: λ of Eq. 12 that prices the routes [kJ/m]
+GAMMA_KJ_PER_DEG = PAPER_LINEAR["gamma"]  #: γ of Eq. 12 [kJ/deg]
 
 
 def _check_inputs(coverage: CoveragePlan, blocked: np.ndarray, altitude: float) -> np.ndarray:
@@ -78,8 +79,7 @@ def plan_discard(
     PlanResult
         ``method="discard"``; the path at ``altitude``, its segments SWEEP (along one sweep
         line), TRANSITION (between lines) or DETOUR (routes round removed cells);
-        ``uncovered_cells`` the removed cells (row, col), sorted. ``info`` holds
-        ``removed`` (count) and ``detours`` (number of rerouted links). The path runs from the
+        ``uncovered_cells`` the removed cells (row, col), sorted. The path runs from the
         first remaining cell centre to the last one (phase 1's path before its first and after
         its last visit is not part of the sweep).
     """
@@ -163,12 +163,10 @@ def plan_discard(
         xy = grid.centres(route[1:, 0], route[1:, 1])
         pts.extend(np.column_stack([xy, np.full(len(xy), z)]))
         kinds.extend([int(SegmentKind.DETOUR)] * len(xy))
-    n_detours = int(link_bad.sum())
     path = Path(np.array(pts).reshape(-1, 3), np.array(kinds, dtype=np.int8)).merged()
     return PlanResult(
         method="discard",
         path=path,
         uncovered_cells=tuple(removed),
         warnings=tuple(warnings),
-        info={"removed": len(removed), "detours": n_detours},
     )

@@ -13,11 +13,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from eaoa.avoidance.decide import decide
-from eaoa.avoidance.objective import energy_objective, linear_detour_cost
+from eaoa.avoidance.objective import energy_objective, model_detour_cost
 from eaoa.frontal.frame import frame_width, make_frame
 from eaoa.frontal.heatmap import heatmap_from_scene
 from eaoa.planners.basic import basic_targets
-from eaoa.planners.detour import Target
+from eaoa.planners.types import BlockTest, Target
 from eaoa.planners.walk import Proposal, RunContext, corridor
 from eaoa.scene.solids import Box
 
@@ -45,12 +45,12 @@ def _nfz_walls(ctx: RunContext) -> list[Box]:
 @dataclass(frozen=True)
 class EaoaPolicy:
     """The frontal-view decision; ``strategy`` "paper" or "optimal", ``objective`` "nearest" or
-    "energy" (the detour priced by the linear model of Eq. 12)."""
+    "energy" (the detour A → S → A″ priced by the scenario's energy model)."""
 
     name: str = "eaoa"
     strategy: str = "paper"
     objective: str = "nearest"
-    mode: str = "3d"
+    mode: BlockTest = BlockTest.FRONTAL
 
     def propose(self, ctx: RunContext) -> Proposal:
         sc, run = ctx.scenario, ctx.run
@@ -67,9 +67,8 @@ class EaoaPolicy:
 
         objective = None
         if self.objective == "energy":
-            lam = float(sc.energy.params.get("lambda", 0.1164))
-            gamma = float(sc.energy.params.get("gamma", 0.0173))
-            objective = energy_objective(linear_detour_cost(run.cell_length, lam, gamma))
+            objective = energy_objective(model_detour_cost(
+                ctx.plan.energy, run.cell_length, sc.uav.speed, sc.uav.rotation_rate))
         decision = decide(
             render(frame),
             0.5 * frame.width,

@@ -29,7 +29,7 @@ What is searched here, precisely:
   unused passing to the next ones, and the best path found so far prunes every later start.
 - The budget counts expanded search nodes, not seconds, so the result is deterministic. When
   every start's search ends within it, the path is optimal over this search space
-  (``info["proven_optimal"]``).
+  (``PlanResult.proven_optimal``).
 """
 
 from __future__ import annotations
@@ -42,9 +42,9 @@ import numpy as np
 import shapely
 from scipy.sparse.csgraph import connected_components, shortest_path
 
+from eaoa.energy.parameters import PAPER_LINEAR
 from eaoa.errors import InfeasibleError, UserInputError
 from eaoa.path import Path, SegmentKind
-from eaoa.planners.base import PlanResult
 from eaoa.planners.gridgraph import (
     DIRECTIONS,
     GridGraph,
@@ -55,14 +55,15 @@ from eaoa.planners.gridgraph import (
     no_fly_geometries,
     route_cells,
 )
+from eaoa.planners.types import PlanResult, SearchStats
 from eaoa.topview.types import Grid
 
 __all__ = ["DEFAULT_NODE_BUDGET", "EgcppSearchSpace", "plan_egcpp"]
 
 log = logging.getLogger(__name__)
 
-LAMBDA_KJ_PER_M = 0.1164
-GAMMA_KJ_PER_DEG = 0.0173
+LAMBDA_KJ_PER_M = PAPER_LINEAR["lambda"]  #: λ of Eq. 12 that prices the routes [kJ/m]
+GAMMA_KJ_PER_DEG = PAPER_LINEAR["gamma"]  #: γ of Eq. 12 [kJ/deg]
 #: Expanded nodes of the default run: about 10 s on a 75-cell grid here (≈ 2 µs a node on the
 #: 2-core test machine under load; SPEC §12).  Measured with 8x10 cells, one blocked.
 DEFAULT_NODE_BUDGET = 5_000_000
@@ -330,9 +331,9 @@ def plan_egcpp(
     PlanResult
         ``method="egcpp"``; the path at ``altitude`` through every covered cell centre, its
         segments SWEEP (moves to a new cell) or TRANSITION (jumps over visited cells);
-        ``uncovered_cells`` the kept cells not covered, sorted; ``info`` =
-        ``{"proven_optimal", "nodes", "node_budget", "start_cell", "start_cells", "cost_kj"}``
-        (``cost_kj`` = λ·T + γ·ΣΦ of the path, Eq. 12).
+        ``uncovered_cells`` the kept cells not covered, sorted; ``proven_optimal``; ``search``
+        a `SearchStats` (nodes, node_budget, start_cell, start_cells, and ``cost_kj`` =
+        λ·T + γ·ΣΦ of the path, Eq. 12).
 
     Raises
     ------
@@ -416,14 +417,14 @@ def plan_egcpp(
         path=path,
         uncovered_cells=tuple((int(r), int(c)) for r, c in uncovered),
         warnings=tuple(warnings),
-        info={
-            "proven_optimal": bool(finished),
-            "nodes": int(search.nodes),
-            "node_budget": budget,
-            "start_cell": start_rc,
-            "start_cells": [tuple(int(v) for v in graph.cells[s]) for s in starts],
-            "cost_kj": float(search.best),
-        },
+        proven_optimal=bool(finished),
+        search=SearchStats(
+            nodes=int(search.nodes),
+            node_budget=budget,
+            start_cell=start_rc,
+            start_cells=tuple(tuple(int(v) for v in graph.cells[s]) for s in starts),
+            cost_kj=float(search.best),
+        ),
     )
 
 

@@ -6,7 +6,8 @@ from dataclasses import dataclass
 
 import shapely
 
-from eaoa.planners.detour import MARGIN, Target
+from eaoa.planners.detour import MARGIN
+from eaoa.planners.types import BlockTest, Target
 from eaoa.planners.walk import Proposal, RunContext
 
 __all__ = ["FlyoverPolicy"]
@@ -15,7 +16,7 @@ __all__ = ["FlyoverPolicy"]
 @dataclass(frozen=True)
 class FlyoverPolicy:
     name: str = "flyover"
-    mode: str = "3d"
+    mode: BlockTest = BlockTest.FRONTAL
 
     def propose(self, ctx: RunContext) -> Proposal:
         sc = ctx.scenario

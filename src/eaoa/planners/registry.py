@@ -1,24 +1,27 @@
 """The methods of `eaoa plan --method` behind one interface (SPEC §6).
 
-Every method returns a `PlanResult` whose path went through `finalise`: checked against the
-obstacle solids, the no-fly zones and the altitude band (SPEC §8), with any offending level
-segment re-routed round the inflated footprints.
+A method is one file (a `TargetPolicy` for the bypassing walk, or a `Planner`) and one line in
+`PLANNERS` (or `EXTRA_METHODS`, beyond SPEC §6). Every method returns a `PlanResult` whose path
+went through `run_method`: checked against the obstacle solids, the no-fly zones and the
+altitude band (SPEC §8), with any offending segment re-routed round the inflated footprints.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, replace
 
+from eaoa.energy.parameters import PAPER_LINEAR
 from eaoa.errors import UserInputError
-from eaoa.planners.base import Planner, PlanResult
+from eaoa.planners.base import Planner
 from eaoa.planners.basic import BasicPolicy
-from eaoa.planners.detour import PathChecker
+from eaoa.planners.context import PlanContext
+from eaoa.planners.discard import plan_discard
 from eaoa.planners.eaoa import EaoaPolicy
+from eaoa.planners.egcpp import plan_egcpp
 from eaoa.planners.flyover import FlyoverPolicy
 from eaoa.planners.runs import cell_obstacle_mask
-from eaoa.planners.walk import TargetPolicy, mend, scene_of, walk
-from eaoa.scenario.types import Scenario
+from eaoa.planners.types import PlanResult
+from eaoa.planners.walk import TargetPolicy, mend, walk
 from eaoa.topview.types import CoveragePlan
 
 __all__ = ["ALL_METHODS", "EXTRA_METHODS", "PLANNERS", "get_planner", "run_method"]
@@ -34,52 +37,53 @@ class WalkPlanner:
     def name(self) -> str:
         return self.policy.name
 
-    def plan(self, scenario: Scenario, coverage: CoveragePlan, **_) -> PlanResult:
-        return walk(scenario, coverage, self.policy)
+    def plan(self, ctx: PlanContext, coverage: CoveragePlan) -> PlanResult:
+        return walk(ctx, coverage, self.policy)
+
+
+def _grid_inputs(ctx: PlanContext, coverage: CoveragePlan):
+    """What the grid methods share: the obstacle cells and the linear model's λ, γ [kJ/m],
+    [kJ/deg] (the scenario's, else the paper's) that prices their routes."""
+    sc = ctx.scenario
+    blocked = cell_obstacle_mask(coverage.grid, ctx.scene, sc.uav.clearance)
+    lam, gamma = linear_params(sc)
+    return blocked, int((coverage.grid.kept & blocked).sum()), lam, gamma
+
+
+def linear_params(scenario) -> tuple[float, float]:
+    """(λ, γ) of the scenario's ``energy`` block, the paper's (`PAPER_LINEAR`) where not given."""
+    p = scenario.energy.params
+    return float(p.get("lambda", PAPER_LINEAR["lambda"])), float(p.get("gamma", PAPER_LINEAR["gamma"]))
 
 
 @dataclass(frozen=True)
 class DiscardPlanner:
     name: str = "discard"
 
-    def plan(self, scenario: Scenario, coverage: CoveragePlan, **_) -> PlanResult:
-        from eaoa.planners.discard import plan_discard
-
-        energy = scenario.energy.params
-        blocked = cell_obstacle_mask(coverage.grid, scene_of(scenario), scenario.uav.clearance)
-        return plan_discard(
-            coverage, blocked, scenario.uav.altitude, no_fly=list(scenario.no_fly_zones) or None,
-            lam=float(energy.get("lambda", 0.1164)), gamma=float(energy.get("gamma", 0.0173)),
-        )
+    def plan(self, ctx: PlanContext, coverage: CoveragePlan) -> PlanResult:
+        blocked, n_blocked, lam, gamma = _grid_inputs(ctx, coverage)
+        sc = ctx.scenario
+        result = plan_discard(coverage, blocked, sc.uav.altitude,
+                              no_fly=list(sc.no_fly_zones) or None, lam=lam, gamma=gamma)
+        return replace(result, blocked_cells=n_blocked)
 
 
 @dataclass(frozen=True)
 class EgcppPlanner:
     name: str = "egcpp"
 
-    def plan(
-        self,
-        scenario: Scenario,
-        coverage: CoveragePlan,
-        *,
-        progress: Callable[[int, int], None] | None = None,
-        node_budget: int | None = None,
-        **_,
-    ) -> PlanResult:
-        from eaoa.planners.egcpp import plan_egcpp
-
-        grid = coverage.grid
-        energy = scenario.energy.params
-        blocked = cell_obstacle_mask(grid, scene_of(scenario), scenario.uav.clearance)
+    def plan(self, ctx: PlanContext, coverage: CoveragePlan) -> PlanResult:
+        blocked, n_blocked, lam, gamma = _grid_inputs(ctx, coverage)
+        sc, grid = ctx.scenario, coverage.grid
         start = tuple(int(v) for v in coverage.cells[0]) if len(coverage.cells) else None
-        budget = node_budget if node_budget is not None else scenario.extra.get("egcpp_node_budget")
-        return plan_egcpp(
-            grid, grid.kept & ~blocked, scenario.uav.altitude,
-            node_budget=None if budget is None else int(budget),
-            lam=float(energy.get("lambda", 0.1164)), gamma=float(energy.get("gamma", 0.0173)),
-            no_fly=list(scenario.no_fly_zones) or None, blocked=blocked,
-            phase1_start=start, progress=progress,
+        budget = ctx.option("egcpp_node_budget")
+        result = plan_egcpp(
+            grid, grid.kept & ~blocked, sc.uav.altitude,
+            node_budget=None if budget is None else int(budget), lam=lam, gamma=gamma,
+            no_fly=list(sc.no_fly_zones) or None, blocked=blocked,
+            phase1_start=start, progress=ctx.report(self.name),
         )
+        return replace(result, blocked_cells=n_blocked)
 
 
 #: The methods of SPEC §6, in the order `--method all` runs and prints them.
@@ -107,15 +111,10 @@ def get_planner(name: str) -> Planner:
     return found
 
 
-def run_method(scenario: Scenario, coverage: CoveragePlan, name: str, **kwargs) -> PlanResult:
-    """Plan with one method and check the result against SPEC §8 (mending level segments)."""
-    result = get_planner(name).plan(scenario, coverage, **kwargs)
-    uav = scenario.uav
-    checker = PathChecker(
-        scene_of(scenario), scenario.no_fly_zones, uav.clearance, scenario.frame.h_min,
-        uav.max_altitude,
-    )
-    path, mended = mend(result.path, checker, checker.scene, uav.clearance)
+def run_method(ctx: PlanContext, coverage: CoveragePlan, name: str) -> PlanResult:
+    """Plan with one method and check the result against SPEC §8 (mending what breaks it)."""
+    result = get_planner(name).plan(ctx, coverage)
+    path, mended = mend(result.path, ctx.checker)
     if mended:
         result = replace(
             result, path=path,

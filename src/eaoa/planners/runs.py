@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
+from eaoa.planners.types import BlockTest
 from eaoa.scene.index import Scene
 from eaoa.topview.types import CoveragePlan
 
@@ -89,11 +90,14 @@ def visit_points(coverage: CoveragePlan) -> np.ndarray:
 
 
 def blocked_visits(
-    coverage: CoveragePlan, scene: Scene, altitude: float, clearance: float, mode: str = "3d"
+    coverage: CoveragePlan, scene: Scene, altitude: float, clearance: float,
+    mode: BlockTest | str = BlockTest.FRONTAL,
 ) -> np.ndarray:
     """Which visits (K,) are blocked: their cell's stretch of the nominal track, at ``altitude``,
-    comes within ``clearance`` of an obstacle (``mode="3d"``) or meets a footprint inflated by
-    ``clearance`` (``mode="2d"``). [m]"""
+    comes within ``clearance`` of an obstacle (`BlockTest.FRONTAL`, ``"3d"``) or meets a footprint
+    inflated by ``clearance`` (`BlockTest.TOP_VIEW`, ``"2d"``). [m]"""
+    if mode not in set(BlockTest):
+        raise ValueError(f"mode must be '3d' or '2d', got {mode!r}")
     k = len(coverage.cells)
     if k == 0 or len(scene) == 0:
         return np.zeros(k, dtype=bool)
@@ -101,11 +105,11 @@ def blocked_visits(
     centres = visit_points(coverage)
     half = 0.5 * grid.cell_length * visit_directions(coverage)
     p0, p1 = centres - half, centres + half
-    if mode == "3d":
+    if mode == BlockTest.FRONTAL:
         z = np.full((k, 1), float(altitude))
         d = scene.segment_clearance(np.hstack([p0, z]), np.hstack([p1, z]), max_distance=clearance)
         return d < clearance
-    if mode == "2d":
+    else:
         lines = shapely.linestrings(np.stack([p0, p1], axis=1))
         feet = _footprints(scene, clearance)
         tree = shapely.STRtree(feet)
@@ -113,7 +117,6 @@ def blocked_visits(
         out = np.zeros(k, dtype=bool)
         out[li] = True
         return out
-    raise ValueError(f"mode must be '3d' or '2d', got {mode!r}")
 
 
 def _footprints(scene: Scene, inflate: float) -> np.ndarray:

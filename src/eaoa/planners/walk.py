@@ -12,9 +12,11 @@ really left the UAV (its last S when it skipped a virtual A″). Leaving a run u
 virtual A/A″, and at the path's start (end) starts (ends) the mission after (before) the run;
 only when none of these is admissible does it raise `InfeasibleError`. `mend` first drops inner
 vertices that break the rules themselves, then re-routes level segments at their altitude and
-climbing/descending ones as a vertical move plus a level route. ``info["decision_obstacles"]``
-names, for each decision, the obstacles within clearance of the straight track A → A″ (all
-those in the corridor when none is); ``info["runs"][i]["obstacles"]`` lists their names/kinds.
+climbing/descending ones as a vertical move plus a level route.
+
+The result holds one `RunOutcome` per run (`eaoa.planners.types`): its cells, the obstacles
+within clearance of the straight track A → A″ (all those in the corridor when none is), the
+shape flown, the target, the policy's decision and notes.
 """
 
 from __future__ import annotations
@@ -30,12 +32,11 @@ import numpy as np
 from eaoa.avoidance.types import Decision
 from eaoa.errors import InfeasibleError
 from eaoa.path import Path, SegmentKind
-from eaoa.planners.base import PlanResult
+from eaoa.planners.context import PlanContext
 from eaoa.planners.detour import (
     MARGIN,
     Bypass,
     PathChecker,
-    Target,
     bypass_run,
     first_candidate,
     level_route,
@@ -44,24 +45,42 @@ from eaoa.planners.detour import (
     splice,
 )
 from eaoa.planners.runs import Run, blocked_runs, blocked_visits
+from eaoa.planners.types import (
+    BlockTest,
+    BypassShape,
+    ObstacleRef,
+    PlanResult,
+    RunOutcome,
+    Target,
+)
 from eaoa.scenario.types import Scenario
 from eaoa.scene.index import Scene
 from eaoa.topview.types import CoveragePlan
 
-__all__ = ["Proposal", "RunContext", "TargetPolicy", "corridor", "mend", "scene_of", "walk"]
+__all__ = ["Proposal", "RunContext", "TargetPolicy", "corridor", "mend", "walk"]
 
 log = logging.getLogger(__name__)
+
+#: The note of a run whose 2-D detour was flown instead of the held 3-D bypass.
+CHEAPER_2D_NOTE = "2-D detour flown: cheaper than holding S over the obstacle"
 
 
 @dataclass(frozen=True, eq=False)
 class RunContext:
     """What a policy may look at for one blocked run."""
 
-    scenario: Scenario
-    scene: Scene
+    plan: PlanContext
     run: Run
     altitude: float  #: H [m]
     in_way: tuple[int, ...]  #: obstacles (indices in scene) in the run's corridor
+
+    @property
+    def scenario(self) -> Scenario:
+        return self.plan.scenario
+
+    @property
+    def scene(self) -> Scene:
+        return self.plan.scene
 
 
 @dataclass(frozen=True, eq=False)
@@ -88,19 +107,25 @@ class TargetPolicy(Protocol):
     """Where a method wants the UAV on P for a blocked run."""
 
     name: str
-    mode: str  #: "3d" (frontal view) or "2d" (top view) blocked-cell test
+    mode: BlockTest  #: which cells it sees as blocked
 
     def propose(self, ctx: RunContext) -> Proposal: ...
 
 
-_SCENE_CACHE: list = [None, None]  # (obstacles tuple, Scene) of the last scenario planned
+@dataclass(frozen=True, eq=False)
+class _Step:
+    """One blocked run as the walk sees it before settling it."""
 
+    ctx: RunContext
+    span: tuple[int, int]  #: path-vertex indices (i0, i1) the bypass goes between
+    chained: bool  #: ends at a virtual A″ right before the next run's virtual A
+    after_prev: bool  #: starts at a virtual A inside the previous run's span
+    blockers: tuple[int, ...]  #: the obstacles the run is about (indices in scene)
+    proposal: Proposal
 
-def scene_of(scenario: Scenario) -> Scene:
-    """The scenario's obstacles as an indexed `Scene`, built once for a run of methods."""
-    if _SCENE_CACHE[0] is not scenario.obstacles:
-        _SCENE_CACHE[:] = [scenario.obstacles, Scene(scenario.obstacles)]
-    return _SCENE_CACHE[1]
+    @property
+    def run(self) -> Run:
+        return self.ctx.run
 
 
 def corridor(scene: Scene, run: Run, half_width: float, clearance: float) -> tuple[int, ...]:
@@ -112,98 +137,94 @@ def corridor(scene: Scene, run: Run, half_width: float, clearance: float) -> tup
     )
 
 
-def walk(scenario: Scenario, coverage: CoveragePlan, policy: TargetPolicy) -> PlanResult:
+def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> PlanResult:
     """Plan the mission of a bypassing method over phase 1's coverage path (SPEC §6)."""
-    uav = scenario.uav
-    H, c = uav.altitude, uav.clearance
-    scene = scene_of(scenario)
-    checker = PathChecker(scene, scenario.no_fly_zones, c, scenario.frame.h_min, uav.max_altitude)
-    base = coverage.path
-    blocked = blocked_visits(coverage, scene, H, c, mode=policy.mode)
-    runs = blocked_runs(coverage, blocked)
-    half_width = 0.5 * coverage.grid.cell_width
+    H = ctx.scenario.uav.altitude
+    checker = ctx.checker
+    pts = coverage.path.points
+    blocked = blocked_visits(coverage, ctx.scene, H, checker.clearance, mode=policy.mode)
+    steps = _steps(ctx, coverage, policy, blocked_runs(coverage, blocked))
+    quick = _first_choices(steps, checker, pts, H)
     bypasses: list[Bypass] = []
-    decisions: list[Decision] = []
-    uncovered: list[tuple[int, int]] = []
+    ends: list[tuple] = []  # (before, after) of each run
     warnings: list[str] = []
-    run_info: list[dict] = []
-    in_way: list[list[dict]] = []
-    pts = base.points
-    spans = [run_vertices(run, coverage.cell_vertex, len(pts)) for run in runs]
-    corridors = [corridor(scene, run, half_width, c) for run in runs]
-    blockers = _blockers(scene, runs, corridors, H, c)
-    contexts = [RunContext(scenario, scene, run, H, corridors[k]) for k, run in enumerate(runs)]
-    energy = _bypass_cost(scenario)
-    proposals = [policy.propose(ctx) for ctx in contexts]
-    quick = _first_choices(runs, spans, proposals, contexts, checker, pts, H)
     last_point: np.ndarray | None = None  # where the previous bypass left the UAV
-    prev_i1 = -1
-    ends: list[tuple] = []  # (before, after, chained) of each run
-    for k, run in enumerate(runs):
-        i0, i1 = spans[k]
+    for k, st in enumerate(steps):
+        run, (i0, i1) = st.run, st.span
         # the vertex flown just before a virtual A: a phase-1 vertex, or the end of the
         # previous bypass when that one ends at a virtual A″ right before this run
         before = None
         if run.a_virtual and i0 >= 0:
-            before = pts[i0] if i0 >= prev_i1 or last_point is None else last_point
+            before = last_point if st.after_prev and last_point is not None else pts[i0]
         # the vertex after a virtual A″, unless it belongs to the next run (which checks the
         # leg from this bypass's end itself)
-        chained = k + 1 < len(runs) and runs[k + 1].a_virtual and spans[k + 1][0] < i1
-        after = pts[i1] if run.a2_virtual and i1 < len(pts) and not chained else None
-        ctx, proposal = contexts[k], proposals[k]
-        if proposal.decision is not None:
-            decisions.append(proposal.decision)
-            in_way.append(_label(scene, blockers[k]))
+        after = pts[i1] if run.a2_virtual and i1 < len(pts) and not st.chained else None
         bp = quick[k]
         if bp is None:
-            bp = bypass_run(run, proposal.all_targets(), checker, H, ctx.in_way, before, after, chained)
+            bp = bypass_run(run, st.proposal.all_targets(), checker, H, st.ctx.in_way, before,
+                            after, st.chained)
         if bp is None:
-            bp = route_2d(run, checker, H, before, after, chained)
+            bp = route_2d(run, checker, H, before, after, st.chained)
             if bp is not None:
                 warnings.append(f"run at cells {_cells(coverage, run)}: 2-D detour (no 3-D bypass fits)")
         if bp is None:
-            bp = _skip(run, checker, H, before, after, chained)
-            cells = _cells(coverage, run)
-            uncovered.extend(cells)
-            warnings.append(f"cells {cells} left uncovered: no admissible bypass")
+            bp = _skip(run, checker, H, before, after, st.chained)
+            warnings.append(f"cells {_cells(coverage, run)} left uncovered: no admissible bypass")
         bypasses.append(bp)
-        ends.append((before, after, chained))
-        run_info.append(
-            _describe(coverage, run, bp, proposal, _names(scene, blockers[k]))
-        )
-        if bp.use_a2 or not run.a2_virtual:
-            last_point = np.array([*run.a2, H])
-        elif len(bp.points):
-            last_point = np.asarray(bp.points[-1], dtype=float)
-        elif bp.use_a and run.a_virtual:
-            last_point = np.array([*run.a, H])
-        else:
-            last_point = before
-        prev_i1 = i1
-    for k, bp in _cheaper_fallbacks(runs, spans, bypasses, proposals, contexts, ends, checker,
-                                    energy, pts).items():
+        ends.append((before, after))
+        last_point = _end_point(bp, before, H)
+    cheaper = _cheaper_fallbacks(steps, bypasses, ends, checker, _bypass_cost(ctx), pts)
+    for k, bp in cheaper.items():
         bypasses[k] = bp
-        run_info[k] = _describe(coverage, runs[k], bp, proposals[k], _names(scene, blockers[k]))
-        run_info[k]["notes"] = [*run_info[k].get("notes", []),
-                                "2-D detour flown: cheaper than holding S over the obstacle"]
-    path = splice(base, coverage.cell_vertex, bypasses, H).merged()
+    outcomes = tuple(
+        _outcome(coverage, ctx.scene, st, bp, (CHEAPER_2D_NOTE,) if k in cheaper else ())
+        for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True))
+    )
+    path = splice(coverage.path, coverage.cell_vertex, bypasses, H).merged()
     return PlanResult(
         method=policy.name,
         path=path,
-        uncovered_cells=tuple(uncovered),
-        decisions=tuple(decisions),
+        uncovered_cells=tuple(c for o in outcomes if not o.covered for c in o.cells),
+        runs=outcomes,
         warnings=tuple(warnings),
-        info={"runs": run_info, "blocked_cells": int(blocked.sum()),
-              "decision_obstacles": in_way},
+        blocked_cells=int(blocked.sum()),
     )
 
 
-def _bypass_cost(scenario: Scenario) -> Callable[[np.ndarray], float]:
-    """Energy [kJ] of a short polyline (M, 3) under the scenario's model, turns included."""
-    from eaoa.energy import get_model
+def _steps(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy,
+           runs: list[Run]) -> list[_Step]:
+    """Every blocked run with its span, corridor, blockers and the policy's proposal."""
+    H, c = ctx.scenario.uav.altitude, ctx.checker.clearance
+    half_width = 0.5 * coverage.grid.cell_width
+    n = len(coverage.path.points)
+    spans = [run_vertices(run, coverage.cell_vertex, n) for run in runs]
+    corridors = [corridor(ctx.scene, run, half_width, c) for run in runs]
+    blockers = _blockers(ctx.scene, runs, corridors, H, c)
+    out = []
+    for k, run in enumerate(runs):
+        rctx = RunContext(ctx, run, H, corridors[k])
+        chained = k + 1 < len(runs) and runs[k + 1].a_virtual and spans[k + 1][0] < spans[k][1]
+        after_prev = run.a_virtual and spans[k][0] >= 0 and k > 0 and spans[k][0] < spans[k - 1][1]
+        out.append(_Step(rctx, spans[k], chained, after_prev, blockers[k], policy.propose(rctx)))
+    return out
 
-    model = get_model(scenario.energy.model, scenario.energy.params)
-    v, w = scenario.uav.speed, scenario.uav.rotation_rate
+
+def _end_point(bp: Bypass, before, H: float) -> np.ndarray | None:
+    """Where a bypass leaves the UAV: A″, else its last point, else A, else ``before``."""
+    run = bp.run
+    if bp.use_a2 or not run.a2_virtual:
+        return np.array([*run.a2, H])
+    if len(bp.points):
+        return np.asarray(bp.points[-1], dtype=float)
+    if bp.use_a and run.a_virtual:
+        return np.array([*run.a, H])
+    return before
+
+
+def _bypass_cost(ctx: PlanContext) -> Callable[[np.ndarray], float]:
+    """Energy [kJ] of a short polyline (M, 3) under the scenario's model, turns included."""
+    model = ctx.energy
+    v, w = ctx.scenario.uav.speed, ctx.scenario.uav.rotation_rate
 
     def cost(points: np.ndarray) -> float:
         return float(model.breakdown(Path.from_points(points).merged(), v, w).total_kj)
@@ -216,79 +237,72 @@ def _flown(bp: Bypass, pts: np.ndarray, span: tuple[int, int], before, after, H:
     (so the turns at A and A″ count)."""
     run = bp.run
     i0, i1 = span
-    head = [before] if run.a_virtual else ([pts[i0 - 1]] if i0 >= 1 else [])
-    tail = [after] if run.a2_virtual else ([pts[i1 + 1]] if i1 + 1 < len(pts) else [])
-    mid = [*([[*run.a, H]] if bp.use_a else []), *bp.points, *([[*run.a2, H]] if bp.use_a2 else [])]
-    return np.array([p for p in (*head, *mid, *tail) if p is not None], dtype=float)
+    head = before if run.a_virtual else (pts[i0 - 1] if i0 >= 1 else None)
+    tail = after if run.a2_virtual else (pts[i1 + 1] if i1 + 1 < len(pts) else None)
+    return bp.polyline(H, head, tail)
 
 
-def _cheaper_fallbacks(runs, spans, bypasses, proposals, contexts, ends, checker, energy, pts):
+def _checked(cands: list[tuple[int, Bypass, np.ndarray]], checker: PathChecker) -> list[bool]:
+    """Whether each candidate's polyline keeps every rule: one clearance query for all."""
+    if not cands:
+        return []
+    p0 = np.vstack([poly[:-1] for _, _, poly in cands])
+    p1 = np.vstack([poly[1:] for _, _, poly in cands])
+    ok = np.split(checker.segments_ok(p0, p1), np.cumsum([len(p) - 1 for _, _, p in cands])[:-1])
+    return [bool(good.all()) for good in ok]
+
+
+def _cheaper_fallbacks(steps: list[_Step], bypasses: list[Bypass], ends: list[tuple],
+                       checker: PathChecker, energy, pts) -> dict[int, Bypass]:
     """Runs whose EAOA bypass is better flown as the 2-D detour behind it: {k: Bypass}.
 
     The frontal decision's window is the nearest free one, and a ``direct`` bypass to it costs
     no more than a direct one to a farther position; but when its straight legs would graze the
     obstacle so that S is held over the obstacle's depth, stepping aside in 2-D can cost less
-    energy. Energy-aware, the planner then flies the cheaper one (the run's info says so; the
+    energy. Energy-aware, the planner then flies the cheaper one (the run's notes say so; the
     decision is kept for the reports). Runs chained to a neighbour keep their bypass; the 2-D
     alternatives are checked in one query.
     """
     cands = []
-    for k, (run, bp) in enumerate(zip(runs, bypasses, strict=True)):
-        proposal, (before, after, chained) = proposals[k], ends[k]
-        if (proposal.fallback is None or not proposal.targets or bp.shape == "direct"
-                or bp.target is not proposal.targets[0] or chained):
-            continue
-        i0 = spans[k][0]
-        if run.a_virtual and i0 >= 0 and k > 0 and i0 < spans[k - 1][1]:
+    for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True)):
+        proposal = st.proposal
+        if (proposal.fallback is None or not proposal.targets or bp.shape == BypassShape.DIRECT
+                or bp.target is not proposal.targets[0] or st.chained or st.after_prev):
             continue
         alt_targets = proposal.fallback()
         if not alt_targets:
             continue
-        H = contexts[k].altitude
-        alt, poly = first_candidate(run, alt_targets[0], checker, H, contexts[k].in_way,
-                                    before, after)
+        before, after = ends[k]
+        alt, poly = first_candidate(st.run, alt_targets[0], checker, st.ctx.altitude,
+                                    st.ctx.in_way, before, after)
         cands.append((k, alt, poly))
     out: dict[int, Bypass] = {}
-    if not cands:
-        return out
-    p0 = np.vstack([poly[:-1] for _, _, poly in cands])
-    p1 = np.vstack([poly[1:] for _, _, poly in cands])
-    ok = np.split(checker.segments_ok(p0, p1), np.cumsum([len(p) - 1 for _, _, p in cands])[:-1])
-    for (k, alt, _), good in zip(cands, ok, strict=True):
-        before, after, _ = ends[k]
-        H = contexts[k].altitude
-        if good.all() and energy(_flown(alt, pts, spans[k], before, after, H)) < energy(
-                _flown(bypasses[k], pts, spans[k], before, after, H)):
+    for (k, alt, _), good in zip(cands, _checked(cands, checker), strict=True):
+        before, after = ends[k]
+        H, span = steps[k].ctx.altitude, steps[k].span
+        if good and energy(_flown(alt, pts, span, before, after, H)) < energy(
+                _flown(bypasses[k], pts, span, before, after, H)):
             out[k] = alt
     return out
 
 
-def _first_choices(runs, spans, proposals, contexts, checker: PathChecker, pts, H: float):
+def _first_choices(steps: list[_Step], checker: PathChecker, pts, H: float) -> list[Bypass | None]:
     """Each run's first choice (first target, first shape, both anchors) checked in ONE
     vectorised clearance query over all runs; None where it fails or depends on the bypass
     before (a run chained to the previous one), which the walk then settles run by run."""
-    out: list[Bypass | None] = [None] * len(runs)
+    out: list[Bypass | None] = [None] * len(steps)
     cands = []
-    for k, run in enumerate(runs):
-        i0, i1 = spans[k]
-        if not proposals[k].targets:
-            continue
-        if run.a_virtual and i0 >= 0 and k > 0 and i0 < spans[k - 1][1]:
-            continue  # its `before` is where the previous bypass leaves the UAV
-        chained = k + 1 < len(runs) and runs[k + 1].a_virtual and spans[k + 1][0] < i1
+    for k, st in enumerate(steps):
+        run, (i0, i1) = st.run, st.span
+        if not st.proposal.targets or st.after_prev:
+            continue  # after_prev: its `before` is where the previous bypass leaves the UAV
         before = pts[i0] if run.a_virtual and i0 >= 0 else None
-        after = pts[i1] if run.a2_virtual and i1 < len(pts) and not chained else None
-        bp, poly = first_candidate(run, proposals[k].targets[0], checker, H,
-                                   contexts[k].in_way, before, after)
+        after = pts[i1] if run.a2_virtual and i1 < len(pts) and not st.chained else None
+        bp, poly = first_candidate(run, st.proposal.targets[0], checker, H, st.ctx.in_way,
+                                   before, after)
         cands.append((k, bp, poly))
-    if not cands:
-        return out
-    p0 = np.vstack([poly[:-1] for _, _, poly in cands])
-    p1 = np.vstack([poly[1:] for _, _, poly in cands])
-    ok = checker.segments_ok(p0, p1)
-    ends = np.cumsum([len(poly) - 1 for _, _, poly in cands])
-    for (k, bp, _), good in zip(cands, np.split(ok, ends[:-1]), strict=True):
-        if good.all():
+    for (k, bp, _), good in zip(cands, _checked(cands, checker), strict=True):
+        if good:
             out[k] = bp
     return out
 
@@ -317,82 +331,68 @@ def _blockers(
     return out
 
 
-def _label(scene: Scene, idx) -> str:
-    """E.g. "tree 'oak', box" — the obstacles of ``idx`` for reports."""
-    out = []
-    for d in _names(scene, idx):
-        out.append(f"{d['kind']} {d['name']!r}" if d["name"] else d["kind"])
-    return ", ".join(out) or "—"
-
-
-def _names(scene: Scene, idx) -> list[dict]:
-    """Name and kind of each obstacle of ``idx`` (indices in scene)."""
-    return [{"name": getattr(scene.obstacles[i], "name", "") or "",
-             "kind": getattr(scene.obstacles[i], "kind", "")} for i in idx]
-
-
-def _describe(coverage: CoveragePlan, run: Run, bp: Bypass, proposal: Proposal,
-              obstacles: list[dict]) -> dict:
-    out = {
-        "cells": [list(c) for c in _cells(coverage, run)],
-        "obstacles": obstacles,
-        "shape": bp.shape,
-        "target": None if bp.target is None else bp.target.label,
-        "lateral_m": None if bp.target is None else float(bp.target.s),
-        "altitude_m": None if bp.target is None else float(bp.target.z),
-    }
-    if proposal.notes:
-        out["notes"] = list(proposal.notes)
-    return out
+def _outcome(coverage: CoveragePlan, scene: Scene, st: _Step, bp: Bypass,
+             notes: tuple[str, ...]) -> RunOutcome:
+    obstacles = tuple(
+        ObstacleRef(int(i), str(getattr(scene.obstacles[i], "kind", "")),
+                    getattr(scene.obstacles[i], "name", "") or "")
+        for i in st.blockers
+    )
+    return RunOutcome(
+        cells=tuple(_cells(coverage, st.run)),
+        obstacles=obstacles,
+        shape=bp.shape,
+        target=bp.target,
+        decision=st.proposal.decision,
+        notes=(*st.proposal.notes, *notes),
+    )
 
 
 def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool = False) -> Bypass:
     """Leave the run uncovered: pass it at the ceiling when that is clear (straight up at A,
     across, down at A″), else at any lower level of the band, from the top down, else along a
-    level route round the no-fly zones above the obstacles near the run (or at the ceiling)."""
-    a3, a23 = np.array([*run.a, H]), np.array([*run.a2, H])
-    head = [before] if (run.a_virtual and before is not None) else []
-    tail = [after] if (run.a2_virtual and after is not None) else []
+    level route round the no-fly zones above the obstacles near it (or at the ceiling)."""
     step = max(checker.clearance, 0.5)
     levels = np.arange(checker.z_max, checker.z_min - 1e-9, -step)
     options = [(True, True)]
     options += [(False, True)] if run.a_virtual and before is not None else []
     options += [(True, False)] if run.a2_virtual and after is not None else []
-    for z in levels:
-        interior = np.array([[*run.a, z], [*run.a2, z]])
+
+    def first_ok(interior: np.ndarray) -> Bypass | None:
         for use_a, use_a2 in options:
-            mid = [*([a3] if use_a else []), interior, *([a23] if use_a2 else [])]
-            if checker.polyline_ok(np.vstack([*head, *mid, *tail])):
-                return Bypass(run, "ceiling", None, interior, uncovered=True, use_a=use_a,
-                              use_a2=use_a2)
+            bp = Bypass(run, BypassShape.CEILING, None, interior, use_a=use_a, use_a2=use_a2)
+            if checker.polyline_ok(bp.polyline(H, before, after)):
+                return bp
+        return None
+
+    for z in levels:
+        found = first_ok(np.array([[*run.a, z], [*run.a2, z]]))
+        if found is not None:
+            return found
     # a level route round the no-fly zones (and what still stands that high), above the
     # obstacles near the run or at the ceiling
+    a3, a23 = np.array([*run.a, H]), np.array([*run.a2, H])
     reach = run.t_end + 4.0 * run.cell_length
     near = scene_near(checker, a3, a23, reach)
-    levels = {checker.z_max}
+    route_levels = {checker.z_max}
     if near:
         top = max(float(checker.scene.obstacles[i].bounds()[5]) for i in near)
-        levels.add(min(top + checker.clearance + MARGIN, checker.z_max))
-    for z in sorted(levels):
+        route_levels.add(min(top + checker.clearance + MARGIN, checker.z_max))
+    for z in sorted(route_levels):
         if z < H:
             continue
         route = level_route(checker, a3, a23, z, reach)
-        if route is None:
-            continue
-        for use_a, use_a2 in options:
-            mid = [*([a3] if use_a else []), route, *([a23] if use_a2 else [])]
-            if checker.polyline_ok(np.vstack([*head, *mid, *tail])):
-                return Bypass(run, "ceiling", None, route, uncovered=True, use_a=use_a,
-                              use_a2=use_a2)
+        found = None if route is None else first_ok(route)
+        if found is not None:
+            return found
     # a run at the very start (end) of the path: start (end) the mission after (before) it
+    cut = np.zeros((0, 3))
     if run.a_virtual and before is None and not (run.a2_virtual and chained):
         if not run.a2_virtual or after is None or checker.polyline_ok(np.vstack([a23, after])):
-            return Bypass(run, "none", None, np.zeros((0, 3)), uncovered=True, use_a=False)
-        return Bypass(run, "none", None, np.zeros((0, 3)), uncovered=True, use_a=False,
-                      use_a2=False)
+            return Bypass(run, BypassShape.NONE, None, cut, use_a=False)
+        return Bypass(run, BypassShape.NONE, None, cut, use_a=False, use_a2=False)
     if run.a2_virtual and after is None and not chained:
-        return Bypass(run, "none", None, np.zeros((0, 3)), uncovered=True, use_a=False,
-                      use_a2=False)
+        return Bypass(run, BypassShape.NONE, None, cut, use_a=False, use_a2=False)
     raise InfeasibleError(
         f"no admissible way past the blocked cells from ({run.a[0]:.1f}, {run.a[1]:.1f}) to "
         f"({run.a2[0]:.1f}, {run.a2[1]:.1f}): obstacles and no-fly zones close the way round them "
@@ -405,15 +405,16 @@ def scene_near(checker: PathChecker, p: np.ndarray, q: np.ndarray, reach: float)
     return checker.scene.near(p, q, reach) if len(checker.scene) else []
 
 
-def mend(path: Path, checker: PathChecker, scene: Scene, c: float) -> tuple[Path, int]:
+def mend(path: Path, checker: PathChecker) -> tuple[Path, int]:
     """Re-route every segment that breaks the rules (SPEC §8) round the inflated footprints.
 
     Inner vertices that break the rules themselves are dropped first. A level segment is
     replaced by a level route at its altitude (`level_route`); a climbing or descending one by
     a vertical move at one end and a level route at the other end's altitude (both orders are
     tried); failing those, by a climb over the obstacles near it (`_climb_over`). Raises
-    `InfeasibleError` when none exists.
+    `InfeasibleError` when none exists. Returns the path and how many segments were re-routed.
     """
+    c = checker.clearance
     pts, kinds = path.points, path.kinds
     if len(pts) < 2:
         return path, 0

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from eaoa.energy import EnergyModel, get_model
 from eaoa.errors import ScenarioError
 from eaoa.topview.grid import build_grid, cell_size, sweep_angle_longest_side
 from eaoa.topview.sweep import NoFlyRouter, plan_boustrophedon, sweep_candidates
@@ -45,7 +46,7 @@ def _resolve(angle) -> float | str:
     return a
 
 
-def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
+def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = None) -> CoveragePlan:
     """Phase 1: the top-view grid and the least-energy boustrophedon path (SPEC §2).
 
     Parameters
@@ -58,17 +59,18 @@ def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
         ``"auto"`` (beyond the paper) = the longest-side angle and every whole degree 0…179 are
         tried and the plan of least energy kept (ties: the longest side, then the smaller
         angle). Each angle costs one grid and four candidate paths.
+    model : the energy model that ranks the candidates (a `PlanContext`'s); default the
+        scenario's ``energy`` block
 
     Notes
     -----
     The energy model, speed and rotation rate are the scenario's (``energy``, ``uav``); a fixed
     start corner ``grid.start`` overrides the least-energy choice of the start.
     """
-    from eaoa.energy import get_model
-
     width, length = scenario_cell_size(scenario)
     angle = _resolve(sweep_angle if sweep_angle is not None else scenario.grid.sweep_angle)
-    model = get_model(scenario.energy.model, scenario.energy.params)
+    if model is None:
+        model = get_model(scenario.energy.model, scenario.energy.params)
     uav = scenario.uav
     nfz = tuple(scenario.no_fly_zones)
 

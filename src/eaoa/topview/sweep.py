@@ -33,6 +33,7 @@ from scipy.sparse.csgraph import dijkstra
 from shapely.geometry import Polygon
 from shapely.ops import nearest_points
 
+from eaoa.energy import get_model
 from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.path import Path, SegmentKind
 from eaoa.topview.grid import cell_polygons
@@ -311,8 +312,6 @@ def plan_boustrophedon(
     start : a fixed start corner (``"sw"``, ``"se"``, ``"nw"``, ``"ne"``): the candidate whose
         grid corner lies furthest in that compass direction; None = least energy
     """
-    from eaoa.energy import get_model
-
     if start is not None and start not in CORNERS:
         raise ScenarioError(f"grid.start: must be one of {', '.join(CORNERS)}, got {start!r}")
     plans = sweep_candidates(grid, altitude, no_fly_zones=no_fly_zones)

@@ -1,0 +1,85 @@
+"""What every stage of one planning job shares, built once (`PlanContext`).
+
+`eaoa.pipeline.compare` builds it from the scenario and hands it to phase 1 (its energy model),
+to every method (`Planner.plan(ctx, coverage)`) and to the metrics (its energy model and scene):
+nothing below reaches for a module-level cache or re-reads the scenario's free-form keys.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+from eaoa.energy import EnergyModel, get_model
+from eaoa.planners.detour import PathChecker
+from eaoa.scenario.types import Scenario
+from eaoa.scene.index import Scene
+
+__all__ = ["METHOD_OPTIONS", "PlanContext", "Progress"]
+
+#: ``progress(task, done, total)``: e.g. ("methods", 2, 6) or ("egcpp", nodes, budget).
+Progress = Callable[[str, int, int], None]
+
+#: The method options a scenario may set among its free keys (``extra``), with what they mean.
+METHOD_OPTIONS: Mapping[str, str] = MappingProxyType({
+    "egcpp_node_budget": "search nodes the egcpp search may expand (SPEC §6, §15)",
+})
+
+
+@dataclass(frozen=True, eq=False)
+class PlanContext:
+    """The scenario and what is derived from it once for all methods.
+
+    Attributes
+    ----------
+    scenario : the scenario
+    scene : its obstacles, indexed (`eaoa.scene.index.Scene`)
+    energy : its energy model (``scenario.energy``)
+    checker : the SPEC §8 checker of new segments (clearance, no-fly zones, altitude band)
+    options : method options (`METHOD_OPTIONS`): the scenario's, overridden by the caller's
+    progress : where long searches report (None: silent)
+    """
+
+    scenario: Scenario
+    scene: Scene
+    energy: EnergyModel
+    checker: PathChecker
+    options: Mapping[str, Any] = field(default_factory=dict)
+    progress: Progress | None = None
+
+    @classmethod
+    def build(
+        cls,
+        scenario: Scenario,
+        *,
+        options: Mapping[str, Any] | None = None,
+        progress: Progress | None = None,
+    ) -> PlanContext:
+        """The context of ``scenario``; ``options`` override the scenario's method options."""
+        scene = Scene(scenario.obstacles)
+        uav = scenario.uav
+        checker = PathChecker(scene, scenario.no_fly_zones, uav.clearance, scenario.frame.h_min,
+                              uav.max_altitude)
+        merged = {k: scenario.extra[k] for k in METHOD_OPTIONS if k in scenario.extra}
+        merged.update(options or {})
+        return cls(
+            scenario=scenario,
+            scene=scene,
+            energy=get_model(scenario.energy.model, scenario.energy.params),
+            checker=checker,
+            options=MappingProxyType(merged),
+            progress=progress,
+        )
+
+    def option(self, key: str, default: Any = None) -> Any:
+        """A method option (`METHOD_OPTIONS`), or ``default`` when not set."""
+        return self.options.get(key, default)
+
+    def report(self, task: str) -> Callable[[int, int], None] | None:
+        """``progress(done, total)`` for one task, or None when nobody listens."""
+        if self.progress is None:
+            return None
+        progress = self.progress
+        return lambda done, total: progress(task, done, total)
