@@ -7,10 +7,9 @@ import json
 import numpy as np
 import pytest
 
+import eaoa.scenario as scenario_mod
 from eaoa.export import export_mission
 from eaoa.path import Path
-
-scenario_mod = pytest.importorskip("eaoa.scenario")
 
 FIELD = [  # a field near Pisa, lon/lat, counter-clockwise
     [10.46050, 43.71540],

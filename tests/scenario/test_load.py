@@ -12,6 +12,7 @@ import pytest
 import yaml
 from scenario_testdata import AREA_WPL, DATA_DIR, OBST_WPL, SQUARE
 
+from eaoa import energy
 from eaoa.geo import LocalProjection
 from eaoa.scenario import load_scenario, parse_scenario
 from eaoa.scenario import types as T
@@ -391,7 +392,6 @@ def _point(o):
 
 
 def test_energy_parameter_names_match_the_energy_registry():
-    energy = pytest.importorskip("eaoa.energy")
     from eaoa.scenario.schema import ENERGY_PARAMS
 
     assert set(ENERGY_PARAMS) == set(energy.MODELS)
