@@ -8,13 +8,14 @@ the `PlanContext` once and only delegates to phase 1 (`eaoa.topview`), the plann
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from eaoa.metrics import Metrics, evaluate
 from eaoa.planners.context import PlanContext, Progress
 from eaoa.planners.registry import ALL_METHODS, get_planner, run_method
 from eaoa.planners.types import PlanResult
+from eaoa.scenario.sanity import waypoint_warnings
 from eaoa.scenario.types import Scenario
 from eaoa.topview.plan import plan_coverage
 from eaoa.topview.types import CoveragePlan
@@ -67,6 +68,7 @@ class Comparison:
         return {
             "scenario": self.scenario.name,
             "methods": {name: o.summary() for name, o in self.outcomes.items()},
+            "warnings": list(self.scenario.warnings),  # the scenario's own (SPEC §14)
         }
 
 
@@ -106,6 +108,8 @@ def compare(
         if progress is not None:
             progress("methods", k, len(names))
         result = run_method(ctx, coverage, name)
+        if extra := waypoint_warnings(len(result.path)):  # SPEC §14: what a station can load
+            result = replace(result, warnings=(*result.warnings, *extra))
         outcomes[name] = measure(ctx, coverage, result, with_coverage=with_coverage)
     if progress is not None:
         progress("methods", len(names), len(names))
