@@ -188,8 +188,8 @@ def test_report_extra_and_missing_images(plan, tmp_path):
 
 
 def test_decision_sections_name_their_run(plan):
-    """Each decision's section shows its run's obstacle label and cells (`RunOutcome`)."""
+    """Each decision's section shows its run's obstacles and cells (`RunOutcome`)."""
     doc = lxml.html.fromstring(_write(plan).read_text(encoding="utf-8"))
     first, second = (s.text_content() for s in doc.xpath('//section[@class="decision"]'))
-    assert "palm <p1>" in first and "sign" not in first and "(3, 0)" in first
-    assert "sign" in second and "palm" not in second and "(5, 1), (6, 1)" in second
+    assert "palm 'palm <p1>'" in first and "sign" not in first and "(3, 0)" in first
+    assert "plate 'sign'" in second and "palm" not in second and "(5, 1), (6, 1)" in second

@@ -59,6 +59,7 @@ def test_eaoa_on_one_box_gives_one_run_outcome_naming_it():
     (run,) = result.runs
     assert run.cells == ((4, 0),)
     assert run.obstacles == (ObstacleRef(0, "box", "shed"),) and run.label == "shed"
+    assert run.description == "box 'shed'"
     assert run.decision is not None and run.decision.blocked and run.decision.found
     assert result.decisions == (run.decision,) and result.decision_runs == (run,)
     assert run.shape.covers and run.target.label == "eaoa"

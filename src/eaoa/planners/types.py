@@ -2,7 +2,8 @@
 
 Plain frozen types, as Fields2Cover's ``Swath``/``Route``/``Path``: a `PlanResult` holds the
 mission path and one `RunOutcome` per blocked run, each naming its cells, the obstacles it is
-about (`ObstacleRef`, with the one `label` reports and tables print), the `BypassShape` flown,
+about (`ObstacleRef`: index, kind, name; printed as its ``label`` in tables and its
+``description`` on pages), the `BypassShape` flown,
 the `Target` on the plane P, the frontal `Decision` and notes. Nothing is a free-form dict.
 """
 
@@ -73,8 +74,13 @@ class ObstacleRef:
 
     @property
     def label(self) -> str:
-        """What reports call it: its name, else its kind (e.g. ``"palm"``, ``"tree A"``)."""
+        """What tables call it: its name, else its kind (e.g. ``"palm"``, ``"tree A"``)."""
         return self.name or self.kind
+
+    @property
+    def description(self) -> str:
+        """Kind and name, as pages show it (e.g. ``"tree 'oak'"``, or ``"box"`` unnamed)."""
+        return f"{self.kind} {self.name!r}" if self.name else self.kind
 
 
 @dataclass(frozen=True, eq=False)
@@ -103,6 +109,11 @@ class RunOutcome:
     def label(self) -> str:
         """The obstacles' labels, e.g. ``"palm"`` or ``"tree A, tree B"`` (``"—"`` for none)."""
         return ", ".join(o.label for o in self.obstacles) or "—"
+
+    @property
+    def description(self) -> str:
+        """The obstacles' descriptions, e.g. ``"tree 'oak', box"`` (``"—"`` for none)."""
+        return ", ".join(o.description for o in self.obstacles) or "—"
 
     @property
     def covered(self) -> bool:

@@ -16,7 +16,7 @@ Image keys understood by `write_report` (the values are paths of PNG files):
 writes the page: another page (a map) can replace it without touching the pictures.
 
 The obstacle and cells named in a decision's section are those of its run
-(``result.decision_runs[i]``: `eaoa.planners.types.RunOutcome`, ``label`` and ``cells``).
+(``result.decision_runs[i]``: `eaoa.planners.types.RunOutcome`, ``description`` and ``cells``).
 """
 
 from __future__ import annotations
@@ -232,9 +232,9 @@ def _run_of(result, i: int):
 
 
 def decision_obstacle(i: int, d, result, scenario=None, grid=None) -> str | None:
-    """The obstacles behind decision i: its run's label (`RunOutcome.label`), or None."""
+    """The obstacles behind decision i (`RunOutcome.description`, e.g. "tree 'oak'"), or None."""
     run = _run_of(result, i)
-    return None if run is None else run.label
+    return None if run is None else run.description
 
 
 def _decision_section(

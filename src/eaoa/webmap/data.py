@@ -180,7 +180,7 @@ def _detours(method: str, result, comparison, project: _Projector, images) -> li
         # the leg from A to the bypass point S, one cell ahead of the blocked cell (paper §4)
         leg = float(np.hypot(grid.cell_length, offset)) if (offset is not None and shape == "direct") else None
         items = [
-            ("Obstacle", run.label),
+            ("Obstacle", run.description),
             ("Shape", shape),
             ("Offset (lateral, vertical)", f"{_fmt(lateral)}, {_fmt(vertical)}"),
             ("Offset |S − M|", _fmt(offset)),
