@@ -122,7 +122,7 @@ def test_eaoa_detours_carry_the_decision_numbers(geo_plan, geo_images):
         assert items["Offset |S − M|"] == f"{want['offset_m']:.2f} m"
         if want["leg_m"] is not None:
             assert items["Leg A → S"] == f"{want['leg_m']:.3f} m"
-        cells = result.info["runs"][i]["cells"]
+        cells = result.runs[i].cells
         assert items["Blocked cells"] == ", ".join(f"({r}, {c})" for r, c in cells)
         # the marker is at the centre of the blocked cells
         grid = geo_plan.coverage.grid
@@ -133,7 +133,7 @@ def test_eaoa_detours_carry_the_decision_numbers(geo_plan, geo_images):
 def test_methods_without_decisions_have_no_heatmap(geo_plan, geo_images):
     doc = map_data(geo_plan, geo_images)
     basic = doc["methods"][1]
-    runs = geo_plan.outcomes["basic"].result.info["runs"]
+    runs = geo_plan.outcomes["basic"].result.runs
     assert basic["name"] == "basic" and len(basic["detours"]) == len(runs)
     assert all(d["image_key"] is None for d in basic["detours"])
 
