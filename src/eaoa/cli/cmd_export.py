@@ -116,6 +116,11 @@ def export(
         None, "--max-waypoints",
         help="Split into files of at most N waypoints (name-1.ext, ...; litchi: 99).",
     ),
+    battery_kj: float = typer.Option(
+        None, "--battery-kj",
+        help="Usable energy of one battery [kJ]: split the mission into sorties from and back "
+        "to home that each fit it (scenario energy model), name-sortie-K.ext + name-sorties.json.",
+    ),
     every_vertex: bool = typer.Option(
         False, "--every-vertex", help="One waypoint per path vertex (no merging of straight runs)."
     ),
@@ -152,6 +157,10 @@ def export(
         max_waypoints=max_waypoints,
     )
     validate_options(key, options)
+    if battery_kj is not None and out == "-":
+        raise UserInputError("--battery-kj writes one file per sortie: give --out a file name")
+    if battery_kj is not None and not battery_kj > 0:
+        raise UserInputError(f"--battery-kj {battery_kj:g}: must be a positive energy [kJ]")
     if method == "all":
         raise UserInputError("--method 'all': export takes one method, e.g. --method eaoa")
     (name,) = resolve_methods([method])
@@ -168,6 +177,9 @@ def export(
     metrics = {k: summary[k] for k in EXPORT_METRIC_KEYS if k in summary}
     path = outcome.result.path
     spec = EXPORT_FORMATS[key]
+    if battery_kj is not None:
+        _export_sorties(sc, path, key, out, name, battery_kj, options, quiet)
+        return
     if out == "-":
         import sys
 
@@ -199,3 +211,35 @@ def export(
             typer.echo(line)
         for w in outcome.result.warnings:
             err_console.print(f"{name}: {w}", markup=False, highlight=False, soft_wrap=True)
+
+
+def _export_sorties(sc, path, key, out, method, battery_kj, options, quiet) -> None:
+    """`eaoa export --battery-kj`: the mission split into sorties (SPEC §14), all files or none."""
+    from eaoa.check import check_plan
+    from eaoa.errors import ExportError, InfeasibleError
+    from eaoa.export import sortie_files
+    from eaoa.export.common import atomic_write_many
+    from eaoa.export.sorties import scenario_energy, split_sorties
+
+    home = (float(sc.home_xy[0]), float(sc.home_xy[1]), 0.0)
+    try:
+        sorties = split_sorties(path, home, scenario_energy(sc), battery_kj,
+                                check=lambda p: check_plan(sc, p))
+    except InfeasibleError as e:
+        raise ExportError(str(e)) from None
+    files = sortie_files(sorties, sc, key, out, method=method, budget_kj=battery_kj,
+                         options=options)
+    atomic_write_many(files)
+    if quiet:
+        return
+    names = list(files)
+    typer.echo(
+        f"{sc.name}: {method} mission in {len(sorties)} sorties of at most {battery_kj:g} kJ "
+        f"each -> {', '.join(str(n) for n in names[:-1])}; resume points in {names[-1]}"
+    )
+    for s in sorties:
+        x, y, z = s.resume_xyz
+        typer.echo(
+            f"  sortie {s.index}: coverage vertices {s.start}-{s.stop}, {s.energy_kj:.1f} kJ, "
+            f"resumes at x={x:.1f} y={y:.1f} z={z:.1f} m"
+        )

@@ -62,6 +62,7 @@ __all__ = [
     "mission_files",
     "mission_geodetic",
     "render_mission",
+    "sortie_files",
     "validate_options",
 ]
 
@@ -138,8 +139,10 @@ def validate_options(fmt: str, options: MissionOptions, scenario: Scenario | Non
             "waypoints per file (each file starts where the one before ended)"
         )
     _limit(spec, options)
-    for name, v in (("--front-overlap", options.front_overlap),
-                    ("--side-overlap", options.side_overlap)):
+    for name, v in (
+        ("--front-overlap", options.front_overlap),
+        ("--side-overlap", options.side_overlap),
+    ):
         if v is not None and not (0.0 <= float(v) < 1.0):
             raise ExportError(f"{name} {v!r}: must be a fraction in [0, 1), e.g. 0.75")
     if not (math.isfinite(float(options.hover_s)) and float(options.hover_s) >= 0):
@@ -279,3 +282,61 @@ def export_mission(
     )
     atomic_write_many(files)
     return list(files)
+
+
+def sortie_files(
+    sorties: list,
+    scenario: Scenario,
+    fmt: str,
+    out_file: str | os.PathLike[str],
+    *,
+    method: str = "eaoa",
+    budget_kj: float | None = None,
+    options: MissionOptions | None = None,
+) -> dict[FsPath, str | bytes]:
+    """The files of a mission flown in sorties (`eaoa.export.sorties.split_sorties`): one mission
+    per sortie, ``name-sortie-1.ext``, ``name-sortie-2.ext``, ... (each split further at the
+    format's waypoint limit: ``name-sortie-1-1.ext``, ...), and ``name-sorties.json`` with each
+    sortie's files, coverage vertices, energy [kJ] and resume point (lat, lon [deg], height above
+    home [m]). Write them with `atomic_write_many` (all or none)."""
+    from eaoa.export.common import dumps_json, mission_geodetic
+
+    spec = _format(fmt)
+    target = FsPath(os.fspath(out_file))
+    files: dict[FsPath, str | bytes] = {}
+    summary = []
+    for s in sorties:
+        base = target.with_name(f"{target.stem}-sortie-{s.index}{target.suffix}")
+        metrics = {"energy_kj": float(s.energy_kj), "length_m": float(s.coverage.length_m)}
+        parts = mission_parts(s.coverage, scenario, fmt, options=options)
+        names = part_file_names(base, len(parts))
+        for name, part in zip(names, parts, strict=True):
+            files[name] = spec.render(part, method=method, metrics=metrics)
+        lon, lat, alt_rel, _ = mission_geodetic(s.coverage, scenario)
+        summary.append(
+            {
+                "sortie": s.index,
+                "files": [n.name for n in names],
+                "coverage_vertices": [int(s.start), int(s.stop)],
+                "energy_kj": float(s.energy_kj),
+                "resume": {
+                    "lat": float(lat[0]),
+                    "lon": float(lon[0]),
+                    "alt_rel_m": float(alt_rel[0]),
+                },
+                "stop": {
+                    "lat": float(lat[-1]),
+                    "lon": float(lon[-1]),
+                    "alt_rel_m": float(alt_rel[-1]),
+                },
+            }
+        )
+    doc = {
+        "scenario": scenario.name,
+        "method": method,
+        "format": spec.name,
+        "budget_kj": None if budget_kj is None else float(budget_kj),
+        "sorties": summary,
+    }
+    files[target.with_name(f"{target.stem}-sorties.json")] = dumps_json(doc)
+    return files
