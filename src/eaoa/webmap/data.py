@@ -5,9 +5,9 @@ lat/lon [deg] through its own azimuthal equidistant projection (`eaoa.geo.LocalP
 §1), rounded to 1e-7° (about 1 cm). A scenario in local metres without an origin is drawn in
 Leaflet's ``CRS.Simple`` with ``[y, x]`` in metres (rounded to 1 mm); the page says so.
 
-Detours: every blocked run a planner reports in ``result.info["runs"]`` is one detour, placed at
-the centre of its blocked grid cells; when the method also made one `Decision` per run (EAOA),
-the detour carries that decision's numbers and the key of its heatmap picture
+Detours: every blocked run a planner reports in ``result.runs`` (`RunOutcome`) is one detour,
+placed at the centre of its blocked grid cells; when the run has a `Decision` (EAOA), the
+detour carries that decision's numbers and the key of its heatmap picture
 (``images["decision:<method>:<i>"]``, as the report draws them). Each contiguous piece of the path flown as `SegmentKind.DETOUR` is
 matched to the detour nearest its midpoint, so clicking the piece or the marker shows the same.
 """
@@ -153,49 +153,34 @@ def _summary(decision, tol: float = 0.05) -> str:
     return ", ".join(t for _, t in sorted(parts, key=lambda p: -p[0]))
 
 
-def _obstacle_names(run: Mapping, decision_obstacles, i: int) -> str | None:
-    if isinstance(decision_obstacles, list | tuple) and i < len(decision_obstacles):
-        if decision_obstacles[i]:
-            return str(decision_obstacles[i])
-    names = []
-    for ob in run.get("obstacles") or ():
-        if isinstance(ob, Mapping):
-            names.append(str(ob.get("name") or ob.get("kind") or "?"))
-        else:
-            names.append(str(ob))
-    return ", ".join(names) or None
-
-
 def _fmt(v: float | None, unit: str = " m", digits: int = 2) -> str:
     return "—" if v is None else f"{v:.{digits}f}{unit}"
 
 
 def _detours(method: str, result, comparison, project: _Projector, images) -> list[dict]:
     """One entry per blocked run of ``result`` (see the module docstring)."""
-    info = result.info if isinstance(result.info, Mapping) else {}
-    runs = info.get("runs")
-    if not isinstance(runs, list | tuple):
-        return []
+    runs = result.runs
     grid = comparison.coverage.grid
     H = float(comparison.scenario.uav.altitude)
-    decisions = result.decisions if len(result.decisions) == len(runs) else ()
     out = []
+    n_decisions = 0  # index of the run's decision among the result's decisions
     for i, run in enumerate(runs):
-        if not isinstance(run, Mapping):
-            continue
-        cells = np.asarray(run.get("cells") or [], dtype=int).reshape(-1, 2)
+        cells = np.asarray(run.cells, dtype=int).reshape(-1, 2)
+        d = run.decision
+        j = n_decisions
+        n_decisions += d is not None
         if not len(cells):
             continue
         centres = grid.centres(cells[:, 0], cells[:, 1])
-        lateral = _num(run.get("lateral_m"))
-        altitude = _num(run.get("altitude_m"))
+        lateral = run.lateral_m
+        altitude = run.altitude_m
         vertical = None if altitude is None else altitude - H
         offset = None if lateral is None else float(np.hypot(lateral, vertical or 0.0))
-        shape = str(run.get("shape") or "—")
+        shape = str(run.shape)
         # the leg from A to the bypass point S, one cell ahead of the blocked cell (paper §4)
         leg = float(np.hypot(grid.cell_length, offset)) if (offset is not None and shape == "direct") else None
         items = [
-            ("Obstacle", _obstacle_names(run, info.get("decision_obstacles"), i) or "—"),
+            ("Obstacle", run.description),
             ("Shape", shape),
             ("Offset (lateral, vertical)", f"{_fmt(lateral)}, {_fmt(vertical)}"),
             ("Offset |S − M|", _fmt(offset)),
@@ -210,8 +195,7 @@ def _detours(method: str, result, comparison, project: _Projector, images) -> li
             "title": f"{method} — detour {i + 1}",
             "image_key": None,
         }
-        if decisions:
-            d = decisions[i]
+        if d is not None:
             entry["title"] += f": {_summary(d)}"
             items.insert(1, ("Decision", _summary(d)))
             items += [
@@ -220,10 +204,10 @@ def _detours(method: str, result, comparison, project: _Projector, images) -> li
                           + (f", grown {d.growth}×" if d.growth else "")),
                 ("Strategy", f"{d.strategy} ({d.objective})"),
             ]
-            key = f"decision:{method}:{i}"
+            key = f"decision:{method}:{j}"
             if key in images:
                 entry["image_key"] = key
-        items += [("Note", str(n)) for n in run.get("notes") or ()]
+        items += [("Note", str(n)) for n in run.notes]
         entry["items"] = items
         entry["_xy"] = centres.mean(axis=0)
         out.append(entry)
