@@ -117,7 +117,7 @@ def test_wpl_holds_the_plan_items_yaw_included(tmp_path):
     opts = MissionOptions(
         firmware="ardupilot", front_overlap=0.7, gimbal_pitch_deg=-80, hover_s=2.0,
         speeds={DETOUR: 4.0},
-    )  # fmt: skip
+    )
     items = _plan(tmp_path, opts)["mission"]["items"]
     wps = _wpl(tmp_path, opts)
     assert len(wps) == len(items) + 1  # + home
@@ -230,7 +230,7 @@ def mavsdk_mission_raw():
 @pytest.mark.parametrize("firmware", ["px4", "ardupilot"])
 def test_mavsdk_imports_our_plan(tmp_path, mavsdk_mission_raw, firmware):
     opts = MissionOptions(firmware=firmware, front_overlap=0.7, gimbal_pitch_deg=-90,
-                          hover_s=1.5, speeds={DETOUR: 4.0})  # fmt: skip
+                          hover_s=1.5, speeds={DETOUR: 4.0})
     out = tmp_path / "m.plan"
     export_mission(make_path(), make_scenario(), "plan", out, options=opts)
     doc = json.loads(out.read_text())
@@ -255,3 +255,47 @@ def test_mavsdk_imports_our_plan(tmp_path, mavsdk_mission_raw, firmware):
     assert all(f.param1 == len(polys[0]["polygon"]) for f in inc)
     lat, lon = polys[0]["polygon"][0]
     assert (inc[0].x, inc[0].y) == (round(lat * 1e7), round(lon * 1e7))
+
+
+def test_a_mission_ending_over_home_lands_there(tmp_path):
+    """The whole flight (SPEC §14) ends over home: NAV_LAND at home, not RTL (which would
+    first climb to the RTL altitude); DJI lands on the spot."""
+    from eaoa.path import Path
+
+    pts = [[0, 0, 10.5], [30, 0, 10.5], [30, 40, 10.5], [0, 40, 10.5], [0, 0, 10.5]]
+    flight = Path.from_points(pts, SegmentKind.TRANSITION)
+    doc = _plan(tmp_path, MissionOptions(), path=flight)
+    land = doc["mission"]["items"][-1]
+    assert land["command"] == MAV.MAV_CMD_NAV_LAND and land["frame"] == 3
+    assert land["params"][4:7] == pytest.approx([43.7160, 10.4613, 0.0], abs=1e-9)
+    assert plan_errors(doc) == []
+    out = tmp_path / "m.waypoints"
+    export_mission(flight, make_scenario(), "waypoints", out)
+    assert out.read_text().splitlines()[-1].split("\t")[3] == "21"
+    from eaoa.export.common import geo_mission
+    from eaoa.export.dji_wpml import wpml_documents
+
+    docs = wpml_documents(geo_mission(flight, make_scenario()))
+    assert b"<wpml:finishAction>autoLand</wpml:finishAction>" in docs["wpmz/waylines.wpml"]
+    other = wpml_documents(geo_mission(make_path(), make_scenario()))
+    assert b"<wpml:finishAction>goHome</wpml:finishAction>" in other["wpmz/waylines.wpml"]
+
+
+def test_a_mission_over_the_autopilots_storage_is_split(tmp_path):
+    """ArduPilot keeps about 700 items (eaoa.scenario.sanity.WAYPOINT_LIMITS): 900 waypoints
+    go to two .plan files that each fit, the second resuming where the first stopped."""
+    from eaoa.path import Path
+    from eaoa.scenario.sanity import WAYPOINT_LIMITS
+
+    pts = np.array([[i * 2.0 - 900, (i % 2) * 4.0, 10.5] for i in range(900)])  # all turns
+    opts = MissionOptions(firmware="ardupilot", speeds={}, gimbal_pitch_deg=-90)
+    files = mission_files(Path.from_points(pts), make_scenario(), "plan", tmp_path / "m.plan",
+                          options=opts)
+    assert [f.name for f in files] == ["m-1.plan", "m-2.plan"]
+    cap = WAYPOINT_LIMITS["ardupilot"].max_items
+    docs = [json.loads(t) for t in files.values()]
+    assert all(len(d["mission"]["items"]) + 1 <= cap for d in docs)
+    wps = [[it["params"][4:6] for it in d["mission"]["items"] if it["command"] == 16] for d in docs]
+    assert wps[0][-1] == wps[1][0] and len(wps[0]) + len(wps[1]) - 1 == 900
+    px4 = mission_files(Path.from_points(pts), make_scenario(), "plan", tmp_path / "p.plan")
+    assert len(px4) == 1  # PX4 keeps 2000

@@ -175,10 +175,15 @@ def export(
         outcome = compare(sc, [name], progress=tick).outcomes[name]
     summary = outcome.summary()
     metrics = {k: summary[k] for k in EXPORT_METRIC_KEYS if k in summary}
-    path = outcome.result.path
+    # The whole flight (SPEC §14: from above home, through transit, coverage and return, to
+    # above home; take-off and landing are the formats' own items) when the pipeline plans
+    # one, else the coverage path.
+    flight = getattr(outcome, "flight", None)
+    path = flight.airborne if flight is not None else outcome.result.path
     spec = EXPORT_FORMATS[key]
     if battery_kj is not None:
-        _export_sorties(sc, path, key, out, name, battery_kj, options, quiet)
+        coverage = flight.coverage if flight is not None else outcome.result.path
+        _export_sorties(sc, coverage, key, out, name, battery_kj, options, quiet)
         return
     if out == "-":
         import sys
@@ -196,8 +201,8 @@ def export(
         n_wp = sum(len(p) for p in parts) - (len(parts) - 1)
         target = "stdout" if out == "-" else ", ".join(str(w) for w in written)
         split = ""
-        if len(parts) > 1:
-            limit = options.max_waypoints or spec.max_waypoints
+        if len(parts) > 1:  # the user's --max-waypoints, the app's or the autopilot's limit
+            limit = options.max_waypoints or spec.max_waypoints or max(len(p) for p in parts)
             split = f", split into {len(parts)} files of at most {limit} waypoints"
         # On stderr when the mission itself goes to stdout, so that a pipe gets the file only.
         line = (

@@ -195,7 +195,29 @@ def mission_parts(
     spec = _format(fmt)
     options = options or MissionOptions()
     mission: GeoMission = geo_mission(path, scenario, options)
-    return split_mission(mission, _limit(spec, options))
+    parts = split_mission(mission, _limit(spec, options))
+    if spec.name in ("plan", "waypoints"):
+        parts = _fit_autopilot(mission, parts, options)
+    return parts
+
+
+def _fit_autopilot(
+    mission: GeoMission, parts: list[GeoMission], options: MissionOptions
+) -> list[GeoMission]:
+    """Parts whose MAVLink items (home included) fit the firmware's mission storage
+    (`eaoa.scenario.sanity.WAYPOINT_LIMITS`: ArduPilot 700, PX4 2000): a longer mission is split
+    further, each part again from home and back (SPEC §14: split, not refused)."""
+    from eaoa.export.mavlink import check_firmware, mission_items
+    from eaoa.scenario.sanity import WAYPOINT_LIMITS
+
+    cap = WAYPOINT_LIMITS[check_firmware(options.firmware)].max_items
+    limit = options.max_waypoints or len(mission)
+    while True:
+        worst = max(len(mission_items(p)) + 1 for p in parts)
+        if worst <= cap:
+            return parts
+        limit = max(2, min(limit, max(len(p) for p in parts)) - (worst - cap))
+        parts = split_mission(mission, limit)
 
 
 def part_file_names(out_file: str | os.PathLike[str], n_parts: int) -> list[FsPath]:

@@ -2,7 +2,8 @@
 ``wpmz/waylines.wpml``, WPML 1.0.6 (namespace ``http://www.dji.com/wpmz/1.0.6``), as DJI's
 reference (Cloud API docs, DJI WPML) and DJI Pilot 2's own 1.0.6 export write them.
 
-- ``wpml:missionConfig`` (both files): ``flyToWaylineMode`` safely, ``finishAction`` goHome,
+- ``wpml:missionConfig`` (both files): ``flyToWaylineMode`` safely, ``finishAction`` goHome
+  (autoLand when the last waypoint is over home: the whole flight's landing),
   ``exitOnRCLost`` executeLostAction with ``executeRCLostAction`` goBack,
   ``takeOffSecurityHeight`` = the first waypoint's height (within DJI's [1.2, 1500] m),
   ``globalTransitionalSpeed`` = the cruise speed, ``droneInfo`` / ``payloadInfo`` from the
@@ -41,6 +42,7 @@ from lxml import etree
 
 from eaoa.errors import ExportError
 from eaoa.export.common import LATLON_DECIMALS, GeoMission, fixed
+from eaoa.export.mavlink import ends_over_home
 
 __all__ = [
     "DEFAULT_DRONE",
@@ -184,7 +186,8 @@ def _mission_config(w: _Writer, mission: GeoMission, drone: DjiDrone, payload: s
     mc = w.w(w.doc, "missionConfig")  # (createTime/updateTime left out: not required, and the
     # same mission must give the same bytes)
     w.w(mc, "flyToWaylineMode", "safely")
-    w.w(mc, "finishAction", "goHome")
+    # over home at the end (the whole flight of SPEC §14): land there; else DJI's go home
+    w.w(mc, "finishAction", "autoLand" if ends_over_home(mission) else "goHome")
     w.w(mc, "exitOnRCLost", "executeLostAction")
     w.w(mc, "executeRCLostAction", "goBack")
     w.w(mc, "takeOffSecurityHeight", _num(min(max(float(mission.alt_rel[0]), 1.2), 1500.0)))

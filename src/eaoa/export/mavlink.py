@@ -15,7 +15,9 @@ Order::
       after waypoint i:         DO_CHANGE_SPEED when leg i → i+1 flies another speed than leg
                                 i−1 → i (the speed flown, not only the plan's cruiseSpeed)
       after the last waypoint:  DO_SET_CAM_TRIGG_DIST p1 = 0 (stop)
-    NAV_RETURN_TO_LAUNCH (20)
+    NAV_RETURN_TO_LAUNCH (20)   or NAV_LAND (21) at home when the last waypoint is over home
+                                (the whole flight of SPEC §14 ends there: landing straight down
+                                flies it exactly, where RTL would first climb to RTL altitude)
 
 Positional items are in MAV_FRAME_GLOBAL_RELATIVE_ALT (3), altitude = height above home; the
 others in MAV_FRAME_MISSION (2) with lat = lon = alt = 0. DO_GIMBAL_MANAGER_PITCHYAW is what
@@ -40,16 +42,19 @@ __all__ = [
     "MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW",
     "MAV_CMD_DO_MOUNT_CONTROL",
     "MAV_CMD_DO_SET_CAM_TRIGG_DIST",
+    "MAV_CMD_NAV_LAND",
     "MAV_CMD_NAV_RETURN_TO_LAUNCH",
     "MAV_CMD_NAV_TAKEOFF",
     "MAV_CMD_NAV_WAYPOINT",
     "MissionItem",
     "check_firmware",
+    "ends_over_home",
     "mission_items",
 ]
 
 MAV_CMD_NAV_WAYPOINT = 16
 MAV_CMD_NAV_RETURN_TO_LAUNCH = 20
+MAV_CMD_NAV_LAND = 21
 MAV_CMD_NAV_TAKEOFF = 22
 MAV_CMD_DO_CHANGE_SPEED = 178
 MAV_CMD_DO_MOUNT_CONTROL = 205
@@ -127,6 +132,15 @@ def _takeoff_yaw(mission: GeoMission) -> float:
     return float(np.mod(round(float(az), 6), 360.0))
 
 
+OVER_HOME_M = 0.5  #: a last waypoint this close to home (horizontally) ends over home [m]
+
+
+def ends_over_home(mission: GeoMission) -> bool:
+    """True when the mission's last waypoint is over home (within `OVER_HOME_M`)."""
+    _, _, dist = _GEOD.inv(mission.home_lon, mission.home_lat, mission.lon[-1], mission.lat[-1])
+    return bool(dist <= OVER_HOME_M)
+
+
 def mission_items(mission: GeoMission) -> list[MissionItem]:
     """The mission's items in flight order (see the module docstring)."""
     opts = mission.options
@@ -163,5 +177,11 @@ def mission_items(mission: GeoMission) -> list[MissionItem]:
             items.append(_speed(current))
     if mission.photo is not None:
         items.append(_do(MAV_CMD_DO_SET_CAM_TRIGG_DIST, 0.0, 0.0, 0.0))
-    items.append(_do(MAV_CMD_NAV_RETURN_TO_LAUNCH))
+    if ends_over_home(mission):
+        # p1 abort altitude 0 (default), p2 land mode 0 (normal), p4 yaw: the last heading
+        items.append(
+            _nav(MAV_CMD_NAV_LAND, mission.home_lat, mission.home_lon, 0.0, yaw=mission.yaw_deg[-1])
+        )
+    else:
+        items.append(_do(MAV_CMD_NAV_RETURN_TO_LAUNCH))
     return items
