@@ -34,7 +34,7 @@ from eaoa.flight.mission import (
 from eaoa.flight.power import power_features, power_w
 from eaoa.flight.vehicle import Vehicle
 
-__all__ = ["PHASES", "Route", "Trajectory", "build_route", "flown_path", "solve"]
+__all__ = ["PHASES", "Route", "Trajectory", "build_route", "flown_path", "path_route", "solve"]
 
 #: phase names, indexed by `Route.phase`
 PHASES: tuple[str, ...] = ("takeoff", "mission", "return")
@@ -553,3 +553,15 @@ def flown_path(route: Route, n_arc: int = 8) -> np.ndarray:
         pieces.append(arcs[k] if cut[k] else pts[inner[k]][None])
     pieces.append(pts[-1:])
     return np.vstack(pieces)
+
+
+def path_route(points: np.ndarray, speed: float, v: Vehicle) -> Route:
+    """The route of a bare path (N, 3) [m]: from rest at the first point to rest at the last,
+    stopping at every waypoint or passing with the vehicle's corner radius."""
+    pts = np.asarray(points, dtype=float)
+    n = len(pts)
+    stop = np.full(n, v.waypoint_mode == "stop")
+    stop[0] = stop[-1] = True
+    return Route(pts, stop, np.zeros(n), np.full(n, v.corner_radius),
+                 np.full(n - 1, min(speed, v.max_speed)), np.full(n - 1, v.climb_speed),
+                 np.full(n - 1, v.descent_speed), np.ones(n - 1, dtype=int), np.ones(n, dtype=bool))

@@ -382,6 +382,16 @@ class _Ctx:
         return self.proj
 
 
+def _anchor(ctx: _Ctx, a: Any) -> tuple[float, float] | None:
+    """``grid.anchor`` in local metres: [x, y] as given, {lat, lon} projected."""
+    if a is None:
+        return None
+    if isinstance(a, S.LatLonSpec):
+        x, y = ctx.need_proj("grid.anchor", "its coordinates").to_local(a.lon, a.lat)
+        return (float(x), float(y))
+    return (float(a[0]), float(a[1]))
+
+
 def _read_area_file(ctx: _Ctx, key: str, spec: S.AreaSpec):
     try:
         return read_polygon_file(ctx.resolve(spec.file))
@@ -654,6 +664,10 @@ def _bounds(key: str, o: Obstacle) -> tuple[float, ...]:
         raise _Fail(key, str(e)) from e
 
 
+#: Most obstacles outside the area named one by one; past it one line sums them up.
+_MAX_OUTSIDE_LISTED = 5
+
+
 def _warn_outside(
     ctx: _Ctx,
     spec: S.ScenarioSpec,
@@ -680,14 +694,26 @@ def _warn_outside(
     boxes = shapely.box(bounds[:, 0], bounds[:, 1], bounds[:, 3], bounds[:, 4])
     inside = np.ones(len(obstacles), dtype=bool)
     inside[known] = shapely.intersects(near, boxes[known])
-    for k in np.flatnonzero(~inside):
+    # a bounding box that meets the grown area only at its corners: the footprint decides
+    edge = np.flatnonzero(known & inside & ~shapely.within(boxes, near))
+    for k in edge:
+        fp = getattr(obstacles[k][1], "footprint", None)
+        if fp is not None:
+            inside[k] = near.intersects(fp())
+    out = np.flatnonzero(~inside)
+    where = f"lies wholly outside the area, more than one cell ({cell:.1f} m) from it"
+    if len(out) > _MAX_OUTSIDE_LISTED:  # one line, not one per solid of a large source
+        keys = ", ".join(obstacles[k][0] for k in out[:_MAX_OUTSIDE_LISTED])
+        ctx.warn(
+            f"{len(out)} obstacles lie wholly outside the area, more than one cell "
+            f"({cell:.1f} m) from it: {keys}, ..."
+        )
+        return
+    for k in out:
         key, o = obstacles[k]
         label = f"{o.kind}{f' {o.name!r}' if o.name else ''}"
         local = hint if key.startswith("obstacles[") else ""
-        ctx.warn(
-            f"{key} ({label}) lies wholly outside the area, more than one cell ({cell:.1f} m) "
-            f"from it{local}"
-        )
+        ctx.warn(f"{key} ({label}) {where}{local}")
 
 
 # --------------------------------------------------------------------------- the loader
@@ -823,6 +849,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
             float(g.sweep_angle) if isinstance(g.sweep_angle, int | float) else g.sweep_angle,
             g.min_coverage,
             g.start,
+            _anchor(ctx, g.anchor),
         ),
         frame=FrameSpec(fr.h_min, fr.h_max, fr.width, fr.max_growth),
         energy=EnergySpec(en.model, dict(en.params)),

@@ -1,4 +1,5 @@
-"""The ``flight`` energy model: a scenario's path flown by a real vehicle profile (SPEC §13).
+"""The ``flight`` energy model: a scenario's path flown by a real vehicle profile (SPEC §13,
+`eaoa.flight`).
 
 Scenario block: ``energy: {model: flight, vehicle: NAME|FILE, payload: KG}``. The path is flown
 from rest to rest through its waypoints at the scenario's speed under the vehicle's limits
@@ -15,25 +16,12 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any, ClassVar
 
-import numpy as np
-
+from eaoa.energy.base import KINDS, EnergyBreakdown
 from eaoa.errors import UserInputError
-from eaoa.flight.trajectory import Route, solve
+from eaoa.flight.trajectory import path_route, solve
 from eaoa.flight.vehicle import Vehicle, load_vehicle
 
-__all__ = ["FlightEnergyModel", "path_route"]
-
-
-def path_route(points: np.ndarray, speed: float, v: Vehicle) -> Route:
-    """The route of a bare path (N, 3) [m]: from rest at the first point to rest at the last,
-    stopping at every waypoint or passing with the vehicle's corner radius."""
-    pts = np.asarray(points, dtype=float)
-    n = len(pts)
-    stop = np.full(n, v.waypoint_mode == "stop")
-    stop[0] = stop[-1] = True
-    return Route(pts, stop, np.zeros(n), np.full(n, v.corner_radius),
-                 np.full(n - 1, min(speed, v.max_speed)), np.full(n - 1, v.climb_speed),
-                 np.full(n - 1, v.descent_speed), np.ones(n - 1, dtype=int), np.ones(n, dtype=bool))
+__all__ = ["FlightEnergyModel"]
 
 
 @dataclass(frozen=True)
@@ -66,7 +54,6 @@ class FlightEnergyModel:
 
     def breakdown(self, path, speed: float, rotation_rate: float):
         """Energy of `path` at `speed` [m/s] [kJ], per segment kind (``turn`` = 0)."""
-        from eaoa.energy import KINDS, EnergyBreakdown
         from eaoa.path import SegmentKind
 
         if not (math.isfinite(speed) and speed > 0):
