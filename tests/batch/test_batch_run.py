@@ -185,3 +185,13 @@ def test_the_shipped_configs_load():
     assert {"figure-19", "figure-23"} <= set(builtin_configs())
     tasks = build_tasks(load_config("figure-23"))
     assert len(tasks) == 24 and {t.method for t in tasks} == {"eaoa", "egcpp"}
+
+
+def test_each_row_says_what_was_done_with_each_blocked_run(two_workers):
+    _, report = two_workers
+    rows = [r for r in report.run.table.to_pylist() if r["method"] == "eaoa"]
+    runs = [run for r in rows for run in json.loads(r["runs"])]
+    assert runs, "the generated scenes block some runs"
+    shapes = {"direct", "held", "boxed", "route-2d", "ceiling", "none"}
+    for run in runs:
+        assert run["shape"] in shapes and run["cells"] and run["obstacles"]

@@ -47,7 +47,7 @@ def _row(scene, method, energy, time, coverage, runs=()):
 
 
 def test_paired_gains_by_hand():
-    held = {"cells": [[1, 2]], "shape": "held", "obstacles": [{"name": "barn", "kind": "box"}]}
+    held = {"cells": [[1, 2]], "shape": "held", "obstacles": "box 'barn'"}
     rows = [
         _row("a", "eaoa", 90.0, 45.0, 0.99), _row("a", "basic", 100.0, 50.0, 0.97),
         _row("b", "eaoa", 103.0, 60.0, 0.98, [held, {"shape": "direct"}]),

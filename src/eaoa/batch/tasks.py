@@ -24,6 +24,7 @@ from eaoa.batch.generate import generate_scene, load_field
 from eaoa.check import check_plan
 from eaoa.errors import EaoaError, UserInputError
 from eaoa.pipeline import compare, resolve_methods
+from eaoa.planners.types import PlanResult
 from eaoa.scenario.builtin import builtin_names, builtin_path
 from eaoa.scenario.load import parse_scenario, read_document
 
@@ -185,17 +186,12 @@ def _one_line(err: BaseException) -> str:
     return text if isinstance(err, EaoaError) else f"{type(err).__name__}: {text}"
 
 
-def _runs(result) -> str:
-    """The blocked runs of a plan as JSON (cells, obstacles, shape, target) for the summary."""
-    runs = getattr(result, "runs", None)
-    if runs is None:
-        runs = (getattr(result, "info", None) or {}).get("runs", [])
-    out = []
-    for r in runs:
-        if isinstance(r, dict):
-            out.append({k: r.get(k) for k in ("cells", "shape", "target", "obstacles", "notes")})
-        else:  # a typed run outcome
-            out.append(json.loads(json.dumps(r, default=lambda o: getattr(o, "__dict__", str(o)))))
+def _runs(result: PlanResult) -> str:
+    """The blocked runs of a plan as JSON, for the summary's "why EAOA lost" (which cells,
+    which obstacles, which shape, which target, what notes)."""
+    out = [{"cells": [list(c) for c in r.cells], "obstacles": r.description,
+            "shape": str(r.shape), "lateral_m": r.lateral_m, "altitude_m": r.altitude_m,
+            "notes": list(r.notes)} for r in result.runs]
     return _canonical(out)
 
 
