@@ -238,3 +238,41 @@ def test_kmz_is_byte_identical(tmp_path):
     export_mission(make_path(), make_scenario(), "dji-wpml", a)
     export_mission(make_path(), make_scenario(), "dji-wpml", b)
     assert a.read_bytes() == b.read_bytes()
+
+
+def test_cli_writes_the_kmz_of_the_planned_mission(tmp_path, sample):
+    from typer.testing import CliRunner
+
+    from eaoa.cli.main import app
+    from eaoa.pipeline import compare
+    from eaoa.scenario.load import load_scenario
+
+    out = tmp_path / "paper-2.kmz"
+    res = CliRunner().invoke(
+        app,
+        [
+            "export",
+            "paper-2",
+            "-f",
+            "dji-wpml",
+            "--drone",
+            "m3m",
+            "--gimbal-pitch",
+            "-90",
+            "--front-overlap",
+            "0.8",
+            "-o",
+            str(out),
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    assert "DJI WPML 1.0.6 KMZ" in res.stdout
+    docs = _docs(out)
+    assert sorted(docs) == sorted(sample)
+    outcome = compare(load_scenario("paper-2"), ["eaoa"]).outcomes["eaoa"]
+    flight = getattr(outcome, "flight", None)
+    path = flight.airborne if flight is not None else outcome.result.path
+    n = len(merge_straight_runs(path))
+    for doc in docs.values():
+        assert len(doc.findall(".//k:Placemark", NS)) == n
+        assert doc.findtext(".//wpml:droneEnumValue", namespaces=NS) == "77"
