@@ -189,3 +189,23 @@ def test_cli_battery_too_small_exit_2_nothing_written(tmp_path):
     (line,) = proc.stderr.splitlines()
     assert "more than the battery's usable 5.0 kJ" in line
     assert list(tmp_path.iterdir()) == []
+
+
+def test_with_a_whole_flight_planner_each_sortie_is_that_flight():
+    """``fly`` gives the whole flight of a coverage part (take-off, transit, part, return,
+    landing); the sortie's mission is its airborne part, from above home to above home."""
+
+    def fly(part: Path) -> Path:
+        top = np.array([0.0, 0.0, 10.0])
+        pts = np.vstack([HOME, top, part.points, top, HOME])
+        kinds = [1, 1, *part.kinds.tolist(), 1, 1]
+        return Path(pts, np.array(kinds, dtype=np.int8))
+
+    cov = boustrophedon()
+    whole = simple_energy(fly(cov))
+    sorties = split_sorties(cov, HOME, simple_energy, whole / 2, fly=fly)
+    assert len(sorties) >= 2
+    for s in sorties:
+        np.testing.assert_array_equal(s.path.points, fly(s.coverage).points)
+        np.testing.assert_array_equal(s.mission.points[[0, -1]], [[0, 0, 10], [0, 0, 10]])
+        assert s.energy_kj <= whole / 2

@@ -330,7 +330,7 @@ def sortie_files(
     for s in sorties:
         base = target.with_name(f"{target.stem}-sortie-{s.index}{target.suffix}")
         metrics = {"energy_kj": float(s.energy_kj), "length_m": float(s.coverage.length_m)}
-        parts = mission_parts(s.coverage, scenario, fmt, options=options)
+        parts = mission_parts(s.mission, scenario, fmt, options=options)
         names = part_file_names(base, len(parts))
         for name, part in zip(names, parts, strict=True):
             files[name] = spec.render(part, method=method, metrics=metrics)

@@ -61,7 +61,10 @@ class Sortie:
     energy_kj : float
         ``energy_kj(path)``. [kJ]
     coverage : Path
-        The coverage part alone (vertices ``start``..``stop``): the mission's waypoints. [m]
+        The coverage part alone (vertices ``start``..``stop``). [m]
+    mission : Path
+        What the sortie's mission file flies between its take-off and its landing / return: the
+        coverage part, or with ``fly`` the flight's airborne part (above home to above home). [m]
     """
 
     index: int
@@ -70,6 +73,7 @@ class Sortie:
     stop: int
     energy_kj: float
     coverage: Path
+    mission: Path
 
     @property
     def resume_xyz(self) -> np.ndarray:
@@ -89,9 +93,11 @@ def vertical_then_level(a: np.ndarray, b: np.ndarray) -> Path:
 
 
 def _sortie_path(
-    coverage: Path, s: int, e: int, home: np.ndarray, connect: ConnectFn | None
+    coverage: Path, s: int, e: int, home: np.ndarray, connect: ConnectFn | None, fly=None
 ) -> Path:
     part = Path(coverage.points[s : e + 1], coverage.kinds[s:e])
+    if fly is not None:
+        return fly(part)
     if connect is None:
         return part
     out_leg = connect(home, part.points[0])
@@ -109,10 +115,14 @@ def split_sorties(
     *,
     connect: ConnectFn | None = vertical_then_level,
     check: Callable[[Path], list[str]] | None = None,
+    fly: Callable[[Path], Path] | None = None,
 ) -> list[Sortie]:
     """The coverage path as sorties from and back to ``home_xyz`` [m], each within ``budget_kj``.
 
-    One sortie when the whole flight fits. ``check(path)`` (e.g. SPEC §8's
+    One sortie when the whole flight fits. ``fly(part)``, when given, replaces ``connect``: the
+    whole flight (home on the ground → take-off → transit → ``part`` → return → landing) of a
+    coverage part, e.g. ``eaoa``'s whole-flight planner (SPEC §14), so that each sortie is that
+    flight; the mission of a sortie is then its airborne part (`Sortie.mission`). ``check(path)`` (e.g. SPEC §8's
     `eaoa.check.check_plan` on the scenario) returns the problems of a sortie's flight; any
     problem refuses the split.
 
@@ -136,7 +146,7 @@ def split_sorties(
 
     def cost(s: int, e: int) -> float:
         if (s, e) not in cache:
-            cache[(s, e)] = float(energy_kj(_sortie_path(coverage, s, e, home, connect)))
+            cache[(s, e)] = float(energy_kj(_sortie_path(coverage, s, e, home, connect, fly)))
         return cache[(s, e)]
 
     sorties: list[Sortie] = []
@@ -169,7 +179,7 @@ def split_sorties(
         e = lo
         while cost(s, e) > budget:  # pragma: no cover - lo always fits by construction
             e -= 1
-        path = _sortie_path(coverage, s, e, home, connect)
+        path = _sortie_path(coverage, s, e, home, connect, fly)
         if check is not None:
             problems = check(path)
             if problems:
@@ -185,6 +195,11 @@ def split_sorties(
                 stop=e,
                 energy_kj=cost(s, e),
                 coverage=Path(coverage.points[s : e + 1], coverage.kinds[s:e]),
+                mission=(
+                    Path(path.points[1:-1], path.kinds[1:-1])
+                    if fly is not None
+                    else Path(coverage.points[s : e + 1], coverage.kinds[s:e])
+                ),
             )
         )
         s = e
