@@ -14,6 +14,7 @@ from eaoa.energy.parameters import PAPER_LINEAR
 from eaoa.errors import UserInputError
 from eaoa.planners.base import Planner
 from eaoa.planners.basic import BasicPolicy
+from eaoa.planners.basic_edge import BasicEdgePolicy
 from eaoa.planners.context import PlanContext
 from eaoa.planners.discard import plan_discard
 from eaoa.planners.eaoa import EaoaPolicy
@@ -95,9 +96,11 @@ PLANNERS: dict[str, Planner] = {
     "egcpp": EgcppPlanner(),
     "flyover": WalkPlanner(FlyoverPolicy()),
 }
-#: Beyond SPEC §6: EAOA choosing, among the free windows, the one of least detour energy.
+#: Beyond SPEC §6: EAOA choosing, among the free windows, the one of least detour energy; the
+#: basic approach stepping to the cell's edge as the paper's Figure 1 and Table 1 draw it.
 EXTRA_METHODS: dict[str, Planner] = {
     "eaoa-energy": WalkPlanner(EaoaPolicy("eaoa-energy", "optimal", "energy")),
+    "basic-edge": WalkPlanner(BasicEdgePolicy()),
 }
 ALL_METHODS = tuple(PLANNERS)
 
