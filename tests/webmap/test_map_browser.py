@@ -215,3 +215,17 @@ def test_online_basemap_tiles_drawn_under_the_plan(browser, geo_page):
         assert v.errors == [] and v.outside == []
     finally:
         v.close()
+
+
+def test_a_page_without_methods_runs_clean(browser, geo_plan, tmp_path):
+    from eaoa.pipeline import Comparison
+    from eaoa.webmap import write_map_page
+
+    page_file = write_map_page(Comparison(geo_plan.scenario, geo_plan.coverage, {}), tmp_path)
+    v = Visit(browser, page_file)
+    try:
+        assert v.page.locator("path.eaoa-area").count() == 1
+        assert v.page.locator("path.eaoa-path-0").count() == 0
+        assert v.errors == [] and v.outside == []
+    finally:
+        v.close()

@@ -123,3 +123,24 @@ def test_every_shipped_file_is_package_data():
     for p in files:
         rel = p.relative_to(pkg).as_posix()
         assert any(fnmatch.fnmatchcase(rel, g) and rel.count("/") == g.count("/") for g in globs), rel
+
+
+def test_no_method_and_a_bare_path(geo_plan, tmp_path):
+    """`eaoa plot` without a method, or with a path file only: no table, no detour, still a page."""
+    from eaoa.path import Path
+    from eaoa.pipeline import Comparison, Outcome
+
+    empty = Comparison(geo_plan.scenario, geo_plan.coverage, {})
+    _, doc = _doc(write_map_page(empty, tmp_path / "none"))
+    assert not doc.xpath('//table[@id="comparison"]') and "No method was run" in doc.text_content()
+    from eaoa.planners.base import PlanResult
+
+    o = geo_plan.outcomes["eaoa"]
+    bare = Outcome(PlanResult(method="flown", path=Path.from_points(o.result.path.points)), o.metrics, None)
+    page = write_map_page(Comparison(geo_plan.scenario, geo_plan.coverage, {"flown": bare}), tmp_path / "one")
+    _, doc = _doc(page)
+    data = json.loads(doc.xpath('//script[@id="eaoa-map-data"]')[0].text)
+    (m,) = data["methods"]
+    assert m["name"] == "flown" and m["detours"] == [] and m["pieces"] == []
+    assert m["metrics"]["min_clearance_m"] is None
+    assert "No blocked run" in doc.text_content()

@@ -106,6 +106,14 @@ def _footprint(ob):
         return None
 
 
+#: Footprints are drawn simplified to this tolerance [m] (a circle's 64 sides need far fewer).
+DRAW_TOLERANCE_M = 0.02
+
+
+def _simplified(geom):
+    return None if geom is None else geom.simplify(DRAW_TOLERANCE_M, preserve_topology=True)
+
+
 def _height_range(ob) -> tuple[float | None, float | None]:
     """(base, top) of an obstacle [m above take-off ground], None where unknown."""
     try:
@@ -209,6 +217,7 @@ def _detours(method: str, result, comparison, project: _Projector, images) -> li
             "cells": [project(grid.cell_corners(int(r), int(c))) for r, c in cells.tolist()],
             "title": f"{method} — detour {i + 1}",
             "image_key": None,
+            "decision": bool(decisions),
         }
         if decisions:
             d = decisions[i]
@@ -284,7 +293,7 @@ def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
                 "name": str(getattr(ob, "name", "") or ""),
                 "base_m": None if base is None else round(base, 2),
                 "top_m": None if top is None else round(top, 2),
-                "rings": _rings(_footprint(ob), project),
+                "rings": _rings(_simplified(_footprint(ob)), project),
             }
         )
     methods = []

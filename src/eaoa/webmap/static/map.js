@@ -101,7 +101,7 @@
     return dl;
   }
 
-  function show(title, items, imageId) {
+  function show(title, items, imageId, why) {
     body.textContent = "";
     hint.hidden = true;
     var h = document.createElement("h3");
@@ -118,7 +118,7 @@
     } else {
       var p = document.createElement("p");
       p.className = "muted";
-      p.textContent = "No heatmap: this method makes no frontal decision.";
+      p.textContent = why;
       body.appendChild(p);
     }
   }
@@ -127,14 +127,16 @@
     if (selected && selected.getElement()) { selected.getElement().classList.remove("selected"); }
     selected = marker;
     if (marker && marker.getElement()) { marker.getElement().classList.add("selected"); }
-    show(d.title, d.items, d.image);
+    show(d.title, d.items, d.image, d.decision
+      ? "No heatmap: this page was written without the decision pictures."
+      : "No heatmap: " + m.name + " makes no frontal decision.");
   }
 
   function showPiece(m, piece, k) {
     show(m.name + " \u2014 detour piece " + (k + 1), [
       ["Flown length", piece.length_m.toFixed(2) + " m"],
       ["Highest point", piece.top_m.toFixed(2) + " m"]
-    ], null);
+    ], null, "No heatmap: no blocked run of " + m.name + " is matched to this piece.");
   }
 
   // ------------------------------------------------------------------ one layer per method
