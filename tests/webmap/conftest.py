@@ -18,7 +18,10 @@ def _images(comparison, out):
     """The decision heatmaps as the report draws them, and a small stand-in top view."""
     from PIL import Image
 
-    from eaoa.report import render_figures
+    try:  # the picture code moves from eaoa.report to eaoa.viz.figures (issue #8)
+        from eaoa.viz.figures import render_figures
+    except ImportError:
+        from eaoa.report import render_figures
 
     results = {k: o.result for k, o in comparison.outcomes.items()}
     images = render_figures(out, comparison.scenario, comparison.coverage, results, what="decisions")

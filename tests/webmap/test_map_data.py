@@ -109,7 +109,10 @@ def test_detour_pieces_match_the_path_and_the_nearest_detour(geo_plan):
 
 
 def test_eaoa_detours_carry_the_decision_numbers(geo_plan, geo_images):
-    from eaoa.reproduce import decisions_of
+    try:  # eaoa.reproduce moves to eaoa.paper.reproduce (issue #8)
+        from eaoa.paper.reproduce import decisions_of
+    except ImportError:
+        from eaoa.reproduce import decisions_of
 
     doc = map_data(geo_plan, geo_images)
     eaoa = doc["methods"][0]
