@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from eaoa.geo import LocalProjection
 from eaoa.path import SegmentKind
 from eaoa.webmap import map_data
-from eaoa.webmap.data import _Projector
+from eaoa.webmap.data import DRAW_TOLERANCE_M, _Projector
 
 
 def _to_local(scenario, latlng):
@@ -81,7 +81,9 @@ def test_zones_and_obstacles_drawn_with_their_footprints(local_plan):
     for o, ob in zip(doc["obstacles"], sc.obstacles, strict=True):
         fp = ob.footprint()
         drawn = sum(_ring_area(p[0]) - sum(_ring_area(h) for h in p[1:]) for p in o["rings"])
-        assert drawn == pytest.approx(fp.area, abs=fp.length * 1e-3)  # 1 mm rounding
+        # drawn simplified to 2 cm, rounded to 1 mm: the area moves by less than that strip
+        assert drawn == pytest.approx(fp.area, abs=fp.length * (DRAW_TOLERANCE_M + 1e-3))
+        assert drawn > 0.5 * fp.area
         b = ob.bounds()
         assert (o["base_m"], o["top_m"]) == (pytest.approx(b[2], abs=0.01), pytest.approx(b[5], abs=0.01))
 
@@ -135,7 +137,8 @@ def test_methods_without_decisions_have_no_heatmap(geo_plan, geo_images):
     basic = doc["methods"][1]
     runs = geo_plan.outcomes["basic"].result.info["runs"]
     assert basic["name"] == "basic" and len(basic["detours"]) == len(runs)
-    assert all(d["image_key"] is None for d in basic["detours"])
+    assert all(d["image_key"] is None and not d["decision"] for d in basic["detours"])
+    assert all(d["decision"] for d in doc["methods"][0]["detours"])
 
 
 def test_metrics_are_the_summary_with_coverage_in_percent(geo_plan):

@@ -66,7 +66,9 @@ def test_table_and_sections(geo_plan, geo_page):
     length = [float(r.xpath("string(td[2])")) for r in rows]
     assert length == pytest.approx([o.metrics.length_m for o in geo_plan.outcomes.values()], abs=0.05)
     n_runs = sum(len(o.result.info.get("runs", [])) for o in geo_plan.outcomes.values())
-    assert len(doc.xpath('//section[@class="detour"]')) == n_runs
+    n_decisions = sum(len(o.result.decisions) for o in geo_plan.outcomes.values())
+    assert len(doc.xpath('//section[@class="decision"]')) == n_decisions == 4
+    assert len(doc.xpath('//section[@class="detour"]')) == n_runs - n_decisions > 0
     assert doc.xpath('//figure[@id="fig-top_view"]/img')  # the pictures stay below the map
     for img in doc.xpath("//img"):
         src = img.get("src")

@@ -11,7 +11,8 @@ __all__ = ["write_outputs", "write_pictures"]
 
 
 def write_pictures(out_dir, comparison: Comparison, *, what=None) -> list[FsPath]:
-    """Draw the pictures of ``comparison`` into ``out_dir`` and the ``index.html`` report.
+    """Draw the pictures of ``comparison`` into ``out_dir`` and the ``index.html`` map page
+    (`eaoa.webmap.write_map_page`, with the pictures embedded).
 
     Parameters
     ----------
@@ -26,7 +27,7 @@ def write_pictures(out_dir, comparison: Comparison, *, what=None) -> list[FsPath
     The PNG files, then ``index.html`` (last).
     """
     from eaoa.viz.figures import render_figures
-    from eaoa.viz.report import write_report
+    from eaoa.webmap import write_map_page
 
     out = FsPath(out_dir)
     results = {k: o.result for k, o in comparison.outcomes.items()}
@@ -34,7 +35,7 @@ def write_pictures(out_dir, comparison: Comparison, *, what=None) -> list[FsPath
     images = render_figures(
         out, comparison.scenario, comparison.coverage, results, metrics, what=what, overview=True
     )
-    index = write_report(out, comparison.scenario, comparison.coverage, results, metrics, images)
+    index = write_map_page(comparison, out, images=images)
     return [FsPath(p) for p in images.values()] + [index]
 
 

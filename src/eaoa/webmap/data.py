@@ -20,19 +20,20 @@ from typing import Any
 import numpy as np
 
 from eaoa.path import SegmentKind
+from eaoa.viz.decisions import decision_summary
+from eaoa.viz.shapes import footprint_of
+from eaoa.viz.styles import method_style, obstacle_style
 
-__all__ = ["METHOD_COLOURS", "METRIC_COLUMNS", "map_data"]
+__all__ = ["METRIC_COLUMNS", "map_data", "method_line"]
 
-#: Line colour and SVG dash pattern of each planner method (as in the pictures); others cycle.
-METHOD_COLOURS: dict[str, tuple[str, str]] = {
-    "eaoa": ("#d62728", ""),
-    "eaoa-optimal": ("#7b3294", "9 3"),
-    "basic": ("#1f5fbf", "12 3 3 3"),
-    "discard": ("#e08214", "3 2"),
-    "egcpp": ("#0f9b8e", "6 2 1.5 2"),
-    "flyover": ("#8c510a", "15 4"),
-}
-_EXTRA_COLOURS = ("#e7298a", "#66a61e", "#386cb0", "#bf5b17", "#666666")
+def method_line(method: str, index: int) -> tuple[str, str]:
+    """(colour, SVG dash pattern) of a method's path: the pictures' style (`eaoa.viz.styles`),
+    matplotlib's dashes (in line widths) scaled for a 3 px line."""
+    style = method_style(method, index)
+    ls = style.get("linestyle", "-")
+    dash = "" if isinstance(ls, str) else " ".join(f"{2.0 * v:g}" for v in ls[1])
+    return str(style["color"]), dash
+
 
 #: The comparison table: metrics key -> (column title, format, best is "min"/"max"/None).
 METRIC_COLUMNS: tuple[tuple[str, str, str, str | None], ...] = (
@@ -89,23 +90,6 @@ def _rings(geom, project: _Projector) -> list[list[list[list[float]]]]:
     return out
 
 
-def _footprint(ob):
-    """The obstacle's top-view footprint [m], or its bounds rectangle when it cannot say."""
-    try:
-        geom = ob.footprint()
-    except (NotImplementedError, AttributeError, TypeError, ValueError, ImportError, OSError):
-        geom = None
-    if geom is not None and not geom.is_empty:
-        return geom
-    try:
-        from shapely.geometry import box
-
-        b = ob.bounds()
-        return box(b[0], b[1], b[3], b[4])
-    except (NotImplementedError, AttributeError, TypeError, ValueError, ImportError, OSError):
-        return None
-
-
 #: Footprints are drawn simplified to this tolerance [m] (a circle's 64 sides need far fewer).
 DRAW_TOLERANCE_M = 0.02
 
@@ -141,24 +125,6 @@ def _detour_pieces(path) -> list[tuple[int, int]]:
     is_d = np.concatenate([[False], kinds == int(SegmentKind.DETOUR), [False]]).astype(np.int8)
     edges = np.flatnonzero(np.diff(is_d))
     return [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2], strict=True)]
-
-
-def _summary(decision, tol: float = 0.05) -> str:
-    """A short text of the move a decision picks: "left 1.3 m, climb 0.4 m", larger first."""
-    if not decision.blocked:
-        return "not blocked"
-    off = decision.offset
-    if not decision.found or off is None:
-        return "no free position"
-    parts = []
-    dl, dv = float(off[0]), float(off[1])
-    if abs(dl) >= tol:
-        parts.append((abs(dl), f"{'right' if dl > 0 else 'left'} {abs(dl):.1f} m"))
-    if abs(dv) >= tol:
-        parts.append((abs(dv), f"{'climb' if dv > 0 else 'descend'} {abs(dv):.1f} m"))
-    if not parts:
-        return f"stay (offset < {tol:g} m)"
-    return ", ".join(t for _, t in sorted(parts, key=lambda p: -p[0]))
 
 
 def _obstacle_names(run: Mapping, decision_obstacles, i: int) -> str | None:
@@ -221,8 +187,8 @@ def _detours(method: str, result, comparison, project: _Projector, images) -> li
         }
         if decisions:
             d = decisions[i]
-            entry["title"] += f": {_summary(d)}"
-            items.insert(1, ("Decision", _summary(d)))
+            entry["title"] += f": {decision_summary(d)}"
+            items.insert(1, ("Decision", decision_summary(d)))
             items += [
                 ("Frame", f"{d.frame.width:.2f} m × {d.frame.height:.2f} m, "
                           f"Γ {d.frame.rows} × {d.frame.cols}"
@@ -290,15 +256,17 @@ def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
         obstacles.append(
             {
                 "kind": str(getattr(ob, "kind", "?")),
+                "colour": obstacle_style(str(getattr(ob, "kind", ""))).get("color"),
+                "edge": obstacle_style(str(getattr(ob, "kind", ""))).get("edge"),
                 "name": str(getattr(ob, "name", "") or ""),
                 "base_m": None if base is None else round(base, 2),
                 "top_m": None if top is None else round(top, 2),
-                "rings": _rings(_simplified(_footprint(ob)), project),
+                "rings": _rings(_simplified(footprint_of(ob)), project),
             }
         )
     methods = []
     for k, (name, outcome) in enumerate(comparison.outcomes.items()):
-        colour, dash = METHOD_COLOURS.get(name, (_EXTRA_COLOURS[k % len(_EXTRA_COLOURS)], ""))
+        colour, dash = method_line(name, k)
         result = outcome.result
         detours = _detours(name, result, comparison, project, images)
         pieces = _pieces(result.path, detours, project)

@@ -205,6 +205,7 @@ def write_map_page(
 
     detour_sections = []
     for m in methods:
+        sections = []
         for d in m["detours"]:
             key = d.pop("image_key")
             d["image"] = None
@@ -212,10 +213,20 @@ def write_map_page(
             if key in uris:
                 d["image"] = f"heatmap-{_anchor(d['id'])}"
                 fig = _figure(d["image"], uris[key], f"{d['title']}: frontal heatmap")
-            detour_sections.append(
-                f'<section class="detour" id="{_e("detour-" + _anchor(d["id"]))}">'
+            kind = "decision" if d["decision"] else "detour"  # a frontal decision, or a bypass only
+            sections.append(
+                f'<section class="{kind}" id="{_e("detour-" + _anchor(d["id"]))}">'
                 f"<h3>{_e(d['title'])}</h3>{_kv(d['items'])}{fig}</section>"
             )
+        n_dec = sum(1 for d in m["detours"] if d["decision"])
+        drawn = sum(1 for d in m["detours"] if d["image"])
+        if 0 < drawn < n_dec:
+            detour_sections.append(
+                f'<p class="muted">{_e(m["name"])}: heatmap pictures of the first {drawn} of '
+                f"{n_dec} decisions (a cap that keeps large fields fast to draw); every decision "
+                "is listed below and on the map.</p>"
+            )
+        detour_sections += sections
     heatmaps = {k for k in images if k.startswith("decision:")}
     figures = [k for k in FIGURE_CAPTIONS if k in uris]
     figures += sorted(k for k in uris if k not in FIGURE_CAPTIONS and k not in heatmaps)

@@ -69,7 +69,7 @@
         o.top_m.toFixed(1) + " m";
     }
     o.rings.forEach(function (rings) {
-      L.polygon(rings, { color: "#3a3a3a", weight: 1, fillColor: "#6b6b6b", fillOpacity: 0.7,
+      L.polygon(rings, { color: o.edge, weight: 1, fillColor: o.colour, fillOpacity: 0.75,
         className: "eaoa-obstacle" }).bindTooltip(label).addTo(obstacles);
     });
   });
@@ -128,7 +128,8 @@
     selected = marker;
     if (marker && marker.getElement()) { marker.getElement().classList.add("selected"); }
     show(d.title, d.items, d.image, d.decision
-      ? "No heatmap: this page was written without the decision pictures."
+      ? "No heatmap picture of this decision in the page (drawn without pictures, or past " +
+        "the cap on pictures for large fields)."
       : "No heatmap: " + m.name + " makes no frontal decision.");
   }
 
