@@ -10,24 +10,18 @@ from __future__ import annotations
 
 import argparse
 import json
-import logging
 import tempfile
 import time
 from pathlib import Path
 
-from distributed import LocalCluster
-
 from eaoa.batch.config import BatchConfig
-from eaoa.batch.engine import results_digest, run_batch
+from eaoa.batch.engine import local_cluster, results_digest, run_batch
 
 ALL_BUT_EGCPP = ["eaoa", "eaoa-optimal", "basic", "discard", "flyover"]
 
 
 def _timed(cfg: BatchConfig, workers: int, out: Path) -> tuple[float, str]:
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           host="127.0.0.1", dashboard_address=None,
-                           worker_dashboard_address=None, silence_logs=logging.ERROR,
-                           scheduler_kwargs={"dashboard": False})
+    cluster = local_cluster(workers)
     try:
         t0 = time.perf_counter()
         run = run_batch(cfg, out, scheduler=cluster.scheduler_address, fresh=True)

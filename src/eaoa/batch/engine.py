@@ -2,7 +2,7 @@
 
 Each (scene, method) is one Dask task (`eaoa.batch.tasks.run_task`). By default the command
 starts a `distributed.LocalCluster` on this machine — worker processes of one thread each,
-listening on the loopback interface only, no dashboard — and stops it at the end; with
+listening on the loopback interface only, no dashboard (`local_cluster`) — and stops it at the end; with
 ``scheduler`` it connects to a running cluster instead.
 
 Results are kept as they arrive in ``DIR/progress.jsonl`` (one row a line, flushed), so a run
@@ -34,7 +34,7 @@ from eaoa.batch.config import BatchConfig
 from eaoa.batch.tasks import COLUMNS, Task, build_tasks, file_stem, run_task, standalone
 from eaoa.errors import UserInputError
 
-__all__ = ["BatchRun", "read_results", "results_digest", "run_batch", "table_of"]
+__all__ = ["BatchRun", "local_cluster", "read_results", "results_digest", "run_batch", "table_of"]
 
 log = logging.getLogger(__name__)
 
@@ -110,20 +110,27 @@ def _write_failure(out_dir: Path, task: Task, row: dict[str, Any]) -> Path:
 
 def _client(scheduler: str | None, workers: int | None):
     """A Dask client: to ``scheduler`` when given, else on a new loopback LocalCluster."""
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
     if scheduler:
         try:
             return Client(scheduler, timeout="10s"), None
         except OSError as err:
             raise UserInputError(f"--scheduler: cannot reach {scheduler}: {err}") from None
-    n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(
-        n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-        dashboard_address=None, worker_dashboard_address=None, silence_logs=logging.ERROR,
-        scheduler_kwargs={"dashboard": False},
-    )
+    cluster = local_cluster(workers or os.cpu_count() or 1)
     return Client(cluster), cluster
+
+
+def local_cluster(workers: int):
+    """A LocalCluster of ``workers`` one-thread processes, every port on 127.0.0.1 (the
+    scheduler's HTTP endpoints on a free port, no dashboard)."""
+    from distributed import LocalCluster
+
+    return LocalCluster(
+        n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+        dashboard_address="127.0.0.1:0", worker_dashboard_address=None,
+        silence_logs=logging.ERROR, scheduler_kwargs={"dashboard": False},
+    )
 
 
 def run_batch(
