@@ -22,7 +22,7 @@ from eaoa.batch.config import BatchConfig, load_config
 from eaoa.batch.engine import BatchRun, read_results, results_digest, run_batch
 from eaoa.batch.plots import plot_gains
 from eaoa.batch.summary import summarize
-from eaoa.batch.tasks import file_stem, scene_docs, standalone
+from eaoa.batch.tasks import file_stem, scenes, standalone
 from eaoa.errors import UserInputError
 
 __all__ = ["BatchConfig", "BatchReport", "load_config", "run", "summary_of", "write_scenes"]
@@ -81,13 +81,14 @@ def write_scenes(config: str | os.PathLike | BatchConfig, out_dir: str | os.Path
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise UserInputError(f"--out: {out} exists and is not a folder")
-    docs = scene_docs(cfg)
+    todo = scenes(cfg)
+    docs = [sc.document() for sc in todo]  # every one built before anything is written
     out.mkdir(parents=True, exist_ok=True)
     written = []
-    for name, doc, doc_path, _seed, _field, _params in docs:
-        path = out / f"{file_stem(name)}.yaml"
+    for sc, doc in zip(todo, docs, strict=True):
+        path = out / f"{file_stem(sc.name)}.yaml"
         tmp = path.with_suffix(".yaml.tmp")
-        text = yaml.safe_dump(standalone(doc, doc_path), sort_keys=False, allow_unicode=True)
+        text = yaml.safe_dump(standalone(doc, sc.doc_path), sort_keys=False, allow_unicode=True)
         tmp.write_text(text, encoding="utf-8")
         os.replace(tmp, path)
         written.append(path)

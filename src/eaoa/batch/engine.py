@@ -31,7 +31,15 @@ import pyarrow.parquet as pq
 import yaml
 
 from eaoa.batch.config import BatchConfig
-from eaoa.batch.tasks import COLUMNS, Task, build_tasks, file_stem, run_task, standalone
+from eaoa.batch.tasks import (
+    COLUMNS,
+    Task,
+    build_tasks,
+    file_stem,
+    run_task,
+    scene_document,
+    standalone,
+)
 from eaoa.errors import UserInputError
 
 __all__ = ["BatchRun", "local_cluster", "read_results", "results_digest", "run_batch", "table_of"]
@@ -95,10 +103,11 @@ def _write_failure(out_dir: Path, task: Task, row: dict[str, Any]) -> Path:
     folder = out_dir / FAILURES
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / f"{file_stem(task.scenario)}--{task.method}.yaml"
-    doc = standalone(task.doc, task.doc_path)
+    doc = standalone(task.scene.document(), task.scene.doc_path)
     extra = dict(doc.get("extra") or {})
     extra["batch"] = {"method": task.method, "error": row.get("error") or "",
-                      "check_problems": row.get("check_problems") or "", "seed": task.seed}
+                      "check_problems": row.get("check_problems") or "",
+                      "seed": task.scene.seed, **dict(task.options)}
     doc = {**doc, "extra": extra}
     head = (f"# Reproduce: eaoa plan {path.name} --method {task.method}\n"
             f"# {row.get('error') or row.get('check_problems')}\n")
@@ -182,7 +191,12 @@ def _run(todo: list[Task], out: Path, done: dict, workers, scheduler, progress, 
     by_key = {f"eaoa-task-{t.key}": t for t in todo}
     finished = total - len(todo)
     try:
-        futures = client.map(run_task, todo, key=list(by_key), pure=False)
+        # each scene's document once (generation runs phase 1), on the workers; its tasks wait
+        docs = {}
+        for t in todo:
+            if t.scene.name not in docs:
+                docs[t.scene.name] = client.submit(scene_document, t.scene, key=f"eaoa-scene-{t.key}")
+        futures = [client.submit(run_task, t, docs[t.scene.name], key=k) for k, t in by_key.items()]
         with (out / PROGRESS).open("a+", encoding="utf-8") as fh:
             if fh.tell() > 0:  # a run stopped mid-line left a torn row: start on a new line
                 fh.seek(fh.tell() - 1)
@@ -194,8 +208,8 @@ def _run(todo: list[Task], out: Path, done: dict, workers, scheduler, progress, 
                     row = fut.result()
                 except Exception as err:  # a worker lost: the row says so
                     row = {c: None for c in COLUMNS}
-                    row.update(scenario=task.scenario, method=task.method, seed=task.seed,
-                               field=task.field, params=task.params,
+                    row.update(scenario=task.scenario, method=task.method, seed=task.scene.seed,
+                               params=task.scene.params,
                                error=f"task failed on its worker: {type(err).__name__}: {err}")
                 done[task.key] = row
                 fh.write(json.dumps({"key": task.key, "row": row}, sort_keys=True) + "\n")

@@ -7,20 +7,21 @@ reproduces it. Running a task never raises: an error becomes the row's ``error``
 
 from __future__ import annotations
 
+import functools
 import glob
 import hashlib
 import itertools
 import json
 import logging
 import time
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from eaoa.batch.config import BatchConfig
-from eaoa.batch.generate import generate_scene, load_field
+from eaoa.batch.generate import Field, GenerateOptions, generate_scene, load_field
 from eaoa.check import check_plan
 from eaoa.errors import EaoaError, UserInputError
 from eaoa.pipeline import compare, resolve_methods
@@ -28,7 +29,8 @@ from eaoa.planners.types import PlanResult
 from eaoa.scenario.builtin import builtin_names, builtin_path
 from eaoa.scenario.load import parse_scenario, read_document
 
-__all__ = ["COLUMNS", "Task", "build_tasks", "file_stem", "run_task", "scene_docs", "standalone"]
+__all__ = ["COLUMNS", "Scene", "Task", "build_tasks", "file_stem", "run_task", "scene_document",
+           "scenes", "standalone"]
 
 #: the result table's columns, in order, with their Arrow types (`eaoa.batch.engine`)
 COLUMNS: dict[str, str] = {
@@ -42,18 +44,63 @@ COLUMNS: dict[str, str] = {
 }
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
+class Scene:
+    """One scene of a batch: a given scenario document, or a generator's recipe, with the
+    parameter overrides of its grid point. `document` builds it (a worker does, once per scene:
+    generation runs phase 1, so it is not done by the client for thousands of scenes)."""
+
+    name: str  #: unique in the batch
+    doc_path: str  #: the file the document stands for (relative names resolve against it)
+    doc: dict[str, Any] | None = None  #: a given scenario's document
+    field: str = ""  #: a generated scene's field (a built-in name or a polygon file)
+    seed: int | None = None  #: a generated scene's seed
+    options: GenerateOptions | None = None  #: a generated scene's generator options
+    overrides: tuple[tuple[str, Any], ...] = ()  #: (dotted key, value) of its grid point
+
+    @property
+    def params(self) -> str:
+        """The overrides as canonical JSON ("{}" for none)."""
+        return _canonical(dict(self.overrides))
+
+    @property
+    def identity(self) -> str:
+        """Everything that decides the scene, as canonical JSON (the task keys' source)."""
+        recipe = self.doc if self.doc is not None else {
+            "field": self.field, "seed": self.seed, "options": asdict(self.options)}
+        return _canonical([self.name, recipe, self.overrides])
+
+    def document(self) -> dict[str, Any]:
+        """The scenario document (generated, overridden, named)."""
+        if self.doc is not None:
+            doc = self.doc
+        else:
+            doc = generate_scene(_field(self.field), int(self.seed), self.options, name=self.name)
+        for key, value in self.overrides:
+            doc = _set(doc, key, value)
+        if any(key == "energy.model" for key, _ in self.overrides):
+            # a model's parameters do not carry over to another model
+            doc["energy"] = {"model": dict(self.overrides)["energy.model"]}
+        return {**doc, "name": self.name}
+
+
+@functools.lru_cache(maxsize=64)
+def _field(source: str) -> Field:
+    return load_field(source)
+
+
+@dataclass(frozen=True, eq=False)
 class Task:
     """One (scene, method) of a batch."""
 
     key: str  #: stable id: a digest of everything that decides the result
-    scenario: str  #: the scene's name, unique in the batch
+    scene: Scene
     method: str
-    doc: dict[str, Any]  #: the scenario document
-    doc_path: str  #: the file the document stands for (relative names resolve against it)
-    seed: int | None  #: the generator's seed of the scene, None for a given scenario
-    field: str  #: the field a generated scene was drawn on ("" for a given scenario)
-    params: str  #: the parameter overrides applied, canonical JSON ("{}" for none)
+    options: tuple[tuple[str, Any], ...] = ()  #: method options (egcpp's node budget)
+
+    @property
+    def scenario(self) -> str:
+        return self.scene.name
 
 
 def file_stem(name: str) -> str:
@@ -96,8 +143,8 @@ def _set(doc: dict[str, Any], dotted: str, value: Any) -> dict[str, Any]:
     return out
 
 
-def _sources(cfg: BatchConfig) -> list[tuple[str, dict[str, Any], str, int | None, str]]:
-    """(name, document, path, seed, field) of every scene, before the parameter grid."""
+def _sources(cfg: BatchConfig) -> list[Scene]:
+    """Every scene of the config before the parameter grid."""
     base = Path(cfg.base_dir)
     out = []
     names = set(builtin_names())
@@ -112,22 +159,21 @@ def _sources(cfg: BatchConfig) -> list[tuple[str, dict[str, Any], str, int | Non
                                      "file (no file matches)")
         for p in paths:
             doc = read_document(Path(p))
-            out.append((str(doc.get("name") or Path(p).stem), doc, str(Path(p).resolve()), None, ""))
+            out.append(Scene(str(doc.get("name") or Path(p).stem), str(Path(p).resolve()), doc))
     gen = cfg.generate
     if gen is not None:
         fields = []
         for f in gen.fields:
             rel = base / f
-            fields.append(load_field(str(rel) if rel.exists() else f))
+            source = str(rel.resolve()) if rel.exists() else f
+            fields.append((source, _field(source).name))  # checked here: one line if bad
         opts = gen.options()
         seeds = np.random.SeedSequence(gen.seed).generate_state(gen.n, dtype=np.uint32)
         width = len(str(gen.n - 1))
         for i in range(gen.n):
-            fld = fields[i % len(fields)]
-            seed = int(seeds[i])
-            name = f"gen-{i:0{width}d}-{fld.name}"
-            doc = generate_scene(fld, seed, opts, name=name)
-            out.append((name, doc, str(base / f"{name}.yaml"), seed, fld.name))
+            source, label = fields[i % len(fields)]
+            name = f"gen-{i:0{width}d}-{label}"
+            out.append(Scene(name, str(base / f"{name}.yaml"), None, source, int(seeds[i]), opts))
     return out
 
 
@@ -145,25 +191,18 @@ def _grid(cfg: BatchConfig) -> list[dict[str, Any]]:
     return combos
 
 
-def scene_docs(cfg: BatchConfig) -> list[tuple[str, dict[str, Any], str, int | None, str, str]]:
-    """Every scene of the batch: (name, document, path, seed, field, params JSON)."""
-    combos = _grid(cfg)
+def scenes(cfg: BatchConfig) -> list[Scene]:
+    """Every scene of the batch, grid points included, in config order."""
     out = []
     names: set[str] = set()
-    for name, doc, path, seed, fld in _sources(cfg):
-        for combo in combos:
-            d = doc
-            for key, value in combo.items():
-                d = _set(d, key, value)
-            if combo.get("energy.model"):  # a model's parameters do not carry over to another
-                d["energy"] = {"model": combo["energy.model"]}
-            label = name if not combo else name + "[" + ",".join(
+    for sc in _sources(cfg):
+        for combo in _grid(cfg):
+            label = sc.name if not combo else sc.name + "[" + ",".join(
                 f"{k}={v}" for k, v in combo.items()) + "]"
             if label in names:
                 raise UserInputError(f"scenarios: {label!r} appears twice in the batch")
             names.add(label)
-            d = {**d, "name": label}
-            out.append((label, d, path, seed, fld, _canonical(combo)))
+            out.append(replace(sc, name=label, overrides=tuple(combo.items())))
     return out
 
 
@@ -171,14 +210,20 @@ def build_tasks(cfg: BatchConfig) -> list[Task]:
     """Every (scene, method) of the batch, in the order of the result table."""
     methods = resolve_methods(cfg.methods)
     tasks = []
-    for name, doc, path, seed, fld, params in scene_docs(cfg):
+    for sc in scenes(cfg):
         for method in methods:
-            d = doc
-            if method == "egcpp":
-                d = _set(doc, "extra.egcpp_node_budget", int(cfg.egcpp_node_budget))
-            key = hashlib.sha256(_canonical([name, method, d]).encode()).hexdigest()[:20]
-            tasks.append(Task(key, name, method, d, path, seed, fld, params))
+            opts = (("egcpp_node_budget", int(cfg.egcpp_node_budget)),) if method == "egcpp" else ()
+            key = hashlib.sha256(_canonical([sc.identity, method, opts]).encode()).hexdigest()[:20]
+            tasks.append(Task(key, sc, method, opts))
     return tasks
+
+
+def scene_document(scene: Scene) -> dict[str, Any] | str:
+    """`Scene.document`, or the one-line reason it cannot be built (run on a worker)."""
+    try:
+        return scene.document()
+    except Exception as err:  # the scene's tasks report it as their error
+        return _one_line(err)
 
 
 def _one_line(err: BaseException) -> str:
@@ -195,18 +240,26 @@ def _runs(result: PlanResult) -> str:
     return _canonical(out)
 
 
-def run_task(task: Task) -> dict[str, Any]:
-    """Plan one (scene, method), check it (SPEC §8) and measure it: one row of the table."""
+def run_task(task: Task, doc: dict[str, Any] | str | None = None) -> dict[str, Any]:
+    """Plan one (scene, method), check it (SPEC §8) and measure it: one row of the table.
+
+    ``doc``: the scene's document when already built (`scene_document`; a string is the reason
+    it could not be), else it is built here."""
     logging.getLogger("eaoa").setLevel(logging.ERROR)
+    sc_ = task.scene
     row: dict[str, Any] = {c: None for c in COLUMNS}
-    row.update(scenario=task.scenario, method=task.method, seed=task.seed, field=task.field,
-               params=task.params, error="", check_problems="", runs="[]", warnings="[]")
+    row.update(scenario=sc_.name, method=task.method, seed=sc_.seed, field=_label(sc_),
+               params=sc_.params, error="", check_problems="", runs="[]", warnings="[]")
     start = time.perf_counter()
     try:
-        sc = parse_scenario(task.doc, task.doc_path, name=task.scenario)
+        if doc is None:
+            doc = sc_.document()
+        if isinstance(doc, str):
+            raise _SceneError(doc)
+        sc = parse_scenario(doc, sc_.doc_path, name=sc_.name)
         row.update(energy_model=sc.energy.model, obstacles=len(sc.obstacles),
                    no_fly_zones=len(sc.no_fly_zones))
-        outcome = compare(sc, [task.method]).outcomes[task.method]
+        outcome = compare(sc, [task.method], options=dict(task.options)).outcomes[task.method]
         s = outcome.summary()
         for key in ("length_m", "turn_deg", "time_s", "energy_kj", "coverage",
                     "cells_covered_ratio", "min_clearance_m", "uncovered_cells", "waypoints"):
@@ -218,7 +271,15 @@ def run_task(task: Task) -> dict[str, Any]:
         row["runs"] = _runs(outcome.result)
         row["warnings"] = _canonical(list(outcome.result.warnings))
     except Exception as err:  # recorded, never raised: a batch reports every failure
-        row["error"] = _one_line(err)
+        row["error"] = str(err) if isinstance(err, _SceneError) else _one_line(err)
         row["check_ok"] = None
     row["seconds"] = time.perf_counter() - start
     return row
+
+
+class _SceneError(Exception):
+    """The scene's document could not be built (its one-line reason)."""
+
+
+def _label(scene: Scene) -> str:
+    return _field(scene.field).name if scene.field else ""
