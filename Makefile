@@ -9,16 +9,22 @@ STAMP  := $(VENV)/.installed
 
 all: test
 
+SHELL  := /bin/bash
+# Quiet installs: no progress, no version nag; pip's "Location ... is ignored" warnings (a
+# find-links folder this machine lacks) are dropped, its other messages and errors kept.
+PIP    := $(BIN)/python -m pip --quiet --quiet --disable-pip-version-check --no-input
+NOISE  := is ignored: it is either a non-existing path or lacks a specific scheme
+
 $(STAMP): pyproject.toml
-	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
-	touch $(STAMP)
+	@$(PYTHON) -m venv $(VENV)
+	@set -o pipefail; $(PIP) install --upgrade pip 2>&1 | { grep -v "$(NOISE)" || true; } >&2
+	@set -o pipefail; $(PIP) install -e '.[test]' 2>&1 | { grep -v "$(NOISE)" || true; } >&2
+	@touch $(STAMP)
 
 install: $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/eaoa plan paper-1 --method all --out demo-out
+	@$(BIN)/eaoa plan paper-1 --method all --out demo-out
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests bench examples

@@ -4,7 +4,7 @@ Writes a 640×480 grayscale frame (0 free … 255 occupied) of a board from 6.5 
 board inflated by the clearance) seen 16.66 m wide and 15 m high, then asks where the UAV at
 10.5 m should go — first through the library, then as `eaoa avoid` would print it.
 
-Run: python examples/01_frontal_decision.py [OUT_DIR]
+Run: python examples/01_frontal_decision.py [OUT_DIR]   (default example-out/, git-ignored)
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from eaoa.frontal.frame import make_frame
 from eaoa.frontal.image import heatmap_from_file
 
 
-def main(out_dir: str = ".") -> dict:
+def main(out_dir: str = "example-out") -> dict:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     width, height, h_min = 16.66, 15.0, 0.0

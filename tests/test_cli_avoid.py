@@ -132,8 +132,9 @@ def test_plain_summary_draws_m_and_s(tmp_path):
         ("garbage", BASE, FrameError, "cannot read"),
         ("cube", BASE, FrameError, "2-D"),
         ("range", BASE, FrameError, r"\[0, 1\]"),
-        ("ok", ["--width", "0", *BASE[2:]], FrameError, "--width"),
-        ("ok", [*BASE[:4], "--cell", "-0.69", "0.375", *BASE[7:]], FrameError, "--cell W"),
+        ("ok", ["--width", "0", *BASE[2:]], None, "Invalid value for '--width'"),
+        ("ok", [*BASE[:4], "--cell", "-0.69", "0.375", *BASE[7:]], None,
+         "Invalid value for '--cell'"),
         ("ok", [*BASE[:7], "--drone", "20", "10.5"], FrameError, "lateral"),
         ("ok", [*BASE[:7], "--drone", "8", "15.5"], FrameError, "altitude"),
         ("ok", [*BASE, "--strategy", "spiral"], UserInputError, "valid choices: paper, optimal"),
@@ -143,6 +144,9 @@ def test_bad_input_raises_a_user_error(tmp_path, setup, args, error, match):
     f = _bad_file(tmp_path, setup)
     res = _run(str(f), *args)
     assert res.exit_code != 0
+    if error is None:  # a usage error of the option's callback: exit 2, the option named
+        assert res.exit_code == 2 and match in res.output
+        return
     assert isinstance(res.exception, error), res.output
     assert "\n" not in str(res.exception)
     with pytest.raises(error, match=match):

@@ -16,7 +16,6 @@ from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from eaoa.cli.main import app
-from eaoa.errors import UserInputError
 
 runner = CliRunner()
 EAOA = FsPath(sys.executable).parent / "eaoa"
@@ -105,11 +104,11 @@ def test_table_output(tmp_path):
 @pytest.mark.parametrize("opt, value", [("--speed", "0"), ("--speed", "-3"),
                                         ("--rotation-rate", "0"), ("--lambda", "-1"),
                                         ("--gamma", "nan")])
-def test_bad_values_raise_user_input_error(tmp_path, opt, value):
+def test_bad_values_are_usage_errors_naming_the_option(tmp_path, opt, value):
     csv = tmp_path / "p.csv"
     write_csv(csv, [(0, 0, 0), (1, 0, 0)])
     res = runner.invoke(app, ["metrics", str(csv), opt, value])
-    assert isinstance(res.exception, UserInputError) and opt in str(res.exception)
+    assert res.exit_code == 2 and f"Invalid value for '{opt}'" in res.output
 
 
 @pytest.mark.skipif(not EAOA.exists(), reason="console script not installed")

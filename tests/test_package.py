@@ -30,7 +30,7 @@ def test_user_errors_are_value_errors():
 
 
 def test_method_help_names_every_method():
-    from eaoa.cli.common import METHOD_HELP
+    from eaoa.cli.options import METHOD_HELP
     from eaoa.planners.registry import EXTRA_METHODS, PLANNERS
 
     for name in [*PLANNERS, *EXTRA_METHODS]:

@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-import math
-
 import typer
 
-from eaoa.errors import FrameError, UserInputError
+from eaoa.cli.options import Json, finite, positive
 
 #: Largest Γ drawn as ASCII in the plain-text summary (rows, cols).
 _VIEW_MAX = (60, 120)
@@ -14,12 +12,6 @@ _VIEW_MAX = (60, 120)
 
 def register(app: typer.Typer) -> None:
     app.command("avoid")(avoid)
-
-
-def _positive(option: str, value: float) -> float:
-    if not math.isfinite(value) or value <= 0.0:
-        raise FrameError(f"{option}: must be a positive finite number [m], got {value!r}")
-    return value
 
 
 def ascii_view(decision) -> str:
@@ -45,13 +37,17 @@ def avoid(
         metavar="FRAME",
         help="Frame image (PNG/JPEG: 0 free … 255 occupied), .npy in [0, 1] or bool.",
     ),
-    width: float = typer.Option(..., "--width", help="Frame width B (across the track) [m]."),
+    width: float = typer.Option(
+        ..., "--width", callback=positive, help="Frame width B (across the track) [m]."),
     height: float = typer.Option(
-        ..., "--height", help="Frame height A [m]; F spans [h-min, h-min + A]."
+        ..., "--height", callback=positive,
+        help="Frame height A [m]; F spans [h-min, h-min + A].",
     ),
-    h_min: float = typer.Option(0.0, "--h-min", help="Lowest altitude of the frame [m]."),
+    h_min: float = typer.Option(
+        0.0, "--h-min", callback=finite, help="Lowest altitude of the frame [m]."),
     cell: tuple[float, float] = typer.Option(
-        ..., "--cell", metavar="W L", help="UAV cell: width W (across) and height L (up) [m]."
+        ..., "--cell", metavar="W L", callback=positive,
+        help="UAV cell: width W (across) and height L (up) [m].",
     ),
     drone: tuple[float, float] = typer.Option(
         ...,
@@ -63,7 +59,7 @@ def avoid(
     depth_threshold: float | None = typer.Option(
         None, "--depth-threshold", help="Read FRAME as a depth image: occupied where depth < T."
     ),
-    json_out: bool = typer.Option(False, "--json", help="Print the decision as JSON."),
+    json_out: Json = False,
 ) -> None:
     """Where the drone moves to bypass the obstacle seen in FRAME (one decision, no re-render).
 
@@ -73,34 +69,14 @@ def avoid(
 
     Example: eaoa avoid frame.png --width 16.66 --height 15 --cell 0.69 0.375 --drone 8.33 10.5 --json
     """
-    from eaoa.avoidance.decide import STRATEGIES, decide
-
-    if strategy not in STRATEGIES:
-        raise UserInputError(
-            f"--strategy: unknown strategy {strategy!r}; valid choices: {', '.join(STRATEGIES)}"
-        )
-    _positive("--width", width)
-    _positive("--height", height)
-    _positive("--cell W", cell[0])
-    _positive("--cell L", cell[1])
-    if not math.isfinite(h_min):
-        raise FrameError(f"--h-min: must be a finite number [m], got {h_min!r}")
-
+    from eaoa.avoidance.decide import decide
     from eaoa.frontal.frame import make_frame
     from eaoa.frontal.image import heatmap_from_file
 
+    # decide() checks the strategy and that the drone is inside the frame.
     frame = make_frame(width, h_min, h_min + height, cell[0], cell[1])
-    lateral, altitude = drone
-    if not (math.isfinite(lateral) and 0.0 <= lateral <= frame.width):
-        raise FrameError(
-            f"--drone: lateral {lateral!r} m is outside the frame [0, {frame.width:g}]"
-        )
-    if not (math.isfinite(altitude) and frame.h_min <= altitude <= frame.h_max):
-        raise FrameError(
-            f"--drone: altitude {altitude!r} m is outside the frame [{frame.h_min:g}, {frame.h_max:g}]"
-        )
     heatmap = heatmap_from_file(frame_file, frame, depth_threshold)
-    decision = decide(heatmap, lateral, altitude, strategy=strategy, max_growth=0)
+    decision = decide(heatmap, *drone, strategy=strategy, max_growth=0)
 
     from eaoa.cli.common import console, print_json
 

@@ -2,55 +2,46 @@
 
 from __future__ import annotations
 
-import math
-
 import typer
 
-from eaoa.errors import UserInputError
+from eaoa.cli.options import Json, non_negative, positive
 
 
 def register(app: typer.Typer) -> None:
     app.command("metrics", short_help="Length, turns, completion time and energy of a path CSV.")(metrics)
 
 
-def _check(option: str, value: float, *, strict: bool) -> None:
-    ok = math.isfinite(value) and (value > 0 if strict else value >= 0)
-    if not ok:
-        bound = "> 0" if strict else ">= 0"
-        raise UserInputError(f"{option}: must be a finite number {bound}, got {value!r}")
-
-
 def metrics(
-    path_csv: str = typer.Argument(..., metavar="PATH.csv", help="Path CSV (header x,y,z) [m]."),
-    speed: float = typer.Option(8.0, "--speed", help="UAV speed v [m/s]."),
-    rotation_rate: float = typer.Option(30.0, "--rotation-rate", help="Rotation rate ω [deg/s]."),
-    lam: float = typer.Option(0.1164, "--lambda", help="Energy per metre λ [kJ/m] (Eq. 12)."),
-    gamma: float = typer.Option(0.0173, "--gamma", help="Energy per degree γ [kJ/deg] (Eq. 12)."),
-    json_out: bool = typer.Option(False, "--json", help="Print the metrics as JSON."),
+    path_csv: str = typer.Argument(
+        ..., metavar="PATH.csv",
+        help="Path CSV [m]: header x,y,z (eaoa plan --out), x,y,z,kind, or the x,y,z,lon,lat,alt "
+        "of eaoa export --format csv.",
+    ),
+    speed: float = typer.Option(8.0, "--speed", callback=positive, help="UAV speed v [m/s]."),
+    rotation_rate: float = typer.Option(
+        30.0, "--rotation-rate", callback=positive, help="Rotation rate ω [deg/s]."),
+    lam: float = typer.Option(
+        0.1164, "--lambda", callback=non_negative, help="Energy per metre λ [kJ/m] (Eq. 12)."),
+    gamma: float = typer.Option(
+        0.0173, "--gamma", callback=non_negative, help="Energy per degree γ [kJ/deg] (Eq. 12)."),
+    json_out: Json = False,
 ) -> None:
     """Length T, turns ΣΦ (Eq. 9–10), time τ (Eq. 11) and energy E = λT + γΣΦ (Eq. 12) of a path.
 
     Example: eaoa metrics out/eaoa.csv --speed 8 --rotation-rate 30 --json
     """
-    _check("--speed", speed, strict=True)
-    _check("--rotation-rate", rotation_rate, strict=True)
-    _check("--lambda", lam, strict=False)
-    _check("--gamma", gamma, strict=False)
+    from shapely.geometry import Polygon
 
-    from eaoa.energy import LinearModel
     from eaoa.export.pathio import read_path_csv
-    from eaoa.metrics import completion_time, turn_angles
+    from eaoa.metrics import evaluate
+    from eaoa.scenario.types import UAV, EnergySpec, Scenario
 
-    path = read_path_csv(path_csv).merged()
-    length = path.length_m
-    turns = float(turn_angles(path.points).sum())
-    doc = {
-        "length_m": length,
-        "turn_deg": turns,
-        "time_s": completion_time(length, turns, speed, rotation_rate),
-        "energy_kj": LinearModel(lam=lam, gamma=gamma).breakdown(path, speed, rotation_rate).total_kj,
-        "waypoints": len(path),
-    }
+    # The options are a scenario with no area: only the path's own figures are measured.
+    flown = Scenario(name="path", area=Polygon(), uav=UAV(speed=speed, rotation_rate=rotation_rate),
+                     energy=EnergySpec("linear", {"lambda": lam, "gamma": gamma}))
+    m = evaluate(read_path_csv(path_csv), flown, with_coverage=False)
+    doc = {"length_m": m.length_m, "turn_deg": m.turn_deg, "time_s": m.time_s,
+           "energy_kj": m.energy_kj, "waypoints": m.waypoints}
     from eaoa.cli.common import console, print_json
 
     if json_out:

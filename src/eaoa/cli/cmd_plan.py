@@ -4,9 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from eaoa.cli.common import METHOD_HELP
-
-DEFAULT_SCENARIO = "paper-1"
+from eaoa.cli.options import DEFAULT_SCENARIO, Json, Methods, Quiet, ScenarioArg, out_dir
 
 
 def register(app: typer.Typer) -> None:
@@ -14,34 +12,27 @@ def register(app: typer.Typer) -> None:
 
 
 def plan(
-    scenario: str = typer.Argument(
-        DEFAULT_SCENARIO, help="Scenario file (YAML/JSON) or built-in name (see `eaoa scenarios`)."
-    ),
-    method: list[str] = typer.Option(
-        None, "--method", "-m",
-        help=f"{METHOD_HELP} Default: eaoa.",
-    ),
-    out: str = typer.Option(None, "--out", "-o", help="Write DIR/<method>.csv, pictures, index.html."),
-    json_out: bool = typer.Option(False, "--json", help="Print the comparison as JSON."),
+    scenario: ScenarioArg = DEFAULT_SCENARIO,
+    method: Methods = None,
+    out: out_dir("Write DIR/<method>.csv, the pictures and index.html.") = None,
+    json_out: Json = False,
     no_pictures: bool = typer.Option(False, "--no-pictures", help="With --out: only the CSV files."),
-    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar, no table."),
+    quiet: Quiet = False,
 ) -> None:
     """Plan the coverage mission of SCENARIO and bypass its obstacles.
 
     Example: eaoa plan paper-1 --method all --out out/
     """
     from eaoa.cli.common import console, err_console, print_json, progress_bar, quiet_logging
-    from eaoa.pipeline import compare, resolve_methods
-    from eaoa.scenario.load import load_scenario
+    from eaoa.pipeline import compare
 
     quiet_logging()
-    methods = resolve_methods(method)  # validated before anything is written
-    sc = load_scenario(scenario)
+    sc = scenario  # loaded by the argument's callback
     if not json_out:  # with --json they are the document's "warnings"
         for w in sc.warnings:
             err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     with progress_bar(enabled=not (quiet or json_out)) as tick:
-        result = compare(sc, methods, progress=tick)
+        result = compare(sc, method, progress=tick)
     if out:
         from eaoa.export.outputs import write_outputs
 
@@ -57,4 +48,9 @@ def plan(
             for w in o.result.warnings:
                 console.print(f"{name}: {w}", style="yellow")
         if out:
-            console.print(f"written: {out}/<method>.csv" + ("" if no_pictures else f", {out}/index.html"))
+            from pathlib import Path
+
+            files = [str(Path(out) / "<method>.csv")]
+            if not no_pictures:
+                files.append(str(Path(out) / "index.html"))
+            console.print(f"written: {', '.join(files)}")

@@ -4,52 +4,37 @@ from __future__ import annotations
 
 import typer
 
-from eaoa.cli.common import METHOD_HELP
-
-DEFAULT_SCENARIO = "paper-1"
+from eaoa.cli.options import DEFAULT_SCENARIO, Methods, Quiet, ScenarioArg, out_dir
 
 
 def register(app: typer.Typer) -> None:
     app.command("plot")(plot)
 
 
-def check_out_dir(out: str) -> None:
-    """`UserInputError` when ``out`` exists and is not a folder (else it is created later)."""
-    from pathlib import Path as FsPath
-
+def _groups(value: str) -> tuple[str, ...]:
     from eaoa.errors import UserInputError
+    from eaoa.viz.figures import figure_groups
 
-    target = FsPath(out)
-    if target.exists() and not target.is_dir():
-        raise UserInputError(f"--out '{out}' is a file: give a folder for the pictures")
-
-
-def path_label(path_file: str, taken) -> str:
-    """The name a ``--path`` file goes by in the pictures: its stem, prefixed if a method has it."""
-    from pathlib import Path as FsPath
-
-    stem = FsPath(path_file).stem or "path"
-    return stem if stem not in taken else f"file:{stem}"
+    try:
+        return figure_groups(value)
+    except UserInputError as err:
+        raise typer.BadParameter(str(err).removeprefix("--what: ")) from err
 
 
 def plot(
-    scenario: str = typer.Argument(
-        DEFAULT_SCENARIO, help="Scenario file (YAML/JSON) or built-in name (see `eaoa scenarios`)."
-    ),
-    method: list[str] = typer.Option(
-        None, "--method", "-m",
-        help=f"{METHOD_HELP} Default: eaoa (none with --path).",
-    ),
-    out: str = typer.Option(..., "--out", "-o", help="The folder of the PNGs and index.html."),
+    scenario: ScenarioArg = DEFAULT_SCENARIO,
+    method: Methods = None,
+    out: out_dir("The folder of the PNGs and index.html.", required=True) = ...,
     what: str = typer.Option(
-        "all", "--what", "-w",
+        "all", "--what", "-w", callback=_groups,
         help="Comma-separated pictures: top, 3d, decisions, comparison, or all.",
     ),
     path_file: str = typer.Option(
         None, "--path", "-p",
-        help="Also draw this path CSV (header x,y,z, local metres), e.g. from `eaoa plan --out`.",
+        help="Also draw this path CSV (header x,y,z, local metres), e.g. from `eaoa plan --out`; "
+        "then no method is planned unless --method is given.",
     ),
-    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar, no summary line."),
+    quiet: Quiet = False,
 ) -> None:
     """Draw the pictures of SCENARIO's plan and the index.html report into DIR.
 
@@ -59,52 +44,17 @@ def plot(
     Example: eaoa plot paper-1 --method all --out pics/ --what top,decisions
     """
     from eaoa.cli.common import err_console, progress_bar, quiet_logging
-    from eaoa.pipeline import Comparison, Outcome, compare, resolve_methods
-    from eaoa.scenario.load import load_scenario
-    from eaoa.viz.figures import figure_groups
+    from eaoa.export.outputs import plot_plan
 
     quiet_logging()
-    # Everything is validated before planning, and nothing is written on a bad input.
-    methods = resolve_methods(method) if (method or not path_file) else []
-    groups = figure_groups(what)
-    given = None
-    if path_file:
-        from eaoa.export.pathio import read_path_csv
-
-        given = read_path_csv(path_file)
-    check_out_dir(out)
-    sc = load_scenario(scenario)
-
+    methods = method or ([] if path_file else ["eaoa"])
     with progress_bar(enabled=not quiet) as tick:
-        if methods:
-            comparison = compare(sc, methods, progress=tick)
-        else:
-            from eaoa.topview.plan import plan_coverage
-
-            comparison = Comparison(sc, plan_coverage(sc), {})
-    if given is not None:
-        from eaoa.metrics import evaluate
-        from eaoa.planners.base import PlanResult
-        from eaoa.planners.walk import scene_of
-
-        name = path_label(path_file, comparison.outcomes)
-        scene = scene_of(sc)
-        outcome = Outcome(
-            PlanResult(method=name, path=given),
-            evaluate(given, sc, comparison.coverage),
-            scene.path_clearance(given.points) if len(scene) else None,
-        )
-        comparison = Comparison(sc, comparison.coverage, {**comparison.outcomes, name: outcome})
-
-    from eaoa.export.outputs import write_pictures
-
-    written = write_pictures(out, comparison, what=groups)
+        comparison, written = plot_plan(out, scenario, methods, path_file=path_file, what=what,
+                                        progress=tick)
     if not quiet:
         n_png = sum(1 for p in written if p.suffix == ".png")
-        typer.echo(
-            f"{sc.name}: {n_png} picture(s) of {', '.join(comparison.outcomes)} "
-            f"-> {written[-1]}"
-        )
+        typer.echo(f"{scenario.name}: {n_png} picture(s) of {', '.join(comparison.outcomes)} "
+                   f"-> {written[-1]}")
         for name, o in comparison.outcomes.items():
             for w in o.result.warnings:
                 err_console.print(f"{name}: {w}", markup=False, highlight=False, soft_wrap=True)

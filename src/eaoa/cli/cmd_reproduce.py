@@ -4,17 +4,23 @@ from __future__ import annotations
 
 import typer
 
-from eaoa.errors import UserInputError
+from eaoa.cli.options import Json, Quiet
 
 
 def register(app: typer.Typer) -> None:
     app.command("reproduce")(reproduce)
 
 
+def _which(value: str) -> str:
+    if value not in ("1", "2", "all"):
+        raise typer.BadParameter(f"must be 1, 2 or all, got {value!r}")
+    return value
+
+
 def reproduce(
-    scenario: str = typer.Option("all", "--scenario", "-s", help="1, 2 or all."),
-    json_out: bool = typer.Option(False, "--json", help="Print the comparison as JSON."),
-    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+    scenario: str = typer.Option("all", "--scenario", "-s", callback=_which, help="1, 2 or all."),
+    json_out: Json = False,
+    quiet: Quiet = False,
 ) -> None:
     """Rebuild the paper's two scenarios and compare our figures with its tables.
 
@@ -23,8 +29,6 @@ def reproduce(
 
     Example: eaoa reproduce --scenario 1 --json
     """
-    if scenario not in ("1", "2", "all"):
-        raise UserInputError(f"--scenario: must be 1, 2 or all, got {scenario!r}")
     from eaoa.cli.common import console, print_json, progress_bar, quiet_logging
     from eaoa.paper.reproduce import reproduce as run
 

@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import typer
 
+from eaoa.cli.options import Json
+
 
 def register(app: typer.Typer) -> None:
     app.command("scenarios")(scenarios)
 
 
 def scenarios(
-    json_out: bool = typer.Option(False, "--json", help="Print the list as JSON."),
+    json_out: Json = False,
 ) -> None:
     """List the built-in scenarios (usable wherever a SCENARIO is asked for).
 

@@ -1,24 +1,25 @@
-"""The list of commands. Each module defines ``register(app)``."""
+"""The list of commands: one module per command under `eaoa.cli`, each defining
+``register(app)``. A new command is one more module and one more name here."""
 
 from __future__ import annotations
 
+from importlib import import_module
+
 import typer
+
+#: The command modules, in the order of ``eaoa --help``.
+COMMANDS = (
+    "cmd_scenarios",
+    "cmd_plan",
+    "cmd_metrics",
+    "cmd_avoid",
+    "cmd_export",
+    "cmd_reproduce",
+    "cmd_sweep",
+    "cmd_plot",
+)
 
 
 def register(app: typer.Typer) -> None:
-    from eaoa.cli import (
-        cmd_avoid,
-        cmd_export,
-        cmd_metrics,
-        cmd_plan,
-        cmd_plot,
-        cmd_reproduce,
-        cmd_scenarios,
-        cmd_sweep,
-    )
-
-    for module in (
-        cmd_scenarios, cmd_plan, cmd_metrics, cmd_avoid, cmd_export, cmd_reproduce,
-        cmd_sweep, cmd_plot,
-    ):
-        module.register(app)
+    for name in COMMANDS:
+        import_module(f"eaoa.cli.{name}").register(app)

@@ -9,12 +9,7 @@ from typing import Any
 
 from rich.console import Console
 
-__all__ = ["METHOD_HELP", "console", "err_console", "print_json", "to_jsonable"]
-
-#: Help of the repeatable --method option (eaoa.planners.registry lists the same names; it is
-#: not imported here so that `eaoa --help` stays fast).
-METHOD_HELP = ("Method (repeatable): eaoa, eaoa-optimal, basic, discard, egcpp, flyover, "
-               "eaoa-energy, or 'all'.")
+__all__ = ["console", "err_console", "print_json", "to_jsonable"]
 
 # markup off: units in brackets ("T [m]") are text, not rich style tags
 console = Console(markup=False)

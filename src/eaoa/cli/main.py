@@ -22,6 +22,24 @@ app = typer.Typer(
 )
 
 
+def _version(value: bool) -> None:
+    if value:
+        from eaoa import __version__
+
+        typer.echo(f"eaoa {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(
+        False, "--version", "-V", callback=_version, is_eager=True,
+        help="Print the version and exit.",
+    ),
+) -> None:
+    """Coverage path planning for UAVs with energy-aware 3-D obstacle avoidance (EAOA)."""
+
+
 def _register() -> None:
     # Each command lives in its own module and registers itself on `app`.
     from eaoa.cli import commands

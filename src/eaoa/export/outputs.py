@@ -7,7 +7,7 @@ from pathlib import Path as FsPath
 from eaoa.export.pathio import write_path_csv
 from eaoa.pipeline import Comparison
 
-__all__ = ["write_outputs", "write_pictures"]
+__all__ = ["path_name", "plot_plan", "with_path", "write_outputs", "write_pictures"]
 
 
 def write_pictures(out_dir, comparison: Comparison, *, what=None) -> list[FsPath]:
@@ -52,3 +52,46 @@ def write_outputs(out_dir, comparison: Comparison, *, pictures: bool = True) -> 
     if pictures:
         written += write_pictures(out, comparison)
     return written
+
+
+def path_name(path_file, taken) -> str:
+    """The name a path file goes by in the pictures: its stem, prefixed if a method has it."""
+    stem = FsPath(path_file).stem or "path"
+    return stem if stem not in taken else f"file:{stem}"
+
+
+def with_path(comparison: Comparison, path, name: str) -> Comparison:
+    """``comparison`` with one more outcome: a given path [m] measured like a method's."""
+    from eaoa.metrics import evaluate
+    from eaoa.pipeline import Outcome
+    from eaoa.planners.base import PlanResult
+    from eaoa.planners.walk import scene_of
+
+    sc = comparison.scenario
+    scene = scene_of(sc)
+    outcome = Outcome(
+        PlanResult(method=name, path=path),
+        evaluate(path, sc, comparison.coverage),
+        scene.path_clearance(path.points) if len(scene) else None,
+    )
+    return Comparison(sc, comparison.coverage, {**comparison.outcomes, name: outcome})
+
+
+def plot_plan(out_dir, scenario, methods, *, path_file=None, what=None, progress=None):
+    """`eaoa plot`: plan ``methods`` (phase 1 only when there is none), add the path CSV
+    ``path_file`` as one more outcome when given, and draw the pictures and ``index.html``.
+
+    Returns ``(comparison, written files)``; ``index.html`` is the last file.
+    """
+    from eaoa.export.pathio import read_path_csv
+    from eaoa.pipeline import compare
+    from eaoa.topview.plan import plan_coverage
+
+    given = read_path_csv(path_file) if path_file else None  # read before planning
+    if methods:
+        comparison = compare(scenario, methods, progress=progress)
+    else:
+        comparison = Comparison(scenario, plan_coverage(scenario), {})
+    if given is not None:
+        comparison = with_path(comparison, given, path_name(path_file, comparison.outcomes))
+    return comparison, write_pictures(out_dir, comparison, what=what)

@@ -20,9 +20,11 @@ import numpy as np
 from eaoa.errors import PathFileError
 from eaoa.path import Path, SegmentKind
 
-__all__ = ["DECIMALS", "read_path_csv", "write_path_csv"]
+__all__ = ["DECIMALS", "EXTRA_COLUMNS", "read_path_csv", "write_path_csv"]
 
 DECIMALS = 6  #: decimals written for x, y, z [m] (1 µm)
+#: Columns a path CSV may hold after x, y, z (``kind`` here; lon, lat, alt from the CSV export).
+EXTRA_COLUMNS = ("kind", "lon", "lat", "alt")
 
 _KIND_BY_NAME = {k.name.lower(): int(k) for k in SegmentKind}
 _NAME_BY_KIND = {v: k for k, v in _KIND_BY_NAME.items()}
@@ -73,7 +75,9 @@ def _kind_of(value: str, line: int, name: str) -> int:
 
 
 def read_path_csv(file: str | os.PathLike | IO[str]) -> Path:
-    """Read a path CSV (header ``x,y,z`` or ``x,y,z,kind``) into a `Path`. [m]
+    """Read a path CSV into a `Path` [m]: header ``x,y,z`` (SPEC §10), ``x,y,z,kind``, or the
+    ``x,y,z,lon,lat,alt`` of `eaoa export --format csv` (any of `EXTRA_COLUMNS` after x,y,z; only
+    x, y, z and kind are read).
 
     Without a ``kind`` column every segment is `SegmentKind.SWEEP`. Blank lines are ignored.
 
@@ -101,15 +105,18 @@ def read_path_csv(file: str | os.PathLike | IO[str]) -> Path:
         raise PathFileError(f"{name}: empty file (expected the header x,y,z)")
     header_line, header = rows[0]
     cols = [c.strip().lower() for c in header]
-    if cols not in (["x", "y", "z"], ["x", "y", "z", "kind"]):
+    if cols[:3] != ["x", "y", "z"] or any(c not in EXTRA_COLUMNS for c in cols[3:]):
         raise PathFileError(
-            f"{name}: line {header_line}: bad header {','.join(header)!r} (expected x,y,z or x,y,z,kind)"
+            f"{name}: line {header_line}: bad header {','.join(header)!r} (expected x,y,z, "
+            f"optionally followed by {', '.join(EXTRA_COLUMNS)})"
         )
     ncol = len(cols)
+    kind_col = cols.index("kind") if "kind" in cols else None
     pts = np.empty((len(rows) - 1, 3))
     kinds: list[int] = []
     for k, (line, r) in enumerate(rows[1:]):
-        if len(r) != ncol and not (ncol == 4 and len(r) == 3):
+        # the last row of a kind column may leave it out (no segment leaves the last vertex)
+        if len(r) != ncol and not (kind_col == ncol - 1 and len(r) == ncol - 1):
             raise PathFileError(f"{name}: line {line}: expected {ncol} fields, got {len(r)}")
         for j in range(3):
             try:
@@ -121,10 +128,10 @@ def read_path_csv(file: str | os.PathLike | IO[str]) -> Path:
             if not math.isfinite(v):
                 raise PathFileError(f"{name}: line {line}: {cols[j]} is not finite: {r[j].strip()!r}")
             pts[k, j] = v
-        if ncol == 4 and k < len(rows) - 2:
-            kinds.append(_kind_of(r[3] if len(r) > 3 else "", line, name))
+        if kind_col is not None and k < len(rows) - 2:
+            kinds.append(_kind_of(r[kind_col] if len(r) > kind_col else "", line, name))
     if len(pts) < 2:
         raise PathFileError(f"{name}: {len(pts)} waypoint row(s); a path needs at least 2")
-    if ncol == 3:
+    if kind_col is None:
         kinds = [int(SegmentKind.SWEEP)] * (len(pts) - 1)
     return Path(pts, np.asarray(kinds, dtype=np.int8))

@@ -1,18 +1,31 @@
 """Gain in completion time over speed and rotation rate (the paper's Figures 19 and 23).
 
 The path of each method does not depend on v and ω under the linear energy model, so T and ΣΦ
-are planned once and τ = T/v + ΣΦ/ω (Eq. 11) is evaluated over the grid of (v, ω).
+are planned once and τ = T/v + ΣΦ/ω (Eq. 11) is evaluated over the grid of (v, ω). `sweep`
+plans and measures a scenario; `write_sweep` writes its figure and CSV (`eaoa sweep`).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path as FsPath
 
 import numpy as np
 
+from eaoa.errors import UserInputError
 from eaoa.metrics import completion_time
 
-__all__ = ["RATES", "SPEEDS", "Sweep", "time_gain_sweep"]
+__all__ = [
+    "RATES",
+    "SPEEDS",
+    "Sweep",
+    "default_baseline",
+    "sweep",
+    "time_gain_sweep",
+    "write_csv",
+    "write_sweep",
+]
 
 #: The paper's ranges: v from 4 to 14 m/s, ω from 10 to 60 deg/s (11 values each).
 SPEEDS = np.linspace(4.0, 14.0, 11)
@@ -65,3 +78,53 @@ def time_gain_sweep(
     t_e = tau(eaoa[0], eaoa[1], v[:, None], w[None, :])
     t_b = tau(base[0], base[1], v[:, None], w[None, :])
     return Sweep(scenario, baseline, v, w, 100.0 * (t_b - t_e) / t_b)
+
+
+def default_baseline(scenario_name: str) -> str:
+    """The method a scenario's gains are measured against: the baseline the paper compares
+    with on the scenario it rebuilds (`eaoa.paper.reproduce.PAPER`; ref. [31]'s ``egcpp`` for
+    paper-2), else the 2-D ``basic`` approach."""
+    from eaoa.paper.reproduce import PAPER
+
+    return next((p.baseline for p in PAPER.values() if p.builtin == scenario_name), "basic")
+
+
+def sweep(
+    scenario,
+    baseline: str | None = None,
+    *,
+    progress: Callable[[str, int, int], None] | None = None,
+) -> Sweep:
+    """Plan ``scenario`` with EAOA and ``baseline`` (default `default_baseline`) and sweep the
+    gain in completion time over the paper's speeds and rotation rates."""
+    from eaoa.pipeline import compare, resolve_methods
+
+    base = baseline or default_baseline(scenario.name)
+    if base == "eaoa":
+        raise UserInputError("--baseline: must differ from eaoa")
+    resolve_methods([base])
+    cmp = compare(scenario, [base, "eaoa"], with_coverage=False, progress=progress)
+    e, b = cmp.outcomes["eaoa"].metrics, cmp.outcomes[base].metrics
+    return time_gain_sweep(scenario.name, base, (e.length_m, e.turn_deg), (b.length_m, b.turn_deg))
+
+
+def write_csv(result: Sweep, path) -> FsPath:
+    """``panel,speed_mps,rotation_rate_dps,time_gain_pct``, one row per point of both panels."""
+    lines = ["panel,speed_mps,rotation_rate_dps,time_gain_pct"]
+    lines += [f"{p},{v:.3f},{w:.3f},{g:.6f}" for p, v, w, g in result.rows()]
+    out = FsPath(path)
+    out.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return out
+
+
+def write_sweep(out_dir, result: Sweep) -> list[FsPath]:
+    """``DIR/sweep-<scenario>.png`` (both panels) and ``DIR/sweep-<scenario>.csv``."""
+    from eaoa.viz import plot_sweep, save_figure
+
+    out = FsPath(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    stem = f"sweep-{result.scenario}"
+    fig = plot_sweep(result.speeds, result.rates, result.gains_a, result.gains_b,
+                     baseline=result.baseline,
+                     title=f"{result.scenario}: gain in completion time of EAOA over {result.baseline}")
+    return [save_figure(fig, out / f"{stem}.png"), write_csv(result, out / f"{stem}.csv")]
