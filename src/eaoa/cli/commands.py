@@ -17,6 +17,8 @@ COMMANDS = (
     "cmd_reproduce",
     "cmd_sweep",
     "cmd_plot",
+    "cmd_generate",
+    "cmd_batch",
 )
 
 
