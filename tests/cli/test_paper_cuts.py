@@ -21,7 +21,8 @@ def _main(argv, capsys) -> tuple[int, str, str]:
 
 def test_metrics_reads_the_csv_that_export_writes(tmp_path):
     mission = tmp_path / "mission.csv"
-    res = runner.invoke(app, ["export", "paper-1", "--format", "csv", "--out", str(mission), "-q"])
+    res = runner.invoke(app, ["export", "paper-1", "--format", "csv", "--out", str(mission),
+                               "--every-vertex", "-q"])
     assert res.exit_code == 0, res.output
     assert mission.read_text().splitlines()[0] == "x,y,z,lon,lat,alt"
     plan = runner.invoke(app, ["plan", "paper-1", "--json"])

@@ -32,7 +32,9 @@ def batch(
 
     Example: eaoa batch wide.yaml --workers 2 --out runs/wide
     """
-    B = _batch()
+    from eaoa.cli.common import batch_package
+
+    B = batch_package()
     from eaoa.cli.common import console, print_json, progress_bar, quiet_logging
 
     quiet_logging()
@@ -80,12 +82,3 @@ def _print(console, report) -> None:
     console.print("written: " + ", ".join(str(f) for f in report.files[:4])
                   + (f" and {len(report.files) - 4} failure file(s)" if len(report.files) > 4 else ""))
 
-
-def _batch():
-    """`eaoa.batch`, or one clear line when its extra (dask, pyarrow) is not installed."""
-    try:
-        from eaoa import batch
-    except ImportError as err:
-        raise UserInputError(f"batch runs need the 'batch' extra ({err.name} is missing): "
-                             "pip install 'eaoa[batch]'") from None
-    return batch

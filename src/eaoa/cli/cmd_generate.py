@@ -26,7 +26,9 @@ def generate(
 
     Example: eaoa generate --field paper-2 --field demo --n 20 --seed 7 --out scenes/
     """
-    B = _batch()
+    from eaoa.cli.common import batch_package
+
+    B = batch_package()
     from eaoa.cli.common import console, quiet_logging
 
     quiet_logging()
@@ -40,12 +42,3 @@ def generate(
     if not quiet:
         console.print(f"written: {len(written)} scenario file(s) in {out}")
 
-
-def _batch():
-    """`eaoa.batch`, or one clear line when its extra (dask, pyarrow) is not installed."""
-    try:
-        from eaoa import batch
-    except ImportError as err:
-        raise UserInputError(f"batch runs need the 'batch' extra ({err.name} is missing): "
-                             "pip install 'eaoa[batch]'") from None
-    return batch

@@ -80,3 +80,15 @@ class progress_bar:
     def __exit__(self, *exc) -> None:
         if self._progress is not None:
             self._progress.__exit__(*exc)
+
+
+def batch_package():
+    """`eaoa.batch`, or one clear line when its extra (dask, pyarrow) is not installed."""
+    from eaoa.errors import UserInputError
+
+    try:
+        from eaoa import batch
+    except ImportError as err:
+        raise UserInputError(f"batch runs need the 'batch' extra ({err.name} is missing): "
+                             "pip install 'eaoa[batch]'") from None
+    return batch
