@@ -65,7 +65,7 @@ def test_table_and_sections(geo_plan, geo_page):
     assert [r.xpath("string(td[1])") for r in rows] == list(geo_plan.outcomes)
     length = [float(r.xpath("string(td[2])")) for r in rows]
     assert length == pytest.approx([o.metrics.length_m for o in geo_plan.outcomes.values()], abs=0.05)
-    n_runs = sum(len(o.result.info.get("runs", [])) for o in geo_plan.outcomes.values())
+    n_runs = sum(len(o.result.runs) for o in geo_plan.outcomes.values())
     assert len(doc.xpath('//section[@class="detour"]')) == n_runs
     assert doc.xpath('//figure[@id="fig-top_view"]/img')  # the pictures stay below the map
     for img in doc.xpath("//img"):

@@ -5,6 +5,7 @@ from __future__ import annotations
 import typer
 
 from eaoa.cli.options import Json, non_negative, positive
+from eaoa.energy.parameters import PAPER_LINEAR
 
 
 def register(app: typer.Typer) -> None:
@@ -21,9 +22,9 @@ def metrics(
     rotation_rate: float = typer.Option(
         30.0, "--rotation-rate", callback=positive, help="Rotation rate ω [deg/s]."),
     lam: float = typer.Option(
-        0.1164, "--lambda", callback=non_negative, help="Energy per metre λ [kJ/m] (Eq. 12)."),
+        PAPER_LINEAR["lambda"], "--lambda", callback=non_negative, help="Energy per metre λ [kJ/m] (Eq. 12)."),
     gamma: float = typer.Option(
-        0.0173, "--gamma", callback=non_negative, help="Energy per degree γ [kJ/deg] (Eq. 12)."),
+        PAPER_LINEAR["gamma"], "--gamma", callback=non_negative, help="Energy per degree γ [kJ/deg] (Eq. 12)."),
     json_out: Json = False,
 ) -> None:
     """Length T, turns ΣΦ (Eq. 9–10), time τ (Eq. 11) and energy E = λT + γΣΦ (Eq. 12) of a path.

@@ -62,18 +62,12 @@ def path_name(path_file, taken) -> str:
 
 def with_path(comparison: Comparison, path, name: str) -> Comparison:
     """``comparison`` with one more outcome: a given path [m] measured like a method's."""
-    from eaoa.metrics import evaluate
-    from eaoa.pipeline import Outcome
-    from eaoa.planners.base import PlanResult
-    from eaoa.planners.walk import scene_of
+    from eaoa.pipeline import measure
+    from eaoa.planners.context import PlanContext
+    from eaoa.planners.types import PlanResult
 
     sc = comparison.scenario
-    scene = scene_of(sc)
-    outcome = Outcome(
-        PlanResult(method=name, path=path),
-        evaluate(path, sc, comparison.coverage),
-        scene.path_clearance(path.points) if len(scene) else None,
-    )
+    outcome = measure(PlanContext.build(sc), comparison.coverage, PlanResult(name, path))
     return Comparison(sc, comparison.coverage, {**comparison.outcomes, name: outcome})
 
 
