@@ -96,13 +96,18 @@ def compare(
 ) -> Comparison:
     """Plan ``scenario`` with each method and measure the results.
 
-    ``progress(task, done, total)`` hears of the methods ("methods", k, n) and of the long
-    searches (e.g. "egcpp", nodes, budget); ``options`` override the scenario's method options
+    ``progress(task, done, total)`` hears of phase 1 ("phase 1", 0|1, 1), the methods
+    ("methods", k, n), each walk's blocked runs ("runs (eaoa)", k, n) and the long searches
+    (e.g. "egcpp", nodes, budget); ``options`` override the scenario's method options
     (`eaoa.planners.context.METHOD_OPTIONS`, e.g. ``{"egcpp_node_budget": 20_000}``).
     """
     names = resolve_methods(methods)
     ctx = PlanContext.build(scenario, options=options, progress=progress)
+    if progress is not None:
+        progress("phase 1", 0, 1)
     coverage = plan_coverage(scenario, model=ctx.energy)
+    if progress is not None:
+        progress("phase 1", 1, 1)
     outcomes: dict[str, Outcome] = {}
     for k, name in enumerate(names):
         if progress is not None:

@@ -71,3 +71,31 @@ def test_the_package_version_is_the_project_version():
     project = tomllib.loads((Path(__file__).resolve().parents[2] / "pyproject.toml").read_text())
     assert project["project"]["version"] == __version__
     assert project["project"]["license"] == "MIT"  # an SPDX expression (PEP 639), no table
+
+
+def test_progress_hears_phase_1_and_every_run():
+    from eaoa.pipeline import compare
+    from eaoa.scenario.load import load_scenario
+
+    events = []
+    result = compare(load_scenario("paper-1"), ["eaoa"], progress=lambda *e: events.append(e))
+    assert events[0] == ("phase 1", 0, 1) and ("phase 1", 1, 1) in events
+    runs = [e for e in events if e[0] == "runs (eaoa)"]
+    n = len(result.outcomes["eaoa"].result.runs)
+    assert n > 0 and [d for _, d, _ in runs] == list(range(n + 1))
+    assert all(total == n for *_, total in runs)
+
+
+def test_the_progress_bar_shows_phase_1_and_the_runs(monkeypatch):
+    import io
+
+    from rich.console import Console
+
+    from eaoa.cli import common
+
+    screen = io.StringIO()
+    monkeypatch.setattr(common, "err_console", Console(file=screen, force_terminal=True, width=100))
+    res = runner.invoke(app, ["plan", "paper-1"])
+    assert res.exit_code == 0, res.output
+    shown = screen.getvalue()
+    assert "phase 1" in shown and "runs (eaoa)" in shown and "methods" in shown

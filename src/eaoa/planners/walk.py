@@ -149,7 +149,10 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     ends: list[tuple] = []  # (before, after) of each run
     warnings: list[str] = []
     last_point: np.ndarray | None = None  # where the previous bypass left the UAV
+    tick = ctx.report(f"runs ({policy.name})")  # the progress bar's per-run hook
     for k, st in enumerate(steps):
+        if tick is not None:
+            tick(k, len(steps))
         run, (i0, i1) = st.run, st.span
         # the vertex flown just before a virtual A: a phase-1 vertex, or the end of the
         # previous bypass when that one ends at a virtual A″ right before this run
@@ -173,6 +176,8 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
         bypasses.append(bp)
         ends.append((before, after))
         last_point = _end_point(bp, before, H)
+    if tick is not None:
+        tick(len(steps), len(steps))
     cheaper = _cheaper_fallbacks(steps, bypasses, ends, checker, _bypass_cost(ctx), pts)
     for k, bp in cheaper.items():
         bypasses[k] = bp
