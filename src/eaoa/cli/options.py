@@ -39,7 +39,7 @@ DEFAULT_SCENARIO = "paper-1"
 #: Help of the repeatable --method option (eaoa.planners.registry lists the same names; it is
 #: not imported here so that `eaoa --help` stays fast; a test holds the two together).
 METHOD_HELP = ("Method (repeatable): eaoa, eaoa-optimal, basic, discard, egcpp, flyover, "
-               "eaoa-energy, or 'all'.")
+               "eaoa-energy, basic-edge, or 'all'.")
 
 
 def _bad(err: Exception) -> typer.BadParameter:
@@ -94,7 +94,8 @@ Methods = Annotated[list[str] | None, typer.Option(
 #: --method M, exactly one method.
 Method = Annotated[str, typer.Option(
     "--method", "-m", callback=_one_method,
-    help="The one method: eaoa, eaoa-optimal, basic, discard, egcpp, flyover, eaoa-energy.",
+    help="The one method: eaoa, eaoa-optimal, basic, discard, egcpp, flyover, eaoa-energy, "
+    "basic-edge.",
 )]
 
 # --------------------------------------------------------------------------- output
