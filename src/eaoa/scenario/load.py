@@ -741,61 +741,67 @@ def parse_scenario(
         raise ScenarioError(f"{path}: {f.key}: {f.msg}") from None
 
 
-def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -> Scenario:
-    ctx = _Ctx(path)
-    origin = _origin(spec.origin)
-    geo = _area_lonlat(ctx, spec.area)
-    if geo is None:
-        area = _polygon("area.polygon", spec.area.polygon, spec.area.holes)
-        home, home_xy = origin, (0.0, 0.0)
-        proj_origin = origin
-        if origin is not None:
-            ctx.proj = LocalProjection(origin.lat, origin.lon)
-            ctx.ref, ctx.ref_name = (origin.lon, origin.lat), "origin"
-            _check_local_area_near_origin(spec.area)
+def _local_frame(ctx: _Ctx, spec: S.ScenarioSpec, origin: Origin | None):
+    """A local-metre area: (area [m], home, home_xy [m], projection origin); local (0, 0) is
+    ``origin`` when given."""
+    area = _polygon("area.polygon", spec.area.polygon, spec.area.holes)
+    if origin is not None:
+        ctx.proj = LocalProjection(origin.lat, origin.lon)
+        ctx.ref, ctx.ref_name = (origin.lon, origin.lat), "origin"
+        _check_local_area_near_origin(spec.area)
+    return area, origin, (0.0, 0.0), origin
+
+
+def _geographic_frame(ctx: _Ctx, spec: S.ScenarioSpec, origin: Origin | None, geo):
+    """A lon/lat area: (area [m], home, home_xy [m], projection origin) in the azimuthal
+    equidistant frame centred on the area's centroid (SPEC §1); the area is refused when it
+    lies too far from its home or looks swapped (SPEC §14)."""
+    ll, file_home, order = geo
+    key = "area.file" if spec.area.file else "area.polygon"
+    if origin is not None:
+        home, ref_name = origin, "origin"
+    elif file_home is not None:
+        home = Origin(lat=file_home[1], lon=file_home[0], alt=file_home[2])
+        ref_name = "the home in the area file"
     else:
-        ll, file_home, order = geo
-        key = "area.file" if spec.area.file else "area.polygon"
-        if origin is not None:
-            home, ref_name = origin, "origin"
-        elif file_home is not None:
-            home = Origin(lat=file_home[1], lon=file_home[0], alt=file_home[2])
-            ref_name = "the home in the area file"
-        else:
-            home, ref_name = None, ""
-        if home is not None:
-            found = sanity.far_or_swapped(
-                *_lonlat_arrays([ll]),
-                (home.lon, home.lat),
-                what="the area",
-                ref_name=ref_name,
-                order=order,
-            )
-            if found is not None:
-                raise _Fail(key, found[1])
-        c = Polygon(ll.exterior, ll.holes)
-        # an invalid polygon (refused just below, in its own coordinates) has no centroid
-        c = c.centroid if c.is_valid and c.area > 0 else MultiPoint(ll.exterior).centroid
-        ctx.proj = LocalProjection(float(c.y), float(c.x))
-        area = _project_polygon(ctx.proj, ll, key)
-        if home is not None:
-            hx, hy = ctx.proj.to_local(home.lon, home.lat)
-            home_xy = (float(hx), float(hy))
-            ctx.ref, ctx.ref_name = (home.lon, home.lat), ref_name
-            at_home = LocalProjection(home.lat, home.lon)
-            proj = ctx.proj
-            ctx.from_home = lambda x, y: proj.to_local(*at_home.to_lonlat(x, y))
-        else:
-            home_xy = (0.0, 0.0)
-            ctx.ref, ctx.ref_name = (float(c.x), float(c.y)), "the area's centre"
-        proj_origin = Origin(lat=float(c.y), lon=float(c.x), alt=home.alt if home else 0.0)
-        local = _local_inputs(spec)
-        if home is None and local:
+        home, ref_name = None, ""
+    if home is not None:
+        found = sanity.far_or_swapped(
+            *_lonlat_arrays([ll]), (home.lon, home.lat), what="the area", ref_name=ref_name,
+            order=order,
+        )
+        if found is not None:
+            raise _Fail(key, found[1])
+    c = Polygon(ll.exterior, ll.holes)
+    # an invalid polygon (refused just below, in its own coordinates) has no centroid
+    c = c.centroid if c.is_valid and c.area > 0 else MultiPoint(ll.exterior).centroid
+    proj = ctx.proj = LocalProjection(float(c.y), float(c.x))
+    area = _project_polygon(proj, ll, key)
+    proj_origin = Origin(lat=float(c.y), lon=float(c.x), alt=home.alt if home else 0.0)
+    if home is None:
+        ctx.ref, ctx.ref_name = (float(c.x), float(c.y)), "the area's centre"
+        if local := _local_inputs(spec):
             ctx.warn(
                 f"{', '.join(local)}: local x, y [m] in a lon/lat scenario without origin are "
                 f"measured from the area's centre (lat {c.y:.7f}, lon {c.x:.7f}); give "
                 "origin: {lat, lon, alt} to measure them from home"
             )
+        return area, None, (0.0, 0.0), proj_origin
+    hx, hy = proj.to_local(home.lon, home.lat)
+    ctx.ref, ctx.ref_name = (home.lon, home.lat), ref_name
+    at_home = LocalProjection(home.lat, home.lon)
+    ctx.from_home = lambda x, y: proj.to_local(*at_home.to_lonlat(x, y))
+    return area, home, (float(hx), float(hy)), proj_origin
+
+
+def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -> Scenario:
+    ctx = _Ctx(path)
+    origin = _origin(spec.origin)
+    geo = _area_lonlat(ctx, spec.area)
+    if geo is None:
+        area, home, home_xy, proj_origin = _local_frame(ctx, spec, origin)
+    else:
+        area, home, home_xy, proj_origin = _geographic_frame(ctx, spec, origin, geo)
 
     zones: list[tuple[str, Polygon]] = []
     for i, z in enumerate(spec.no_fly_list()):
