@@ -211,3 +211,13 @@ def test_waypoint_limits_per_target_and_their_sources():
     assert waypoint_warnings(65536, ["dji-wpml"]) == ()
     for lim in WAYPOINT_LIMITS.values():
         assert lim.max_items > 0 and len(lim.source) > 20
+
+
+def test_a_local_grid_anchor_is_measured_from_home_too():
+    lat, lon = 43.7, 10.4
+    c = LocalProjection(lat, lon)
+    hlon, hlat = c.to_lonlat(150, 40)
+    home = {"lat": float(hlat), "lon": float(hlon), "alt": 0.0}
+    sc = _load(_field(lat, lon, 300, 200, 0), home,
+               {"grid": {"cell_width": 15, "cell_length": 12, "anchor": [0, 0]}})
+    assert sc.grid.anchor == pytest.approx(sc.home_xy, abs=1e-6)

@@ -383,12 +383,16 @@ class _Ctx:
 
 
 def _anchor(ctx: _Ctx, a: Any) -> tuple[float, float] | None:
-    """``grid.anchor`` in local metres: [x, y] as given, {lat, lon} projected."""
+    """``grid.anchor`` in local metres: {lat, lon} projected; [x, y] as given, measured from the
+    home in a lon/lat scenario like every local position."""
     if a is None:
         return None
     if isinstance(a, S.LatLonSpec):
         x, y = ctx.need_proj("grid.anchor", "its coordinates").to_local(a.lon, a.lat)
         return (float(x), float(y))
+    if ctx.from_home is not None:
+        x, y = ctx.from_home(np.array([float(a[0])]), np.array([float(a[1])]))
+        return (float(x[0]), float(y[0]))
     return (float(a[0]), float(a[1]))
 
 
