@@ -229,3 +229,24 @@ def test_a_page_without_methods_runs_clean(browser, geo_plan, tmp_path):
         assert v.errors == [] and v.outside == []
     finally:
         v.close()
+
+
+def test_eaoa_plot_writes_the_map_page(browser, tmp_path):
+    """Through the command line: `eaoa plot` writes index.html as the map page, and it works."""
+    from typer.testing import CliRunner
+
+    from eaoa.cli.main import app
+
+    out = tmp_path / "pics"
+    res = CliRunner().invoke(app, ["plot", "demo", "-m", "eaoa", "--what", "decisions", "--out", str(out), "-q"])
+    assert res.exit_code == 0, res.output
+    v = Visit(browser, out / "index.html")
+    try:
+        page = v.page
+        assert page.locator("path.eaoa-path-0").count() == 1
+        page.locator(".eaoa-detour-0").nth(1).click()
+        page.locator("#detour-heatmap").wait_for(state="visible")
+        assert "eaoa — detour 2" in page.inner_text("#detour-body")
+        assert v.errors == [] and v.outside == []
+    finally:
+        v.close()
