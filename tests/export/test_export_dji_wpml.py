@@ -276,3 +276,32 @@ def test_cli_writes_the_kmz_of_the_planned_mission(tmp_path, sample):
     for doc in docs.values():
         assert len(doc.findall(".//k:Placemark", NS)) == n
         assert doc.findtext(".//wpml:droneEnumValue", namespaces=NS) == "77"
+
+
+def _shared_formats() -> FsPath | None:
+    import os
+
+    env = os.environ.get("EAOA_SHARED")
+    root = FsPath(env) if env else FsPath(__file__).resolve().parents[2] / ".." / "shared" / "data"
+    folder = root / "formats" / "dji-wpml"
+    return folder if folder.is_dir() else None
+
+
+@pytest.mark.skipif(_shared_formats() is None, reason="../shared/data/formats not present")
+def test_waylines_hold_every_element_of_each_shared_sample(tmp_path):
+    """Both of DJI's samples in the shared set (Pilot 2's 1.0.6 and DJI's own 1.0.0): every
+    element their waylines.wpml has, ours has too, at the same place."""
+    samples = sorted(_shared_formats().glob("*.kmz"))
+    assert len(samples) >= 2
+    ours = _export(tmp_path)["wpmz/waylines.wpml"]
+    for kmz in samples:
+        theirs = _docs(kmz)["wpmz/waylines.wpml"]
+        for xpath in (
+            "k:Document/wpml:missionConfig",
+            "k:Document/k:Folder",
+            "k:Document/k:Folder/k:Placemark",
+        ):
+            ns = {"k": NS["k"], "wpml": theirs.nsmap["wpml"]}  # 1.0.0 or 1.0.6
+            mine, ref = ours.find(xpath, NS), theirs.find(xpath, ns)
+            missing = set(_tags(ref)) - set(_tags(mine))
+            assert not missing, (kmz.name, xpath, missing)
