@@ -238,3 +238,70 @@ def test_kmz_is_byte_identical(tmp_path):
     export_mission(make_path(), make_scenario(), "dji-wpml", a)
     export_mission(make_path(), make_scenario(), "dji-wpml", b)
     assert a.read_bytes() == b.read_bytes()
+
+
+def test_cli_writes_the_kmz_of_the_planned_mission(tmp_path, sample):
+    from typer.testing import CliRunner
+
+    from eaoa.cli.main import app
+    from eaoa.pipeline import compare
+    from eaoa.scenario.load import load_scenario
+
+    out = tmp_path / "paper-2.kmz"
+    res = CliRunner().invoke(
+        app,
+        [
+            "export",
+            "paper-2",
+            "-f",
+            "dji-wpml",
+            "--drone",
+            "m3m",
+            "--gimbal-pitch",
+            "-90",
+            "--front-overlap",
+            "0.8",
+            "-o",
+            str(out),
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    assert "DJI WPML 1.0.6 KMZ" in res.stdout
+    docs = _docs(out)
+    assert sorted(docs) == sorted(sample)
+    outcome = compare(load_scenario("paper-2"), ["eaoa"]).outcomes["eaoa"]
+    flight = getattr(outcome, "flight", None)
+    path = flight.airborne if flight is not None else outcome.result.path
+    n = len(merge_straight_runs(path))
+    for doc in docs.values():
+        assert len(doc.findall(".//k:Placemark", NS)) == n
+        assert doc.findtext(".//wpml:droneEnumValue", namespaces=NS) == "77"
+
+
+def _shared_formats() -> FsPath | None:
+    import os
+
+    env = os.environ.get("EAOA_SHARED")
+    root = FsPath(env) if env else FsPath(__file__).resolve().parents[2] / ".." / "shared" / "data"
+    folder = root / "formats" / "dji-wpml"
+    return folder if folder.is_dir() else None
+
+
+@pytest.mark.skipif(_shared_formats() is None, reason="../shared/data/formats not present")
+def test_waylines_hold_every_element_of_each_shared_sample(tmp_path):
+    """Both of DJI's samples in the shared set (Pilot 2's 1.0.6 and DJI's own 1.0.0): every
+    element their waylines.wpml has, ours has too, at the same place."""
+    samples = sorted(_shared_formats().glob("*.kmz"))
+    assert len(samples) >= 2
+    ours = _export(tmp_path)["wpmz/waylines.wpml"]
+    for kmz in samples:
+        theirs = _docs(kmz)["wpmz/waylines.wpml"]
+        for xpath in (
+            "k:Document/wpml:missionConfig",
+            "k:Document/k:Folder",
+            "k:Document/k:Folder/k:Placemark",
+        ):
+            ns = {"k": NS["k"], "wpml": theirs.nsmap["wpml"]}  # 1.0.0 or 1.0.6
+            mine, ref = ours.find(xpath, NS), theirs.find(xpath, ns)
+            missing = set(_tags(ref)) - set(_tags(mine))
+            assert not missing, (kmz.name, xpath, missing)

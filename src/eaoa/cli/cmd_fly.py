@@ -7,7 +7,7 @@ from pathlib import Path as FsPath
 
 import typer
 
-from eaoa.cli.common import METHOD_HELP
+from eaoa.cli.options import METHOD_HELP
 
 _MISSION_ENDINGS = (".txt", ".waypoints", ".plan", ".mission", ".wpl")
 

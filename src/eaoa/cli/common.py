@@ -9,12 +9,7 @@ from typing import Any
 
 from rich.console import Console
 
-__all__ = ["METHOD_HELP", "console", "err_console", "print_json", "to_jsonable"]
-
-#: Help of the repeatable --method option (eaoa.planners.registry lists the same names; it is
-#: not imported here so that `eaoa --help` stays fast).
-METHOD_HELP = ("Method (repeatable): eaoa, eaoa-optimal, basic, discard, egcpp, flyover, "
-               "eaoa-energy, or 'all'.")
+__all__ = ["console", "err_console", "print_json", "to_jsonable"]
 
 # markup off: units in brackets ("T [m]") are text, not rich style tags
 console = Console(markup=False)
@@ -85,3 +80,15 @@ class progress_bar:
     def __exit__(self, *exc) -> None:
         if self._progress is not None:
             self._progress.__exit__(*exc)
+
+
+def batch_package():
+    """`eaoa.batch`, or one clear line when its extra (dask, pyarrow) is not installed."""
+    from eaoa.errors import UserInputError
+
+    try:
+        from eaoa import batch
+    except ImportError as err:
+        raise UserInputError(f"batch runs need the 'batch' extra ({err.name} is missing): "
+                             "pip install 'eaoa[batch]'") from None
+    return batch
