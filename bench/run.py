@@ -243,8 +243,29 @@ def pictures_1km_s(opts: Options) -> float:
     from scenarios import square_scenario
 
     comparison = _plan(square_scenario(1000.0, 200, SEED), ["eaoa"])
+    cpu: list[float] = []
+
+    def once(tmp: str) -> None:
+        t0 = time.process_time()
+        write_pictures(tmp, comparison)
+        cpu.append(time.process_time() - t0)
+
     with tempfile.TemporaryDirectory() as tmp:
-        return median_s(lambda: write_pictures(tmp, comparison), 1 if opts.repeats < 100 else 3)
+        wall = median_s(lambda: once(tmp), 1 if opts.repeats < 100 else 3)
+    _PICTURES_CPU.append(statistics.median(cpu[1:]))  # the warm-up call left out
+    return wall
+
+
+_PICTURES_CPU: list[float] = []
+
+
+@measurement("pictures_1km_cpu_s")
+def pictures_1km_cpu_s(opts: Options) -> float:
+    """The CPU time of `pictures_1km_s`'s calls (this process only: on a machine shared with
+    other jobs it is the figure that stays comparable) [s]."""
+    if not _PICTURES_CPU:
+        pictures_1km_s(opts)
+    return _PICTURES_CPU[-1]
 
 
 def run(quick: bool = False, only: list[str] | None = None) -> dict[str, Any]:

@@ -3,8 +3,8 @@
 `render_figures` draws them with the small functions of `eaoa.viz` and returns the ``images``
 dict that `eaoa.viz.report.write_report` embeds. Large fields stay fast and readable: at most
 `MAX_DECISION_FIGURES` heatmap pictures per method and `MAX_OVERVIEW_PANELS` overview panels
-(the page says so and lists every decision), and a lower resolution past `LARGE_FIELD_CELLS`
-cells or `MANY_OBSTACLES` obstacles.
+(the page says so and lists every decision); past `LARGE_FIELD_CELLS` cells or
+`MANY_OBSTACLES` obstacles fewer still and a lower resolution.
 """
 
 from __future__ import annotations
@@ -42,9 +42,13 @@ FIGURE_GROUPS: dict[str, str] = {
 MAX_OVERVIEW_PANELS = 12
 #: Heatmap pictures ``decision-<method>-<i>.png`` per method at most (the first ones).
 MAX_DECISION_FIGURES = 12
-#: Past this many grid cells (or `MANY_OBSTACLES` obstacles) pictures use `DPI_LARGE`.
+#: Past this many grid cells (or `MANY_OBSTACLES` obstacles) a field is large: its pictures use
+#: `DPI_LARGE`, at most `LARGE_DECISION_FIGURES` heatmap pictures per method and
+#: `LARGE_OVERVIEW_PANELS` overview panels.
 LARGE_FIELD_CELLS = 1500
 DPI_LARGE = 100
+LARGE_DECISION_FIGURES = 6
+LARGE_OVERVIEW_PANELS = 8
 
 
 def figure_groups(what) -> tuple[str, ...]:
@@ -109,6 +113,8 @@ def render_figures(
     cells = 0 if grid is None else grid.n_rows * grid.n_cols
     large = cells > LARGE_FIELD_CELLS or len(scenario.obstacles) > MANY_OBSTACLES
     dpi = DPI_LARGE if large else DPI
+    n_figures = min(MAX_DECISION_FIGURES, LARGE_DECISION_FIGURES if large else MAX_DECISION_FIGURES)
+    n_panels = min(MAX_OVERVIEW_PANELS, LARGE_OVERVIEW_PANELS if large else MAX_OVERVIEW_PANELS)
     images: dict[str, str] = {}
 
     def save(key: str, fig, name: str, tight: bool = True) -> None:
@@ -126,7 +132,7 @@ def render_figures(
         return images
     every = [(m, i, d) for m, r in results.items() for i, d in enumerate(r.decisions)]
     if overview and every:
-        shown = every[:MAX_OVERVIEW_PANELS]
+        shown = every[:n_panels]
         several = len({m for m, _, _ in every}) > 1
         titles = []
         for m, i, d in shown:
@@ -139,7 +145,7 @@ def render_figures(
                          y=1.0 - 0.12 / fig.get_figheight(), va="top")
         save("decisions", fig, "decisions.png", tight=False)
     for m, i, d in every:
-        if i < MAX_DECISION_FIGURES:
+        if i < n_figures:
             save(decision_image_key(m, i), plot_decision(d), f"decision-{_safe(m)}-{i + 1}.png",
                  tight=False)
     return images

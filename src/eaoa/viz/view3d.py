@@ -24,7 +24,7 @@ __all__ = ["draw_cylinder", "draw_prism", "draw_solid", "draw_spheroid", "plot_3
 log = logging.getLogger(__name__)
 
 #: Facets around a round part: (few obstacles, many obstacles) and the count between them.
-FACETS = (24, 10)
+FACETS = (24, 8)
 MANY_OBSTACLES = 40
 
 
@@ -44,9 +44,45 @@ def _shaded(faces: np.ndarray, color: str, alpha: float) -> np.ndarray:
     return rgba
 
 
+class FaceBatch:
+    """Faces gathered from many solids, added as one Poly3DCollection per style by `flush`
+    (hundreds of obstacles: a few collections to project and sort instead of one per part)."""
+
+    def __init__(self) -> None:
+        self.faces: dict[tuple, list] = {}
+
+    def add(self, faces, color: str, edge: str | None, alpha: float, shade: bool) -> None:
+        faces = [np.asarray(f, dtype=float) for f in faces]
+        colors = (_shaded(np.asarray(faces), color, alpha) if shade
+                  else np.tile(_rgba(color, alpha), (len(faces), 1)))
+        self.faces.setdefault((edge,), []).extend(zip(faces, colors, strict=True))
+
+    def flush(self, ax) -> list:
+        from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+        out = []
+        for (edge,), items in self.faces.items():
+            coll = Poly3DCollection([f for f, _ in items], facecolors=[c for _, c in items],
+                                    edgecolors=edge if edge else "none",
+                                    linewidths=0.4 if edge else 0.0)
+            ax.add_collection3d(coll)
+            out.append(coll)
+        self.faces.clear()
+        return out
+
+
+def _rgba(color: str, alpha: float) -> np.ndarray:
+    from matplotlib.colors import to_rgba
+
+    return np.asarray(to_rgba(color, alpha))
+
+
 def _faces3d(ax, faces, color: str, edge: str | None, alpha: float, shade: bool):
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+    if isinstance(ax, FaceBatch):
+        ax.add(faces, color, edge, alpha, shade)
+        return ax
     colors = _shaded(np.asarray(faces), color, alpha) if shade else color
     coll = Poly3DCollection(
         faces, facecolors=colors, edgecolors=edge if edge else "none",
@@ -202,10 +238,12 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
 
     handles: list[Any] = _draw_ground(scenario, ax)
     ext = [np.asarray(scenario.area.bounds)[[0, 1, 0, 2, 3, 2]] * np.array([1, 1, 0, 1, 1, 0])]
-    facets = FACETS[0] if len(scenario.obstacles) <= MANY_OBSTACLES else FACETS[1]
+    many = len(scenario.obstacles) > MANY_OBSTACLES
+    facets = FACETS[1] if many else FACETS[0]
+    target = FaceBatch() if many else ax  # many obstacles: a few collections, one per style
     kinds_seen: list[str] = []
     for ob in scenario.obstacles:
-        if not draw_solid(ob, ax, facets=facets):
+        if not draw_solid(ob, target, facets=facets):
             log.warning("obstacle %r cannot be drawn in 3-D", getattr(ob, "name", ""))
             continue
         e = _extent(ob)
@@ -213,6 +251,8 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
             ext.append(e)
         if ob.kind not in kinds_seen:
             kinds_seen.append(ob.kind)
+    if many:
+        target.flush(ax)
     for kind in kinds_seen:
         st = obstacle_style(kind)
         handles.append(Patch(facecolor=st["color"], edgecolor=st["edge"], label=st["label"]))
