@@ -287,6 +287,11 @@ area: {polygon: [[0, 0], [60, 0], [60, 50], [0, 50]]}
             "grid.cell_width",
         ),
         (
+            "unknown-vehicle",
+            ["paper-2", "--vehicle", "zeppelin", "--out", "{d}/m.plan"],
+            "unknown vehicle 'zeppelin'",
+        ),
+        (
             "split-to-stdout",
             ["paper-2", "-f", "litchi", "--max-waypoints", "4", "--out", "-"],
             "write it to a file",

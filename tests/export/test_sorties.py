@@ -209,3 +209,44 @@ def test_with_a_whole_flight_planner_each_sortie_is_that_flight():
         np.testing.assert_array_equal(s.path.points, fly(s.coverage).points)
         np.testing.assert_array_equal(s.mission.points[[0, -1]], [[0, 0, 10], [0, 0, 10]])
         assert s.energy_kj <= whole / 2
+
+
+def test_cli_vehicle_sorties_each_fit_its_battery_flown_from_the_file(tmp_path):
+    """--vehicle: flight's own mission reader and model fly each exported sortie .plan; each
+    needs at most the budget, and the sorties resume where the one before stopped."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from eaoa.cli.main import app
+    from eaoa.flight.fly import fly_mission
+    from eaoa.flight.mission import read_mission
+
+    out = tmp_path / "m.plan"
+    res = CliRunner().invoke(
+        app,
+        [
+            "export",
+            "paper-2",
+            "-f",
+            "plan",
+            "--vehicle",
+            "iris-plus",
+            "--battery-kj",
+            "40",
+            "--out",
+            str(out),
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    summary = json.loads(out.with_name("m-sorties.json").read_text())
+    assert summary["budget_kj"] == 40 and len(summary["sorties"]) >= 2
+    assert "(vehicle iris-plus)" in res.stdout
+    for s in summary["sorties"]:
+        (name,) = s["files"]
+        flown = fly_mission(read_mission(out.with_name(name)), "iris-plus")
+        assert flown.energy_kj <= 40.0 + 1e-6
+        assert flown.energy_kj == pytest.approx(s["energy_kj"], rel=0.02)
+    for a, b in itertools.pairwise(summary["sorties"]):
+        assert a["coverage_vertices"][1] == b["coverage_vertices"][0]
+        assert a["stop"] == b["resume"]

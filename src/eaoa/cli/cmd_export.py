@@ -121,6 +121,12 @@ def export(
         help="Usable energy of one battery [kJ]: split the mission into sorties from and back "
         "to home that each fit it (scenario energy model), name-sortie-K.ext + name-sorties.json.",
     ),
+    vehicle: str = typer.Option(
+        None, "--vehicle",
+        help="Vehicle profile (iris-plus, m100 or a YAML file): split into sorties that each "
+        "fit its usable battery (minus reserve), energy from its flight model; --battery-kj "
+        "overrides the budget.",
+    ),
     every_vertex: bool = typer.Option(
         False, "--every-vertex", help="One waypoint per path vertex (no merging of straight runs)."
     ),
@@ -157,8 +163,12 @@ def export(
         max_waypoints=max_waypoints,
     )
     validate_options(key, options)
-    if battery_kj is not None and out == "-":
-        raise UserInputError("--battery-kj writes one file per sortie: give --out a file name")
+    if vehicle is not None:
+        from eaoa.flight.vehicle import load_vehicle
+
+        load_vehicle(vehicle)  # an unknown vehicle is refused before planning
+    if (battery_kj is not None or vehicle is not None) and out == "-":
+        raise UserInputError("sorties are one file each: give --out a file name, not '-'")
     if battery_kj is not None and not battery_kj > 0:
         raise UserInputError(f"--battery-kj {battery_kj:g}: must be a positive energy [kJ]")
     if method == "all":
@@ -181,9 +191,9 @@ def export(
     flight = getattr(outcome, "flight", None)
     path = flight.airborne if flight is not None else outcome.result.path
     spec = EXPORT_FORMATS[key]
-    if battery_kj is not None:
+    if battery_kj is not None or vehicle is not None:
         coverage = flight.coverage if flight is not None else outcome.result.path
-        _export_sorties(sc, coverage, key, out, name, battery_kj, options, quiet)
+        _export_sorties(sc, coverage, key, out, name, battery_kj, vehicle, options, quiet)
         return
     if out == "-":
         import sys
@@ -218,29 +228,55 @@ def export(
             err_console.print(f"{name}: {w}", markup=False, highlight=False, soft_wrap=True)
 
 
-def _export_sorties(sc, path, key, out, method, battery_kj, options, quiet) -> None:
-    """`eaoa export --battery-kj`: the mission split into sorties (SPEC §14), all files or none."""
+def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, quiet) -> None:
+    """`eaoa export --battery-kj/--vehicle`: the mission split into sorties (SPEC §14), all
+    files or none. With a vehicle its flight model prices each sortie's mission (take-off, the
+    part, return to launch) and its usable battery less reserve is the budget; else the
+    scenario's energy model prices home → climb → part → level → home."""
+    import numpy as np
+
     from eaoa.check import check_plan
     from eaoa.errors import ExportError, InfeasibleError
     from eaoa.export import sortie_files
     from eaoa.export.common import atomic_write_many
-    from eaoa.export.sorties import scenario_energy, split_sorties
+    from eaoa.export.sorties import (
+        _sortie_path,
+        scenario_energy,
+        split_sorties,
+        vehicle_energy,
+        vertical_then_level,
+    )
 
     home = (float(sc.home_xy[0]), float(sc.home_xy[1]), 0.0)
+    hxyz = np.array(home)
+
+    def check(part_or_flight):
+        if vehicle is None:
+            return check_plan(sc, part_or_flight)
+        # the out and back legs checked as flown straight (the vehicle's RTL climbs first)
+        n = len(part_or_flight)
+        return check_plan(sc, _sortie_path(part_or_flight, 0, n - 1, hxyz, vertical_then_level))
+
     try:
-        sorties = split_sorties(path, home, scenario_energy(sc), battery_kj,
-                                check=lambda p: check_plan(sc, p))
+        if vehicle is not None:
+            energy, budget = vehicle_energy(sc, vehicle)
+            budget = float(battery_kj) if battery_kj is not None else budget
+            sorties = split_sorties(path, home, energy, budget, connect=None, check=check)
+        else:
+            budget = float(battery_kj)
+            sorties = split_sorties(path, home, scenario_energy(sc), budget, check=check)
     except InfeasibleError as e:
         raise ExportError(str(e)) from None
-    files = sortie_files(sorties, sc, key, out, method=method, budget_kj=battery_kj,
-                         options=options)
+    files = sortie_files(sorties, sc, key, out, method=method, budget_kj=budget, options=options)
     atomic_write_many(files)
     if quiet:
         return
     names = list(files)
+    model = f"vehicle {vehicle}" if vehicle is not None else "the scenario's energy model"
+    plural = "sorties" if len(sorties) > 1 else "sortie"
     typer.echo(
-        f"{sc.name}: {method} mission in {len(sorties)} sorties of at most {battery_kj:g} kJ "
-        f"each -> {', '.join(str(n) for n in names[:-1])}; resume points in {names[-1]}"
+        f"{sc.name}: {method} mission in {len(sorties)} {plural} of at most {budget:.1f} kJ "
+        f"each ({model}) -> {', '.join(str(n) for n in names[:-1])}; resume points in {names[-1]}"
     )
     for s in sorties:
         x, y, z = s.resume_xyz

@@ -37,6 +37,7 @@ __all__ = [
     "Sortie",
     "scenario_energy",
     "split_sorties",
+    "vehicle_energy",
     "vertical_then_level",
 ]
 
@@ -219,3 +220,22 @@ def scenario_energy(scenario) -> EnergyFn:
         return float(model.breakdown(path, speed, omega).total_kj)
 
     return energy
+
+
+def vehicle_energy(scenario, vehicle) -> tuple[EnergyFn, float]:
+    """``eaoa.flight``'s model (SPEC §13) for a vehicle profile (built-in name, file or
+    `eaoa.flight.vehicle.Vehicle`) as an `EnergyFn` for ``split_sorties(..., connect=None)``:
+    the whole-flight energy [kJ] of the mission that flies a coverage part (take-off at home to
+    the part's first height, the part at ``uav.speed``, return to launch — what the exported
+    sortie missions fly), and the usable budget [kJ] = usable energy × (1 − reserve fraction)."""
+    from eaoa.flight.fly import predict_path
+    from eaoa.flight.vehicle import load_vehicle
+
+    v = load_vehicle(vehicle)
+    home = tuple(float(c) for c in scenario.home_xy)
+    speed = float(scenario.uav.speed)
+
+    def energy(part: Path) -> float:
+        return float(predict_path(part.points, vehicle=v, home_xy=home, speed=speed).energy_kj)
+
+    return energy, float(v.usable_energy_kj) * (1.0 - float(v.reserve_fraction))
