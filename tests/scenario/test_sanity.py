@@ -87,7 +87,7 @@ def test_a_swapped_field_is_refused_as_swapped_wherever_it_is(f):
         _load(ring, _home(lat, lon, dist, bearing))
     msg = str(ei.value)
     assert "look swapped" in msg, msg
-    if abs(lon) > 90:  # read as given, the "latitude" is impossible
+    if np.abs(ring[:, 1]).max() > 90:  # read as given, a "latitude" (a longitude) is impossible
         assert "is outside [-90, 90]; the coordinates look swapped" in msg
     else:
         assert "area.file: the coordinates look swapped: read as [lon, lat]" in msg
