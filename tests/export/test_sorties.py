@@ -151,7 +151,9 @@ def test_cli_sorties_fit_the_battery_and_resume_where_the_last_stopped(paper2_so
     assert summary["budget_kj"] == 60 and len(sorties) >= 2
     assert stdout.count("sortie ") == len(sorties) and "resume points in" in stdout
     sc = load_scenario("paper-2")
-    path = compare(sc, ["eaoa"]).outcomes["eaoa"].result.path
+    outcome = compare(sc, ["eaoa"]).outcomes["eaoa"]
+    flight = getattr(outcome, "flight", None)  # the whole flight's coverage part, when planned
+    path = flight.coverage if flight is not None else outcome.result.path
     energy = scenario_energy(sc)
     home = np.array([*sc.home_xy, 0.0])
     wps = []
