@@ -65,6 +65,14 @@ def _mission(outcome):
     return merge_straight_runs(outcome.result.path).points
 
 
+def _last_command(outcome):
+    """The whole flight (SPEC §14) ends over home: the mission lands there (NAV_LAND); a
+    coverage path alone returns to launch."""
+    if getattr(outcome, "flight", None) is not None:
+        return MAV.MAV_CMD_NAV_LAND
+    return MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH
+
+
 def _wpl(file):
     loader = mavwp.MAVWPLoader()
     loader.load(str(file))
@@ -128,7 +136,7 @@ def test_waypoints_read_back_by_pymavlink(exported, reference):
     assert wps[0].z == pytest.approx(sc.home.alt, abs=1e-3)  # AMSL, millimetres
     assert wps[1].command == MAV.MAV_CMD_NAV_TAKEOFF
     assert wps[2].command == MAV.MAV_CMD_DO_CHANGE_SPEED and wps[2].param2 == sc.uav.speed
-    assert wps[-1].command == MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH
+    assert wps[-1].command == _last_command(outcome)
     body = wps[3:-1]
     assert all(w.command == MAV.MAV_CMD_NAV_WAYPOINT for w in body)
     assert all(w.frame == MAV.MAV_FRAME_GLOBAL_RELATIVE_ALT for w in body)
@@ -171,7 +179,7 @@ def test_plan_obeys_qgroundcontrol_rules(exported, reference):
     assert len(wps) == len(pts)
     items = doc["mission"]["items"]
     assert items[0]["command"] == MAV.MAV_CMD_NAV_TAKEOFF
-    assert items[-1]["command"] == MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH
+    assert items[-1]["command"] == _last_command(outcome)
     home = doc["mission"]["plannedHomePosition"]
     assert home[:2] == pytest.approx([sc.home.lat, sc.home.lon], abs=1e-9)
     assert home[2] == pytest.approx(sc.home.alt, abs=1e-3)
