@@ -123,3 +123,28 @@ def test_m100_measured_windows_match_the_table():
         assert c.measured.energy_kj == pytest.approx(float(table[c.name]["energy_kj"]), rel=1e-3)
         assert c.measured.time_s == pytest.approx(float(table[c.name]["time_s"]), abs=0.05)
         assert c.payload_kg == pytest.approx(float(table[c.name]["payload_kg"]))
+
+
+def test_speed_bins_separate_induced_from_profile_and_drag(tmp_path):
+    """One payload: the energies alone cannot split κ from P0 and CdS; with the steady-flight
+    power per speed bin the fit recovers all three on flights the model flew itself."""
+    # the M100 (above the CMU layout's 250 W flight threshold), one payload
+    truth = load_vehicle("m100").with_params(induced_factor=1.7, profile_power=60.0, drag_area=0.15)
+    cases = []
+    for k, speed in enumerate((3.0, 5.0, 8.0)):
+        text = (CMU / "missions" / "12.waypoints").read_text().replace("\t10.000000\t", f"\t{speed:.6f}\t")
+        mpath = tmp_path / f"m{k}.waypoints"
+        mpath.write_text(text)
+        m = read_mission(mpath)
+        log = tmp_path / f"s{k}.csv"
+        _synthetic_log(log, mpath, truth, 0.0, m.home_lat, m.home_lon)
+        cases.append(load_case(str(log), str(mpath), 0.0))
+    from eaoa.flight.calibrate import speed_bins
+
+    spd, pw = speed_bins(cases[1])
+    assert len(spd) >= 1 and np.all(pw > 0)
+    start = truth.with_params(induced_factor=2.5, profile_power=5.0, drag_area=0.01)
+    got = fit(cases, start, kinematics=(), power=("induced_factor", "profile_power", "drag_area"))
+    assert got.induced_factor == pytest.approx(1.7, rel=0.05)
+    assert got.profile_power == pytest.approx(60.0, abs=12.0)
+    assert got.drag_area == pytest.approx(0.15, rel=0.1)

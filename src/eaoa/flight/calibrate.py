@@ -266,9 +266,53 @@ def _kin_residuals(cases, v: Vehicle) -> np.ndarray:
     return np.asarray(out)
 
 
-def _power_system(cases, v: Vehicle) -> tuple[np.ndarray, np.ndarray]:
+def _smooth(y: np.ndarray, n: int) -> np.ndarray:
+    if n <= 1 or len(y) < n:
+        return y
+    return np.convolve(y, np.ones(n) / n, mode="same")
+
+
+def speed_bins(case: FlightCase, width: float = 1.0, least: int = 15) -> tuple[np.ndarray, np.ndarray]:
+    """Measured steady level flight of a case: (bin speed [m/s], median power [W]) over 1 m/s
+    bins of horizontal speed, from samples inside the window, above half the mission height,
+    with |vz| < 0.3 m/s and |dV/dt| < 0.3 m/s² (speed from the positions, smoothed over 1 s)."""
+    log = case.log
+    t = log.t_pos
+    if len(t) < 20 or not log.has_battery:
+        return np.zeros(0), np.zeros(0)
+    dt = float(np.median(np.diff(t)))
+    n = max(round(1.0 / dt), 1)
+    vh = _smooth(log.speed()[1], n)
+    vz = _smooth(np.gradient(log.z, t), 2 * n)
+    acc = _smooth(np.gradient(vh, t), n)
+    w = case.measured
+    h = _mission_height(case.mission)
+    sel = (t > w.t0 + 1) & (t < w.t1 - 1) & (log.z > 0.5 * h) & (np.abs(vz) < 0.3) & (np.abs(acc) < 0.3)
+    p = np.interp(t[sel], log.t_power, log.power)
+    k = np.floor(vh[sel] / width).astype(int)
+    speeds, powers = [], []
+    for b in np.unique(k):
+        m = k == b
+        if m.sum() >= least:
+            speeds.append(float(np.median(vh[sel][m])))
+            powers.append(float(np.median(p[m])))
+    return np.asarray(speeds), np.asarray(powers)
+
+
+def _power_system(cases, v: Vehicle, bins: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """Rows of the linear energy fit: each window's energy, each timed leg's energy, and (with
+    `bins`) each case's steady level-flight power per speed bin — all relative to the measured
+    figure; a case's legs and bins together weigh as much as its window."""
+    from eaoa.flight.power import power_features
+
     rows, rhs = [], []
     for c in cases:
+        if bins:
+            spd, pw = speed_bins(c)
+            if len(spd) >= 2:
+                wb = 1.0 / math.sqrt(len(spd))
+                rows.append(wb * power_features(v, c.payload_kg, spd, 0.0, 0.0) / pw[:, None])
+                rhs.append(np.full(len(spd), wb))
         tr = _solve(c, v, features=True)
         sel = _window_legs(tr, c.window)
         e_meas = c.measured.energy_kj * 1000.0
@@ -308,16 +352,20 @@ def default_fit_params(cases: Sequence[FlightCase], v: Vehicle) -> tuple[tuple[s
     windows = {c.window for c in cases}
     if len(payloads) > 1:
         power = ("induced_factor", "profile_power", "drag_area", "climb_efficiency", "accel_factor")
-    else:  # one mass: the constant terms cannot be told from the induced one
-        power = ("induced_factor",)
+    else:  # one mass: the speed bins tell induced (falls with speed) from profile and drag
+        power = ("induced_factor", "profile_power", "drag_area")
     if windows == {"mission"}:  # no climbs in a mission window: climb power is not seen
         power = tuple(p for p in power if p != "climb_efficiency")
     return kin, power
 
 
 def fit(cases: Sequence[FlightCase], v: Vehicle, *, kinematics: Sequence[str] | None = None,
-        power: Sequence[str] | None = None, label: str | None = None) -> Vehicle:
-    """`v` with the chosen parameters fitted on `cases` (the others kept)."""
+        power: Sequence[str] | None = None, label: str | None = None,
+        bins: bool | None = None) -> Vehicle:
+    """`v` with the chosen parameters fitted on `cases` (the others kept). `bins`: add each
+    flight's steady level-flight power per speed bin to the energy fit (default: only when
+    every flight carried the same payload — then they are what separates induced power from
+    profile power and drag; with several payloads the energies alone fit better)."""
     if not cases:
         raise UserInputError("calibrate: no flights given")
     dk, dp = default_fit_params(cases, v)
@@ -343,7 +391,9 @@ def fit(cases: Sequence[FlightCase], v: Vehicle, *, kinematics: Sequence[str] | 
         v = v.with_params(source=f"{label} (times, least squares)",
                           **dict(zip(kinematics, sol.x, strict=True)))
     if power:
-        A, b = _power_system(cases, v)
+        if bins is None:  # the bins tell induced from constant power when one mass flew
+            bins = len({round(c.payload_kg, 3) for c in cases}) == 1
+        A, b = _power_system(cases, v, bins=bins)
         th = theta(v)
         free = [THETA.index(k) for k in power]
         fixed = [i for i in range(len(THETA)) if i not in free]

@@ -53,6 +53,7 @@ class FlightLog:
     events: tuple[tuple[float, int, int], ...] = ()
     lat0: float = math.nan
     lon0: float = math.nan
+    ground_speed: np.ndarray | None = None  #: the log's own horizontal speed at t_pos [m/s]
 
     @property
     def has_battery(self) -> bool:
@@ -63,7 +64,10 @@ class FlightLog:
             raise UserInputError(f"{self.source}: the log has no battery data (voltage and current)")
 
     def speed(self) -> tuple[np.ndarray, np.ndarray]:
-        """Horizontal ground speed [m/s] from the positions (central differences), at t_pos."""
+        """Horizontal ground speed [m/s] at t_pos: the log's own (GPS Doppler, velocity fields)
+        when it has one, else from the positions (central differences)."""
+        if self.ground_speed is not None and len(self.ground_speed) == len(self.t_pos):
+            return self.t_pos, self.ground_speed
         if len(self.t_pos) < 3:
             return self.t_pos, np.zeros_like(self.t_pos)
         vx = np.gradient(self.x, self.t_pos)
@@ -119,7 +123,7 @@ def _need(module: str, what: str):
             f"reading {what} needs the package {module.split('.')[0]} (pip install 'eaoa[flight]')") from None
 
 
-def _local(source, layout, tp, p, tg, lat, lon, alt, events=()) -> FlightLog:
+def _local(source, layout, tp, p, tg, lat, lon, alt, events=(), speed=None) -> FlightLog:
     tp, p = np.asarray(tp, float), np.asarray(p, float)
     tg, lat, lon, alt = (np.asarray(a, float) for a in (tg, lat, lon, alt))
     ok = np.isfinite(tp) & np.isfinite(p)
@@ -127,9 +131,16 @@ def _local(source, layout, tp, p, tg, lat, lon, alt, events=()) -> FlightLog:
     order = np.argsort(tp, kind="stable")
     tp, p = tp[order], p[order]
     good = np.isfinite(tg) & np.isfinite(lat) & np.isfinite(lon) & ~((lat == 0) & (lon == 0))
+    spd = None if speed is None or len(speed) != len(good) else np.asarray(speed, float)[good]
     tg, lat, lon, alt = tg[good], lat[good], lon[good], alt[good]
     order = np.argsort(tg, kind="stable")
     tg, lat, lon, alt = tg[order], lat[order], lon[order], alt[order]
+    if spd is not None:
+        spd = spd[order]
+    once = np.concatenate([[True], np.diff(tg) > 0]) if len(tg) else np.zeros(0, bool)
+    tg, lat, lon, alt = tg[once], lat[once], lon[once], alt[once]  # one fix per time stamp
+    if spd is not None:
+        spd = spd[once]
     if len(tg):
         x, y = lonlat_to_local(lat, lon, lat[0], lon[0])
         z = alt - alt[0]
@@ -137,7 +148,7 @@ def _local(source, layout, tp, p, tg, lat, lon, alt, events=()) -> FlightLog:
     else:
         x = y = z = np.zeros(0)
         lat0 = lon0 = math.nan
-    return FlightLog(source, layout, tp, p, tg, x, y, z, tuple(events), lat0, lon0)
+    return FlightLog(source, layout, tp, p, tg, x, y, z, tuple(events), lat0, lon0, spd)
 
 
 def _read_mat(path: str) -> FlightLog:
@@ -164,15 +175,17 @@ def _read_mat(path: str) -> FlightLog:
             volt, amp = volt / 100.0, amp / 100.0
         p = volt * amp
     tg = lat = lon = alt = np.zeros(0)
+    gspd = None
     if gps:
         tg = (gps["T"] if "T" in gps else gps.get("TimeMS", np.zeros(0))) / 1000.0
         lat, lon = gps.get("Lat", np.zeros(0)), gps.get("Lng", np.zeros(0))
         alt = gps.get("RelAlt", gps.get("Alt", np.zeros(0)))
+        gspd = gps.get("Spd")
     events = ()
     if cmd and "CId" in cmd:
         tc = cmd.get("TimeMS", np.zeros(len(cmd["CId"]))) / 1000.0
         events = tuple((float(t), int(s), int(c)) for t, s, c in zip(tc, cmd["CNum"], cmd["CId"], strict=True))
-    return _local(path, "mat", tp, p, tg, lat, lon, alt, events)
+    return _local(path, "mat", tp, p, tg, lat, lon, alt, events, gspd if gps else None)
 
 
 def _read_dataflash(path: str) -> FlightLog:
@@ -182,7 +195,7 @@ def _read_dataflash(path: str) -> FlightLog:
         mlog = mavutil.mavlink_connection(path)
     except Exception as exc:
         raise UserInputError(f"{path}: not a readable DataFlash log ({exc})") from None
-    tp, volt, amp, tg, lat, lon, alt, events = [], [], [], [], [], [], [], []
+    tp, volt, amp, tg, lat, lon, alt, events, gspd = [], [], [], [], [], [], [], [], []
     old_units = None
     try:
         while True:
@@ -203,6 +216,7 @@ def _read_dataflash(path: str) -> FlightLog:
                 lat.append(d["Lat"])
                 lon.append(d["Lng"])
                 alt.append(d.get("RelAlt", d.get("Alt", 0.0)))
+                gspd.append(float(d.get("Spd", math.nan)))
             elif kind == "CMD":
                 events.append((t, int(d["CNum"]), int(d["CId"])))
     except Exception as exc:
@@ -210,7 +224,8 @@ def _read_dataflash(path: str) -> FlightLog:
     v, a = np.asarray(volt, float), np.asarray(amp, float)
     if old_units:
         v, a = v / 100.0, a / 100.0
-    return _local(path, "dataflash", tp, v * a, tg, lat, lon, alt, events)
+    return _local(path, "dataflash", tp, v * a, tg, lat, lon, alt, events,
+                  gspd if np.all(np.isfinite(gspd)) else None)
 
 
 def _read_ulog(path: str) -> FlightLog:
@@ -264,7 +279,11 @@ def _read_cmu(path: str) -> FlightLog:
     tp = p = np.zeros(0)
     if {"battery_voltage", "battery_current"} <= set(names):
         tp, p = d["time"], d["battery_voltage"] * d["battery_current"]
-    return _local(path, "cmu", tp, p, d["time"], d["position_y"], d["position_x"], d["position_z"])
+    speed = None
+    if {"velocity_x", "velocity_y"} <= set(names):
+        speed = np.hypot(d["velocity_x"], d["velocity_y"])
+    return _local(path, "cmu", tp, p, d["time"], d["position_y"], d["position_x"], d["position_z"],
+                  speed=speed)
 
 
 def read_log(path: str | FsPath) -> FlightLog:

@@ -19,7 +19,7 @@ parameters:
     unit: m/s
     source: ArduCopter WPNAV_SPEED default 500 cm/s
   max_speed:
-    value: 4.72492
+    value: 4.72491
     unit: m/s
     source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (times, least squares)'
   accel:
@@ -29,7 +29,7 @@ parameters:
   jerk:
     value: 1.0
     unit: m/s^3
-    source: initial
+    source: assumed, ArduCopter-like; fitting it on the two flights made the held-out error 7-9 %
   accel_z:
     value: 1.0
     unit: m/s^2
@@ -69,43 +69,43 @@ parameters:
   stop_settle:
     value: 0.0
     unit: s
-    source: initial
+    source: 'assumed: ArduCopter goes on as soon as the waypoint is reached'
   yaw_rate:
     value: 60.0
     unit: deg/s
-    source: initial
+    source: assumed (ArduCopter-class yaw rate); used only at stops, none in these missions
   induced_factor:
-    value: 3.56269
+    value: 2.85211
     unit: '1'
     source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (energies, linear least squares)'
   profile_power:
-    value: 10.0
+    value: 42.8724
     unit: W
-    source: initial
+    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (energies, linear least squares)'
   tip_speed:
     value: 120.0
     unit: m/s
     source: 9.5 in props at ~9500 rpm hover
   drag_area:
-    value: 0.02
+    value: 0.215301
     unit: m^2
-    source: initial
+    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (energies, linear least squares)'
   accel_factor:
     value: 1.0
     unit: '1'
-    source: initial
+    source: 'assumed: the kinetic-energy rate at unit efficiency'
   climb_efficiency:
     value: 0.5
     unit: '1'
-    source: initial
+    source: assumed; the mission windows hold no climb
   descent_factor:
     value: 0.2
     unit: '1'
-    source: initial
+    source: 'assumed: a fifth of m·g·|vz| saved in descent'
   avionics_power:
     value: 6.0
     unit: W
-    source: initial
+    source: 'assumed: Pixhawk, GPS and telemetry radio'
   battery_capacity:
     value: 56.6
     unit: Wh

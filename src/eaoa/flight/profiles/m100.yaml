@@ -17,7 +17,7 @@ parameters:
   cruise_speed:
     value: 5.0
     unit: m/s
-    source: initial
+    source: assumed default mission speed; the CMU missions set their own
   max_speed:
     value: 17.0
     unit: m/s
@@ -73,7 +73,7 @@ parameters:
   yaw_rate:
     value: 90.0
     unit: deg/s
-    source: initial
+    source: assumed DJI yaw rate; one route only, so its share of the stop time is not identifiable
   induced_factor:
     value: 1.9808
     unit: '1'
@@ -87,7 +87,7 @@ parameters:
     unit: m/s
     source: 13 in props
   drag_area:
-    value: 0.216889
+    value: 0.216877
     unit: m^2
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (energies, linear least squares)'
   accel_factor:
@@ -101,11 +101,12 @@ parameters:
   descent_factor:
     value: 0.2
     unit: '1'
-    source: initial
+    source: 'assumed: a fifth of m·g·|vz| saved in descent'
   avionics_power:
     value: 30.0
     unit: W
-    source: initial
+    source: 'assumed: flight controller, radios and the CMU rig''s computer and sensors; the fit would trade it for induced
+      power'
   battery_capacity:
     value: 129.96
     unit: Wh
