@@ -284,27 +284,46 @@ def _survey_wpl(path: Path, n: int = 10_000) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
+_FLY_CPU: dict[str, float] = {}
+
+
 @measurement("fly_10k_ms")
 def fly_10k_ms(opts: Options) -> dict[str, float]:
     """`eaoa fly` on a 10 000-waypoint mission (SPEC §13 target ≤ 50 ms): reading the WPL file,
     the route, the jerk-limited trajectory, the energy integral and the JSON document, per
-    built-in vehicle (pass-through iris-plus, stop-at-waypoints m100). The file is written once."""
+    built-in vehicle (pass-through iris-plus, stop-at-waypoints m100). The file is written once.
+    Wall time; `fly_10k_cpu_ms` is the same calls' CPU time (comparable on a shared machine)."""
     import tempfile
 
     from eaoa.flight.fly import fly_mission
     from eaoa.flight.mission import read_mission
     from eaoa.flight.vehicle import load_vehicle
 
-    repeats = max(3, opts.repeats // 30)
+    repeats = max(5, opts.repeats // 20)
     out = {}
     with tempfile.TemporaryDirectory() as tmp:
         wpl = Path(tmp) / "survey.waypoints"
         _survey_wpl(wpl)
         for name in ("iris-plus", "m100"):
             v = load_vehicle(name)
-            out[name] = median_ms(lambda v=v: fly_mission(read_mission(wpl), v).as_json(),
-                                  Options(repeats=repeats, warmup=1))
+            fly_mission(read_mission(wpl), v).as_json()  # warm-up
+            wall, cpu = [], []
+            for _ in range(repeats):
+                t0, c0 = time.perf_counter(), time.process_time()
+                fly_mission(read_mission(wpl), v).as_json()
+                wall.append(time.perf_counter() - t0)
+                cpu.append(time.process_time() - c0)
+            out[name] = 1000.0 * statistics.median(wall)
+            _FLY_CPU[name] = 1000.0 * statistics.median(cpu)
     return out
+
+
+@measurement("fly_10k_cpu_ms")
+def fly_10k_cpu_ms(opts: Options) -> dict[str, float]:
+    """CPU time [ms] of `fly_10k_ms`'s calls (measured with it)."""
+    if not _FLY_CPU:
+        fly_10k_ms(opts)
+    return dict(_FLY_CPU)
 
 
 def run(quick: bool = False, only: list[str] | None = None) -> dict[str, Any]:
@@ -330,6 +349,9 @@ def _targets(doc: dict[str, Any]) -> list[tuple[str, float, str, bool]]:
     if "fly_10k_ms" in doc:
         worst = max(doc["fly_10k_ms"].values())
         rows.append(("eaoa fly, 10 000 waypoints ≤ 50 ms", worst, "ms", worst <= 50.0))
+    if "fly_10k_cpu_ms" in doc:
+        worst = max(doc["fly_10k_cpu_ms"].values())
+        rows.append(("eaoa fly, 10 000 waypoints ≤ 50 ms (CPU)", worst, "ms", worst <= 50.0))
     if "paper_all_s" in doc:
         rows.append(("both paper scenarios, all but egcpp ≤ 0.5 s", doc["paper_all_s"], "s",
                      doc["paper_all_s"] <= 0.5))

@@ -111,3 +111,14 @@ def test_mission_from_path_adds_takeoff_and_rtl():
 def test_local_projection_is_metric():
     x, y = lonlat_to_local(45.0, 7.001, 45.0, 7.0)
     assert float(x) == pytest.approx(78.7, abs=0.2) and float(y) == 0.0
+
+
+def test_malformed_wpl_line_is_named(tmp_path):
+    p = tmp_path / "m.txt"
+    p.write_text(WPL_COMMA.replace("4\t0\t3\t16\t0\t0\t0\t0\t43,71571\t10,46164\t10\t1",
+                                   "4\t0\t3\t16\t0\t0\t0\t0\t43,71571\t10,46164"))
+    with pytest.raises(UserInputError, match=r"m.txt:5: a WPL item has 12"):
+        read_mission(p)
+    p.write_text(WPL_COMMA.replace("\t43,71571\t10,46164\t", "\tnorth\t10,46164\t"))
+    with pytest.raises(UserInputError, match="'north' is not a number"):
+        read_mission(p)

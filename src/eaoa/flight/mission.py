@@ -140,21 +140,25 @@ def _wpl_rows_slow(lines: list[str], where: str) -> np.ndarray:
 
 
 def _parse_wpl(text: str, where: str) -> tuple[np.ndarray, np.ndarray | None]:
-    lines = [ln for ln in text.splitlines() if ln.strip()]
-    if not lines or not lines[0].startswith("QGC WPL"):
+    head, _, body = text.lstrip().partition("\n")
+    if not head.startswith("QGC WPL"):
         raise UserInputError(f"{where}: not a QGC WPL mission (first line must be 'QGC WPL 110')")
-    body = lines[1:]
     table = None
-    if body:
+    if body.strip():
         import warnings as _w
 
-        with _w.catch_warnings():
-            _w.simplefilter("ignore")
-            flat = np.fromstring("\n".join(body).replace(",", "."), sep=" ")  # fast path
-        if flat.size == 12 * len(body) and np.all(flat.reshape(-1, 12)[:, :4] % 1 == 0):
+        try:
+            with _w.catch_warnings():
+                _w.simplefilter("ignore")
+                flat = np.fromstring(body.replace(",", "."), sep=" ")  # fast path: one C parse
+        except ValueError:  # a token that is not a number: the slow path names the line
+            flat = np.zeros(1)
+        lines = body.splitlines()
+        n_lines = len(lines) - lines.count("")
+        if flat.size == 12 * n_lines and np.all(flat.reshape(-1, 12)[:, :4] % 1 == 0):
             table = flat.reshape(-1, 12)
     if table is None:
-        table = _wpl_rows_slow(body, where)
+        table = _wpl_rows_slow([ln for ln in body.splitlines() if ln.strip()], where)
     # columns: index, current, frame, command, p1..p4, lat, lon, alt, autocontinue
     rows = table[:, [0, 2, 3, 4, 5, 6, 7, 8, 9, 10]]
     home = None

@@ -38,7 +38,7 @@ __all__ = ["PHASES", "Route", "Trajectory", "build_route", "flown_path", "path_r
 
 #: phase names, indexed by `Route.phase`
 PHASES: tuple[str, ...] = ("takeoff", "mission", "return")
-_GL_X, _GL_W = np.polynomial.legendre.leggauss(3)
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(2)
 
 
 @dataclass(frozen=True)
@@ -284,7 +284,7 @@ def _limit_passes(cap: np.ndarray, L: np.ndarray, a: np.ndarray, j: np.ndarray) 
 
 def _ramp_nodes(u, w, a, j):
     """Gauss–Legendre nodes of u → w ramps (per leg): (weights [s], speed [m/s], accel [m/s²])
-    each of shape (n_legs, 9)."""
+    each of shape (n_legs, 6)."""
     dv = np.abs(w - u)
     sgn = np.where(w >= u, 1.0, -1.0)
     full = dv >= a * a / j
