@@ -3,13 +3,24 @@
 from __future__ import annotations
 
 import math
+from dataclasses import fields
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from eaoa.energy import KINDS, MODELS, DiFrancoModel, EnergyModel, LinearModel, ZengModel, get_model
+from eaoa.energy import (
+    ENERGY_MODEL_PARAMETERS,
+    KINDS,
+    MODELS,
+    PAPER_LINEAR,
+    DiFrancoModel,
+    EnergyModel,
+    LinearModel,
+    ZengModel,
+    get_model,
+)
 from eaoa.errors import UserInputError
 from eaoa.path import Path, SegmentKind
 
@@ -99,3 +110,26 @@ def test_registry_errors():
         get_model("linear", {"lambda": -1})
     with pytest.raises(UserInputError, match="speed"):
         LinearModel().breakdown(L_PATH, 0.0, 30.0)
+
+
+def test_parameter_tables_are_the_models_defaults():
+    assert set(ENERGY_MODEL_PARAMETERS) == set(MODELS)
+    assert dict(PAPER_LINEAR) == {"lambda": 0.1164, "gamma": 0.0173}  # the paper, §4.1
+    assert (LinearModel().lam, LinearModel().gamma) == (0.1164, 0.0173)
+    for name, sets in ENERGY_MODEL_PARAMETERS.items():
+        table = next(iter(sets.values()))  # the first set is the default
+        model = get_model(name)
+        for f in fields(model):
+            key = {"lam": "lambda"}.get(f.name, f.name)
+            assert getattr(model, f.name) == table[key], (name, f.name)
+        assert set(MODELS[name].DEFAULTS) <= set(table)
+
+
+def test_segment_models_price_legs_and_turns_as_breakdown_sums_them():
+    # the vectorised pieces the energy objective uses add up to breakdown's total
+    for name in MODELS:
+        model = get_model(name)
+        d = np.diff(L_PATH.points, axis=0)
+        legs = model.leg_kj(np.linalg.norm(d, axis=1), np.hypot(d[:, 0], d[:, 1]), d[:, 2], 6.0)
+        total = float(legs.sum() + model.turn_kj(90.0, 25.0))
+        assert model.breakdown(L_PATH, 6.0, 25.0).total_kj == pytest.approx(total, rel=1e-12)

@@ -72,10 +72,18 @@ class SegmentModel:
     - ``turn_kj(turn_deg, rotation_rate)``: energy of turning by ``turn_deg`` [deg] (array) at
       ``rotation_rate`` [deg/s]; [kJ], same shape.
 
-    and gets `breakdown` (zero-length segments merged, turns of Eq. 9–10).
+    and gets `breakdown` (zero-length segments merged, turns of Eq. 9–10) and `from_params`
+    (its ``DEFAULTS`` — the parameters a scenario may set, named as its fields — overridden by a
+    scenario's ``energy`` block).
     """
 
     name: str
+    DEFAULTS: Mapping[str, float] = MappingProxyType({})
+
+    @classmethod
+    def from_params(cls, params: Mapping[str, Any] | None = None):
+        """The model with `DEFAULTS` overridden by ``params``; `UserInputError` naming a bad key."""
+        return cls(**model_params(cls.name, cls.DEFAULTS, params))
 
     def leg_kj(self, length, horizontal, dz, speed: float) -> np.ndarray:  # pragma: no cover
         raise NotImplementedError

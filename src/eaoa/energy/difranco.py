@@ -9,7 +9,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from eaoa.energy.base import SegmentModel, model_params
+from eaoa.energy.base import SegmentModel
 from eaoa.energy.parameters import DIFRANCO_IRIS_PLUS as _P
 from eaoa.errors import UserInputError
 
@@ -50,11 +50,11 @@ class DiFrancoModel(SegmentModel):
 
     @classmethod
     def from_params(cls, params: Mapping[str, Any] | None = None) -> DiFrancoModel:
-        p = model_params(cls.name, cls.DEFAULTS, params)
+        model = super().from_params(params)
         for key in ("climb_speed", "descent_speed"):
-            if p[key] <= 0:
-                raise UserInputError(f"energy.{key}: must be > 0 m/s, got {p[key]!r}")
-        return cls(**p)
+            if getattr(model, key) <= 0:
+                raise UserInputError(f"energy.{key}: must be > 0 m/s, got {getattr(model, key)!r}")
+        return model
 
     def power(self, v) -> np.ndarray:
         """Cruise power at speed `v` [m/s] (array-like). [W]"""

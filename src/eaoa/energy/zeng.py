@@ -5,11 +5,11 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import ClassVar
 
 import numpy as np
 
-from eaoa.energy.base import SegmentModel, model_params
+from eaoa.energy.base import SegmentModel
 from eaoa.energy.parameters import ZENG_2019
 
 __all__ = ["ZengModel"]
@@ -46,10 +46,6 @@ class ZengModel(SegmentModel):
     name: ClassVar[str] = "zeng"
     #: the parameters a scenario may set, with their defaults: every field above
     DEFAULTS: ClassVar[Mapping[str, float]] = ZENG_2019
-
-    @classmethod
-    def from_params(cls, params: Mapping[str, Any] | None = None) -> ZengModel:
-        return cls(**model_params(cls.name, cls.DEFAULTS, params))
 
     @property
     def p0(self) -> float:
