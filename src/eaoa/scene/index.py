@@ -63,7 +63,7 @@ class Scene:
         for j, o in enumerate(self._obstacles):
             if self._mesh[j]:
                 continue
-            a, b, c = o._part_lists()
+            a, b, c = o.parts()
             pr += [(*p, j) for p in a]
             cy += [(*q, j) for q in b]
             sp += [(*s, j) for s in c]

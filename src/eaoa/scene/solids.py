@@ -176,7 +176,7 @@ class _ConvexSolid:
 
     @cached_property
     def _parts(self) -> cx.ConvexParts:
-        pr, cy, sp = self._part_lists()
+        pr, cy, sp = self.parts()
         return cx.ConvexParts.build(
             [(*p, 0) for p in pr], [(*c, 0) for c in cy], [(*s, 0) for s in sp]
         )
@@ -184,13 +184,23 @@ class _ConvexSolid:
     def parts(self) -> tuple[list, list, list]:
         """The convex parts whose union is the solid [m]: prisms ``[(xy (K, 2) CCW, z0, z1)]``,
         cylinders ``[(cx, cy, r, z0, z1)]``, spheroids ``[(cx, cy, cz, a, c)]`` (a horizontal,
-        c vertical semi-axis). Pictures draw each solid from these."""
+        c vertical semi-axis). Pictures and every `Scene` built over the solid read these
+        (computed once: the solid is immutable; do not modify the lists)."""
+        return self._part_cache
+
+    @cached_property
+    def _part_cache(self) -> tuple[list, list, list]:
         return self._part_lists()
 
     # -- top view -----------------------------------------------------------------------------
 
     def bounds(self) -> tuple[float, float, float, float, float, float]:
-        """(xmin, ymin, zmin, xmax, ymax, zmax) of the solid [m]."""
+        """(xmin, ymin, zmin, xmax, ymax, zmax) of the solid [m] (computed once: solids are
+        immutable, and every `Scene` built over them asks)."""
+        return self._bounds
+
+    @cached_property
+    def _bounds(self) -> tuple[float, float, float, float, float, float]:
         boxes = np.vstack([self._parts.aabb(g) for g in self._parts.groups])
         lo = boxes[:, :3].min(axis=0)
         hi = boxes[:, 3:].max(axis=0)
