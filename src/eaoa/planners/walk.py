@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from itertools import pairwise
 from typing import Protocol
 
@@ -128,6 +128,17 @@ class _Step:
         return self.ctx.run
 
 
+@dataclass(frozen=True, eq=False)
+class _Settled:
+    """How the walk settled one run: the bypass, the vertices flown before and after it (the
+    previous one's end for a chained run; None where the path has none), and its own notes."""
+
+    bypass: Bypass
+    before: np.ndarray | None
+    after: np.ndarray | None
+    notes: tuple[str, ...] = ()
+
+
 def corridor(scene: Scene, run: Run, half_width: float, clearance: float) -> tuple[int, ...]:
     """Obstacles whose footprint meets the run's corridor from A to A″, widened by clearance."""
     if len(scene) == 0:
@@ -145,8 +156,7 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     blocked = blocked_visits(coverage, ctx.scene, H, checker.clearance, mode=policy.mode)
     steps = _steps(ctx, coverage, policy, blocked_runs(coverage, blocked))
     quick = _first_choices(steps, checker, pts, H)
-    bypasses: list[Bypass] = []
-    ends: list[tuple] = []  # (before, after) of each run
+    settled: list[_Settled] = []
     warnings: list[str] = []
     last_point: np.ndarray | None = None  # where the previous bypass left the UAV
     for k, st in enumerate(steps):
@@ -170,17 +180,13 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
         if bp is None:
             bp = _skip(run, checker, H, before, after, st.chained)
             warnings.append(f"cells {_cells(coverage, run)} left uncovered: no admissible bypass")
-        bypasses.append(bp)
-        ends.append((before, after))
+        settled.append(_Settled(bp, before, after))
         last_point = _end_point(bp, before, H)
-    cheaper = _cheaper_fallbacks(steps, bypasses, ends, checker, _bypass_cost(ctx), pts)
-    for k, bp in cheaper.items():
-        bypasses[k] = bp
-    outcomes = tuple(
-        _outcome(coverage, ctx.scene, st, bp, (CHEAPER_2D_NOTE,) if k in cheaper else ())
-        for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True))
-    )
-    path = splice(coverage.path, coverage.cell_vertex, bypasses, H).merged()
+    for k, bp in _cheaper_fallbacks(steps, settled, checker, _bypass_cost(ctx), pts).items():
+        settled[k] = replace(settled[k], bypass=bp, notes=(CHEAPER_2D_NOTE,))
+    outcomes = tuple(_outcome(coverage, ctx.scene, st, done)
+                     for st, done in zip(steps, settled, strict=True))
+    path = splice(coverage.path, coverage.cell_vertex, [d.bypass for d in settled], H).merged()
     return PlanResult(
         method=policy.name,
         path=path,
@@ -232,13 +238,13 @@ def _bypass_cost(ctx: PlanContext) -> Callable[[np.ndarray], float]:
     return cost
 
 
-def _flown(bp: Bypass, pts: np.ndarray, span: tuple[int, int], before, after, H: float):
+def _flown(bp: Bypass, pts: np.ndarray, span: tuple[int, int], done: _Settled, H: float):
     """The polyline a bypass makes the UAV fly, from the vertex before A to the one after A″
     (so the turns at A and A″ count)."""
     run = bp.run
     i0, i1 = span
-    head = before if run.a_virtual else (pts[i0 - 1] if i0 >= 1 else None)
-    tail = after if run.a2_virtual else (pts[i1 + 1] if i1 + 1 < len(pts) else None)
+    head = done.before if run.a_virtual else (pts[i0 - 1] if i0 >= 1 else None)
+    tail = done.after if run.a2_virtual else (pts[i1 + 1] if i1 + 1 < len(pts) else None)
     return bp.polyline(H, head, tail)
 
 
@@ -252,8 +258,8 @@ def _checked(cands: list[tuple[int, Bypass, np.ndarray]], checker: PathChecker) 
     return [bool(good.all()) for good in ok]
 
 
-def _cheaper_fallbacks(steps: list[_Step], bypasses: list[Bypass], ends: list[tuple],
-                       checker: PathChecker, energy, pts) -> dict[int, Bypass]:
+def _cheaper_fallbacks(steps: list[_Step], settled: list[_Settled], checker: PathChecker,
+                       energy, pts) -> dict[int, Bypass]:
     """Runs whose EAOA bypass is better flown as the 2-D detour behind it: {k: Bypass}.
 
     The frontal decision's window is the nearest free one, and a ``direct`` bypass to it costs
@@ -264,24 +270,22 @@ def _cheaper_fallbacks(steps: list[_Step], bypasses: list[Bypass], ends: list[tu
     alternatives are checked in one query.
     """
     cands = []
-    for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True)):
-        proposal = st.proposal
+    for k, (st, done) in enumerate(zip(steps, settled, strict=True)):
+        proposal, bp = st.proposal, done.bypass
         if (proposal.fallback is None or not proposal.targets or bp.shape == BypassShape.DIRECT
                 or bp.target is not proposal.targets[0] or st.chained or st.after_prev):
             continue
         alt_targets = proposal.fallback()
         if not alt_targets:
             continue
-        before, after = ends[k]
         alt, poly = first_candidate(st.run, alt_targets[0], checker, st.ctx.altitude,
-                                    st.ctx.in_way, before, after)
+                                    st.ctx.in_way, done.before, done.after)
         cands.append((k, alt, poly))
     out: dict[int, Bypass] = {}
     for (k, alt, _), good in zip(cands, _checked(cands, checker), strict=True):
-        before, after = ends[k]
-        H, span = steps[k].ctx.altitude, steps[k].span
-        if good and energy(_flown(alt, pts, span, before, after, H)) < energy(
-                _flown(bypasses[k], pts, span, before, after, H)):
+        done, H, span = settled[k], steps[k].ctx.altitude, steps[k].span
+        if good and energy(_flown(alt, pts, span, done, H)) < energy(
+                _flown(done.bypass, pts, span, done, H)):
             out[k] = alt
     return out
 
@@ -331,8 +335,7 @@ def _blockers(
     return out
 
 
-def _outcome(coverage: CoveragePlan, scene: Scene, st: _Step, bp: Bypass,
-             notes: tuple[str, ...]) -> RunOutcome:
+def _outcome(coverage: CoveragePlan, scene: Scene, st: _Step, done: _Settled) -> RunOutcome:
     obstacles = tuple(
         ObstacleRef(int(i), str(getattr(scene.obstacles[i], "kind", "")),
                     getattr(scene.obstacles[i], "name", "") or "")
@@ -341,10 +344,10 @@ def _outcome(coverage: CoveragePlan, scene: Scene, st: _Step, bp: Bypass,
     return RunOutcome(
         cells=tuple(_cells(coverage, st.run)),
         obstacles=obstacles,
-        shape=bp.shape,
-        target=bp.target,
+        shape=done.bypass.shape,
+        target=done.bypass.target,
         decision=st.proposal.decision,
-        notes=(*st.proposal.notes, *notes),
+        notes=(*st.proposal.notes, *done.notes),
     )
 
 
