@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
 
 from eaoa.topview.types import Grid
 
@@ -290,8 +291,6 @@ def min_energy_routes(state_graph: csr_matrix, n_nodes: int, source: int, limit:
     last_dir : (N,) int, heading of the last move of that route (-1 for the source itself)
     pred : (9N,) int, the state predecessor tree (for `route_cells`)
     """
-    from scipy.sparse.csgraph import dijkstra
-
     dist, pred = dijkstra(
         state_graph, indices=8 * n_nodes + source, return_predecessors=True, limit=limit
     )
