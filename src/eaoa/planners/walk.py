@@ -159,7 +159,10 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     settled: list[_Settled] = []
     warnings: list[str] = []
     last_point: np.ndarray | None = None  # where the previous bypass left the UAV
+    tick = ctx.report(f"runs ({policy.name})")  # the progress bar's per-run hook
     for k, st in enumerate(steps):
+        if tick is not None:
+            tick(k, len(steps))
         run, (i0, i1) = st.run, st.span
         # the vertex flown just before a virtual A: a phase-1 vertex, or the end of the
         # previous bypass when that one ends at a virtual A″ right before this run
@@ -182,6 +185,8 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
             warnings.append(f"cells {_cells(coverage, run)} left uncovered: no admissible bypass")
         settled.append(_Settled(bp, before, after))
         last_point = _end_point(bp, before, H)
+    if tick is not None:
+        tick(len(steps), len(steps))
     for k, bp in _cheaper_fallbacks(steps, settled, checker, _bypass_cost(ctx), pts).items():
         settled[k] = replace(settled[k], bypass=bp, notes=(CHEAPER_2D_NOTE,))
     outcomes = tuple(_outcome(coverage, ctx.scene, st, done)
