@@ -19,6 +19,7 @@ COMMANDS = (
     "cmd_plot",
     "cmd_generate",
     "cmd_batch",
+    "cmd_fly", "cmd_calibrate",
 )
 
 
