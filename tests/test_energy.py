@@ -18,6 +18,7 @@ from eaoa.energy import (
     DiFrancoModel,
     EnergyModel,
     LinearModel,
+    SegmentModel,
     ZengModel,
     get_model,
 )
@@ -113,7 +114,7 @@ def test_registry_errors():
 
 
 def test_parameter_tables_are_the_models_defaults():
-    assert set(ENERGY_MODEL_PARAMETERS) == set(MODELS)
+    assert set(ENERGY_MODEL_PARAMETERS) == {"linear", "zeng", "difranco"} <= set(MODELS)
     assert dict(PAPER_LINEAR) == {"lambda": 0.1164, "gamma": 0.0173}  # the paper, §4.1
     assert (LinearModel().lam, LinearModel().gamma) == (0.1164, 0.0173)
     for name, sets in ENERGY_MODEL_PARAMETERS.items():
@@ -127,7 +128,9 @@ def test_parameter_tables_are_the_models_defaults():
 
 def test_segment_models_price_legs_and_turns_as_breakdown_sums_them():
     # the vectorised pieces the energy objective uses add up to breakdown's total
-    for name in MODELS:
+    segment_models = [n for n, cls in MODELS.items() if issubclass(cls, SegmentModel)]
+    assert {"linear", "zeng", "difranco"} <= set(segment_models)
+    for name in segment_models:
         model = get_model(name)
         d = np.diff(L_PATH.points, axis=0)
         legs = model.leg_kj(np.linalg.norm(d, axis=1), np.hypot(d[:, 0], d[:, 1]), d[:, 2], 6.0)
