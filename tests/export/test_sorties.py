@@ -154,6 +154,9 @@ def test_cli_sorties_fit_the_battery_and_resume_where_the_last_stopped(paper2_so
     outcome = compare(sc, ["eaoa"]).outcomes["eaoa"]
     flight = getattr(outcome, "flight", None)  # the whole flight's coverage part, when planned
     path = flight.coverage if flight is not None else outcome.result.path
+    from eaoa.cli.cmd_export import _whole_flight_planner
+
+    fly = _whole_flight_planner(sc) if flight is not None else None  # each sortie its flight
     energy = scenario_energy(sc)
     home = np.array([*sc.home_xy, 0.0])
     wps = []
@@ -162,16 +165,30 @@ def test_cli_sorties_fit_the_battery_and_resume_where_the_last_stopped(paper2_so
         doc = json.loads(out.with_name(name).read_text())
         assert plan_errors(doc) == []
         items = doc["mission"]["items"]
-        assert items[0]["command"] == 22 and items[-1]["command"] == 20  # from and back home
+        assert items[0]["command"] == 22 and items[-1]["command"] in (20, 21)  # from, back home
         wp = [it["params"][4:7] for it in items if it["command"] == 16]
-        assert wp[0][:2] == pytest.approx([s["resume"]["lat"], s["resume"]["lon"]], abs=1e-9)
+        resume = [s["resume"]["lat"], s["resume"]["lon"]]
+        if fly is None:
+            assert wp[0][:2] == pytest.approx(resume, abs=1e-9)
+        else:  # from above home, the transit, then the resume point
+            assert any(w[:2] == pytest.approx(resume, abs=1e-9) for w in wp)
+            assert items[-1]["command"] == 21  # lands over home
         a, b = s["coverage_vertices"]
-        flight = _sortie_path(path, a, b, home, vertical_then_level)
+        flight = (
+            fly(Path(path.points[a : b + 1], path.kinds[a:b]))
+            if fly is not None
+            else _sortie_path(path, a, b, home, vertical_then_level)
+        )
         assert energy(flight) == pytest.approx(s["energy_kj"]) and s["energy_kj"] <= 60
-        assert len(wp) == len(merge_straight_runs(Path(path.points[a : b + 1], path.kinds[a:b])))
+        mission = (
+            Path(flight.points[1:-1], flight.kinds[1:-1])
+            if fly is not None
+            else Path(path.points[a : b + 1], path.kinds[a:b])
+        )
+        assert len(wp) == len(merge_straight_runs(mission))
         wps.append(wp)
-    for x, y in itertools.pairwise(wps):
-        assert x[-1] == y[0]  # the resume point
+    for x, y in itertools.pairwise(sorties):
+        assert x["stop"] == y["resume"]  # the resume point
     assert sorties[0]["coverage_vertices"][0] == 0
     assert sorties[-1]["coverage_vertices"][1] == len(path) - 1
 

@@ -193,7 +193,8 @@ def export(
     spec = EXPORT_FORMATS[key]
     if battery_kj is not None or vehicle is not None:
         coverage = flight.coverage if flight is not None else outcome.result.path
-        _export_sorties(sc, coverage, key, out, name, battery_kj, vehicle, options, quiet)
+        fly = _whole_flight_planner(sc) if flight is not None else None
+        _export_sorties(sc, coverage, key, out, name, battery_kj, vehicle, options, quiet, fly)
         return
     if out == "-":
         import sys
@@ -228,7 +229,23 @@ def export(
             err_console.print(f"{name}: {w}", markup=False, highlight=False, soft_wrap=True)
 
 
-def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, quiet) -> None:
+def _whole_flight_planner(sc):
+    """``part -> Path``: the whole flight (SPEC §14: take-off, transit, ``part``, return,
+    landing, every leg checked and routed) of a coverage part, by the pipeline's own planner."""
+    from eaoa.planners.context import PlanContext
+    from eaoa.planners.whole_flight import plan_flight
+
+    ctx = PlanContext.build(sc)
+    cache: dict = {}
+
+    def fly(part):
+        return plan_flight(sc, part, ctx.checker, cache, model=ctx.energy).path
+
+    return fly
+
+
+def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, quiet,
+                    fly=None) -> None:
     """`eaoa export --battery-kj/--vehicle`: the mission split into sorties (SPEC §14), all
     files or none. With a vehicle its flight model prices each sortie's mission (take-off, the
     part, return to launch) and its usable battery less reserve is the budget; else the
@@ -246,6 +263,7 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
         vehicle_energy,
         vertical_then_level,
     )
+    from eaoa.path import Path
 
     home = (float(sc.home_xy[0]), float(sc.home_xy[1]), 0.0)
     hxyz = np.array(home)
@@ -261,10 +279,20 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
         if vehicle is not None:
             energy, budget = vehicle_energy(sc, vehicle)
             budget = float(battery_kj) if battery_kj is not None else budget
+        else:
+            energy, budget = scenario_energy(sc), float(battery_kj)
+        if fly is not None:  # each sortie is the whole flight of its part (checked by its planner)
+            if vehicle is not None:
+                part_energy = energy
+
+                def energy(flight_path):  # the vehicle flies the airborne part, then lands
+                    return part_energy(Path(flight_path.points[1:-1], flight_path.kinds[1:-1]))
+
+            sorties = split_sorties(path, home, energy, budget, fly=fly)
+        elif vehicle is not None:
             sorties = split_sorties(path, home, energy, budget, connect=None, check=check)
         else:
-            budget = float(battery_kj)
-            sorties = split_sorties(path, home, scenario_energy(sc), budget, check=check)
+            sorties = split_sorties(path, home, energy, budget, check=check)
     except InfeasibleError as e:
         raise ExportError(str(e)) from None
     files = sortie_files(sorties, sc, key, out, method=method, budget_kj=budget, options=options)
