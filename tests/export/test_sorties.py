@@ -240,7 +240,10 @@ def test_cli_vehicle_sorties_each_fit_its_battery_flown_from_the_file(tmp_path):
     from eaoa.cli.main import app
     from eaoa.flight.fly import fly_mission
     from eaoa.flight.mission import read_mission
+    from eaoa.pipeline import compare
+    from eaoa.scenario.load import load_scenario
 
+    sortie_outcome = compare(load_scenario("paper-2"), ["eaoa"]).outcomes["eaoa"]
     out = tmp_path / "m.plan"
     res = CliRunner().invoke(
         app,
@@ -265,7 +268,10 @@ def test_cli_vehicle_sorties_each_fit_its_battery_flown_from_the_file(tmp_path):
         (name,) = s["files"]
         flown = fly_mission(read_mission(out.with_name(name)), "iris-plus")
         assert flown.energy_kj <= 40.0 + 1e-6
-        assert flown.energy_kj == pytest.approx(s["energy_kj"], rel=0.02)
+        if getattr(sortie_outcome, "flight", None) is None:
+            assert flown.energy_kj == pytest.approx(s["energy_kj"], rel=0.02)
+        else:  # priced with RTL's climb and loiter; the file lands straight down: an upper bound
+            assert flown.energy_kj <= s["energy_kj"] * 1.02
     for a, b in itertools.pairwise(summary["sorties"]):
         assert a["coverage_vertices"][1] == b["coverage_vertices"][0]
         assert a["stop"] == b["resume"]
