@@ -106,6 +106,8 @@ def test_detour_pieces_match_the_path_and_the_nearest_detour(geo_plan):
             else:
                 dist = [math.dist(seg[:, :2].mean(axis=0), p) for p in at]
                 assert dist[piece["detour"]] == pytest.approx(min(dist), abs=0.05)
+                flown = f"{piece['length_m']:.1f} m of detour, highest {piece['top_m']:.1f} m above take-off"
+                assert ("Flown", flown) in [tuple(i) for i in m["detours"][piece["detour"]]["items"]]
 
 
 def test_eaoa_detours_carry_the_decision_numbers(geo_plan, geo_images):

@@ -256,6 +256,11 @@ def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
         result = outcome.result
         detours = _detours(name, result, comparison, project, images)
         pieces = _pieces(result.path, detours, project)
+        for piece in pieces:  # what was flown round the run, beside what was decided
+            if piece["detour"] is not None:
+                detours[piece["detour"]]["items"].append(
+                    ("Flown", f"{piece['length_m']:.1f} m of detour, highest {piece['top_m']:.1f} m above take-off")
+                )
         for d in detours:
             del d["_xy"]
         pts = np.asarray(result.path.points, dtype=float)
