@@ -25,6 +25,7 @@ from typing import Any
 
 from eaoa.energy.base import KINDS, EnergyBreakdown, EnergyModel, SegmentModel
 from eaoa.energy.difranco import DiFrancoModel
+from eaoa.energy.flight import FlightEnergyModel
 from eaoa.energy.linear import LinearModel
 from eaoa.energy.parameters import ENERGY_MODEL_PARAMETERS, PAPER_LINEAR
 from eaoa.energy.zeng import ZengModel
@@ -49,6 +50,7 @@ MODELS: Mapping[str, Any] = MappingProxyType({
     "linear": LinearModel,
     "zeng": ZengModel,
     "difranco": DiFrancoModel,
+    "flight": FlightEnergyModel,
 })
 
 
