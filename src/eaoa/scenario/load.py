@@ -160,10 +160,13 @@ def _key_path(parts: Iterable[Any]) -> str:
     out = ""
     prev: Any = None
     for p in parts:
-        skip = isinstance(p, str) and (
-            p.startswith("<") or (p in S.OBSTACLE_TYPES and isinstance(prev, int))
+        tag = isinstance(p, str) and p.startswith("<")
+        skip = tag or (
+            isinstance(p, str)
+            and p in (*S.OBSTACLE_TYPES, *S.OBSTACLE_SOURCES)
+            and isinstance(prev, int)
         )
-        prev = p
+        prev = prev if tag else p
         if skip:
             continue
         if isinstance(p, int):
@@ -198,6 +201,14 @@ def format_validation_error(err: ValidationError, prefix: Iterable[Any] = ()) ->
         msg = "unknown key"
     elif first["type"] in ("model_type", "model_attributes_type", "dict_type"):
         msg = f"must be a mapping of keys, got {type(first.get('input')).__name__}"
+    elif first["type"] in ("union_tag_invalid", "union_tag_not_found") and isinstance(
+        first.get("input"), dict
+    ) and "source" in first["input"]:
+        loc.append("source")
+        got = first["input"]["source"]
+        msg = f"{_show(got)} is not a valid obstacle source; valid: " + ", ".join(
+            S.OBSTACLE_SOURCES
+        )
     elif first["type"] in ("union_tag_invalid", "union_tag_not_found"):
         loc.append("type")
         got = first.get("input", {}).get("type") if isinstance(first.get("input"), dict) else None
@@ -363,6 +374,20 @@ def _construct(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
             raise _Fail(f"{key}.file", f"{path}: no such file")
         return Mesh(str(path), spec.x, spec.y, spec.z, spec.scale, spec.yaw, name=spec.name)
     raise AssertionError(type(spec))  # pragma: no cover
+
+
+def _source(spec: Any, ctx: _Ctx, area: Polygon, key: str) -> list[Obstacle]:
+    """The obstacles of a DSM, point cloud or OSM source (SPEC §16, `eaoa.terrain`)."""
+    from eaoa.terrain import obstacles_from_source
+
+    try:
+        return obstacles_from_source(spec, ctx.resolve, ctx.proj, area, key)
+    except ScenarioError as e:  # "<key path>: <problem>" from the readers
+        msg = str(e)
+        if msg.startswith(key):
+            where, _, problem = msg.partition(": ")
+            raise _Fail(where, problem) from e
+        raise _Fail(key, msg) from e
 
 
 def _plan_footprint(o: Obstacle) -> Any:
@@ -533,7 +558,12 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
     if isinstance(spec.obstacles, S.ObstacleFileSpec):
         obstacles = _geojson_obstacles(ctx, spec.obstacles)
     else:
-        obstacles = [_solid(o, ctx, f"obstacles[{i}]") for i, o in enumerate(spec.obstacles)]
+        obstacles, sourced = [], []
+        for i, o in enumerate(spec.obstacles):
+            if isinstance(o, S.DsmSourceSpec | S.LidarSourceSpec | S.OsmSourceSpec):
+                sourced += _source(o, ctx, area, f"obstacles[{i}]")  # read round the area
+            else:
+                obstacles.append(_solid(o, ctx, f"obstacles[{i}]"))
     for i, o in enumerate(obstacles):
         fp = _plan_footprint(o)
         if fp is not None and not fp.intersects(area):
@@ -545,6 +575,8 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
                 f" {o.name!r}" if o.name else "",
             )
 
+    if not isinstance(spec.obstacles, S.ObstacleFileSpec):
+        obstacles += sourced
     u, cam, g, fr, en = spec.uav, spec.camera, spec.grid, spec.frame, spec.energy
     return Scenario(
         name=spec.name or default_name,

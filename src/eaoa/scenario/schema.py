@@ -38,6 +38,7 @@ __all__ = [
     "ENERGY_MODELS",
     "ENERGY_PARAMS",
     "GRID_STARTS",
+    "OBSTACLE_SOURCES",
     "OBSTACLE_TYPES",
     "PALM_CROWN_DEPTH",
     "PALM_CROWN_RADIUS",
@@ -453,6 +454,69 @@ ObstacleSpec = Annotated[
 ]
 
 
+# --------------------------------------------------------------------------- sources (SPEC §16)
+
+#: Obstacle ``source`` values (SPEC §16): obstacles read from a file, see `eaoa.terrain`.
+OBSTACLE_SOURCES: tuple[str, ...] = ("dsm", "lidar", "osm")
+
+
+class _SourceBase(_Strict):
+    file: str
+    margin: NonNeg = 30.0  #: how far round the area the file is read [m]
+
+
+class DsmSourceSpec(_SourceBase):
+    """A DSM GeoTIFF (`eaoa.terrain.dsm`): cells ``min_height`` [m] above the ground (``dtm``,
+    else derived) are raster prisms."""
+
+    source: Literal["dsm"]
+    dtm: str | None = None
+    min_height: NonNeg = 2.0
+    resolution: Positive | None = None  #: [m]; default: the file's own
+    crs: str | None = None  #: overrides (or supplies) the file's CRS
+    ground_window: Positive = 40.0  #: opening window of the derived DTM [m]
+
+
+class LidarSourceSpec(_SourceBase):
+    """A LAS/LAZ point cloud (`eaoa.terrain.lidar`), gridded to a surface."""
+
+    source: Literal["lidar"]
+    classes: list[Annotated[int, Field(ge=0, le=255)]] | None = None
+    min_height: NonNeg = 2.0
+    resolution: Positive = 1.0  #: [m]
+    crs: str | None = None  #: a CRS, or "local" (file x, y minus offset are local metres)
+    offset: Point2 = Field(default_factory=lambda: [0.0, 0.0])
+    ground_window: Positive = 40.0
+
+
+class OsmSourceSpec(_SourceBase):
+    """An OpenStreetMap extract (`eaoa.terrain.osm`): buildings, trees, power as solids."""
+
+    source: Literal["osm"]
+    kinds: list[Literal["building", "tree", "power"]] = Field(
+        default_factory=lambda: ["building", "tree", "power"]
+    )
+    storey_height: Positive = 3.0  #: [m] per building level
+    heights: dict[Literal["building", "tree", "tower", "pole"], Positive] = Field(
+        default_factory=dict
+    )  #: default heights per kind [m]
+
+
+SourceSpec = Annotated[
+    DsmSourceSpec | LidarSourceSpec | OsmSourceSpec, Field(discriminator="source")
+]
+
+
+def _item_form(v: Any) -> str:
+    return "<source>" if isinstance(v, dict) and "source" in v else "<solid>"
+
+
+ObstacleItem = Annotated[
+    Annotated[ObstacleSpec, Tag("<solid>")] | Annotated[SourceSpec, Tag("<source>")],
+    Discriminator(_item_form),
+]
+
+
 class ObstacleFileSpec(_Strict):
     """``obstacles: {file: obstacles.geojson}`` — a GeoJSON FeatureCollection in lon/lat."""
 
@@ -464,12 +528,15 @@ def _obstacles_form(v: Any) -> str:
 
 
 ObstaclesField = Annotated[
-    Annotated[list[ObstacleSpec], Tag("<list>")] | Annotated[ObstacleFileSpec, Tag("<file>")],
+    Annotated[list[ObstacleItem], Tag("<list>")] | Annotated[ObstacleFileSpec, Tag("<file>")],
     Discriminator(_obstacles_form),
 ]
 
 #: Loc parts that name a union branch, not a key (dropped from error key paths).
-UNION_TAGS = frozenset({"<list>", "<file>", "<one>", "<many>", *OBSTACLE_TYPES})
+UNION_TAGS = frozenset(
+    {"<list>", "<file>", "<one>", "<many>", "<solid>", "<source>", *OBSTACLE_TYPES,
+     *OBSTACLE_SOURCES}
+)
 
 
 def _nfz_form(v: Any) -> str:

@@ -3,7 +3,10 @@
 `Scene` packs the convex parts of every analytic obstacle into one set of arrays (so a query
 over thousands of (segment, part) pairs is one vectorised golden-section search per part kind)
 and keeps a ``shapely.STRtree`` over the obstacles' top-view bounding boxes to find the candidate
-pairs. Meshes are queried one by one through their own methods.
+pairs. Meshes are queried one by one through their own methods. Obstacles that carry their own
+geometry (``own_geometry = True``, e.g. the raster blocks of `eaoa.terrain.raster`) are queried
+through their owner's ``pair_distance(blocks, a, b, cutoff)``: all pairs of one owner in one
+vectorised call.
 
 Exactness: the 2-D distance between a segment's and an obstacle's bounding boxes, and the 3-D
 distance between their axis-aligned boxes, are lower bounds of the true distance, so pruning by
@@ -56,7 +59,22 @@ class Scene:
             self._bounds[:, 0], self._bounds[:, 1], self._bounds[:, 3], self._bounds[:, 4]
         )
         self._tree = STRtree(self._boxes)
-        self._mesh = np.array([isinstance(o, Mesh) for o in self._obstacles], dtype=bool)
+        self._mesh = np.array([_own_geometry(o) for o in self._obstacles], dtype=bool)
+        # obstacles whose owner answers for all of them at once (raster blocks): owner number
+        # per obstacle (-1: none) and the obstacle's index in its owner
+        self._owners: list[Any] = []
+        self._owner_of = np.full(m, -1, dtype=np.intp)
+        self._owned_index = np.zeros(m, dtype=np.intp)
+        seen: dict[int, int] = {}
+        for j in np.nonzero(self._mesh)[0]:
+            owner = getattr(self._obstacles[j], "owner", None)
+            if owner is None or not hasattr(owner, "pair_distance"):
+                continue
+            if id(owner) not in seen:
+                seen[id(owner)] = len(self._owners)
+                self._owners.append(owner)
+            self._owner_of[j] = seen[id(owner)]
+            self._owned_index[j] = self._obstacles[j].index
         pr: list = []
         cy: list = []
         sp: list = []
@@ -224,7 +242,7 @@ class Scene:
         hit = []
         for j in cand:
             obs = self._obstacles[j]
-            if isinstance(obs, Mesh):
+            if self._mesh[j]:
                 ok = obs.footprint().intersects(strip)
             else:
                 polys, circles = obs._footprint_shapes()
@@ -274,8 +292,16 @@ class Scene:
             part = order[np.repeat(start[oj], cnt) + off]
             work.append((g, k, part, si[k]))
         mesh_pairs = np.nonzero(self._mesh[oj])[0]
-        for j in np.unique(oj[mesh_pairs]):
-            sel = mesh_pairs[oj[mesh_pairs] == j]
+        own = self._owner_of[oj[mesh_pairs]]
+        for g, owner in enumerate(self._owners):
+            sel = mesh_pairs[own == g]
+            if len(sel):
+                res[sel] = owner.pair_distance(
+                    self._owned_index[oj[sel]], a[si[sel]], b[si[sel]], cutoff=cutoff
+                )
+        alone = mesh_pairs[own < 0]
+        for j in np.unique(oj[alone]):
+            sel = alone[oj[alone] == j]
             res[sel] = self._obstacles[j].segment_distance(a[si[sel]], b[si[sel]])
         if mode in ("min", "bound"):
             seg_ub = np.full(len(a), np.inf)
@@ -314,6 +340,12 @@ class Scene:
                 )
                 np.minimum.at(res, k[sl], d)
         return res
+
+
+def _own_geometry(o: Any) -> bool:
+    """Whether an obstacle answers distance queries itself (a mesh, a raster block) instead of
+    through the scene's convex parts."""
+    return isinstance(o, Mesh) or bool(getattr(o, "own_geometry", False))
 
 
 def _slack(radius: np.ndarray) -> np.ndarray:

@@ -1,0 +1,114 @@
+"""Real obstacles and real ground (SPEC §16): DSM GeoTIFFs, LiDAR point clouds and OpenStreetMap.
+
+- `eaoa.terrain.dsm` — a DSM GeoTIFF (rasterio; any CRS, warped to the local frame);
+- `eaoa.terrain.lidar` — a LAS/LAZ point cloud (laspy + lazrs), gridded to a surface;
+- `eaoa.terrain.osm` — buildings, trees and power lines from an ``.osm.pbf`` (pyosmium);
+- `eaoa.terrain.dtm` — the bare ground, given or derived;
+- `eaoa.terrain.raster` — raster obstacles as exact prisms per cell, in blocks indexed by
+  `eaoa.scene.Scene`;
+- `eaoa.terrain.local` — the local grid and the surface model the sources share.
+
+`obstacles_from_source` turns one ``obstacles:`` entry with ``source:`` into obstacles.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from eaoa.errors import ScenarioError
+from eaoa.terrain.local import SurfaceModel, local_crs
+from eaoa.terrain.raster import HeightGrid, RasterBlock, RasterPrisms
+
+__all__ = [
+    "HeightGrid",
+    "RasterBlock",
+    "RasterPrisms",
+    "SurfaceModel",
+    "obstacles_from_source",
+    "surface_from_source",
+]
+
+
+#: The third-party reader each source needs (all in the ``terrain`` extra).
+_READERS = {"dsm": ("rasterio",), "lidar": ("laspy", "lazrs"), "osm": ("osmium",)}
+
+
+def _require(source: str, key: str) -> None:
+    import importlib.util
+
+    for mod in _READERS.get(source, ()):
+        if importlib.util.find_spec(mod) is None:
+            raise ScenarioError(
+                f"{key}.source: {source!r} needs {mod}: install the 'terrain' extra "
+                "(pip install 'eaoa[terrain]')"
+            )
+
+
+def surface_from_source(
+    spec: Any, resolve: Callable[[str], Path], proj: Any, area: Any, key: str
+) -> SurfaceModel:
+    """The surface model of a ``dsm`` or ``lidar`` source entry on the local grid."""
+    _require(spec.source, key)
+    dst = local_crs(proj) if proj is not None else None
+    if spec.source == "dsm":
+        from eaoa.terrain.dsm import load_dsm
+
+        if dst is None:
+            raise ScenarioError(
+                f"{key}.file: a GeoTIFF is georeferenced, but the scenario has no geographic "
+                "reference: give origin: {lat, lon, alt} or a geographic area file"
+            )
+        return load_dsm(
+            resolve(spec.file), dst, area,
+            dtm=resolve(spec.dtm) if spec.dtm else None, margin=spec.margin,
+            resolution=spec.resolution, crs=spec.crs, ground_window=spec.ground_window, where=key,
+        )
+    if spec.source == "lidar":
+        from eaoa.terrain.lidar import load_lidar
+
+        return load_lidar(
+            resolve(spec.file), dst, area, classes=spec.classes, margin=spec.margin,
+            resolution=spec.resolution, crs=spec.crs, offset=tuple(spec.offset),
+            ground_window=spec.ground_window, where=key,
+        )
+    raise ScenarioError(f"{key}.source: {spec.source!r} is not a surface source")
+
+
+def obstacles_from_source(
+    spec: Any, resolve: Callable[[str], Path], proj: Any, area: Any, key: str
+) -> list[Any]:
+    """The obstacles of one source entry (``source: dsm | lidar | osm``, SPEC §16).
+
+    Parameters
+    ----------
+    spec : `eaoa.scenario.schema.DsmSourceSpec` | ``LidarSourceSpec`` | ``OsmSourceSpec``
+    resolve : file name → path (relative to the scenario's folder)
+    proj : `eaoa.geo.LocalProjection` of the scenario, or None (local metres only)
+    area : the area polygon in local metres
+    key : the entry's key path for messages (``obstacles[2]``)
+
+    Raises
+    ------
+    ScenarioError
+        ``"<key path>: <problem>"``, one line.
+    """
+    if spec.source == "osm":
+        _require("osm", key)
+        from eaoa.terrain.osm import load_osm
+
+        return load_osm(
+            resolve(spec.file), proj, area, kinds=spec.kinds, margin=spec.margin,
+            storey_height=spec.storey_height, heights=dict(spec.heights), where=key,
+        )
+    surface = surface_from_source(spec, resolve, proj, area, key)
+    prisms = surface.prisms(spec.min_height, spec.source, f"{spec.source} {Path(spec.file).name}")
+    if len(prisms) == 0:
+        import logging
+
+        logging.getLogger(__name__).warning(
+            "%s: %s: no cell stands more than %g m above the ground near the area",
+            key, spec.file, spec.min_height,
+        )
+    return list(prisms.blocks)

@@ -1,0 +1,176 @@
+"""Obstacles from a LAS/LAZ point cloud (SPEC §16), read with laspy (LAZ through lazrs).
+
+``{source: lidar, file: FILE.las|.laz, classes: [...], min_height: M, resolution: R}``:
+
+- Coordinates: the file's CRS (from its header), or ``crs:`` (any pyproj CRS, which overrides the
+  header), transformed to the scenario's local frame with pyproj; ``crs: local`` takes the file's
+  x, y as local metres after subtracting ``offset: [x, y]`` (an unreferenced survey). Heights are
+  multiplied by the CRS's vertical unit when it has one, else by its horizontal unit (Autzen's
+  international feet → metres).
+- Gridding, on cells of ``resolution`` metres (default 1 m) over the area's bounding box grown
+  by ``margin`` (default 30 m): the surface of a cell is the **highest** return of the selected
+  ``classes`` in it (default: every class except 2 ground, 7 low noise, 9 water and 18 high
+  noise). A cell with no selected return between cells that have some (a gap in the scan line,
+  smaller than one cell's neighbourhood) is filled by a 3 × 3 grey closing of the surface; a cell
+  with no selected return otherwise holds no obstacle.
+- Ground: the **lowest** class-2 return per cell, gaps filled from the nearest ground cell; a
+  cloud without class-2 returns: the lowest return of any class per cell, then a morphological
+  opening (`eaoa.terrain.dtm`). Cells more than ``min_height`` (default 2 m) above the ground are
+  prisms from the ground to the surface.
+- Refused with one line: an unreadable file, no CRS (and no ``crs:``), no points at all in the
+  area, no points of the selected classes in the area. Warned about: a cloud that covers only part
+  of the area (no return in more than 10 % of the area's cells: no obstacle known there).
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import shapely
+from pyproj import CRS, Transformer
+from scipy import ndimage
+from shapely.geometry import Polygon
+
+from eaoa.errors import ScenarioError
+from eaoa.terrain.dtm import GROUND_WINDOW_M, fill_nearest, ground_from_points, ground_from_surface
+from eaoa.terrain.local import LocalGrid, SurfaceModel, parse_crs
+
+__all__ = ["DEFAULT_EXCLUDED_CLASSES", "load_lidar"]
+
+log = logging.getLogger(__name__)
+
+#: ASPRS classes never taken as obstacles by default: ground, low noise, water, high noise.
+DEFAULT_EXCLUDED_CLASSES = (2, 7, 9, 18)
+GROUND_CLASS = 2
+
+
+def _unit_factors(crs: CRS) -> tuple[float, float]:
+    """(horizontal, vertical) metres per unit of ``crs``."""
+    h = v = 1.0
+    axes = crs.axis_info
+    if axes:
+        h = axes[0].unit_conversion_factor or 1.0
+        v = h
+    for sub in crs.sub_crs_list or []:
+        if sub.is_vertical and sub.axis_info:
+            v = sub.axis_info[0].unit_conversion_factor or v
+    if crs.is_geographic:
+        h = 1.0  # degrees go through the transformation; heights in metres
+        v = 1.0
+        for sub in crs.sub_crs_list or []:
+            if sub.is_vertical and sub.axis_info:
+                v = sub.axis_info[0].unit_conversion_factor or 1.0
+    return h, v
+
+
+def load_lidar(
+    path: Path,
+    dst_crs: CRS | None,
+    area: Polygon,
+    *,
+    classes: Sequence[int] | None = None,
+    margin: float = 30.0,
+    resolution: float = 1.0,
+    crs: str | None = None,
+    offset: Sequence[float] = (0.0, 0.0),
+    ground_window: float = GROUND_WINDOW_M,
+    where: str = "obstacles",
+) -> SurfaceModel:
+    """The surface model of a point cloud on the local grid (see the module docstring)."""
+    import laspy
+
+    key = f"{where}.file"
+    if not path.is_file():
+        raise ScenarioError(f"{key}: {path}: no such file")
+    try:
+        las = laspy.read(path)
+    except Exception as e:  # laspy.errors.LaspyException, lazrs errors, OSError
+        msg = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise ScenarioError(f"{key}: {path}: not a LAS/LAZ file laspy can read ({msg})") from None
+    x = np.asarray(las.x, dtype=float)
+    y = np.asarray(las.y, dtype=float)
+    z = np.asarray(las.z, dtype=float)
+    cls = np.asarray(las.classification, dtype=np.int64)
+    if len(x) == 0:
+        raise ScenarioError(f"{key}: {path} holds no points")
+    if crs is not None and crs.strip().lower() == "local":
+        x = x - float(offset[0])
+        y = y - float(offset[1])
+    else:
+        if crs is not None:
+            src_crs = parse_crs(crs, f"{where}.crs")
+        else:
+            try:
+                src_crs = las.header.parse_crs()
+            except Exception:  # a malformed CRS record
+                src_crs = None
+            if src_crs is None:
+                raise ScenarioError(
+                    f"{key}: {path} has no coordinate reference system; give crs: (e.g. "
+                    "EPSG:2992), or crs: local with offset: [x, y] for local metres"
+                )
+        if dst_crs is None:
+            raise ScenarioError(
+                f"{key}: {path} is georeferenced, but the scenario has no geographic reference: "
+                "give origin: {lat, lon, alt} or a geographic area file"
+            )
+        h, v = _unit_factors(src_crs)
+        t = Transformer.from_crs(src_crs, dst_crs, always_xy=True)
+        x, y = t.transform(x, y)
+        x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        z = z * v
+        del h
+    grid = LocalGrid.over(area.bounds, float(resolution), margin)
+    i, j, ok = grid.index(x, y)
+    near = shapely.contains_xy(area.buffer(grid.res), x, y)
+    if not np.any(near):
+        b = np.array([x.min(), y.min(), x.max(), y.max()])
+        raise ScenarioError(
+            f"{key}: {path}: no points in the area (the cloud spans x {b[0]:.0f}..{b[2]:.0f}, "
+            f"y {b[1]:.0f}..{b[3]:.0f} m in the local frame)"
+        )
+    if classes is None:
+        sel = ~np.isin(cls, DEFAULT_EXCLUDED_CLASSES)
+        what = "non-ground classes"
+    else:
+        sel = np.isin(cls, np.asarray(list(classes), dtype=np.int64))
+        what = f"classes {sorted(set(int(c) for c in classes))}"
+    if not np.any(sel & near):
+        present = sorted(set(np.unique(cls[near]).tolist()))
+        raise ScenarioError(
+            f"{key}: {path}: no points of {what} in the area (classes present: {present})"
+        )
+    shape = (grid.ny, grid.nx)
+    # coverage: cells of the area with any return
+    hit = np.zeros(shape, dtype=bool)
+    hit[i[ok], j[ok]] = True
+    xc, yc = grid.centres()
+    gx, gy = np.meshgrid(xc, yc)
+    over = shapely.contains_xy(area, gx, gy)
+    if over.any():
+        reach = max(1, int(np.ceil(3.0 / grid.res)))  # a return within ~3 m counts
+        seen = ndimage.binary_dilation(hit, iterations=reach)
+        frac = float(np.count_nonzero(seen & over)) / float(np.count_nonzero(over))
+        if frac < 0.9:
+            log.warning("%s: %s: the cloud has returns within 3 m of only %.0f %% of the area's cells; "
+                        "no obstacle is known elsewhere", key, path, 100 * frac)
+    # surface: highest selected return per cell, single gaps closed
+    s = sel & ok
+    surf = np.full(shape, -np.inf)
+    np.maximum.at(surf, (i[s], j[s]), z[s])
+    closed = ndimage.grey_closing(surf, size=(3, 3), mode="constant", cval=-np.inf)
+    surf = np.where(np.isfinite(surf), surf, closed)
+    # ground: class 2, else an opening of the lowest returns
+    g = (cls == GROUND_CLASS) & ok
+    if np.any(g):
+        ground = fill_nearest(ground_from_points(i[g], j[g], z[g], shape))
+    else:
+        low = fill_nearest(ground_from_points(i[ok], j[ok], z[ok], shape))
+        ground = ground_from_surface(low, grid.res, ground_window)
+        log.warning("%s: %s has no ground (class 2) returns; the ground is a %g m opening of the "
+                    "lowest returns", key, path, ground_window)
+    dsm = np.where(np.isfinite(surf), np.maximum(surf, ground), ground)
+    return SurfaceModel(grid=grid, dsm=dsm, dtm=ground, source=path.name)

@@ -1,0 +1,256 @@
+"""Obstacles from OpenStreetMap (SPEC §16), read with pyosmium.
+
+``{source: osm, file: FILE.osm.pbf (or .osm), kinds: [building, tree, power]}``: the features
+whose outline or position lies within ``margin`` metres (default 30 m) of the area become analytic
+solids of `eaoa.scene.solids` (exact for clearance like hand-typed ones):
+
+- **building** (areas — closed ways and multipolygons — tagged ``building=*`` other than ``no``,
+  and ``building:part=*``): a `Box` over each outer ring (holes filled: conservative), base
+  ``min_height`` (else 0), top = the first of
+  1. ``height`` (metres; ``12``, ``12 m``, ``12.5m``, feet as ``40'`` or ``40 ft``),
+  2. (``building:levels`` + ``roof:levels``) × ``storey_height`` (default 3.0 m) + 2.0 m of roof
+     when ``roof:levels`` is absent (`ROOF_ALLOWANCE_M`),
+  3. the default of the kind, `DEFAULT_HEIGHT_M` (building 10 m; override with ``heights:``).
+- **tree** (nodes ``natural=tree``): a `Tree` with top = ``height`` else 10 m; crown radius =
+  ``diameter_crown`` / 2 else max(1.5 m, 0.3 × top); crown base = 0.35 × top; trunk radius =
+  ``circumference`` / 2π else 0.3 m.
+- **power** (nodes ``power=tower`` / ``pole``, ways ``power=line`` / ``minor_line``): a tower is a
+  `Cylinder` of radius 2 m, a pole of 0.3 m, top = ``height`` else 30 m (tower) / 10 m (pole);
+  each span of a line is a `Box` 1 m wide along the span from the ground to the height of its
+  higher end support (the wires sag to an unknown depth, so the space under them is blocked as
+  well: conservative; no flight under power lines).
+
+Refused with one line: an unreadable file, a scenario without a geographic reference, nothing of
+the listed kinds within the area.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import re
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import shapely
+from shapely.geometry import Polygon
+
+from eaoa.errors import ScenarioError
+from eaoa.geo import LocalProjection
+from eaoa.scene.solids import Box, Cylinder, Obstacle, Tree
+
+__all__ = ["DEFAULT_HEIGHT_M", "KINDS", "ROOF_ALLOWANCE_M", "load_osm", "parse_height"]
+
+log = logging.getLogger(__name__)
+
+KINDS = ("building", "tree", "power")
+#: Height of a feature without ``height`` or levels [m].
+DEFAULT_HEIGHT_M: dict[str, float] = {
+    "building": 10.0,
+    "tree": 10.0,
+    "tower": 30.0,
+    "pole": 10.0,
+}
+STOREY_HEIGHT_M = 3.0
+ROOF_ALLOWANCE_M = 2.0
+TOWER_RADIUS_M = 2.0
+POLE_RADIUS_M = 0.3
+LINE_WIDTH_M = 1.0
+
+_NUM = re.compile(r"^\s*([0-9]+(?:[.,][0-9]+)?)\s*(m|meters?|metres?|ft|feet|'|)\s*$", re.I)
+_FEET_INCH = re.compile(r"^\s*([0-9]+)\s*'\s*([0-9]+(?:\.[0-9]+)?)\s*\"\s*$")
+
+
+def parse_height(text: str | None) -> float | None:
+    """An OSM length tag in metres (``12``, ``12.5 m``, ``40'``, ``40 ft``, ``3'6"``); None when
+    missing or unreadable."""
+    if text is None:
+        return None
+    m = _FEET_INCH.match(text)
+    if m:
+        return (float(m.group(1)) * 12 + float(m.group(2))) * 0.0254
+    m = _NUM.match(text)
+    if not m:
+        return None
+    v = float(m.group(1).replace(",", "."))
+    unit = m.group(2).lower()
+    if unit in ("ft", "feet", "'"):
+        v *= 0.3048
+    return v if math.isfinite(v) else None
+
+
+def _levels(tags: Mapping[str, str], key: str) -> float | None:
+    v = tags.get(key)
+    if v is None:
+        return None
+    try:
+        n = float(v.replace(",", "."))
+    except ValueError:
+        return None
+    return n if math.isfinite(n) and n >= 0 else None
+
+
+def building_height(
+    tags: Mapping[str, str], storey: float = STOREY_HEIGHT_M, default: float | None = None
+) -> tuple[float, str]:
+    """(top [m], which rule gave it: "height", "levels" or "default")."""
+    h = parse_height(tags.get("height"))
+    if h is not None and h > 0:
+        return h, "height"
+    lv = _levels(tags, "building:levels")
+    if lv is not None and lv > 0:
+        roof = _levels(tags, "roof:levels")
+        return (lv + (roof or 0.0)) * storey + (ROOF_ALLOWANCE_M if roof is None else 0.0), "levels"
+    return (DEFAULT_HEIGHT_M["building"] if default is None else default), "default"
+
+
+def load_osm(
+    path: Path,
+    proj: LocalProjection | None,
+    area: Polygon,
+    *,
+    kinds: Iterable[str] = KINDS,
+    margin: float = 30.0,
+    storey_height: float = STOREY_HEIGHT_M,
+    heights: Mapping[str, float] | None = None,
+    where: str = "obstacles",
+) -> list[Obstacle]:
+    """The OSM features near the area as solids (see the module docstring)."""
+    import osmium
+
+    key = f"{where}.file"
+    kinds = tuple(kinds)
+    bad = [k for k in kinds if k not in KINDS]
+    if bad:
+        raise ScenarioError(f"{where}.kinds: unknown kind {bad[0]!r}; valid: {', '.join(KINDS)}")
+    if proj is None:
+        raise ScenarioError(
+            f"{key}: OpenStreetMap is lon/lat, but the scenario has no geographic reference: give "
+            "origin: {lat, lon, alt} or a geographic area file"
+        )
+    if not path.is_file():
+        raise ScenarioError(f"{key}: {path}: no such file")
+    dflt = {**DEFAULT_HEIGHT_M, **(heights or {})}
+    reach = area.buffer(margin)
+    xmin, ymin, xmax, ymax = reach.bounds
+    lon, lat = proj.to_lonlat(np.array([xmin, xmax, xmax, xmin]), np.array([ymin, ymin, ymax, ymax]))
+    lon0, lon1, lat0, lat1 = lon.min(), lon.max(), lat.min(), lat.max()
+
+    def in_box(lo: float, la: float) -> bool:
+        return lon0 <= lo <= lon1 and lat0 <= la <= lat1
+
+    out: list[Obstacle] = []
+    rules = {"height": 0, "levels": 0, "default": 0}
+    supports: dict[int, float] = {}
+    lines: list[tuple[str, list[tuple[int, float, float]]]] = []
+    try:
+        fp = osmium.FileProcessor(str(path)).with_areas().with_filter(
+            osmium.filter.KeyFilter("building", "building:part", "natural", "power")
+        )
+        for obj in fp:
+            tags = {t.k: t.v for t in obj.tags}
+            if isinstance(obj, osmium.osm.Node):
+                loc = obj.location
+                if not loc.valid() or not in_box(loc.lon, loc.lat):
+                    continue
+                pw = tags.get("power")
+                if pw in ("tower", "pole"):
+                    top = parse_height(tags.get("height")) or dflt[pw]
+                    supports[obj.id] = top
+                    if "power" in kinds:
+                        x, y = proj.to_local(loc.lon, loc.lat)
+                        r = TOWER_RADIUS_M if pw == "tower" else POLE_RADIUS_M
+                        out.append(Cylinder(float(x), float(y), r, 0.0, top,
+                                            name=f"osm power {pw} {obj.id}"))
+                elif tags.get("natural") == "tree" and "tree" in kinds:
+                    x, y = proj.to_local(loc.lon, loc.lat)
+                    out.append(_tree(float(x), float(y), tags, dflt["tree"], obj.id))
+            elif isinstance(obj, osmium.osm.Way):
+                if tags.get("power") in ("line", "minor_line") and "power" in kinds:
+                    nodes = [(n.ref, n.lon, n.lat) for n in obj.nodes if n.location.valid()]
+                    if any(in_box(lo, la) for _, lo, la in nodes):
+                        lines.append((tags["power"], nodes))
+            elif isinstance(obj, osmium.osm.Area) and "building" in kinds:
+                b = tags.get("building", tags.get("building:part"))
+                if b is None or b == "no":
+                    continue
+                for ring in obj.outer_rings():
+                    ll = np.array([(n.lon, n.lat) for n in ring])
+                    if len(ll) < 4 or not np.any((ll[:, 0] >= lon0) & (ll[:, 0] <= lon1)
+                                                 & (ll[:, 1] >= lat0) & (ll[:, 1] <= lat1)):
+                        continue
+                    box = _building(proj, ll, tags, storey_height, dflt["building"], obj, rules)
+                    if box is not None and box.footprint().intersects(reach):
+                        out.append(box)
+    except ScenarioError:
+        raise
+    except Exception as e:  # osmium raises RuntimeError on a bad file
+        msg = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise ScenarioError(f"{key}: {path}: not an OSM file pyosmium can read ({msg})") from None
+    for kind, nodes in lines:
+        out.extend(_line_walls(proj, kind, nodes, supports, dflt, reach))
+    if not out:
+        raise ScenarioError(
+            f"{key}: {path}: nothing of {', '.join(kinds)} within {margin:g} m of the area"
+        )
+    if any(rules.values()):
+        log.info("%s: %s: building heights from height %d, levels %d, default %d", key, path,
+                 rules["height"], rules["levels"], rules["default"])
+    return out
+
+
+def _tree(x: float, y: float, tags: Mapping[str, str], default: float, oid: int) -> Tree:
+    top = parse_height(tags.get("height")) or default
+    crown = parse_height(tags.get("diameter_crown"))
+    crown_r = crown / 2 if crown else max(1.5, 0.3 * top)
+    circ = parse_height(tags.get("circumference"))
+    trunk = circ / (2 * math.pi) if circ else 0.3
+    return Tree(x, y, top, min(trunk, crown_r), crown_r, 0.35 * top, name=f"osm tree {oid}")
+
+
+def _building(
+    proj: LocalProjection, ll: np.ndarray, tags: Mapping[str, str], storey: float,
+    default: float, obj: Any, rules: dict[str, int],
+) -> Box | None:
+    x, y = proj.to_local(ll[:, 0], ll[:, 1])
+    poly = Polygon(np.column_stack([x, y])).buffer(0)
+    if poly.geom_type == "MultiPolygon":
+        poly = max(poly.geoms, key=lambda g: g.area)
+    if poly.is_empty or poly.area < 0.5:
+        return None
+    poly = shapely.Polygon(poly.exterior).simplify(0.05)
+    top, rule = building_height(tags, storey, default)
+    base = parse_height(tags.get("min_height")) or 0.0
+    if top <= base:
+        return None
+    rules[rule] += 1
+    ring = np.asarray(poly.exterior.coords)[:-1]
+    name = f"osm building {obj.orig_id()}" if hasattr(obj, "orig_id") else "osm building"
+    try:
+        return Box(tuple(map(tuple, ring.tolist())), base, top, name=name)
+    except ScenarioError:
+        return None
+
+
+def _line_walls(
+    proj: LocalProjection, kind: str, nodes: list[tuple[int, float, float]],
+    supports: dict[int, float], dflt: Mapping[str, float], reach: Any,
+) -> list[Box]:
+    default = dflt["tower" if kind == "line" else "pole"]
+    ids = [n[0] for n in nodes]
+    ll = np.array([(n[1], n[2]) for n in nodes])
+    x, y = proj.to_local(ll[:, 0], ll[:, 1])
+    h = np.array([supports.get(i, default) for i in ids])
+    out = []
+    for k in range(len(ids) - 1):
+        p, q = np.array([x[k], y[k]]), np.array([x[k + 1], y[k + 1]])
+        seg = shapely.LineString([p, q])
+        if seg.length < 1e-6 or not seg.intersects(reach):
+            continue
+        wall = seg.buffer(LINE_WIDTH_M / 2, cap_style="flat")
+        ring = np.asarray(wall.exterior.coords)[:-1]
+        out.append(Box(tuple(map(tuple, ring.tolist())), 0.0, float(max(h[k], h[k + 1])),
+                       name=f"osm power {kind} {ids[k]}-{ids[k + 1]}"))
+    return out
