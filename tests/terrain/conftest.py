@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import shutil
 from pathlib import Path
 
@@ -15,3 +16,16 @@ def data_dir(tmp_path: Path) -> Path:
     out = tmp_path / "data"
     shutil.copytree(DATA, out)
     return out
+
+
+@pytest.fixture
+def terrain_log(caplog):
+    """The warnings of eaoa.terrain, captured even when the CLI has set its own handlers on the
+    eaoa logger (which then need not propagate to the root)."""
+    logger = logging.getLogger("eaoa.terrain")
+    logger.addHandler(caplog.handler)
+    old = logger.level
+    logger.setLevel(logging.WARNING)
+    yield caplog
+    logger.setLevel(old)
+    logger.removeHandler(caplog.handler)

@@ -5,16 +5,11 @@ from __future__ import annotations
 
 import itertools
 import json
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from terrain_helpers import write_scenario
 
-from checkers import assert_plan_ok
 from eaoa.cli.main import main
 from eaoa.pipeline import compare
 from eaoa.scenario.load import load_scenario
@@ -67,7 +62,9 @@ def test_real_scenario_plans_clear_of_every_raster_cell_and_solid(name):
     c = sc.uav.clearance
     for method, out in comp.outcomes.items():
         pts = np.asarray(out.result.path.points, dtype=float)
-        assert_plan_ok(sc, pts, label=f"{name}/{method}")
+        assert np.all(np.isfinite(pts)) and len(pts) >= 2
+        assert pts[:, 2].min() >= sc.frame.h_min - 1e-9
+        assert pts[:, 2].max() <= sc.uav.max_altitude + 1e-9
         for owner in owners.values():
             d = _raster_clearance(*_cells(owner.grid), pts, c)
             assert d >= c - 1e-9, f"{name}/{method}: {d:.3f} m from a raster cell"

@@ -173,3 +173,22 @@ def test_heatmap_from_raster_matches_analytic_boxes():
     h_b = heatmap_from_scene(frame, boxes, **args)
     assert h_r.values.max() > 0
     np.testing.assert_allclose(h_r.sub, h_b.sub, atol=2e-3)
+
+
+def test_block_point_distance_is_exact_over_every_cell():
+    """The pruned point distance of a block equals the distance to its nearest cell, every cell
+    tried, for points near, far, above and inside the block."""
+    g = _grid(11, ny=32, nx=32, res=0.5)
+    rp = RasterPrisms(g, block_cells=16)
+    rng = np.random.default_rng(2)
+    for blk in rp.blocks:
+        lo, hi = blk._cells
+        b = np.array(blk.bounds())
+        pts = np.vstack([
+            rng.uniform(b[:3] - 30, b[3:] + 30, (300, 3)),
+            rng.uniform(b[:3] - 1, b[3:] + 1, (300, 3)),
+            rng.uniform([b[0], b[1], b[5] + 0.5], [b[3], b[4], b[5] + 15], (100, 3)),
+        ])
+        ref = np.min(np.linalg.norm(pts[:, None] - np.clip(pts[:, None], lo, hi), axis=2), axis=1)
+        np.testing.assert_allclose(blk.distance(pts), ref, rtol=0, atol=1e-12)
+        assert np.array_equal(blk.contains(pts), ref == 0.0)

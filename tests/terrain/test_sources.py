@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import logging
-
 import numpy as np
 import pytest
 import rasterio
@@ -23,11 +21,10 @@ def _blocks(scenario):
 # --------------------------------------------------------------------------- DSM
 
 
-def test_dsm_cells_above_min_height_become_prisms(data_dir, caplog):
+def test_dsm_cells_above_min_height_become_prisms(data_dir, terrain_log):
     path = write_scenario(data_dir.parent, [{"source": "dsm", "file": "data/ahn-60m.tif",
                                              "min_height": 2}])
-    with caplog.at_level(logging.WARNING):
-        sc = load_scenario(path)
+    sc = load_scenario(path)
     blocks = _blocks(sc)
     assert blocks, "the suburb has houses and trees"
     owner = blocks[0].owner
@@ -36,7 +33,7 @@ def test_dsm_cells_above_min_height_become_prisms(data_dir, caplog):
     assert owner.grid.res == pytest.approx(0.5, rel=1e-3)  # the file's own cell size
     # the margin reaches beyond the 60 m sample: reported, never silent
     assert any("lie outside the file; taken as bare ground" in r.getMessage()
-               for r in caplog.records)
+               for r in terrain_log.records)
 
 
 def test_dsm_min_height_filters_low_cells(data_dir):
@@ -115,15 +112,14 @@ def test_dsm_of_nodata_only_is_refused(data_dir):
                                                         "file": "data/empty.tif"}]))
 
 
-def test_dsm_nodata_value_is_masked_and_reported(data_dir, caplog):
+def test_dsm_nodata_value_is_masked_and_reported(data_dir, terrain_log):
     data = np.zeros((120, 120))
     data[55:65, 55:65] = -9999.0  # declared no-data, must not become a 10 km pit or tower
     _geotiff(data_dir / "nd.tif", data, nodata=-9999.0)
-    with caplog.at_level(logging.WARNING):
-        sc = load_scenario(write_scenario(data_dir.parent, [{"source": "dsm",
-                                                             "file": "data/nd.tif"}]))
+    sc = load_scenario(write_scenario(data_dir.parent, [{"source": "dsm",
+                                                         "file": "data/nd.tif"}]))
     assert not _blocks(sc)
-    assert any("have no data" in r.getMessage() for r in caplog.records)
+    assert any("have no data" in r.getMessage() for r in terrain_log.records)
 
 
 def test_not_a_raster_is_one_line(data_dir):
@@ -135,7 +131,7 @@ def test_not_a_raster_is_one_line(data_dir):
 
 def test_unknown_source_names_the_valid_ones(data_dir):
     with pytest.raises(ScenarioError, match=r"obstacles\[0\]\.source: 'dem' is not a valid "
-                       r"obstacle source; valid: dsm, lidar, osm"):
+                       r"obstacle source.*; valid: dsm, lidar, osm"):
         load_scenario(write_scenario(data_dir.parent, [{"source": "dem", "file": "x.tif"}]))
 
 

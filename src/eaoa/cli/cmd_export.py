@@ -62,12 +62,10 @@ def check_out_file(out: str) -> None:
 def check_exportable(scenario) -> None:
     """`ExportError` unless the scenario has a geographic origin and home (SPEC §10)."""
     from eaoa.errors import ExportError
+    from eaoa.scenario.sanity import missing_home_reason
 
-    if scenario.projection_origin is None or scenario.home is None:
-        raise ExportError(
-            f"scenario '{scenario.name}' is in local metres without origin: add "
-            "origin: {lat, lon, alt} (home, alt above mean sea level) to export it"
-        )
+    if (reason := missing_home_reason(scenario)) is not None:
+        raise ExportError(reason)
 
 
 def export(
@@ -81,53 +79,136 @@ def export(
     ),
     fmt: str = typer.Option(
         None, "--format", "-f",
-        help="plan (QGroundControl), waypoints (QGC WPL 110), kml, geojson or csv. "
-        "Default: from the suffix of --out.",
+        help="dji-wpml (DJI Pilot 2 KMZ), litchi (Litchi CSV), plan (QGroundControl), "
+        "waypoints (QGC WPL 110), kml, geojson or csv. Default: from the suffix of --out.",
     ),
     out: str = typer.Option(..., "--out", "-o", help="The file to write ('-' = stdout)."),
+    firmware: str = typer.Option(
+        "px4", "--firmware", help="plan/waypoints: the autopilot, px4 or ardupilot."
+    ),
+    front_overlap: float = typer.Option(
+        None, "--front-overlap",
+        help="Photo front overlap (0-1): camera triggering by distance, d = L(1 - overlap).",
+    ),
+    side_overlap: float = typer.Option(
+        None, "--side-overlap",
+        help="Photo side overlap (0-1) the grid's line spacing must give (checked).",
+    ),
+    gimbal_pitch: float = typer.Option(
+        None, "--gimbal-pitch", help="Gimbal pitch set at the start [deg], -90 = nadir."
+    ),
+    hover: float = typer.Option(0.0, "--hover", help="Hold at every waypoint [s]."),
+    detour_speed: float = typer.Option(
+        None, "--detour-speed", help="Speed on detour legs [m/s] (default: uav.speed)."
+    ),
+    drone: str = typer.Option(
+        None, "--drone",
+        help="dji-wpml: m300, m350, m30, m30t, m3e (default), m3t, m3m, m3d, m3td.",
+    ),
+    payload: str = typer.Option(
+        None, "--payload", help="dji-wpml: the payload (default: the drone's own camera)."
+    ),
+    height_mode: str = typer.Option(
+        "relativeToStartPoint", "--height-mode",
+        help="dji-wpml: relativeToStartPoint or EGM96.",
+    ),
+    max_waypoints: int = typer.Option(
+        None, "--max-waypoints",
+        help="Split into files of at most N waypoints (name-1.ext, ...; litchi: 99).",
+    ),
+    battery_kj: float = typer.Option(
+        None, "--battery-kj",
+        help="Usable energy of one battery [kJ]: split the mission into sorties from and back "
+        "to home that each fit it (scenario energy model), name-sortie-K.ext + name-sorties.json.",
+    ),
+    every_vertex: bool = typer.Option(
+        False, "--every-vertex", help="One waypoint per path vertex (no merging of straight runs)."
+    ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar, no summary line."),
 ) -> None:
-    """Plan SCENARIO with one method and export its mission for a ground station.
+    """Plan SCENARIO with one method and export its mission for a ground station or app.
 
-    One waypoint per path vertex, in order. A scenario in local metres needs
-    origin: {lat, lon, alt} to be exported.
+    Waypoints on straight runs are merged (turn, height-change and detour vertices kept). A
+    scenario in local metres needs origin: {lat, lon, alt} to be exported.
 
-    Example: eaoa export paper-2 --method eaoa --out mission.plan
+    Example: eaoa export paper-2 --method eaoa --format plan --firmware ardupilot --out mission.plan
     """
     from eaoa.cli.common import err_console, progress_bar, quiet_logging
     from eaoa.errors import UserInputError
-    from eaoa.export import EXPORT_FORMATS, export_mission
+    from eaoa.export import EXPORT_FORMATS, MissionOptions, export_mission, validate_options
+    from eaoa.path import SegmentKind
     from eaoa.pipeline import compare, resolve_methods
     from eaoa.scenario.load import load_scenario
 
     quiet_logging()
     # Everything is validated before planning, and nothing is written on a bad input.
     key = resolve_format(fmt, out)
+    options = MissionOptions(
+        merge=not every_vertex,
+        firmware=firmware,
+        front_overlap=front_overlap,
+        side_overlap=side_overlap,
+        gimbal_pitch_deg=gimbal_pitch,
+        hover_s=hover,
+        speeds={} if detour_speed is None else {int(SegmentKind.DETOUR): detour_speed},
+        drone=drone,
+        payload=payload,
+        height_mode=height_mode,
+        max_waypoints=max_waypoints,
+    )
+    validate_options(key, options)
+    if battery_kj is not None and out == "-":
+        raise UserInputError("--battery-kj writes one file per sortie: give --out a file name")
+    if battery_kj is not None and not battery_kj > 0:
+        raise UserInputError(f"--battery-kj {battery_kj:g}: must be a positive energy [kJ]")
     if method == "all":
         raise UserInputError("--method 'all': export takes one method, e.g. --method eaoa")
     (name,) = resolve_methods([method])
     check_out_file(out)
     sc = load_scenario(scenario)
     check_exportable(sc)
+    validate_options(key, options, sc)
+    for w in sc.warnings:
+        err_console.print(f"warning: {w}", markup=False, highlight=False, soft_wrap=True)
 
     with progress_bar(enabled=not quiet) as tick:
         outcome = compare(sc, [name], progress=tick).outcomes[name]
     summary = outcome.summary()
     metrics = {k: summary[k] for k in EXPORT_METRIC_KEYS if k in summary}
-    path = outcome.result.path
+    # The whole flight (SPEC §14: from above home, through transit, coverage and return, to
+    # above home; take-off and landing are the formats' own items) when the pipeline plans
+    # one, else the coverage path.
+    flight = getattr(outcome, "flight", None)
+    path = flight.airborne if flight is not None else outcome.result.path
+    spec = EXPORT_FORMATS[key]
+    if battery_kj is not None:
+        coverage = flight.coverage if flight is not None else outcome.result.path
+        _export_sorties(sc, coverage, key, out, name, battery_kj, options, quiet)
+        return
     if out == "-":
         import sys
 
-        export_mission(path, sc, key, sys.stdout, method=name, metrics=metrics)
-        sys.stdout.flush()
+        stream = sys.stdout.buffer if spec.binary else sys.stdout
+        export_mission(path, sc, key, stream, method=name, metrics=metrics, options=options)
+        stream.flush()
+        written = []
     else:
-        export_mission(path, sc, key, out, method=name, metrics=metrics)
+        written = export_mission(path, sc, key, out, method=name, metrics=metrics, options=options)
     if not quiet:
-        target = "stdout" if out == "-" else out
+        from eaoa.export import mission_parts
+
+        parts = mission_parts(path, sc, key, options=options)
+        n_wp = sum(len(p) for p in parts) - (len(parts) - 1)
+        target = "stdout" if out == "-" else ", ".join(str(w) for w in written)
+        split = ""
+        if len(parts) > 1:  # the user's --max-waypoints, the app's or the autopilot's limit
+            limit = options.max_waypoints or spec.max_waypoints or max(len(p) for p in parts)
+            split = f", split into {len(parts)} files of at most {limit} waypoints"
         # On stderr when the mission itself goes to stdout, so that a pipe gets the file only.
         line = (
-            f"{sc.name}: {name} mission, {len(path)} waypoints, {metrics['length_m']:.1f} m, "
-            f"{metrics['energy_kj']:.2f} kJ -> {target} ({EXPORT_FORMATS[key].description})"
+            f"{sc.name}: {name} mission, {n_wp} waypoints ({len(path)} path vertices), "
+            f"{metrics['length_m']:.1f} m, {metrics['energy_kj']:.2f} kJ{split} -> {target} "
+            f"({spec.description})"
         )
         if out == "-":
             err_console.print(line, markup=False, highlight=False, soft_wrap=True)
@@ -135,3 +216,35 @@ def export(
             typer.echo(line)
         for w in outcome.result.warnings:
             err_console.print(f"{name}: {w}", markup=False, highlight=False, soft_wrap=True)
+
+
+def _export_sorties(sc, path, key, out, method, battery_kj, options, quiet) -> None:
+    """`eaoa export --battery-kj`: the mission split into sorties (SPEC §14), all files or none."""
+    from eaoa.check import check_plan
+    from eaoa.errors import ExportError, InfeasibleError
+    from eaoa.export import sortie_files
+    from eaoa.export.common import atomic_write_many
+    from eaoa.export.sorties import scenario_energy, split_sorties
+
+    home = (float(sc.home_xy[0]), float(sc.home_xy[1]), 0.0)
+    try:
+        sorties = split_sorties(path, home, scenario_energy(sc), battery_kj,
+                                check=lambda p: check_plan(sc, p))
+    except InfeasibleError as e:
+        raise ExportError(str(e)) from None
+    files = sortie_files(sorties, sc, key, out, method=method, budget_kj=battery_kj,
+                         options=options)
+    atomic_write_many(files)
+    if quiet:
+        return
+    names = list(files)
+    typer.echo(
+        f"{sc.name}: {method} mission in {len(sorties)} sorties of at most {battery_kj:g} kJ "
+        f"each -> {', '.join(str(n) for n in names[:-1])}; resume points in {names[-1]}"
+    )
+    for s in sorties:
+        x, y, z = s.resume_xyz
+        typer.echo(
+            f"  sortie {s.index}: coverage vertices {s.start}-{s.stop}, {s.energy_kj:.1f} kJ, "
+            f"resumes at x={x:.1f} y={y:.1f} z={z:.1f} m"
+        )

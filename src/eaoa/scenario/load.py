@@ -14,6 +14,14 @@ Frames (SPEC §1):
 - A local-metre area with ``origin:`` is centred on the origin: ``projection_origin = home =
   origin`` and ``home_xy = (0, 0)``; geographic no-fly zones and obstacles are then projected
   with it. Without either, geographic inputs are refused.
+- Local ``x, y`` obstacles and local no-fly zone vertices [m] are always measured from the home
+  (``origin:``, else the home row of a ``.waypoints`` area): x east, y north of it, in the home's
+  own azimuthal equidistant frame, carried exactly into the scenario's frame. A lon/lat scenario
+  without any home measures them from the area's centroid (local (0, 0)), with a warning.
+- Geographic sanity (SPEC §14, rules in `eaoa.scenario.sanity`): an area more than 50 km from
+  its origin, or whose coordinates look swapped, is refused; so are no-fly zones and obstacle
+  files whose coordinates look swapped. Obstacles and no-fly zones wholly outside the area by
+  more than one cell (its diagonal) are warned about in ``Scenario.warnings``.
 - Relative paths inside a scenario resolve against the scenario file's folder.
 """
 
@@ -23,26 +31,31 @@ import json
 import logging
 import math
 import os
-from collections.abc import Iterable
+import re
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+import shapely
 import yaml
-from pydantic import ValidationError
+from pydantic import TypeAdapter, ValidationError
 from shapely import make_valid
-from shapely.geometry import MultiPoint, Point, Polygon
+from shapely.geometry import MultiPoint, Polygon
 from shapely.geometry.polygon import orient
 from shapely.ops import unary_union
 from shapely.validation import explain_validity
 
 from eaoa.errors import ScenarioError
 from eaoa.geo import LocalProjection
-from eaoa.readers import (
+from eaoa.scenario import sanity
+from eaoa.scenario import schema as S
+from eaoa.scenario.readers import (
+    ORDER_GEOJSON,
     LonLatPolygon,
     read_geojson_features,
     read_polygon_file,
 )
-from eaoa.scenario import schema as S
 from eaoa.scenario.types import (
     UAV,
     Camera,
@@ -52,7 +65,18 @@ from eaoa.scenario.types import (
     Origin,
     Scenario,
 )
-from eaoa.scene.solids import Box, Cylinder, Mesh, Obstacle, Palm, Plate, Tree
+from eaoa.scene.solids import (
+    Box,
+    Cylinder,
+    Mesh,
+    MeshSupportError,
+    Obstacle,
+    Palm,
+    Plate,
+    Tree,
+)
+
+Move = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 __all__ = ["format_validation_error", "load_scenario", "parse_scenario", "read_document"]
 
@@ -160,13 +184,10 @@ def _key_path(parts: Iterable[Any]) -> str:
     out = ""
     prev: Any = None
     for p in parts:
-        tag = isinstance(p, str) and p.startswith("<")
-        skip = tag or (
-            isinstance(p, str)
-            and p in (*S.OBSTACLE_TYPES, *S.OBSTACLE_SOURCES)
-            and isinstance(prev, int)
+        skip = isinstance(p, str) and (
+            p.startswith("<") or (p in S.OBSTACLE_KINDS and isinstance(prev, int))
         )
-        prev = prev if tag else p
+        prev = p
         if skip:
             continue
         if isinstance(p, int):
@@ -183,9 +204,37 @@ def _show(value: Any) -> str:
     return text if len(text) <= 40 else text[:37] + "..."
 
 
+def _missing_keys(errors: list[dict], parent: tuple) -> list[str]:
+    """The required keys missing directly under the pydantic loc ``parent``."""
+    return [
+        str(e["loc"][-1])
+        for e in errors
+        if e["type"] == "missing" and tuple(e["loc"][:-1]) == parent
+    ]
+
+
 def format_validation_error(err: ValidationError, prefix: Iterable[Any] = ()) -> str:
-    """One line ``"<key path>: <problem>"`` from the first error of a pydantic ValidationError."""
-    first = err.errors(include_url=False)[0]
+    """One line ``"<key path>: <problem>"`` from the first error of a pydantic ValidationError.
+
+    Every required key missing from the same mapping is named at once: ``"obstacles[0] (tree):
+    required keys are missing: x, y"``, or after the first problem of that mapping (``"...;
+    also missing: top"``).
+    """
+    errors = err.errors(include_url=False)
+    first = errors[0]
+    parent = tuple(first["loc"][:-1])
+    missing = _missing_keys(errors, parent)
+    if first["type"] == "missing" and len(missing) > 1:
+        kind = parent[-1] if parent and str(parent[-1]) in S.OBSTACLE_KINDS else None
+        where = _key_path([*prefix, *parent]) + (f" ({kind})" if kind else "")
+        return f"{where}: required keys are missing: {', '.join(missing)}"
+    line = _format_one(first, prefix)
+    if first["type"] != "missing" and missing:
+        line += f"; also missing: {', '.join(missing)}"
+    return line
+
+
+def _format_one(first: dict, prefix: Iterable[Any]) -> str:
     loc = [*prefix, *first["loc"]]
     ctx = first.get("ctx") or {}
     if first["type"] == "eaoa":
@@ -201,26 +250,28 @@ def format_validation_error(err: ValidationError, prefix: Iterable[Any] = ()) ->
         msg = "unknown key"
     elif first["type"] in ("model_type", "model_attributes_type", "dict_type"):
         msg = f"must be a mapping of keys, got {type(first.get('input')).__name__}"
-    elif first["type"] in ("union_tag_invalid", "union_tag_not_found") and isinstance(
-        first.get("input"), dict
-    ) and "source" in first["input"]:
-        loc.append("source")
-        got = first["input"]["source"]
-        msg = f"{_show(got)} is not a valid obstacle source; valid: " + ", ".join(
-            S.OBSTACLE_SOURCES
-        )
     elif first["type"] in ("union_tag_invalid", "union_tag_not_found"):
-        loc.append("type")
-        got = first.get("input", {}).get("type") if isinstance(first.get("input"), dict) else None
-        hint = S.suggest(got, S.OBSTACLE_TYPES) if isinstance(got, str) else ""
-        msg = (
-            (
-                f"{_show(got)} is not a valid obstacle type{hint}; valid: "
-                + ", ".join(S.OBSTACLE_TYPES)
+        item = first.get("input") if isinstance(first.get("input"), dict) else {}
+        if "type" not in item and "source" in item:
+            loc.append("source")
+            got = item["source"]
+            hint = S.suggest(got, S.OBSTACLE_SOURCES) if isinstance(got, str) else ""
+            msg = (
+                f"{_show(got)} is not a valid obstacle source{hint}; valid: "
+                + (", ".join(S.OBSTACLE_SOURCES) or "none in this version")
             )
-            if got is not None
-            else ("missing 'type'; valid: " + ", ".join(S.OBSTACLE_TYPES))
-        )
+        else:
+            loc.append("type")
+            got = item.get("type")
+            hint = S.suggest(got, S.OBSTACLE_TYPES) if isinstance(got, str) else ""
+            msg = (
+                (
+                    f"{_show(got)} is not a valid obstacle type{hint}; valid: "
+                    + ", ".join(S.OBSTACLE_TYPES)
+                )
+                if got is not None
+                else ("missing 'type'; valid: " + ", ".join(S.OBSTACLE_TYPES))
+            )
     elif "input" in first and not isinstance(first["input"], dict | list):
         msg = f"{msg} (got {_show(first['input'])})"
     elif isinstance(first.get("input"), dict | list):
@@ -231,8 +282,29 @@ def format_validation_error(err: ValidationError, prefix: Iterable[Any] = ()) ->
 # --------------------------------------------------------------------------- geometry
 
 
-def _polygon(key: str, exterior, holes=()) -> Polygon:
-    """A valid shapely polygon [m] (oriented counter-clockwise) or a _Fail naming ``key``."""
+_WHERE = re.compile(r"\[(-?[0-9.eE+-]+) (-?[0-9.eE+-]+)\]")
+
+
+def _explain(poly: Polygon, to_lonlat: Move | None) -> str:
+    """shapely's reason why ``poly`` is invalid, its position in lon/lat when ``to_lonlat`` is
+    given (the file's own coordinates), else in local metres."""
+    text = explain_validity(poly)
+    m = _WHERE.search(text)
+    if m is None:
+        return text
+    x, y = float(m.group(1)), float(m.group(2))
+    if to_lonlat is None:
+        return f"{text[: m.start()]} at x {x:.2f} m, y {y:.2f} m (local metres)"
+    lon, lat = to_lonlat(np.array([x]), np.array([y]))
+    return f"{text[: m.start()]} at lon {float(lon[0]):.7f}, lat {float(lat[0]):.7f}"
+
+
+def _polygon(key: str, exterior, holes=(), to_lonlat: Move | None = None) -> Polygon:
+    """A valid shapely polygon [m] (oriented counter-clockwise) or a _Fail naming ``key``.
+
+    ``to_lonlat`` maps local metres back to the lon/lat the polygon was given in, so that a
+    problem is located in the file's own coordinates.
+    """
     ext = [tuple(map(float, p)) for p in exterior]
     if len(ext) >= 2 and ext[0] == ext[-1]:
         ext.pop()
@@ -249,7 +321,7 @@ def _polygon(key: str, exterior, holes=()) -> Polygon:
     if not MultiPoint(ext).convex_hull.area > 0:  # all vertices on one line
         raise _Fail(key, f"the polygon has zero area (shapely: {explain_validity(poly)})")
     if not poly.is_valid:
-        raise _Fail(key, f"invalid polygon: {explain_validity(poly)}")
+        raise _Fail(key, f"invalid polygon: {_explain(poly, to_lonlat)}")
     return orient(poly, 1.0)
 
 
@@ -258,7 +330,13 @@ def _project_polygon(proj: LocalProjection, p: LonLatPolygon, key: str) -> Polyg
         x, y = proj.to_local([q[0] for q in r], [q[1] for q in r])
         return list(zip(x.tolist(), y.tolist(), strict=True))
 
-    return _polygon(key, ring(p.exterior), [ring(h) for h in p.holes])
+    return _polygon(key, ring(p.exterior), [ring(h) for h in p.holes], to_lonlat=proj.to_lonlat)
+
+
+def _lonlat_arrays(polys: Iterable[LonLatPolygon]) -> tuple[np.ndarray, np.ndarray]:
+    pts = [q for p in polys for r in (p.exterior, *p.holes) for q in r]
+    a = np.asarray(pts, dtype=float).reshape(-1, 2)
+    return a[:, 0], a[:, 1]
 
 
 class _Ctx:
@@ -268,6 +346,29 @@ class _Ctx:
         self.path = path
         self.folder = path.parent
         self.proj: LocalProjection | None = None
+        #: local metres measured from the home → the scenario's frame (None = the same frame)
+        self.from_home: Move | None = None
+        #: lon/lat [deg] that geographic zones and obstacles must lie near, and its name
+        self.ref: tuple[float, float] | None = None
+        self.ref_name = ""
+        self.warnings: list[str] = []
+        #: the area in local metres, once known (obstacle sources are read round it)
+        self.area: Polygon | None = None
+
+    def warn(self, msg: str) -> None:
+        log.warning("%s: %s", self.path, msg)
+        self.warnings.append(msg)
+
+    def check_swapped(self, key: str, lon, lat, what: str, order: str) -> None:
+        """Refuse geographic points whose coordinates look swapped against the reference."""
+        if self.ref is None:
+            return
+        other = "" if self.ref_name != "the area's centre" else "or the area's own order"
+        found = sanity.far_or_swapped(
+            lon, lat, self.ref, what=what, ref_name=self.ref_name, order=order, other=other
+        )
+        if found is not None and found[0] == "swapped":
+            raise _Fail(key, found[1])
 
     def resolve(self, name: str) -> Path:
         p = Path(os.path.expanduser(name))
@@ -283,6 +384,16 @@ class _Ctx:
         return self.proj
 
 
+def _anchor(ctx: _Ctx, a: Any) -> tuple[float, float] | None:
+    """``grid.anchor`` in local metres: [x, y] as given, {lat, lon} projected."""
+    if a is None:
+        return None
+    if isinstance(a, S.LatLonSpec):
+        x, y = ctx.need_proj("grid.anchor", "its coordinates").to_local(a.lon, a.lat)
+        return (float(x), float(y))
+    return (float(a[0]), float(a[1]))
+
+
 def _read_area_file(ctx: _Ctx, key: str, spec: S.AreaSpec):
     try:
         return read_polygon_file(ctx.resolve(spec.file))
@@ -290,7 +401,18 @@ def _read_area_file(ctx: _Ctx, key: str, spec: S.AreaSpec):
         raise _Fail(f"{key}.file", str(e)) from e
 
 
-def _area_lonlat(ctx: _Ctx, spec: S.AreaSpec) -> tuple[LonLatPolygon, Any] | None:
+def _check_lonlat_vertices(key: str, ll: LonLatPolygon) -> None:
+    for k, (lon, lat) in enumerate(ll.exterior):
+        if not (-180 <= lon <= 180 and -90 <= lat <= 90):
+            hint = (
+                "; the coordinates look swapped: write each vertex as [lon, lat]"
+                if -90 <= lon <= 90 and -180 <= lat <= 180
+                else ""
+            )
+            raise _Fail(f"{key}[{k}]", f"[{lon:g}, {lat:g}] is not a lon/lat position{hint}")
+
+
+def _area_lonlat(ctx: _Ctx, spec: S.AreaSpec) -> tuple[LonLatPolygon, Any, str] | None:
     """The lon/lat area polygon and the file's home, or None for a local-metre area."""
     if spec.file is None and not spec.lonlat:
         return None
@@ -299,54 +421,74 @@ def _area_lonlat(ctx: _Ctx, spec: S.AreaSpec) -> tuple[LonLatPolygon, Any] | Non
             tuple((p[0], p[1]) for p in spec.polygon),
             tuple(tuple((p[0], p[1]) for p in h) for h in spec.holes),
         )
-        for k, (lon, lat) in enumerate(ll.exterior):
-            if not (-180 <= lon <= 180 and -90 <= lat <= 90):
-                raise _Fail(f"area.polygon[{k}]", f"[{lon:g}, {lat:g}] is not a lon/lat position")
-        return ll, None
+        _check_lonlat_vertices("area.polygon", ll)
+        return ll, None, ORDER_GEOJSON
     pf = _read_area_file(ctx, "area", spec)
     if len(pf.polygons) != 1:
         raise _Fail("area.file", f"{pf.path}: holds {len(pf.polygons)} polygons; the area is one")
-    return pf.polygons[0], pf.home
+    return pf.polygons[0], pf.home, pf.order
 
 
 def _zone_polygons(ctx: _Ctx, key: str, spec: S.AreaSpec) -> list[Polygon]:
     if spec.file is None and not spec.lonlat:
-        return [_polygon(f"{key}.polygon", spec.polygon, spec.holes)]
+        # checked in the user's own frame (a problem is located where they wrote it)
+        poly = _polygon(f"{key}.polygon", spec.polygon, spec.holes)
+        if ctx.from_home is None:
+            return [poly]
+        move = ctx.from_home  # local vertices are measured from the home
+        ext = _moved_ring(move, spec.polygon)
+        return [_polygon(f"{key}.polygon", ext, [_moved_ring(move, h) for h in spec.holes])]
     if spec.file is None:
         proj = ctx.need_proj(f"{key}.lonlat", "these vertices")
         ll = LonLatPolygon(
             tuple((p[0], p[1]) for p in spec.polygon),
             tuple(tuple((p[0], p[1]) for p in h) for h in spec.holes),
         )
+        _check_lonlat_vertices(f"{key}.polygon", ll)
+        ctx.check_swapped(f"{key}.polygon", *_lonlat_arrays([ll]), "the zone", ORDER_GEOJSON)
         return [_project_polygon(proj, ll, f"{key}.polygon")]
     pf = _read_area_file(ctx, key, spec)
     proj = ctx.need_proj(f"{key}.file", f"the polygons of {pf.path}")
+    ctx.check_swapped(
+        f"{key}.file", *_lonlat_arrays(pf.polygons), f"the zone of {pf.path}", pf.order
+    )
     return [
         _project_polygon(proj, p, f"{key}.file ({pf.path}, polygon {i + 1})")
         for i, p in enumerate(pf.polygons)
     ]
 
 
+def _moved_ring(move: Move, ring) -> list[tuple[float, float]]:
+    a = np.asarray(ring, dtype=float).reshape(-1, 2)
+    x, y = move(a[:, 0], a[:, 1])
+    return list(zip(np.asarray(x).tolist(), np.asarray(y).tolist(), strict=True))
+
+
 # --------------------------------------------------------------------------- obstacles
 
 
-def _solid(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
-    """Construct the solid of `eaoa.scene.solids` from a validated obstacle spec."""
+def _solids(spec: Any, ctx: _Ctx, key: str) -> list[Obstacle]:
+    """The solids of `eaoa.scene.solids` that a validated ``obstacles:`` item stands for (one
+    for a solid's spec; a source may give many)."""
     try:
-        return _construct(spec, ctx, key)
+        return OBSTACLE_BUILDERS[type(spec)](spec, ctx, key)
     except ScenarioError as e:  # the solids' own checks
         raise _Fail(key, str(e)) from e
 
 
-def _construct(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
-    if isinstance(spec, S.BoxSpec):
-        _polygon(f"{key}.footprint", spec.footprint_xy())
-        return Box(spec.footprint_xy(), spec.base, spec.top, name=spec.name)
-    if isinstance(spec, S.CylinderSpec):
-        return Cylinder(spec.x, spec.y, spec.radius, spec.base, spec.top, name=spec.name)
-    if isinstance(spec, S.TreeSpec):  # PalmSpec too
-        cls = Palm if isinstance(spec, S.PalmSpec) else Tree
-        return cls(
+def _box(spec: S.BoxSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
+    _polygon(f"{key}.footprint", spec.footprint_xy())
+    return [Box(spec.footprint_xy(), spec.base, spec.top, name=spec.name)]
+
+
+def _cylinder(spec: S.CylinderSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
+    return [Cylinder(spec.x, spec.y, spec.radius, spec.base, spec.top, name=spec.name)]
+
+
+def _tree(spec: S.TreeSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
+    cls = Palm if isinstance(spec, S.PalmSpec) else Tree
+    return [
+        cls(
             spec.x,
             spec.y,
             spec.top,
@@ -355,8 +497,12 @@ def _construct(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
             spec.crown_base,
             name=spec.name,
         )
-    if isinstance(spec, S.PlateSpec):
-        return Plate(
+    ]
+
+
+def _plate(spec: S.PlateSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
+    return [
+        Plate(
             spec.x,
             spec.y,
             spec.width,
@@ -368,20 +514,22 @@ def _construct(spec: Any, ctx: _Ctx, key: str) -> Obstacle:
             spec.post_radius,
             name=spec.name,
         )
-    if isinstance(spec, S.MeshSpec):
-        path = ctx.resolve(spec.file)
-        if not path.is_file():
-            raise _Fail(f"{key}.file", f"{path}: no such file")
-        return Mesh(str(path), spec.x, spec.y, spec.z, spec.scale, spec.yaw, name=spec.name)
-    raise AssertionError(type(spec))  # pragma: no cover
+    ]
 
 
-def _source(spec: Any, ctx: _Ctx, area: Polygon, key: str) -> list[Obstacle]:
+def _mesh(spec: S.MeshSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
+    path = ctx.resolve(spec.file)
+    if not path.is_file():
+        raise _Fail(f"{key}.file", f"{path}: no such file")
+    return [Mesh(str(path), spec.x, spec.y, spec.z, spec.scale, spec.yaw, name=spec.name)]
+
+
+def _source(spec: Any, ctx: _Ctx, key: str) -> list[Obstacle]:
     """The obstacles of a DSM, point cloud or OSM source (SPEC §16, `eaoa.terrain`)."""
     from eaoa.terrain import obstacles_from_source
 
     try:
-        return obstacles_from_source(spec, ctx.resolve, ctx.proj, area, key)
+        return obstacles_from_source(spec, ctx.resolve, ctx.proj, ctx.area, key)
     except ScenarioError as e:  # "<key path>: <problem>" from the readers
         msg = str(e)
         if msg.startswith(key):
@@ -390,32 +538,25 @@ def _source(spec: Any, ctx: _Ctx, area: Polygon, key: str) -> list[Obstacle]:
         raise _Fail(key, msg) from e
 
 
-def _plan_footprint(o: Obstacle) -> Any:
-    """A conservative top-view footprint, only to warn about obstacles outside the area."""
-    if isinstance(o, Box):
-        return Polygon(o.footprint_xy)
-    if isinstance(o, Cylinder):
-        return Point(o.x, o.y).buffer(o.radius)
-    if isinstance(o, Tree):
-        return Point(o.x, o.y).buffer(max(o.trunk_radius, o.crown_radius))
-    if isinstance(o, Plate):
-        return Point(o.x, o.y).buffer(math.hypot(o.width, o.thickness) / 2)
-    return None
+#: The builder of each obstacle spec class of `schema.OBSTACLE_KINDS`: (spec, resolution context
+#: — files, projection —, key path) → solids. A new kind adds its builder here.
+OBSTACLE_BUILDERS: dict[type, Callable[[Any, _Ctx, str], list[Obstacle]]] = {
+    S.BoxSpec: _box,
+    S.CylinderSpec: _cylinder,
+    S.TreeSpec: _tree,
+    S.PalmSpec: _tree,
+    S.PlateSpec: _plate,
+    S.MeshSpec: _mesh,
+    S.DsmSourceSpec: _source,
+    S.LidarSourceSpec: _source,
+    S.OsmSourceSpec: _source,
+}
 
 
-_OBSTACLE_ADAPTER = None
+_OBSTACLE_ADAPTER = TypeAdapter(S.ObstacleSpec)
 
 
-def _obstacle_adapter():
-    global _OBSTACLE_ADAPTER
-    if _OBSTACLE_ADAPTER is None:
-        from pydantic import TypeAdapter
-
-        _OBSTACLE_ADAPTER = TypeAdapter(S.ObstacleSpec)
-    return _OBSTACLE_ADAPTER
-
-
-def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[Obstacle]:
+def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[tuple[str, Obstacle]]:
     """Obstacles of a GeoJSON FeatureCollection (lon/lat): Point features are centres of
     cylinder/tree/palm/plate/mesh, Polygon features box footprints; ``height`` = ``top``."""
     path = ctx.resolve(spec.file)
@@ -424,6 +565,18 @@ def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[Obstacle]:
     except ScenarioError as e:
         raise _Fail("obstacles.file", str(e)) from e
     proj = ctx.need_proj("obstacles.file", f"the obstacles of {path}")
+    pts = [
+        q
+        for f in features
+        for q in ((f.coordinates,) if f.geometry == "Point" else f.coordinates.exterior)
+    ]
+    ctx.check_swapped(
+        "obstacles.file",
+        [q[0] for q in pts],
+        [q[1] for q in pts],
+        f"the obstacles of {path}",
+        ORDER_GEOJSON,
+    )
     out = []
     for f in features:
         where = f"features[{f.index}].properties"
@@ -454,6 +607,12 @@ def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[Obstacle]:
                 [p[0] for p in f.coordinates.exterior], [p[1] for p in f.coordinates.exterior]
             )
             props["footprint"] = [[a, b] for a, b in zip(x.tolist(), y.tolist(), strict=True)]
+            try:  # located in the file's lon/lat when invalid
+                _polygon("", props["footprint"], to_lonlat=proj.to_lonlat)
+            except _Fail as e:
+                raise _Fail(
+                    "obstacles.file", f"{path}: features[{f.index}].geometry: {e.msg}"
+                ) from None
         else:
             if props["type"] == "box":
                 for k in ("x", "y"):
@@ -465,13 +624,124 @@ def _geojson_obstacles(ctx: _Ctx, spec: S.ObstacleFileSpec) -> list[Obstacle]:
             x, y = proj.to_local(f.coordinates[0], f.coordinates[1])
             props["x"], props["y"] = float(x), float(y)
         try:
-            ob = _obstacle_adapter().validate_python(props)
+            ob = _OBSTACLE_ADAPTER.validate_python(props)
         except ValidationError as e:
             raise _Fail(
                 "obstacles.file", f"{path}: {format_validation_error(e, ['features', f.index])}"
             ) from e
-        out.append(_solid(ob, ctx, "obstacles.file"))
+        out += [
+            (f"obstacles.file features[{f.index}]", o) for o in _solids(ob, ctx, "obstacles.file")
+        ]
     return out
+
+
+# --------------------------------------------------------------------------- sanity (SPEC §14)
+
+
+def _check_local_area_near_origin(spec: S.AreaSpec) -> None:
+    """A local-metre area lies within 50 km of its origin (local (0, 0))."""
+    a = np.asarray(spec.polygon, dtype=float)
+    d = np.hypot(a[:, 0], a[:, 1])
+    k = int(np.argmax(d))
+    if d[k] > sanity.MAX_ORIGIN_DISTANCE_M:
+        raise _Fail(
+            f"area.polygon[{k}]",
+            f"vertex [{a[k, 0]:g}, {a[k, 1]:g}] m lies {d[k] / 1000:.1f} km from origin, more "
+            f"than {sanity.MAX_ORIGIN_DISTANCE_M / 1000:g} km",
+        )
+
+
+def _local_inputs(spec: S.ScenarioSpec) -> list[str]:
+    """Key paths of the local-metre zones and obstacles of a scenario."""
+    keys = [
+        f"no_fly_zones[{i}]"
+        for i, z in enumerate(spec.no_fly_list())
+        if z.file is None and not z.lonlat
+    ]
+    if not isinstance(spec.obstacles, S.ObstacleFileSpec):
+        keys += [f"obstacles[{i}]" for i in range(len(spec.obstacles))]
+    return keys
+
+
+def _cell_diagonal(spec: S.ScenarioSpec) -> float:
+    """The diagonal of a grid cell [m]: of the given cell, else the camera footprint's diameter
+    2·H·tan(fov/2) (the inscribed cell's diagonal, SPEC §2)."""
+    g = spec.grid
+    if g.cell_width is not None and g.cell_length is not None:
+        return math.hypot(g.cell_width, g.cell_length)
+    return 2 * spec.uav.altitude * math.tan(math.radians(spec.camera.footprint_fov) / 2)
+
+
+def _bounds(key: str, o: Obstacle) -> tuple[float, ...]:
+    """(xmin, ymin, zmin, xmax, ymax, zmax) [m] of a solid, NaN when it cannot tell (a mesh
+    without the optional trimesh); a mesh file that holds nothing is refused here."""
+    try:
+        return tuple(o.bounds()) if hasattr(o, "bounds") else (math.nan,) * 6
+    except MeshSupportError:
+        return (math.nan,) * 6
+    except ScenarioError as e:
+        raise _Fail(key, str(e)) from e
+
+
+def _from_source(spec: S.ScenarioSpec, key: str) -> bool:
+    """Whether the obstacle at ``key`` (``obstacles[i]``) came from a source entry (its features
+    are read within the source's margin round the area on purpose)."""
+    if isinstance(spec.obstacles, S.ObstacleFileSpec) or not key.startswith("obstacles["):
+        return False
+    i = int(key[len("obstacles["):].split("]")[0])
+    return isinstance(spec.obstacles[i], S.DsmSourceSpec | S.LidarSourceSpec | S.OsmSourceSpec)
+
+
+#: Most obstacles outside the area named one by one; past it one line sums them up.
+_MAX_OUTSIDE_LISTED = 5
+
+
+def _warn_outside(
+    ctx: _Ctx,
+    spec: S.ScenarioSpec,
+    area: Polygon,
+    zones: list[tuple[str, Polygon]],
+    obstacles: list[tuple[str, Obstacle]],
+    *,
+    measured_from_home: bool,
+) -> None:
+    """Warn about each no-fly zone and obstacle wholly outside the area grown by one cell."""
+    cell = _cell_diagonal(spec)
+    near = area.buffer(cell)
+    shapely.prepare(near)
+    hint = " (local x, y are measured from origin)" if measured_from_home else ""
+    for key, z in zones:
+        if not near.intersects(z):
+            ctx.warn(
+                f"{key} lies wholly outside the area, more than one cell ({cell:.1f} m) from it"
+            )
+    if not obstacles:
+        return
+    bounds = np.array([_bounds(key, o) for key, o in obstacles], dtype=float)
+    known = np.isfinite(bounds).all(axis=1)
+    boxes = shapely.box(bounds[:, 0], bounds[:, 1], bounds[:, 3], bounds[:, 4])
+    inside = np.ones(len(obstacles), dtype=bool)
+    inside[known] = shapely.intersects(near, boxes[known])
+    # a bounding box that meets the grown area only at its corners: the footprint decides
+    edge = np.flatnonzero(known & inside & ~shapely.within(boxes, near))
+    for k in edge:
+        fp = getattr(obstacles[k][1], "footprint", None)
+        if fp is not None:
+            inside[k] = near.intersects(fp())
+    out = np.flatnonzero(~inside)
+    where = f"lies wholly outside the area, more than one cell ({cell:.1f} m) from it"
+    if len(out) > _MAX_OUTSIDE_LISTED:  # one line, not one per solid of a large source
+        keys = ", ".join(obstacles[k][0] for k in out[:_MAX_OUTSIDE_LISTED])
+        ctx.warn(
+            f"{len(out)} obstacles lie wholly outside the area, more than one cell "
+            f"({cell:.1f} m) from it: {keys}, ..."
+        )
+        return
+    for k in out:
+        key, o = obstacles[k]
+        label = f"{o.kind}{f' {o.name!r}' if o.name else ''}"
+        local = hint if key.startswith("obstacles[") else ""
+        ctx.warn(f"{key} ({label}) {where}{local}")
 
 
 # --------------------------------------------------------------------------- the loader
@@ -519,34 +789,59 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
         proj_origin = origin
         if origin is not None:
             ctx.proj = LocalProjection(origin.lat, origin.lon)
+            ctx.ref, ctx.ref_name = (origin.lon, origin.lat), "origin"
+            _check_local_area_near_origin(spec.area)
     else:
-        ll, file_home = geo
+        ll, file_home, order = geo
         key = "area.file" if spec.area.file else "area.polygon"
-        c = Polygon(ll.exterior, ll.holes).centroid
-        ctx.proj = LocalProjection(float(c.y), float(c.x))
-        area = _project_polygon(ctx.proj, ll, key)
         if origin is not None:
-            home = origin
+            home, ref_name = origin, "origin"
         elif file_home is not None:
             home = Origin(lat=file_home[1], lon=file_home[0], alt=file_home[2])
+            ref_name = "the home in the area file"
         else:
-            home = None
+            home, ref_name = None, ""
+        if home is not None:
+            found = sanity.far_or_swapped(
+                *_lonlat_arrays([ll]),
+                (home.lon, home.lat),
+                what="the area",
+                ref_name=ref_name,
+                order=order,
+            )
+            if found is not None:
+                raise _Fail(key, found[1])
+        c = Polygon(ll.exterior, ll.holes)
+        # an invalid polygon (refused just below, in its own coordinates) has no centroid
+        c = c.centroid if c.is_valid and c.area > 0 else MultiPoint(ll.exterior).centroid
+        ctx.proj = LocalProjection(float(c.y), float(c.x))
+        area = _project_polygon(ctx.proj, ll, key)
         if home is not None:
             hx, hy = ctx.proj.to_local(home.lon, home.lat)
             home_xy = (float(hx), float(hy))
+            ctx.ref, ctx.ref_name = (home.lon, home.lat), ref_name
+            at_home = LocalProjection(home.lat, home.lon)
+            proj = ctx.proj
+            ctx.from_home = lambda x, y: proj.to_local(*at_home.to_lonlat(x, y))
         else:
             home_xy = (0.0, 0.0)
+            ctx.ref, ctx.ref_name = (float(c.x), float(c.y)), "the area's centre"
         proj_origin = Origin(lat=float(c.y), lon=float(c.x), alt=home.alt if home else 0.0)
+        local = _local_inputs(spec)
+        if home is None and local:
+            ctx.warn(
+                f"{', '.join(local)}: local x, y [m] in a lon/lat scenario without origin are "
+                f"measured from the area's centre (lat {c.y:.7f}, lon {c.x:.7f}); give "
+                "origin: {lat, lon, alt} to measure them from home"
+            )
 
-    zones: list[Polygon] = []
+    zones: list[tuple[str, Polygon]] = []
     for i, z in enumerate(spec.no_fly_list()):
         key = f"no_fly_zones[{i}]"
         for poly in _zone_polygons(ctx, key, z):
-            if not poly.intersects(area):
-                log.warning("%s: %s lies entirely outside the area", path, key)
-            zones.append(poly)
+            zones.append((key, poly))
     if zones:
-        free = area.difference(unary_union(zones))
+        free = area.difference(unary_union([z for _, z in zones]))
         if free.is_empty or free.area <= 0:
             raise _Fail("no_fly_zones", "the no-fly zones cover the whole area")
         if not free.is_valid:  # pragma: no cover - shapely's overlay output is valid
@@ -555,34 +850,25 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
                 "no_fly_zones", f"area minus no-fly zones is invalid: {explain_validity(free)}"
             )
 
+    ctx.area = area
     if isinstance(spec.obstacles, S.ObstacleFileSpec):
         obstacles = _geojson_obstacles(ctx, spec.obstacles)
     else:
-        obstacles, sourced = [], []
+        obstacles = []
         for i, o in enumerate(spec.obstacles):
-            if isinstance(o, S.DsmSourceSpec | S.LidarSourceSpec | S.OsmSourceSpec):
-                sourced += _source(o, ctx, area, f"obstacles[{i}]")  # read round the area
-            else:
-                obstacles.append(_solid(o, ctx, f"obstacles[{i}]"))
-    for i, o in enumerate(obstacles):
-        fp = _plan_footprint(o)
-        if fp is not None and not fp.intersects(area):
-            log.warning(
-                "%s: obstacle %d (%s%s) lies entirely outside the area",
-                path,
-                i,
-                o.kind,
-                f" {o.name!r}" if o.name else "",
-            )
+            if isinstance(o, S.BoxSpec):  # checked where the user wrote it, before moving
+                _polygon(f"obstacles[{i}].footprint", o.footprint_xy())
+            placed = o.placed(ctx.from_home) if ctx.from_home is not None else o
+            obstacles += [(f"obstacles[{i}]", s) for s in _solids(placed, ctx, f"obstacles[{i}]")]
+    listed = [(k, o) for k, o in obstacles if not _from_source(spec, k)]  # sources: read round
+    _warn_outside(ctx, spec, area, zones, listed, measured_from_home=ctx.from_home is not None)
 
-    if not isinstance(spec.obstacles, S.ObstacleFileSpec):
-        obstacles += sourced
     u, cam, g, fr, en = spec.uav, spec.camera, spec.grid, spec.frame, spec.energy
     return Scenario(
         name=spec.name or default_name,
         area=area,
-        no_fly_zones=tuple(zones),
-        obstacles=tuple(obstacles),
+        no_fly_zones=tuple(z for _, z in zones),
+        obstacles=tuple(o for _, o in obstacles),
         uav=UAV(
             u.altitude, u.speed, u.rotation_rate, u.width, u.height, u.clearance, u.max_altitude
         ),
@@ -593,6 +879,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
             float(g.sweep_angle) if isinstance(g.sweep_angle, int | float) else g.sweep_angle,
             g.min_coverage,
             g.start,
+            _anchor(ctx, g.anchor),
         ),
         frame=FrameSpec(fr.h_min, fr.h_max, fr.width, fr.max_growth),
         energy=EnergySpec(en.model, dict(en.params)),
@@ -601,6 +888,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
         home_xy=home_xy,
         description=" ".join(spec.description.split()),
         extra=extra,
+        warnings=tuple(ctx.warnings),
     )
 
 

@@ -41,6 +41,9 @@ class GridSpec:
     sweep_angle: float | str | None = None  #: [deg] CCW from east; None = longest side; "auto"
     min_coverage: float = 0.1  #: least fraction of a cell inside the area to keep it
     start: str | None = None  #: optional fixed start corner, e.g. "sw" (None = least energy)
+    #: a point that is a cell centre [m] (e.g. another planner's grid); None = the grid starts
+    #: at the corner of the area's bounding rectangle
+    anchor: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -70,7 +73,8 @@ class Scenario:
 
     ``projection_origin`` is the lon/lat of local (0, 0) (the azimuthal equidistant projection
     centre, SPEC §1); ``home`` is the take-off point used by exports. Both are None for a
-    local-metre scenario without ``origin``.
+    local-metre scenario without ``origin``. ``warnings`` are the loader's (SPEC §14: zones or
+    obstacles wholly outside the area, local positions without a home...).
     """
 
     name: str
@@ -87,3 +91,5 @@ class Scenario:
     home_xy: tuple[float, float] = (0.0, 0.0)  #: home in the local frame [m]
     description: str = ""
     extra: dict[str, Any] = field(default_factory=dict)  #: keys added beyond SPEC §9
+    #: what the loader found worth a word but not a refusal (SPEC §14), one line each
+    warnings: tuple[str, ...] = ()

@@ -342,16 +342,40 @@ class RasterBlock:
     # -- distances --------------------------------------------------------------------------
 
     def distance(self, points: Any) -> np.ndarray:
-        """Distance from each point (N, 3) to the block's prisms, 0 inside [m]."""
+        """Exact distance from each point (N, 3) to the block's prisms, 0 inside [m].
+
+        Pruned without loss: an upper bound u is the distance to the cell whose centre is nearest
+        in the top view (a k-d tree over the cell centres); a cell within u has its square within
+        u in the top view, so its centre within u + half the cell's diagonal — the cells in that
+        disc (up to 24 per point, from the same tree) are measured exactly; a point with more
+        is measured against every cell of the block.
+        """
         p = _as_points(points)
         lo, hi = self._cells
-        out = np.empty(len(p))
-        step = max(1, _CHUNK // max(1, len(lo)))
-        for s in range(0, len(p), step):
-            q = p[s : s + step, None, :]
-            e = np.maximum(np.maximum(lo[None] - q, q - hi[None]), 0.0)
-            out[s : s + step] = np.sqrt(np.einsum("pki,pki->pk", e, e).min(axis=1))
+        k_all = len(lo)
+        if k_all <= 24 or len(p) * k_all <= 20_000:
+            return _brute_point_distance(p, lo, hi)
+        tree = self._kd
+        _, j0 = tree.query(p[:, :2], k=1)
+        ub = point_box_distance(p, lo[j0], hi[j0])
+        reach = ub + self.owner.grid.res * (0.5 * math.sqrt(2.0)) * (1 + 1e-9) + 1e-9
+        dd, jj = tree.query(p[:, :2], k=24)
+        found = dd <= reach[:, None]
+        jc = np.where(found, jj, 0)
+        e = np.maximum(np.maximum(lo[jc] - p[:, None, :], p[:, None, :] - hi[jc]), 0.0)
+        d = np.where(found, np.sqrt(np.einsum("pki,pki->pk", e, e)), np.inf).min(axis=1)
+        out = np.minimum(d, ub)
+        more = found[:, -1]  # 24 cells in the disc: there may be more
+        if np.any(more):
+            out[more] = _brute_point_distance(p[more], lo, hi)
         return out
+
+    @cached_property
+    def _kd(self) -> Any:
+        from scipy.spatial import cKDTree
+
+        lo, hi = self._cells
+        return cKDTree(0.5 * (lo[:, :2] + hi[:, :2]))
 
     def contains(self, points: Any) -> np.ndarray:
         """(N,) bool: each point inside (or on) one of the block's closed prisms."""
@@ -418,6 +442,17 @@ class RasterBlock:
         if inflate > 0:
             geom = geom.buffer(inflate, quad_segs=_QUAD_SEGS)
         return geom
+
+
+def _brute_point_distance(p: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Distance from each point (N, 3) to the nearest of the boxes (K, 3), every box tried."""
+    out = np.empty(len(p))
+    step = max(1, _CHUNK // max(1, len(lo)))
+    for s in range(0, len(p), step):
+        q = p[s : s + step, None, :]
+        e = np.maximum(np.maximum(lo[None] - q, q - hi[None]), 0.0)
+        out[s : s + step] = np.sqrt(np.einsum("pki,pki->pk", e, e).min(axis=1))
+    return out
 
 
 def _as_points(points: Any) -> np.ndarray:

@@ -4,28 +4,30 @@ from __future__ import annotations
 
 from pathlib import Path as FsPath
 
-from eaoa.pathio import write_path_csv
+from eaoa.export.pathio import write_path_csv
 from eaoa.pipeline import Comparison
 
 __all__ = ["write_outputs", "write_pictures"]
 
 
 def write_pictures(out_dir, comparison: Comparison, *, what=None) -> list[FsPath]:
-    """Draw the pictures of ``comparison`` into ``out_dir`` and the ``index.html`` report.
+    """Draw the pictures of ``comparison`` into ``out_dir`` and the ``index.html`` map page
+    (`eaoa.webmap.write_map_page`, with the pictures embedded).
 
     Parameters
     ----------
     out_dir : folder (created if needed).
     comparison : eaoa.pipeline.Comparison
     what : str or iterable of str, optional
-        Groups of `eaoa.report.FIGURE_GROUPS` (``top``, ``3d``, ``decisions``, ``comparison``);
+        Groups of `eaoa.viz.figures.FIGURE_GROUPS` (``top``, ``3d``, ``decisions``, ``comparison``);
         None = all. The decisions group includes the overview ``decisions.png``.
 
     Returns
     -------
     The PNG files, then ``index.html`` (last).
     """
-    from eaoa.report import render_figures, write_report
+    from eaoa.viz.figures import render_figures
+    from eaoa.webmap import write_map_page
 
     out = FsPath(out_dir)
     results = {k: o.result for k, o in comparison.outcomes.items()}
@@ -33,7 +35,7 @@ def write_pictures(out_dir, comparison: Comparison, *, what=None) -> list[FsPath
     images = render_figures(
         out, comparison.scenario, comparison.coverage, results, metrics, what=what, overview=True
     )
-    index = write_report(out, comparison.scenario, comparison.coverage, results, metrics, images)
+    index = write_map_page(comparison, out, images=images)
     return [FsPath(p) for p in images.values()] + [index]
 
 
