@@ -5,7 +5,8 @@ registered keys are measured and printed, so a new figure (``plan_2km_s``, ``pap
 ``scaling``…) is one more ``@measurement("key")`` function. All figures are medians of repeated
 calls (fewer with ``--quick``), timed with ``time.perf_counter`` after a warm-up.
 
-Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 5 × read_ms; heatmap ≤ 5 ms; the 2 km × 2 km
+``plan_2km_dsm`` (SPEC §16) is the 2 km square with real DSM patches instead of the solids:
+its time, and its ratio to ``plan_2km_s`` (target ≤ 2). Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 5 × read_ms; heatmap ≤ 5 ms; the 2 km × 2 km
 square with 1 000 obstacles (``plan_2km_s``, method eaoa) ≤ 2 s; both paper scenarios with every
 method but egcpp (``paper_all_s``) ≤ 0.5 s; ``scaling`` reports [kept cells, obstacles, seconds]
 over four squares (0.5, 1, 1.5, 2 km); ``pictures_1km_s`` (every picture of ``plan --out`` for
@@ -207,6 +208,23 @@ def plan_2km_s(opts: Options) -> float:
     return _square_s(2000.0, 1000, _mission_repeats(opts))[1]
 
 
+@measurement("plan_2km_dsm")
+def plan_2km_dsm(opts: Options) -> dict[str, float]:
+    """SPEC §16: the 2 km square of `plan_2km_s` with its 1 000 solids replaced by 1 000 real
+    surface patches (AHN DSM, 1 m cells, exact raster prisms) at the same points:
+    ``seconds`` (`compare(scenario, ["eaoa"])`, median), ``ratio`` to `plan_2km_s` (target ≤ 2),
+    ``blocks`` and ``cells`` of the raster."""
+    from scenarios import dsm_square_scenario
+
+    sc, blocks, cells = dsm_square_scenario(2000.0, 1000, SEED)
+    res = _plan(sc, ["eaoa"])
+    assert res.outcomes["eaoa"].result.blocked_cells > 0, "the patches must be met"
+    secs = median_s(lambda: _plan(sc, ["eaoa"]), _mission_repeats(opts))
+    analytic = _square_s(2000.0, 1000, _mission_repeats(opts))[1]
+    return {"seconds": secs, "ratio": secs / analytic, "blocks": float(blocks),
+            "cells": float(cells)}
+
+
 @measurement("paper_all_s")
 def paper_all_s(opts: Options) -> float:
     """Both built-in paper scenarios, every method but egcpp, each `compare` call including
@@ -267,6 +285,9 @@ def _targets(doc: dict[str, Any]) -> list[tuple[str, float, str, bool]]:
     if "plan_2km_s" in doc:
         rows.append(("2 km, 1 000 obstacles, eaoa ≤ 2 s", doc["plan_2km_s"], "s",
                      doc["plan_2km_s"] <= 2.0))
+    if "plan_2km_dsm" in doc:
+        r = doc["plan_2km_dsm"]["ratio"]
+        rows.append(("2 km DSM patches ≤ 2 × the same count analytic", r, "×", r <= 2.0))
     if "paper_all_s" in doc:
         rows.append(("both paper scenarios, all but egcpp ≤ 0.5 s", doc["paper_all_s"], "s",
                      doc["paper_all_s"] <= 0.5))

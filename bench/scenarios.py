@@ -89,3 +89,65 @@ def square_scenario(side_m: float, n_obstacles: int, seed: int = 0):
 
     doc = square_document(side_m, n_obstacles, seed)
     return parse_scenario(doc, f"<bench {doc['name']}>.yaml")
+
+
+#: Real surface patches (SPEC §16 benchmark): 10 m × 10 m windows of the AHN suburb DSM shipped
+#: with the built-in ``ahn-suburb``, whose tallest cell stands 6–16 m above the derived ground.
+PATCH_M = 10
+PATCH_RES = 1.0  #: cell size of the benchmark's raster [m] (the 0.5 m DSM, max over 2 × 2)
+
+
+def _ahn_patches() -> list[np.ndarray]:
+    """Height-above-ground patches (PATCH_M × PATCH_M cells of PATCH_RES) of the AHN sample."""
+    from eaoa.scenario.load import load_scenario
+
+    sc = load_scenario("ahn-suburb")
+    g = sc.obstacles[0].owner.grid
+    h = np.where(g.obstacle_mask(), g.top - g.base, 0.0)
+    h = h[: h.shape[0] // 2 * 2, : h.shape[1] // 2 * 2]
+    h = h.reshape(h.shape[0] // 2, 2, h.shape[1] // 2, 2).max(axis=(1, 3))  # 1 m cells
+    out = []
+    for i in range(0, h.shape[0] - PATCH_M, PATCH_M):
+        for j in range(0, h.shape[1] - PATCH_M, PATCH_M):
+            p = h[i : i + PATCH_M, j : j + PATCH_M]
+            if 6.0 <= p.max() <= 16.0:
+                out.append(p)
+    return out
+
+
+def dsm_square_scenario(side_m: float, n_obstacles: int, seed: int = 0):
+    """`square_scenario`'s square with its ``n_obstacles`` solids replaced by as many real
+    surface patches (`_ahn_patches`, drawn with the same seed) centred at the same points, as one
+    raster of PATCH_RES cells turned into prisms (`eaoa.terrain.raster`). Returns
+    (scenario, number of raster blocks, number of obstacle cells)."""
+    import dataclasses
+
+    from eaoa.terrain.raster import HeightGrid, RasterPrisms
+
+    doc = square_document(side_m, n_obstacles, seed)
+    centres = []
+    for o in doc["obstacles"]:
+        if "footprint" in o:
+            xy = np.asarray(o["footprint"], dtype=float).mean(axis=0)
+        else:
+            xy = np.array([o["x"], o["y"]], dtype=float)
+        centres.append(xy)
+    patches = _ahn_patches()
+    rng = np.random.default_rng(seed + 1)
+    pick = rng.integers(0, len(patches), size=n_obstacles)
+    half = side_m / 2.0
+    margin = 20.0
+    n = round((side_m + 2 * margin) / PATCH_RES)
+    top = np.zeros((n, n))
+    for (x, y), k in zip(centres, pick, strict=True):
+        j0 = int(np.floor((x - PATCH_M / 2 + half + margin) / PATCH_RES))
+        i0 = int(np.floor((y - PATCH_M / 2 + half + margin) / PATCH_RES))
+        win = top[i0 : i0 + PATCH_M, j0 : j0 + PATCH_M]
+        np.maximum(win, patches[k][: win.shape[0], : win.shape[1]], out=win)
+    top[top <= 2.0] = np.nan  # the DSM source's default min_height
+    grid = HeightGrid(top, 0.0, -half - margin, -half - margin, PATCH_RES)
+    prisms = RasterPrisms(grid, "dsm", "bench dsm", block_cells=8)
+    base = square_scenario(side_m, 0, seed)
+    sc = dataclasses.replace(base, obstacles=tuple(prisms.blocks),
+                             name=f"dsm-square-{side_m / 1000:g}km-{n_obstacles}")
+    return sc, len(prisms), len(prisms.lo)

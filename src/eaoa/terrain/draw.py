@@ -2,8 +2,9 @@
 
 `draw_surface` finds the raster sources among a scenario's obstacles (the owners of its
 `eaoa.terrain.raster.RasterBlock`s) and draws each one's obstacle heights [m] as height colours
-lit by a hillshade (matplotlib's ``LightSource``: sun at azimuth 315°, altitude 45°), the ground
-between them left clear, under the grid's outlines and the paths.
+lit by a hillshade (matplotlib's ``LightSource``: sun at azimuth 315°, altitude 45°; colours from
+0 m to the 98th percentile of the heights), the ground between them left clear, under the
+obstacles' outlines and the paths.
 """
 
 from __future__ import annotations
@@ -43,7 +44,7 @@ def draw_surface(obstacles: Sequence[Any], ax, *, zorder: float = 2.5, cmap: str
         if not np.isfinite(h).any():
             continue
         z = np.nan_to_num(h, nan=0.0)
-        top = float(np.nanmax(h))
+        top = float(np.nanpercentile(h, 98))  # a few tall crowns must not pale the rest
         ls = LightSource(azdeg=315, altdeg=45)
         rgb = ls.shade(z, cmap=colormaps[cmap], norm=Normalize(0.0, top), vert_exag=1.0,
                        dx=g.res, dy=g.res, blend_mode="soft")
