@@ -87,7 +87,7 @@ def test_a_swapped_field_is_refused_as_swapped_wherever_it_is(f):
         _load(ring, _home(lat, lon, dist, bearing))
     msg = str(ei.value)
     assert "look swapped" in msg, msg
-    if abs(lon) > 90:  # read as given, the "latitude" is impossible
+    if np.abs(ring[:, 1]).max() > 90:  # read as given, a "latitude" (a longitude) is impossible
         assert "is outside [-90, 90]; the coordinates look swapped" in msg
     else:
         assert "area.file: the coordinates look swapped: read as [lon, lat]" in msg
@@ -211,3 +211,13 @@ def test_waypoint_limits_per_target_and_their_sources():
     assert waypoint_warnings(65536, ["dji-wpml"]) == ()
     for lim in WAYPOINT_LIMITS.values():
         assert lim.max_items > 0 and len(lim.source) > 20
+
+
+def test_a_local_grid_anchor_is_measured_from_home_too():
+    lat, lon = 43.7, 10.4
+    c = LocalProjection(lat, lon)
+    hlon, hlat = c.to_lonlat(150, 40)
+    home = {"lat": float(hlat), "lon": float(hlon), "alt": 0.0}
+    sc = _load(_field(lat, lon, 300, 200, 0), home,
+               {"grid": {"cell_width": 15, "cell_length": 12, "anchor": [0, 0]}})
+    assert sc.grid.anchor == pytest.approx(sc.home_xy, abs=1e-6)
