@@ -73,7 +73,7 @@ def segment_box_distance(
     k = len(a)
     if k == 0:
         return np.zeros(0)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # d ≈ 0: t off [0, 1]
         t_lo = (lo - a) / d
         t_hi = (hi - a) / d
     bp = np.concatenate([np.zeros((k, 1)), np.ones((k, 1)), t_lo, t_hi], axis=1)
