@@ -352,6 +352,8 @@ class _Ctx:
         self.ref: tuple[float, float] | None = None
         self.ref_name = ""
         self.warnings: list[str] = []
+        #: the area in local metres, once known (obstacle sources are read round it)
+        self.area: Polygon | None = None
 
     def warn(self, msg: str) -> None:
         log.warning("%s: %s", self.path, msg)
@@ -526,6 +528,20 @@ def _mesh(spec: S.MeshSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
     return [Mesh(str(path), spec.x, spec.y, spec.z, spec.scale, spec.yaw, name=spec.name)]
 
 
+def _source(spec: Any, ctx: _Ctx, key: str) -> list[Obstacle]:
+    """The obstacles of a DSM, point cloud or OSM source (SPEC §16, `eaoa.terrain`)."""
+    from eaoa.terrain import obstacles_from_source
+
+    try:
+        return obstacles_from_source(spec, ctx.resolve, ctx.proj, ctx.area, key)
+    except ScenarioError as e:  # "<key path>: <problem>" from the readers
+        msg = str(e)
+        if msg.startswith(key):
+            where, _, problem = msg.partition(": ")
+            raise _Fail(where, problem) from e
+        raise _Fail(key, msg) from e
+
+
 #: The builder of each obstacle spec class of `schema.OBSTACLE_KINDS`: (spec, resolution context
 #: — files, projection —, key path) → solids. A new kind adds its builder here.
 OBSTACLE_BUILDERS: dict[type, Callable[[Any, _Ctx, str], list[Obstacle]]] = {
@@ -535,6 +551,9 @@ OBSTACLE_BUILDERS: dict[type, Callable[[Any, _Ctx, str], list[Obstacle]]] = {
     S.PalmSpec: _tree,
     S.PlateSpec: _plate,
     S.MeshSpec: _mesh,
+    S.DsmSourceSpec: _source,
+    S.LidarSourceSpec: _source,
+    S.OsmSourceSpec: _source,
 }
 
 
@@ -666,6 +685,15 @@ def _bounds(key: str, o: Obstacle) -> tuple[float, ...]:
         return (math.nan,) * 6
     except ScenarioError as e:
         raise _Fail(key, str(e)) from e
+
+
+def _from_source(spec: S.ScenarioSpec, key: str) -> bool:
+    """Whether the obstacle at ``key`` (``obstacles[i]``) came from a source entry (its features
+    are read within the source's margin round the area on purpose)."""
+    if isinstance(spec.obstacles, S.ObstacleFileSpec) or not key.startswith("obstacles["):
+        return False
+    i = int(key[len("obstacles["):].split("]")[0])
+    return isinstance(spec.obstacles[i], S.DsmSourceSpec | S.LidarSourceSpec | S.OsmSourceSpec)
 
 
 #: Most obstacles outside the area named one by one; past it one line sums them up.
@@ -832,6 +860,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
                 "no_fly_zones", f"area minus no-fly zones is invalid: {explain_validity(free)}"
             )
 
+    ctx.area = area
     if isinstance(spec.obstacles, S.ObstacleFileSpec):
         obstacles = _geojson_obstacles(ctx, spec.obstacles)
     else:
@@ -841,7 +870,8 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
                 _polygon(f"obstacles[{i}].footprint", o.footprint_xy())
             placed = o.placed(ctx.from_home) if ctx.from_home is not None else o
             obstacles += [(f"obstacles[{i}]", s) for s in _solids(placed, ctx, f"obstacles[{i}]")]
-    _warn_outside(ctx, spec, area, zones, obstacles, measured_from_home=ctx.from_home is not None)
+    listed = [(k, o) for k, o in obstacles if not _from_source(spec, k)]  # sources: read round
+    _warn_outside(ctx, spec, area, zones, listed, measured_from_home=ctx.from_home is not None)
 
     u, cam, g, fr, en = spec.uav, spec.camera, spec.grid, spec.frame, spec.energy
     return Scenario(

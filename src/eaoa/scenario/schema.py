@@ -537,6 +537,50 @@ class MeshSpec(_ObstacleBase):
     yaw: Finite = 0.0
 
 
+class _SourceBase(_ObstacleBase):
+    """An obstacle source (SPEC §16, `eaoa.terrain`): a file read round the area."""
+
+    file: str
+    margin: NonNeg = 30.0  #: how far round the area the file is read [m]
+
+
+class DsmSourceSpec(_SourceBase):
+    """A DSM GeoTIFF (`eaoa.terrain.dsm`): cells ``min_height`` [m] above the ground (``dtm``,
+    else derived) are raster prisms."""
+
+    source: Literal["dsm"]
+    dtm: str | None = None
+    min_height: NonNeg = 2.0
+    resolution: Positive | None = None  #: [m]; default: the file's own
+    crs: str | None = None  #: overrides (or supplies) the file's CRS
+    ground_window: Positive = 40.0  #: opening window of the derived DTM [m]
+
+
+class LidarSourceSpec(_SourceBase):
+    """A LAS/LAZ point cloud (`eaoa.terrain.lidar`), gridded to a surface."""
+
+    source: Literal["lidar"]
+    classes: list[Annotated[int, Field(ge=0, le=255)]] | None = None
+    min_height: NonNeg = 2.0
+    resolution: Positive = 1.0  #: [m]
+    crs: str | None = None  #: a CRS, or "local" (file x, y minus offset are local metres)
+    offset: Point2 = Field(default_factory=lambda: [0.0, 0.0])
+    ground_window: Positive = 40.0  #: opening window of a derived DTM [m]
+
+
+class OsmSourceSpec(_SourceBase):
+    """An OpenStreetMap extract (`eaoa.terrain.osm`): buildings, trees, power as solids."""
+
+    source: Literal["osm"]
+    kinds: list[Literal["building", "tree", "power"]] = Field(
+        default_factory=lambda: ["building", "tree", "power"]
+    )
+    storey_height: Positive = 3.0  #: [m] per building level
+    heights: dict[Literal["building", "tree", "tower", "pole"], Positive] = Field(
+        default_factory=dict
+    )  #: default heights per kind [m]
+
+
 #: Every kind of ``obstacles:`` item, by its tag: a solid's ``type`` (SPEC §3). An item may
 #: instead name a ``source`` (SPEC §16: ``{source: dsm, ...}``); its tag is then
 #: ``"source=<name>"``. A new kind joins the schema with one entry here (and its builder in
@@ -548,6 +592,9 @@ OBSTACLE_KINDS: dict[str, type[_ObstacleBase]] = {
     "palm": PalmSpec,
     "plate": PlateSpec,
     "mesh": MeshSpec,
+    "source=dsm": DsmSourceSpec,
+    "source=lidar": LidarSourceSpec,
+    "source=osm": OsmSourceSpec,
 }
 
 #: Obstacle ``type`` values (SPEC §3).

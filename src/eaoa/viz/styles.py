@@ -35,6 +35,8 @@ OBSTACLE_STYLES: dict[str, dict[str, str]] = {
     "cylinder": {"color": "#5b4636", "edge": "#2b1f16", "label": "pole (cylinder)"},
     "plate": {"color": "#f2b701", "edge": "#d19a00", "label": "signboard (plate)"},
     "mesh": {"color": "#a08cbf", "edge": "#4f3f6b", "label": "mesh"},
+    "dsm": {"color": "none", "edge": "#6b4a26", "label": "DSM cells (outline)"},
+    "lidar": {"color": "none", "edge": "#6b4a26", "label": "LiDAR cells (outline)"},
 }
 
 #: Colour, legend label and line width of each segment kind in the 3-D view.
