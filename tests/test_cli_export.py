@@ -102,7 +102,7 @@ def _plan_waypoints(file):
 
 def test_every_format_written_with_a_one_line_summary(exported, reference):
     files, stdout = exported
-    n = len(reference[1].result.path)
+    n = len(reference[1].flight.airborne)
     for fmt in FORMATS:
         assert files[fmt].stat().st_size > 0
         lines = stdout[fmt].strip().splitlines()
@@ -113,7 +113,7 @@ def test_every_format_written_with_a_one_line_summary(exported, reference):
 
 def test_waypoints_read_back_by_pymavlink(exported, reference):
     sc, outcome = reference
-    pts = outcome.result.path.points
+    pts = outcome.flight.airborne.points
     wps = _wpl(exported[0]["waypoints"])
     assert len(wps) == len(pts) + 3  # home, takeoff, one per vertex, return to launch
     assert wps[0].frame == MAV.MAV_FRAME_GLOBAL
@@ -134,7 +134,7 @@ def test_kml_valid_against_the_schema_and_read_by_fastkml(exported, reference):
     schema = etree.XMLSchema(etree.parse(str(KML_SCHEMA)))
     assert schema.validate(etree.parse(str(file))), schema.error_log
     coords = _kml_line(file)
-    pts = outcome.result.path.points
+    pts = outcome.flight.airborne.points
     assert coords.shape == pts.shape
     np.testing.assert_allclose(coords[:, 2], sc.home.alt + pts[:, 2], atol=1e-3)  # AMSL
 
@@ -143,7 +143,7 @@ def test_geojson_read_by_shapely_with_the_metrics(exported, reference):
     _, outcome = reference
     line, props = _geojson_line(exported[0]["geojson"])
     assert isinstance(line, LineString) and line.has_z and line.is_valid
-    pts = outcome.result.path.points
+    pts = outcome.flight.airborne.points
     assert len(line.coords) == len(pts)
     np.testing.assert_allclose(np.array(line.coords)[:, 2], pts[:, 2], atol=1e-3)
     lon, lat = np.array(line.coords)[:, 0], np.array(line.coords)[:, 1]
@@ -159,7 +159,7 @@ def test_plan_obeys_qgroundcontrol_rules(exported, reference):
     sc, outcome = reference
     doc, wps = _plan_waypoints(exported[0]["plan"])
     assert plan_errors(doc) == []
-    pts = outcome.result.path.points
+    pts = outcome.flight.airborne.points
     assert len(wps) == len(pts)
     items = doc["mission"]["items"]
     assert items[0]["command"] == MAV.MAV_CMD_NAV_TAKEOFF
@@ -172,7 +172,7 @@ def test_plan_obeys_qgroundcontrol_rules(exported, reference):
 
 def test_csv_holds_the_planned_path(exported, reference):
     rows = _csv_rows(exported[0]["csv"])
-    pts = reference[1].result.path.points
+    pts = reference[1].flight.airborne.points
     assert rows.shape == (len(pts), 6)
     np.testing.assert_allclose(rows[:, :3], pts, atol=1e-3)
 
@@ -196,7 +196,7 @@ def test_formats_agree_to_1e7_degrees(exported, reference):
 def test_geodesic_lengths_match_the_local_path(exported, reference):
     """The WGS84 geodesics between the exported waypoints (with the height changes) have the
     local path's segment lengths: the projection keeps distances over a 200 m field."""
-    pts = reference[1].result.path.points
+    pts = reference[1].flight.airborne.points
     geo = np.array(_geojson_line(exported[0]["geojson"])[0].coords)
     _, _, horiz = WGS84.inv(geo[:-1, 0], geo[:-1, 1], geo[1:, 0], geo[1:, 1])
     seg = np.hypot(horiz, np.diff(geo[:, 2]))
@@ -214,7 +214,7 @@ def test_format_option_overrides_the_suffix_and_stdout(tmp_path, reference):
     res = runner.invoke(app, ["export", "paper-2", "-f", "geojson", "-o", "-", "-q"])
     assert res.exit_code == 0
     line, _ = _geojson_line_text(res.stdout)
-    assert len(line.coords) == len(reference[1].result.path)
+    assert len(line.coords) == len(reference[1].flight.airborne)
 
 
 def _geojson_line_text(text):
@@ -229,7 +229,7 @@ def test_other_method_exports_its_own_path(tmp_path):
     out = tmp_path / "basic.csv"
     res = runner.invoke(app, ["export", "paper-2", "--method", "basic", "--out", str(out), "-q"])
     assert res.exit_code == 0
-    pts = compare(load_scenario("paper-2"), ["basic"]).outcomes["basic"].result.path.points
+    pts = compare(load_scenario("paper-2"), ["basic"]).outcomes["basic"].flight.airborne.points
     np.testing.assert_allclose(_csv_rows(out)[:, :3], pts, atol=1e-3)
 
 

@@ -97,7 +97,8 @@ def test_same_pictures_as_plan_out(tmp_path, plotted):
     assert res.exit_code == 0, res.output
     from_plan = {p.name for p in tmp_path.iterdir() if p.suffix != ".csv"}
     assert from_plan == {p.name for p in out.iterdir()}
-    assert {p.name for p in tmp_path.glob("*.csv")} == {f"{m}.csv" for m in METHODS}
+    assert {p.name for p in tmp_path.glob("*.csv")} == (
+        {f"{m}.csv" for m in METHODS} | {f"{m}-flight.csv" for m in METHODS})
 
 
 def test_what_selects_the_pictures(tmp_path):

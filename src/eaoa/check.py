@@ -12,6 +12,10 @@ only each obstacle solid's own exact functions and shapely, so that it can judge
 
 plus: at least 2 points, all finite, kinds aligned and valid. The batch runs it on every plan
 (`eaoa.batch`) and the tests on every method's output.
+
+`check_flight` checks a whole flight (SPEC §14: home → take-off → transit → coverage → return →
+landing) the same way; only its two ends, home on the ground, may stand below ``frame.h_min``,
+and its first and last segments must be the vertical take-off and landing at home.
 """
 
 from __future__ import annotations
@@ -22,7 +26,7 @@ import shapely
 from eaoa.path import Path, SegmentKind
 from eaoa.scenario.types import Scenario
 
-__all__ = ["SAMPLE_STEP", "check_plan"]
+__all__ = ["SAMPLE_STEP", "check_flight", "check_plan"]
 
 SAMPLE_STEP = 0.1  #: spacing of the dense-sampling cross-check [m]
 
@@ -42,10 +46,12 @@ def _samples(p0: np.ndarray, p1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return p0[idx] + frac[:, None] * (p1 - p0)[idx], idx
 
 
-def check_plan(scenario: Scenario, path, *, tol: float = 1e-6) -> list[str]:
+def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool = False) -> list[str]:
     """Every violation of SPEC §8.1–8.3 by ``path`` (a `Path` or an (N, 3) array [m]); [] = ok.
 
     ``tol`` [m] absorbs rounding (a path written with 1e-9 m digits still passes).
+    ``ground_ends``: the first and last points may stand on the ground (z = 0) below
+    ``frame.h_min`` (a whole flight's home).
     """
     problems: list[str] = []
     pts = _points_of(path)
@@ -64,9 +70,12 @@ def check_plan(scenario: Scenario, path, *, tol: float = 1e-6) -> list[str]:
     c = float(uav.clearance)
     z_lo, z_hi = float(scenario.frame.h_min), float(uav.max_altitude)
     z = pts[:, 2]
-    low = np.flatnonzero((z < z_lo - tol) | (z > z_hi + tol))
+    lo = np.full(len(z), z_lo)
+    if ground_ends:
+        lo[[0, -1]] = min(z_lo, 0.0)
+    low = np.flatnonzero((z < lo - tol) | (z > z_hi + tol))
     for i in low[:5]:
-        problems.append(f"point {i} at altitude {z[i]:.4f} m outside [{z_lo}, {z_hi}]")
+        problems.append(f"point {i} at altitude {z[i]:.4f} m outside [{float(lo[i])}, {z_hi}]")
     p0, p1 = pts[:-1], pts[1:]
     # (1) brute force over every obstacle with its own exact segment distance
     for ob in scenario.obstacles:
@@ -103,3 +112,36 @@ def check_plan(scenario: Scenario, path, *, tol: float = 1e-6) -> list[str]:
                 problems.append(f"segment {i} {a[i].round(3).tolist()}→{b[i].round(3).tolist()} "
                                 f"enters no-fly zone {zi}")
     return problems
+
+
+def check_flight(scenario: Scenario, path: Path, home=None, *, tol: float = 1e-6) -> list[str]:
+    """Every violation of SPEC §8.1–8.3 and §14 by a whole flight ``path``; [] = ok.
+
+    Besides `check_plan` on every segment: the flight starts and ends at the same point on the
+    ground (z = 0), at ``home`` (x, y) [m] when given; its first segment is a vertical
+    ``TAKEOFF``, its last a vertical ``LANDING``, and those kinds appear nowhere else.
+    """
+    pts = _points_of(path)
+    if len(pts) < 4:
+        return [f"flight has {len(pts)} point(s), needs at least 4 (take-off, leg, landing)"]
+    problems = []
+    kinds = np.asarray(path.kinds)
+    up, down = int(SegmentKind.TAKEOFF), int(SegmentKind.LANDING)
+    if len(kinds) == len(pts) - 1:
+        if kinds[0] != up or kinds[-1] != down:
+            problems.append(f"flight starts with kind {kinds[0]} and ends with {kinds[-1]}, "
+                            "not TAKEOFF … LANDING")
+        if (kinds[1:] == up).any() or (kinds[:-1] == down).any():
+            problems.append("TAKEOFF or LANDING segments inside the flight")
+    for name, (a, b) in {"take-off": (pts[0], pts[1]), "landing": (pts[-2], pts[-1])}.items():
+        if np.hypot(*(b - a)[:2]) > tol:
+            problems.append(f"the {name} {a.round(3).tolist()}→{b.round(3).tolist()} is not vertical")
+    if abs(pts[0, 2]) > tol or abs(pts[-1, 2]) > tol:
+        problems.append(f"flight ends at z {pts[0, 2]:.3f} / {pts[-1, 2]:.3f} m, not on the ground")
+    if np.linalg.norm(pts[0] - pts[-1]) > tol:
+        problems.append(f"flight lands at {pts[-1].round(3).tolist()}, took off at "
+                        f"{pts[0].round(3).tolist()}")
+    if home is not None and np.hypot(*(pts[0, :2] - np.asarray(home, dtype=float)[:2])) > tol:
+        problems.append(f"flight takes off at {pts[0, :2].round(3).tolist()}, home is "
+                        f"{np.asarray(home, dtype=float)[:2].round(3).tolist()}")
+    return problems + check_plan(scenario, path, tol=tol, ground_ends=True)

@@ -6,7 +6,8 @@ Every model answers one question through one method::
 
 with the energy of the whole path [kJ] and its split per segment kind (``"sweep"``,
 ``"transition"``, ``"detour"``) plus ``"turn"`` (the energy of the turns, charged at the
-vertices). The models live in the registry `MODELS` (name → class); `get_model` builds one from a
+vertices); a whole flight (SPEC §14) adds ``"takeoff"``, ``"transit"``, ``"return"`` and
+``"landing"`` for the kinds it holds. The models live in the registry `MODELS` (name → class); `get_model` builds one from a
 scenario's ``energy`` block.
 
 - ``linear`` — Eq. 12 as the paper's tables use it: E = λ·T + γ·ΣΦ[deg].
@@ -46,6 +47,9 @@ G = 9.80665  #: standard gravity [m/s²]
 KINDS: tuple[str, ...] = ("sweep", "transition", "detour", "turn")
 _KIND_NAMES = {int(SegmentKind.SWEEP): "sweep", int(SegmentKind.TRANSITION): "transition",
                int(SegmentKind.DETOUR): "detour"}
+#: Kinds of the whole flight (SPEC §14): keys of `EnergyBreakdown.by_kind` only when present.
+_FLIGHT_KIND_NAMES = {int(SegmentKind.TAKEOFF): "takeoff", int(SegmentKind.TRANSIT): "transit",
+                      int(SegmentKind.RETURN): "return", int(SegmentKind.LANDING): "landing"}
 
 
 @dataclass(frozen=True)
@@ -90,6 +94,9 @@ def _by_kind(kinds: np.ndarray, seg_kj: np.ndarray, turn_kj: float) -> EnergyBre
     for code, name in _KIND_NAMES.items():
         out[name] = float(seg_kj[kinds == code].sum())
     out["turn"] = float(turn_kj)
+    for code, name in _FLIGHT_KIND_NAMES.items():
+        if (kinds == code).any():
+            out[name] = float(seg_kj[kinds == code].sum())
     return EnergyBreakdown(total_kj=float(sum(out.values())), by_kind=MappingProxyType(out))
 
 

@@ -38,7 +38,9 @@ def write_pictures(out_dir, comparison: Comparison, *, what=None) -> list[FsPath
 
 
 def write_outputs(out_dir, comparison: Comparison, *, pictures: bool = True) -> list[FsPath]:
-    """Write ``DIR/<method>.csv`` (header ``x,y,z``) for every method, and with ``pictures`` the
+    """Write ``DIR/<method>.csv`` (header ``x,y,z``) for every method, ``DIR/<method>-flight.csv``
+    (the whole flight home to home, header ``x,y,z,kind``, SPEC §14) when the scenario has a
+    home, and with ``pictures`` the
     top view, 3-D view, decision heatmaps and overview, comparison bars and the ``index.html``
     report (`write_pictures`)."""
     out = FsPath(out_dir)
@@ -48,6 +50,10 @@ def write_outputs(out_dir, comparison: Comparison, *, pictures: bool = True) -> 
         target = out / f"{name}.csv"
         write_path_csv(outcome.result.path, target)
         written.append(target)
+        if outcome.flight is not None:
+            target = out / f"{name}-flight.csv"
+            write_path_csv(outcome.flight.path, target, with_kind=True)
+            written.append(target)
     if pictures:
         written += write_pictures(out, comparison)
     return written

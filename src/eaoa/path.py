@@ -19,6 +19,11 @@ class SegmentKind(IntEnum):
     SWEEP = 0  #: along a sweep line, through cell centres
     TRANSITION = 1  #: from the end of one sweep line to the start of the next
     DETOUR = 2  #: an obstacle bypass spliced in by phase 2
+    # the whole flight round the coverage path (SPEC §14)
+    TAKEOFF = 3  #: vertical climb from home (on the ground) to the mission altitude
+    TRANSIT = 4  #: from above home to the coverage path's first waypoint
+    RETURN = 5  #: from the coverage path's last waypoint back to above home
+    LANDING = 6  #: vertical descent from above home to the ground
 
 
 @dataclass(frozen=True, eq=False)

@@ -13,6 +13,7 @@ from eaoa.metrics import Metrics, evaluate
 from eaoa.planners.base import PlanResult
 from eaoa.planners.registry import ALL_METHODS, get_planner, run_method
 from eaoa.planners.walk import scene_of
+from eaoa.planners.whole_flight import Flight, flight_checker, flight_figures, plan_flight
 from eaoa.scenario.types import Scenario
 from eaoa.topview.plan import plan_coverage
 from eaoa.topview.types import CoveragePlan
@@ -27,6 +28,9 @@ class Outcome:
     result: PlanResult
     metrics: Metrics
     min_clearance_m: float | None  #: least distance to any obstacle; None without obstacles [m]
+    #: the whole flight home → coverage → home (SPEC §14); None when the scenario has no home
+    flight: Flight | None = None
+    flight_figures: dict | None = None  #: `flight_figures` of ``flight`` (None without one)
 
     def summary(self) -> dict:
         """The per-method object of `eaoa plan --json` (SPEC §10), plus a few extra keys."""
@@ -40,6 +44,7 @@ class Outcome:
             "coverage": m.coverage,
             "min_clearance_m": self.min_clearance_m,
             "uncovered_cells": len(r.uncovered_cells),
+            "flight": None if self.flight_figures is None else dict(self.flight_figures),
             # beyond SPEC §10
             "uncovered": [list(c) for c in r.uncovered_cells],
             "cells_covered_ratio": m.cells_covered_ratio,
@@ -93,6 +98,8 @@ def compare(
     names = resolve_methods(methods)
     coverage = plan_coverage(scenario)
     scene = scene_of(scenario)
+    checker = flight_checker(scenario, scene) if scenario.home is not None else None
+    legs: dict = {}  # transit/return legs routed, shared by the methods
     outcomes: dict[str, Outcome] = {}
     for k, name in enumerate(names):
         if progress is not None:
@@ -103,7 +110,11 @@ def compare(
         result = run_method(scenario, coverage, name, **kwargs)
         metrics = evaluate(result.path, scenario, coverage, with_coverage=with_coverage)
         clearance = scene.path_clearance(result.path.points) if len(scene) else None
-        outcomes[name] = Outcome(result, metrics, clearance)
+        flight = figures = None
+        if checker is not None:
+            flight = plan_flight(scenario, result.path, checker, legs)
+            figures = flight_figures(flight, scenario, scene)
+        outcomes[name] = Outcome(result, metrics, clearance, flight, figures)
     if progress is not None:
         progress("methods", len(names), len(names))
     return Comparison(scenario, coverage, outcomes)

@@ -42,9 +42,12 @@ def test_out_writes_one_csv_per_method_with_header(tmp_path):
     res = CliRunner().invoke(app, ["plan", "demo", "-m", "eaoa", "-m", "flyover", "--out",
                                    str(out), "--no-pictures", "--quiet"])
     assert res.exit_code == 0, res.output
-    assert sorted(p.name for p in out.iterdir()) == ["eaoa.csv", "flyover.csv"]
+    # the coverage path (SPEC §10) and the whole flight home to home (SPEC §14)
+    assert sorted(p.name for p in out.iterdir()) == [
+        "eaoa-flight.csv", "eaoa.csv", "flyover-flight.csv", "flyover.csv"]
     for p in out.iterdir():
-        assert p.read_text().splitlines()[0] == "x,y,z"
+        header = "x,y,z,kind" if p.name.endswith("-flight.csv") else "x,y,z"
+        assert p.read_text().splitlines()[0] == header
 
 
 def test_table_is_printed(tmp_path):

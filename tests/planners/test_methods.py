@@ -14,15 +14,18 @@ import sys
 from functools import cache
 from pathlib import Path as FsPath
 
+import numpy as np
 import pytest
 import yaml
 from typer.testing import CliRunner
 
 sys.path.insert(0, str(FsPath(__file__).resolve().parents[1]))
-from checkers import assert_plan_ok, check_plan, csv_bytes, csv_length
+from checkers import assert_flight_ok, assert_plan_ok, check_plan, csv_bytes, csv_length
 from eaoa.metrics import evaluate
 from eaoa.pathio import read_path_csv
 from eaoa.planners.registry import run_method
+from eaoa.planners.walk import scene_of
+from eaoa.planners.whole_flight import flight_checker, plan_flight
 from eaoa.scenario.builtin import builtin_path
 from eaoa.scenario.load import load_scenario
 from eaoa.topview.plan import plan_coverage
@@ -62,6 +65,18 @@ def test_plan_keeps_spec_8(name, method):
     result = _result(name, method)
     assert_plan_ok(sc, result.path, label=f"{name}/{method}")
     assert len(result.path.kinds) == len(result.path.points) - 1
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_whole_flight_keeps_spec_8(name, method):
+    """Home → take-off → transit → coverage → return → landing (SPEC §14), every segment."""
+    sc, _ = _setup(name)
+    assert sc.home is not None
+    result = _result(name, method)
+    flight = plan_flight(sc, result.path, flight_checker(sc, scene_of(sc)))
+    assert_flight_ok(sc, flight.path, sc.home_xy, label=f"{name}/{method} flight")
+    np.testing.assert_array_equal(flight.coverage.points, result.path.merged().points)
 
 
 @pytest.mark.parametrize("method", METHODS)

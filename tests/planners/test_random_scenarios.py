@@ -31,16 +31,18 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
-from eaoa.errors import InfeasibleError
+from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.path import SegmentKind
 from eaoa.planners.registry import run_method
+from eaoa.planners.walk import scene_of
+from eaoa.planners.whole_flight import flight_checker, plan_flight
 from eaoa.scenario.load import load_scenario
-from eaoa.scenario.types import UAV, FrameSpec, GridSpec, Scenario
+from eaoa.scenario.types import UAV, FrameSpec, GridSpec, Origin, Scenario
 from eaoa.scene.solids import Box, Cylinder, Palm, Plate, Tree
 from eaoa.topview.plan import plan_coverage
 
 sys.path.insert(0, str(FsPath(__file__).resolve().parents[1]))
-from checkers import assert_plan_ok
+from checkers import assert_flight_legs_ok, assert_plan_ok
 
 
 def _field(rng: np.random.Generator) -> Polygon:
@@ -123,8 +125,9 @@ def _obstacle(rng: np.random.Generator, xy, H: float, top_max: float, along=None
                  float(rng.uniform(0, 180)), bottom, top, posts=posts, post_radius=0.08, name=name)
 
 
-def random_scenario(seed: int) -> Scenario:
-    """A random field with obstacles where they matter (module doc)."""
+def random_scenario(seed: int, *, auto: bool = True) -> Scenario:
+    """A random field with obstacles where they matter (module doc). ``auto=False`` plans a
+    drawn ``"auto"`` sweep angle along the longest side instead (the same draws otherwise)."""
     rng = np.random.default_rng(seed)
     area = _field(rng)
     zone = _nfz(rng, area) if rng.random() < 0.5 else None
@@ -133,6 +136,8 @@ def random_scenario(seed: int) -> Scenario:
     uav = UAV(altitude=H, clearance=float(rng.uniform(0.3, 1.0)), max_altitude=max_alt)
     r = rng.random()
     sweep = float(rng.uniform(0, 180)) if r < 0.6 else (None if r < 0.95 else "auto")
+    if sweep == "auto" and not auto:
+        sweep = None
     grid = GridSpec(cell_width=float(rng.uniform(10, 25)), cell_length=float(rng.uniform(8, 20)),
                     sweep_angle=sweep)
     frame = FrameSpec(h_min=0.0, h_max=float(min(max(15.0, H + 3.0), max_alt)))
@@ -199,8 +204,17 @@ def _plan_all(sc: Scenario) -> dict:
     return out
 
 
+def with_home(sc: Scenario) -> Scenario:
+    """``sc`` with a home 20 m beyond the south-west corner of the area's bounding box (the
+    whole flight's take-off point, SPEC §14)."""
+    minx, miny, _, _ = sc.area.bounds
+    return replace(sc, home=Origin(lat=0.0, lon=0.0), home_xy=(minx - 20.0, miny - 20.0))
+
+
 def _assert_all_ok(sc: Scenario, results: dict) -> None:
     too_tall = any(ob.bounds()[5] > sc.uav.max_altitude for ob in sc.obstacles)
+    flown = with_home(sc)
+    checker, legs, checked = flight_checker(flown, scene_of(flown)), {}, {}
     for method, res in results.items():
         if isinstance(res, InfeasibleError):
             msg = str(res)
@@ -210,6 +224,13 @@ def _assert_all_ok(sc: Scenario, results: dict) -> None:
         assert_plan_ok(sc, res.path, label=f"{sc.name}/{method}")
         if method not in ("discard", "egcpp"):
             assert_sweeps_from_phase1(plan_coverage(sc).path, res.path, f"{sc.name}/{method}")
+        # the whole flight from a home outside the field: take-off, transit, return, landing
+        try:
+            flight = plan_flight(flown, res.path, checker, legs)
+        except ScenarioError as err:
+            assert too_tall, f"{sc.name}/{method}: no flight with every obstacle below the ceiling: {err}"
+            continue
+        assert_flight_legs_ok(flown, flight, label=f"{sc.name}/{method} flight", checked=checked)
 
 
 def _sweep_set(path) -> set:

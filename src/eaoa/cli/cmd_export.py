@@ -89,7 +89,9 @@ def export(
 ) -> None:
     """Plan SCENARIO with one method and export its mission for a ground station.
 
-    One waypoint per path vertex, in order. A scenario in local metres needs
+    The whole flight: take-off at home, one waypoint per vertex from above home through the
+    transit, coverage and return legs back to above home, then return to launch (straight
+    down). A scenario in local metres needs
     origin: {lat, lon, alt} to be exported.
 
     Example: eaoa export paper-2 --method eaoa --out mission.plan
@@ -114,7 +116,9 @@ def export(
         outcome = compare(sc, [name], progress=tick).outcomes[name]
     summary = outcome.summary()
     metrics = {k: summary[k] for k in EXPORT_METRIC_KEYS if k in summary}
-    path = outcome.result.path
+    # the whole flight (SPEC §14): from above home, transit, coverage, return to above home;
+    # the formats add the take-off at home and the return/landing from above it
+    path = outcome.flight.airborne if outcome.flight is not None else outcome.result.path
     if out == "-":
         import sys
 
