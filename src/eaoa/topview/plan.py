@@ -6,7 +6,7 @@ import math
 
 from eaoa.errors import ScenarioError
 from eaoa.topview.grid import build_grid, cell_size, sweep_angle_longest_side
-from eaoa.topview.sweep import NoFlyRouter, plan_boustrophedon, sweep_candidates
+from eaoa.topview.sweep import NoFlyRouter, flight_cost, plan_boustrophedon, sweep_candidates
 from eaoa.topview.types import CoveragePlan
 
 __all__ = ["AUTO_ANGLES", "plan_coverage", "scenario_cell_size"]
@@ -62,7 +62,10 @@ def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
     Notes
     -----
     The energy model, speed and rotation rate are the scenario's (``energy``, ``uav``); a fixed
-    start corner ``grid.start`` overrides the least-energy choice of the start.
+    start corner ``grid.start`` overrides the least-energy choice of the start. With a home
+    (``scenario.home``: ``origin`` or a ``.waypoints`` home row) the energy compared is that of
+    the whole flight, take-off, transit and return legs included (SPEC §14,
+    `eaoa.topview.sweep.flight_cost`).
     """
     from eaoa.energy import get_model
 
@@ -71,12 +74,15 @@ def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
     model = get_model(scenario.energy.model, scenario.energy.params)
     uav = scenario.uav
     nfz = tuple(scenario.no_fly_zones)
+    home = scenario.home_xy if scenario.home is not None else None
+    router = NoFlyRouter(nfz)  # shared: its routes do not depend on the grid
 
     def one(a: float) -> CoveragePlan:
         grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage)
         return plan_boustrophedon(
             grid, uav.altitude, no_fly_zones=nfz, energy_model=model, speed=uav.speed,
-            rotation_rate=uav.rotation_rate, start=scenario.grid.start,
+            rotation_rate=uav.rotation_rate, start=scenario.grid.start, home=home,
+            router=router,
         )
 
     longest = sweep_angle_longest_side(scenario.area)
@@ -85,7 +91,6 @@ def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
     if angle != "auto":
         return one(float(angle))
     best, best_e = None, math.inf
-    router = NoFlyRouter(nfz)  # shared: its routes do not depend on the grid
     for a in (longest, *AUTO_ANGLES):
         grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage)
         if not grid.kept.any():
@@ -95,7 +100,8 @@ def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
         else:
             plans = sweep_candidates(grid, uav.altitude, no_fly_zones=nfz, router=router)
         for p in plans:
-            e = model.breakdown(p.path, uav.speed, uav.rotation_rate).total_kj
+            e = flight_cost(p.path, home, uav.altitude, router, model, uav.speed,
+                            uav.rotation_rate)
             if e < best_e - 1e-9 * max(1.0, abs(best_e) if math.isfinite(best_e) else 1.0):
                 best, best_e = p, e
     if best is None:

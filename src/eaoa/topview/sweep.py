@@ -5,7 +5,10 @@ direction. Four candidates — start at the first or the last column × first di
 track u or against it, i.e. the four corners of the grid — are built and the one of least energy
 under the given energy model is kept ([14] chooses the start point and the scan direction).
 Ties go to the first in the order (first column, +u), (first column, −u), (last column, +u),
-(last column, −u).
+(last column, −u). With a home (SPEC §14) the energy compared is that of the whole flight as
+phase 1 sees it (`flight_cost`): take-off at home to H, the transit to the candidate's first
+waypoint, the path, the return from its last waypoint and the landing, the transit legs routed
+round the no-fly zones (phase 1 knows no obstacles; phase 2 routes the legs round them).
 
 Segments:
 - ``SWEEP`` — between the centres of two kept cells adjacent on one sweep line;
@@ -24,6 +27,7 @@ its free part) is visited at the point of its free part nearest to its centre, p
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -38,7 +42,14 @@ from eaoa.path import Path, SegmentKind
 from eaoa.topview.grid import cell_polygons
 from eaoa.topview.types import CoveragePlan, Grid
 
-__all__ = ["CORNERS", "NFZ_MARGIN", "NoFlyRouter", "plan_boustrophedon", "sweep_candidates"]
+__all__ = [
+    "CORNERS",
+    "NFZ_MARGIN",
+    "NoFlyRouter",
+    "flight_cost",
+    "plan_boustrophedon",
+    "sweep_candidates",
+]
 
 log = logging.getLogger(__name__)
 
@@ -289,6 +300,32 @@ def sweep_candidates(
     return plans
 
 
+def flight_cost(path: Path, home, altitude: float, router: NoFlyRouter, model, speed: float,
+                rotation_rate: float) -> float:
+    """Energy [kJ] under ``model`` of the flight home → take-off to ``altitude`` → ``path`` →
+    home → landing, the transit legs routed round the no-fly zones (SPEC §14); the path's own
+    energy when ``home`` is None."""
+    if home is None or len(path) == 0:
+        return float(model.breakdown(path, speed, rotation_rate).total_kj)
+    h = np.asarray(home, dtype=float)[:2]
+    z = float(altitude)
+    first, last = path.points[0], path.points[-1]
+    try:
+        to_first = router.route(h, first[:2])
+        to_home = router.route(last[:2], h)
+    except InfeasibleError:
+        return math.inf
+    pts = np.vstack([
+        [[*h, 0.0]], np.column_stack([to_first, np.full(len(to_first), z)]), path.points,
+        np.column_stack([to_home, np.full(len(to_home), z)]), [[*h, 0.0]],
+    ])
+    kinds = np.concatenate([
+        [int(SegmentKind.TAKEOFF)], np.full(len(to_first), int(SegmentKind.TRANSIT)), path.kinds,
+        np.full(len(to_home), int(SegmentKind.RETURN)), [int(SegmentKind.LANDING)],
+    ])
+    return float(model.breakdown(Path(pts, kinds), speed, rotation_rate).total_kj)
+
+
 def plan_boustrophedon(
     grid: Grid,
     altitude: float,
@@ -298,6 +335,8 @@ def plan_boustrophedon(
     speed: float = 8.0,
     rotation_rate: float = 30.0,
     start: str | None = None,
+    home=None,
+    router: NoFlyRouter | None = None,
 ) -> CoveragePlan:
     """The boustrophedon coverage path of least energy among the four candidates (SPEC §2).
 
@@ -310,12 +349,17 @@ def plan_boustrophedon(
     speed, rotation_rate : v [m/s] and ω [deg/s] given to the energy model
     start : a fixed start corner (``"sw"``, ``"se"``, ``"nw"``, ``"ne"``): the candidate whose
         grid corner lies furthest in that compass direction; None = least energy
+    home : (x, y) of the take-off point [m], or None: with a home the least energy is that of
+        the whole flight (`flight_cost`)
+    router : reuse a `NoFlyRouter` of ``no_fly_zones``
     """
     from eaoa.energy import get_model
 
     if start is not None and start not in CORNERS:
         raise ScenarioError(f"grid.start: must be one of {', '.join(CORNERS)}, got {start!r}")
-    plans = sweep_candidates(grid, altitude, no_fly_zones=no_fly_zones)
+    if router is None:
+        router = NoFlyRouter(no_fly_zones)
+    plans = sweep_candidates(grid, altitude, no_fly_zones=no_fly_zones, router=router)
     if start is not None:
         v = np.asarray(CORNERS[start])
         centre = (np.asarray(grid.origin) + 0.5 * grid.n_cols * grid.cell_width * grid.w
@@ -330,7 +374,8 @@ def plan_boustrophedon(
         idx = next(i for i, s in enumerate(scores) if s >= best - 1e-9 * (1 + abs(best)))
         return plans[idx]
     model = energy_model if energy_model is not None else get_model("linear")
-    energies = [model.breakdown(p.path, speed, rotation_rate).total_kj for p in plans]
+    energies = [flight_cost(p.path, home, altitude, router, model, speed, rotation_rate)
+                for p in plans]
     least = min(energies)
     idx = next(i for i, e in enumerate(energies) if e <= least + 1e-9 * max(1.0, abs(least)))
     return plans[idx]

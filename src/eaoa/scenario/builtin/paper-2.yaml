@@ -20,7 +20,10 @@ area: {file: data/real_flight_area.waypoints}
 uav: {altitude: 10, speed: 8, rotation_rate: 30, width: 0.69, height: 0.375,
       clearance: 0.5, max_altitude: 30}
 camera: {footprint_fov: 100, aspect: 1.0, front_fov: 62}
-grid: {cell_width: 21.525, cell_length: 21.525, sweep_angle: 0, min_coverage: 0.1}
+# Start corner: south-east, the one of least coverage-path energy ([14]'s choice, which Table 2
+# compares). With the transit legs from and to home in the cost (SPEC §14, the default) the
+# south-west corner would win: a whole flight 8.3 kJ cheaper, a coverage path 2.3 kJ dearer.
+grid: {cell_width: 21.525, cell_length: 21.525, sweep_angle: 0, min_coverage: 0.1, start: se}
 frame: {h_min: 0, h_max: 15, max_growth: 3}
 energy: {model: linear, lambda: 0.1164, gamma: 0.0173}
 obstacles: {file: data/paper2_trees.geojson}
