@@ -23,6 +23,7 @@ from typer.testing import CliRunner
 
 from eaoa.cli.main import app
 from eaoa.errors import ExportError, UserInputError
+from eaoa.export.merge import merge_straight_runs
 
 sys.path.insert(0, str(FsPath(__file__).parent / "export"))
 from qgc_rules import plan_errors
@@ -59,6 +60,12 @@ def exported(tmp_path_factory):
     return files, stdout
 
 
+def _mission(outcome):
+    """The waypoints a mission holds: the whole flight from above home back to above home
+    (SPEC §14) with its straight runs merged."""
+    return merge_straight_runs(outcome.flight.airborne).points
+
+
 def _wpl(file):
     loader = mavwp.MAVWPLoader()
     loader.load(str(file))
@@ -74,9 +81,7 @@ def _kml_line(file):
                 yield f
             yield from marks(f)
 
-    (line,) = [
-        p.kml_geometry for p in marks(doc) if isinstance(p.kml_geometry, fastkml.LineString)
-    ]
+    (line,) = [p.kml_geometry for p in marks(doc) if isinstance(p.kml_geometry, fastkml.LineString)]
     return np.array(line.geometry.coords)
 
 
@@ -102,26 +107,30 @@ def _plan_waypoints(file):
 
 def test_every_format_written_with_a_one_line_summary(exported, reference):
     files, stdout = exported
-    n = len(reference[1].flight.airborne)
+    n, vertices = len(_mission(reference[1])), len(reference[1].flight.airborne)
+    assert n < vertices / 2  # straight runs merged
     for fmt in FORMATS:
         assert files[fmt].stat().st_size > 0
         lines = stdout[fmt].strip().splitlines()
         assert len(lines) == 1, stdout[fmt]
-        assert f"{n} waypoints" in lines[0] and str(files[fmt]) in lines[0]
+        assert f"{n} waypoints ({vertices} path vertices)" in lines[0]
+        assert str(files[fmt]) in lines[0]
     assert not list(files["plan"].parent.glob(".*"))  # no temporary file left behind
 
 
 def test_waypoints_read_back_by_pymavlink(exported, reference):
     sc, outcome = reference
-    pts = outcome.flight.airborne.points
+    pts = _mission(outcome)
     wps = _wpl(exported[0]["waypoints"])
-    assert len(wps) == len(pts) + 3  # home, takeoff, one per vertex, return to launch
+    # home, takeoff, speed, one per mission waypoint, return to launch
+    assert len(wps) == len(pts) + 4
     assert wps[0].frame == MAV.MAV_FRAME_GLOBAL
     assert (wps[0].x, wps[0].y) == pytest.approx((sc.home.lat, sc.home.lon), abs=1e-8)
     assert wps[0].z == pytest.approx(sc.home.alt, abs=1e-3)  # AMSL, millimetres
     assert wps[1].command == MAV.MAV_CMD_NAV_TAKEOFF
+    assert wps[2].command == MAV.MAV_CMD_DO_CHANGE_SPEED and wps[2].param2 == sc.uav.speed
     assert wps[-1].command == MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH
-    body = wps[2:-1]
+    body = wps[3:-1]
     assert all(w.command == MAV.MAV_CMD_NAV_WAYPOINT for w in body)
     assert all(w.frame == MAV.MAV_FRAME_GLOBAL_RELATIVE_ALT for w in body)
     np.testing.assert_allclose([w.z for w in body], pts[:, 2], atol=1e-3)  # relative to home
@@ -134,7 +143,7 @@ def test_kml_valid_against_the_schema_and_read_by_fastkml(exported, reference):
     schema = etree.XMLSchema(etree.parse(str(KML_SCHEMA)))
     assert schema.validate(etree.parse(str(file))), schema.error_log
     coords = _kml_line(file)
-    pts = outcome.flight.airborne.points
+    pts = _mission(outcome)
     assert coords.shape == pts.shape
     np.testing.assert_allclose(coords[:, 2], sc.home.alt + pts[:, 2], atol=1e-3)  # AMSL
 
@@ -143,7 +152,7 @@ def test_geojson_read_by_shapely_with_the_metrics(exported, reference):
     _, outcome = reference
     line, props = _geojson_line(exported[0]["geojson"])
     assert isinstance(line, LineString) and line.has_z and line.is_valid
-    pts = outcome.flight.airborne.points
+    pts = _mission(outcome)
     assert len(line.coords) == len(pts)
     np.testing.assert_allclose(np.array(line.coords)[:, 2], pts[:, 2], atol=1e-3)
     lon, lat = np.array(line.coords)[:, 0], np.array(line.coords)[:, 1]
@@ -159,7 +168,7 @@ def test_plan_obeys_qgroundcontrol_rules(exported, reference):
     sc, outcome = reference
     doc, wps = _plan_waypoints(exported[0]["plan"])
     assert plan_errors(doc) == []
-    pts = outcome.flight.airborne.points
+    pts = _mission(outcome)
     assert len(wps) == len(pts)
     items = doc["mission"]["items"]
     assert items[0]["command"] == MAV.MAV_CMD_NAV_TAKEOFF
@@ -172,7 +181,7 @@ def test_plan_obeys_qgroundcontrol_rules(exported, reference):
 
 def test_csv_holds_the_planned_path(exported, reference):
     rows = _csv_rows(exported[0]["csv"])
-    pts = reference[1].flight.airborne.points
+    pts = _mission(reference[1])
     assert rows.shape == (len(pts), 6)
     np.testing.assert_allclose(rows[:, :3], pts, atol=1e-3)
 
@@ -180,7 +189,7 @@ def test_csv_holds_the_planned_path(exported, reference):
 def test_formats_agree_to_1e7_degrees(exported, reference):
     sc, _ = reference
     files = exported[0]
-    wpl = np.array([[w.y, w.x, w.z] for w in _wpl(files["waypoints"])[2:-1]])
+    wpl = np.array([[w.y, w.x, w.z] for w in _wpl(files["waypoints"])[1:] if w.command == 16])
     kml = _kml_line(files["kml"])
     geo = np.array(_geojson_line(files["geojson"])[0].coords)
     plan = _plan_waypoints(files["plan"])[1]
@@ -196,7 +205,7 @@ def test_formats_agree_to_1e7_degrees(exported, reference):
 def test_geodesic_lengths_match_the_local_path(exported, reference):
     """The WGS84 geodesics between the exported waypoints (with the height changes) have the
     local path's segment lengths: the projection keeps distances over a 200 m field."""
-    pts = reference[1].flight.airborne.points
+    pts = _mission(reference[1])
     geo = np.array(_geojson_line(exported[0]["geojson"])[0].coords)
     _, _, horiz = WGS84.inv(geo[:-1, 0], geo[:-1, 1], geo[1:, 0], geo[1:, 1])
     seg = np.hypot(horiz, np.diff(geo[:, 2]))
@@ -208,13 +217,15 @@ def test_geodesic_lengths_match_the_local_path(exported, reference):
 
 def test_format_option_overrides_the_suffix_and_stdout(tmp_path, reference):
     out = tmp_path / "mission.txt"
-    res = runner.invoke(app, ["export", "paper-2", "--format", "waypoints", "--out", str(out), "-q"])
+    res = runner.invoke(
+        app, ["export", "paper-2", "--format", "waypoints", "--out", str(out), "-q"]
+    )
     assert res.exit_code == 0 and res.stdout == ""
     assert out.read_text().startswith("QGC WPL 110\n")
     res = runner.invoke(app, ["export", "paper-2", "-f", "geojson", "-o", "-", "-q"])
     assert res.exit_code == 0
     line, _ = _geojson_line_text(res.stdout)
-    assert len(line.coords) == len(reference[1].flight.airborne)
+    assert len(line.coords) == len(_mission(reference[1]))
 
 
 def _geojson_line_text(text):
@@ -229,7 +240,7 @@ def test_other_method_exports_its_own_path(tmp_path):
     out = tmp_path / "basic.csv"
     res = runner.invoke(app, ["export", "paper-2", "--method", "basic", "--out", str(out), "-q"])
     assert res.exit_code == 0
-    pts = compare(load_scenario("paper-2"), ["basic"]).outcomes["basic"].flight.airborne.points
+    pts = _mission(compare(load_scenario("paper-2"), ["basic"]).outcomes["basic"])
     np.testing.assert_allclose(_csv_rows(out)[:, :3], pts, atol=1e-3)
 
 
@@ -256,6 +267,31 @@ area: {polygon: [[0, 0], [60, 0], [60, 50], [0, 50]]}
         ("no-origin", ["{d}/local.yaml", "--out", "{d}/m.plan"], "origin"),
         ("no-folder", ["paper-2", "--out", "{d}/missing/m.plan"], "does not exist"),
         ("out-is-folder", ["paper-2", "-f", "kml", "--out", "{d}/sub"], "folder"),
+        (
+            "unknown-firmware",
+            ["paper-2", "--firmware", "inav", "--out", "{d}/m.plan"],
+            "choose one of ardupilot, px4",
+        ),
+        (
+            "unknown-drone",
+            ["paper-2", "-f", "dji-wpml", "--drone", "p4", "--out", "{d}/m.kmz"],
+            "--drone 'p4' is unknown: choose one of m300",
+        ),
+        (
+            "limit-unmet",
+            ["paper-2", "-f", "litchi", "--max-waypoints", "1", "--out", "{d}/m.csv"],
+            "cannot be met",
+        ),
+        (
+            "side-overlap",
+            ["paper-2", "--side-overlap", "0.6", "--out", "{d}/m.plan"],
+            "grid.cell_width",
+        ),
+        (
+            "split-to-stdout",
+            ["paper-2", "-f", "litchi", "--max-waypoints", "4", "--out", "-"],
+            "write it to a file",
+        ),
     ],
 )
 def test_bad_input_exit_2_one_line_no_file(tmp_path, case, args, message):
@@ -263,9 +299,7 @@ def test_bad_input_exit_2_one_line_no_file(tmp_path, case, args, message):
     (tmp_path / "sub").mkdir()
     before = sorted(tmp_path.rglob("*"))
     argv = [a.format(d=tmp_path) for a in args]
-    proc = subprocess.run(
-        [str(EAOA), "export", *argv], capture_output=True, text=True, timeout=120
-    )
+    proc = subprocess.run([str(EAOA), "export", *argv], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2, (case, proc.stderr)
     assert proc.stdout == ""
     lines = proc.stderr.splitlines()
@@ -282,7 +316,9 @@ def test_no_origin_is_an_export_error_before_planning(tmp_path, monkeypatch):
         raise AssertionError("planned a scenario that cannot be exported")
 
     monkeypatch.setattr(eaoa.pipeline, "compare", boom)
-    res = runner.invoke(app, ["export", str(tmp_path / "local.yaml"), "-o", str(tmp_path / "m.kml")])
+    res = runner.invoke(
+        app, ["export", str(tmp_path / "local.yaml"), "-o", str(tmp_path / "m.kml")]
+    )
     assert isinstance(res.exception, ExportError) and isinstance(res.exception, UserInputError)
     assert "local-only" in str(res.exception) and "origin" in str(res.exception)
     assert not (tmp_path / "m.kml").exists()

@@ -27,6 +27,7 @@ __all__ = [
     "read_geojson_features",
     "read_geojson_polygons",
     "read_kml_polygons",
+    "read_plan_polygons",
     "read_polygon_file",
     "read_wpl_polygon",
 ]
@@ -35,8 +36,14 @@ log = logging.getLogger(__name__)
 
 Ring = tuple[tuple[float, float], ...]
 
+#: How each format orders the two numbers of a position (named in messages).
+ORDER_GEOJSON = "[lon, lat]"
+ORDER_KML = "lon,lat[,alt]"
+ORDER_WPL = "lat, lon (columns 9 and 10)"
+
+
 #: File suffixes of polygon files and the reader of each.
-POLYGON_SUFFIXES: tuple[str, ...] = (".geojson", ".json", ".kml", ".waypoints")
+POLYGON_SUFFIXES: tuple[str, ...] = (".geojson", ".json", ".kml", ".waypoints", ".plan")
 
 
 @dataclass(frozen=True)
@@ -57,6 +64,7 @@ class PolygonFile:
     path: Path
     polygons: tuple[LonLatPolygon, ...]
     home: tuple[float, float, float] | None = None
+    order: str = ORDER_GEOJSON  #: the format's order of a position's numbers, for messages
 
 
 @dataclass(frozen=True)
@@ -92,7 +100,9 @@ def _read_text(path: Path) -> str:
     return text
 
 
-def _lonlat(path: Path, where: str, lon: Any, lat: Any) -> tuple[float, float]:
+def _lonlat(
+    path: Path, where: str, lon: Any, lat: Any, order: str = ORDER_GEOJSON
+) -> tuple[float, float]:
     try:
         lon_f, lat_f = float(lon), float(lat)
     except (TypeError, ValueError):
@@ -102,13 +112,18 @@ def _lonlat(path: Path, where: str, lon: Any, lat: Any) -> tuple[float, float]:
     if not -180 <= lon_f <= 180:
         raise _err(path, f"{where}: longitude {lon_f:g} is outside [-180, 180]")
     if not -90 <= lat_f <= 90:
-        raise _err(path, f"{where}: latitude {lat_f:g} is outside [-90, 90]")
+        hint = (
+            f"; the coordinates look swapped (this format's order is {order})"
+            if -90 <= lon_f <= 90
+            else ""
+        )
+        raise _err(path, f"{where}: latitude {lat_f:g} is outside [-90, 90]{hint}")
     return lon_f, lat_f
 
 
-def _ring(path: Path, where: str, points) -> Ring:
+def _ring(path: Path, where: str, points, order: str = ORDER_GEOJSON) -> Ring:
     """A ring of (lon, lat), closing vertex dropped, at least 3 distinct vertices."""
-    ring = [_lonlat(path, f"{where}[{i}]", *p[:2]) for i, p in enumerate(points)]
+    ring = [_lonlat(path, f"{where}[{i}]", *p[:2], order=order) for i, p in enumerate(points)]
     if len(ring) >= 2 and ring[0] == ring[-1]:
         ring.pop()
     if len(set(ring)) < 3:
@@ -248,7 +263,7 @@ def _kml_coords(path: Path, where: str, text: str | None) -> Ring:
         if len(parts) < 2:
             raise _err(path, f"{where}: coordinate {k} {tup!r} is not lon,lat[,alt]")
         points.append(parts[:2])
-    return _ring(path, where, points)
+    return _ring(path, where, points, order=ORDER_KML)
 
 
 def read_kml_polygons(path: os.PathLike | str) -> PolygonFile:
@@ -286,7 +301,7 @@ def read_kml_polygons(path: os.PathLike | str) -> PolygonFile:
         polys.append(LonLatPolygon(outer[0], tuple(r for b, r in rings if b == "innerBoundaryIs")))
     if not polys:
         raise _err(path, "no <Polygon> in the KML file")
-    return PolygonFile(path, tuple(polys))
+    return PolygonFile(path, tuple(polys), order=ORDER_KML)
 
 
 # --------------------------------------------------------------------------- QGC WPL 110
@@ -323,7 +338,7 @@ def read_wpl_polygon(path: os.PathLike | str) -> PolygonFile:
             lat, lon, alt = float(fields[8]), float(fields[9]), float(fields[10])
         except ValueError:
             raise _err(path, f"line {n}: command, lat, lon, alt must be numbers") from None
-        lon, lat = _lonlat(path, f"line {n}", lon, lat)
+        lon, lat = _lonlat(path, f"line {n}", lon, lat, order=ORDER_WPL)
         if home is None:
             home = (lon, lat, alt)
         elif command in _POSITIONAL_COMMANDS and not (lat == 0 and lon == 0):
@@ -338,7 +353,69 @@ def read_wpl_polygon(path: os.PathLike | str) -> PolygonFile:
         raise _err(
             path, f"a polygon needs at least 3 vertices after the home row, got {len(set(ring))}"
         )
-    return PolygonFile(path, (LonLatPolygon(tuple(ring)),), home)
+    return PolygonFile(path, (LonLatPolygon(tuple(ring)),), home, order=ORDER_WPL)
+
+
+# --------------------------------------------------------------------------- QGC .plan
+
+#: ComplexItem types of a QGroundControl plan whose ``polygon`` is an area: survey (QGC's
+#: "Survey" pattern) and structure scan.
+_PLAN_AREA_ITEMS = ("survey", "StructureScan")
+
+
+def read_plan_polygons(path: os.PathLike | str) -> PolygonFile:
+    """The area from a QGroundControl ``.plan`` (JSON): the ``polygon`` of each survey (and
+    structure-scan) ComplexItem, ``[[lat, lon], ...]``; a plan without survey gives its geofence
+    inclusion polygons instead (so that an ``eaoa export`` plan reads back as its area). Home is
+    ``mission.plannedHomePosition`` [lat, lon, alt AMSL], which QGroundControl requires: a plan
+    without it is refused."""
+    path = Path(path)
+    try:
+        doc = json.loads(_read_text(path))
+    except json.JSONDecodeError as e:
+        raise _err(path, f"not JSON: {e.msg} at line {e.lineno} column {e.colno}") from None
+    if not isinstance(doc, dict) or doc.get("fileType") != "Plan":
+        raise _err(path, "not a QGroundControl plan (fileType 'Plan' is missing)")
+    mission = doc.get("mission")
+    if not isinstance(mission, dict):
+        raise _err(path, "mission: missing (a QGroundControl plan has one)")
+    home_v = mission.get("plannedHomePosition")
+    if not isinstance(home_v, list) or len(home_v) < 3 or home_v[2] is None:
+        raise _err(path, "mission.plannedHomePosition: missing or not [lat, lon, alt] (home)")
+    hlon, hlat = _lonlat(path, "mission.plannedHomePosition", home_v[1], home_v[0])
+    try:
+        halt = float(home_v[2])
+    except (TypeError, ValueError):
+        raise _err(path, "mission.plannedHomePosition: altitude must be a number") from None
+    polygons = []
+    items = mission.get("items") or []
+    for k, item in enumerate(items if isinstance(items, list) else []):
+        if not isinstance(item, dict) or item.get("type") != "ComplexItem":
+            continue
+        if item.get("complexItemType") not in _PLAN_AREA_ITEMS:
+            continue
+        where = f"mission.items[{k}].polygon"
+        poly = item.get("polygon")
+        if not isinstance(poly, list):
+            raise _err(path, f"{where}: missing")
+        pairs = _pairs(path, where, poly)
+        polygons.append(LonLatPolygon(_ring(path, where, [(q[1], q[0]) for q in pairs])))
+    if not polygons:
+        fence = (doc.get("geoFence") or {}).get("polygons") or []
+        for k, f in enumerate(fence):
+            if isinstance(f, dict) and f.get("inclusion") is True:
+                where = f"geoFence.polygons[{k}].polygon"
+                pairs = _pairs(path, where, f.get("polygon"))
+                polygons.append(LonLatPolygon(_ring(path, where, [(q[1], q[0]) for q in pairs])))
+    if not polygons:
+        raise _err(path, "no survey polygon (and no inclusion geofence) to take the area from")
+    return PolygonFile(path, tuple(polygons), (hlon, hlat, halt))
+
+
+def _pairs(path: Path, where: str, value: Any) -> list[tuple[Any, Any]]:
+    if not isinstance(value, list) or not all(isinstance(q, list) and len(q) >= 2 for q in value):
+        raise _err(path, f"{where}: must be a list of [lat, lon]")
+    return [(q[0], q[1]) for q in value]
 
 
 _READERS = {
@@ -346,6 +423,7 @@ _READERS = {
     ".json": read_geojson_polygons,
     ".kml": read_kml_polygons,
     ".waypoints": read_wpl_polygon,
+    ".plan": read_plan_polygons,
 }
 
 
