@@ -29,7 +29,7 @@ from pyproj import Transformer
 from eaoa.cli.main import main
 from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.path import SegmentKind
-from eaoa.pathio import read_path_csv
+from eaoa.export.pathio import read_path_csv
 from eaoa.pipeline import compare
 from eaoa.planners.registry import run_method
 from eaoa.planners.walk import scene_of
@@ -107,6 +107,8 @@ def _read_back(file: FsPath, origin: Origin) -> np.ndarray:
     assert wps[-1].command == MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH
     pts = [[hx, hy, 0.0], [hx, hy, wps[1].z]]
     for w in wps[2:-1]:
+        if w.command >= MAV.MAV_CMD_DO_SET_MODE:  # DO_* items (speed, camera...): no position
+            continue
         assert w.command == MAV.MAV_CMD_NAV_WAYPOINT
         assert w.frame == MAV.MAV_FRAME_GLOBAL_RELATIVE_ALT
         x, y = to_local.transform(w.y, w.x)
