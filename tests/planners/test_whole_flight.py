@@ -28,8 +28,8 @@ from pyproj import Transformer
 
 from eaoa.cli.main import main
 from eaoa.errors import InfeasibleError, ScenarioError
-from eaoa.path import SegmentKind
 from eaoa.export.pathio import read_path_csv
+from eaoa.path import SegmentKind
 from eaoa.pipeline import compare
 from eaoa.planners.registry import run_method
 from eaoa.planners.walk import scene_of
