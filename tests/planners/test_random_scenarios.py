@@ -33,9 +33,9 @@ from shapely.geometry import Polygon
 
 from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.path import SegmentKind
+from eaoa.planners.context import PlanContext
 from eaoa.planners.registry import run_method
-from eaoa.planners.walk import scene_of
-from eaoa.planners.whole_flight import flight_checker, plan_flight
+from eaoa.planners.whole_flight import plan_flight
 from eaoa.scenario.load import load_scenario
 from eaoa.scenario.types import UAV, FrameSpec, GridSpec, Origin, Scenario
 from eaoa.scene.solids import Box, Cylinder, Palm, Plate, Tree
@@ -194,11 +194,11 @@ METHODS = ("eaoa", "eaoa-optimal", "eaoa-energy", "basic", "discard", "egcpp", "
 
 def _plan_all(sc: Scenario) -> dict:
     cov = plan_coverage(sc)
+    ctx = PlanContext.build(sc, options={"egcpp_node_budget": 2000})
     out = {}
     for method in METHODS:
-        kwargs = {"node_budget": 2000} if method == "egcpp" else {}
         try:
-            out[method] = run_method(sc, cov, method, **kwargs)
+            out[method] = run_method(ctx, cov, method)
         except InfeasibleError as err:
             out[method] = err
     return out
@@ -214,7 +214,7 @@ def with_home(sc: Scenario) -> Scenario:
 def _assert_all_ok(sc: Scenario, results: dict) -> None:
     too_tall = any(ob.bounds()[5] > sc.uav.max_altitude for ob in sc.obstacles)
     flown = with_home(sc)
-    checker, legs, checked = flight_checker(flown, scene_of(flown)), {}, {}
+    checker, legs, checked = PlanContext.build(flown).checker, {}, {}
     for method, res in results.items():
         if isinstance(res, InfeasibleError):
             msg = str(res)
@@ -318,7 +318,7 @@ def test_corridor_walled_off_is_infeasible_with_a_clear_message():
     for method in ("eaoa", "basic", "flyover"):
         cov = plan_coverage(sc)
         try:
-            res = run_method(sc, cov, method)
+            res = run_method(PlanContext.build(sc), cov, method)
         except InfeasibleError as err:
             assert "\n" not in str(err) and str(err)
         else:  # a plan that leaves the far side uncovered is admissible too

@@ -4,7 +4,7 @@ The silo case (issue #10): home at the north-east corner of a field, a 25 m silo
 and the south-west start corner. The old export flew the 348 m take-off → first-waypoint leg at
 12 m straight through the silo. Here the mission is exported through the CLI, read back with
 pymavlink's MAVWPLoader, projected back with pyproj (not the package's projection), and every
-leg flown — take-off, waypoints, return to launch — is checked against the silo's own geometry
+leg flown — take-off, waypoints, landing at home (or return to launch) — is checked against the silo's own geometry
 (a vertical cylinder: horizontal distance from the axis, sampled every 0.25 m).
 """
 
@@ -32,8 +32,8 @@ from eaoa.export.pathio import read_path_csv
 from eaoa.path import SegmentKind
 from eaoa.pipeline import compare
 from eaoa.planners.registry import run_method
-from eaoa.planners.walk import scene_of
-from eaoa.planners.whole_flight import flight_checker, plan_flight
+from eaoa.planners.context import PlanContext
+from eaoa.planners.whole_flight import plan_flight
 from eaoa.scenario.load import load_scenario
 from eaoa.scenario.types import Origin
 from eaoa.scene.solids import Box, Cylinder
@@ -104,7 +104,8 @@ def _read_back(file: FsPath, origin: Origin) -> np.ndarray:
     home = wps[0]
     hx, hy = to_local.transform(home.y, home.x)
     assert wps[1].command == MAV.MAV_CMD_NAV_TAKEOFF
-    assert wps[-1].command == MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH
+    end = wps[-1]
+    assert end.command in (MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH, MAV.MAV_CMD_NAV_LAND)
     pts = [[hx, hy, 0.0], [hx, hy, wps[1].z]]
     for w in wps[2:-1]:
         if w.command >= MAV.MAV_CMD_DO_SET_MODE:  # DO_* items (speed, camera...): no position
@@ -113,8 +114,13 @@ def _read_back(file: FsPath, origin: Origin) -> np.ndarray:
         assert w.frame == MAV.MAV_FRAME_GLOBAL_RELATIVE_ALT
         x, y = to_local.transform(w.y, w.x)
         pts.append([x, y, w.z])
-    pts.append([hx, hy, pts[-1][2]])  # return to launch at the last altitude
-    pts.append([hx, hy, 0.0])
+    if end.command == MAV.MAV_CMD_NAV_LAND:  # straight down where it stands, at home
+        lx, ly = to_local.transform(end.y, end.x)
+        assert np.hypot(lx - hx, ly - hy) < 0.05
+        pts.append([lx, ly, pts[-1][2]])
+    else:  # return to launch: home at the last altitude, then down
+        pts.append([hx, hy, pts[-1][2]])
+    pts.append([pts[-1][0], pts[-1][1], 0.0])
     return np.array(pts)
 
 
@@ -289,13 +295,14 @@ def test_homes_anywhere_round_random_fields_fly_safely(seed, bearing, reach, wal
     t = math.radians(bearing)
     sc = _home_scenario(seed, tuple(c + r * np.array([math.cos(t), math.sin(t)])), wall_top)
     cov = plan_coverage(sc)
-    checker = flight_checker(sc, scene_of(sc))
+    ctx = PlanContext.build(sc)
+    checker = ctx.checker
     legs: dict = {}
     checked: dict = {}
     too_tall = any(ob.bounds()[5] > sc.uav.max_altitude for ob in sc.obstacles)
     for method in METHODS:
         try:
-            result = run_method(sc, cov, method)
+            result = run_method(ctx, cov, method)
         except InfeasibleError:
             assert too_tall
             continue

@@ -35,7 +35,7 @@ from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.detour import MARGIN, PathChecker, level_route
 
-__all__ = ["Flight", "flight_checker", "flight_figures", "plan_flight", "route_leg"]
+__all__ = ["Flight", "flight_figures", "plan_flight", "route_leg"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,13 +68,6 @@ class Flight:
         """The coverage path inside the flight."""
         i0, i1 = self.coverage_start, self.coverage_end
         return Path(self.path.points[i0: i1 + 1], self.path.kinds[i0: i1])
-
-
-def flight_checker(scenario, scene) -> PathChecker:
-    """The checker of SPEC §8 for the airborne legs (the scenario's band and clearance)."""
-    uav = scenario.uav
-    return PathChecker(scene, scenario.no_fly_zones, uav.clearance, scenario.frame.h_min,
-                       uav.max_altitude)
 
 
 def _levels_above(checker: PathChecker, p: np.ndarray, q: np.ndarray) -> list[float]:
@@ -121,7 +114,7 @@ def route_leg(checker: PathChecker, p, q, kind: SegmentKind, cost=None) -> Path:
             return float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum())
     options: list[np.ndarray] = []
     try:
-        mended, _ = mend(straight, checker, checker.scene, checker.clearance)
+        mended, _ = mend(straight, checker)
         if checker.polyline_ok(mended.points):
             options.append(mended.points)
     except InfeasibleError:
@@ -169,11 +162,13 @@ def _check_home(checker: PathChecker, home: np.ndarray, top: np.ndarray) -> None
             )
 
 
-def _energy_cost(scenario):
-    """Energy [kJ] of a polyline (M, 3) under the scenario's model, turns included."""
+def _energy_cost(scenario, model=None):
+    """Energy [kJ] of a polyline (M, 3) under ``model`` (default: the scenario's), turns
+    included."""
     from eaoa.energy import get_model
 
-    model = get_model(scenario.energy.model, scenario.energy.params)
+    if model is None:
+        model = get_model(scenario.energy.model, scenario.energy.params)
     v, w = scenario.uav.speed, scenario.uav.rotation_rate
 
     def cost(pts: np.ndarray) -> float:
@@ -183,16 +178,17 @@ def _energy_cost(scenario):
 
 
 def plan_flight(scenario, coverage_path: Path, checker: PathChecker,
-                cache: dict | None = None) -> Flight:
+                cache: dict | None = None, *, model=None) -> Flight:
     """The whole flight from the scenario's home round ``coverage_path`` (module doc).
 
     Parameters
     ----------
     scenario : gives home (``home_xy``), the altitude H, clearance and band
     coverage_path : a method's planned coverage path [m]
-    checker : `flight_checker` of the scenario (shared by the methods of one comparison)
+    checker : the SPEC §8 checker of the scenario (`PlanContext.checker`)
     cache : a dict shared by the methods of one comparison: legs already routed (most methods
         start and end where phase 1 does)
+    model : the energy model that prices the legs' options (default: the scenario's)
 
     Raises
     ------
@@ -209,7 +205,7 @@ def plan_flight(scenario, coverage_path: Path, checker: PathChecker,
     if len(cov) == 0:
         raise ScenarioError("the coverage path is empty: nothing to fly")
     first, last = cov.points[0], cov.points[-1]
-    cost = _energy_cost(scenario)
+    cost = _energy_cost(scenario, model)
     cache = {} if cache is None else cache
 
     def leg(p, q, kind):
@@ -233,7 +229,7 @@ def plan_flight(scenario, coverage_path: Path, checker: PathChecker,
     return Flight(Path(pts, kinds), home, start, end)
 
 
-def flight_figures(flight: Flight, scenario, scene) -> dict:
+def flight_figures(flight: Flight, scenario, scene, model=None) -> dict:
     """The ``"flight"`` object of `eaoa plan --json` (SPEC §14): ``length_m`` [m], ``time_s``
     (Eq. 11) [s], ``energy_kj`` (the scenario's energy model) [kJ], ``min_clearance_m`` (None
     without obstacles) [m]."""
@@ -244,7 +240,8 @@ def flight_figures(flight: Flight, scenario, scene) -> dict:
     merged = flight.path.merged()
     length = merged.length_m
     turns = float(turn_angles(merged.points).sum())
-    model = get_model(scenario.energy.model, scenario.energy.params)
+    if model is None:
+        model = get_model(scenario.energy.model, scenario.energy.params)
     energy = model.breakdown(merged, uav.speed, uav.rotation_rate).total_kj
     clearance = scene.path_clearance(merged.points) if len(scene) else None
     return {

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from eaoa.energy import EnergyModel, get_model
 from eaoa.errors import ScenarioError
 from eaoa.topview.grid import build_grid, cell_size, sweep_angle_longest_side
 from eaoa.topview.sweep import NoFlyRouter, flight_cost, plan_boustrophedon, sweep_candidates
@@ -45,7 +46,7 @@ def _resolve(angle) -> float | str:
     return a
 
 
-def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
+def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = None) -> CoveragePlan:
     """Phase 1: the top-view grid and the least-energy boustrophedon path (SPEC §2).
 
     Parameters
@@ -58,6 +59,8 @@ def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
         ``"auto"`` (beyond the paper) = the longest-side angle and every whole degree 0…179 are
         tried and the plan of least energy kept (ties: the longest side, then the smaller
         angle). Each angle costs one grid and four candidate paths.
+    model : the energy model that ranks the candidates (a `PlanContext`'s); default the
+        scenario's ``energy`` block
 
     Notes
     -----
@@ -67,18 +70,18 @@ def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
     the whole flight, take-off, transit and return legs included (SPEC §14,
     `eaoa.topview.sweep.flight_cost`).
     """
-    from eaoa.energy import get_model
-
     width, length = scenario_cell_size(scenario)
     angle = _resolve(sweep_angle if sweep_angle is not None else scenario.grid.sweep_angle)
-    model = get_model(scenario.energy.model, scenario.energy.params)
+    if model is None:
+        model = get_model(scenario.energy.model, scenario.energy.params)
     uav = scenario.uav
     nfz = tuple(scenario.no_fly_zones)
     home = scenario.home_xy if scenario.home is not None else None
     router = NoFlyRouter(nfz)  # shared: its routes do not depend on the grid
 
     def one(a: float) -> CoveragePlan:
-        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage)
+        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,
+                          scenario.grid.anchor)
         return plan_boustrophedon(
             grid, uav.altitude, no_fly_zones=nfz, energy_model=model, speed=uav.speed,
             rotation_rate=uav.rotation_rate, start=scenario.grid.start, home=home,
@@ -92,7 +95,8 @@ def plan_coverage(scenario, *, sweep_angle=None) -> CoveragePlan:
         return one(float(angle))
     best, best_e = None, math.inf
     for a in (longest, *AUTO_ANGLES):
-        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage)
+        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,
+                          scenario.grid.anchor)
         if not grid.kept.any():
             continue
         if scenario.grid.start is not None:

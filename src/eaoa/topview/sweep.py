@@ -37,6 +37,7 @@ from scipy.sparse.csgraph import dijkstra
 from shapely.geometry import Polygon
 from shapely.ops import nearest_points
 
+from eaoa.energy import get_model
 from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.path import Path, SegmentKind
 from eaoa.topview.grid import cell_polygons
@@ -353,8 +354,6 @@ def plan_boustrophedon(
         the whole flight (`flight_cost`)
     router : reuse a `NoFlyRouter` of ``no_fly_zones``
     """
-    from eaoa.energy import get_model
-
     if start is not None and start not in CORNERS:
         raise ScenarioError(f"grid.start: must be one of {', '.join(CORNERS)}, got {start!r}")
     if router is None:
