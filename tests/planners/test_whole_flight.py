@@ -31,8 +31,8 @@ from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.export.pathio import read_path_csv
 from eaoa.path import SegmentKind
 from eaoa.pipeline import compare
-from eaoa.planners.registry import run_method
 from eaoa.planners.context import PlanContext
+from eaoa.planners.registry import run_method
 from eaoa.planners.whole_flight import plan_flight
 from eaoa.scenario.load import load_scenario
 from eaoa.scenario.types import Origin
