@@ -1,4 +1,8 @@
-"""Method `flyover`: climb above the run's tallest obstacle + clearance, then descend (SPEC §6)."""
+"""Method `flyover`: climb above the run's tallest obstacle + clearance, then descend (SPEC §6).
+
+When that is above ``uav.max_altitude`` the run falls back to the 2-D detour of `basic` (S on P
+beside the inflated footprints), then to the walk's level route and to leaving it uncovered
+(SPEC §5): it never fails where another method's way exists."""
 
 from __future__ import annotations
 
@@ -28,5 +32,9 @@ class FlyoverPolicy:
         top = max(float(ctx.scene.obstacles[i].bounds()[5]) for i in over)
         z = max(top + sc.uav.clearance + MARGIN, ctx.altitude)
         if z > sc.uav.max_altitude:
-            return Proposal((), notes=(f"the obstacles reach {top:.1f} m: too tall to fly over",))
+            # SPEC §5: then the 2-D detour of §6 `basic` (S on P beside the footprints)
+            from eaoa.planners.basic import basic_targets
+
+            return Proposal((), notes=(f"the obstacles reach {top:.1f} m: too tall to fly over",),
+                            fallback=lambda: basic_targets(ctx))
         return Proposal((Target("flyover", 0.0, z),))

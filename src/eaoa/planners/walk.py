@@ -378,13 +378,27 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool
     if near:
         top = max(float(checker.scene.obstacles[i].bounds()[5]) for i in near)
         route_levels.add(min(top + checker.clearance + MARGIN, checker.z_max))
-    for z in sorted(route_levels):
-        if z < H:
-            continue
-        route = level_route(checker, a3, a23, z, reach)
-        found = None if route is None else first_ok(route)
-        if found is not None:
-            return found
+    # from A (or, for a virtual A, from the vertex before it: A may stand in a no-fly zone) to
+    # A″ (or the vertex after a virtual A″)
+    starts = [(True, a3)] + ([(False, before)] if run.a_virtual and before is not None else [])
+    stops = [(True, a23)] + ([(False, after)] if run.a2_virtual and after is not None else [])
+    # the levels just above the obstacles and the ceiling first; then, before giving up, every
+    # level of the band from the top down (a way under a crown or beside a zone that only a
+    # lower level leaves open: SPEC §5, never fail while a way exists)
+    band = [z for z in levels if all(abs(z - r) > 1e-9 for r in route_levels)]
+    for z in [*sorted(z for z in route_levels if z >= H), *band]:
+        for use_a, p in starts:
+            for use_a2, q in stops:
+                for up in _climb_points(checker, p, z):  # straight up, or a step aside first
+                    for down in _climb_points(checker, q, z):
+                        route = level_route(checker, up[-1], down[-1], z, reach)
+                        if route is None:
+                            continue
+                        bp = Bypass(run, BypassShape.CEILING, None,
+                                    np.vstack([up, route[1:-1], down[::-1]]),
+                                    use_a=use_a, use_a2=use_a2)
+                        if checker.polyline_ok(bp.polyline(H, before, after)):
+                            return bp
     # a run at the very start (end) of the path: start (end) the mission after (before) it
     cut = np.zeros((0, 3))
     if run.a_virtual and before is None and not (run.a2_virtual and chained):
@@ -395,9 +409,25 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool
         return Bypass(run, BypassShape.NONE, None, cut, use_a=False, use_a2=False)
     raise InfeasibleError(
         f"no admissible way past the blocked cells from ({run.a[0]:.1f}, {run.a[1]:.1f}) to "
-        f"({run.a2[0]:.1f}, {run.a2[1]:.1f}): obstacles and no-fly zones close the way round them "
-        f"and they stand above uav.max_altitude ({checker.z_max:g} m)"
+        f"({run.a2[0]:.1f}, {run.a2[1]:.1f}): " + _closed_because(checker, near)
     )
+
+
+def _closed_because(checker: PathChecker, near: Sequence[int]) -> str:
+    """Why no way is open (for the message of `InfeasibleError`): it names what stands above
+    the ceiling only when something does."""
+    tall = [i for i in near
+            if float(checker.scene.obstacles[i].bounds()[5]) + checker.clearance > checker.z_max]
+    if tall:
+        obs = [checker.scene.obstacles[i] for i in tall[:3]]
+        names = ", ".join(f"{ob.kind} {ob.name!r}" if getattr(ob, "name", "") else ob.kind
+                          for ob in obs)
+        more = f" and {len(tall) - 3} more" if len(tall) > 3 else ""
+        return (f"obstacles and no-fly zones close the way round them and {names}{more} "
+                f"stand{'s' if len(tall) == 1 else ''} above uav.max_altitude "
+                f"({checker.z_max:g} m) less the clearance")
+    return (f"obstacles and no-fly zones close the way round them, and no level route over them "
+            f"under uav.max_altitude ({checker.z_max:g} m) passes the no-fly zones")
 
 
 def scene_near(checker: PathChecker, p: np.ndarray, q: np.ndarray, reach: float) -> list[int]:
@@ -482,7 +512,11 @@ def _mend_segment(checker: PathChecker, p: np.ndarray, q: np.ndarray, reach: flo
 
 def _climb_over(checker: PathChecker, p: np.ndarray, q: np.ndarray):
     """p → p↑ → q↑ → q over the obstacles near the segment (their top + clearance + `MARGIN`),
-    when that stays under the ceiling and keeps every rule; interior (2, 3) or None."""
+    when that stays under the ceiling and keeps every rule; failing that, a level route at that
+    level, or at the ceiling, round the no-fly zones and what still stands that high (a
+    transition that crosses a zone's corner inside a tree's crown climbs over the crown and
+    goes round the zone up there), stepping aside first when p's own column is not clear;
+    interior (M, 3) or None."""
     scene = checker.scene
     if len(scene) == 0:
         return None
@@ -491,7 +525,42 @@ def _climb_over(checker: PathChecker, p: np.ndarray, q: np.ndarray):
         return None
     top = max(float(scene.obstacles[i].bounds()[5]) for i in near)
     z = max(top + checker.clearance + MARGIN, p[2], q[2])
-    if z > checker.z_max:
-        return None
-    mid = np.array([[p[0], p[1], z], [q[0], q[1], z]])
-    return mid if checker.polyline_ok(np.vstack([p, mid, q])) else None
+    if z <= checker.z_max:
+        mid = np.array([[p[0], p[1], z], [q[0], q[1], z]])
+        if checker.polyline_ok(np.vstack([p, mid, q])):
+            return mid
+    reach = float(np.linalg.norm(q - p)) + 10 * checker.clearance + 10.0
+    for level in sorted({min(z, checker.z_max), checker.z_max}):
+        if level < max(p[2], q[2]) - 1e-9:
+            continue
+        for a in _climb_points(checker, p, level):
+            route = level_route(checker, a[-1], q, level, reach)
+            if route is None:
+                continue
+            mid = np.vstack([a, route[1:]])  # ends above q: a vertical move there
+            if checker.polyline_ok(np.vstack([p, mid, q])):
+                return mid
+    return None
+
+
+#: Where `_climb_points` looks for a clear column beside p: directions and distances
+#: (× (clearance + 1 m)).
+_CLIMB_DIRECTIONS = 12
+_CLIMB_STEPS = (1.0, 2.0, 4.0)
+
+
+def _climb_points(checker: PathChecker, p: np.ndarray, z: float, tries: int = 3) -> list:
+    """How to climb from p to the level ``z``: straight up ((p↑) alone), else, when p's column
+    meets an obstacle (a path vertex under a tree's crown bulge), a level step aside to the
+    nearest clear column first ((p′, p′↑)); up to ``tries`` ways, all checked at once."""
+    up = np.array([[p[0], p[1], z]])
+    if checker.polyline_ok(np.vstack([p, up])):
+        return [up]
+    ang = np.linspace(0.0, 2 * np.pi, _CLIMB_DIRECTIONS, endpoint=False)
+    d = np.outer(_CLIMB_STEPS, np.ones_like(ang)).ravel() * (checker.clearance + 1.0)
+    a = np.tile(ang, len(_CLIMB_STEPS))
+    side = np.column_stack([p[0] + d * np.cos(a), p[1] + d * np.sin(a), np.full(len(a), p[2])])
+    top = side.copy()
+    top[:, 2] = z
+    ok = checker.segments_ok(np.repeat(p[None], len(side), 0), side) & checker.segments_ok(side, top)
+    return [np.vstack([side[k], top[k]]) for k in np.flatnonzero(ok)[:tries]]
