@@ -10,6 +10,7 @@ from pathlib import Path as FsPath
 
 sys.path.insert(0, str(FsPath(__file__).resolve().parents[1]))
 sys.path.insert(0, str(FsPath(__file__).resolve().parent))
+import pytest
 from test_random_scenarios import _plan_all, random_scenario
 
 from checkers import assert_plan_ok
@@ -57,3 +58,53 @@ def test_seed_243_flyover_falls_back_beside_a_building_taller_than_the_ceiling()
         assert_plan_ok(sc, res.path, label=method)
     notes = [n for o in results["flyover"].runs for n in o.notes]
     assert any("too tall to fly over" in n for n in notes)
+
+
+def test_wall_across_the_field_counts_the_cells_it_leaves_unseen(tmp_path, capsys):
+    """A 50 m wall across the field under a 30 m ceiling: every sweep line goes round the wall's
+    end, far beside the cells next to it. Those cells used to be reported covered (82.6 %,
+    ``uncovered_cells`` 0); now they are counted and warned about. Oracle: the camera footprint
+    along the path (`eaoa.metrics.coverage_report`): every counted cell is unseen (< 99 % of
+    its free area seen), and every cell less than half seen is counted."""
+    import json
+
+    import numpy as np
+    import shapely
+    import yaml
+
+    from eaoa.cli.main import main
+    from eaoa.metrics import coverage_report, footprint_region
+    from eaoa.planners.context import PlanContext
+    from eaoa.planners.registry import run_method
+    from eaoa.scenario.load import load_scenario
+    from eaoa.topview.grid import cell_polygons
+    from eaoa.topview.plan import plan_coverage
+
+    doc = {"name": "wall", "area": {"polygon": [[0, 0], [100, 0], [100, 60], [0, 60]]},
+           "uav": {"altitude": 10, "max_altitude": 30},
+           "grid": {"cell_width": 12, "cell_length": 10, "sweep_angle": 0},
+           "obstacles": [{"type": "box", "name": "wall", "base": 0, "top": 50,
+                          "footprint": [[48, -2], [52, -2], [52, 62], [48, 62]]}]}
+    f = tmp_path / "wall.yaml"
+    f.write_text(yaml.safe_dump(doc), encoding="utf-8")
+    with pytest.raises(SystemExit) as ex:
+        main(["plan", str(f), "-m", "eaoa", "-m", "basic", "-m", "flyover", "--json"])
+    assert ex.value.code == 0
+    out = json.loads(capsys.readouterr().out)
+    sc = load_scenario(f)
+    cov = plan_coverage(sc)
+    ctx = PlanContext.build(sc)
+    g = cov.grid
+    for method, figures in out["methods"].items():
+        assert figures["uncovered_cells"] > 0, method
+        assert any("left uncovered" in w for w in figures["warnings"]), method
+        res = run_method(ctx, cov, method)
+        counted = {tuple(c) for c in res.uncovered_cells}
+        unseen = {tuple(c) for c in coverage_report(res.path, sc, g).uncovered_cells}
+        assert counted <= unseen, f"{method}: counted but seen: {counted - unseen}"
+        rows, cols = np.nonzero(g.kept)
+        cells = cell_polygons(g, rows, cols)
+        seen = footprint_region(res.path, g.cell_width, g.cell_length, sc.uav.altitude)
+        frac = shapely.area(shapely.intersection(cells, seen)) / shapely.area(cells)
+        half_seen = {(int(r), int(c)) for r, c, v in zip(rows, cols, frac, strict=True) if v < 0.5}
+        assert half_seen <= counted, f"{method}: less than half seen, not counted: {half_seen - counted}"

@@ -28,6 +28,7 @@ from itertools import pairwise
 from typing import Protocol
 
 import numpy as np
+import shapely
 
 from eaoa.avoidance.types import Decision
 from eaoa.errors import InfeasibleError
@@ -176,19 +177,50 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     cheaper = _cheaper_fallbacks(steps, bypasses, ends, checker, _bypass_cost(ctx), pts)
     for k, bp in cheaper.items():
         bypasses[k] = bp
+    unseen = _unseen_cells(coverage, steps, bypasses, ends, H)
     outcomes = tuple(
-        _outcome(coverage, ctx.scene, st, bp, (CHEAPER_2D_NOTE,) if k in cheaper else ())
+        _outcome(coverage, ctx.scene, st, bp,
+                 ((CHEAPER_2D_NOTE,) if k in cheaper else ())
+                 + ((f"cells {unseen[k]} not seen: the bypass passes them more than half a "
+                     "cell aside",) if unseen.get(k) else ()))
         for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True))
     )
+    for k, cells in unseen.items():
+        warnings.append(f"cells {cells} left uncovered: the way past the obstacles passes them "
+                        "more than half a cell aside")
     path = splice(coverage.path, coverage.cell_vertex, bypasses, H).merged()
     return PlanResult(
         method=policy.name,
         path=path,
-        uncovered_cells=tuple(c for o in outcomes if not o.covered for c in o.cells),
+        uncovered_cells=tuple(c for k, o in enumerate(outcomes)
+                              for c in (o.cells if not o.covered else unseen.get(k, ()))),
         runs=outcomes,
         warnings=tuple(warnings),
         blocked_cells=int(blocked.sum()),
     )
+
+
+def _unseen_cells(coverage: CoveragePlan, steps: list[_Step], bypasses: list[Bypass],
+                  ends: list[tuple], H: float) -> dict[int, list[tuple[int, int]]]:
+    """The cells of covered runs that the bypass flown does not see (SPEC §14: counted, never
+    silent): those whose centre is more than half a cell width from the bypass's top view — a
+    detour round the end of a long wall, far beside the cells, leaves them unseen. {k: cells}"""
+    out: dict[int, list[tuple[int, int]]] = {}
+    half = 0.5 * coverage.grid.cell_width
+    for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True)):
+        if not bp.shape.covers:
+            continue
+        before, after = ends[k]
+        xy = bp.polyline(H, before, after)[:, :2]
+        line = shapely.LineString(xy) if len(xy) > 1 else shapely.Point(xy[0])
+        run = st.run
+        idx = np.arange(run.first, run.last + 1)
+        rows, cols = coverage.cells[idx, 0], coverage.cells[idx, 1]
+        centres = coverage.grid.centres(rows, cols).reshape(-1, 2)
+        far = shapely.distance(line, shapely.points(centres)) > half + 1e-9
+        if far.any():
+            out[k] = [(int(r), int(c)) for r, c in zip(rows[far], cols[far], strict=True)]
+    return out
 
 
 def _steps(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy,
@@ -256,33 +288,39 @@ def _cheaper_fallbacks(steps: list[_Step], bypasses: list[Bypass], ends: list[tu
                        checker: PathChecker, energy, pts) -> dict[int, Bypass]:
     """Runs whose EAOA bypass is better flown as the 2-D detour behind it: {k: Bypass}.
 
-    The frontal decision's window is the nearest free one, and a ``direct`` bypass to it costs
-    no more than a direct one to a farther position; but when its straight legs would graze the
-    obstacle so that S is held over the obstacle's depth, stepping aside in 2-D can cost less
-    energy. Energy-aware, the planner then flies the cheaper one (the run's notes say so; the
-    decision is kept for the reports). Runs chained to a neighbour keep their bypass; the 2-D
-    alternatives are checked in one query.
+    The frontal decision's window is the nearest free one on the frame, not the cheapest way
+    past: when the frame (Eq. 1–2, narrow on a small cell) is narrower than the obstacle, the
+    only free window may be far above, and a climb costs more than stepping aside (under the
+    Di Franco model a metre of climb costs about four of cruise); when the straight legs would
+    graze the obstacle so that S is held over its depth, stepping aside can cost less too.
+    Energy-aware, the planner then flies the cheapest of its bypass and the 2-D detours behind
+    it (both sides; the run's notes say so; the decision is kept for the reports). Runs chained
+    to a neighbour keep their bypass; the 2-D alternatives are checked in one query.
     """
     cands = []
     for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True)):
         proposal = st.proposal
-        if (proposal.fallback is None or not proposal.targets or bp.shape == BypassShape.DIRECT
-                or bp.target is not proposal.targets[0] or st.chained or st.after_prev):
-            continue
-        alt_targets = proposal.fallback()
-        if not alt_targets:
+        if (proposal.fallback is None or not proposal.targets or bp.target is None
+                or not any(bp.target is t for t in proposal.targets)
+                or st.chained or st.after_prev):
             continue
         before, after = ends[k]
-        alt, poly = first_candidate(st.run, alt_targets[0], checker, st.ctx.altitude,
-                                    st.ctx.in_way, before, after)
-        cands.append((k, alt, poly))
+        for target in list(proposal.fallback())[:2]:
+            alt, poly = first_candidate(st.run, target, checker, st.ctx.altitude,
+                                        st.ctx.in_way, before, after)
+            cands.append((k, alt, poly))
     out: dict[int, Bypass] = {}
+    best: dict[int, float] = {}
     for (k, alt, _), good in zip(cands, _checked(cands, checker), strict=True):
+        if not good:
+            continue
         before, after = ends[k]
         H, span = steps[k].ctx.altitude, steps[k].span
-        if good and energy(_flown(alt, pts, span, before, after, H)) < energy(
-                _flown(bypasses[k], pts, span, before, after, H)):
-            out[k] = alt
+        if k not in best:
+            best[k] = energy(_flown(bypasses[k], pts, span, before, after, H))
+        e = energy(_flown(alt, pts, span, before, after, H))
+        if e < best[k]:
+            best[k], out[k] = e, alt
     return out
 
 
