@@ -185,7 +185,7 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
                      "cell aside",) if unseen.get(k) else ()))
         for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True))
     )
-    for k, cells in unseen.items():
+    for cells in unseen.values():
         warnings.append(f"cells {cells} left uncovered: the way past the obstacles passes them "
                         "more than half a cell aside")
     path = splice(coverage.path, coverage.cell_vertex, bypasses, H).merged()
