@@ -122,14 +122,16 @@ def test_waypoints_read_back_by_pymavlink(exported, reference):
     sc, outcome = reference
     pts = _mission(outcome)
     wps = _wpl(exported[0]["waypoints"])
-    # home, takeoff, speed, one per mission waypoint, return to launch
+    # home, takeoff, speed, one per mission waypoint, landing at home (the whole flight ends
+    # over home, SPEC §14)
     assert len(wps) == len(pts) + 4
     assert wps[0].frame == MAV.MAV_FRAME_GLOBAL
     assert (wps[0].x, wps[0].y) == pytest.approx((sc.home.lat, sc.home.lon), abs=1e-8)
     assert wps[0].z == pytest.approx(sc.home.alt, abs=1e-3)  # AMSL, millimetres
     assert wps[1].command == MAV.MAV_CMD_NAV_TAKEOFF
     assert wps[2].command == MAV.MAV_CMD_DO_CHANGE_SPEED and wps[2].param2 == sc.uav.speed
-    assert wps[-1].command == MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH
+    assert wps[-1].command == MAV.MAV_CMD_NAV_LAND
+    assert (wps[-1].x, wps[-1].y) == pytest.approx((sc.home.lat, sc.home.lon), abs=1e-8)
     body = wps[3:-1]
     assert all(w.command == MAV.MAV_CMD_NAV_WAYPOINT for w in body)
     assert all(w.frame == MAV.MAV_FRAME_GLOBAL_RELATIVE_ALT for w in body)
@@ -172,7 +174,7 @@ def test_plan_obeys_qgroundcontrol_rules(exported, reference):
     assert len(wps) == len(pts)
     items = doc["mission"]["items"]
     assert items[0]["command"] == MAV.MAV_CMD_NAV_TAKEOFF
-    assert items[-1]["command"] == MAV.MAV_CMD_NAV_RETURN_TO_LAUNCH
+    assert items[-1]["command"] == MAV.MAV_CMD_NAV_LAND  # the whole flight ends over home
     home = doc["mission"]["plannedHomePosition"]
     assert home[:2] == pytest.approx([sc.home.lat, sc.home.lon], abs=1e-9)
     assert home[2] == pytest.approx(sc.home.alt, abs=1e-3)

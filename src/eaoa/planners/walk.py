@@ -284,6 +284,10 @@ def _checked(cands: list[tuple[int, Bypass, np.ndarray]], checker: PathChecker) 
     return [bool(good.all()) for good in ok]
 
 
+#: A ``direct`` EAOA bypass is priced against the 2-D way only when it climbs more than this. [m]
+_CLIMB_WORTH_PRICING = 1.0
+
+
 def _cheaper_fallbacks(steps: list[_Step], bypasses: list[Bypass], ends: list[tuple],
                        checker: PathChecker, energy, pts) -> dict[int, Bypass]:
     """Runs whose EAOA bypass is better flown as the 2-D detour behind it: {k: Bypass}.
@@ -304,6 +308,8 @@ def _cheaper_fallbacks(steps: list[_Step], bypasses: list[Bypass], ends: list[tu
                 or not any(bp.target is t for t in proposal.targets)
                 or st.chained or st.after_prev):
             continue
+        if bp.shape == BypassShape.DIRECT and bp.target.z <= st.ctx.altitude + _CLIMB_WORTH_PRICING:
+            continue  # a level or nearly level step aside: the 2-D way is no cheaper
         before, after = ends[k]
         for target in list(proposal.fallback())[:2]:
             alt, poly = first_candidate(st.run, target, checker, st.ctx.altitude,

@@ -13,10 +13,10 @@ file; ``home_xy`` in the local frame, on the ground z = 0). The flight:
 The transit and return legs pass the checks of every other segment (`PathChecker`: clearance
 from every solid, outside the no-fly zones, within the altitude band) and are routed with the
 planner's own machinery (`route_leg`): the straight leg when admissible, else the cheapest in
-the scenario's energy model of `eaoa.planners.walk.mend` (a level route round the inflated
-footprints at the leg's altitude, or a climb over the obstacles next to the leg) and level
-routes above the obstacles near the leg (their top + clearance + 2·`MARGIN`) or at the
-ceiling, reached by vertical moves at both ends. The take-off and landing columns are
+the scenario's energy model of: straight over the obstacles in the way (their top + clearance
++ 2·`MARGIN`, or the ceiling), `eaoa.planners.walk.mend` (a level route round the inflated
+footprints at the leg's altitude, or a climb over the obstacles next to the leg), and level
+routes above the obstacles or at the ceiling reached by vertical moves at both ends. The take-off and landing columns are
 checked against the obstacle solids and the no-fly zones; they are the only legs below
 ``frame.h_min`` (they have to reach the ground).
 
@@ -86,16 +86,23 @@ def _levels_above(checker: PathChecker, p: np.ndarray, q: np.ndarray) -> list[fl
     return sorted(z for z in out if z > lo + 1e-9)
 
 
+#: A level route round the obstacles is tried for a leg only when at most this many stand
+#: near it (its visibility graph grows with the square of their outlines' vertices); a long
+#: leg over a dense scene climbs over instead.
+LEVEL_ROUTE_MAX_OBSTACLES = 60
+
+
 def route_leg(checker: PathChecker, p, q, kind: SegmentKind, cost=None) -> Path:
     """An admissible polyline from ``p`` to ``q`` (both (3,) [m]) whose segments all have
     ``kind``, with both ends.
 
     The straight leg when it is admissible; else the cheapest under ``cost`` (a function of an
-    (M, 3) polyline, e.g. its energy [kJ]; default its length [m]) of: `eaoa.planners.walk.mend`
-    of the straight leg (a level route at the leg's altitude, or a climb over the obstacles next
-    to it), and a level route at each level above the obstacles near the leg and at the
-    ceiling, reached by vertical moves at both ends (a long wall is climbed over rather than
-    flown round when that costs less).
+    (M, 3) polyline, e.g. its energy [kJ]; default its length [m]) of: straight over the
+    obstacles in the way at the first level above them that is clear (vertical moves at both
+    ends), `eaoa.planners.walk.mend` of the straight leg (a level route at the leg's altitude,
+    or a climb over the obstacles next to it) and level routes above the obstacles in the way or
+    at the ceiling — the level routes only when at most `LEVEL_ROUTE_MAX_OBSTACLES` stand near
+    the leg (a long wall is climbed over rather than flown round when that costs less).
 
     Raises
     ------
@@ -113,22 +120,32 @@ def route_leg(checker: PathChecker, p, q, kind: SegmentKind, cost=None) -> Path:
         def cost(pts):
             return float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum())
     options: list[np.ndarray] = []
-    try:
-        mended, _ = mend(straight, checker)
-        if checker.polyline_ok(mended.points):
-            options.append(mended.points)
-    except InfeasibleError:
-        pass
-    reach = float(np.linalg.norm(q - p)) + 10 * checker.clearance + 10.0
-    for z in _levels_above(checker, p, q):
-        route = level_route(checker, p, q, z, reach)
-        if route is None:
-            continue
-        poly = Path.from_points(np.vstack([p, route, q]), kind).merged().points  # vertical ends
+    levels = _levels_above(checker, p, q)
+    for z in levels:  # straight over, at the first clear level
+        poly = Path.from_points(np.vstack([p, [p[0], p[1], z], [q[0], q[1], z], q]),
+                                kind).merged().points
         if checker.polyline_ok(poly):
             options.append(poly)
-            if len(poly) <= 4:
-                break  # straight over at this level: a higher one only costs more
+            break
+    reach = float(np.linalg.norm(q - p)) + 10 * checker.clearance + 10.0
+    scene = checker.scene
+    few = len(scene) == 0 or len(scene.near(p, q, reach)) <= LEVEL_ROUTE_MAX_OBSTACLES
+    if few:
+        try:
+            mended, _ = mend(straight, checker)
+            if checker.polyline_ok(mended.points):
+                options.append(mended.points)
+        except InfeasibleError:
+            pass
+        if not options:
+            for z in levels:
+                route = level_route(checker, p, q, z, reach)
+                if route is None:
+                    continue
+                poly = Path.from_points(np.vstack([p, route, q]), kind).merged().points
+                if checker.polyline_ok(poly):
+                    options.append(poly)
+                    break
     if not options:
         raise InfeasibleError(
             f"no admissible way from ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f}) to "
@@ -136,7 +153,7 @@ def route_leg(checker: PathChecker, p, q, kind: SegmentKind, cost=None) -> Path:
             f"under uav.max_altitude ({checker.z_max:g} m)"
         )
     costs = [cost(o) for o in options]
-    best = options[int(np.argmin(costs))]  # ties: the first (mend's)
+    best = options[int(np.argmin(costs))]  # ties: the first
     return Path.from_points(best, kind)
 
 
