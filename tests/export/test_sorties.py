@@ -151,7 +151,12 @@ def test_cli_sorties_fit_the_battery_and_resume_where_the_last_stopped(paper2_so
     assert summary["budget_kj"] == 60 and len(sorties) >= 2
     assert stdout.count("sortie ") == len(sorties) and "resume points in" in stdout
     sc = load_scenario("paper-2")
-    path = compare(sc, ["eaoa"]).outcomes["eaoa"].result.path
+    outcome = compare(sc, ["eaoa"]).outcomes["eaoa"]
+    flight = getattr(outcome, "flight", None)  # the whole flight's coverage part, when planned
+    path = flight.coverage if flight is not None else outcome.result.path
+    from eaoa.cli.cmd_export import _whole_flight_planner
+
+    fly = _whole_flight_planner(sc) if flight is not None else None  # each sortie its flight
     energy = scenario_energy(sc)
     home = np.array([*sc.home_xy, 0.0])
     wps = []
@@ -160,16 +165,30 @@ def test_cli_sorties_fit_the_battery_and_resume_where_the_last_stopped(paper2_so
         doc = json.loads(out.with_name(name).read_text())
         assert plan_errors(doc) == []
         items = doc["mission"]["items"]
-        assert items[0]["command"] == 22 and items[-1]["command"] == 20  # from and back home
+        assert items[0]["command"] == 22 and items[-1]["command"] in (20, 21)  # from, back home
         wp = [it["params"][4:7] for it in items if it["command"] == 16]
-        assert wp[0][:2] == pytest.approx([s["resume"]["lat"], s["resume"]["lon"]], abs=1e-9)
+        resume = [s["resume"]["lat"], s["resume"]["lon"]]
+        if fly is None:
+            assert wp[0][:2] == pytest.approx(resume, abs=1e-9)
+        else:  # from above home, the transit, then the resume point
+            assert any(w[:2] == pytest.approx(resume, abs=1e-9) for w in wp)
+            assert items[-1]["command"] == 21  # lands over home
         a, b = s["coverage_vertices"]
-        flight = _sortie_path(path, a, b, home, vertical_then_level)
+        flight = (
+            fly(Path(path.points[a : b + 1], path.kinds[a:b]))
+            if fly is not None
+            else _sortie_path(path, a, b, home, vertical_then_level)
+        )
         assert energy(flight) == pytest.approx(s["energy_kj"]) and s["energy_kj"] <= 60
-        assert len(wp) == len(merge_straight_runs(Path(path.points[a : b + 1], path.kinds[a:b])))
+        mission = (
+            Path(flight.points[1:-1], flight.kinds[1:-1])
+            if fly is not None
+            else Path(path.points[a : b + 1], path.kinds[a:b])
+        )
+        assert len(wp) == len(merge_straight_runs(mission))
         wps.append(wp)
-    for x, y in itertools.pairwise(wps):
-        assert x[-1] == y[0]  # the resume point
+    for x, y in itertools.pairwise(sorties):
+        assert x["stop"] == y["resume"]  # the resume point
     assert sorties[0]["coverage_vertices"][0] == 0
     assert sorties[-1]["coverage_vertices"][1] == len(path) - 1
 
@@ -189,3 +208,70 @@ def test_cli_battery_too_small_exit_2_nothing_written(tmp_path):
     (line,) = proc.stderr.splitlines()
     assert "more than the battery's usable 5.0 kJ" in line
     assert list(tmp_path.iterdir()) == []
+
+
+def test_with_a_whole_flight_planner_each_sortie_is_that_flight():
+    """``fly`` gives the whole flight of a coverage part (take-off, transit, part, return,
+    landing); the sortie's mission is its airborne part, from above home to above home."""
+
+    def fly(part: Path) -> Path:
+        top = np.array([0.0, 0.0, 10.0])
+        pts = np.vstack([HOME, top, part.points, top, HOME])
+        kinds = [1, 1, *part.kinds.tolist(), 1, 1]
+        return Path(pts, np.array(kinds, dtype=np.int8))
+
+    cov = boustrophedon()
+    whole = simple_energy(fly(cov))
+    sorties = split_sorties(cov, HOME, simple_energy, whole / 2, fly=fly)
+    assert len(sorties) >= 2
+    for s in sorties:
+        np.testing.assert_array_equal(s.path.points, fly(s.coverage).points)
+        np.testing.assert_array_equal(s.mission.points[[0, -1]], [[0, 0, 10], [0, 0, 10]])
+        assert s.energy_kj <= whole / 2
+
+
+def test_cli_vehicle_sorties_each_fit_its_battery_flown_from_the_file(tmp_path):
+    """--vehicle: flight's own mission reader and model fly each exported sortie .plan; each
+    needs at most the budget, and the sorties resume where the one before stopped."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from eaoa.cli.main import app
+    from eaoa.flight.fly import fly_mission
+    from eaoa.flight.mission import read_mission
+    from eaoa.pipeline import compare
+    from eaoa.scenario.load import load_scenario
+
+    sortie_outcome = compare(load_scenario("paper-2"), ["eaoa"]).outcomes["eaoa"]
+    out = tmp_path / "m.plan"
+    res = CliRunner().invoke(
+        app,
+        [
+            "export",
+            "paper-2",
+            "-f",
+            "plan",
+            "--vehicle",
+            "iris-plus",
+            "--battery-kj",
+            "40",
+            "--out",
+            str(out),
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    summary = json.loads(out.with_name("m-sorties.json").read_text())
+    assert summary["budget_kj"] == 40 and len(summary["sorties"]) >= 2
+    assert "(vehicle iris-plus)" in res.stdout
+    for s in summary["sorties"]:
+        (name,) = s["files"]
+        flown = fly_mission(read_mission(out.with_name(name)), "iris-plus")
+        assert flown.energy_kj <= 40.0 + 1e-6
+        if getattr(sortie_outcome, "flight", None) is None:
+            assert flown.energy_kj == pytest.approx(s["energy_kj"], rel=0.02)
+        else:  # priced with RTL's climb and loiter; the file lands straight down: an upper bound
+            assert flown.energy_kj <= s["energy_kj"] * 1.02
+    for a, b in itertools.pairwise(summary["sorties"]):
+        assert a["coverage_vertices"][1] == b["coverage_vertices"][0]
+        assert a["stop"] == b["resume"]

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from itertools import pairwise
 from typing import Protocol
 
@@ -129,6 +129,17 @@ class _Step:
         return self.ctx.run
 
 
+@dataclass(frozen=True, eq=False)
+class _Settled:
+    """How the walk settled one run: the bypass, the vertices flown before and after it (the
+    previous one's end for a chained run; None where the path has none), and its own notes."""
+
+    bypass: Bypass
+    before: np.ndarray | None
+    after: np.ndarray | None
+    notes: tuple[str, ...] = ()
+
+
 def corridor(scene: Scene, run: Run, half_width: float, clearance: float) -> tuple[int, ...]:
     """Obstacles whose footprint meets the run's corridor from A to A″, widened by clearance."""
     if len(scene) == 0:
@@ -146,11 +157,13 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     blocked = blocked_visits(coverage, ctx.scene, H, checker.clearance, mode=policy.mode)
     steps = _steps(ctx, coverage, policy, blocked_runs(coverage, blocked))
     quick = _first_choices(steps, checker, pts, H)
-    bypasses: list[Bypass] = []
-    ends: list[tuple] = []  # (before, after) of each run
+    settled: list[_Settled] = []
     warnings: list[str] = []
     last_point: np.ndarray | None = None  # where the previous bypass left the UAV
+    tick = ctx.report(f"runs ({policy.name})")  # the progress bar's per-run hook
     for k, st in enumerate(steps):
+        if tick is not None:
+            tick(k, len(steps))
         run, (i0, i1) = st.run, st.span
         # the vertex flown just before a virtual A: a phase-1 vertex, or the end of the
         # previous bypass when that one ends at a virtual A″ right before this run
@@ -171,24 +184,22 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
         if bp is None:
             bp = _skip(run, checker, H, before, after, st.chained)
             warnings.append(f"cells {_cells(coverage, run)} left uncovered: no admissible bypass")
-        bypasses.append(bp)
-        ends.append((before, after))
+        settled.append(_Settled(bp, before, after))
         last_point = _end_point(bp, before, H)
-    cheaper = _cheaper_fallbacks(steps, bypasses, ends, checker, _bypass_cost(ctx), pts)
-    for k, bp in cheaper.items():
-        bypasses[k] = bp
-    unseen = _unseen_cells(coverage, steps, bypasses, ends, H)
-    outcomes = tuple(
-        _outcome(coverage, ctx.scene, st, bp,
-                 ((CHEAPER_2D_NOTE,) if k in cheaper else ())
-                 + ((f"cells {unseen[k]} not seen: the bypass passes them more than half a "
-                     "cell aside",) if unseen.get(k) else ()))
-        for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True))
-    )
-    for cells in unseen.values():
+    if tick is not None:
+        tick(len(steps), len(steps))
+    for k, bp in _cheaper_fallbacks(steps, settled, checker, _bypass_cost(ctx), pts).items():
+        settled[k] = replace(settled[k], bypass=bp, notes=(CHEAPER_2D_NOTE,))
+    unseen = _unseen_cells(coverage, steps, settled, H)
+    for k, cells in unseen.items():
+        settled[k] = replace(settled[k], notes=(
+            *settled[k].notes,
+            f"cells {cells} not seen: the bypass passes them more than half a cell aside"))
         warnings.append(f"cells {cells} left uncovered: the way past the obstacles passes them "
                         "more than half a cell aside")
-    path = splice(coverage.path, coverage.cell_vertex, bypasses, H).merged()
+    outcomes = tuple(_outcome(coverage, ctx.scene, st, done)
+                     for st, done in zip(steps, settled, strict=True))
+    path = splice(coverage.path, coverage.cell_vertex, [d.bypass for d in settled], H).merged()
     return PlanResult(
         method=policy.name,
         path=path,
@@ -200,18 +211,18 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     )
 
 
-def _unseen_cells(coverage: CoveragePlan, steps: list[_Step], bypasses: list[Bypass],
-                  ends: list[tuple], H: float) -> dict[int, list[tuple[int, int]]]:
+def _unseen_cells(coverage: CoveragePlan, steps: list[_Step], settled: list[_Settled],
+                  H: float) -> dict[int, list[tuple[int, int]]]:
     """The cells of covered runs that the bypass flown does not see (SPEC §14: counted, never
     silent): those whose centre is more than half a cell width from the bypass's top view — a
     detour round the end of a long wall, far beside the cells, leaves them unseen. {k: cells}"""
     out: dict[int, list[tuple[int, int]]] = {}
     half = 0.5 * coverage.grid.cell_width
-    for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True)):
+    for k, (st, done) in enumerate(zip(steps, settled, strict=True)):
+        bp = done.bypass
         if not bp.shape.covers:
             continue
-        before, after = ends[k]
-        xy = bp.polyline(H, before, after)[:, :2]
+        xy = bp.polyline(H, done.before, done.after)[:, :2]
         line = shapely.LineString(xy) if len(xy) > 1 else shapely.Point(xy[0])
         run = st.run
         idx = np.arange(run.first, run.last + 1)
@@ -264,13 +275,13 @@ def _bypass_cost(ctx: PlanContext) -> Callable[[np.ndarray], float]:
     return cost
 
 
-def _flown(bp: Bypass, pts: np.ndarray, span: tuple[int, int], before, after, H: float):
+def _flown(bp: Bypass, pts: np.ndarray, span: tuple[int, int], done: _Settled, H: float):
     """The polyline a bypass makes the UAV fly, from the vertex before A to the one after A″
     (so the turns at A and A″ count)."""
     run = bp.run
     i0, i1 = span
-    head = before if run.a_virtual else (pts[i0 - 1] if i0 >= 1 else None)
-    tail = after if run.a2_virtual else (pts[i1 + 1] if i1 + 1 < len(pts) else None)
+    head = done.before if run.a_virtual else (pts[i0 - 1] if i0 >= 1 else None)
+    tail = done.after if run.a2_virtual else (pts[i1 + 1] if i1 + 1 < len(pts) else None)
     return bp.polyline(H, head, tail)
 
 
@@ -288,8 +299,8 @@ def _checked(cands: list[tuple[int, Bypass, np.ndarray]], checker: PathChecker) 
 _CLIMB_WORTH_PRICING = 1.0
 
 
-def _cheaper_fallbacks(steps: list[_Step], bypasses: list[Bypass], ends: list[tuple],
-                       checker: PathChecker, energy, pts) -> dict[int, Bypass]:
+def _cheaper_fallbacks(steps: list[_Step], settled: list[_Settled], checker: PathChecker,
+                       energy, pts) -> dict[int, Bypass]:
     """Runs whose EAOA bypass is better flown as the 2-D detour behind it: {k: Bypass}.
 
     The frontal decision's window is the nearest free one on the frame, not the cheapest way
@@ -302,29 +313,27 @@ def _cheaper_fallbacks(steps: list[_Step], bypasses: list[Bypass], ends: list[tu
     to a neighbour keep their bypass; the 2-D alternatives are checked in one query.
     """
     cands = []
-    for k, (st, bp) in enumerate(zip(steps, bypasses, strict=True)):
-        proposal = st.proposal
+    for k, (st, done) in enumerate(zip(steps, settled, strict=True)):
+        proposal, bp = st.proposal, done.bypass
         if (proposal.fallback is None or not proposal.targets or bp.target is None
                 or not any(bp.target is t for t in proposal.targets)
                 or st.chained or st.after_prev):
             continue
         if bp.shape == BypassShape.DIRECT and bp.target.z <= st.ctx.altitude + _CLIMB_WORTH_PRICING:
             continue  # a level or nearly level step aside: the 2-D way is no cheaper
-        before, after = ends[k]
         for target in list(proposal.fallback())[:2]:
             alt, poly = first_candidate(st.run, target, checker, st.ctx.altitude,
-                                        st.ctx.in_way, before, after)
+                                        st.ctx.in_way, done.before, done.after)
             cands.append((k, alt, poly))
     out: dict[int, Bypass] = {}
     best: dict[int, float] = {}
     for (k, alt, _), good in zip(cands, _checked(cands, checker), strict=True):
         if not good:
             continue
-        before, after = ends[k]
-        H, span = steps[k].ctx.altitude, steps[k].span
+        done, H, span = settled[k], steps[k].ctx.altitude, steps[k].span
         if k not in best:
-            best[k] = energy(_flown(bypasses[k], pts, span, before, after, H))
-        e = energy(_flown(alt, pts, span, before, after, H))
+            best[k] = energy(_flown(done.bypass, pts, span, done, H))
+        e = energy(_flown(alt, pts, span, done, H))
         if e < best[k]:
             best[k], out[k] = e, alt
     return out
@@ -375,8 +384,7 @@ def _blockers(
     return out
 
 
-def _outcome(coverage: CoveragePlan, scene: Scene, st: _Step, bp: Bypass,
-             notes: tuple[str, ...]) -> RunOutcome:
+def _outcome(coverage: CoveragePlan, scene: Scene, st: _Step, done: _Settled) -> RunOutcome:
     obstacles = tuple(
         ObstacleRef(int(i), str(getattr(scene.obstacles[i], "kind", "")),
                     getattr(scene.obstacles[i], "name", "") or "")
@@ -385,10 +393,10 @@ def _outcome(coverage: CoveragePlan, scene: Scene, st: _Step, bp: Bypass,
     return RunOutcome(
         cells=tuple(_cells(coverage, st.run)),
         obstacles=obstacles,
-        shape=bp.shape,
-        target=bp.target,
+        shape=done.bypass.shape,
+        target=done.bypass.target,
         decision=st.proposal.decision,
-        notes=(*st.proposal.notes, *notes),
+        notes=(*st.proposal.notes, *done.notes),
     )
 
 

@@ -352,6 +352,8 @@ class _Ctx:
         self.ref: tuple[float, float] | None = None
         self.ref_name = ""
         self.warnings: list[str] = []
+        #: the area in local metres, once known (obstacle sources are read round it)
+        self.area: Polygon | None = None
 
     def warn(self, msg: str) -> None:
         log.warning("%s: %s", self.path, msg)
@@ -383,12 +385,16 @@ class _Ctx:
 
 
 def _anchor(ctx: _Ctx, a: Any) -> tuple[float, float] | None:
-    """``grid.anchor`` in local metres: [x, y] as given, {lat, lon} projected."""
+    """``grid.anchor`` in local metres: {lat, lon} projected; [x, y] as given, measured from the
+    home in a lon/lat scenario like every local position."""
     if a is None:
         return None
     if isinstance(a, S.LatLonSpec):
         x, y = ctx.need_proj("grid.anchor", "its coordinates").to_local(a.lon, a.lat)
         return (float(x), float(y))
+    if ctx.from_home is not None:
+        x, y = ctx.from_home(np.array([float(a[0])]), np.array([float(a[1])]))
+        return (float(x[0]), float(y[0]))
     return (float(a[0]), float(a[1]))
 
 
@@ -522,6 +528,20 @@ def _mesh(spec: S.MeshSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
     return [Mesh(str(path), spec.x, spec.y, spec.z, spec.scale, spec.yaw, name=spec.name)]
 
 
+def _source(spec: Any, ctx: _Ctx, key: str) -> list[Obstacle]:
+    """The obstacles of a DSM, point cloud or OSM source (SPEC §16, `eaoa.terrain`)."""
+    from eaoa.terrain import obstacles_from_source
+
+    try:
+        return obstacles_from_source(spec, ctx.resolve, ctx.proj, ctx.area, key)
+    except ScenarioError as e:  # "<key path>: <problem>" from the readers
+        msg = str(e)
+        if msg.startswith(key):
+            where, _, problem = msg.partition(": ")
+            raise _Fail(where, problem) from e
+        raise _Fail(key, msg) from e
+
+
 #: The builder of each obstacle spec class of `schema.OBSTACLE_KINDS`: (spec, resolution context
 #: — files, projection —, key path) → solids. A new kind adds its builder here.
 OBSTACLE_BUILDERS: dict[type, Callable[[Any, _Ctx, str], list[Obstacle]]] = {
@@ -531,6 +551,9 @@ OBSTACLE_BUILDERS: dict[type, Callable[[Any, _Ctx, str], list[Obstacle]]] = {
     S.PalmSpec: _tree,
     S.PlateSpec: _plate,
     S.MeshSpec: _mesh,
+    S.DsmSourceSpec: _source,
+    S.LidarSourceSpec: _source,
+    S.OsmSourceSpec: _source,
 }
 
 
@@ -664,6 +687,15 @@ def _bounds(key: str, o: Obstacle) -> tuple[float, ...]:
         raise _Fail(key, str(e)) from e
 
 
+def _from_source(spec: S.ScenarioSpec, key: str) -> bool:
+    """Whether the obstacle at ``key`` (``obstacles[i]``) came from a source entry (its features
+    are read within the source's margin round the area on purpose)."""
+    if isinstance(spec.obstacles, S.ObstacleFileSpec) or not key.startswith("obstacles["):
+        return False
+    i = int(key[len("obstacles["):].split("]")[0])
+    return isinstance(spec.obstacles[i], S.DsmSourceSpec | S.LidarSourceSpec | S.OsmSourceSpec)
+
+
 #: Most obstacles outside the area named one by one; past it one line sums them up.
 _MAX_OUTSIDE_LISTED = 5
 
@@ -751,61 +783,67 @@ def parse_scenario(
         raise ScenarioError(f"{path}: {f.key}: {f.msg}") from None
 
 
-def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -> Scenario:
-    ctx = _Ctx(path)
-    origin = _origin(spec.origin)
-    geo = _area_lonlat(ctx, spec.area)
-    if geo is None:
-        area = _polygon("area.polygon", spec.area.polygon, spec.area.holes)
-        home, home_xy = origin, (0.0, 0.0)
-        proj_origin = origin
-        if origin is not None:
-            ctx.proj = LocalProjection(origin.lat, origin.lon)
-            ctx.ref, ctx.ref_name = (origin.lon, origin.lat), "origin"
-            _check_local_area_near_origin(spec.area)
+def _local_frame(ctx: _Ctx, spec: S.ScenarioSpec, origin: Origin | None):
+    """A local-metre area: (area [m], home, home_xy [m], projection origin); local (0, 0) is
+    ``origin`` when given."""
+    area = _polygon("area.polygon", spec.area.polygon, spec.area.holes)
+    if origin is not None:
+        ctx.proj = LocalProjection(origin.lat, origin.lon)
+        ctx.ref, ctx.ref_name = (origin.lon, origin.lat), "origin"
+        _check_local_area_near_origin(spec.area)
+    return area, origin, (0.0, 0.0), origin
+
+
+def _geographic_frame(ctx: _Ctx, spec: S.ScenarioSpec, origin: Origin | None, geo):
+    """A lon/lat area: (area [m], home, home_xy [m], projection origin) in the azimuthal
+    equidistant frame centred on the area's centroid (SPEC §1); the area is refused when it
+    lies too far from its home or looks swapped (SPEC §14)."""
+    ll, file_home, order = geo
+    key = "area.file" if spec.area.file else "area.polygon"
+    if origin is not None:
+        home, ref_name = origin, "origin"
+    elif file_home is not None:
+        home = Origin(lat=file_home[1], lon=file_home[0], alt=file_home[2])
+        ref_name = "the home in the area file"
     else:
-        ll, file_home, order = geo
-        key = "area.file" if spec.area.file else "area.polygon"
-        if origin is not None:
-            home, ref_name = origin, "origin"
-        elif file_home is not None:
-            home = Origin(lat=file_home[1], lon=file_home[0], alt=file_home[2])
-            ref_name = "the home in the area file"
-        else:
-            home, ref_name = None, ""
-        if home is not None:
-            found = sanity.far_or_swapped(
-                *_lonlat_arrays([ll]),
-                (home.lon, home.lat),
-                what="the area",
-                ref_name=ref_name,
-                order=order,
-            )
-            if found is not None:
-                raise _Fail(key, found[1])
-        c = Polygon(ll.exterior, ll.holes)
-        # an invalid polygon (refused just below, in its own coordinates) has no centroid
-        c = c.centroid if c.is_valid and c.area > 0 else MultiPoint(ll.exterior).centroid
-        ctx.proj = LocalProjection(float(c.y), float(c.x))
-        area = _project_polygon(ctx.proj, ll, key)
-        if home is not None:
-            hx, hy = ctx.proj.to_local(home.lon, home.lat)
-            home_xy = (float(hx), float(hy))
-            ctx.ref, ctx.ref_name = (home.lon, home.lat), ref_name
-            at_home = LocalProjection(home.lat, home.lon)
-            proj = ctx.proj
-            ctx.from_home = lambda x, y: proj.to_local(*at_home.to_lonlat(x, y))
-        else:
-            home_xy = (0.0, 0.0)
-            ctx.ref, ctx.ref_name = (float(c.x), float(c.y)), "the area's centre"
-        proj_origin = Origin(lat=float(c.y), lon=float(c.x), alt=home.alt if home else 0.0)
-        local = _local_inputs(spec)
-        if home is None and local:
+        home, ref_name = None, ""
+    if home is not None:
+        found = sanity.far_or_swapped(
+            *_lonlat_arrays([ll]), (home.lon, home.lat), what="the area", ref_name=ref_name,
+            order=order,
+        )
+        if found is not None:
+            raise _Fail(key, found[1])
+    c = Polygon(ll.exterior, ll.holes)
+    # an invalid polygon (refused just below, in its own coordinates) has no centroid
+    c = c.centroid if c.is_valid and c.area > 0 else MultiPoint(ll.exterior).centroid
+    proj = ctx.proj = LocalProjection(float(c.y), float(c.x))
+    area = _project_polygon(proj, ll, key)
+    proj_origin = Origin(lat=float(c.y), lon=float(c.x), alt=home.alt if home else 0.0)
+    if home is None:
+        ctx.ref, ctx.ref_name = (float(c.x), float(c.y)), "the area's centre"
+        if local := _local_inputs(spec):
             ctx.warn(
                 f"{', '.join(local)}: local x, y [m] in a lon/lat scenario without origin are "
                 f"measured from the area's centre (lat {c.y:.7f}, lon {c.x:.7f}); give "
                 "origin: {lat, lon, alt} to measure them from home"
             )
+        return area, None, (0.0, 0.0), proj_origin
+    hx, hy = proj.to_local(home.lon, home.lat)
+    ctx.ref, ctx.ref_name = (home.lon, home.lat), ref_name
+    at_home = LocalProjection(home.lat, home.lon)
+    ctx.from_home = lambda x, y: proj.to_local(*at_home.to_lonlat(x, y))
+    return area, home, (float(hx), float(hy)), proj_origin
+
+
+def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -> Scenario:
+    ctx = _Ctx(path)
+    origin = _origin(spec.origin)
+    geo = _area_lonlat(ctx, spec.area)
+    if geo is None:
+        area, home, home_xy, proj_origin = _local_frame(ctx, spec, origin)
+    else:
+        area, home, home_xy, proj_origin = _geographic_frame(ctx, spec, origin, geo)
 
     zones: list[tuple[str, Polygon]] = []
     for i, z in enumerate(spec.no_fly_list()):
@@ -822,6 +860,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
                 "no_fly_zones", f"area minus no-fly zones is invalid: {explain_validity(free)}"
             )
 
+    ctx.area = area
     if isinstance(spec.obstacles, S.ObstacleFileSpec):
         obstacles = _geojson_obstacles(ctx, spec.obstacles)
     else:
@@ -831,7 +870,8 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
                 _polygon(f"obstacles[{i}].footprint", o.footprint_xy())
             placed = o.placed(ctx.from_home) if ctx.from_home is not None else o
             obstacles += [(f"obstacles[{i}]", s) for s in _solids(placed, ctx, f"obstacles[{i}]")]
-    _warn_outside(ctx, spec, area, zones, obstacles, measured_from_home=ctx.from_home is not None)
+    listed = [(k, o) for k, o in obstacles if not _from_source(spec, k)]  # sources: read round
+    _warn_outside(ctx, spec, area, zones, listed, measured_from_home=ctx.from_home is not None)
 
     u, cam, g, fr, en = spec.uav, spec.camera, spec.grid, spec.frame, spec.energy
     return Scenario(

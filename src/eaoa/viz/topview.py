@@ -214,6 +214,10 @@ def plot_top_view(scenario, grid=None, results=None, ax=None, *, title: str | No
         draw_grid(grid, ax)
         handles += [Patch(facecolor=KEPT_FILL, edgecolor=CELL_EDGE, label="kept cell"),
                     Patch(facecolor="white", edgecolor=CELL_EDGE, label="cell not kept")]
+    from eaoa.terrain.draw import draw_surface  # raster sources (SPEC §16): the real surface
+
+    if draw_surface(scenario.obstacles, ax):
+        handles.append(Patch(facecolor="#c8843a", label="surface height (hillshade)"))
     if draw_no_fly_zones(scenario.no_fly_zones, ax) is not None:
         handles.append(Patch(facecolor=NFZ_FILL, edgecolor=NFZ_COLOR, hatch="///",
                              label="no-fly zone"))
