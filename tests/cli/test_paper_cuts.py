@@ -25,8 +25,15 @@ def test_metrics_reads_the_csv_that_export_writes(tmp_path):
                                "--every-vertex", "-q"])
     assert res.exit_code == 0, res.output
     assert mission.read_text().splitlines()[0] == "x,y,z,lon,lat,alt"
-    plan = runner.invoke(app, ["plan", "paper-1", "--json"])
-    expected = json.loads(plan.stdout)["methods"]["eaoa"]
+    # the mission is the whole flight (SPEC §14) from above home back to above home
+    from eaoa.metrics import evaluate
+    from eaoa.pipeline import compare
+    from eaoa.scenario.load import load_scenario
+
+    sc = load_scenario("paper-1")
+    airborne = compare(sc, ["eaoa"]).outcomes["eaoa"].flight.airborne
+    m = evaluate(airborne, sc, with_coverage=False)
+    expected = {"length_m": m.length_m, "turn_deg": m.turn_deg, "waypoints": m.waypoints}
     res = runner.invoke(app, ["metrics", str(mission), "--json"])
     assert res.exit_code == 0, res.output
     got = json.loads(res.stdout)
