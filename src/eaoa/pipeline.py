@@ -11,6 +11,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
+from eaoa.errors import ScenarioError
 from eaoa.metrics import Metrics, evaluate
 from eaoa.planners.context import PlanContext, Progress
 from eaoa.planners.registry import ALL_METHODS, get_planner, run_method
@@ -123,9 +124,15 @@ def compare(
             result = replace(result, warnings=(*result.warnings, *extra))
         outcome = measure(ctx, coverage, result, with_coverage=with_coverage)
         if scenario.home is not None:  # the whole flight (SPEC §14)
-            flight = plan_flight(scenario, result.path, ctx.checker, legs, model=ctx.energy)
-            outcome = replace(outcome, flight=flight,
-                              flight_figures=flight_figures(flight, scenario, ctx.scene, ctx.energy))
+            try:
+                flight = plan_flight(scenario, result.path, ctx.checker, legs, model=ctx.energy)
+            except ScenarioError as err:  # no take-off there: said, and no flight planned
+                warn = f"the whole flight is not planned: {err}"
+                outcome = replace(outcome, result=replace(
+                    outcome.result, warnings=(*outcome.result.warnings, warn)))
+            else:
+                outcome = replace(outcome, flight=flight, flight_figures=flight_figures(
+                    flight, scenario, ctx.scene, ctx.energy))
         outcomes[name] = outcome
     if progress is not None:
         progress("methods", len(names), len(names))

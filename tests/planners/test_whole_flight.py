@@ -198,29 +198,30 @@ def test_start_corner_chosen_with_the_transit_legs(tmp_path):
     assert np.hypot(*first[:2]) < 30.0  # next to home at the north-east corner
 
 
-def _assert_exit_2(capsys, argv, needle: str, out: FsPath | None = None):
+def _assert_no_flight(capsys, argv, needle: str):
+    """`plan --json` still plans the coverage path, plans no whole flight ("flight": null) and
+    says why in each method's warnings (one line naming the problem)."""
     with pytest.raises(SystemExit) as ex:
         main(argv)
-    err = capsys.readouterr().err
-    assert ex.value.code == 2, err
-    assert len(err.strip().splitlines()) == 1 and needle in err, err
-    if out is not None:
-        assert not out.exists()
+    out = capsys.readouterr().out
+    assert ex.value.code == 0
+    for method, figures in json.loads(out)["methods"].items():
+        assert figures["flight"] is None, method
+        said = [w for w in figures["warnings"] if "whole flight is not planned" in w]
+        assert len(said) == 1 and needle in said[0] and "\n" not in said[0], figures["warnings"]
 
 
-def test_home_inside_a_building_is_refused_with_one_line(tmp_path, capsys):
+def test_home_inside_a_building_plans_no_flight_and_says_why(tmp_path, capsys):
     doc = _silo_doc()
     doc["obstacles"].append({"type": "box", "name": "farmhouse", "base": 0, "top": 8,
                              "footprint": [[-5, -5], [5, -5], [5, 5], [-5, 5]]})
-    out = tmp_path / "m.waypoints"
-    _assert_exit_2(capsys, ["export", str(_write(tmp_path, doc)), "--out", str(out), "-q"],
-                   "farmhouse", out)
+    _assert_no_flight(capsys, ["plan", str(_write(tmp_path, doc)), "--json"], "farmhouse")
 
 
-def test_home_in_a_no_fly_zone_is_refused_with_one_line(tmp_path, capsys):
+def test_home_in_a_no_fly_zone_plans_no_flight_and_says_why(tmp_path, capsys):
     doc = _silo_doc()
     doc["no_fly_zones"] = [{"polygon": [[-20, -20], [20, -20], [20, 20], [-20, 20]]}]
-    _assert_exit_2(capsys, ["plan", str(_write(tmp_path, doc)), "--json"], "no-fly zone")
+    _assert_no_flight(capsys, ["plan", str(_write(tmp_path, doc)), "--json"], "no-fly zone")
 
 
 def test_transit_climbs_over_a_wall_no_level_route_passes(tmp_path):
@@ -236,8 +237,8 @@ def test_transit_climbs_over_a_wall_no_level_route_passes(tmp_path):
     assert o.flight.path.points[:, 2].max() > 18.0 + CLEARANCE
 
 
-def test_home_shut_in_is_refused_with_one_line(tmp_path, capsys):
-    """Four walls round home, taller than the ceiling: no way out; one line, exit 2."""
+def test_home_shut_in_plans_no_flight_and_says_why(tmp_path, capsys):
+    """Four walls round home, taller than the ceiling: no way out."""
     doc = _silo_doc()
     doc["area"] = {"polygon": [[-280, -300], [-100, -300], [-100, -100], [-280, -100]]}
     doc["uav"]["max_altitude"] = 20
@@ -245,7 +246,7 @@ def test_home_shut_in_is_refused_with_one_line(tmp_path, capsys):
                                    "east": (30, -32, 32, 32), "west": (-32, -32, -30, 32)}.items():
         doc["obstacles"].append({"type": "box", "name": name, "base": 0, "top": 25,
                                  "footprint": [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]})
-    _assert_exit_2(capsys, ["plan", str(_write(tmp_path, doc)), "--json"], "shut in")
+    _assert_no_flight(capsys, ["plan", str(_write(tmp_path, doc)), "--json"], "shut in")
 
 
 # ----------------------------------------------------------------------- random fields and homes
