@@ -61,8 +61,9 @@ def exported(tmp_path_factory):
 
 
 def _mission(outcome):
-    """The waypoints a mission holds: the planned path with its straight runs merged."""
-    return merge_straight_runs(outcome.result.path).points
+    """The waypoints a mission holds: the whole flight from above home back to above home
+    (SPEC §14) with its straight runs merged."""
+    return merge_straight_runs(outcome.flight.airborne).points
 
 
 def _last_command(outcome):
@@ -114,7 +115,7 @@ def _plan_waypoints(file):
 
 def test_every_format_written_with_a_one_line_summary(exported, reference):
     files, stdout = exported
-    n, vertices = len(_mission(reference[1])), len(reference[1].result.path)
+    n, vertices = len(_mission(reference[1])), len(reference[1].flight.airborne)
     assert n < vertices / 2  # straight runs merged
     for fmt in FORMATS:
         assert files[fmt].stat().st_size > 0
@@ -129,7 +130,8 @@ def test_waypoints_read_back_by_pymavlink(exported, reference):
     sc, outcome = reference
     pts = _mission(outcome)
     wps = _wpl(exported[0]["waypoints"])
-    # home, takeoff, speed, one per mission waypoint, return to launch
+    # home, takeoff, speed, one per mission waypoint, landing at home (the whole flight ends
+    # over home, SPEC §14)
     assert len(wps) == len(pts) + 4
     assert wps[0].frame == MAV.MAV_FRAME_GLOBAL
     assert (wps[0].x, wps[0].y) == pytest.approx((sc.home.lat, sc.home.lon), abs=1e-8)

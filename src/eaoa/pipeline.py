@@ -11,10 +11,12 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
+from eaoa.errors import ScenarioError
 from eaoa.metrics import Metrics, evaluate
 from eaoa.planners.context import PlanContext, Progress
 from eaoa.planners.registry import ALL_METHODS, get_planner, run_method
 from eaoa.planners.types import PlanResult
+from eaoa.planners.whole_flight import Flight, flight_figures, plan_flight
 from eaoa.scenario.sanity import waypoint_warnings
 from eaoa.scenario.types import Scenario
 from eaoa.topview.plan import plan_coverage
@@ -30,6 +32,9 @@ class Outcome:
     result: PlanResult
     metrics: Metrics
     min_clearance_m: float | None  #: least distance to any obstacle; None without obstacles [m]
+    #: the whole flight home → coverage → home (SPEC §14); None when the scenario has no home
+    flight: Flight | None = None
+    flight_figures: dict | None = None  #: `flight_figures` of ``flight`` (None without one)
 
     def summary(self) -> dict:
         """The per-method object of `eaoa plan --json` (SPEC §10), plus a few extra keys."""
@@ -43,6 +48,7 @@ class Outcome:
             "coverage": m.coverage,
             "min_clearance_m": self.min_clearance_m,
             "uncovered_cells": len(r.uncovered_cells),
+            "flight": None if self.flight_figures is None else dict(self.flight_figures),
             # beyond SPEC §10
             "uncovered": [list(c) for c in r.uncovered_cells],
             "cells_covered_ratio": m.cells_covered_ratio,
@@ -109,13 +115,25 @@ def compare(
     if progress is not None:
         progress("phase 1", 1, 1)
     outcomes: dict[str, Outcome] = {}
+    legs: dict = {}  # transit/return legs of the whole flight, routed once for all methods
     for k, name in enumerate(names):
         if progress is not None:
             progress("methods", k, len(names))
         result = run_method(ctx, coverage, name)
         if extra := waypoint_warnings(len(result.path)):  # SPEC §14: what a station can load
             result = replace(result, warnings=(*result.warnings, *extra))
-        outcomes[name] = measure(ctx, coverage, result, with_coverage=with_coverage)
+        outcome = measure(ctx, coverage, result, with_coverage=with_coverage)
+        if scenario.home is not None:  # the whole flight (SPEC §14)
+            try:
+                flight = plan_flight(scenario, result.path, ctx.checker, legs, model=ctx.energy)
+            except ScenarioError as err:  # no take-off there: said, and no flight planned
+                warn = f"the whole flight is not planned: {err}"
+                outcome = replace(outcome, result=replace(
+                    outcome.result, warnings=(*outcome.result.warnings, warn)))
+            else:
+                outcome = replace(outcome, flight=flight, flight_figures=flight_figures(
+                    flight, scenario, ctx.scene, ctx.energy))
+        outcomes[name] = outcome
     if progress is not None:
         progress("methods", len(names), len(names))
     return Comparison(scenario, coverage, outcomes)

@@ -32,6 +32,9 @@ __all__ = ["KINDS", "EnergyBreakdown", "EnergyModel", "SegmentModel", "model_par
 KINDS: tuple[str, ...] = ("sweep", "transition", "detour", "turn")
 _KIND_NAMES = {int(SegmentKind.SWEEP): "sweep", int(SegmentKind.TRANSITION): "transition",
                int(SegmentKind.DETOUR): "detour"}
+#: Kinds of the whole flight (SPEC §14): keys of `EnergyBreakdown.by_kind` only when present.
+_FLIGHT_KIND_NAMES = {int(SegmentKind.TAKEOFF): "takeoff", int(SegmentKind.TRANSIT): "transit",
+                      int(SegmentKind.RETURN): "return", int(SegmentKind.LANDING): "landing"}
 
 
 @dataclass(frozen=True)
@@ -58,6 +61,9 @@ def _by_kind(kinds: np.ndarray, seg_kj: np.ndarray, turn_kj: float) -> EnergyBre
     for code, name in _KIND_NAMES.items():
         out[name] = float(seg_kj[kinds == code].sum())
     out["turn"] = float(turn_kj)
+    for code, name in _FLIGHT_KIND_NAMES.items():
+        if (kinds == code).any():
+            out[name] = float(seg_kj[kinds == code].sum())
     return EnergyBreakdown(total_kj=float(sum(out.values())), by_kind=MappingProxyType(out))
 
 
