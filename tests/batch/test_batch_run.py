@@ -195,3 +195,10 @@ def test_each_row_says_what_was_done_with_each_blocked_run(two_workers):
     shapes = {"direct", "held", "boxed", "route-2d", "ceiling", "none"}
     for run in runs:
         assert run["shape"] in shapes and run["cells"] and run["obstacles"]
+
+
+def test_scenes_with_a_home_are_checked_on_the_whole_flight(two_workers):
+    _, report = two_workers
+    rows = report.run.table.to_pylist()
+    # demo and paper-2 carry an origin: every plan's whole flight (take-off to landing) passed
+    assert all(r["flight"] is True and r["check_ok"] is True for r in rows)

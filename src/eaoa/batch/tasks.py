@@ -22,7 +22,7 @@ import numpy as np
 
 from eaoa.batch.config import BatchConfig
 from eaoa.batch.generate import Field, GenerateOptions, generate_scene, load_field
-from eaoa.check import check_plan
+from eaoa.check import check_flight, check_plan
 from eaoa.errors import EaoaError, UserInputError
 from eaoa.pipeline import compare, resolve_methods
 from eaoa.planners.types import PlanResult
@@ -39,7 +39,7 @@ COLUMNS: dict[str, str] = {
     "length_m": "float64", "turn_deg": "float64", "time_s": "float64", "energy_kj": "float64",
     "coverage": "float64", "cells_covered_ratio": "float64", "min_clearance_m": "float64",
     "uncovered_cells": "int64", "waypoints": "int64", "proven_optimal": "bool_",
-    "check_ok": "bool_", "check_problems": "string", "runs": "string", "warnings": "string",
+    "check_ok": "bool_", "flight": "bool_", "check_problems": "string", "runs": "string", "warnings": "string",
     "error": "string", "seconds": "float64",
 }
 
@@ -265,8 +265,13 @@ def run_task(task: Task, doc: dict[str, Any] | str | None = None) -> dict[str, A
                     "cells_covered_ratio", "min_clearance_m", "uncovered_cells", "waypoints"):
             row[key] = s.get(key)
         row["proven_optimal"] = s.get("proven_optimal")
-        problems = check_plan(sc, outcome.result.path)
+        # SPEC §15: the checker on the whole flight when there is one (home given), else on the
+        # coverage path
+        flight = outcome.flight
+        problems = (check_flight(sc, flight.path, flight.home[:2]) if flight is not None
+                    else check_plan(sc, outcome.result.path))
         row["check_ok"] = not problems
+        row["flight"] = flight is not None
         row["check_problems"] = "; ".join(problems[:3])
         row["runs"] = _runs(outcome.result)
         row["warnings"] = _canonical(list(outcome.result.warnings))
