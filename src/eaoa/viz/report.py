@@ -37,6 +37,7 @@ __all__ = [
     "FIGURE_KEYS",
     "decision_image_key",
     "decision_obstacle",
+    "image_data_uri",
     "write_report",
 ]
 
@@ -102,7 +103,9 @@ def _num(v: Any) -> float:
         return float("nan")
 
 
-def _data_uri(key: str, path) -> str:
+def image_data_uri(key: str, path) -> str:
+    """A ``data:`` URI of the PNG, JPEG or SVG picture at ``path`` (one clear error naming
+    ``images[key]`` when it is unreadable or of another kind); pages embed their pictures so."""
     p = FsPath(path)
     try:
         data = p.read_bytes()
@@ -125,7 +128,7 @@ def _anchor(key: str) -> str:
 
 def _figure(key: str, path, caption: str) -> str:
     return (
-        f'<figure id="fig-{_e(_anchor(key))}"><img src="{_data_uri(key, path)}" alt="{_e(caption)}">'
+        f'<figure id="fig-{_e(_anchor(key))}"><img src="{image_data_uri(key, path)}" alt="{_e(caption)}">'
         f"<figcaption>{_e(caption)}</figcaption></figure>"
     )
 

@@ -23,7 +23,7 @@ from importlib import resources
 from pathlib import Path as FsPath
 from typing import Any
 
-from eaoa.errors import UserInputError
+from eaoa.viz.report import image_data_uri
 from eaoa.webmap.data import METRIC_COLUMNS, map_data
 
 __all__ = ["FIGURE_CAPTIONS", "LEAFLET_VERSION", "write_map_page"]
@@ -55,19 +55,6 @@ def _asset(*parts: str) -> bytes:
 
 def _png_uri(data: bytes) -> str:
     return "data:image/png;base64," + base64.b64encode(data).decode("ascii")
-
-
-def _image_uri(key: str, path) -> str:
-    p = FsPath(path)
-    try:
-        data = p.read_bytes()
-    except OSError as err:
-        raise UserInputError(f"images[{key!r}]: cannot read {p}: {err.strerror or err}") from err
-    if data[:8] == b"\x89PNG\r\n\x1a\n":
-        return _png_uri(data)
-    if data[:3] == b"\xff\xd8\xff":
-        return "data:image/jpeg;base64," + base64.b64encode(data).decode("ascii")
-    raise UserInputError(f"images[{key!r}]: {p} is not a PNG or JPEG image")
 
 
 def leaflet_css() -> str:
@@ -199,7 +186,7 @@ def write_map_page(
     """
     images = dict(images or {})
     data = map_data(comparison, images)
-    uris = {key: _image_uri(key, path) for key, path in images.items()}  # checked before writing
+    uris = {key: image_data_uri(key, path) for key, path in images.items()}  # checked before writing
     page_title = title or f"EAOA plan — {comparison.scenario.name}"
     methods = data["methods"]
 
