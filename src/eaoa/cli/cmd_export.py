@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import typer
 
+from eaoa.cli.options import Method, Quiet, out_file
+
 #: The per-method metrics recorded in the exported file (SPEC §10 `eaoa plan --json` keys).
 EXPORT_METRIC_KEYS = (
     "length_m",
@@ -43,22 +45,6 @@ def resolve_format(fmt: str | None, out: str) -> str:
     return found
 
 
-def check_out_file(out: str) -> None:
-    """`ExportError` unless ``out`` can be written: its folder exists and it is not a folder."""
-    from pathlib import Path as FsPath
-
-    from eaoa.errors import ExportError
-
-    if out == "-":
-        return
-    target = FsPath(out)
-    folder = target.parent if str(target.parent) else FsPath(".")
-    if not folder.is_dir():
-        raise ExportError(f"--out '{out}': folder '{folder}' does not exist")
-    if target.is_dir():
-        raise ExportError(f"--out '{out}' is a folder: give a file name")
-
-
 def check_exportable(scenario) -> None:
     """`ExportError` unless the scenario has a geographic origin and home (SPEC §10)."""
     from eaoa.errors import ExportError
@@ -72,17 +58,13 @@ def export(
     scenario: str = typer.Argument(
         ..., help="Scenario file (YAML/JSON) or built-in name (see `eaoa scenarios`)."
     ),
-    method: str = typer.Option(
-        "eaoa", "--method", "-m",
-        help="The one method whose mission is exported: eaoa, eaoa-optimal, basic, discard, "
-        "egcpp, flyover, eaoa-energy.",
-    ),
+    method: Method = "eaoa",
     fmt: str = typer.Option(
         None, "--format", "-f",
         help="dji-wpml (DJI Pilot 2 KMZ), litchi (Litchi CSV), plan (QGroundControl), "
         "waypoints (QGC WPL 110), kml, geojson or csv. Default: from the suffix of --out.",
     ),
-    out: str = typer.Option(..., "--out", "-o", help="The file to write ('-' = stdout)."),
+    out: out_file("The file to write ('-' = stdout).") = ...,
     firmware: str = typer.Option(
         "px4", "--firmware", help="plan/waypoints: the autopilot, px4 or ardupilot."
     ),
@@ -130,7 +112,7 @@ def export(
     every_vertex: bool = typer.Option(
         False, "--every-vertex", help="One waypoint per path vertex (no merging of straight runs)."
     ),
-    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar, no summary line."),
+    quiet: Quiet = False,
 ) -> None:
     """Plan SCENARIO with one method and export its mission for a ground station or app.
 
@@ -143,7 +125,7 @@ def export(
     from eaoa.errors import UserInputError
     from eaoa.export import EXPORT_FORMATS, MissionOptions, export_mission, validate_options
     from eaoa.path import SegmentKind
-    from eaoa.pipeline import compare, resolve_methods
+    from eaoa.pipeline import compare
     from eaoa.scenario.load import load_scenario
 
     quiet_logging()
@@ -171,10 +153,7 @@ def export(
         raise UserInputError("sorties are one file each: give --out a file name, not '-'")
     if battery_kj is not None and not battery_kj > 0:
         raise UserInputError(f"--battery-kj {battery_kj:g}: must be a positive energy [kJ]")
-    if method == "all":
-        raise UserInputError("--method 'all': export takes one method, e.g. --method eaoa")
-    (name,) = resolve_methods([method])
-    check_out_file(out)
+    name = method  # one known method: the option checked it
     sc = load_scenario(scenario)
     check_exportable(sc)
     validate_options(key, options, sc)
