@@ -1,5 +1,5 @@
 """Rebuild the small terrain samples of the built-in scenarios from ../shared/data (run from the
-repository root: python src/eaoa/scenario/builtin/data/terrain/make_data.py). Each sample is
+repository root: python tools/make_terrain_samples.py [SHARED_DATA]). Each sample is
 cropped to its field plus a margin of 40 m; the scenario files give the fields."""
 
 from __future__ import annotations
@@ -9,8 +9,9 @@ from pathlib import Path
 
 import numpy as np
 
-HERE = Path(__file__).resolve().parent
-SHARED = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE.parents[5] / ".." / "shared" / "data"
+ROOT = Path(__file__).resolve().parents[1]
+HERE = ROOT / "src" / "eaoa" / "scenario" / "builtin" / "data" / "terrain"  #: where they go
+SHARED = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / ".." / "shared" / "data"
 
 
 def crop_dsm() -> None:
