@@ -57,6 +57,7 @@ __all__ = [
     "Tree",
     "circle_polygon",
     "ellipse_polygon",
+    "track_frame",
 ]
 
 _CIRCLE_VERTICES = 64  #: vertices of a polygonised footprint circle
@@ -120,7 +121,9 @@ def _unit(direction_xy: Any) -> np.ndarray:
     return d / n
 
 
-def _frame(direction_xy: Any, origin_xy: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def track_frame(direction_xy: Any, origin_xy: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(d, r, o): the unit track direction, its right normal and the origin, each (2,) — the
+    frame every silhouette is drawn in (t along d, s along r, from o) [m]."""
     d = _unit(direction_xy)
     r = np.array([d[1], -d[0]])
     o = np.asarray(origin_xy, dtype=float).reshape(2)
@@ -281,7 +284,7 @@ class _ConvexSolid:
     def along_extent(self, direction_xy: Any, origin_xy: Any) -> tuple[float, float]:
         """(t_min, t_max): the solid's extent along the horizontal ``direction_xy``, measured
         from ``origin_xy`` [m]."""
-        d, _, o = _frame(direction_xy, origin_xy)
+        d, _, o = track_frame(direction_xy, origin_xy)
         parts = self._parts
         lo, hi = [], []
         if parts.count("prism"):
@@ -328,7 +331,7 @@ class _ConvexSolid:
         when nothing is in the span), coordinates (s, z) [m]. Round outlines are circumscribed
         polygons (they contain the exact outline; area error < 0.1 %).
         """
-        d, r, o = _frame(direction_xy, origin_xy)
+        d, r, o = track_frame(direction_xy, origin_xy)
         if span is None:
             t0, t1 = -np.inf, np.inf
         else:
@@ -670,7 +673,7 @@ class Mesh:
 
     def along_extent(self, direction_xy: Any, origin_xy: Any) -> tuple[float, float]:
         """(t_min, t_max) of the mesh along ``direction_xy`` from ``origin_xy`` [m]."""
-        d, _, o = _frame(direction_xy, origin_xy)
+        d, _, o = track_frame(direction_xy, origin_xy)
         t = (self._triangles[..., :2].reshape(-1, 2) - o) @ d
         return float(t.min()), float(t.max())
 
@@ -684,7 +687,7 @@ class Mesh:
         """Union of the triangles projected on the (s, z) plane (see ``Box.silhouette``), then
         buffered by ``inflate`` [m]. With ``span`` a triangle is kept whole when its along-track
         extent meets [t0 − inflate, t1 + inflate] (conservative)."""
-        d, r, o = _frame(direction_xy, origin_xy)
+        d, r, o = track_frame(direction_xy, origin_xy)
         tri = self._triangles
         rel = tri[..., :2] - o
         t = rel @ d  # (F, 3)

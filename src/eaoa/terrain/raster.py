@@ -38,6 +38,7 @@ from scipy import ndimage
 from shapely.geometry import Polygon
 
 from eaoa.errors import ScenarioError
+from eaoa.scene.solids import track_frame
 
 __all__ = [
     "HeightGrid",
@@ -392,13 +393,7 @@ class RasterBlock:
 
     def _ts(self, direction_xy: Any, origin_xy: Any) -> tuple[np.ndarray, np.ndarray]:
         """(t, s) of the 4 top-view corners of every cell (K, 4) [m]."""
-        d = np.asarray(direction_xy, dtype=float).reshape(2)
-        nrm = math.hypot(d[0], d[1])
-        if not math.isfinite(nrm) or nrm == 0.0:
-            raise ValueError(f"direction_xy must be a non-zero 2-vector, got {direction_xy!r}")
-        d = d / nrm
-        r = np.array([d[1], -d[0]])
-        o = np.asarray(origin_xy, dtype=float).reshape(2)
+        d, r, o = track_frame(direction_xy, origin_xy)
         lo, hi = self._cells
         cx = np.stack([lo[:, 0], hi[:, 0], hi[:, 0], lo[:, 0]], axis=1) - o[0]
         cy = np.stack([lo[:, 1], lo[:, 1], hi[:, 1], hi[:, 1]], axis=1) - o[1]
