@@ -23,7 +23,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 
-__all__ = ["LOSS_MARGIN", "bootstrap_ci", "paired", "summarize"]
+__all__ = ["LOSS_MARGIN", "bootstrap_ci", "paired", "paired_gains", "summarize"]
 
 LOSS_MARGIN = 0.01  #: EAOA "loses" to B on a scene when E_eaoa > (1 + margin)·E_B
 
@@ -58,21 +58,31 @@ def _by_scene(table: pa.Table, method: str) -> dict[str, dict[str, Any]]:
     return {r["scenario"]: r for r in rows if not r["error"]}
 
 
+def paired_gains(table: pa.Table, ref: str, other: str):
+    """The scenes both methods planned, ``ref``'s and ``other``'s rows by scene, and the per-scene
+    gains of ``ref`` (module doc): {"energy_gain_pct", "time_gain_pct" [%], "coverage_gain_pp"}."""
+    a, b = _by_scene(table, ref), _by_scene(table, other)
+    scenes = [s for s in a if s in b]
+
+    def col(rows, key):
+        return np.array([rows[s][key] for s in scenes], dtype=float)
+
+    ea, eb, ta, tb = col(a, "energy_kj"), col(b, "energy_kj"), col(a, "time_s"), col(b, "time_s")
+    ok = (eb > 0) & (tb > 0)
+    gains = {
+        "energy_gain_pct": 100.0 * (eb - ea)[ok] / eb[ok],
+        "time_gain_pct": 100.0 * (tb - ta)[ok] / tb[ok],
+        "coverage_gain_pp": 100.0 * (col(a, "coverage") - col(b, "coverage")),
+    }
+    return scenes, a, b, gains
+
+
 def paired(table: pa.Table, ref: str, other: str, resamples: int = 2000,
            seed: int = 0) -> dict[str, Any]:
     """Paired gains of ``ref`` over ``other`` (module doc)."""
-    a, b = _by_scene(table, ref), _by_scene(table, other)
-    scenes = [s for s in a if s in b]
+    scenes, a, b, gains = paired_gains(table, ref, other)
     ea = np.array([a[s]["energy_kj"] for s in scenes], dtype=float)
     eb = np.array([b[s]["energy_kj"] for s in scenes], dtype=float)
-    ta = np.array([a[s]["time_s"] for s in scenes], dtype=float)
-    tb = np.array([b[s]["time_s"] for s in scenes], dtype=float)
-    ca = np.array([a[s]["coverage"] for s in scenes], dtype=float)
-    cb = np.array([b[s]["coverage"] for s in scenes], dtype=float)
-    ok = (eb > 0) & (tb > 0)
-    e_gain = 100.0 * (eb - ea)[ok] / eb[ok]
-    t_gain = 100.0 * (tb - ta)[ok] / tb[ok]
-    c_gain = 100.0 * (ca - cb)
     loses = [s for s, x, y in zip(scenes, ea, eb, strict=True) if x > (1.0 + LOSS_MARGIN) * y]
     shapes: Counter[str] = Counter()
     examples = []
@@ -84,11 +94,10 @@ def paired(table: pa.Table, ref: str, other: str, resamples: int = 2000,
                              f"{other}_energy_kj": b[s]["energy_kj"], "runs": runs[:5]})
     return {
         "scenes": len(scenes),
-        "energy_gain_pct": _stats(e_gain, resamples, seed),
-        "time_gain_pct": _stats(t_gain, resamples, seed + 1),
-        "coverage_gain_pp": _stats(c_gain, resamples, seed + 2),
+        **{key: _stats(g, resamples, seed + k) for k, (key, g) in enumerate(gains.items())},
         "eaoa_loses_share": (len(loses) / len(scenes)) if scenes else None,
-        "eaoa_covers_less_share": (float(np.mean(ca < cb - 1e-9)) if scenes else None),
+        "eaoa_covers_less_share": (float(np.mean(gains["coverage_gain_pp"] < -1e-7))
+                                   if scenes else None),
         "loss_shapes": dict(sorted(shapes.items())),
         "losses": examples,
     }
