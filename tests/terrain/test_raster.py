@@ -149,8 +149,10 @@ def test_silhouette_equals_the_union_of_clipped_cells(seed, angle, t0, width):
         lo, hi = blk._cells
         rects = []
         for k in range(len(lo)):
+            # the span is closed: a cell that only touches it along an edge is in the silhouette
+            # (conservative), so the reference keeps edge contacts too
             sq = shapely.box(lo[k, 0], lo[k, 1], hi[k, 0], hi[k, 1]).intersection(slab)
-            if sq.is_empty or sq.area == 0:
+            if sq.is_empty:
                 continue
             s = (shapely.get_coordinates(sq) - o) @ r
             if s.max() > s.min():
