@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
 from eaoa.check import check_plan
@@ -56,3 +58,15 @@ def test_altitude_band_and_degenerate_paths():
     assert check_plan(SC, _path((0, 22, 10))) == ["path has 1 point(s), needs at least 2"]
     assert check_plan(SC, np.array([[0, 22, 10], [np.nan, 0, 0]])) == [
         "path has non-finite coordinates"]
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.tuples(st.floats(-20, 120), st.floats(-20, 80), st.floats(0, 30)),
+                min_size=2, max_size=6))
+def test_the_bounds_prefilter_never_hides_a_violation(points):
+    # oracle: every obstacle's exact segment distance on every segment, no prefilter
+    pts = np.array(points, dtype=float)
+    c = SC.uav.clearance
+    exact = min(float(np.min(ob.segment_distance(pts[:-1], pts[1:]))) for ob in SC.obstacles)
+    hits = [p for p in check_plan(SC, _path(*pts)) if "shed" in p or "oak" in p]
+    assert bool(hits) == (exact < c - 1e-6) or (abs(exact - c) < 1e-4)

@@ -5,7 +5,10 @@ only each obstacle solid's own exact functions and shapely, so that it can judge
 
 1. collision-free — every segment's distance to every obstacle solid by brute force over ALL
    obstacles with the solid's own ``segment_distance``, and a dense-sampling cross-check (points
-   every `SAMPLE_STEP` along each segment: ``distance`` ≥ clearance − tol and never ``contains``);
+   every `SAMPLE_STEP` along each segment: ``distance`` ≥ clearance − tol and never ``contains``).
+   A segment (or sample) whose axis-aligned box lies farther than the clearance from the solid's
+   ``bounds`` is certified by that gap alone — it is a lower bound of the true distance, since the
+   segment lies inside its box and the solid inside its bounds — and only the others are measured;
 2. never inside a no-fly zone — each segment's 2-D line must not meet a zone's interior
    (``relate_pattern(line, zone, 'T********')``);
 3. altitude within [frame.h_min, uav.max_altitude];
@@ -46,6 +49,14 @@ def _samples(p0: np.ndarray, p1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return p0[idx] + frac[:, None] * (p1 - p0)[idx], idx
 
 
+def _box_gap(lo: np.ndarray, hi: np.ndarray, bounds) -> np.ndarray:
+    """Distance between the boxes [lo, hi] (N, 3) and one solid's ``bounds`` box: a lower bound
+    of the distance between anything inside them [m]."""
+    b = np.asarray(bounds, dtype=float)
+    gap = np.maximum(np.maximum(b[:3] - hi, lo - b[3:]), 0.0)
+    return np.sqrt((gap * gap).sum(axis=1))
+
+
 def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool = False) -> list[str]:
     """Every violation of SPEC §8.1–8.3 by ``path`` (a `Path` or an (N, 3) array [m]); [] = ok.
 
@@ -77,28 +88,39 @@ def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool
     for i in low[:5]:
         problems.append(f"point {i} at altitude {z[i]:.4f} m outside [{float(lo[i])}, {z_hi}]")
     p0, p1 = pts[:-1], pts[1:]
-    # (1) brute force over every obstacle with its own exact segment distance
+    # (1) brute force over every obstacle with its own exact segment distance (a segment the
+    # bounds' gap already puts beyond the clearance is not measured: the gap is a lower bound)
+    lo_s, hi_s = np.minimum(p0, p1), np.maximum(p0, p1)
+    near = c + 1.0  # measured exactly below this gap [m]
     for ob in scenario.obstacles:
         name = f"{ob.kind} {getattr(ob, 'name', '')!r}"
-        d = np.asarray(ob.segment_distance(p0, p1), dtype=float)
-        bad = np.flatnonzero(~(d >= c - tol))
+        sel = np.flatnonzero(_box_gap(lo_s, hi_s, ob.bounds()) < near)
+        if not len(sel):
+            continue
+        d = np.asarray(ob.segment_distance(p0[sel], p1[sel]), dtype=float)
+        bad = sel[np.flatnonzero(~(d >= c - tol))]
+        d_of = dict(zip(sel.tolist(), d.tolist(), strict=True))
         for i in bad[:3]:
             problems.append(
                 f"segment {i} {p0[i].round(3).tolist()}→{p1[i].round(3).tolist()} is "
-                f"{d[i]:.4f} m from {name} (clearance {c})"
+                f"{d_of[int(i)]:.4f} m from {name} (clearance {c})"
             )
     # (1') dense sampling: distance and containment at points every SAMPLE_STEP
     if scenario.obstacles:
         samples, idx = _samples(p0, p1)
         for ob in scenario.obstacles:
             name = f"{ob.kind} {getattr(ob, 'name', '')!r}"
-            d = np.asarray(ob.distance(samples), dtype=float)
-            inside = np.asarray(ob.contains(samples), dtype=bool)
+            sel = np.flatnonzero(_box_gap(samples, samples, ob.bounds()) < near)
+            if not len(sel):
+                continue
+            pts_ = samples[sel]
+            d = np.asarray(ob.distance(pts_), dtype=float)
+            inside = np.asarray(ob.contains(pts_), dtype=bool)
             bad = np.flatnonzero(~(d >= c - tol) | inside)
             if len(bad):
                 k = bad[0]
                 problems.append(
-                    f"sample {samples[k].round(3).tolist()} of segment {idx[k]} is {d[k]:.4f} m "
+                    f"sample {pts_[k].round(3).tolist()} of segment {idx[sel[k]]} is {d[k]:.4f} m "
                     f"from {name}{' (inside)' if inside[k] else ''}"
                 )
     # (2) no-fly zones: the 2-D line must not meet a zone's interior
