@@ -8,7 +8,8 @@ the `PlanContext` once and only delegates to phase 1 (`eaoa.topview`), the plann
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
+from types import MappingProxyType
 from typing import Any
 
 from eaoa.errors import ScenarioError
@@ -22,7 +23,8 @@ from eaoa.scenario.types import Scenario
 from eaoa.topview.plan import plan_coverage
 from eaoa.topview.types import CoveragePlan
 
-__all__ = ["Comparison", "Outcome", "compare", "measure", "resolve_methods"]
+__all__ = ["Comparison", "Outcome", "Prepared", "compare", "measure", "plan_one", "prepare",
+           "resolve_methods"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -92,6 +94,63 @@ def resolve_methods(methods: Sequence[str] | None) -> list[str]:
     return out
 
 
+@dataclass(frozen=True, eq=False)
+class Prepared:
+    """What every method of one scenario shares: the context, the phase-1 plan and the whole
+    flight's transit/return legs routed so far (filled as methods run; the same legs whoever
+    routes them first)."""
+
+    context: PlanContext
+    coverage: CoveragePlan
+    legs: dict = field(default_factory=dict)
+
+    def with_options(self, options: Mapping[str, Any]) -> Prepared:
+        """The same scenario and phase 1 under other method options (e.g. egcpp's node budget);
+        the legs stay shared (they do not depend on them)."""
+        if not options:
+            return self
+        ctx = self.context
+        merged = MappingProxyType({**ctx.options, **options})
+        return replace(self, context=replace(ctx, options=merged))
+
+
+def prepare(
+    scenario: Scenario,
+    *,
+    progress: Progress | None = None,
+    options: Mapping[str, Any] | None = None,
+) -> Prepared:
+    """The context and phase 1 of ``scenario``, once for all its methods (`compare`, and the
+    batch's workers that plan one method per task)."""
+    ctx = PlanContext.build(scenario, options=options, progress=progress)
+    if progress is not None:
+        progress("phase 1", 0, 1)
+    coverage = plan_coverage(scenario, model=ctx.energy)
+    if progress is not None:
+        progress("phase 1", 1, 1)
+    return Prepared(ctx, coverage)
+
+
+def plan_one(prepared: Prepared, name: str, *, with_coverage: bool = True) -> Outcome:
+    """One method over a prepared scenario: its plan, its figures and its whole flight."""
+    ctx, coverage = prepared.context, prepared.coverage
+    scenario = ctx.scenario
+    result = run_method(ctx, coverage, name)
+    if extra := waypoint_warnings(len(result.path)):  # SPEC §14: what a station can load
+        result = replace(result, warnings=(*result.warnings, *extra))
+    outcome = measure(ctx, coverage, result, with_coverage=with_coverage)
+    if scenario.home is None:
+        return outcome
+    try:  # the whole flight (SPEC §14)
+        flight = plan_flight(scenario, result.path, ctx.checker, prepared.legs, model=ctx.energy)
+    except ScenarioError as err:  # no take-off there: said, and no flight planned
+        warn = f"the whole flight is not planned: {err}"
+        return replace(outcome, result=replace(
+            outcome.result, warnings=(*outcome.result.warnings, warn)))
+    return replace(outcome, flight=flight, flight_figures=flight_figures(
+        flight, scenario, ctx.scene, ctx.energy))
+
+
 def compare(
     scenario: Scenario,
     methods: Sequence[str] | None = None,
@@ -108,35 +167,15 @@ def compare(
     (`eaoa.planners.context.METHOD_OPTIONS`, e.g. ``{"egcpp_node_budget": 20_000}``).
     """
     names = resolve_methods(methods)
-    ctx = PlanContext.build(scenario, options=options, progress=progress)
-    if progress is not None:
-        progress("phase 1", 0, 1)
-    coverage = plan_coverage(scenario, model=ctx.energy)
-    if progress is not None:
-        progress("phase 1", 1, 1)
+    prepared = prepare(scenario, progress=progress, options=options)
     outcomes: dict[str, Outcome] = {}
-    legs: dict = {}  # transit/return legs of the whole flight, routed once for all methods
     for k, name in enumerate(names):
         if progress is not None:
             progress("methods", k, len(names))
-        result = run_method(ctx, coverage, name)
-        if extra := waypoint_warnings(len(result.path)):  # SPEC §14: what a station can load
-            result = replace(result, warnings=(*result.warnings, *extra))
-        outcome = measure(ctx, coverage, result, with_coverage=with_coverage)
-        if scenario.home is not None:  # the whole flight (SPEC §14)
-            try:
-                flight = plan_flight(scenario, result.path, ctx.checker, legs, model=ctx.energy)
-            except ScenarioError as err:  # no take-off there: said, and no flight planned
-                warn = f"the whole flight is not planned: {err}"
-                outcome = replace(outcome, result=replace(
-                    outcome.result, warnings=(*outcome.result.warnings, warn)))
-            else:
-                outcome = replace(outcome, flight=flight, flight_figures=flight_figures(
-                    flight, scenario, ctx.scene, ctx.energy))
-        outcomes[name] = outcome
+        outcomes[name] = plan_one(prepared, name, with_coverage=with_coverage)
     if progress is not None:
         progress("methods", len(names), len(names))
-    return Comparison(scenario, coverage, outcomes)
+    return Comparison(scenario, prepared.coverage, outcomes)
 
 
 def measure(ctx: PlanContext, coverage: CoveragePlan, result: PlanResult, *,

@@ -7,6 +7,7 @@ reproduces it. Running a task never raises: an error becomes the row's ``error``
 
 from __future__ import annotations
 
+import collections
 import functools
 import glob
 import hashlib
@@ -24,7 +25,7 @@ from eaoa.batch.config import BatchConfig
 from eaoa.batch.generate import Field, GenerateOptions, generate_scene, load_field
 from eaoa.check import check_flight, check_plan
 from eaoa.errors import EaoaError, UserInputError
-from eaoa.pipeline import compare, resolve_methods
+from eaoa.pipeline import Prepared, plan_one, prepare, resolve_methods
 from eaoa.planners.types import PlanResult
 from eaoa.scenario.builtin import builtin_names, builtin_path
 from eaoa.scenario.load import parse_scenario, read_document
@@ -256,10 +257,11 @@ def run_task(task: Task, doc: dict[str, Any] | str | None = None) -> dict[str, A
             doc = sc_.document()
         if isinstance(doc, str):
             raise _SceneError(doc)
-        sc = parse_scenario(doc, sc_.doc_path, name=sc_.name)
+        prepared = _prepared(sc_, doc)
+        sc = prepared.context.scenario
         row.update(energy_model=sc.energy.model, obstacles=len(sc.obstacles),
                    no_fly_zones=len(sc.no_fly_zones))
-        outcome = compare(sc, [task.method], options=dict(task.options)).outcomes[task.method]
+        outcome = plan_one(prepared.with_options(dict(task.options)), task.method)
         s = outcome.summary()
         for key in ("length_m", "turn_deg", "time_s", "energy_kj", "coverage",
                     "cells_covered_ratio", "min_clearance_m", "uncovered_cells", "waypoints"):
@@ -280,6 +282,26 @@ def run_task(task: Task, doc: dict[str, Any] | str | None = None) -> dict[str, A
         row["check_ok"] = None
     row["seconds"] = time.perf_counter() - start
     return row
+
+
+#: the last scenes prepared on this worker (scenario, context, phase 1, whole-flight legs), by
+#: scene identity: a scene's methods are tasks of their own, and most run on the worker that
+#: holds the scene's document, so phase 1 is planned once per scene, not once per method.
+#: Planning is deterministic, so a hit gives the row a miss would.
+_PREPARED: collections.OrderedDict[str, Prepared] = collections.OrderedDict()
+_PREPARED_SIZE = 4
+
+
+def _prepared(scene: Scene, doc: dict[str, Any]) -> Prepared:
+    key = scene.identity
+    if key in _PREPARED:
+        _PREPARED.move_to_end(key)
+        return _PREPARED[key]
+    out = prepare(parse_scenario(doc, scene.doc_path, name=scene.name))
+    _PREPARED[key] = out
+    while len(_PREPARED) > _PREPARED_SIZE:
+        _PREPARED.popitem(last=False)
+    return out
 
 
 class _SceneError(Exception):
