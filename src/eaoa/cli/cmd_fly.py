@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path as FsPath
 
 import typer
@@ -27,7 +28,10 @@ def _is_mission_file(arg: str) -> bool:
 
 
 def _scenario_mission(arg: str, method: str):
-    """The mission of a scenario: its planned path flown from home (take-off, coverage, RTL)."""
+    """The mission of a scenario planned with `method`: its whole flight (SPEC §14: take-off at
+    home, transit, coverage, return, landing at home — the mission `eaoa export` writes); a
+    scenario without a home flies its coverage path from (0, 0) with RTL, and says so."""
+    from eaoa.flight.fly import flight_mission
     from eaoa.flight.mission import mission_from_path
     from eaoa.pipeline import compare, resolve_methods
     from eaoa.scenario.load import load_scenario
@@ -39,10 +43,17 @@ def _scenario_mission(arg: str, method: str):
         raise UserInputError("--method: give one method for eaoa fly")
     sc = load_scenario(arg)
     outcome = compare(sc, names, with_coverage=False).outcomes[names[0]]
-    points = outcome.result.path.merged().points
-    mission = mission_from_path(points, home=sc.home_xy, speed=sc.uav.speed,
-                                source=f"{sc.name} ({names[0]})")
-    return mission, sc
+    notes = [*sc.warnings, *outcome.result.warnings]
+    if outcome.flight is not None:
+        mission = flight_mission(sc, outcome.flight, names[0])
+    else:
+        points = outcome.result.path.merged().points
+        mission = mission_from_path(points, home=sc.home_xy, speed=sc.uav.speed,
+                                    source=f"{sc.name} ({names[0]})")
+        why = " (the scenario has no origin)" if sc.home is None else ""
+        notes.append(f"no whole flight planned{why}: the coverage path is flown from home with "
+                     "RTL, its transit and return legs unchecked")
+    return replace(mission, warnings=(*mission.warnings, *notes)), sc
 
 
 def fly(

@@ -17,9 +17,22 @@ def plan(
     out: out_dir("Write DIR/<method>.csv, the pictures and index.html.") = None,
     json_out: Json = False,
     no_pictures: bool = typer.Option(False, "--no-pictures", help="With --out: only the CSV files."),
+    vehicle: str = typer.Option(
+        None, "--vehicle",
+        help="Predict each method's whole flight (time, energy, battery share) flown by this "
+        "vehicle: iris-plus, m100 or a profile YAML (default: the scenario's energy: {model: "
+        "flight, vehicle}).",
+    ),
+    payload: float = typer.Option(
+        None, "--payload", help="Payload carried by the vehicle [kg] (default: the scenario's, else 0)."
+    ),
     quiet: Quiet = False,
 ) -> None:
     """Plan the coverage mission of SCENARIO and bypass its obstacles.
+
+    With a vehicle (--vehicle, or the scenario's energy model `flight`) the table adds each
+    method's predicted whole flight as that vehicle flies it (SPEC §13): time, energy and share
+    of the usable battery; a flight beyond the battery is warned about.
 
     Example: eaoa plan paper-1 --method all --out out/
     """
@@ -28,24 +41,37 @@ def plan(
 
     quiet_logging()
     sc = scenario  # loaded by the argument's callback
+    chosen = _vehicle(sc, vehicle, payload)  # checked before planning: nothing written on error
     if not json_out:  # with --json they are the document's "warnings"
         for w in sc.warnings:
             err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     with progress_bar(enabled=not (quiet or json_out)) as tick:
         result = compare(sc, method, progress=tick)
+    flights = None
+    if chosen is not None:
+        from eaoa.flight.fly import planned_flight
+
+        flights = {name: planned_flight(sc, o, *chosen) for name, o in result.outcomes.items()}
     if out:
         from eaoa.export.outputs import write_outputs
 
         write_outputs(out, result, pictures=not no_pictures)
     if json_out:
-        print_json(result.as_json())
+        doc = result.as_json()
+        for name, entry in doc["methods"].items():
+            rep = None if flights is None else flights[name]
+            entry["predicted_flight"] = None if rep is None else _predicted(rep)
+            if rep is not None:
+                entry["warnings"] = [*entry["warnings"], *rep.warnings]
+        print_json(doc)
         return
     if not quiet:
         from eaoa.cli.tables import comparison_table
 
-        console.print(comparison_table(result))
+        console.print(comparison_table(result, flights))
         for name, o in result.outcomes.items():
-            for w in o.result.warnings:
+            more = () if flights is None else flights[name].warnings
+            for w in (*o.result.warnings, *more):
                 console.print(f"{name}: {w}", style="yellow")
         if out:
             from pathlib import Path
@@ -54,3 +80,33 @@ def plan(
             if not no_pictures:
                 files.append(str(Path(out) / "index.html"))
             console.print(f"written: {', '.join(files)}")
+
+
+def _vehicle(sc, vehicle: str | None, payload: float | None):
+    """(profile, payload [kg]) that fly the plan, or None; `UserInputError` for a bad value."""
+    import math
+
+    from eaoa.errors import UserInputError
+    from eaoa.flight.fly import scenario_vehicle
+
+    if payload is not None and not (math.isfinite(payload) and payload >= 0):
+        raise UserInputError(f"--payload: must be a finite number >= 0 kg, got {payload!r}")
+    chosen = scenario_vehicle(sc, vehicle, payload)
+    if chosen is None and payload is not None:
+        raise UserInputError("--payload needs a vehicle: give --vehicle (or energy: {model: flight} "
+                             "in the scenario)")
+    return chosen
+
+
+def _predicted(rep) -> dict:
+    """The ``predicted_flight`` object of a method in `eaoa plan --json` (beyond SPEC §10): the
+    whole flight flown by the vehicle (SPEC §13 figures)."""
+    return {
+        "vehicle": rep.vehicle.name,
+        "payload_kg": rep.payload_kg,
+        "time_s": rep.time_s,
+        "energy_kj": rep.energy_kj,
+        "battery_pct": rep.battery_pct,
+        "phases": {name: {"time_s": t, "energy_kj": e}
+                   for name, (t, e) in rep.trajectory.phases.items()},
+    }

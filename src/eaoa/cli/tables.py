@@ -11,18 +11,30 @@ def _f(v, fmt: str) -> str:
     return "—" if v is None else format(v, fmt)
 
 
-def comparison_table(result: Comparison) -> Table:
-    """One row per method: length, turns, time, energy, coverage, least clearance, uncovered."""
+def comparison_table(result: Comparison, flights: dict | None = None) -> Table:
+    """One row per method: length, turns, time, energy, coverage, least clearance, uncovered;
+    with `flights` (method → `eaoa.flight.fly.FlightReport`) also the predicted whole flight
+    of the vehicle: its time [s], energy [kJ] and share of the usable battery."""
     table = Table(title=f"{result.scenario.name}: methods compared")
-    for col in ("method", "T [m]", "ΣΦ [°]", "τ [s]", "E [kJ]", "cover",
-                "clear [m]", "uncov"):
+    cols = ["method", "T [m]", "ΣΦ [°]", "τ [s]", "E [kJ]", "cover", "clear [m]", "uncov"]
+    if flights:
+        cols += ["fly [s]", "fly [kJ]", "batt"]
+        rep = next(iter(flights.values()))
+        table.caption = (f"fly, batt: the whole flight (take-off to landing) flown by {rep.vehicle.name}, "
+                         f"payload {rep.payload_kg:g} kg (SPEC §13 flight model)")
+    for col in cols:
         table.add_column(col, justify="left" if col == "method" else "right")
     for name, o in result.outcomes.items():
         s = o.summary()
         cov = None if s["coverage"] is None else 100.0 * s["coverage"]
-        table.add_row(
+        row = [
             name, _f(s["length_m"], ".3f"), _f(s["turn_deg"], ".1f"), _f(s["time_s"], ".3f"),
             _f(s["energy_kj"], ".3f"), _f(cov, ".2f") + ("%" if cov is not None else ""),
             _f(s["min_clearance_m"], ".3f"), str(s["uncovered_cells"]),
-        )
+        ]
+        if flights:
+            f = flights.get(name)
+            row += [_f(f and f.time_s, ".1f"), _f(f and f.energy_kj, ".2f"),
+                    _f(f and f.battery_pct, ".1f") + ("%" if f is not None else "")]
+        table.add_row(*row)
     return table

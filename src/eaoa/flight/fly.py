@@ -12,11 +12,21 @@ from dataclasses import dataclass
 import numpy as np
 
 from eaoa.flight.logs import FlightLog
-from eaoa.flight.mission import Mission, mission_from_path
+from eaoa.flight.mission import Mission, mission_from_flight, mission_from_path
 from eaoa.flight.trajectory import PHASES, Trajectory, build_route, solve
 from eaoa.flight.vehicle import Vehicle, load_vehicle
 
-__all__ = ["FlightReport", "compare_with_log", "fly_mission", "predict_path", "scenario_flight"]
+__all__ = [
+    "FlightReport",
+    "battery_warnings",
+    "compare_with_log",
+    "flight_mission",
+    "fly_mission",
+    "planned_flight",
+    "predict_path",
+    "scenario_flight",
+    "scenario_vehicle",
+]
 
 
 @dataclass(frozen=True)
@@ -63,16 +73,30 @@ class FlightReport:
         }
 
 
+def battery_warnings(energy_kj: float, vehicle: Vehicle) -> list[str]:
+    """The warning (one line, or none) for a flight of `energy_kj` [kJ] by `vehicle`: more than
+    the usable battery energy (it cannot be flown on one battery), or into the reserve."""
+    usable = vehicle.usable_energy_kj
+    budget = usable * (1.0 - vehicle.reserve_fraction)
+    share = 100.0 * energy_kj / usable
+    if energy_kj > usable:
+        return [f"battery: the flight needs {energy_kj:.1f} kJ, {share:.0f} % of the usable energy "
+                f"of {vehicle.name}'s battery ({usable:.1f} kJ): it cannot be flown on one battery "
+                "(eaoa export --vehicle splits it into sorties)"]
+    if energy_kj > budget:
+        return [f"battery: the flight needs {energy_kj:.1f} kJ, {share:.0f} % of the usable energy "
+                f"of {vehicle.name}'s battery: it eats into the {100 * vehicle.reserve_fraction:.0f} % "
+                "reserve"]
+    return []
+
+
 def fly_mission(mission: Mission, vehicle: Vehicle | str, payload_kg: float = 0.0) -> FlightReport:
-    """Predict the flight of `mission` by `vehicle` (profile or name/file) with `payload_kg`."""
+    """Predict the flight of `mission` by `vehicle` (profile or name/file) with `payload_kg`;
+    a flight beyond the usable battery (or into its reserve) is warned about."""
     v = load_vehicle(vehicle)
     route = build_route(mission, v)
     tr = solve(route, v, payload_kg)
-    warnings = list(route.warnings)
-    if v.reserve_fraction > 0 and tr.energy_kj > v.usable_energy_kj * (1 - v.reserve_fraction):
-        warnings.append("the flight eats into the battery reserve")
-    elif tr.energy_kj > v.usable_energy_kj:
-        warnings.append("the flight needs more than the usable battery energy")
+    warnings = [*route.warnings, *battery_warnings(tr.energy_kj, v)]
     return FlightReport(v, float(payload_kg), tr, tuple(warnings))
 
 
@@ -124,17 +148,55 @@ def compare_with_log(report: FlightReport, log: FlightLog) -> Measured:
     return Measured(phases, legs, fw.t0)
 
 
+def scenario_vehicle(scenario, vehicle: Vehicle | str | None = None,
+                     payload_kg: float | None = None) -> tuple[Vehicle, float] | None:
+    """The vehicle profile and payload [kg] that fly `scenario`: `vehicle` when given, else the
+    scenario's own ``energy: {model: flight, vehicle, payload}``; None when neither names one.
+    The payload is `payload_kg`, else the scenario's (with ``model: flight``), else 0."""
+    params = scenario.energy.params if scenario.energy.model == "flight" else {}
+    name = vehicle if vehicle is not None else params.get("vehicle")
+    if name is None:
+        return None
+    payload = float(params.get("payload", 0.0)) if payload_kg is None else float(payload_kg)
+    return load_vehicle(name), payload
+
+
 def scenario_flight(scenario, path, vehicle: Vehicle | str | None = None,
                     payload_kg: float | None = None) -> FlightReport | None:
-    """The whole flight of a planned `path` of `scenario` (take-off at its home, the path at
+    """The flight of a planned coverage `path` of `scenario` (take-off at its home, the path at
     its speed, RTL), for `vehicle` — by default the scenario's own ``energy: {model: flight,
-    vehicle, payload}``; None when neither names a vehicle. What ``eaoa plan`` shows as the
-    predicted flight time and battery share."""
-    params = scenario.energy.params if scenario.energy.model == "flight" else {}
-    vehicle = vehicle if vehicle is not None else params.get("vehicle")
-    if vehicle is None:
+    vehicle, payload}``; None when neither names a vehicle. `planned_flight` flies the whole
+    planned flight instead (its transit and return legs routed round the obstacles)."""
+    chosen = scenario_vehicle(scenario, vehicle, payload_kg)
+    if chosen is None:
         return None
-    payload = float(params.get("payload", 0.0)) if payload_kg is None else payload_kg
+    v, payload = chosen
     points = path.merged().points if hasattr(path, "merged") else np.asarray(path, dtype=float)
-    return predict_path(points, vehicle=vehicle, home_xy=scenario.home_xy, speed=scenario.uav.speed,
+    return predict_path(points, vehicle=v, home_xy=scenario.home_xy, speed=scenario.uav.speed,
                         payload_kg=payload)
+
+
+def planned_flight(scenario, outcome, vehicle: Vehicle | str | None = None,
+                   payload_kg: float | None = None) -> FlightReport | None:
+    """The predicted flight of one method's plan (`eaoa.pipeline.Outcome`) of `scenario`: the
+    whole flight of SPEC §14 (``outcome.flight``: take-off at home, transit, coverage, return,
+    landing straight down at home — the mission `eaoa export` writes) at ``uav.speed``; a plan
+    without a whole flight (no home) flies its coverage path from ``home_xy`` with RTL. The
+    vehicle as in `scenario_vehicle`; None when none is named. What ``eaoa plan`` shows as the
+    predicted flight time and battery share, and what ``eaoa fly SCENARIO`` flies."""
+    chosen = scenario_vehicle(scenario, vehicle, payload_kg)
+    if chosen is None:
+        return None
+    v, payload = chosen
+    flight = getattr(outcome, "flight", None)
+    if flight is None:
+        return scenario_flight(scenario, outcome.result.path, v, payload)
+    return fly_mission(flight_mission(scenario, flight), v, payload)
+
+
+def flight_mission(scenario, flight, method: str = "") -> Mission:
+    """The mission of a planned whole flight (`eaoa.planners.whole_flight.Flight`) of
+    `scenario` at ``uav.speed`` (`mission_from_flight`)."""
+    name = f"{scenario.name} ({method})" if method else scenario.name
+    return mission_from_flight(flight.path.merged().points, speed=scenario.uav.speed,
+                               source=name)

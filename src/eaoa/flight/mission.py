@@ -41,6 +41,7 @@ __all__ = [
     "Mission",
     "MissionItem",
     "lonlat_to_local",
+    "mission_from_flight",
     "mission_from_path",
     "read_mission",
 ]
@@ -283,3 +284,41 @@ def mission_from_path(points, *, home=(0.0, 0.0), speed: float | None = None,
         parts.append(np.array([[seq0 + n, NAV_RTL, 0, 0, math.nan, math.nan, math.nan]], dtype=float))
     return Mission(np.vstack(parts), source=source)
 
+
+
+def mission_from_flight(points, *, speed: float | None = None, hold_s=0.0, radius_m=0.0,
+                        source: str = "flight") -> Mission:
+    """The mission that flies a whole flight as `eaoa export` writes it: `points` (N, 3) [m]
+    from home on the ground, straight up, through the airborne vertices, to above home and
+    straight down (`eaoa.planners.whole_flight.Flight.path`).
+
+    NAV_TAKEOFF at home to the height of the vertex above it, DO_CHANGE_SPEED `speed` [m/s]
+    (when given), a NAV_WAYPOINT at every airborne vertex after the take-off's top (p1 hold
+    `hold_s` [s], p2 acceptance radius `radius_m` [m]: scalars or one per vertex of `points`),
+    then NAV_LAND at home. Local frame of `points`, home = its first vertex.
+    """
+    pts = np.asarray(points, dtype=float)
+    if pts.ndim != 2 or pts.shape[1] != 3 or len(pts) < 3:
+        raise UserInputError(f"{source}: the flight has no airborne waypoints")
+    if not np.all(np.isfinite(pts)):
+        raise UserInputError(f"{source}: the flight has non-finite coordinates")
+    n = len(pts)
+    hold = np.broadcast_to(np.asarray(hold_s, dtype=float), (n,))
+    radius = np.broadcast_to(np.asarray(radius_m, dtype=float), (n,))
+    rel = pts - np.array([pts[0, 0], pts[0, 1], 0.0])
+    vertical_up = np.hypot(*rel[1, :2]) < 1e-6 and rel[1, 2] > rel[0, 2]
+    first = 2 if vertical_up else 1  # the take-off reaches the vertex above home itself
+    land_below = np.hypot(*(rel[-1, :2] - rel[-2, :2])) < 1e-6 and rel[-1, 2] <= 1e-6
+    last = n - 2 if land_below else n - 1  # the landing descends to home itself
+    head = [(1, NAV_TAKEOFF, 0.0, 0.0, math.nan, math.nan, float(max(rel[1, 2], 1.0)))]
+    if speed is not None:
+        head.append((2, DO_CHANGE_SPEED, 1.0, float(speed), math.nan, math.nan, math.nan))
+    sel = np.arange(first, last + 1)
+    if not len(sel):
+        raise UserInputError(f"{source}: the flight has no airborne waypoints")
+    seq0 = len(head) + 1
+    m = len(sel)
+    body = np.column_stack([seq0 + np.arange(m), np.full(m, NAV_WAYPOINT), hold[sel], radius[sel],
+                            rel[sel, 0], rel[sel, 1], rel[sel, 2]])
+    land = np.array([[seq0 + m, NAV_LAND, 0.0, 0.0, rel[-1, 0], rel[-1, 1], 0.0]])
+    return Mission(np.vstack([np.array(head, dtype=float), body, land]), source=source)
