@@ -17,6 +17,7 @@ import numpy as np
 import shapely
 
 from eaoa.energy import EnergyModel, get_model
+from eaoa.geometry import union
 from eaoa.kinematics import completion_time, merge_points, turn_angles
 from eaoa.path import Path
 from eaoa.topview.grid import cell_polygons
@@ -53,7 +54,7 @@ def footprint_region(path: Path, cell_width: float, cell_length: float, altitude
     region it sweeps is exactly the convex hull of the footprints at the two ends (for convex
     A, B: ∪ₜ((1 − t)A + tB) = conv(A ∪ B)); this is the limit of sampling the path every ≤ 1 m
     (SPEC §7) without its cost — one polygon per segment, all built as one array and merged with
-    ``shapely.union_all``.
+    `eaoa.geometry.union` (snap-rounded: GEOS's floating overlay can drop a swath).
     """
     pts = _drop_collinear(path.merged().points)
     if len(pts) == 0:
@@ -85,7 +86,7 @@ def footprint_region(path: Path, cell_width: float, cell_length: float, altitude
                      + across[..., None] * nrm[:, None, :])
     coords = np.concatenate(hulls, axis=1)  # (S, 8, 2)
     geoms = shapely.convex_hull(shapely.multipoints(coords))
-    return shapely.union_all(geoms)
+    return union(geoms)
 
 
 def _drop_collinear(pts: np.ndarray) -> np.ndarray:

@@ -6,7 +6,7 @@ travel [m], z = height [m]. A cell's value v ∈ [0, 1] is the fraction of its a
 union of the silhouettes (v = 0: the cell is in Γʷ, Eq. 4; v > 0: in Γᶜ, Eq. 5).
 
 Method: exact area, computed analytically and vectorised in numpy. The silhouettes are merged
-with ``shapely.union_all`` (so overlaps count once); the area of the union inside every
+with `eaoa.geometry.union` (so overlaps count once, and no silhouette is lost); the area of the union inside every
 sub-cell then follows from Green's theorem over the union's oriented boundary (see
 `_coverage`), in time linear in the number of (edge piece, row) pairs. Per-cell
 ``shapely.intersection`` gives the same numbers (the tests use it as the oracle) but costs
@@ -28,10 +28,14 @@ from shapely.geometry.base import BaseGeometry
 
 from eaoa.errors import FrameError
 from eaoa.frontal.types import Frame, Heatmap
+from eaoa.geometry import union
 
 __all__ = ["heatmap_from_scene", "heatmap_to_image", "render_silhouettes"]
 
 _SNAP = 1e-12
+#: snap-rounding grid of the silhouettes' union [m] (frame coordinates are metres: 1e-10 m is far
+#: below a sub-cell and far above rounding)
+FRAME_GRID = 1e-10
 
 
 def _polygonal_parts(geom: BaseGeometry) -> list[BaseGeometry]:
@@ -155,7 +159,7 @@ def render_silhouettes(
     sub = np.zeros((2 * frame.rows, 2 * frame.cols))
     if geoms:
         moved = shapely.transform(np.asarray(geoms, dtype=object), lambda xy: xy + np.array([shift, 0.0]))
-        sub = _coverage(frame, shapely.union_all(moved))
+        sub = _coverage(frame, union(moved, grid=FRAME_GRID))
     values = sub.reshape(frame.rows, 2, frame.cols, 2).mean(axis=(1, 3))
     return Heatmap(frame=frame, values=values, sub=sub)
 
