@@ -62,6 +62,10 @@ def test_paired_gains_by_hand():
     # b: 103 > 100·(1 + 1 %): a loss, explained by its held bypass of the barn
     assert 103.0 > 100.0 * (1 + LOSS_MARGIN)
     assert p["eaoa_loses_share"] == 0.5
+    assert p["eaoa_loses_covering_more_share"] == 0.0  # b: the same coverage, a real loss
+    more = paired(table_of([*rows[:2], {**rows[2], "coverage": 0.99}, rows[3]]), "eaoa", "basic",
+                  resamples=50)
+    assert more["eaoa_loses_covering_more_share"] == 1.0  # b now sees a cell basic leaves
     assert p["loss_shapes"] == {"held": 1}
     assert p["losses"][0]["scenario"] == "b" and p["losses"][0]["runs"] == [held]
 
@@ -74,3 +78,6 @@ def test_summary_counts_errors_and_violations():
     assert s["violations"] == 1 and s["errors"] == 1
     assert s["methods"]["eaoa"]["error_messages"] == {"no way": 1}
     assert s["paired"]["basic"]["scenes"] == 1
+    one = summarize(table_of([{**_row("a", "discard", 0, 0, 0.02), "waypoints": 1},
+                              {**_row("b", "discard", 1, 1, 0.5), "waypoints": 9}]), resamples=10)
+    assert one["methods"]["discard"]["single_waypoint"] == 1

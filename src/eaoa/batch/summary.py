@@ -26,6 +26,7 @@ import pyarrow.compute as pc
 __all__ = ["LOSS_MARGIN", "bootstrap_ci", "paired", "paired_gains", "summarize"]
 
 LOSS_MARGIN = 0.01  #: EAOA "loses" to B on a scene when E_eaoa > (1 + margin)·E_B
+COVER_MARGIN = 1e-4  #: a loss "covers more" when coverage_eaoa > coverage_B + margin
 
 
 def bootstrap_ci(values: np.ndarray, resamples: int = 2000, seed: int = 0,
@@ -84,6 +85,8 @@ def paired(table: pa.Table, ref: str, other: str, resamples: int = 2000,
     ea = np.array([a[s]["energy_kj"] for s in scenes], dtype=float)
     eb = np.array([b[s]["energy_kj"] for s in scenes], dtype=float)
     loses = [s for s, x, y in zip(scenes, ea, eb, strict=True) if x > (1.0 + LOSS_MARGIN) * y]
+    # a loss where ref also covers more is not like for like: the other left cells unseen
+    covering_more = [s for s in loses if a[s]["coverage"] > b[s]["coverage"] + COVER_MARGIN]
     shapes: Counter[str] = Counter()
     examples = []
     for s in loses:
@@ -96,6 +99,7 @@ def paired(table: pa.Table, ref: str, other: str, resamples: int = 2000,
         "scenes": len(scenes),
         **{key: _stats(g, resamples, seed + k) for k, (key, g) in enumerate(gains.items())},
         "eaoa_loses_share": (len(loses) / len(scenes)) if scenes else None,
+        "eaoa_loses_covering_more_share": (len(covering_more) / len(loses)) if loses else None,
         "eaoa_covers_less_share": (float(np.mean(gains["coverage_gain_pp"] < -1e-7))
                                    if scenes else None),
         "loss_shapes": dict(sorted(shapes.items())),
@@ -116,6 +120,9 @@ def summarize(table: pa.Table, *, ref: str = "eaoa", resamples: int = 2000,
             "errors": sum(1 for r in mine if r["error"]),
             "check_failures": sum(1 for r in mine if r["check_ok"] is False),
             "error_messages": dict(Counter(r["error"] for r in mine if r["error"]).most_common(5)),
+            # plans of one waypoint (e.g. discard on a field where one cell holds no obstacle):
+            # counted, since they are right only when they claim no more than that cell
+            "single_waypoint": sum(1 for r in mine if not r["error"] and (r.get("waypoints") or 0) == 1),
         }
     out: dict[str, Any] = {
         "scenes": len(set(table["scenario"].to_pylist())),

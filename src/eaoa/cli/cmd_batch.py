@@ -64,7 +64,7 @@ def _print(console, report) -> None:
     if s["paired"]:
         table = Table(title=f"{s['reference']} against each method (paired, 95 % bootstrap CI)")
         for col in ("vs", "scenes", "energy gain [%]", "time gain [%]", "coverage gain [pp]",
-                    "eaoa loses"):
+                    "eaoa loses", "of which covering more"):
             table.add_column(col, justify="right")
 
         def cell(st) -> str:
@@ -74,10 +74,11 @@ def _print(console, report) -> None:
             return f"{st['mean']:.2f} [{lo:.2f}, {hi:.2f}]"
 
         for m, p in s["paired"].items():
-            share = p["eaoa_loses_share"]
+            share, more = p["eaoa_loses_share"], p["eaoa_loses_covering_more_share"]
             table.add_row(m, str(p["scenes"]), cell(p["energy_gain_pct"]), cell(p["time_gain_pct"]),
                           cell(p["coverage_gain_pp"]),
-                          "-" if share is None else f"{100 * share:.1f}%")
+                          "-" if share is None else f"{100 * share:.1f}%",
+                          "-" if more is None else f"{100 * more:.0f}%")
         console.print(table)
     console.print("written: " + ", ".join(str(f) for f in report.files[:4])
                   + (f" and {len(report.files) - 4} failure file(s)" if len(report.files) > 4 else ""))
