@@ -82,9 +82,47 @@ def crop_laz() -> None:
     sub.write(HERE / "autzen-stadium.laz")
 
 
+def autzen_dtm() -> None:
+    """autzen-slope: a DTM GeoTIFF from the Autzen cloud's ground class (2): the lowest ground
+    return per 2 m cell of UTM zone 10N (EPSG:26910, metres; heights NAVD88 converted from
+    international feet), cells without a ground return from the nearest cell that has one, then
+    a 3 x 3 median (isolated low or high returns) and a Gaussian of one cell (the lowest returns
+    jitter by decimetres from cell to cell); 200 m x 200 m round the field; float32, 1 cm."""
+    import laspy
+    import rasterio
+    from pyproj import Transformer
+    from rasterio.transform import from_origin
+    from scipy import ndimage
+
+    las = laspy.read(SHARED / "terrain" / "autzen_trim.laz")
+    g = np.asarray(las.classification) == 2
+    t = Transformer.from_crs(las.header.parse_crs(), "EPSG:26910", always_xy=True)
+    e, n = t.transform(np.asarray(las.x)[g], np.asarray(las.y)[g])
+    z = np.asarray(las.z)[g] * 0.3048
+    ce, cn = t.transform(636_590.0, 849_210.0)  # the field's centre [international ft]
+    res, half = 2.0, 100.0
+    x0, y1 = np.floor(ce - half), np.ceil(cn + half)
+    nx = ny = int(2 * half / res)
+    j = np.floor((e - x0) / res).astype(int)
+    i = np.floor((y1 - n) / res).astype(int)
+    ok = (i >= 0) & (i < ny) & (j >= 0) & (j < nx)
+    low = np.full((ny, nx), np.inf)
+    np.minimum.at(low, (i[ok], j[ok]), z[ok])
+    miss = ~np.isfinite(low)
+    idx = ndimage.distance_transform_edt(miss, return_distances=False, return_indices=True)
+    dtm = ndimage.gaussian_filter(ndimage.median_filter(low[tuple(idx)], size=3), sigma=1.0)
+    dtm = np.round(dtm, 2).astype(np.float32)
+    prof = dict(driver="GTiff", width=nx, height=ny, count=1, dtype="float32", crs="EPSG:26910",
+                transform=from_origin(x0, y1, res, res), nodata=np.nan, compress="deflate",
+                predictor=3)
+    with rasterio.open(HERE / "autzen-slope-dtm.tif", "w", **prof) as dst:
+        dst.write(dtm, 1)
+
+
 if __name__ == "__main__":
     crop_dsm()
     crop_osm()
     crop_laz()
+    autzen_dtm()
     for p in sorted(HERE.iterdir()):
         print(f"{p.name}: {p.stat().st_size / 1024:.0f} KB")

@@ -13,6 +13,12 @@ only each obstacle solid's own exact functions and shapely, so that it can judge
 plus: at least 2 points, all finite, kinds aligned and valid. The batch runs it on every plan
 (`eaoa.batch`) and the tests on every method's output.
 
+Over real ground (``terrain:``, `eaoa.terrain.ground`) the path is in the ground-following frame
+(z = height above the ground below), so (3) is the band above the ground and (1) holds with the
+scenario's clearance, which the loader set to the asked clearance / σ(s_max) so that the
+Euclidean clearance over the real ground follows; `eaoa.terrain.ground.check_over_ground` checks
+the lifted path in absolute 3-D without the frame.
+
 `check_flight` checks a whole flight (SPEC §14: home → take-off → transit → coverage → return →
 landing) the same way; only its two ends, home on the ground, may stand below ``frame.h_min``,
 and its first and last segments must be the vertical take-off and landing at home.

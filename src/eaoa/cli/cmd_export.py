@@ -92,7 +92,13 @@ def export(
     ),
     height_mode: str = typer.Option(
         "relativeToStartPoint", "--height-mode",
-        help="dji-wpml: relativeToStartPoint or EGM96.",
+        help="dji-wpml: relativeToStartPoint, EGM96 or realTimeFollowSurface (M3E/M3T/M3M).",
+    ),
+    altitude: str = typer.Option(
+        None, "--altitude",
+        help="Heights above: relative (home; the default), amsl, or terrain (the ground below: "
+        "MAVLink terrain frame for ardupilot, DJI realTimeFollowSurface, Litchi above ground). "
+        "Over a terrain: DTM, relative and amsl carry the DTM's ground.",
     ),
     max_waypoints: int = typer.Option(
         None, "--max-waypoints",
@@ -143,6 +149,7 @@ def export(
         payload=payload,
         height_mode=height_mode,
         max_waypoints=max_waypoints,
+        altitude=None if altitude is None else altitude.strip().lower(),
     )
     validate_options(key, options)
     if vehicle is not None:

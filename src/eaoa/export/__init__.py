@@ -125,7 +125,8 @@ def validate_options(fmt: str, options: MissionOptions, scenario: Scenario | Non
     hold time and speeds; with the scenario also the side overlap its grid gives."""
     import math
 
-    from eaoa.export.dji_wpml import _check_height_mode, resolve_drone
+    from eaoa.export.common import ALTITUDE_MODES
+    from eaoa.export.dji_wpml import _check_height_mode, height_mode, resolve_drone
     from eaoa.export.mavlink import check_firmware
 
     spec = _format(fmt)
@@ -133,6 +134,21 @@ def validate_options(fmt: str, options: MissionOptions, scenario: Scenario | Non
     if spec.name == "dji-wpml" or options.drone is not None or options.payload is not None:
         resolve_drone(options.drone, options.payload)
     _check_height_mode(options.height_mode)
+    if options.altitude is not None and options.altitude not in ALTITUDE_MODES:
+        raise ExportError(f"--altitude {options.altitude!r}: choose one of "
+                          f"{', '.join(ALTITUDE_MODES)}")
+    if spec.name == "dji-wpml":
+        height_mode(options)
+    elif options.altitude == "terrain" and spec.name in ("plan", "waypoints") and (
+            options.firmware != "ardupilot"):
+        raise ExportError("--altitude terrain (MAV_FRAME_GLOBAL_TERRAIN_ALT) is for --firmware "
+                          "ardupilot: PX4 missions do not accept the terrain frame")
+    elif options.altitude == "amsl" and spec.name == "litchi":
+        raise ExportError("Litchi has no altitude above mean sea level: use --altitude relative "
+                          "(above take-off) or terrain (above ground)")
+    elif options.altitude == "terrain" and spec.name in ("kml", "geojson", "csv"):
+        raise ExportError(f"--altitude terrain: a {spec.name} file carries heights above home or "
+                          "sea level (the DTM's ground included); use relative or amsl")
     if options.max_waypoints is not None and int(options.max_waypoints) < 2:
         raise ExportError(
             f"--max-waypoints {options.max_waypoints} cannot be met: a mission needs at least 2 "

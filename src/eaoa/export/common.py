@@ -6,6 +6,17 @@ take-off ground) [m]; lon/lat come from the scenario's azimuthal equidistant pro
 (`eaoa.geo.LocalProjection` centred on ``scenario.projection_origin``), so that every format
 holds exactly the same numbers. Heights: relative altitude = z; AMSL = ``home.alt + z`` (the
 ground is flat at the home's altitude).
+
+Over real ground (``terrain:``, `eaoa.terrain.ground`) z is the height above the ground below, and
+``MissionOptions.altitude`` chooses what a format carries:
+
+- ``relative`` (the default) — heights above home, ``ground(x, y) − ground(home) + z`` from the
+  DTM; ``amsl`` — ``home.alt`` + that. Both are flown as straight legs between waypoints, so the
+  legs are cut where the ground bends (`eaoa.terrain.ground.follow_ground`: every straight leg
+  stays within `FOLLOW_TOLERANCE_M` of the planned height above the DTM);
+- ``terrain`` — the height above the ground, z, for the vehicle's own terrain following
+  (MAV_FRAME_GLOBAL_TERRAIN_ALT, DJI ``realTimeFollowSurface``, Litchi above ground): one
+  waypoint per vertex as on flat ground; the vehicle's ground model is then the one flown.
 """
 
 from __future__ import annotations
@@ -30,6 +41,7 @@ from eaoa.path import Path, SegmentKind
 from eaoa.scenario.types import Scenario
 
 __all__ = [
+    "ALTITUDE_MODES",
     "ALT_DECIMALS",
     "LATLON_DECIMALS",
     "XYZ_DECIMALS",
@@ -52,6 +64,8 @@ LATLON_DECIMALS = 9  #: decimals of lon/lat [deg] in every format (1e-9° ≈ 0.
 ALT_DECIMALS = 3  #: decimals of altitudes [m] (1 mm)
 XYZ_DECIMALS = 3  #: decimals of local coordinates [m] (1 mm)
 _HOME_MISMATCH_M = 1.0  #: warn when scenario.home does not project onto scenario.home_xy
+#: ``MissionOptions.altitude``: heights above home, above mean sea level, or above the ground
+ALTITUDE_MODES: tuple[str, ...] = ("relative", "amsl", "terrain")
 
 
 def fixed(value: float, decimals: int) -> str:
@@ -151,6 +165,9 @@ class MissionOptions:
     max_waypoints : int or None
         Split the mission into files of at most this many waypoints (None = the format's own
         limit, e.g. Litchi's 99).
+    altitude : str or None
+        What the heights are measured from (`ALTITUDE_MODES`, module docstring): ``relative``
+        (home), ``amsl`` or ``terrain`` (the ground below); None = the format's usual one.
     """
 
     merge: bool = True
@@ -164,6 +181,7 @@ class MissionOptions:
     payload: str | None = None
     height_mode: str = "relativeToStartPoint"
     max_waypoints: int | None = None
+    altitude: str | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -182,6 +200,8 @@ class GeoMission:
         Altitude relative to home (= z, height above the take-off ground). [m]
     alt_amsl : ndarray, shape (N,)
         Altitude above mean sea level (= home.alt + z). [m]
+    alt_agl : ndarray, shape (N,) or None
+        Height above the ground below (= z; None = alt_rel, flat ground). [m]
     home_lat, home_lon, home_alt : float
         The take-off point; ``home_alt`` above mean sea level. [deg], [deg], [m]
     speed : float
@@ -227,9 +247,12 @@ class GeoMission:
     photo: Any = None
     options: MissionOptions = field(default_factory=MissionOptions)
     first_index: int = 0
+    alt_agl: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         n = len(self.lon)
+        if self.alt_agl is None:
+            object.__setattr__(self, "alt_agl", self.alt_rel)
         if self.speeds is None:
             object.__setattr__(self, "speeds", np.full(n, float(self.speed)))
         if self.hold_s is None:
@@ -257,6 +280,7 @@ class GeoMission:
             lat=self.lat[sl],
             alt_rel=self.alt_rel[sl],
             alt_amsl=self.alt_amsl[sl],
+            alt_agl=self.alt_agl[sl],
             kinds=self.kinds[start:stop],
             speeds=self.speeds[sl],
             hold_s=self.hold_s[sl],
@@ -348,14 +372,17 @@ def mission_geodetic(
     lon, lat : ndarray, shape (N,)
         [deg]
     alt_rel : ndarray, shape (N,)
-        Altitude relative to home = z. [m]
+        Altitude relative to home = z (over real ground: + the DTM's ground below − the ground
+        at home). [m]
     alt_amsl : ndarray, shape (N,)
-        ``home.alt + z``. [m]
+        ``home.alt + alt_rel``. [m]
     """
     proj = _projection(scenario)
     pts = np.asarray(path.points, dtype=float).reshape(-1, 3)
     lon, lat = proj.to_lonlat(pts[:, 0], pts[:, 1])
     alt_rel = pts[:, 2].copy()
+    if scenario.terrain is not None:
+        alt_rel = alt_rel + scenario.terrain.height(pts[:, 0], pts[:, 1])
     alt_amsl = float(scenario.home.alt) + alt_rel
     return np.atleast_1d(lon), np.atleast_1d(lat), alt_rel, alt_amsl
 
@@ -370,6 +397,13 @@ def _segment_speeds(path: Path, scenario: Scenario, options: MissionOptions) -> 
             raise ExportError(f"speed of {SegmentKind(kind).name.lower()} legs: must be > 0 m/s")
         seg[np.asarray(path.kinds) == int(kind)] = float(v)
     return seg
+
+
+def follows_terrain(options: MissionOptions) -> bool:
+    """Whether the vehicle is to follow the ground itself (``altitude`` terrain, or DJI's
+    ``realTimeFollowSurface`` height mode): heights above the ground, no legs cut."""
+    return options.altitude == "terrain" or (
+        str(options.height_mode).strip().lower() == "realtimefollowsurface")
 
 
 def geo_mission(
@@ -387,8 +421,16 @@ def geo_mission(
     if len(path) == 0:
         raise ExportError(f"nothing to export: the path of scenario '{scenario.name}' is empty")
     proj = _projection(scenario)
+    if options.altitude is not None and options.altitude not in ALTITUDE_MODES:
+        raise ExportError(f"--altitude {options.altitude!r}: choose one of "
+                          f"{', '.join(ALTITUDE_MODES)}")
     if options.merge:
         path = merge_straight_runs(path)
+    if scenario.terrain is not None and not follows_terrain(options):
+        from eaoa.terrain.ground import follow_ground
+
+        pts, kinds = follow_ground(path.points, path.kinds, scenario.terrain)
+        path = Path(pts, kinds)
     if not (math.isfinite(float(options.hover_s)) and float(options.hover_s) >= 0):
         raise ExportError(f"--hover {options.hover_s!r}: must be a time >= 0 s")
     photo = None
@@ -414,6 +456,7 @@ def geo_mission(
         lat=lat,
         alt_rel=alt_rel,
         alt_amsl=alt_amsl,
+        alt_agl=np.asarray(path.points, dtype=float).reshape(-1, 3)[:, 2].copy(),
         home_lat=float(home.lat),
         home_lon=float(home.lon),
         home_alt=float(home.alt),

@@ -24,7 +24,13 @@ reference (Cloud API docs, DJI WPML) and DJI Pilot 2's own 1.0.6 export write th
 Height modes: ``relativeToStartPoint`` (heights above the take-off point, exact: the planner's z)
 or ``EGM96`` (template ``height`` above the EGM96 geoid = home.alt + z, with home.alt AMSL;
 waylines ``WGS84`` ellipsoid heights = that + the geoid undulation from PROJ's EGM96 grid, which
-must be installed — the export is refused otherwise rather than guess it).
+must be installed — the export is refused otherwise rather than guess it). Over real ground
+(``terrain:``, SPEC §16) both carry the heights over the DTM (the legs cut where the ground bends,
+`eaoa.export.common`), and a third mode, ``realTimeFollowSurface`` (DJI: Mavic 3 Enterprise
+M3E/M3T/M3M only), carries the height above the ground (z) for the drone's own real-time terrain
+following (template ``heightMode`` and waylines ``executeHeightMode`` both
+``realTimeFollowSurface``). ``MissionOptions.altitude`` picks the mode too: relative →
+relativeToStartPoint, amsl → EGM96, terrain → realTimeFollowSurface.
 """
 
 from __future__ import annotations
@@ -61,7 +67,12 @@ WPML_NS = "http://www.dji.com/wpmz/1.0.6"
 _NSMAP = {None: KML_NS, "wpml": WPML_NS}
 MAX_SPEED_MPS = 15.0  #: the highest wayline speed DJI accepts (globalTransitionalSpeed [0, 15])
 MAX_WAYPOINTS = 65536  #: wpml:index is in [0, 65535]
-HEIGHT_MODES: tuple[str, ...] = ("relativeToStartPoint", "EGM96")
+HEIGHT_MODES: tuple[str, ...] = ("relativeToStartPoint", "EGM96", "realTimeFollowSurface")
+#: the drones whose waylines may follow the surface in real time (DJI's WPML reference)
+FOLLOW_SURFACE_DRONES: tuple[str, ...] = ("m3e", "m3t", "m3m")
+#: the height mode of each ``MissionOptions.altitude``
+_MODE_OF_ALTITUDE = {"relative": "relativeToStartPoint", "amsl": "EGM96",
+                     "terrain": "realTimeFollowSurface"}
 
 
 @dataclass(frozen=True)
@@ -135,6 +146,29 @@ def _check_height_mode(mode: str) -> str:
         if str(mode).strip().lower() == m.lower():
             return m
     raise ExportError(f"--height-mode {mode!r} is unknown: choose one of {', '.join(HEIGHT_MODES)}")
+
+
+def height_mode(options: Any) -> str:
+    """The WPML height mode of ``options``: ``height_mode``, or the one ``altitude`` names
+    (`eaoa.export.common.MissionOptions`); `ExportError` when they disagree or the drone
+    cannot follow the surface."""
+    mode = _check_height_mode(options.height_mode)
+    if options.altitude is not None:
+        wanted = _MODE_OF_ALTITUDE.get(options.altitude)
+        if wanted is None:
+            raise ExportError(f"--altitude {options.altitude!r}: choose one of "
+                              f"{', '.join(_MODE_OF_ALTITUDE)}")
+        if mode != "relativeToStartPoint" and mode != wanted:
+            raise ExportError(f"--height-mode {mode} contradicts --altitude {options.altitude}")
+        mode = wanted
+    if mode == "realTimeFollowSurface":
+        drone = (options.drone or DEFAULT_DRONE).strip().lower()
+        if drone not in FOLLOW_SURFACE_DRONES:
+            raise ExportError(
+                f"height mode realTimeFollowSurface: DJI supports it only on "
+                f"{', '.join(FOLLOW_SURFACE_DRONES)} (--drone {drone})"
+            )
+    return mode
 
 
 def geoid_undulation_m(lon: np.ndarray, lat: np.ndarray) -> np.ndarray:
@@ -212,6 +246,8 @@ def _heights(mission: GeoMission, mode: str) -> tuple[np.ndarray, np.ndarray]:
     if mode == "relativeToStartPoint":
         # DJI Pilot 2 writes ellipsoidHeight = height in this mode (its 1.0.6 sample does).
         return mission.alt_rel, mission.alt_rel
+    if mode == "realTimeFollowSurface":  # heights above the ground below
+        return mission.alt_agl, mission.alt_agl
     amsl = mission.alt_amsl
     return amsl, amsl + geoid_undulation_m(mission.lon, mission.lat)
 
@@ -309,11 +345,7 @@ def _waylines(mission, drone, payload, mode, ellipsoid) -> bytes:
     _mission_config(w, mission, drone, payload)
     f = w.kml(w.doc, "Folder")
     w.w(f, "templateId", 0)
-    w.w(
-        f,
-        "executeHeightMode",
-        "relativeToStartPoint" if mode == "relativeToStartPoint" else "WGS84",
-    )
+    w.w(f, "executeHeightMode", "WGS84" if mode == "EGM96" else mode)
     w.w(f, "waylineId", 0)
     legs = mission.leg_lengths_m
     duration = float(np.sum(legs / mission.speeds[:-1])) + float(np.sum(mission.hold_s))
@@ -396,7 +428,7 @@ def wpml_documents(mission: GeoMission) -> dict[str, bytes]:
     """``{"wpmz/template.kml": bytes, "wpmz/waylines.wpml": bytes}`` (see the module doc)."""
     opts = mission.options
     drone, payload = resolve_drone(opts.drone, opts.payload)
-    mode = _check_height_mode(opts.height_mode)
+    mode = height_mode(opts)
     fast = float(np.max(mission.speeds))
     if fast > MAX_SPEED_MPS or not math.isfinite(fast):
         raise ExportError(
@@ -405,7 +437,7 @@ def wpml_documents(mission: GeoMission) -> dict[str, bytes]:
     if len(mission) > MAX_WAYPOINTS:
         raise ExportError(f"a DJI wayline holds at most {MAX_WAYPOINTS} waypoints")
     heights, ellipsoid = _heights(mission, mode)
-    exec_heights = heights if mode == "relativeToStartPoint" else ellipsoid
+    exec_heights = ellipsoid if mode == "EGM96" else heights
     return {
         "wpmz/template.kml": _template(mission, drone, payload, mode, heights, ellipsoid),
         "wpmz/waylines.wpml": _waylines(mission, drone, payload, mode, exec_heights),

@@ -6,7 +6,9 @@ A Document holding:
   ``altitudeMode`` **absolute** with alt = altitude above mean sea level (home.alt + z). Absolute
   rather than relativeToGround because the planner's heights are above the take-off ground (a
   flat ground at the home's altitude), not above the terrain under each vertex; ``extrude`` draws
-  the curtain down to the ground;
+  the curtain down to the ground. Over real ground (``terrain:``, SPEC §16) the altitudes
+  include the DTM's ground (home.alt + ground(x, y) − ground(home) + z, legs cut where the ground
+  bends);
 - home: a Placemark with a Point at the home's AMSL altitude (absolute);
 - the area of interest and the no-fly zones: Placemarks with Polygons (clampToGround).
 

@@ -4,7 +4,11 @@ The header is Litchi's own (every column its mission hub reads, in its order, as
 ``tests/data/formats/litchi-sample.csv``). One row per waypoint:
 
 - ``latitude``, ``longitude`` [deg, 9 decimals]; ``altitude(m)`` = height above the take-off
-  point with ``altitudemode`` 0 (Litchi: 0 = above take-off, 1 = above ground);
+  point with ``altitudemode`` 0 (Litchi: 0 = above take-off, 1 = above ground). Over real ground
+  (SPEC §16): ``--altitude relative`` (the default) gives mode 0 with the heights over the DTM
+  (legs cut where the ground bends), ``--altitude terrain`` mode 1 with the height above the
+  ground (Litchi's own elevation data is then what is flown); Litchi has no AMSL mode, so
+  ``amsl`` is refused;
 - ``heading(deg)`` = the heading of the leg leaving the waypoint (the same as the ``.plan`` yaw),
   ``curvesize(m)`` 0 (straight legs through the waypoints: the planned line is flown, so the
   clearance of SPEC §8 holds), ``rotationdir`` 0;
@@ -24,6 +28,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from eaoa.errors import ExportError
 from eaoa.export.common import ALT_DECIMALS, LATLON_DECIMALS, GeoMission, fixed
 
 __all__ = ["LITCHI_HEADER", "LITCHI_MAX_WAYPOINTS", "render_litchi"]
@@ -52,6 +57,7 @@ LITCHI_HEADER: tuple[str, ...] = (
 ACTION_STAY = 0  #: Litchi action "stay for" (param in ms)
 GIMBAL_INTERPOLATE = 2
 ALTITUDE_ABOVE_TAKEOFF = 0
+ALTITUDE_ABOVE_GROUND = 1
 
 
 def render_litchi(mission: GeoMission, **_: Any) -> str:
@@ -59,6 +65,12 @@ def render_litchi(mission: GeoMission, **_: Any) -> str:
     pitch = mission.options.gimbal_pitch_deg
     gimbal = ("0", "0.0") if pitch is None else (str(GIMBAL_INTERPOLATE), fixed(pitch, 1))
     dist = "-1.0" if mission.photo is None else fixed(mission.photo.trigger_distance_m, 2)
+    if mission.options.altitude == "amsl":
+        raise ExportError("Litchi has no altitude above mean sea level: use --altitude relative "
+                          "(above take-off) or terrain (above ground)")
+    above_ground = mission.options.altitude == "terrain"
+    alt = mission.alt_agl if above_ground else mission.alt_rel
+    mode = str(ALTITUDE_ABOVE_GROUND if above_ground else ALTITUDE_ABOVE_TAKEOFF)
     rows = [",".join(LITCHI_HEADER)]
     for i in range(len(mission)):
         actions = [["-1", "0"] for _ in range(N_ACTIONS)]
@@ -68,13 +80,13 @@ def render_litchi(mission: GeoMission, **_: Any) -> str:
         row = [
             fixed(mission.lat[i], LATLON_DECIMALS),
             fixed(mission.lon[i], LATLON_DECIMALS),
-            fixed(mission.alt_rel[i], ALT_DECIMALS),
+            fixed(alt[i], ALT_DECIMALS),
             fixed(round(float(mission.yaw_deg[i]), 2) % 360.0, 2),
             "0.0",
             "0",
             *gimbal,
             *[v for pair in actions for v in pair],
-            str(ALTITUDE_ABOVE_TAKEOFF),
+            mode,
             fixed(mission.speeds[i], 2),
             "0.0",
             "0.0",

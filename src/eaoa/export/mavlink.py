@@ -20,7 +20,12 @@ Order::
                                 flies it exactly, where RTL would first climb to RTL altitude)
 
 Positional items are in MAV_FRAME_GLOBAL_RELATIVE_ALT (3), altitude = height above home; the
-others in MAV_FRAME_MISSION (2) with lat = lon = alt = 0. DO_GIMBAL_MANAGER_PITCHYAW is what
+others in MAV_FRAME_MISSION (2) with lat = lon = alt = 0. Over real ground (SPEC §16,
+``MissionOptions.altitude``): ``relative`` keeps frame 3 with the heights above home from the DTM
+(legs cut where the ground bends, `eaoa.export.common`), ``amsl`` uses MAV_FRAME_GLOBAL (0) with
+``home.alt`` + those, ``terrain`` MAV_FRAME_GLOBAL_TERRAIN_ALT (10) with the height above the
+ground (ArduPilot only: PX4 missions refuse frame 10, so it is refused here). The landing at home
+stays in frame 3 at 0 m. DO_GIMBAL_MANAGER_PITCHYAW is what
 PX4 (v1.13+) executes in missions; ArduPilot executes DO_MOUNT_CONTROL (all versions).
 """
 
@@ -47,6 +52,7 @@ __all__ = [
     "MAV_CMD_NAV_TAKEOFF",
     "MAV_CMD_NAV_WAYPOINT",
     "MissionItem",
+    "altitude_frame",
     "check_firmware",
     "ends_over_home",
     "mission_items",
@@ -60,8 +66,10 @@ MAV_CMD_DO_CHANGE_SPEED = 178
 MAV_CMD_DO_MOUNT_CONTROL = 205
 MAV_CMD_DO_SET_CAM_TRIGG_DIST = 206
 MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW = 1000
+MAV_FRAME_GLOBAL = 0
 MAV_FRAME_MISSION = 2
 MAV_FRAME_GLOBAL_RELATIVE_ALT = 3
+MAV_FRAME_GLOBAL_TERRAIN_ALT = 10
 MAV_MOUNT_MODE_MAVLINK_TARGETING = 2
 SPEED_TYPE_GROUND = 1
 
@@ -113,10 +121,26 @@ def _gimbal(firmware: str, pitch: float) -> MissionItem:
     return _do(MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, pitch, 0.0, math.nan, math.nan)
 
 
-def _nav(command: int, lat, lon, alt, hold=0.0, yaw=0.0) -> MissionItem:
+def altitude_frame(mission: GeoMission) -> tuple[int, np.ndarray]:
+    """(MAV_FRAME, altitude per waypoint [m]) of the mission's ``options.altitude``."""
+    mode = mission.options.altitude or "relative"
+    if mode == "amsl":
+        return MAV_FRAME_GLOBAL, mission.alt_amsl
+    if mode == "terrain":
+        if mission.options.firmware != "ardupilot":
+            raise ExportError(
+                "--altitude terrain (MAV_FRAME_GLOBAL_TERRAIN_ALT) is for --firmware ardupilot: "
+                "PX4 missions do not accept the terrain frame; use --altitude relative or amsl"
+            )
+        return MAV_FRAME_GLOBAL_TERRAIN_ALT, mission.alt_agl
+    return MAV_FRAME_GLOBAL_RELATIVE_ALT, mission.alt_rel
+
+
+def _nav(command: int, lat, lon, alt, hold=0.0, yaw=0.0,
+         frame: int = MAV_FRAME_GLOBAL_RELATIVE_ALT) -> MissionItem:
     return MissionItem(
         command,
-        MAV_FRAME_GLOBAL_RELATIVE_ALT,
+        frame,
         (float(hold), 0.0, 0.0, float(yaw)),
         float(lat),
         float(lon),
@@ -145,14 +169,16 @@ def mission_items(mission: GeoMission) -> list[MissionItem]:
     """The mission's items in flight order (see the module docstring)."""
     opts = mission.options
     firmware = check_firmware(opts.firmware)
+    frame, alt = altitude_frame(mission)
     n = len(mission)
     items = [
         _nav(
             MAV_CMD_NAV_TAKEOFF,
             mission.home_lat,
             mission.home_lon,
-            mission.alt_rel[0],
+            alt[0],
             yaw=_takeoff_yaw(mission),
+            frame=frame,
         ),
         _speed(mission.speeds[0]),
     ]
@@ -165,9 +191,10 @@ def mission_items(mission: GeoMission) -> list[MissionItem]:
                 MAV_CMD_NAV_WAYPOINT,
                 mission.lat[i],
                 mission.lon[i],
-                mission.alt_rel[i],
+                alt[i],
                 hold=mission.hold_s[i],
                 yaw=mission.yaw_deg[i],
+                frame=frame,
             )
         )
         if i == 0 and mission.photo is not None:

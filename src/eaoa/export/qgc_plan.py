@@ -14,6 +14,10 @@ change, gimbal pitch as the firmware supports it, camera triggering by distance,
 NAV_WAYPOINT per mission waypoint, return to launch), the same items as the ``.waypoints`` file.
 ``firmwareType`` is MAV_AUTOPILOT_PX4 (12) or MAV_AUTOPILOT_ARDUPILOTMEGA (3).
 
+Altitudes (``MissionOptions.altitude``, SPEC §16): AltitudeMode 1 (relative, frame 3), 2
+(absolute AMSL, frame 0) or 4 (terrain frame, frame 10) per positional item, and the waypoints'
+mode as ``globalPlanAltitudeMode``.
+
 Geofence: the area of interest as an inclusion polygon (its exterior ring; its holes as exclusion
 polygons) and every no-fly zone as an exclusion polygon (its exterior ring: a fence polygon has
 no holes, so a zone with a hole is excluded whole — the safe side).
@@ -39,6 +43,7 @@ from eaoa.export.mavlink import (
     MAV_FRAME_GLOBAL_RELATIVE_ALT,
     MAV_FRAME_MISSION,
     MissionItem,
+    altitude_frame,
     check_firmware,
     mission_items,
 )
@@ -58,6 +63,11 @@ __all__ = [
 FIRMWARE_PX4 = 12  #: MAV_AUTOPILOT_PX4 — QGroundControl's reference firmware
 MAV_TYPE_QUADROTOR = 2  #: the paper's UAV is a multirotor
 ALTITUDE_MODE_RELATIVE = 1  #: QGroundControl's AltitudeModeRelative (altitude above home)
+ALTITUDE_MODE_ABSOLUTE = 2  #: QGroundControl's AltitudeModeAbsolute (AMSL, MAV_FRAME_GLOBAL)
+ALTITUDE_MODE_TERRAIN_FRAME = 4  #: AltitudeModeTerrainFrame (MAV_FRAME_GLOBAL_TERRAIN_ALT)
+#: QGroundControl's AltitudeMode of each MAV_FRAME a positional item uses
+_ALTITUDE_MODE = {3: ALTITUDE_MODE_RELATIVE, 0: ALTITUDE_MODE_ABSOLUTE,
+                  10: ALTITUDE_MODE_TERRAIN_FRAME}
 GROUND_STATION = "eaoa"  #: the writer's name; QGroundControl only requires a string here
 
 
@@ -80,7 +90,7 @@ def _simple_item(item: MissionItem, jump_id: int) -> dict:
         return {
             "AMSLAltAboveTerrain": None,
             "Altitude": alt,
-            "AltitudeMode": ALTITUDE_MODE_RELATIVE,
+            "AltitudeMode": _ALTITUDE_MODE[item.frame],
             "autoContinue": True,
             "command": item.command,
             "doJumpId": jump_id,
@@ -110,6 +120,7 @@ def plan_document(mission: GeoMission, *, vehicle_type: int = MAV_TYPE_QUADROTOR
     """The ``.plan`` content as a dict (numbers as `JsonNumber`; see the module docstring)."""
     firmware = check_firmware(mission.options.firmware)
     items = [_simple_item(it, k + 1) for k, it in enumerate(mission_items(mission))]
+    plan_mode = _ALTITUDE_MODE[altitude_frame(mission)[0]]
     polygons = [_fence(mission.area[0], True)]
     polygons += [_fence(hole, False) for hole in mission.area[1:]]
     polygons += [_fence(rings[0], False) for rings in mission.no_fly_zones]
@@ -121,7 +132,7 @@ def plan_document(mission: GeoMission, *, vehicle_type: int = MAV_TYPE_QUADROTOR
         "mission": {
             "cruiseSpeed": speed,
             "firmwareType": MAV_AUTOPILOT[firmware],
-            "globalPlanAltitudeMode": ALTITUDE_MODE_RELATIVE,
+            "globalPlanAltitudeMode": plan_mode,
             "hoverSpeed": speed,
             "items": items,
             "plannedHomePosition": [

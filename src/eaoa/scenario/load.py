@@ -354,6 +354,8 @@ class _Ctx:
         self.warnings: list[str] = []
         #: the area in local metres, once known (obstacle sources are read round it)
         self.area: Polygon | None = None
+        #: the real ground (``terrain:``, `eaoa.terrain.ground.Ground`), once read
+        self.ground: Any = None
 
     def warn(self, msg: str) -> None:
         log.warning("%s: %s", self.path, msg)
@@ -528,12 +530,34 @@ def _mesh(spec: S.MeshSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
     return [Mesh(str(path), spec.x, spec.y, spec.z, spec.scale, spec.yaw, name=spec.name)]
 
 
+def _terrain(ctx: _Ctx, spec: S.TerrainSpec, home_xy: tuple[float, float]) -> Any:
+    """The real ground of ``terrain:`` (SPEC §16, `eaoa.terrain.ground`)."""
+    from eaoa.terrain import _require
+    from eaoa.terrain.ground import load_ground
+    from eaoa.terrain.local import local_crs
+
+    suffix = Path(spec.dtm).suffix.lower()
+    try:
+        _require("lidar" if suffix in (".las", ".laz") else "dsm", "terrain")
+        proj = ctx.need_proj("terrain.dtm", "the DTM's coordinates")
+        return load_ground(
+            ctx.resolve(spec.dtm), local_crs(proj), ctx.area, home_xy, margin=spec.margin,
+            resolution=spec.resolution, crs=spec.crs, ground_window=spec.ground_window,
+            where="terrain.dtm",
+        )
+    except ScenarioError as e:
+        where, _, problem = str(e).partition(": ")
+        if where.startswith("terrain"):
+            raise _Fail(where, problem) from e
+        raise _Fail("terrain.dtm", str(e)) from e
+
+
 def _source(spec: Any, ctx: _Ctx, key: str) -> list[Obstacle]:
     """The obstacles of a DSM, point cloud or OSM source (SPEC §16, `eaoa.terrain`)."""
     from eaoa.terrain import obstacles_from_source
 
     try:
-        return obstacles_from_source(spec, ctx.resolve, ctx.proj, ctx.area, key)
+        return obstacles_from_source(spec, ctx.resolve, ctx.proj, ctx.area, key, ctx.ground)
     except ScenarioError as e:  # "<key path>: <problem>" from the readers
         msg = str(e)
         if msg.startswith(key):
@@ -861,6 +885,8 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
             )
 
     ctx.area = area
+    if spec.terrain is not None:
+        ctx.ground = _terrain(ctx, spec.terrain, home_xy)
     if isinstance(spec.obstacles, S.ObstacleFileSpec):
         obstacles = _geojson_obstacles(ctx, spec.obstacles)
     else:
@@ -874,13 +900,16 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
     _warn_outside(ctx, spec, area, zones, listed, measured_from_home=ctx.from_home is not None)
 
     u, cam, g, fr, en = spec.uav, spec.camera, spec.grid, spec.frame, spec.energy
+    clearance = u.clearance
+    if ctx.ground is not None:  # kept in the ground-following frame (eaoa.terrain.ground)
+        clearance = u.clearance * ctx.ground.clearance_factor
     return Scenario(
         name=spec.name or default_name,
         area=area,
         no_fly_zones=tuple(z for _, z in zones),
         obstacles=tuple(o for _, o in obstacles),
         uav=UAV(
-            u.altitude, u.speed, u.rotation_rate, u.width, u.height, u.clearance, u.max_altitude
+            u.altitude, u.speed, u.rotation_rate, u.width, u.height, clearance, u.max_altitude
         ),
         camera=Camera(cam.footprint_fov, cam.aspect, cam.front_fov),
         grid=GridSpec(
@@ -899,6 +928,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
         description=" ".join(spec.description.split()),
         extra=extra,
         warnings=tuple(ctx.warnings),
+        terrain=ctx.ground,
     )
 
 

@@ -654,6 +654,17 @@ NoFlyField = Annotated[
 ]
 
 
+class TerrainSpec(_Strict):
+    """``terrain: {dtm: FILE}`` (SPEC §16, `eaoa.terrain.ground`): the real ground; the altitude,
+    the frames, the ceiling and every check become heights above the ground below."""
+
+    dtm: str  #: a DTM GeoTIFF (any CRS), or a LAS/LAZ cloud (its ground class)
+    margin: NonNeg = 30.0  #: how far round the area (and home) the ground is read [m]
+    resolution: Positive | None = None  #: [m]; default: the file's own (1 m for a cloud)
+    crs: str | None = None  #: overrides (or supplies) the file's CRS
+    ground_window: Positive = 40.0  #: opening window of a cloud without ground class [m]
+
+
 # --------------------------------------------------------------------------- the whole file
 
 
@@ -671,6 +682,7 @@ class ScenarioSpec(_Strict):
     frame: FrameSchema = Field(default_factory=FrameSchema)
     energy: EnergySchema = Field(default_factory=EnergySchema)
     obstacles: ObstaclesField = Field(default_factory=list)
+    terrain: TerrainSpec | None = None
     extra: dict[str, Any] = Field(default_factory=dict)
 
     @model_validator(mode="after")

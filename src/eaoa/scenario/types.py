@@ -93,3 +93,6 @@ class Scenario:
     extra: dict[str, Any] = field(default_factory=dict)  #: keys added beyond SPEC §9
     #: what the loader found worth a word but not a refusal (SPEC §14), one line each
     warnings: tuple[str, ...] = ()
+    #: the real ground (`eaoa.terrain.ground.Ground`, SPEC §16 ``terrain:``): z is then the
+    #: height above the ground below (x, y); None = flat ground at home (SPEC §1)
+    terrain: Any = None

@@ -76,8 +76,41 @@ def surface_from_source(
     raise ScenarioError(f"{key}.source: {spec.source!r} is not a surface source")
 
 
+#: Refuse a surface whose own ground and ``terrain:`` differ by more than this median [m].
+_DATUM_MISMATCH_M = 10.0
+
+
+def _on_ground(surface: SurfaceModel, ground: Any, spec: Any, area: Any, key: str) -> SurfaceModel:
+    """``surface`` over the real ``ground`` (`eaoa.terrain.ground.Ground`): a DSM without its own
+    ``dtm:`` takes the terrain's ground; the surface and the terrain must share a vertical datum
+    (their grounds agree to within `_DATUM_MISMATCH_M` in the median over the area)."""
+    from dataclasses import replace
+
+    import numpy as np
+    import shapely
+
+    g = surface.grid
+    xc, yc = g.centres()
+    x, y = np.meshgrid(xc, yc)
+    terrain = ground.height(x, y) + ground.datum
+    over = shapely.contains_xy(area.buffer(g.res), x, y)
+    if spec.source == "dsm" and not getattr(spec, "dtm", None):
+        own = surface.dtm
+        surface = replace(surface, dtm=terrain, dsm=np.maximum(surface.dsm, terrain))
+    else:
+        own = surface.dtm
+    diff = float(np.median(np.abs(own - terrain)[over])) if over.any() else 0.0
+    if diff > _DATUM_MISMATCH_M:
+        raise ScenarioError(
+            f"{key}: the ground of {Path(spec.file).name} lies a median {diff:.1f} m from "
+            f"terrain.dtm ({ground.source}) over the area: not the same vertical datum?"
+        )
+    return surface
+
+
 def obstacles_from_source(
-    spec: Any, resolve: Callable[[str], Path], proj: Any, area: Any, key: str
+    spec: Any, resolve: Callable[[str], Path], proj: Any, area: Any, key: str,
+    ground: Any = None,
 ) -> list[Any]:
     """The obstacles of one source entry (``source: dsm | lidar | osm``, SPEC §16).
 
@@ -88,6 +121,8 @@ def obstacles_from_source(
     proj : `eaoa.geo.LocalProjection` of the scenario, or None (local metres only)
     area : the area polygon in local metres
     key : the entry's key path for messages (``obstacles[2]``)
+    ground : the scenario's `eaoa.terrain.ground.Ground` (``terrain:``), or None (flat world):
+        the prisms are then in the ground-following frame (`SurfaceModel.height_grid`)
 
     Raises
     ------
@@ -103,7 +138,10 @@ def obstacles_from_source(
             storey_height=spec.storey_height, heights=dict(spec.heights), where=key,
         )
     surface = surface_from_source(spec, resolve, proj, area, key)
-    prisms = surface.prisms(spec.min_height, spec.source, f"{spec.source} {Path(spec.file).name}")
+    if ground is not None:
+        surface = _on_ground(surface, ground, spec, area, key)
+    prisms = surface.prisms(spec.min_height, spec.source, f"{spec.source} {Path(spec.file).name}",
+                            ground=ground)
     if len(prisms) == 0:
         import logging
 

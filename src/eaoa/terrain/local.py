@@ -103,29 +103,31 @@ class SurfaceModel:
     dtm: np.ndarray  #: (ny, nx) ground height [m], row 0 south
     source: str  #: what it came from, for messages ("ahn.tif", "cloud.laz"...)
 
-    def height_grid(self, min_height: float, datum: float | None = None) -> HeightGrid:
+    def height_grid(self, min_height: float, ground: Any = None) -> HeightGrid:
         """The obstacle cells as a `HeightGrid` in the local z [m].
 
         A cell is an obstacle when its surface stands more than ``min_height`` [m] above its
-        ground. ``datum`` None (flat world, SPEC §1): the prism of a cell spans z ∈ [0, dsm −
-        dtm] (its height above its own ground). ``datum`` given (terrain): z = height − datum,
-        the prism spans [dtm − datum, dsm − datum].
+        ground. Flat world (``ground`` None, SPEC §1): the prism of a cell spans z ∈ [0, dsm −
+        dtm] (its height above its own ground). Over real ground (``ground`` a
+        `eaoa.terrain.ground.Ground`, z = height above the ground below): [0, dsm − the lowest
+        ground over the cell] (`Ground.cell_floor`), which holds the real prism from the ground
+        up to the surface in the ground-following frame.
         """
         h = np.clip(self.dsm - self.dtm, 0.0, _MAX_HEIGHT)
         obstacle = h > float(min_height)
-        if datum is None:
+        if ground is None:
             top = np.where(obstacle, h, np.nan)
-            base = np.zeros_like(h)
         else:
-            top = np.where(obstacle, self.dsm - datum, np.nan)
-            base = self.dtm - datum
+            floor = ground.cell_floor(self.grid)
+            top = np.where(obstacle, np.clip(self.dsm - floor, 0.0, None), np.nan)
+        base = np.zeros_like(h)
         g = self.grid
         return HeightGrid(top, base, g.x0, g.y0, g.res)
 
     def prisms(
-        self, min_height: float, kind: str, name: str, datum: float | None = None,
+        self, min_height: float, kind: str, name: str, ground: Any = None,
         block_m: float = 8.0,
     ) -> RasterPrisms:
         """The obstacle cells as blocks of prisms (blocks of about ``block_m`` metres)."""
         cells = max(1, round(block_m / self.grid.res))
-        return RasterPrisms(self.height_grid(min_height, datum), kind, name, block_cells=cells)
+        return RasterPrisms(self.height_grid(min_height, ground), kind, name, block_cells=cells)
