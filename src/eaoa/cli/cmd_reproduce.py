@@ -54,6 +54,7 @@ def reproduce(
         for who, g in (("paper", rep["paper_gain"]), ("ours", rep["gain"])):
             table.add_row(f"gain ({who})", "", "", f"{g['time_pct']:.2f}%", f"{g['energy_pct']:.2f}%", "")
         console.print(table)
+        console.print(_flight_table(key, rep))
         dec = Table(title=f"{key}: per-obstacle decisions")
         for col in ("obstacle", "paper", "ours"):
             dec.add_column(col)
@@ -64,6 +65,39 @@ def reproduce(
             leg = "" if p.get("leg_m") is None else f" (leg {p['leg_m']} m)"
             dec.add_row(p["obstacle"], p["paper"] + leg, desc)
         console.print(dec)
+
+
+def _flight_table(key: str, rep: dict):
+    """The same methods under the real-flight model (SPEC §13), one column group per vehicle,
+    and the winner under each model."""
+    from rich.table import Table
+
+    fm = rep["flight_model"]
+    vehicles = fm["vehicles"]
+    table = Table(title=f"{key} under the flight model: the same paths flown rest to rest at "
+                        f"{fm['speed_m_s']:g} m/s (capped by the vehicle)")
+    table.add_column("", justify="left")
+    for name in vehicles:
+        for col in ("t [s]", "E [kJ]", "batt"):
+            table.add_column(f"{name} {col}", justify="right")
+    methods = (rep["baseline"], "eaoa")
+    for m in methods:
+        row = [f"ours: {m}"]
+        for v in vehicles.values():
+            r = v["ours"][m]
+            row += [f"{r['time_s']:.1f}", f"{r['energy_kj']:.3f}", f"{r['battery_pct']:.1f}%"]
+        table.add_row(*row)
+    row = ["gain"]
+    for v in vehicles.values():
+        row += [f"{v['gain']['time_pct']:.2f}%", f"{v['gain']['energy_pct']:.2f}%", ""]
+    table.add_row(*row)
+    row = ["winner"]
+    for v in vehicles.values():
+        row += [v["winner"]["time"], v["winner"]["energy"], ""]
+    table.add_row(*row)
+    lin = fm["winner"]["scenario_model"]
+    table.caption = (f"winner under the paper's model (τ, E): {lin['time']}, {lin['energy']}")
+    return table
 
 
 def _describe(d: dict) -> str:

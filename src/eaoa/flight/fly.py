@@ -13,7 +13,7 @@ import numpy as np
 
 from eaoa.flight.logs import FlightLog
 from eaoa.flight.mission import Mission, mission_from_flight, mission_from_path
-from eaoa.flight.trajectory import PHASES, Trajectory, build_route, solve
+from eaoa.flight.trajectory import PHASES, Trajectory, build_route, path_route, solve
 from eaoa.flight.vehicle import Vehicle, load_vehicle
 
 __all__ = [
@@ -22,6 +22,7 @@ __all__ = [
     "compare_with_log",
     "flight_mission",
     "fly_mission",
+    "fly_path",
     "planned_flight",
     "predict_path",
     "scenario_flight",
@@ -98,6 +99,16 @@ def fly_mission(mission: Mission, vehicle: Vehicle | str, payload_kg: float = 0.
     tr = solve(route, v, payload_kg)
     warnings = [*route.warnings, *battery_warnings(tr.energy_kj, v)]
     return FlightReport(v, float(payload_kg), tr, tuple(warnings))
+
+
+def fly_path(points, vehicle: Vehicle | str, speed: float, payload_kg: float = 0.0) -> Trajectory:
+    """A bare path (N, 3) [m] flown from rest at its first vertex to rest at its last, at
+    `speed` [m/s] (capped by the vehicle), through its vertices as the vehicle takes waypoints
+    (stops or corner cuts): no take-off, no return. What the ``flight`` energy model charges a
+    path, and the paper's coverage paths under the real-flight model (`eaoa reproduce`)."""
+    v = load_vehicle(vehicle)
+    pts = np.asarray(points, dtype=float)
+    return solve(path_route(pts, speed, v), v, payload_kg)
 
 
 def predict_path(points, *, vehicle: Vehicle | str, home_xy=(0.0, 0.0), speed: float | None = None,

@@ -3,6 +3,11 @@
 Scenario 1 compares EAOA with the paper's 2-D basic approach (`basic`), Scenario 2 with ref.
 [31] (`egcpp`). The paper's rows are quoted as printed; ours come from planning the built-in
 scenarios `paper-1` and `paper-2`. Gains are (baseline − eaoa) / baseline × 100.
+
+Beside the paper's linear figures (Eq. 11–12), ``flight_model`` prices the same coverage paths
+with the real-flight model of SPEC §13 (`eaoa.flight`): each path flown from rest to rest
+through its waypoints at ``uav.speed`` (capped by the vehicle) by every vehicle of
+`FLIGHT_VEHICLES`, and says which method wins there.
 """
 
 from __future__ import annotations
@@ -17,7 +22,8 @@ from eaoa.kinematics import completion_time
 from eaoa.pipeline import Comparison, compare
 from eaoa.scenario.load import load_scenario
 
-__all__ = ["PAPER", "PaperScenario", "gains", "reproduce", "scenario_report"]
+__all__ = ["FLIGHT_VEHICLES", "PAPER", "PaperScenario", "flight_model_report", "gains", "reproduce",
+           "scenario_report"]
 
 
 @dataclass(frozen=True)
@@ -76,6 +82,51 @@ def gains(baseline: dict, eaoa: dict) -> dict:
     }
 
 
+#: The vehicles whose flight model prices the paper's paths (SPEC §13): the 3DR Iris+ flew the
+#: paper's Scenario 2 field (ref. [31], `../shared/data/flights`), the DJI M100 is a heavier
+#: vehicle that stops at every waypoint.
+FLIGHT_VEHICLES: tuple[str, ...] = ("iris-plus", "m100")
+
+
+def _winner(rows: dict, key: str) -> str:
+    """The method with the least ``rows[m][key]`` (ties: the first)."""
+    return min(rows, key=lambda m: rows[m][key])
+
+
+def flight_model_report(comparison: Comparison, baseline: str,
+                        vehicles: tuple[str, ...] = FLIGHT_VEHICLES) -> dict:
+    """The methods' coverage paths of `comparison` under the real-flight model, per vehicle:
+    ``{"path", "speed_m_s", "vehicles": {vehicle: {"ours": {method: {"time_s", "energy_kj",
+    "battery_pct"}}, "gain": {"energy_pct", "time_pct"}, "winner": {"energy", "time"}}},
+    "winner": {"scenario_model": {"energy", "time"}, vehicle: {...}}}`` — the same paths as
+    the linear figures (no take-off or return: the paper's tables have none), [s], [kJ], [%]."""
+    from eaoa.flight.fly import fly_path
+    from eaoa.flight.vehicle import load_vehicle
+
+    speed = float(comparison.scenario.uav.speed)
+    linear = {m: o.summary() for m, o in comparison.outcomes.items()}
+    winners = {"scenario_model": {"energy": _winner(linear, "energy_kj"),
+                                  "time": _winner(linear, "time_s")}}
+    per_vehicle = {}
+    for name in vehicles:
+        v = load_vehicle(name)
+        rows = {}
+        for m, o in comparison.outcomes.items():
+            tr = fly_path(o.result.path.merged().points, v, speed)
+            rows[m] = {"time_s": tr.time_s, "energy_kj": tr.energy_kj,
+                       "battery_pct": 100.0 * tr.energy_kj / v.usable_energy_kj}
+        win = {"energy": _winner(rows, "energy_kj"), "time": _winner(rows, "time_s")}
+        per_vehicle[v.name] = {"ours": rows, "gain": gains(rows[baseline], rows["eaoa"]),
+                               "winner": win}
+        winners[v.name] = win
+    return {
+        "path": "coverage path, rest to rest, at uav.speed capped by the vehicle",
+        "speed_m_s": speed,
+        "vehicles": per_vehicle,
+        "winner": winners,
+    }
+
+
 def _row(summary: dict) -> dict:
     return {k: summary[k] for k in ("length_m", "turn_deg", "time_s", "energy_kj", "coverage",
                                     "uncovered_cells")}
@@ -123,6 +174,7 @@ def scenario_report(
         "gain": gains(ours[spec.baseline], ours["eaoa"]),
         "paper_gain": gains(paper[spec.baseline], paper["eaoa"]),
         "decisions": {"paper": list(spec.decisions), "ours": decisions_of(comparison)},
+        "flight_model": flight_model_report(comparison, spec.baseline),
     }
     proven = comparison.outcomes[spec.baseline].result.proven_optimal
     if proven is not None:
