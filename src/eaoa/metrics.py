@@ -226,12 +226,18 @@ def evaluate(
     """
     uav = scenario.uav
     merged = path.merged()
-    length = merged.length_m
-    turns = float(turn_angles(merged.points).sum())
+    # over real ground (SPEC §16) the flight is the path along the ground: its climbs count
+    air = merged
+    if getattr(scenario, "terrain", None) is not None:
+        from eaoa.terrain.ground import flown
+
+        air = flown(merged, scenario.terrain).merged()
+    length = air.length_m
+    turns = float(turn_angles(air.points).sum())
     tau = completion_time(length, turns, uav.speed, uav.rotation_rate)
     if model is None:
         model = get_model(scenario.energy.model, scenario.energy.params)
-    energy = model.breakdown(merged, uav.speed, uav.rotation_rate)
+    energy = model.breakdown(air, uav.speed, uav.rotation_rate)
     cov = ratio = None
     if with_coverage and len(merged) > 0:
         if coverage_plan is None:

@@ -416,3 +416,26 @@ def test_px4_terrain_frame_is_refused_before_planning(capsys, tmp_path):
               "--out", str(out)])
     assert e.value.code == 2 and not out.exists()
     assert "ardupilot" in capsys.readouterr().err
+
+
+def test_metrics_over_real_ground_fly_along_it(slope):
+    """Length, time and energy of a plan over a DTM are those of the flight along the ground:
+    the lifted path's, climbs priced (the frame's path would miss the embankment)."""
+    from eaoa.energy import get_model
+    from eaoa.metrics import evaluate
+    from eaoa.terrain.ground import flown
+
+    sc, comp = slope[:2]
+    path = comp.outcomes["eaoa"].result.path
+    m = evaluate(path, sc, with_coverage=False)
+    air = flown(path.merged(), sc.terrain)
+    assert m.length_m == pytest.approx(air.merged().length_m)
+    assert m.length_m > path.merged().length_m
+    model = get_model(sc.energy.model, sc.energy.params)
+    frame_kj = model.breakdown(path.merged(), sc.uav.speed, sc.uav.rotation_rate).total_kj
+    assert m.energy_kj > frame_kj
+    rise = np.diff(air.points[:, 2])
+    assert rise.max() > 0 and rise.min() < 0  # up and down the embankment
+    # the lifted flight stays at the planned heights above the ground
+    agl = air.points[:, 2] - sc.terrain.height(air.points[:, 0], air.points[:, 1])
+    assert agl.min() >= sc.frame.h_min - FOLLOW_TOLERANCE_M

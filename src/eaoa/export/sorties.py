@@ -212,12 +212,14 @@ def scenario_energy(scenario) -> EnergyFn:
     `EnergyFn`: the energy [kJ] of flying a path at ``uav.speed`` turning at
     ``uav.rotation_rate``."""
     from eaoa.energy import get_model
+    from eaoa.terrain.ground import flown
 
     model = get_model(scenario.energy.model, scenario.energy.params)
     speed, omega = float(scenario.uav.speed), float(scenario.uav.rotation_rate)
+    terrain = getattr(scenario, "terrain", None)
 
-    def energy(path: Path) -> float:
-        return float(model.breakdown(path, speed, omega).total_kj)
+    def energy(path: Path) -> float:  # over real ground: along the ground (SPEC §16)
+        return float(model.breakdown(flown(path, terrain), speed, omega).total_kj)
 
     return energy
 
@@ -235,7 +237,12 @@ def vehicle_energy(scenario, vehicle) -> tuple[EnergyFn, float]:
     home = tuple(float(c) for c in scenario.home_xy)
     speed = float(scenario.uav.speed)
 
-    def energy(part: Path) -> float:
-        return float(predict_path(part.points, vehicle=v, home_xy=home, speed=speed).energy_kj)
+    from eaoa.terrain.ground import flown
+
+    terrain = getattr(scenario, "terrain", None)
+
+    def energy(part: Path) -> float:  # over real ground: along the ground (SPEC §16)
+        pts = flown(part, terrain).points
+        return float(predict_path(pts, vehicle=v, home_xy=home, speed=speed).energy_kj)
 
     return energy, float(v.usable_energy_kj) * (1.0 - float(v.reserve_fraction))

@@ -252,14 +252,16 @@ def flight_figures(flight: Flight, scenario, scene, model=None) -> dict:
     without obstacles) [m]."""
     from eaoa.energy import get_model
     from eaoa.metrics import completion_time, turn_angles
+    from eaoa.terrain.ground import flown
 
     uav = scenario.uav
     merged = flight.path.merged()
-    length = merged.length_m
-    turns = float(turn_angles(merged.points).sum())
+    air = flown(merged, getattr(scenario, "terrain", None)).merged()  # along the real ground
+    length = air.length_m
+    turns = float(turn_angles(air.points).sum())
     if model is None:
         model = get_model(scenario.energy.model, scenario.energy.params)
-    energy = model.breakdown(merged, uav.speed, uav.rotation_rate).total_kj
+    energy = model.breakdown(air, uav.speed, uav.rotation_rate).total_kj
     clearance = scene.path_clearance(merged.points) if len(scene) else None
     return {
         "length_m": float(length),

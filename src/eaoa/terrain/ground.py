@@ -323,3 +323,18 @@ def follow_ground(
     kept = np.unique(np.concatenate([kept, start]))
     kept_kinds = kinds[np.searchsorted(start, kept[:-1], side="right") - 1]
     return dense[kept], kept_kinds
+
+
+def flown(path: Any, terrain: Ground | None) -> Any:
+    """The `eaoa.path.Path` a vehicle flies for ``path`` (in the frame) over ``terrain``: its
+    absolute points [m above the home's ground] along the ground (`follow_ground`), kinds kept;
+    ``path`` itself on flat ground (None). Length, time and energy (climbs included) of a plan
+    over real ground are those of this path."""
+    if terrain is None or len(path) < 2:
+        return path
+    from eaoa.path import Path
+
+    pts, kinds = follow_ground(path.points, path.kinds, terrain)
+    pts = pts.copy()
+    pts[:, 2] += terrain.height(pts[:, 0], pts[:, 1])
+    return Path(pts, kinds)
