@@ -194,3 +194,26 @@ def test_block_point_distance_is_exact_over_every_cell():
         ref = np.min(np.linalg.norm(pts[:, None] - np.clip(pts[:, None], lo, hi), axis=2), axis=1)
         np.testing.assert_allclose(blk.distance(pts), ref, rtol=0, atol=1e-12)
         assert np.array_equal(blk.contains(pts), ref == 0.0)
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10_000), z=st.floats(-1, 14), c=st.floats(0, 2))
+def test_a_level_route_avoids_only_the_cells_that_reach_its_band(seed, z, c):
+    """`level_footprint` of a raster block: the union of the squares of the cells whose prism
+    meets [z - c - MARGIN, z + c + MARGIN] (brute force over the cells), inflated — low cells
+    below the flight are not in the way."""
+    from eaoa.planners.detour import MARGIN, level_footprint
+
+    g = _grid(seed, ny=8, nx=9, res=1.0, flat=False)
+    rp = RasterPrisms(g, block_cells=16)
+    lo_z, hi_z = z - c - MARGIN, z + c + MARGIN
+    for blk in rp.blocks:
+        lo, hi = blk._cells
+        meet = (lo[:, 2] <= hi_z) & (hi[:, 2] >= lo_z)
+        ref = shapely.union_all([shapely.box(*lo[k, :2], *hi[k, :2]) for k in np.flatnonzero(meet)])
+        got = level_footprint(blk, z, c, grow=0.0)
+        assert got.symmetric_difference(ref).area <= 1e-9 * max(1.0, ref.area)
+        grown = level_footprint(blk, z, c)
+        assert grown.contains(ref) or ref.is_empty
+        if not meet.all():
+            assert got.area < blk.footprint().area

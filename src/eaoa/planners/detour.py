@@ -266,6 +266,8 @@ def level_footprint(ob, altitude: float, c: float, grow: float | None = None):
         return disk(ob.x, ob.y, ob.radius)
     if isinstance(ob, Box):
         return offset(ob._polygon)
+    if hasattr(ob, "band_footprint"):  # raster blocks: only the cells that reach the band
+        return ob.band_footprint(lo, hi, inflate=grow)
     return ob.footprint(inflate=grow)
 
 

@@ -340,6 +340,28 @@ class RasterBlock:
             cache[key] = g
         return cache[key]
 
+    def band_footprint(self, z_lo: float, z_hi: float, inflate: float = 0.0) -> Any:
+        """Union of the squares of the block's cells whose prism meets the height band
+        [``z_lo``, ``z_hi``] [m], grown by ``inflate`` [m] (empty when none does): what a level
+        flight in that band must stay out of — low cells below it are flown over."""
+        lo, hi = self._cells
+        meet = (lo[:, 2] <= z_hi) & (hi[:, 2] >= z_lo)
+        if meet.all():
+            return self.footprint(inflate)
+        if not meet.any():
+            return shapely.Polygon()
+        cache = self.__dict__.setdefault("_band_cache", {})
+        key = (float(z_lo), float(z_hi), float(inflate))
+        if key not in cache:
+            squares = shapely.box(lo[meet, 0], lo[meet, 1], hi[meet, 0], hi[meet, 1])
+            g = shapely.coverage_union_all(squares) if len(squares) > 1 else squares[0]
+            if inflate > 0:
+                g = g.buffer(float(inflate), quad_segs=_QUAD_SEGS)
+            if len(cache) > 64:
+                cache.clear()
+            cache[key] = g
+        return cache[key]
+
     # -- distances --------------------------------------------------------------------------
 
     def distance(self, points: Any) -> np.ndarray:
