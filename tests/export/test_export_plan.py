@@ -70,7 +70,9 @@ def test_plan_items_takeoff_waypoints_rtl(plan, path, scenario):
         assert it["frame"] == 3 and it["AltitudeMode"] == 1
         assert it["AMSLAltAboveTerrain"] is None
         p = it["params"]
-        assert p[:3] == [0, 0, 0] and 0 <= p[3] < 360  # yaw: the heading of the next leg
+        # p1 hold: 0, or a 1 s stop where no corner cut keeps the clearance; p2: the safe
+        # acceptance radius (eaoa.export.corners); yaw: the heading of the next leg
+        assert p[0] in (0, 1.0) and 0 < p[1] <= 2.0 and p[2] == 0 and 0 <= p[3] < 360
         assert p[4] == pytest.approx(la, abs=1e-9) and p[5] == pytest.approx(lo, abs=1e-9)
         assert p[6] == pytest.approx(al, abs=1e-3) == it["Altitude"]
     takeoff = items[0]

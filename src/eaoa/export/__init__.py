@@ -195,6 +195,10 @@ def mission_parts(
     spec = _format(fmt)
     options = options or MissionOptions()
     mission: GeoMission = geo_mission(path, scenario, options)
+    if spec.name in ("plan", "waypoints"):  # autopilots cut corners: radii and stops that keep
+        from eaoa.export.corners import with_flown_clearance  # the flown path clear (§13)
+
+        mission = with_flown_clearance(mission, scenario)
     parts = split_mission(mission, _limit(spec, options))
     if spec.name in ("plan", "waypoints"):
         parts = _fit_autopilot(mission, parts, options)

@@ -203,6 +203,11 @@ class GeoMission:
     photo : PhotoPlan or None
         Camera triggering by distance (`eaoa.export.survey`), None = no triggering.
     options : MissionOptions
+    accept_m : ndarray, shape (N,), optional
+        Acceptance (corner) radius to write at each waypoint, MAVLink NAV_WAYPOINT p2 [m]; 0 =
+        the autopilot's default. Set by `eaoa.export.corners.with_flown_clearance`.
+    stop : ndarray of bool, shape (N,), optional
+        Waypoints where the vehicle must stop (no corner cut keeps the clearance there).
     first_index : int
         Index of the first waypoint in the whole mission (a part of a split mission starts
         later; see `split_mission`).
@@ -227,6 +232,8 @@ class GeoMission:
     photo: Any = None
     options: MissionOptions = field(default_factory=MissionOptions)
     first_index: int = 0
+    accept_m: np.ndarray | None = None
+    stop: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         n = len(self.lon)
@@ -236,6 +243,10 @@ class GeoMission:
             object.__setattr__(self, "hold_s", np.zeros(n))
         if self.yaw_deg is None:
             object.__setattr__(self, "yaw_deg", headings_deg(self.lon, self.lat))
+        if self.accept_m is None:
+            object.__setattr__(self, "accept_m", np.zeros(n))
+        if self.stop is None:
+            object.__setattr__(self, "stop", np.zeros(n, dtype=bool))
         if len(self.kinds) != max(n - 1, 0):
             object.__setattr__(self, "kinds", np.zeros(max(n - 1, 0), dtype=np.int8))
 
@@ -261,6 +272,8 @@ class GeoMission:
             speeds=self.speeds[sl],
             hold_s=self.hold_s[sl],
             yaw_deg=self.yaw_deg[sl],
+            accept_m=self.accept_m[sl],
+            stop=self.stop[sl],
             first_index=self.first_index + start,
         )
 

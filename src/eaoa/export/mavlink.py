@@ -9,8 +9,13 @@ Order::
                                 (MAV_MOUNT_MODE_MAVLINK_TARGETING); PX4:
                                 DO_GIMBAL_MANAGER_PITCHYAW (1000) p1 = pitch, p2 = 0 (ahead),
                                 p3 = p4 = NaN (no rates), p5 = 0, p7 = 0 (primary gimbal)
-    NAV_WAYPOINT (16) × N       p1 = hold [s], p2 = 0, p3 = 0, p4 = yaw [deg] (the heading of
-                                the leg leaving it: the same number in both files)
+    NAV_WAYPOINT (16) × N       p1 = hold [s], p2 = acceptance radius [m], p3 = 0, p4 = yaw
+                                [deg] (the heading of the leg leaving it: the same number in
+                                both files). p2 is the largest corner radius whose cut keeps
+                                SPEC §8 (`eaoa.export.corners`; 0 = the autopilot's default
+                                when not computed); p1 is at least 1 s where the vehicle must
+                                stop (no safe cut; ArduPilot: also where the safe radius is
+                                below its 2 m WPNAV_RADIUS, as it ignores p2)
       after waypoint 0:         DO_SET_CAM_TRIGG_DIST (206) p1 = d [m], p3 = 1 (one photo now)
       after waypoint i:         DO_CHANGE_SPEED when leg i → i+1 flies another speed than leg
                                 i−1 → i (the speed flown, not only the plan's cruiseSpeed)
@@ -34,6 +39,7 @@ from pyproj import Geod
 
 from eaoa.errors import ExportError
 from eaoa.export.common import GeoMission
+from eaoa.export.corners import waypoint_hold_radius
 
 __all__ = [
     "FIRMWARES",
@@ -113,11 +119,11 @@ def _gimbal(firmware: str, pitch: float) -> MissionItem:
     return _do(MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, pitch, 0.0, math.nan, math.nan)
 
 
-def _nav(command: int, lat, lon, alt, hold=0.0, yaw=0.0) -> MissionItem:
+def _nav(command: int, lat, lon, alt, hold=0.0, yaw=0.0, radius=0.0) -> MissionItem:
     return MissionItem(
         command,
         MAV_FRAME_GLOBAL_RELATIVE_ALT,
-        (float(hold), 0.0, 0.0, float(yaw)),
+        (float(hold), float(radius), 0.0, float(yaw)),
         float(lat),
         float(lon),
         float(alt),
@@ -160,14 +166,16 @@ def mission_items(mission: GeoMission) -> list[MissionItem]:
         items.append(_gimbal(firmware, float(opts.gimbal_pitch_deg)))
     current = float(mission.speeds[0])
     for i in range(n):
+        hold, radius = waypoint_hold_radius(mission, i, firmware)
         items.append(
             _nav(
                 MAV_CMD_NAV_WAYPOINT,
                 mission.lat[i],
                 mission.lon[i],
                 mission.alt_rel[i],
-                hold=mission.hold_s[i],
+                hold=hold,
                 yaw=mission.yaw_deg[i],
+                radius=radius,
             )
         )
         if i == 0 and mission.photo is not None:

@@ -194,7 +194,8 @@ def planned_flight(scenario, outcome, vehicle: Vehicle | str | None = None,
     landing straight down at home — the mission `eaoa export` writes) at ``uav.speed``; a plan
     without a whole flight (no home) flies its coverage path from ``home_xy`` with RTL. The
     vehicle as in `scenario_vehicle`; None when none is named. What ``eaoa plan`` shows as the
-    predicted flight time and battery share, and what ``eaoa fly SCENARIO`` flies."""
+    predicted flight time and battery share, and what ``eaoa fly SCENARIO`` flies (with the
+    acceptance radii and stops that keep the flown path clear, `flight_mission`)."""
     chosen = scenario_vehicle(scenario, vehicle, payload_kg)
     if chosen is None:
         return None
@@ -205,9 +206,22 @@ def planned_flight(scenario, outcome, vehicle: Vehicle | str | None = None,
     return fly_mission(flight_mission(scenario, flight), v, payload)
 
 
-def flight_mission(scenario, flight, method: str = "") -> Mission:
+def flight_mission(scenario, flight, method: str = "", *, clear_corners: bool = True) -> Mission:
     """The mission of a planned whole flight (`eaoa.planners.whole_flight.Flight`) of
-    `scenario` at ``uav.speed`` (`mission_from_flight`)."""
+    `scenario` at ``uav.speed`` (`mission_from_flight`). With `clear_corners`, as `eaoa export`
+    writes it: every waypoint's acceptance radius the largest whose corner cut keeps SPEC §8,
+    and a stop where none does (`eaoa.flight.clearance`)."""
     name = f"{scenario.name} ({method})" if method else scenario.name
-    return mission_from_flight(flight.path.merged().points, speed=scenario.uav.speed,
+    pts = flight.path.merged().points
+    hold: np.ndarray | float = 0.0
+    radius: np.ndarray | float = 0.0
+    if clear_corners:
+        from eaoa.flight.clearance import MIN_CORNER_RADIUS_M, STOP_HOLD_S, safe_corner_radii
+        from eaoa.planners.context import PlanContext
+
+        r = safe_corner_radii(pts, PlanContext.build(scenario).checker.segments_ok)
+        stop = r <= 0.0
+        hold = np.where(stop, STOP_HOLD_S, 0.0)
+        radius = np.where(stop, MIN_CORNER_RADIUS_M, r)
+    return mission_from_flight(pts, speed=scenario.uav.speed, hold_s=hold, radius_m=radius,
                                source=name)

@@ -34,7 +34,8 @@ from eaoa.flight.mission import (
 from eaoa.flight.power import power_features, power_w
 from eaoa.flight.vehicle import Vehicle
 
-__all__ = ["PHASES", "Route", "Trajectory", "build_route", "flown_path", "path_route", "solve"]
+__all__ = ["PHASES", "Route", "Trajectory", "build_route", "corner_arcs", "flown_path", "path_route",
+           "solve"]
 
 #: phase names, indexed by `Route.phase`
 PHASES: tuple[str, ...] = ("takeoff", "mission", "return")
@@ -526,31 +527,46 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
                       energy, t_start, leg_feats, t_pre, phases)
 
 
+def corner_arcs(points: np.ndarray, radius, n_arc: int = 8) -> tuple[np.ndarray, np.ndarray]:
+    """The corner cut of every interior vertex of the polyline `points` (N, 3) [m] taken with
+    corner radius `radius` [m] (scalar or (N,)): a quadratic Bézier with the vertex as control
+    point from the tangent point A = P − d·u_in to C = P + d·u_out, d = min(radius, half of
+    either leg), sampled at `n_arc` points. Returns the arcs (N-2, n_arc, 3) and (N-2,) True
+    where the vertex turns (a straight-through vertex is not cut). The cut lies inside the
+    corner, its middle at (A + 2P + C)/4."""
+    pts = np.asarray(points, dtype=float)
+    n = len(pts)
+    if n < 3:
+        return np.zeros((0, n_arc, 3)), np.zeros(0, dtype=bool)
+    d = np.diff(pts, axis=0)
+    L = np.linalg.norm(d, axis=1)
+    u = d / np.maximum(L, 1e-12)[:, None]
+    inner = np.arange(1, n - 1)
+    cosd = np.einsum("ij,ij->i", u[:-1], u[1:])
+    turning = (cosd < 1.0 - 1e-9) & (L[:-1] > 1e-9) & (L[1:] > 1e-9)
+    r = np.broadcast_to(np.asarray(radius, dtype=float), (n,))[inner]
+    dist = np.minimum.reduce([r, L[:-1] / 2, L[1:] / 2])
+    a = pts[inner] - dist[:, None] * u[:-1]
+    c = pts[inner] + dist[:, None] * u[1:]
+    t = np.linspace(0.0, 1.0, n_arc)[None, :, None]
+    arcs = (1 - t) ** 2 * a[:, None] + 2 * (1 - t) * t * pts[inner][:, None] + t**2 * c[:, None]
+    return arcs, turning
+
+
 def flown_path(route: Route, n_arc: int = 8) -> np.ndarray:
     """The polyline the vehicle actually flies (M, 3) [m]: every pass-through vertex replaced by
-    a corner cut that leaves each leg at the tangent distance d = min(corner radius, half of
-    either leg) — a quadratic Bézier with the vertex as control point, `n_arc` points — while
-    stops keep the vertex. The cut lies inside the corner (its middle (A + 2P + C)/4): check
-    clearance on this, not only on the waypoints' polyline (SPEC §13). The arcs are computed at
-    once; the loop only picks, per vertex, the arc or the vertex."""
+    its corner cut (`corner_arcs` with the vertex's corner radius), while stops keep the vertex.
+    Check clearance on this, not only on the waypoints' polyline (SPEC §13). The arcs are
+    computed at once; the loop only picks, per vertex, the arc or the vertex."""
     pts = route.points
     n = len(pts)
     if n < 3:
         return pts.copy()
-    d = np.diff(pts, axis=0)
-    L = np.linalg.norm(d, axis=1)
-    u = d / L[:, None]
-    inner = np.arange(1, n - 1)
-    cosd = np.einsum("ij,ij->i", u[:-1], u[1:])
-    cut = ~route.stop[inner] & (cosd < 1.0 - 1e-9)
-    dist = np.minimum.reduce([route.radius[inner], L[:-1] / 2, L[1:] / 2])
-    a = pts[inner] - dist[:, None] * u[:-1]
-    c = pts[inner] + dist[:, None] * u[1:]
-    t = np.linspace(0.0, 1.0, n_arc)[None, :, None]
-    arcs = ((1 - t) ** 2 * a[:, None] + 2 * (1 - t) * t * pts[inner][:, None] + t**2 * c[:, None])
+    arcs, turning = corner_arcs(pts, route.radius, n_arc)
+    cut = ~route.stop[1:-1] & turning
     pieces = [pts[:1]]
-    for k in range(len(inner)):
-        pieces.append(arcs[k] if cut[k] else pts[inner[k]][None])
+    for k in range(n - 2):
+        pieces.append(arcs[k] if cut[k] else pts[k + 1][None])
     pieces.append(pts[-1:])
     return np.vstack(pieces)
 
