@@ -9,8 +9,13 @@ Order::
                                 (MAV_MOUNT_MODE_MAVLINK_TARGETING); PX4:
                                 DO_GIMBAL_MANAGER_PITCHYAW (1000) p1 = pitch, p2 = 0 (ahead),
                                 p3 = p4 = NaN (no rates), p5 = 0, p7 = 0 (primary gimbal)
-    NAV_WAYPOINT (16) × N       p1 = hold [s], p2 = 0, p3 = 0, p4 = yaw [deg] (the heading of
-                                the leg leaving it: the same number in both files)
+    NAV_WAYPOINT (16) × N       p1 = hold [s], p2 = acceptance radius [m], p3 = 0, p4 = yaw
+                                [deg] (the heading of the leg leaving it: the same number in
+                                both files). p2 is the largest corner radius whose cut keeps
+                                SPEC §8 (`eaoa.export.corners`; 0 = the autopilot's default
+                                when not computed); p1 is at least 1 s where the vehicle must
+                                stop (no safe cut; ArduPilot: also where the safe radius is
+                                below its 2 m WPNAV_RADIUS, as it ignores p2)
       after waypoint 0:         DO_SET_CAM_TRIGG_DIST (206) p1 = d [m], p3 = 1 (one photo now)
       after waypoint i:         DO_CHANGE_SPEED when leg i → i+1 flies another speed than leg
                                 i−1 → i (the speed flown, not only the plan's cruiseSpeed)
@@ -20,7 +25,12 @@ Order::
                                 flies it exactly, where RTL would first climb to RTL altitude)
 
 Positional items are in MAV_FRAME_GLOBAL_RELATIVE_ALT (3), altitude = height above home; the
-others in MAV_FRAME_MISSION (2) with lat = lon = alt = 0. DO_GIMBAL_MANAGER_PITCHYAW is what
+others in MAV_FRAME_MISSION (2) with lat = lon = alt = 0. Over real ground (SPEC §16,
+``MissionOptions.altitude``): ``relative`` keeps frame 3 with the heights above home from the DTM
+(legs cut where the ground bends, `eaoa.export.common`), ``amsl`` uses MAV_FRAME_GLOBAL (0) with
+``home.alt`` + those, ``terrain`` MAV_FRAME_GLOBAL_TERRAIN_ALT (10) with the height above the
+ground (ArduPilot only: PX4 missions refuse frame 10, so it is refused here). The landing at home
+stays in frame 3 at 0 m. DO_GIMBAL_MANAGER_PITCHYAW is what
 PX4 (v1.13+) executes in missions; ArduPilot executes DO_MOUNT_CONTROL (all versions).
 """
 
@@ -34,6 +44,7 @@ from pyproj import Geod
 
 from eaoa.errors import ExportError
 from eaoa.export.common import GeoMission
+from eaoa.export.corners import waypoint_hold_radius
 
 __all__ = [
     "FIRMWARES",
@@ -47,6 +58,7 @@ __all__ = [
     "MAV_CMD_NAV_TAKEOFF",
     "MAV_CMD_NAV_WAYPOINT",
     "MissionItem",
+    "altitude_frame",
     "check_firmware",
     "ends_over_home",
     "mission_items",
@@ -60,8 +72,10 @@ MAV_CMD_DO_CHANGE_SPEED = 178
 MAV_CMD_DO_MOUNT_CONTROL = 205
 MAV_CMD_DO_SET_CAM_TRIGG_DIST = 206
 MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW = 1000
+MAV_FRAME_GLOBAL = 0
 MAV_FRAME_MISSION = 2
 MAV_FRAME_GLOBAL_RELATIVE_ALT = 3
+MAV_FRAME_GLOBAL_TERRAIN_ALT = 10
 MAV_MOUNT_MODE_MAVLINK_TARGETING = 2
 SPEED_TYPE_GROUND = 1
 
@@ -113,11 +127,27 @@ def _gimbal(firmware: str, pitch: float) -> MissionItem:
     return _do(MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, pitch, 0.0, math.nan, math.nan)
 
 
-def _nav(command: int, lat, lon, alt, hold=0.0, yaw=0.0) -> MissionItem:
+def altitude_frame(mission: GeoMission) -> tuple[int, np.ndarray]:
+    """(MAV_FRAME, altitude per waypoint [m]) of the mission's ``options.altitude``."""
+    mode = mission.options.altitude or "relative"
+    if mode == "amsl":
+        return MAV_FRAME_GLOBAL, mission.alt_amsl
+    if mode == "terrain":
+        if mission.options.firmware != "ardupilot":
+            raise ExportError(
+                "--altitude terrain (MAV_FRAME_GLOBAL_TERRAIN_ALT) is for --firmware ardupilot: "
+                "PX4 missions do not accept the terrain frame; use --altitude relative or amsl"
+            )
+        return MAV_FRAME_GLOBAL_TERRAIN_ALT, mission.alt_agl
+    return MAV_FRAME_GLOBAL_RELATIVE_ALT, mission.alt_rel
+
+
+def _nav(command: int, lat, lon, alt, hold=0.0, yaw=0.0,
+         frame: int = MAV_FRAME_GLOBAL_RELATIVE_ALT, radius=0.0) -> MissionItem:
     return MissionItem(
         command,
-        MAV_FRAME_GLOBAL_RELATIVE_ALT,
-        (float(hold), 0.0, 0.0, float(yaw)),
+        frame,
+        (float(hold), float(radius), 0.0, float(yaw)),
         float(lat),
         float(lon),
         float(alt),
@@ -145,14 +175,16 @@ def mission_items(mission: GeoMission) -> list[MissionItem]:
     """The mission's items in flight order (see the module docstring)."""
     opts = mission.options
     firmware = check_firmware(opts.firmware)
+    frame, alt = altitude_frame(mission)
     n = len(mission)
     items = [
         _nav(
             MAV_CMD_NAV_TAKEOFF,
             mission.home_lat,
             mission.home_lon,
-            mission.alt_rel[0],
+            alt[0],
             yaw=_takeoff_yaw(mission),
+            frame=frame,
         ),
         _speed(mission.speeds[0]),
     ]
@@ -160,14 +192,17 @@ def mission_items(mission: GeoMission) -> list[MissionItem]:
         items.append(_gimbal(firmware, float(opts.gimbal_pitch_deg)))
     current = float(mission.speeds[0])
     for i in range(n):
+        hold, radius = waypoint_hold_radius(mission, i, firmware)
         items.append(
             _nav(
                 MAV_CMD_NAV_WAYPOINT,
                 mission.lat[i],
                 mission.lon[i],
-                mission.alt_rel[i],
-                hold=mission.hold_s[i],
+                alt[i],
+                hold=hold,
                 yaw=mission.yaw_deg[i],
+                frame=frame,
+                radius=radius,
             )
         )
         if i == 0 and mission.photo is not None:
