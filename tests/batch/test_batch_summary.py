@@ -63,9 +63,14 @@ def test_paired_gains_by_hand():
     assert 103.0 > 100.0 * (1 + LOSS_MARGIN)
     assert p["eaoa_loses_share"] == 0.5
     assert p["eaoa_loses_covering_more_share"] == 0.0  # b: the same coverage, a real loss
+    assert p["coverage_deficit_max_pp"] == 0.0  # eaoa never covers less here
     more = paired(table_of([*rows[:2], {**rows[2], "coverage": 0.99}, rows[3]]), "eaoa", "basic",
                   resamples=50)
     assert more["eaoa_loses_covering_more_share"] == 1.0  # b now sees a cell basic leaves
+    less = paired(table_of([*rows[:2], {**rows[2], "coverage": 0.975}, rows[3]]), "eaoa", "basic",
+                  resamples=50)
+    assert less["coverage_deficit_max_pp"] == pytest.approx(0.5)
+    assert less["eaoa_covers_less_share"] == 0.5
     assert p["loss_shapes"] == {"held": 1}
     assert p["losses"][0]["scenario"] == "b" and p["losses"][0]["runs"] == [held]
 

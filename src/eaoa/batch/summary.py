@@ -102,6 +102,9 @@ def paired(table: pa.Table, ref: str, other: str, resamples: int = 2000,
         "eaoa_loses_covering_more_share": (len(covering_more) / len(loses)) if loses else None,
         "eaoa_covers_less_share": (float(np.mean(gains["coverage_gain_pp"] < -1e-7))
                                    if scenes else None),
+        # how much less at worst [pp] (0 when never): against discard this is SPEC §8.5's margin
+        "coverage_deficit_max_pp": (float(max(0.0, -gains["coverage_gain_pp"].min()))
+                                    if scenes else None),
         "loss_shapes": dict(sorted(shapes.items())),
         "losses": examples,
     }
