@@ -33,6 +33,7 @@ def _covers_all(u, geoms) -> bool:
 
 def test_the_swath_that_geos_drops_is_kept():
     geoms = shapely.polygons(SWATHS)
+    assert not _covers_all(shapely.union_all(geoms), geoms)  # the floating union drops one
     u = union(geoms)
     assert _covers_all(u, geoms)
     # the iterated pairwise union is the reference area
