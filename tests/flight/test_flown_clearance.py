@@ -29,7 +29,7 @@ from eaoa.flight.trajectory import build_route, corner_arcs, flown_path
 from eaoa.flight.vehicle import load_vehicle
 from eaoa.geo import LocalProjection
 
-SCENARIOS = ("demo", "paper-1")
+SCENARIOS = ("demo", "paper-1", "liechtenstein-farm")
 METHODS = ("eaoa", "basic", "flyover")
 TOL = 1e-3  #: the files' rounding: lat/lon 1e-9 deg (0.1 mm), altitudes 1 mm [m]
 

@@ -194,3 +194,20 @@ def test_fly_mission_warning_is_one_line():
     rep = fly_mission(mission_from_path(np.vstack([pts] * 6)), "iris-plus")
     assert rep.battery_pct > 100
     assert all("\n" not in w for w in rep.warnings)
+
+
+def test_scenario_without_origin_flies_its_coverage_path_and_says_so(capsys, tmp_path):
+    text = resources.files("eaoa.scenario").joinpath("builtin/demo.yaml").read_text("utf-8")
+    doc = yaml.safe_load(text)
+    doc.pop("origin")
+    p = tmp_path / "local.yaml"
+    p.write_text(yaml.safe_dump(doc))
+    code, out, err = run(capsys, "fly", str(p), "--vehicle", "iris-plus", "--json")
+    assert code == 0, err
+    fly = json.loads(out)
+    assert any("no whole flight planned" in w for w in fly["warnings"])
+    code, out, err = run(capsys, "plan", str(p), "--vehicle", "iris-plus", "--json")
+    assert code == 0, err
+    entry = json.loads(out)["methods"]["eaoa"]
+    assert entry["flight"] is None and entry["predicted_flight"]["time_s"] > 0
+    assert any("no whole flight planned" in w for w in entry["warnings"])

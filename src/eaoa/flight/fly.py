@@ -7,7 +7,7 @@ scenario): a planned path, home, speed, vehicle and payload → a `FlightReport`
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -202,7 +202,10 @@ def planned_flight(scenario, outcome, vehicle: Vehicle | str | None = None,
     v, payload = chosen
     flight = getattr(outcome, "flight", None)
     if flight is None:
-        return scenario_flight(scenario, outcome.result.path, v, payload)
+        rep = scenario_flight(scenario, outcome.result.path, v, payload)
+        note = ("predicted flight: no whole flight planned, so the coverage path flown from home "
+                "with RTL (its transit and return legs unchecked)")
+        return replace(rep, warnings=(*rep.warnings, note))
     return fly_mission(flight_mission(scenario, flight), v, payload)
 
 
