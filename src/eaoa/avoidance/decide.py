@@ -18,6 +18,7 @@ from eaoa.avoidance.optimal import optimal_candidates
 from eaoa.avoidance.paper import paper_candidates
 from eaoa.avoidance.types import Decision
 from eaoa.errors import FrameError, UserInputError
+from eaoa.frontal.frame import grow_frame
 from eaoa.frontal.types import Frame, Heatmap
 
 __all__ = ["STRATEGIES", "check_heatmap", "decide", "solution_cell_of"]
@@ -206,8 +207,6 @@ def decide(
         if render is None:
             notes.append("no free window; the frame cannot grow without a renderer (image input)")
             break
-        from eaoa.frontal.frame import grow_frame
-
         ceiling = frame.h_max if max_altitude is None else float(max_altitude)
         grown = grow_frame(frame, ceiling)
         if grown is None:
