@@ -27,7 +27,8 @@ __all__ = [
 
 
 def assert_plan_ok(scenario: Scenario, path, *, tol: float = 1e-6, label: str = "") -> None:
-    """Fail with every violation listed when ``path`` breaks SPEC §8.1–8.3."""
+    """Fail with every violation listed when ``path`` breaks SPEC §8.1–8.3 or the fence of
+    §14 (the area plus half a cell)."""
     problems = check_plan(scenario, path, tol=tol)
     if problems:
         head = f"{label}: " if label else ""
@@ -52,8 +53,9 @@ def flight_leg_problems(scenario: Scenario, flight, checked: dict | None = None)
     pts, i0, i1 = flight.path.points, flight.coverage_start, flight.coverage_end
     problems: list[str] = []
     checked = {} if checked is None else checked
-    for part in (pts[: i0 + 1], pts[i1:]):
-        key = part.round(9).tobytes()
+    kinds_all = flight.path.kinds
+    for part in (Path(pts[: i0 + 1], kinds_all[:i0]), Path(pts[i1:], kinds_all[i1:])):
+        key = part.points.round(9).tobytes() + part.kinds.tobytes()
         if key not in checked:
             checked[key] = check_plan(scenario, part, ground_ends=True)
         problems += checked[key]

@@ -9,6 +9,10 @@ only each obstacle solid's own exact functions and shapely, so that it can judge
 2. never inside a no-fly zone — each segment's 2-D line must not meet a zone's interior
    (``relate_pattern(line, zone, 'T********')``);
 3. altitude within [frame.h_min, uav.max_altitude];
+4. the fence (SPEC §14) — no segment but the whole flight's legs (take-off, transit, return,
+   landing) leaves the area plus half a cell, h = ½·√(W² + L²) of the scenario's grid cell
+   (`eaoa.topview.fence`): each segment must be covered by area ⊕ disc(h) (drawn finely, with
+   the tolerance; a path without kinds is checked on every segment);
 
 plus: at least 2 points, all finite, kinds aligned and valid. The batch runs it on every plan
 (`eaoa.batch`) and the tests on every method's output.
@@ -26,7 +30,7 @@ import shapely
 from eaoa.path import Path, SegmentKind
 from eaoa.scenario.types import Scenario
 
-__all__ = ["SAMPLE_STEP", "check_flight", "check_plan"]
+__all__ = ["LEG_KINDS", "SAMPLE_STEP", "check_flight", "check_plan"]
 
 SAMPLE_STEP = 0.1  #: spacing of the dense-sampling cross-check [m]
 
@@ -46,12 +50,15 @@ def _samples(p0: np.ndarray, p1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return p0[idx] + frac[:, None] * (p1 - p0)[idx], idx
 
 
-def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool = False) -> list[str]:
-    """Every violation of SPEC §8.1–8.3 by ``path`` (a `Path` or an (N, 3) array [m]); [] = ok.
+def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool = False,
+               fence: bool = True) -> list[str]:
+    """Every violation of SPEC §8.1–8.3 and of the fence (§14) by ``path`` (a `Path` or an
+    (N, 3) array [m]); [] = ok.
 
     ``tol`` [m] absorbs rounding (a path written with 1e-9 m digits still passes).
     ``ground_ends``: the first and last points may stand on the ground (z = 0) below
-    ``frame.h_min`` (a whole flight's home).
+    ``frame.h_min`` (a whole flight's home). ``fence=False`` skips the fence (a path whose legs
+    to and from home carry no kinds).
     """
     problems: list[str] = []
     pts = _points_of(path)
@@ -111,7 +118,42 @@ def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool
             for i in hit:
                 problems.append(f"segment {i} {a[i].round(3).tolist()}→{b[i].round(3).tolist()} "
                                 f"enters no-fly zone {zi}")
+    if fence:
+        problems += _fence_problems(scenario, pts, path.kinds if isinstance(path, Path) else None, tol)
     return problems
+
+
+#: The whole flight's legs: the only segments allowed to leave the fence (SPEC §14).
+LEG_KINDS = frozenset(int(k) for k in (SegmentKind.TAKEOFF, SegmentKind.TRANSIT,
+                                        SegmentKind.RETURN, SegmentKind.LANDING))
+
+
+def _fence_problems(scenario: Scenario, pts: np.ndarray, kinds, tol: float) -> list[str]:
+    """The segments (not legs) that leave the area plus half a cell (module doc, 4)."""
+    from eaoa.topview.fence import fence_polygon
+    from eaoa.topview.plan import scenario_fence_half_width
+
+    half = scenario_fence_half_width(scenario)
+    area = scenario.area
+    region = fence_polygon(area, half, tol)
+    shapely.prepare(region)
+    a, b = pts[:-1, :2], pts[1:, :2]
+    test = np.ones(len(a), dtype=bool)
+    if kinds is not None and len(kinds) == len(a):
+        test = ~np.isin(np.asarray(kinds), list(LEG_KINDS))
+    idx = np.flatnonzero(test)
+    if len(idx) == 0:
+        return []
+    still = np.all(np.abs(a[idx] - b[idx]) <= 1e-12, axis=1)
+    geoms = np.where(still, shapely.points(a[idx]),
+                     shapely.linestrings(np.stack([a[idx], b[idx]], axis=1)))
+    out = []
+    for i in idx[~shapely.covers(region, geoms)][:5]:
+        t = np.linspace(0.0, 1.0, 65)[:, None]
+        d = float(shapely.distance(area, shapely.points(a[i] + t * (b[i] - a[i]))).max())
+        out.append(f"segment {i} {a[i].round(3).tolist()}→{b[i].round(3).tolist()} leaves the "
+                   f"area plus half a cell ({half:.2f} m) by {max(d - half, 0.0):.2f} m")
+    return out
 
 
 def check_flight(scenario: Scenario, path: Path, home=None, *, tol: float = 1e-6) -> list[str]:

@@ -21,7 +21,8 @@ class SegmentKind(IntEnum):
     DETOUR = 2  #: an obstacle bypass spliced in by phase 2
     # the whole flight round the coverage path (SPEC §14)
     TAKEOFF = 3  #: vertical climb from home (on the ground) to the mission altitude
-    TRANSIT = 4  #: from above home to the coverage path's first waypoint
+    TRANSIT = 4  #: from above home to the coverage path's first waypoint (also a way between
+    #: two parts of the area that no-fly zones separate, outside the area's fence, SPEC §14)
     RETURN = 5  #: from the coverage path's last waypoint back to above home
     LANDING = 6  #: vertical descent from above home to the ground
 

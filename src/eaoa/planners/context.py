@@ -16,6 +16,7 @@ from eaoa.energy import EnergyModel, get_model
 from eaoa.planners.detour import PathChecker
 from eaoa.scenario.types import Scenario
 from eaoa.scene.index import Scene
+from eaoa.topview.plan import scenario_keep_in
 
 __all__ = ["METHOD_OPTIONS", "PlanContext", "Progress"]
 
@@ -37,7 +38,8 @@ class PlanContext:
     scenario : the scenario
     scene : its obstacles, indexed (`eaoa.scene.index.Scene`)
     energy : its energy model (``scenario.energy``)
-    checker : the SPEC §8 checker of new segments (clearance, no-fly zones, altitude band)
+    checker : the SPEC §8 checker of new segments (clearance, no-fly zones, altitude band, and
+        the fence of SPEC §14: the area plus half a cell; `PathChecker.unfenced` without it)
     options : method options (`METHOD_OPTIONS`): the scenario's, overridden by the caller's
     progress : where long searches report (None: silent)
     """
@@ -61,7 +63,7 @@ class PlanContext:
         scene = Scene(scenario.obstacles)
         uav = scenario.uav
         checker = PathChecker(scene, scenario.no_fly_zones, uav.clearance, scenario.frame.h_min,
-                              uav.max_altitude)
+                              uav.max_altitude, keep_in=scenario_keep_in(scenario))
         merged = {k: scenario.extra[k] for k in METHOD_OPTIONS if k in scenario.extra}
         merged.update(options or {})
         return cls(

@@ -98,7 +98,9 @@ class Bypass:
 
 
 class PathChecker:
-    """Checks polylines against SPEC §8: clearance from every solid, no-fly zones, altitude band."""
+    """Checks polylines against SPEC §8: clearance from every solid, no-fly zones, altitude band,
+    and (with ``keep_in``) the fence of SPEC §14: a coverage segment never leaves the area plus
+    half a cell (`eaoa.topview.fence`). `unfenced` checks the whole flight's transit legs."""
 
     def __init__(
         self,
@@ -107,12 +109,31 @@ class PathChecker:
         clearance: float,
         z_min: float,
         z_max: float,
+        keep_in: Polygon | None = None,
     ) -> None:
         self.scene = scene
-        self.router = NoFlyRouter(no_fly_zones)
+        self.router = NoFlyRouter(no_fly_zones, keep_in=keep_in)
         self.clearance = float(clearance)
         self.z_min = float(z_min)
         self.z_max = float(z_max)
+        self._free: PathChecker | None = None
+
+    @property
+    def fenced(self) -> bool:
+        return self.router.keep_in is not None
+
+    @property
+    def unfenced(self) -> PathChecker:
+        """The same checks without the fence (for the transit legs to and from home)."""
+        if not self.fenced:
+            return self
+        if self._free is None:
+            free = PathChecker.__new__(PathChecker)
+            free.scene, free.router = self.scene, self.router.unfenced
+            free.clearance, free.z_min, free.z_max = self.clearance, self.z_min, self.z_max
+            free._free = None
+            self._free = free
+        return self._free
 
     def segments_ok(self, p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
         """(K,) bool: each segment p0[i] → p1[i] (K, 3) keeps every rule."""
@@ -304,10 +325,12 @@ def level_route(
                 if shapely.intersects(fp, ends).any():
                     continue
             zones.append(fp)
-        if checker.router.active:
+        if checker.router.blocked is not None:
             zones.append(checker.router.blocked)
+        keep_in = checker.router.keep_in
         try:
-            xy = NoFlyRouter(zones, margin=MARGIN).route(p, q) if zones else np.vstack([p, q])
+            xy = (NoFlyRouter(zones, margin=MARGIN, keep_in=keep_in).route(p, q)
+                  if zones or keep_in is not None else np.vstack([p, q]))
         except InfeasibleError:
             return None
         poly = np.column_stack([xy, np.full(len(xy), altitude)])

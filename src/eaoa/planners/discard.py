@@ -4,7 +4,8 @@ Phase 1's visit order is kept; every visit of a blocked cell is dropped. Between
 remaining visits the phase-1 path is kept when it stays clear of every blocked cell's rectangle;
 otherwise the link is replaced by the least-energy route through neighbouring cell centres on
 the 8-connected grid of non-blocked cells (the whole bounding grid, kept or not: flying over the
-part of the rectangle outside the area is allowed), with no diagonal cutting a blocked cell's
+part of the rectangle within half a cell of the area is allowed; with the fence of SPEC §14 no
+move leaves it), with no diagonal cutting a blocked cell's
 corner, and its collinear points removed. The removed cells stay uncovered (the paper, §2,
 criticises exactly this: "the whole cell won't be covered").
 """
@@ -27,6 +28,7 @@ from eaoa.planners.gridgraph import (
     route_cells,
     segments_enter_no_fly,
     segments_hit_cells,
+    segments_leave,
     simplify_collinear,
 )
 from eaoa.planners.types import PlanResult
@@ -62,6 +64,7 @@ def plan_discard(
     no_fly=None,
     lam: float = LAMBDA_KJ_PER_M,
     gamma: float = GAMMA_KJ_PER_DEG,
+    keep_in=None,
 ) -> PlanResult:
     """Phase 1's sweep with the obstacle cells removed and routed around (method ``discard``).
 
@@ -73,6 +76,8 @@ def plan_discard(
     no_fly : optional no-fly polygons (shapely geometry or sequence of polygons) [m]; detours
         and shortened links never enter them
     lam, gamma : linear energy model of Eq. 12 used to choose the detour routes [kJ/m], [kJ/deg]
+    keep_in : optional polygon, the fence of SPEC §14 (the area plus half a cell,
+        `eaoa.topview.fence.keep_in`); detours and shortened links never leave it
 
     Returns
     -------
@@ -93,7 +98,7 @@ def plan_discard(
     phase1 = coverage.path
     warnings: list[str] = []
 
-    graph = build_grid_graph(grid, ~blocked, forbidden=blocked, no_fly=no_fly)
+    graph = build_grid_graph(grid, ~blocked, forbidden=blocked, no_fly=no_fly, keep_in=keep_in)
     keep = ~blocked[cells[:, 0], cells[:, 1]] if len(cells) else np.zeros(0, dtype=bool)
     if keep.any():
         # visits outside the largest connected part of the free grid cannot be reached
@@ -133,10 +138,13 @@ def plan_discard(
     seg_a = np.concatenate([p[:-1] for _, _, p, _ in links] or [np.zeros((0, 2))])
     seg_b = np.concatenate([p[1:] for _, _, p, _ in links] or [np.zeros((0, 2))])
     bad = segments_hit_cells(grid, seg_a, seg_b, np.argwhere(blocked))
-    if no_fly is not None:
+    if no_fly is not None or keep_in is not None:
         shortened = np.array([b != a + 1 for a, b, _, _ in links], dtype=bool)
         test = shortened[seg_link.astype(int)] if seg_link.size else np.zeros(0, dtype=bool)
-        bad[test] |= segments_enter_no_fly(seg_a[test], seg_b[test], no_fly)
+        if no_fly is not None:
+            bad[test] |= segments_enter_no_fly(seg_a[test], seg_b[test], no_fly)
+        if keep_in is not None:
+            bad[test] |= segments_leave(seg_a[test], seg_b[test], keep_in)
     link_bad = np.zeros(len(links), dtype=bool)
     link_bad[seg_link[bad].astype(int)] = True
 

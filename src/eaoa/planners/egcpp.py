@@ -305,6 +305,7 @@ def plan_egcpp(
     goal_cell: tuple[int, int] | None = None,
     prune: bool = True,
     progress: Callable[[int, int], None] | None = None,
+    keep_in=None,
 ) -> PlanResult:
     """EG-CPP over the free cells (method ``egcpp``; the paper's ref. [31]).
 
@@ -325,6 +326,8 @@ def plan_egcpp(
     goal_cell : the wavefront's goal (default: each run's start cell)
     prune : branch-and-bound pruning on (off only to check it changes nothing)
     progress : called as ``progress(nodes, budget)`` every 65 536 nodes and at the end
+    keep_in : optional polygon, the fence of SPEC §14 (`eaoa.topview.fence.keep_in`); no move
+        leaves it
 
     Returns
     -------
@@ -358,7 +361,8 @@ def plan_egcpp(
             msg = f"egcpp: {int(inside.sum())} free cell(s) centred in a no-fly zone left uncovered"
             warnings.append(msg)
             log.warning(msg)
-    graph = build_grid_graph(grid, passable, forbidden=blocked, no_fly=no_fly)
+    graph = build_grid_graph(grid, passable, forbidden=blocked, no_fly=no_fly,
+                             keep_in=keep_in)
     if graph.n_nodes == 0:
         raise InfeasibleError("egcpp: no free cell to cover")
     n_comp, labels = connected_components(graph.csr(), directed=False)
@@ -371,7 +375,8 @@ def plan_egcpp(
         )
         warnings.append(msg)
         log.warning(msg)
-        graph = build_grid_graph(grid, passable, forbidden=blocked, no_fly=no_fly)
+        graph = build_grid_graph(grid, passable, forbidden=blocked, no_fly=no_fly,
+                             keep_in=keep_in)
 
     if start_cells is None:
         starts = _corner_nodes(grid, graph)

@@ -33,6 +33,7 @@ __all__ = [
     "route_cells",
     "segments_enter_no_fly",
     "segments_hit_cells",
+    "segments_leave",
     "simplify_collinear",
     "step_lengths",
 ]
@@ -106,6 +107,7 @@ def build_grid_graph(
     *,
     forbidden: np.ndarray | None = None,
     no_fly=None,
+    keep_in=None,
 ) -> GridGraph:
     """The 8-connected move graph over ``passable`` cells.
 
@@ -116,6 +118,8 @@ def build_grid_graph(
     forbidden : (n_rows, n_cols) bool, cells whose rectangle a diagonal move must not touch
         (default ``~passable``)
     no_fly : optional shapely geometry or sequence of polygons; moves entering one are dropped
+    keep_in : optional polygon, the fence (SPEC §14, `eaoa.topview.fence.keep_in`); moves
+        leaving it are dropped
     """
     passable = np.asarray(passable, dtype=bool)
     if passable.shape != (grid.n_rows, grid.n_cols):
@@ -147,9 +151,13 @@ def build_grid_graph(
     order = np.lexsort((direction, src))
     src, dst, direction = src[order], dst[order], direction[order]
     cells = np.column_stack([rows, cols]).astype(int)
-    if no_fly is not None and src.size:
+    if (no_fly is not None or keep_in is not None) and src.size:
         centres = grid.centres(cells[:, 0], cells[:, 1])
-        bad = segments_enter_no_fly(centres[src], centres[dst], no_fly)
+        bad = np.zeros(len(src), dtype=bool)
+        if no_fly is not None:
+            bad |= segments_enter_no_fly(centres[src], centres[dst], no_fly)
+        if keep_in is not None:
+            bad |= segments_leave(centres[src], centres[dst], keep_in)
         src, dst, direction = src[~bad], dst[~bad], direction[~bad]
     return GridGraph(node_of, cells, src, dst, direction, lengths[direction])
 
@@ -232,6 +240,17 @@ def segments_enter_no_fly(a: np.ndarray, b: np.ndarray, no_fly) -> np.ndarray:
         inside = shapely.relate_pattern(lines[seg_idx], geoms[geom_idx], "T********")
         bad[np.unique(seg_idx[inside])] = True
     return bad
+
+
+def segments_leave(a: np.ndarray, b: np.ndarray, keep_in) -> np.ndarray:
+    """Whether each segment ``a[i] → b[i]`` leaves the polygon ``keep_in`` (is not covered by
+    it), (M,) bool [m]."""
+    a = np.atleast_2d(np.asarray(a, dtype=float))
+    b = np.atleast_2d(np.asarray(b, dtype=float))
+    if len(a) == 0:
+        return np.zeros(0, dtype=bool)
+    shapely.prepare(keep_in)
+    return ~shapely.covers(keep_in, _lines(a, b))
 
 
 def simplify_collinear(rc: np.ndarray) -> np.ndarray:

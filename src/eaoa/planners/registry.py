@@ -12,6 +12,7 @@ from dataclasses import dataclass, replace
 
 from eaoa.energy.parameters import PAPER_LINEAR
 from eaoa.errors import UserInputError
+from eaoa.path import SegmentKind
 from eaoa.planners.base import Planner
 from eaoa.planners.basic import BasicPolicy
 from eaoa.planners.basic_edge import BasicEdgePolicy
@@ -65,7 +66,8 @@ class DiscardPlanner:
         blocked, n_blocked, lam, gamma = _grid_inputs(ctx, coverage)
         sc = ctx.scenario
         result = plan_discard(coverage, blocked, sc.uav.altitude,
-                              no_fly=list(sc.no_fly_zones) or None, lam=lam, gamma=gamma)
+                              no_fly=list(sc.no_fly_zones) or None, lam=lam, gamma=gamma,
+                              keep_in=ctx.checker.router.keep_in)
         return replace(result, blocked_cells=n_blocked)
 
 
@@ -83,6 +85,7 @@ class EgcppPlanner:
             node_budget=None if budget is None else int(budget), lam=lam, gamma=gamma,
             no_fly=list(sc.no_fly_zones) or None, blocked=blocked,
             phase1_start=start, progress=ctx.report(self.name),
+            keep_in=ctx.checker.router.keep_in,
         )
         return replace(result, blocked_cells=n_blocked)
 
@@ -123,4 +126,10 @@ def run_method(ctx: PlanContext, coverage: CoveragePlan, name: str) -> PlanResul
             result, path=path,
             warnings=(*result.warnings, f"{mended} segment(s) re-routed round obstacles in 2-D"),
         )
+    outside = int((result.path.kinds == SegmentKind.TRANSIT).sum())
+    if outside:  # SPEC §14: only where no way exists inside the area plus half a cell
+        result = replace(result, warnings=(
+            *result.warnings,
+            f"{outside} segment(s) leave the area plus half a cell (no way inside it round the "
+            "no-fly zones and obstacles): flown as transit legs"))
     return result

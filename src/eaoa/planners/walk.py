@@ -493,25 +493,36 @@ def mend(path: Path, checker: PathChecker) -> tuple[Path, int]:
     Inner vertices that break the rules themselves are dropped first. A level segment is
     replaced by a level route at its altitude (`level_route`); a climbing or descending one by
     a vertical move at one end and a level route at the other end's altitude (both orders are
-    tried); failing those, by a climb over the obstacles near it (`_climb_over`). Raises
+    tried); failing those, by a climb over the obstacles near it (`_climb_over`). The routes stay
+    inside the checker's fence (SPEC §14, the area plus half a cell) except the whole flight's
+    legs; a segment with no way inside it is routed outside and becomes a ``TRANSIT`` leg. Raises
     `InfeasibleError` when none exists. Returns the path and how many segments were re-routed.
     """
     c = checker.clearance
     pts, kinds = path.points, path.kinds
     if len(pts) < 2:
         return path, 0
-    ok = checker.segments_ok(pts[:-1], pts[1:])
+    ok = _segments_ok(checker, pts, kinds)
     if ok.all():
         return path, 0
-    pts, kinds = _drop_bad_vertices(pts, kinds, checker)
-    ok = checker.segments_ok(pts[:-1], pts[1:])
+    pts, kinds = _drop_bad_vertices(pts, kinds, checker.unfenced)
+    ok = _segments_ok(checker, pts, kinds)
     bad = np.flatnonzero(~ok)
     out_pts = [pts[: bad[0] + 1]]
     out_kinds = [kinds[: bad[0]]]
     mended = 0
     for n, i in enumerate(bad):
         p, q = pts[i], pts[i + 1]
-        mid = _mend_segment(checker, p, q, float(np.linalg.norm(q - p)) + 10 * c + 10.0)
+        k = int(kinds[i])
+        reach = float(np.linalg.norm(q - p)) + 10 * c + 10.0
+        leg = k in _LEG_KINDS
+        mid = _mend_segment(checker.unfenced if leg else checker, p, q, reach)
+        if mid is None and not leg and checker.fenced:
+            # no way inside the fence (SPEC §14): round it, flown as a transit leg
+            mid = _mend_segment(checker.unfenced, p, q, reach)
+            if mid is not None:
+                k = int(SegmentKind.TRANSIT)
+                log.warning("segment %d re-routed outside the area plus half a cell", i)
         if mid is None:
             raise InfeasibleError(
                 f"segment {i} of the path, ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f}) → "
@@ -521,13 +532,26 @@ def mend(path: Path, checker: PathChecker) -> tuple[Path, int]:
         mended += 1
         out_pts.append(mid)
         out_pts.append(q[None])
-        k = int(kinds[i])
         out_kinds.append(np.full(len(mid) + 1, k if k != SegmentKind.SWEEP else SegmentKind.DETOUR))
         nxt = bad[n + 1] if n + 1 < len(bad) else len(pts) - 1
         out_pts.append(pts[i + 2: nxt + 1])
         out_kinds.append(kinds[i + 1: nxt])
     out = Path(np.vstack(out_pts), np.concatenate(out_kinds).astype(np.int8)).merged()
     return out, mended
+
+
+#: The whole flight's legs (SPEC §14), the only segments that may leave the fence.
+_LEG_KINDS = frozenset(int(k) for k in (SegmentKind.TAKEOFF, SegmentKind.TRANSIT,
+                                         SegmentKind.RETURN, SegmentKind.LANDING))
+
+
+def _segments_ok(checker: PathChecker, pts: np.ndarray, kinds: np.ndarray) -> np.ndarray:
+    """`PathChecker.segments_ok` of a path's segments, the transit legs without the fence."""
+    ok = checker.segments_ok(pts[:-1], pts[1:])
+    leg = np.isin(kinds, list(_LEG_KINDS)) if checker.fenced else np.zeros(len(ok), dtype=bool)
+    if leg.any():
+        ok[leg] = checker.unfenced.segments_ok(pts[:-1][leg], pts[1:][leg])
+    return ok
 
 
 def _drop_bad_vertices(pts: np.ndarray, kinds: np.ndarray, checker: PathChecker):

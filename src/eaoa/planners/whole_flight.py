@@ -111,6 +111,7 @@ def route_leg(checker: PathChecker, p, q, kind: SegmentKind, cost=None) -> Path:
     """
     from eaoa.planners.walk import mend
 
+    checker = checker.unfenced  # a transit leg may leave the area (SPEC §14)
     p = np.asarray(p, dtype=float)
     q = np.asarray(q, dtype=float)
     straight = Path.from_points(np.vstack([p, q]), kind)
@@ -202,7 +203,8 @@ def plan_flight(scenario, coverage_path: Path, checker: PathChecker,
     ----------
     scenario : gives home (``home_xy``), the altitude H, clearance and band
     coverage_path : a method's planned coverage path [m]
-    checker : the SPEC §8 checker of the scenario (`PlanContext.checker`)
+    checker : the SPEC §8 checker of the scenario (`PlanContext.checker`; its fence is lifted:
+        transit legs may leave the area)
     cache : a dict shared by the methods of one comparison: legs already routed (most methods
         start and end where phase 1 does)
     model : the energy model that prices the legs' options (default: the scenario's)
@@ -213,6 +215,7 @@ def plan_flight(scenario, coverage_path: Path, checker: PathChecker,
         Home cannot be flown from: inside a no-fly zone, too close to an obstacle for a
         vertical take-off, or with no admissible way to or from the coverage path.
     """
+    checker = checker.unfenced  # the legs to and from home may leave the area (SPEC §14)
     hx, hy = (float(v) for v in scenario.home_xy)
     H = float(scenario.uav.altitude)
     home = np.array([hx, hy, 0.0])

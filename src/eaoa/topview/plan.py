@@ -6,11 +6,18 @@ import math
 
 from eaoa.energy import EnergyModel, get_model
 from eaoa.errors import ScenarioError
+from eaoa.topview.fence import fence_half_width, keep_in
 from eaoa.topview.grid import build_grid, cell_size, sweep_angle_longest_side
 from eaoa.topview.sweep import NoFlyRouter, flight_cost, plan_boustrophedon, sweep_candidates
 from eaoa.topview.types import CoveragePlan
 
-__all__ = ["AUTO_ANGLES", "plan_coverage", "scenario_cell_size"]
+__all__ = [
+    "AUTO_ANGLES",
+    "plan_coverage",
+    "scenario_cell_size",
+    "scenario_fence_half_width",
+    "scenario_keep_in",
+]
 
 #: Angles tried by ``sweep_angle="auto"`` (after the longest-side angle). [deg]
 AUTO_ANGLES: tuple[float, ...] = tuple(float(a) for a in range(180))
@@ -26,6 +33,17 @@ def scenario_cell_size(scenario) -> tuple[float, float]:
         raise ScenarioError(f"{missing}: must be given together with the other cell size")
     cam = scenario.camera
     return cell_size(scenario.uav.altitude, cam.footprint_fov, cam.aspect)
+
+
+def scenario_fence_half_width(scenario) -> float:
+    """Half a cell of the scenario's grid, ½·√(W² + L²) [m]: how far beyond the area its
+    coverage path may fly (SPEC §14, `eaoa.topview.fence`)."""
+    return fence_half_width(*scenario_cell_size(scenario))
+
+
+def scenario_keep_in(scenario):
+    """The fence the planners keep the scenario's coverage path in (`eaoa.topview.fence.keep_in`)."""
+    return keep_in(scenario.area, scenario_fence_half_width(scenario))
 
 
 def _resolve(angle) -> float | str:
@@ -77,7 +95,9 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
     uav = scenario.uav
     nfz = tuple(scenario.no_fly_zones)
     home = scenario.home_xy if scenario.home is not None else None
-    router = NoFlyRouter(nfz)  # shared: its routes do not depend on the grid
+    # shared: its routes do not depend on the grid; the fence keeps the path's transitions
+    # within the area plus half a cell (SPEC §14), the transit legs to and from home may leave
+    router = NoFlyRouter(nfz, keep_in=scenario_keep_in(scenario))
 
     def one(a: float) -> CoveragePlan:
         grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,
@@ -104,7 +124,7 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
         else:
             plans = sweep_candidates(grid, uav.altitude, no_fly_zones=nfz, router=router)
         for p in plans:
-            e = flight_cost(p.path, home, uav.altitude, router, model, uav.speed,
+            e = flight_cost(p.path, home, uav.altitude, router.unfenced, model, uav.speed,
                             uav.rotation_rate)
             if e < best_e - 1e-9 * max(1.0, abs(best_e) if math.isfinite(best_e) else 1.0):
                 best, best_e = p, e

@@ -18,8 +18,12 @@ Segments:
 
 A segment that would enter a no-fly zone (meet its interior) is replaced by the shortest path
 round the zones: a visibility graph over the vertices of the zones buffered outwards by
-`NFZ_MARGIN`, solved with `scipy.sparse.csgraph.dijkstra`. Flying over the bounding rectangle
-outside the area is allowed. A kept cell whose centre lies inside a no-fly zone (it is kept for
+`NFZ_MARGIN`, solved with `scipy.sparse.csgraph.dijkstra`. With a fence (``keep_in``, SPEC §14:
+the coverage path never leaves the area plus half a cell, `eaoa.topview.fence`) the outside of
+the fence is one more no-fly region: a transition across a concave field's bay goes round it
+inside the fence (the graph gains the fence's reflex corners); only where no way exists inside
+it (a zone cutting the field in two) is the transition flown outside, as a ``TRANSIT`` leg.
+Flying over the bounding rectangle within half a cell of the area is allowed. A kept cell whose centre lies inside a no-fly zone (it is kept for
 its free part) is visited at the point of its free part nearest to its centre, pulled
 `NFZ_MARGIN` away from the zone when the free part is wide enough.
 """
@@ -35,6 +39,7 @@ import shapely
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 from shapely.geometry import Polygon
+from shapely.geometry.polygon import orient
 from shapely.ops import nearest_points
 
 from eaoa.energy import get_model
@@ -74,26 +79,54 @@ class NoFlyRouter:
     margin : outward buffer of the zones' vertices used as the graph's nodes [m]
     """
 
-    def __init__(self, no_fly_zones: Sequence[Polygon], margin: float = NFZ_MARGIN) -> None:
+    def __init__(self, no_fly_zones: Sequence[Polygon], margin: float = NFZ_MARGIN,
+                 keep_in: Polygon | None = None) -> None:
         self.margin = float(margin)
         zones = [z for z in no_fly_zones if z is not None and not z.is_empty]
         self.blocked = shapely.union_all(zones) if zones else None
         if self.blocked is not None:
             shapely.prepare(self.blocked)
+        self.keep_in = None if keep_in is None or keep_in.is_empty else keep_in
+        if self.keep_in is not None:
+            shapely.prepare(self.keep_in)
         self._nodes: np.ndarray | None = None
         self._adj: np.ndarray | None = None
         self._cache: dict[tuple, np.ndarray] = {}
+        self._free: NoFlyRouter | None = None
 
     @property
     def active(self) -> bool:
-        return self.blocked is not None and not self.blocked.is_empty
+        return (self.blocked is not None and not self.blocked.is_empty) or self.keep_in is not None
+
+    @property
+    def unfenced(self) -> NoFlyRouter:
+        """The same zones without the fence (the whole flight's transit legs may leave it)."""
+        if self.keep_in is None:
+            return self
+        if self._free is None:
+            self._free = NoFlyRouter([] if self.blocked is None else [self.blocked], self.margin)
+        return self._free
+
+    def leaves(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Whether each segment a[i] → b[i] leaves the fence ``keep_in``. (K,) bool"""
+        a = np.atleast_2d(np.asarray(a, dtype=float))
+        b = np.atleast_2d(np.asarray(b, dtype=float))
+        if self.keep_in is None or len(a) == 0:
+            return np.zeros(len(a), dtype=bool)
+        same = np.all(np.abs(a - b) <= 1e-12, axis=1)
+        geoms = np.empty(len(a), dtype=object)
+        if (~same).any():
+            geoms[~same] = shapely.linestrings(np.stack([a[~same], b[~same]], axis=1))
+        if same.any():
+            geoms[same] = shapely.points(a[same])
+        return ~shapely.covers(self.keep_in, geoms)
 
     def enters(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Whether each segment a[i] → b[i] meets a zone's interior. (K,) bool"""
         a = np.atleast_2d(np.asarray(a, dtype=float))
         b = np.atleast_2d(np.asarray(b, dtype=float))
-        out = np.zeros(len(a), dtype=bool)
-        if not self.active or len(a) == 0:
+        out = self.leaves(a, b)
+        if self.blocked is None or self.blocked.is_empty or len(a) == 0:
             return out
         same = np.all(np.abs(a - b) <= 1e-12, axis=1)
         geoms = np.empty(len(a), dtype=object)
@@ -103,7 +136,7 @@ class NoFlyRouter:
             geoms[same] = shapely.points(a[same])
         near = shapely.intersects(self.blocked, geoms)  # prepared: cheap filter
         if near.any():
-            out[near] = shapely.relate_pattern(geoms[near], self.blocked, "T********")
+            out[near] |= shapely.relate_pattern(geoms[near], self.blocked, "T********")
         return out
 
     def inside(self, pts: np.ndarray) -> np.ndarray:
@@ -111,15 +144,28 @@ class NoFlyRouter:
         pts = np.atleast_2d(np.asarray(pts, dtype=float))
         if not self.active or len(pts) == 0:
             return np.zeros(len(pts), dtype=bool)
-        return shapely.contains_properly(self.blocked, shapely.points(pts))
+        out = np.zeros(len(pts), dtype=bool)
+        if self.blocked is not None and not self.blocked.is_empty:
+            out |= shapely.contains_properly(self.blocked, shapely.points(pts))
+        if self.keep_in is not None:
+            out |= ~shapely.covers(self.keep_in, shapely.points(pts))
+        return out
 
     def _graph(self) -> tuple[np.ndarray, np.ndarray]:
         if self._nodes is None:
-            grown = shapely.buffer(self.blocked, self.margin, join_style="mitre", mitre_limit=2.0)
-            rings = [shapely.get_exterior_ring(g) for g in shapely.get_parts(grown)]
-            for g in shapely.get_parts(grown):
-                rings.extend(shapely.get_interior_ring(g, i) for i in range(shapely.get_num_interior_rings(g)))
-            nodes = np.vstack([shapely.get_coordinates(r)[:-1] for r in rings])
+            rings = []
+            if self.blocked is not None and not self.blocked.is_empty:
+                grown = shapely.buffer(self.blocked, self.margin, join_style="mitre", mitre_limit=2.0)
+                rings += [shapely.get_exterior_ring(g) for g in shapely.get_parts(grown)]
+                for g in shapely.get_parts(grown):
+                    rings.extend(shapely.get_interior_ring(g, i) for i in range(shapely.get_num_interior_rings(g)))
+            parts = [shapely.get_coordinates(r)[:-1] for r in rings if r is not None and not r.is_empty]
+            if self.keep_in is not None:  # the fence's reflex corners, pulled inwards by the margin
+                parts += _fence_nodes(self.keep_in, self.margin)
+            if not parts or sum(len(q) for q in parts) == 0:
+                self._nodes, self._adj = np.zeros((0, 2)), np.zeros((0, 0))
+                return self._nodes, self._adj
+            nodes = np.vstack(parts)
             nodes = nodes[~self.inside(nodes)]
             n = len(nodes)
             i, j = np.triu_indices(n, 1)
@@ -172,10 +218,28 @@ class NoFlyRouter:
         return out
 
 
+def _fence_nodes(keep_in: Polygon, margin: float) -> list[np.ndarray]:
+    """The reflex corners of the fence, pulled ``margin`` inwards: the only places a shortest
+    route inside the fence bends at (its convex arcs never are)."""
+    shrunk = shapely.buffer(keep_in, -margin, join_style="mitre", mitre_limit=2.0)
+    out = []
+    for g in shapely.get_parts(shrunk):
+        g = orient(g, sign=1.0)  # exterior counter-clockwise, holes clockwise: inside on the left
+        for ring in [g.exterior, *g.interiors]:
+            xy = np.asarray(ring.coords)[:-1]
+            if len(xy) < 3:
+                continue
+            d_in = xy - np.roll(xy, 1, axis=0)
+            d_out = np.roll(xy, -1, axis=0) - xy
+            cross = d_in[:, 0] * d_out[:, 1] - d_in[:, 1] * d_out[:, 0]
+            out.append(xy[cross < 0])
+    return out
+
+
 def _visit_points(grid: Grid, rows: np.ndarray, cols: np.ndarray, router: NoFlyRouter) -> np.ndarray:
     """Where each kept cell is visited: its centre, or the nearest free point (module doc)."""
     pts = grid.centres(rows, cols).reshape(-1, 2)
-    bad = np.flatnonzero(router.inside(pts))
+    bad = np.flatnonzero(router.unfenced.inside(pts))  # a centre is within the fence
     if len(bad):
         polys = cell_polygons(grid, rows[bad], cols[bad])
         keep_off = shapely.buffer(router.blocked, router.margin)
@@ -188,6 +252,22 @@ def _visit_points(grid: Grid, rows: np.ndarray, cols: np.ndarray, router: NoFlyR
             log.debug("cell (%d, %d): centre in a no-fly zone, visited at (%.3f, %.3f)",
                       rows[k], cols[k], q.x, q.y)
     return pts
+
+
+def _route(router: NoFlyRouter, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, int]:
+    """A routed transition's points after ``a`` and its kind: inside the fence (``TRANSITION``)
+    when a way exists there, else round the no-fly zones outside it (``TRANSIT``: the only
+    kind of coverage segment allowed to leave the fence, e.g. between two parts of the area a
+    zone separates; logged)."""
+    try:
+        return router.route(a, b)[1:], _TRANS
+    except InfeasibleError:
+        if router.keep_in is None:
+            raise
+    via = router.unfenced.route(a, b)[1:]
+    log.warning("no way from (%.1f, %.1f) to (%.1f, %.1f) inside the area plus half a cell: "
+                "flown as a transit leg outside it", a[0], a[1], b[0], b[1])
+    return via, int(SegmentKind.TRANSIT)
 
 
 def _corner_name(grid: Grid, col_side: int, direction: int) -> str:
@@ -277,9 +357,9 @@ def sweep_candidates(
                 vertex[start + 1 : k + 1] = n_pts + np.arange(k - start)
                 n_pts += k - start
             if k < len(xy) - 1 and blocked[k]:
-                via = router.route(xy[k], xy[k + 1])[1:]
+                via, kind = _route(router, xy[k], xy[k + 1])
                 pts.append(via)
-                kind_parts.append(np.full(len(via), _TRANS))
+                kind_parts.append(np.full(len(via), kind))
                 n_pts += len(via)
                 vertex[k + 1] = n_pts - 1
                 start = k + 1
@@ -338,6 +418,7 @@ def plan_boustrophedon(
     start: str | None = None,
     home=None,
     router: NoFlyRouter | None = None,
+    keep_in: Polygon | None = None,
 ) -> CoveragePlan:
     """The boustrophedon coverage path of least energy among the four candidates (SPEC §2).
 
@@ -352,12 +433,14 @@ def plan_boustrophedon(
         grid corner lies furthest in that compass direction; None = least energy
     home : (x, y) of the take-off point [m], or None: with a home the least energy is that of
         the whole flight (`flight_cost`)
-    router : reuse a `NoFlyRouter` of ``no_fly_zones``
+    router : reuse a `NoFlyRouter` of ``no_fly_zones`` (and its fence)
+    keep_in : the fence (`eaoa.topview.fence.keep_in`) the path's transitions are routed
+        inside, when ``router`` is None; None = no fence
     """
     if start is not None and start not in CORNERS:
         raise ScenarioError(f"grid.start: must be one of {', '.join(CORNERS)}, got {start!r}")
     if router is None:
-        router = NoFlyRouter(no_fly_zones)
+        router = NoFlyRouter(no_fly_zones, keep_in=keep_in)
     plans = sweep_candidates(grid, altitude, no_fly_zones=no_fly_zones, router=router)
     if start is not None:
         v = np.asarray(CORNERS[start])
@@ -373,7 +456,7 @@ def plan_boustrophedon(
         idx = next(i for i, s in enumerate(scores) if s >= best - 1e-9 * (1 + abs(best)))
         return plans[idx]
     model = energy_model if energy_model is not None else get_model("linear")
-    energies = [flight_cost(p.path, home, altitude, router, model, speed, rotation_rate)
+    energies = [flight_cost(p.path, home, altitude, router.unfenced, model, speed, rotation_rate)
                 for p in plans]
     least = min(energies)
     idx = next(i for i, e in enumerate(energies) if e <= least + 1e-9 * max(1.0, abs(least)))
