@@ -92,7 +92,13 @@ def export(
     ),
     height_mode: str = typer.Option(
         "relativeToStartPoint", "--height-mode",
-        help="dji-wpml: relativeToStartPoint or EGM96.",
+        help="dji-wpml: relativeToStartPoint, EGM96 or realTimeFollowSurface (M3E/M3T/M3M).",
+    ),
+    altitude: str = typer.Option(
+        None, "--altitude",
+        help="Heights above: relative (home; the default), amsl, or terrain (the ground below: "
+        "MAVLink terrain frame for ardupilot, DJI realTimeFollowSurface, Litchi above ground). "
+        "Over a terrain: DTM, relative and amsl carry the DTM's ground.",
     ),
     max_waypoints: int = typer.Option(
         None, "--max-waypoints",
@@ -143,6 +149,7 @@ def export(
         payload=payload,
         height_mode=height_mode,
         max_waypoints=max_waypoints,
+        altitude=None if altitude is None else altitude.strip().lower(),
     )
     validate_options(key, options)
     if vehicle is not None:
@@ -250,9 +257,11 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
     def check(part_or_flight):
         if vehicle is None:
             return check_plan(sc, part_or_flight)
-        # the out and back legs checked as flown straight (the vehicle's RTL climbs first)
+        # the out and back legs checked as flown straight (the vehicle's RTL climbs first); they
+        # leave the area's fence (SPEC §14) as transit legs do, so the fence is not checked here
         n = len(part_or_flight)
-        return check_plan(sc, _sortie_path(part_or_flight, 0, n - 1, hxyz, vertical_then_level))
+        return check_plan(sc, _sortie_path(part_or_flight, 0, n - 1, hxyz, vertical_then_level),
+                          fence=False)
 
     try:
         if vehicle is not None:
