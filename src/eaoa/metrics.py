@@ -17,6 +17,7 @@ import numpy as np
 import shapely
 
 from eaoa.energy import EnergyModel, get_model
+from eaoa.geometry import union
 from eaoa.kinematics import completion_time, merge_points, turn_angles
 from eaoa.path import Path
 from eaoa.topview.grid import cell_polygons
@@ -53,7 +54,7 @@ def footprint_region(path: Path, cell_width: float, cell_length: float, altitude
     region it sweeps is exactly the convex hull of the footprints at the two ends (for convex
     A, B: ∪ₜ((1 − t)A + tB) = conv(A ∪ B)); this is the limit of sampling the path every ≤ 1 m
     (SPEC §7) without its cost — one polygon per segment, all built as one array and merged with
-    ``shapely.union_all``.
+    `eaoa.geometry.union` (snap-rounded: GEOS's floating overlay can drop a swath).
     """
     pts = _drop_collinear(path.merged().points)
     if len(pts) == 0:
@@ -85,7 +86,7 @@ def footprint_region(path: Path, cell_width: float, cell_length: float, altitude
                      + across[..., None] * nrm[:, None, :])
     coords = np.concatenate(hulls, axis=1)  # (S, 8, 2)
     geoms = shapely.convex_hull(shapely.multipoints(coords))
-    return shapely.union_all(geoms)
+    return union(geoms)
 
 
 def _drop_collinear(pts: np.ndarray) -> np.ndarray:
@@ -226,12 +227,18 @@ def evaluate(
     """
     uav = scenario.uav
     merged = path.merged()
-    length = merged.length_m
-    turns = float(turn_angles(merged.points).sum())
+    # over real ground (SPEC §16) the flight is the path along the ground: its climbs count
+    air = merged
+    if getattr(scenario, "terrain", None) is not None:
+        from eaoa.terrain.ground import flown
+
+        air = flown(merged, scenario.terrain).merged()
+    length = air.length_m
+    turns = float(turn_angles(air.points).sum())
     tau = completion_time(length, turns, uav.speed, uav.rotation_rate)
     if model is None:
         model = get_model(scenario.energy.model, scenario.energy.params)
-    energy = model.breakdown(merged, uav.speed, uav.rotation_rate)
+    energy = model.breakdown(air, uav.speed, uav.rotation_rate)
     cov = ratio = None
     if with_coverage and len(merged) > 0:
         if coverage_plan is None:
