@@ -4,11 +4,20 @@ from __future__ import annotations
 
 import math
 
+import shapely
+
 from eaoa.energy import EnergyModel, get_model
 from eaoa.errors import ScenarioError
+from eaoa.geometry import union
 from eaoa.topview.fence import fence_half_width, keep_in
 from eaoa.topview.grid import build_grid, cell_size, sweep_angle_longest_side
-from eaoa.topview.sweep import NoFlyRouter, flight_cost, plan_boustrophedon, sweep_candidates
+from eaoa.topview.sweep import (
+    NFZ_MARGIN,
+    NoFlyRouter,
+    flight_cost,
+    plan_boustrophedon,
+    sweep_candidates,
+)
 from eaoa.topview.types import CoveragePlan
 
 __all__ = [
@@ -17,6 +26,7 @@ __all__ = [
     "scenario_cell_size",
     "scenario_fence_half_width",
     "scenario_keep_in",
+    "turn_off_region",
 ]
 
 #: Angles tried by ``sweep_angle="auto"`` (after the longest-side angle). [deg]
@@ -44,6 +54,31 @@ def scenario_fence_half_width(scenario) -> float:
 def scenario_keep_in(scenario):
     """The fence the planners keep the scenario's coverage path in (`eaoa.topview.fence.keep_in`)."""
     return keep_in(scenario.area, scenario_fence_half_width(scenario))
+
+
+def turn_off_region(scenario, margin: float = NFZ_MARGIN):
+    """Where phase 1's routes round the no-fly zones must not turn: the clearance footprints
+    (inflated by ``uav.clearance`` + ``margin``) of the obstacles standing at the flight level
+    within reach of a zone's corners, or None. A transition that turned at a zone's corner
+    inside such an obstacle would leave phase 2 no way on (the batch found boxes overlapping a
+    zone, the corner 0.07 m off the zone and inside the box)."""
+    zones = [z for z in scenario.no_fly_zones if z is not None and not z.is_empty]
+    if not zones or not scenario.obstacles:
+        return None
+    H, c = float(scenario.uav.altitude), float(scenario.uav.clearance)
+    near = shapely.buffer(union(zones), 2.0 * margin + c)
+    nx0, ny0, nx1, ny1 = near.bounds
+    feet = []
+    for ob in scenario.obstacles:
+        x0, y0, z0, x1, y1, z1 = ob.bounds()
+        if z1 <= H - c or z0 >= H + c:  # passed above or below at the flight level
+            continue
+        if x1 < nx0 or x0 > nx1 or y1 < ny0 or y0 > ny1:
+            continue
+        fp = ob.footprint(inflate=c + margin)
+        if fp.intersects(near):
+            feet.append(fp)
+    return union(feet) if feet else None
 
 
 def _resolve(angle) -> float | str:
@@ -97,7 +132,8 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
     home = scenario.home_xy if scenario.home is not None else None
     # shared: its routes do not depend on the grid; the fence keeps the path's transitions
     # within the area plus half a cell (SPEC §14), the transit legs to and from home may leave
-    router = NoFlyRouter(nfz, keep_in=scenario_keep_in(scenario))
+    router = NoFlyRouter(nfz, keep_in=scenario_keep_in(scenario),
+                         turn_off=turn_off_region(scenario))
 
     def one(a: float) -> CoveragePlan:
         grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,

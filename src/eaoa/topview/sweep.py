@@ -77,11 +77,17 @@ class NoFlyRouter:
     ----------
     no_fly_zones : polygons never to be entered (their interiors) [m]
     margin : outward buffer of the zones' vertices used as the graph's nodes [m]
+    keep_in : the fence (SPEC §14) the routes stay in, or None
+    turn_off : where a route must not turn (the obstacles' clearance footprints beside the
+        zones, `turn_off_region`): graph nodes inside it are dropped and the corners of its
+        outline, ``margin`` out, are added. The legs may still cross it (phase 2 bypasses the
+        obstacles on them); only a turning point there could not be left in 3-D.
     """
 
     def __init__(self, no_fly_zones: Sequence[Polygon], margin: float = NFZ_MARGIN,
-                 keep_in: Polygon | None = None) -> None:
+                 keep_in: Polygon | None = None, turn_off: Polygon | None = None) -> None:
         self.margin = float(margin)
+        self.turn_off = None if turn_off is None or turn_off.is_empty else turn_off
         zones = [z for z in no_fly_zones if z is not None and not z.is_empty]
         self.blocked = shapely.union_all(zones) if zones else None
         if self.blocked is not None:
@@ -104,7 +110,8 @@ class NoFlyRouter:
         if self.keep_in is None:
             return self
         if self._free is None:
-            self._free = NoFlyRouter([] if self.blocked is None else [self.blocked], self.margin)
+            self._free = NoFlyRouter([] if self.blocked is None else [self.blocked], self.margin,
+                                     turn_off=self.turn_off)
         return self._free
 
     def leaves(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -162,11 +169,17 @@ class NoFlyRouter:
             parts = [shapely.get_coordinates(r)[:-1] for r in rings if r is not None and not r.is_empty]
             if self.keep_in is not None:  # the fence's reflex corners, pulled inwards by the margin
                 parts += _fence_nodes(self.keep_in, self.margin)
+            if self.turn_off is not None:  # round the obstacles beside the zones, not in them
+                ring = shapely.buffer(self.turn_off, self.margin, join_style="mitre", mitre_limit=2.0)
+                parts += [shapely.get_coordinates(shapely.get_exterior_ring(g))[:-1]
+                          for g in shapely.get_parts(ring)]
             if not parts or sum(len(q) for q in parts) == 0:
                 self._nodes, self._adj = np.zeros((0, 2)), np.zeros((0, 0))
                 return self._nodes, self._adj
             nodes = np.vstack(parts)
             nodes = nodes[~self.inside(nodes)]
+            if self.turn_off is not None:
+                nodes = nodes[~shapely.intersects_xy(self.turn_off, nodes[:, 0], nodes[:, 1])]
             n = len(nodes)
             i, j = np.triu_indices(n, 1)
             vis = ~self.enters(nodes[i], nodes[j])
@@ -203,6 +216,13 @@ class NoFlyRouter:
                 full[k, :n] = np.where(vis, d, 0.0)
                 full[:n, k] = full[k, :n]
             dist, pred = dijkstra(csr_matrix(full), indices=n, return_predecessors=True)
+            if not np.isfinite(dist[n + 1]) and self.turn_off is not None:
+                # no way turning only off the obstacles: turn where the zones alone allow
+                out = NoFlyRouter([] if self.blocked is None else [self.blocked], self.margin,
+                                  keep_in=self.keep_in).route(a, b)
+                self._cache[key] = out
+                self._cache[(*b.round(9), *a.round(9))] = out[::-1]
+                return out
             if not np.isfinite(dist[n + 1]):
                 raise InfeasibleError(
                     f"no route from ({a[0]:.3f}, {a[1]:.3f}) to ({b[0]:.3f}, {b[1]:.3f}) "

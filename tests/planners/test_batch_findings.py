@@ -1,0 +1,82 @@
+"""Scenes the wide batch run found (tests/data/batch/README.md), each kept as a regression."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+from typer.testing import CliRunner
+
+from eaoa.check import check_flight
+from eaoa.cli.main import app
+from eaoa.metrics import footprint_region
+from eaoa.pipeline import compare
+from eaoa.scenario.load import load_scenario
+from eaoa.topview.plan import plan_coverage
+from eaoa.topview.sweep import NFZ_MARGIN
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "batch"
+CORNER_CASES = ["gen-0260-paper-2", "gen-1041-liechtenstein-farm", "gen-1098-demo"]
+BYPASSING = ["eaoa", "eaoa-optimal", "basic", "flyover", "basic-edge"]
+
+
+@pytest.mark.parametrize("name", CORNER_CASES)
+def test_phase_1_never_turns_at_a_zone_corner_inside_an_obstacle(name):
+    sc = load_scenario(DATA / f"{name}.yaml")
+    cov = plan_coverage(sc)
+    pts = cov.path.points
+    turning = np.ones(len(pts), dtype=bool)  # the routes' turning points: no cell is visited there
+    turning[np.asarray(cov.cell_vertex)] = False
+    zones = shapely.union_all(list(sc.no_fly_zones))
+    by_zone = shapely.distance(zones, shapely.points(pts[:, :2])) <= 3 * NFZ_MARGIN
+    corners = pts[by_zone & turning]
+    assert len(corners), "the scene routes round its zone"
+    c = sc.uav.clearance
+    for ob in sc.obstacles:  # oracle: each solid's own exact distance at every corner
+        assert np.all(np.asarray(ob.distance(corners)) >= c - 1e-9), ob.name
+
+
+@pytest.mark.parametrize("name", CORNER_CASES)
+def test_every_bypassing_method_plans_and_keeps_spec_8(name):
+    sc = load_scenario(DATA / f"{name}.yaml")
+    outcomes = compare(sc, BYPASSING).outcomes
+    for method, o in outcomes.items():
+        assert o.flight is not None, method
+        assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
+
+
+def test_the_corner_case_through_the_cli():
+    res = CliRunner().invoke(app, ["plan", str(DATA / "gen-0260-paper-2.yaml"), "-m", "all",
+                                   "--json"])
+    assert res.exit_code == 0, res.output
+    methods = json.loads(res.stdout)["methods"]
+    assert set(methods) >= {"eaoa", "basic", "flyover", "discard", "egcpp"}
+
+
+def test_coverage_counts_every_swath_and_eaoa_covers_at_least_discard():
+    sc = load_scenario(DATA / "gen-0248-paper-2.yaml")
+    cmp = compare(sc, ["eaoa", "discard"])
+    e, d = cmp.outcomes["eaoa"], cmp.outcomes["discard"]
+    assert e.metrics.coverage >= d.metrics.coverage  # SPEC §8.5
+    # oracle: the seen region as the pairwise union of its segments' swaths
+    g = cmp.coverage.grid
+    region = footprint_region(e.result.path, g.cell_width, g.cell_length, sc.uav.altitude)
+    pts = e.result.path.merged().points
+    mids = shapely.points(0.5 * (pts[:-1, :2] + pts[1:, :2]))
+    assert np.all(shapely.contains(region.buffer(1e-6), mids))  # every leg's swath is counted
+
+
+def test_a_single_waypoint_plan_claims_only_the_cell_it_sees():
+    sc = load_scenario(DATA / "gen-0108-demo.yaml")
+    cmp = compare(sc, ["discard", "eaoa"])
+    d = cmp.outcomes["discard"]
+    assert len(d.result.path.merged().points) == 1
+    g = cmp.coverage.grid
+    seen = footprint_region(d.result.path, g.cell_width, g.cell_length, sc.uav.altitude)
+    # a hover sees one footprint: the coverage claimed is that footprint's share of the free area
+    assert seen.area == pytest.approx(g.cell_width * g.cell_length, rel=1e-9)
+    assert d.metrics.coverage * sc.area.area <= seen.area + 1e-6
+    assert cmp.outcomes["eaoa"].metrics.coverage > d.metrics.coverage
