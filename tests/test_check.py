@@ -55,7 +55,9 @@ def test_crossing_a_no_fly_zone_is_caught_but_following_its_edge_is_not():
 
 def test_altitude_band_and_degenerate_paths():
     assert any("outside [0.0, 30.0]" in p for p in check_plan(SC, _path((0, 22, 10), (5, 22, 31))))
-    assert check_plan(SC, _path((0, 22, 10))) == ["path has 1 point(s), needs at least 2"]
+    assert check_plan(SC, _path((0, 22, 10))) == []  # a hover: its point keeps every rule
+    assert any("shed" in p for p in check_plan(SC, _path((50, 10, 10))))  # a hover in the box
+    assert check_plan(SC, np.zeros((0, 3))) == ["path has no point"]
     assert check_plan(SC, np.array([[0, 22, 10], [np.nan, 0, 0]])) == [
         "path has non-finite coordinates"]
 

@@ -17,7 +17,8 @@ only each obstacle solid's own exact functions and shapely, so that it can judge
    (`eaoa.topview.fence`): each segment must be covered by area ⊕ disc(h) (drawn finely, with
    the tolerance; a path without kinds is checked on every segment);
 
-plus: at least 2 points, all finite, kinds aligned and valid. The batch runs it on every plan
+plus: at least one point (a single waypoint — a hover over the one cell a method keeps — is
+checked as a segment of length 0), all finite, kinds aligned and valid. The batch runs it on every plan
 (`eaoa.batch`) and the tests on every method's output.
 
 Over real ground (``terrain:``, `eaoa.terrain.ground`) the path is in the ground-following frame
@@ -79,8 +80,8 @@ def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool
     """
     problems: list[str] = []
     pts = _points_of(path)
-    if len(pts) < 2:
-        return [f"path has {len(pts)} point(s), needs at least 2"]
+    if len(pts) == 0:
+        return ["path has no point"]
     if not np.all(np.isfinite(pts)):
         return ["path has non-finite coordinates"]
     if isinstance(path, Path):
@@ -100,7 +101,9 @@ def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool
     low = np.flatnonzero((z < lo - tol) | (z > z_hi + tol))
     for i in low[:5]:
         problems.append(f"point {i} at altitude {z[i]:.4f} m outside [{float(lo[i])}, {z_hi}]")
-    p0, p1 = pts[:-1], pts[1:]
+    # a single waypoint (a hover over the one cell a method keeps) is checked as a segment of
+    # length 0: its point must keep every rule
+    p0, p1 = (pts[:-1], pts[1:]) if len(pts) > 1 else (pts, pts)
     # (1) brute force over every obstacle with its own exact segment distance (a segment the
     # bounds' gap already puts beyond the clearance is not measured: the gap is a lower bound)
     lo_s, hi_s = np.minimum(p0, p1), np.maximum(p0, p1)
