@@ -10,7 +10,7 @@ import pytest
 import shapely
 from typer.testing import CliRunner
 
-from eaoa.check import check_flight
+from eaoa.check import check_flight, check_plan
 from eaoa.cli.main import app
 from eaoa.metrics import footprint_region
 from eaoa.pipeline import compare
@@ -80,3 +80,13 @@ def test_a_single_waypoint_plan_claims_only_the_cell_it_sees():
     assert seen.area == pytest.approx(g.cell_width * g.cell_length, rel=1e-9)
     assert d.metrics.coverage * sc.area.area <= seen.area + 1e-6
     assert cmp.outcomes["eaoa"].metrics.coverage > d.metrics.coverage
+
+
+def test_a_hover_over_the_one_cell_egcpp_keeps_is_checked_not_refused():
+    sc = load_scenario(DATA / "gen-1691-autzen-stadium.yaml")
+    o = compare(sc, ["egcpp"], options={"egcpp_node_budget": 20_000}).outcomes["egcpp"]
+    pts = o.result.path.merged().points
+    assert len(pts) == 1 and o.flight is None  # one waypoint, no home in this scene
+    assert check_plan(sc, o.result.path) == []
+    c = sc.uav.clearance  # oracle: the point's own distance to every solid
+    assert all(float(ob.distance(pts)[0]) >= c for ob in sc.obstacles)
