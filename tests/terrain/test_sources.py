@@ -122,6 +122,28 @@ def test_dsm_nodata_value_is_masked_and_reported(data_dir, terrain_log):
     assert any("have no data" in r.getMessage() for r in terrain_log.records)
 
 
+def test_nodata_gaps_next_to_a_roof_are_warned_about_and_may_take_the_ground(data_dir,
+                                                                           terrain_log):
+    """A no-data hole beside a house: filled from the nearest cells it becomes roof (possibly a
+    false obstacle), named in one warning; ``nodata: ground`` takes the ground there instead."""
+    data = np.zeros((120, 120))
+    data[50:60, 50:70] = 9.0  # one house
+    data[50:60, 70:80] = np.nan  # no return just east of it
+    _geotiff(data_dir / "hole.tif", data)
+    near = load_scenario(write_scenario(data_dir.parent, [
+        {"source": "dsm", "file": "data/hole.tif"}]))
+    said = {r.getMessage() for r in terrain_log.records
+            if "may be false obstacles" in r.getMessage()}
+    assert len(said) == 1 and "hole.tif" in said.pop()
+    terrain_log.clear()
+    ground = load_scenario(write_scenario(data_dir.parent, [
+        {"source": "dsm", "file": "data/hole.tif", "nodata": "ground"}]))
+    assert not [r for r in terrain_log.records if "may be false obstacles" in r.getMessage()]
+    n_near = sum(b.cell_count for b in _blocks(near))
+    n_ground = sum(b.cell_count for b in _blocks(ground))
+    assert n_ground >= 200 and n_near >= n_ground + 20
+
+
 def test_not_a_raster_is_one_line(data_dir):
     (data_dir / "junk.tif").write_text("not a tiff")
     with pytest.raises(ScenarioError, match="not a raster rasterio can read"):

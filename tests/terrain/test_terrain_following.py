@@ -439,3 +439,4 @@ def test_metrics_over_real_ground_fly_along_it(slope):
     # the lifted flight stays at the planned heights above the ground
     agl = air.points[:, 2] - sc.terrain.height(air.points[:, 0], air.points[:, 1])
     assert agl.min() >= sc.frame.h_min - FOLLOW_TOLERANCE_M
+

@@ -554,6 +554,8 @@ class DsmSourceSpec(_SourceBase):
     resolution: Positive | None = None  #: [m]; default: the file's own
     crs: str | None = None  #: overrides (or supplies) the file's CRS
     ground_window: Positive = 40.0  #: opening window of the derived DTM [m]
+    #: a no-data cell: the nearest cell's surface (conservative) or the ground there
+    nodata: Literal["nearest", "ground"] = "nearest"
 
 
 class LidarSourceSpec(_SourceBase):

@@ -64,6 +64,7 @@ def surface_from_source(
             resolve(spec.file), dst, area,
             dtm=resolve(spec.dtm) if spec.dtm else None, margin=spec.margin,
             resolution=spec.resolution, crs=spec.crs, ground_window=spec.ground_window, where=key,
+            nodata=spec.nodata,
         )
     if spec.source == "lidar":
         from eaoa.terrain.lidar import load_lidar
@@ -108,6 +109,24 @@ def _on_ground(surface: SurfaceModel, ground: Any, spec: Any, area: Any, key: st
     return surface
 
 
+def _warn_gap_obstacles(prisms: RasterPrisms, surface: SurfaceModel, spec: Any, key: str) -> None:
+    """Warn (one line) when obstacle cells stand where the file had no data: the nearest-cell
+    fill of a gap may raise a false obstacle (``nodata: ground`` takes the ground instead)."""
+    import numpy as np
+
+    if surface.gaps is None or not np.any(surface.gaps) or len(prisms) == 0:
+        return
+    n = int(np.count_nonzero(surface.gaps[prisms.cell_i, prisms.cell_j]))
+    if n:
+        import logging
+
+        logging.getLogger(__name__).warning(
+            "%s: %s: %d of its %d obstacle cells stand where the file has no data (filled from "
+            "the nearest cells): they may be false obstacles; nodata: ground takes the ground "
+            "there instead", key, spec.file, n, len(prisms.cell_i),
+        )
+
+
 def obstacles_from_source(
     spec: Any, resolve: Callable[[str], Path], proj: Any, area: Any, key: str,
     ground: Any = None,
@@ -142,6 +161,7 @@ def obstacles_from_source(
         surface = _on_ground(surface, ground, spec, area, key)
     prisms = surface.prisms(spec.min_height, spec.source, f"{spec.source} {Path(spec.file).name}",
                             ground=ground)
+    _warn_gap_obstacles(prisms, surface, spec, key)
     if len(prisms) == 0:
         import logging
 

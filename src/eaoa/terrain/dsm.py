@@ -13,8 +13,9 @@
   (`eaoa.terrain.raster`).
 - Refused with one line: a file rasterio cannot read, no CRS (unless ``crs:`` is given), a DSM
   that does not cover the whole area, no data at all over the area. Warned about: no-data cells
-  over the area (filled from the nearest cell with data), cells of the margin outside the file
-  (taken as bare ground).
+  over the area (filled from the nearest cell with data, or with ``nodata: ground`` the ground
+  there), the obstacle cells that stand in such gaps (possibly false obstacles), cells of the
+  margin outside the file (taken as bare ground).
 """
 
 from __future__ import annotations
@@ -156,22 +157,30 @@ def load_dsm(
     crs: str | None = None,
     ground_window: float = GROUND_WINDOW_M,
     where: str = "obstacles",
+    nodata: str = "nearest",
 ) -> SurfaceModel:
-    """The surface model of a DSM GeoTIFF (and DTM) on the local grid (see the module docstring)."""
+    """The surface model of a DSM GeoTIFF (and DTM) on the local grid (see the module docstring).
+
+    ``nodata``: what a no-data cell of the file becomes — ``nearest`` (the nearest cell with
+    data: conservative next to a roof, but it may raise false obstacles in a gap) or ``ground``
+    (the ground there: no obstacle unless the ground says so).
+    """
     bounds = area.bounds
     dsm, inside, grid = read_raster(
         path, dst_crs, bounds, margin=margin, resolution=resolution, resampling="max", crs=crs,
         where=f"{where}.file", area=area,
     )
     over = _area_cells(grid, area)
-    nodata = inside & np.isnan(dsm)
+    gaps = inside & np.isnan(dsm)
     if not np.any(np.isfinite(dsm) & over):
         raise ScenarioError(f"{where}.file: {path} holds no data over the area")
-    if np.any(nodata & over):
-        n = int(np.count_nonzero(nodata & over))
+    if np.any(gaps & over):
+        n = int(np.count_nonzero(gaps & over))
         log.warning(
-            "%s.file: %s: %d cells over the area (%.1f %%) have no data; filled from the nearest "
-            "cells with data", where, path, n, 100.0 * n / max(1, int(over.sum())),
+            "%s.file: %s: %d cells over the area (%.1f %%) have no data; %s", where, path, n,
+            100.0 * n / max(1, int(over.sum())),
+            "taken as the ground there (nodata: ground)" if nodata == "ground"
+            else "filled from the nearest cells with data",
         )
     if np.any(~inside):
         log.warning(
@@ -193,5 +202,7 @@ def load_dsm(
         ground = fill_nearest(ground)
     else:
         ground = ground_from_surface(dsm, grid.res, ground_window)
+    if nodata == "ground":
+        dsm = np.where(gaps, ground, dsm)
     dsm = np.where(inside, np.maximum(dsm, ground), ground)
-    return SurfaceModel(grid=grid, dsm=dsm, dtm=ground, source=path.name)
+    return SurfaceModel(grid=grid, dsm=dsm, dtm=ground, source=path.name, gaps=gaps)

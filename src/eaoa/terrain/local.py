@@ -102,6 +102,8 @@ class SurfaceModel:
     dsm: np.ndarray  #: (ny, nx) surface height [m], row 0 south
     dtm: np.ndarray  #: (ny, nx) ground height [m], row 0 south
     source: str  #: what it came from, for messages ("ahn.tif", "cloud.laz"...)
+    #: (ny, nx) cells the file holds no data for (filled by the loader), or None
+    gaps: np.ndarray | None = None
 
     def height_grid(self, min_height: float, ground: Any = None) -> HeightGrid:
         """The obstacle cells as a `HeightGrid` in the local z [m].
