@@ -440,3 +440,26 @@ def test_metrics_over_real_ground_fly_along_it(slope):
     agl = air.points[:, 2] - sc.terrain.height(air.points[:, 0], air.points[:, 1])
     assert agl.min() >= sc.frame.h_min - FOLLOW_TOLERANCE_M
 
+
+
+def test_the_3d_view_draws_the_flight_over_the_real_ground(slope):
+    """Over a DTM the 3-D view leaves the frame: the path drawn is the flight along the ground
+    (its heights = the ground + the planned height), and the ground reaches below home."""
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection
+
+    from eaoa.terrain.ground import flown
+    from eaoa.viz.view3d import plot_3d
+
+    sc, comp = slope[:2]
+    result = comp.outcomes["eaoa"].result
+    fig = plot_3d(sc, result)
+    ax = fig.axes[0]
+    lines = [c for c in ax.collections if isinstance(c, Line3DCollection)]
+    assert len(lines) == 1
+    drawn = np.concatenate([np.asarray(s) for s in lines[0]._segments3d])
+    air = flown(result.path, sc.terrain).points
+    assert np.allclose(np.unique(drawn[:, 2].round(6)), np.unique(air[:, 2].round(6)))
+    assert ax.get_zlim()[0] < -3.0  # the embankment's foot lies below home
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)

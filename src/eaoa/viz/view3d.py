@@ -3,7 +3,10 @@
 Each solid is drawn from its own convex parts (``parts()``: prisms, cylinders, spheroids); a
 solid without parts (a mesh, a raster) is drawn as the prism of its ``footprint()`` over its
 height. Round parts get fewer facets when the scene holds many obstacles (they are small in
-the picture then).
+the picture then). Over real ground (``terrain:``, SPEC §16) the picture leaves the
+ground-following frame: every face, the path (as flown along the ground, `eaoa.terrain.ground.
+flown`) and the area's outline are raised by the ground below them, and the ground itself is
+drawn as a shaded surface.
 """
 
 from __future__ import annotations
@@ -181,6 +184,38 @@ def _draw_ground(scenario, ax) -> list:
     return handles
 
 
+def _lift_faces(batch: FaceBatch, height) -> None:
+    """Raise every face vertex of ``batch`` by ``height(x, y)`` [m] (the ground below it)."""
+    for items in batch.faces.values():
+        for k, (f, c) in enumerate(items):
+            g = f.copy()
+            g[:, 2] += height(g[:, 0], g[:, 1])
+            items[k] = (g, c)
+
+
+def _draw_terrain(scenario, ax) -> tuple[list, float]:
+    """The ground over the area's bounding box as a shaded surface and the area's outline on it;
+    (legend handles, lowest ground [m])."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    from eaoa.terrain.ground import densify
+
+    t = scenario.terrain
+    x0, y0, x1, y1 = scenario.area.bounds
+    X, Y = np.meshgrid(np.linspace(x0, x1, 41), np.linspace(y0, y1, 41))
+    Z = t.height(X, Y)
+    faces = _quads(X, Y, Z)
+    _faces3d(ax, faces, "#c9b99a", None, 0.45, shade=True)
+    for poly in polygons(scenario.area):
+        ring = densify(np.c_[np.asarray(poly.exterior.coords)[:, :2], np.zeros(
+            len(poly.exterior.coords))], t.grid.res)
+        ax.plot(ring[:, 0], ring[:, 1], t.height(ring[:, 0], ring[:, 1]), color=AREA_EDGE, lw=1.4)
+    handles = [Line2D([], [], color=AREA_EDGE, lw=1.4, label="area (on the ground)"),
+               Patch(facecolor="#c9b99a", label=f"ground ({t.source})")]
+    return handles, float(Z.min())
+
+
 def draw_path_3d(path, ax) -> list:
     """The path's segments coloured by kind (`KIND_STYLES`) and its start; the legend handles."""
     from matplotlib.lines import Line2D
@@ -236,11 +271,20 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
         if not hasattr(ax, "get_zlim"):
             raise UserInputError("plot_3d: ax must be a 3-D axes (projection='3d')")
 
-    handles: list[Any] = _draw_ground(scenario, ax)
+    terrain = getattr(scenario, "terrain", None)
+    z_floor = 0.0
+    if terrain is None:
+        handles: list[Any] = _draw_ground(scenario, ax)
+    else:
+        from eaoa.terrain.ground import flown
+
+        handles, z_floor = _draw_terrain(scenario, ax)
+        path = flown(path, terrain)
     ext = [np.asarray(scenario.area.bounds)[[0, 1, 0, 2, 3, 2]] * np.array([1, 1, 0, 1, 1, 0])]
     many = len(scenario.obstacles) > MANY_OBSTACLES
     facets = FACETS[1] if many else FACETS[0]
-    target = FaceBatch() if many else ax  # many obstacles: a few collections, one per style
+    # many obstacles: a few collections, one per style; over real ground the faces are lifted
+    target = FaceBatch() if many or terrain is not None else ax
     kinds_seen: list[str] = []
     for ob in scenario.obstacles:
         if not draw_solid(ob, target, facets=facets):
@@ -251,7 +295,11 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
             ext.append(e)
         if ob.kind not in kinds_seen:
             kinds_seen.append(ob.kind)
-    if many:
+    if terrain is not None:
+        _lift_faces(target, terrain.height)
+        rise = float(terrain.height(*np.asarray(scenario.area.bounds).reshape(2, 2).T).max())
+        ext = [e + np.array([0, 0, 0, 0, 0, max(rise, 0.0)]) for e in ext]
+    if many or terrain is not None:
         target.flush(ax)
     for kind in kinds_seen:
         st = obstacle_style(kind)
@@ -269,9 +317,10 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
     ax.set_xlim(lo[0] - pad[0], hi[0] + pad[0])
     ax.set_ylim(lo[1] - pad[1], hi[1] + pad[1])
     zhi = hi[2] * 1.05 if hi[2] > 0 else 1.0
-    ax.set_zlim(0.0, zhi)
-    exag = max(1.0, min_height_ratio * max(span[0], span[1]) / zhi)
-    ax.set_box_aspect((span[0] + 2 * pad[0], span[1] + 2 * pad[1], zhi * exag), zoom=1.12)
+    ax.set_zlim(z_floor, zhi)  # z_floor < 0 only over real ground lower than home
+    exag = max(1.0, min_height_ratio * max(span[0], span[1]) / (zhi - z_floor))
+    ax.set_box_aspect((span[0] + 2 * pad[0], span[1] + 2 * pad[1], (zhi - z_floor) * exag),
+                      zoom=1.12)
     ax.set_xlabel("x east [m]")
     ax.set_ylabel("y north [m]")
     ax.set_zlabel("z up [m]" if exag <= 1.0 + 1e-9 else f"z up [m] (×{exag:.1f})")
