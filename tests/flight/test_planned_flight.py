@@ -153,7 +153,9 @@ def test_fly_warns_of_a_mission_beyond_the_battery(capsys, tmp_path):
     battery = [w for w in doc["warnings"] if w.startswith("battery:")]
     assert len(battery) == 1 and "cannot be flown on one battery" in battery[0]
     code, out, _ = run(capsys, "fly", mission, "--vehicle", "iris-plus")
-    assert code == 0 and "warning: battery:" in out
+    assert code == 0 and "(84 h 01 min)" in out  # + take-off and RTL
+    (line,) = [ln for ln in out.splitlines() if "battery:" in ln]  # one line, not wrapped
+    assert line.startswith("warning: battery:") and line.endswith("splits it)")
     # a short one is not warned about
     code, out, _ = run(capsys, "fly", _long_hold_mission(tmp_path, 0.0), "--vehicle", "iris-plus", "--json")
     assert not [w for w in json.loads(out)["warnings"] if w.startswith("battery:")]
@@ -170,6 +172,8 @@ def test_battery_reserve_warning():
         assert "reserve" in w
     (w,) = battery_warnings(2 * usable, v)
     assert "cannot be flown on one battery" in w and "200 %" in w
+    n = int(np.ceil(2 / (1 - v.reserve_fraction)))
+    assert f"at least {n} sorties" in w
 
 
 def test_plan_warns_of_a_flight_beyond_the_battery(capsys, tmp_path):

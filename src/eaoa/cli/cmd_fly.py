@@ -134,7 +134,9 @@ def _print_tables(console, doc: dict, vehicle: str, payload: float, source: str)
 
     has_log = "measured" in doc
     console.print(f"{source}: vehicle {vehicle}, payload {payload:g} kg")
-    summary = f"time {doc['time_s']:.1f} s, energy {doc['energy_kj']:.2f} kJ, battery {doc['battery_pct']:.1f} %"
+    hours = f" ({int(doc['time_s'] // 3600)} h {int(doc['time_s'] % 3600 // 60):02d} min)" if doc["time_s"] >= 3600 else ""
+    summary = (f"time {doc['time_s']:.1f} s{hours}, energy {doc['energy_kj']:.2f} kJ, "
+               f"battery {doc['battery_pct']:.1f} %")
     if has_log:
         ms = doc["measured"]
         summary += f"   (measured flight: {ms['time_s']:.1f} s, {ms['energy_kj']:.2f} kJ)"
@@ -167,5 +169,5 @@ def _print_tables(console, doc: dict, vehicle: str, payload: float, source: str)
     console.print(t)
     if len(shown) < len(legs):
         console.print(f"… {len(legs) - len(shown)} more legs (all of them with --json)")
-    for w in doc["warnings"]:
-        console.print(f"warning: {w}", style="yellow")
+    for w in doc["warnings"]:  # one line each, unwrapped (scripts grep them)
+        console.print(f"warning: {w}", style="yellow", soft_wrap=True, highlight=False)

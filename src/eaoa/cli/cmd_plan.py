@@ -72,7 +72,7 @@ def plan(
         for name, o in result.outcomes.items():
             more = () if flights is None else flights[name].warnings
             for w in (*o.result.warnings, *more):
-                console.print(f"{name}: {w}", style="yellow")
+                console.print(f"{name}: {w}", style="yellow", soft_wrap=True, highlight=False)
         if out:
             from pathlib import Path
 

@@ -7,6 +7,7 @@ scenario): a planned path, home, speed, vehicle and payload → a `FlightReport`
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -81,9 +82,10 @@ def battery_warnings(energy_kj: float, vehicle: Vehicle) -> list[str]:
     budget = usable * (1.0 - vehicle.reserve_fraction)
     share = 100.0 * energy_kj / usable
     if energy_kj > usable:
+        n = math.ceil(energy_kj / budget) if budget > 0 else 0
         return [f"battery: the flight needs {energy_kj:.1f} kJ, {share:.0f} % of the usable energy "
                 f"of {vehicle.name}'s battery ({usable:.1f} kJ): it cannot be flown on one battery "
-                "(eaoa export --vehicle splits it into sorties)"]
+                f"(at least {n} sorties within the reserve; eaoa export --vehicle splits it)"]
     if energy_kj > budget:
         return [f"battery: the flight needs {energy_kj:.1f} kJ, {share:.0f} % of the usable energy "
                 f"of {vehicle.name}'s battery: it eats into the {100 * vehicle.reserve_fraction:.0f} % "

@@ -478,12 +478,17 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     lo = np.maximum(u, w)
     hi = np.maximum(vmax, lo)
     fits = _ramp_dist(u, hi, amax, jmax) + _ramp_dist(hi, w, amax, jmax) <= L
-    for _ in range(40):
-        mid = 0.5 * (lo + hi)
-        ok = _ramp_dist(u, mid, amax, jmax) + _ramp_dist(mid, w, amax, jmax) <= L
-        lo = np.where(ok, mid, lo)
-        hi = np.where(ok, hi, mid)
-    vp = np.where(fits, np.maximum(vmax, np.maximum(u, w)), lo)
+    vp = hi.copy()
+    short = np.flatnonzero(~fits)  # only the legs too short for vmax are searched
+    if len(short):
+        us, ws, as_, js, Ls = u[short], w[short], amax[short], jmax[short], L[short]
+        lo_s, hi_s = lo[short], hi[short]
+        for _ in range(40):
+            mid = 0.5 * (lo_s + hi_s)
+            ok = _ramp_dist(us, mid, as_, js) + _ramp_dist(mid, ws, as_, js) <= Ls
+            lo_s = np.where(ok, mid, lo_s)
+            hi_s = np.where(ok, hi_s, mid)
+        vp[short] = lo_s
     t1 = _ramp_time(vp - u, amax, jmax)
     t3 = _ramp_time(vp - w, amax, jmax)
     rest = np.maximum(L - _ramp_dist(u, vp, amax, jmax) - _ramp_dist(vp, w, amax, jmax), 0.0)
