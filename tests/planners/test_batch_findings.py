@@ -90,3 +90,10 @@ def test_a_hover_over_the_one_cell_egcpp_keeps_is_checked_not_refused():
     assert check_plan(sc, o.result.path) == []
     c = sc.uav.clearance  # oracle: the point's own distance to every solid
     assert all(float(ob.distance(pts)[0]) >= c for ob in sc.obstacles)
+
+
+def test_a_crown_grazing_the_height_band_does_not_break_the_level_route():
+    sc = load_scenario(DATA / "gen-0790-ahn-suburb.yaml")
+    o = compare(sc, ["flyover"]).outcomes["flyover"]
+    assert o.flight is not None
+    assert check_flight(sc, o.flight.path, o.flight.home[:2]) == []

@@ -320,7 +320,8 @@ def level_route(
                 # an end point (clear in 3-D) stands in the coarse outline: go round the outline
                 # shrunk to leave it just outside; the checks decide on the real clearance
                 core = level_footprint(ob, altitude, checker.clearance, grow=0.0)
-                d = float(shapely.distance(core, ends).min())
+                # an obstacle that only grazes the band (a crown's top at its edge) has no core
+                d = 0.0 if core.is_empty else float(shapely.distance(core, ends).min())
                 if d <= 2 * MARGIN:
                     continue
                 fp = level_footprint(ob, altitude, checker.clearance, grow=d - 2 * MARGIN)
