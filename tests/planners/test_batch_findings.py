@@ -13,6 +13,7 @@ from typer.testing import CliRunner
 from eaoa.check import check_flight, check_plan
 from eaoa.cli.main import app
 from eaoa.metrics import footprint_region
+from eaoa.path import SegmentKind
 from eaoa.pipeline import compare
 from eaoa.scenario.load import load_scenario
 from eaoa.topview.plan import plan_coverage
@@ -97,3 +98,14 @@ def test_a_crown_grazing_the_height_band_does_not_break_the_level_route():
     o = compare(sc, ["flyover"]).outcomes["flyover"]
     assert o.flight is not None
     assert check_flight(sc, o.flight.path, o.flight.home[:2]) == []
+
+
+@pytest.mark.parametrize(("name", "methods"), [("gen-0216-demo", BYPASSING),
+                                               ("gen-0067-paper-1", ["flyover"])])
+def test_a_way_past_that_leaves_the_fence_is_flown_as_a_transit_leg(name, methods):
+    sc = load_scenario(DATA / f"{name}.yaml")
+    for method, o in compare(sc, methods).outcomes.items():
+        # the checker holds every non-transit segment to the fence (SPEC §14)
+        assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
+        assert any("a transit leg" in w for w in o.result.warnings), method
+        assert int(SegmentKind.TRANSIT) in set(o.result.path.kinds.tolist()), method

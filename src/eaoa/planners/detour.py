@@ -80,6 +80,8 @@ class Bypass:
     points: np.ndarray
     use_a: bool = True  #: a virtual A is flown through (False: the leg goes straight to S)
     use_a2: bool = True  #: a virtual A″ is flown through (False: straight on from the last S)
+    #: flown as a transit leg (SPEC §14): the only way past leaves the area plus half a cell
+    transit: bool = False
 
     @property
     def uncovered(self) -> bool:
@@ -395,7 +397,7 @@ def splice(path: Path, cell_vertex: np.ndarray, bypasses: Sequence[Bypass], alti
     """The phase-1 path with each run's blocked cell centres replaced by its bypass.
 
     A bypass's segments are ``DETOUR``; the legs to a virtual A or from a virtual A″ keep the
-    kind of the phase-1 segment they replace.
+    kind of the phase-1 segment they replace; a ``transit`` bypass's are all ``TRANSIT``.
     """
     pts, kinds = path.points, path.kinds
     out_pts: list[np.ndarray] = []
@@ -425,6 +427,8 @@ def splice(path: Path, cell_vertex: np.ndarray, bypasses: Sequence[Bypass], alti
                 new_kinds.append(kinds[i1 - 1] if i1 - 1 < len(kinds) else int(SegmentKind.TRANSITION))
             else:
                 new_kinds.append(int(SegmentKind.DETOUR))
+        if bp.transit:  # its legs may leave the fence: all of them are transit legs
+            new_kinds = [int(SegmentKind.TRANSIT)] * len(new_kinds)
         if (i0 < 0 or i0 < pos) and new_kinds:
             # the path starts at the bypass, or the previous bypass (ending at a virtual A″ just
             # before this run) already gave the kind of the segment that leads into it

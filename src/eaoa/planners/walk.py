@@ -182,8 +182,10 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
             if bp is not None:
                 warnings.append(f"run at cells {_cells(coverage, run)}: 2-D detour (no 3-D bypass fits)")
         if bp is None:
-            bp = _skip(run, checker, H, before, after, st.chained)
-            warnings.append(f"cells {_cells(coverage, run)} left uncovered: no admissible bypass")
+            bp = _skip_or_leave(run, checker, H, before, after, st.chained)
+            warnings.append(f"cells {_cells(coverage, run)} left uncovered: no admissible bypass"
+                            + ("; the way past leaves the area plus half a cell (a transit leg)"
+                               if bp.transit else ""))
         settled.append(_Settled(bp, before, after))
         last_point = _end_point(bp, before, H)
     if tick is not None:
@@ -398,6 +400,19 @@ def _outcome(coverage: CoveragePlan, scene: Scene, st: _Step, done: _Settled) ->
         decision=st.proposal.decision,
         notes=(*st.proposal.notes, *done.notes),
     )
+
+
+def _skip_or_leave(run: Run, checker: PathChecker, H: float, before, after,
+                   chained: bool = False) -> Bypass:
+    """`_skip` inside the fence, else — when the only way past leaves the area plus half a cell
+    (an obstacle or a zone on the field's edge) — the same way without it, flown as a transit
+    leg (SPEC §5: never fail while a way exists; §14: only transit legs leave the fence)."""
+    try:
+        return _skip(run, checker, H, before, after, chained)
+    except InfeasibleError:
+        if not checker.fenced:
+            raise
+    return replace(_skip(run, checker.unfenced, H, before, after, chained), transit=True)
 
 
 def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool = False) -> Bypass:
