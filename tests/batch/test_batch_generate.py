@@ -10,7 +10,14 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import Point, Polygon
 
-from eaoa.batch.generate import GenerateOptions, ObstacleMix, generate_scene, load_field
+from eaoa.batch.generate import (
+    HOME_ROOM,
+    GenerateOptions,
+    ObstacleMix,
+    generate_scene,
+    load_field,
+)
+from eaoa.pipeline import compare
 from eaoa.scenario.load import parse_scenario
 
 FIELDS = {name: load_field(name) for name in ("demo", "paper-1", "paper-2")}
@@ -45,6 +52,37 @@ def test_every_scene_is_a_valid_scenario_on_a_scaled_copy_of_its_field(name, see
     assert opt.ceiling_above[0] - 1e-3 <= ceiling - H <= opt.ceiling_above[1] + 1e-3
     # geographic fields keep their place on Earth, so the scene exports like any scenario
     assert (sc.projection_origin is None) == (fld.origin is None)
+    if fld.origin is not None:  # home (local (0, 0)) is left a vertical take-off
+        column = np.array([[0.0, 0.0, 0.0]]), np.array([[0.0, 0.0, H]])
+        for ob in sc.obstacles:  # oracle: each solid's own exact distance to the column
+            assert float(ob.segment_distance(*column)[0]) >= sc.uav.clearance + HOME_ROOM
+        assert not any(z.intersects(Point(0, 0).buffer(sc.uav.clearance)) for z in sc.no_fly_zones)
+
+
+def test_home_inside_an_obstacle_loses_only_that_obstacle():
+    fld = FIELDS["paper-2"]
+    seeds = [s for s in range(400) if _home_crowded(fld, s)]
+    assert seeds, "some seeds draw an obstacle over home"
+    doc = generate_scene(fld, seeds[0])
+    assert _load(doc).obstacles  # the others stay
+    plan = compare(_load(doc), ["eaoa"]).outcomes["eaoa"]
+    assert plan.flight is not None  # the whole flight takes off at home
+
+
+def _home_crowded(fld, seed) -> bool:
+    """Whether the seed's raw draw (before home is kept free) puts an obstacle over home."""
+    import eaoa.batch.generate as gen
+
+    keep = gen._keep_home_free
+    try:
+        gen._keep_home_free = lambda doc: None
+        raw = generate_scene(fld, seed)
+    finally:
+        gen._keep_home_free = keep
+    sc = _load(raw)
+    col = np.array([[0.0, 0.0, 0.0]]), np.array([[0.0, 0.0, sc.uav.altitude]])
+    return any(float(ob.segment_distance(*col)[0]) < sc.uav.clearance + HOME_ROOM
+               for ob in sc.obstacles)
 
 
 def test_obstacles_cover_every_kind_and_height_class():

@@ -187,6 +187,10 @@ def _obstacle(rng, mix: ObstacleMix, xy, H: float, ceiling: float, name: str,
     return doc
 
 
+#: room kept round the take-off column at home, beyond the clearance [m]
+HOME_ROOM = 0.5
+
+
 def generate_scene(fld: Field, seed: int, options: GenerateOptions | None = None,
                    name: str | None = None) -> dict[str, Any]:
     """The scenario document of scene ``seed`` on field ``fld`` (module doc)."""
@@ -207,6 +211,9 @@ def generate_scene(fld: Field, seed: int, options: GenerateOptions | None = None
     p0, p2 = opt.no_fly
     u = rng.random()
     zones = _zones(rng, area, 0 if u < p0 else (2 if u > 1.0 - p2 else 1))
+    if fld.origin is not None:  # home (local (0, 0)) is never in a zone (SPEC §14 refuses it)
+        room = shapely.Point(0.0, 0.0).buffer(opt.clearance[1] + HOME_ROOM)
+        zones = [z for z in zones if not z.intersects(room)]
     doc: dict[str, Any] = {
         "name": name or f"{fld.name}-{seed}",
         "description": f"generated on {fld.name}, seed {seed}",
@@ -224,7 +231,22 @@ def generate_scene(fld: Field, seed: int, options: GenerateOptions | None = None
     if fld.origin is not None:
         doc["origin"] = dict(fld.origin)
     doc["obstacles"] = _obstacles(rng, opt.obstacles, doc, area, zones, H, ceiling)
+    if fld.origin is not None:
+        _keep_home_free(doc)
     return doc
+
+
+def _keep_home_free(doc: dict[str, Any]) -> None:
+    """Drop the drawn obstacles that would leave home (local (0, 0), the field's origin) no
+    vertical take-off (SPEC §14 refuses such a home; the zones round it are dropped as drawn):
+    a scene is a flight a pilot could make. Done after every draw, so the other obstacles stay
+    as seeded."""
+    sc = parse_scenario(doc, Path("generated.yaml"))
+    H, c = float(sc.uav.altitude), float(sc.uav.clearance)
+    foot, top = np.zeros((1, 3)), np.array([[0.0, 0.0, H]])
+    if len(sc.obstacles) == len(doc["obstacles"]):
+        doc["obstacles"] = [d for d, ob in zip(doc["obstacles"], sc.obstacles, strict=True)
+                            if float(ob.segment_distance(foot, top)[0]) >= c + HOME_ROOM]
 
 
 def _obstacles(rng, mix: ObstacleMix, doc, area: Polygon, zones, H: float, ceiling: float):
