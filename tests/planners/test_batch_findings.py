@@ -12,10 +12,11 @@ from typer.testing import CliRunner
 
 from eaoa.check import check_flight, check_plan
 from eaoa.cli.main import app
+from eaoa.errors import ScenarioError
 from eaoa.metrics import footprint_region
 from eaoa.path import SegmentKind
 from eaoa.pipeline import compare
-from eaoa.scenario.load import load_scenario
+from eaoa.scenario.load import load_scenario, parse_scenario
 from eaoa.topview.plan import plan_coverage
 from eaoa.topview.sweep import NFZ_MARGIN
 
@@ -109,3 +110,15 @@ def test_a_way_past_that_leaves_the_fence_is_flown_as_a_transit_leg(name, method
         assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
         assert any("a transit leg" in w for w in o.result.warnings), method
         assert int(SegmentKind.TRANSIT) in set(o.result.path.kinds.tolist()), method
+
+
+def test_home_inside_a_zone_under_auto_sweep_says_so_not_no_cell_kept():
+    # the batch's generator drew a zone over home on paper-2 (seed 273): every candidate's whole
+    # flight was infinite, and the error blamed the grid
+    doc = {"area": {"polygon": [[-50, -50], [150, -50], [150, 100], [-50, 100]]},
+           "no_fly_zones": [{"polygon": [[-10, -10], [10, -10], [10, 10], [-10, 10]]}],
+           "origin": {"lat": 43.7, "lon": 10.4, "alt": 5.0},
+           "grid": {"cell_width": 20, "cell_length": 15, "sweep_angle": "auto"}}
+    sc = parse_scenario(doc, Path("home-in-zone.yaml"))
+    with pytest.raises(ScenarioError, match=r"origin: home \(0\.0, 0\.0\) has no way"):
+        plan_coverage(sc)

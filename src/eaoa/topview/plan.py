@@ -149,12 +149,13 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
         return one(longest)
     if angle != "auto":
         return one(float(angle))
-    best, best_e = None, math.inf
+    best, best_e, kept = None, math.inf, False
     for a in (longest, *AUTO_ANGLES):
         grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,
                           scenario.grid.anchor)
         if not grid.kept.any():
             continue
+        kept = True
         if scenario.grid.start is not None:
             plans = [one(a)]
         else:
@@ -164,6 +165,10 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
                             uav.rotation_rate)
             if e < best_e - 1e-9 * max(1.0, abs(best_e) if math.isfinite(best_e) else 1.0):
                 best, best_e = p, e
+    if best is None and kept:  # every candidate's whole flight is infinite: home is shut in
+        hx, hy = home
+        raise ScenarioError(f"origin: home ({hx:.1f}, {hy:.1f}) has no way to the coverage path "
+                            "round the no-fly zones (is it inside one?)")
     if best is None:
         raise ScenarioError("grid: no cell is kept at any sweep angle")
     return best
