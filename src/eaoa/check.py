@@ -15,7 +15,7 @@ only each obstacle solid's own exact functions and shapely, so that it can judge
 4. the fence (SPEC §14) — no segment but the whole flight's legs (take-off, transit, return,
    landing) leaves the area plus half a cell, h = ½·√(W² + L²) of the scenario's grid cell
    (`eaoa.topview.fence`): each segment must be covered by area ⊕ disc(h) (drawn finely, with
-   the tolerance; a path without kinds is checked on every segment);
+   the tolerance; a coverage path without kinds is checked on every segment);
 
 plus: at least 2 points, all finite, kinds aligned and valid. The batch runs it on every plan
 (`eaoa.batch`) and the tests on every method's output.
@@ -68,15 +68,19 @@ def _box_gap(lo: np.ndarray, hi: np.ndarray, bounds) -> np.ndarray:
 
 
 def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool = False,
-               fence: bool = True) -> list[str]:
+               fence: bool | None = None) -> list[str]:
     """Every violation of SPEC §8.1–8.3 and of the fence (§14) by ``path`` (a `Path` or an
     (N, 3) array [m]); [] = ok.
 
     ``tol`` [m] absorbs rounding (a path written with 1e-9 m digits still passes).
     ``ground_ends``: the first and last points may stand on the ground (z = 0) below
-    ``frame.h_min`` (a whole flight's home). ``fence=False`` skips the fence (a path whose legs
-    to and from home carry no kinds).
+    ``frame.h_min`` (a whole flight's home). ``fence``: check the fence (4); by default on a
+    `Path` (its whole-flight legs exempt by their kinds) and on a bare (N, 3) array that is a
+    coverage path, but not on a bare array with ``ground_ends`` (a whole flight given as points:
+    its legs to and from home cannot be told from the coverage part).
     """
+    if fence is None:
+        fence = isinstance(path, Path) or not ground_ends
     problems: list[str] = []
     pts = _points_of(path)
     if len(pts) < 2:

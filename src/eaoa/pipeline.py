@@ -12,12 +12,11 @@ from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 from typing import Any
 
-from eaoa.errors import ScenarioError
 from eaoa.metrics import Metrics, evaluate
 from eaoa.planners.context import PlanContext, Progress
 from eaoa.planners.registry import ALL_METHODS, get_planner, run_method
 from eaoa.planners.types import PlanResult
-from eaoa.planners.whole_flight import Flight, flight_figures, plan_flight
+from eaoa.planners.whole_flight import Flight, check_home, flight_figures, plan_flight
 from eaoa.scenario.sanity import waypoint_warnings
 from eaoa.scenario.types import Scenario
 from eaoa.topview.plan import plan_coverage
@@ -123,6 +122,8 @@ def prepare(
     """The context and phase 1 of ``scenario``, once for all its methods (`compare`, and the
     batch's workers that plan one method per task)."""
     ctx = PlanContext.build(scenario, options=options, progress=progress)
+    if scenario.home is not None:  # SPEC §14: no plan from a home no take-off can leave
+        check_home(scenario, ctx.checker)
     if progress is not None:
         progress("phase 1", 0, 1)
     coverage = plan_coverage(scenario, model=ctx.energy)
@@ -141,12 +142,9 @@ def plan_one(prepared: Prepared, name: str, *, with_coverage: bool = True) -> Ou
     outcome = measure(ctx, coverage, result, with_coverage=with_coverage)
     if scenario.home is None:
         return outcome
-    try:  # the whole flight (SPEC §14)
-        flight = plan_flight(scenario, result.path, ctx.checker, prepared.legs, model=ctx.energy)
-    except ScenarioError as err:  # no take-off there: said, and no flight planned
-        warn = f"the whole flight is not planned: {err}"
-        return replace(outcome, result=replace(
-            outcome.result, warnings=(*outcome.result.warnings, warn)))
+    # the whole flight (SPEC §14); a home shut in by obstacles and no-fly zones is refused
+    # (ScenarioError, one line: the origin has to move)
+    flight = plan_flight(scenario, result.path, ctx.checker, prepared.legs, model=ctx.energy)
     return replace(outcome, flight=flight, flight_figures=flight_figures(
         flight, scenario, ctx.scene, ctx.energy))
 

@@ -11,11 +11,12 @@ from pathlib import Path as FsPath
 sys.path.insert(0, str(FsPath(__file__).resolve().parents[1]))
 sys.path.insert(0, str(FsPath(__file__).resolve().parent))
 import pytest
-from test_random_scenarios import _plan_all, random_scenario
+from test_random_scenarios import _assert_all_ok, _plan_all, random_scenario
 
 from checkers import assert_plan_ok
 from eaoa.errors import InfeasibleError
 from eaoa.planners.types import PlanResult
+from eaoa.scene.solids import Box, Cylinder, Plate, Tree
 
 
 def test_seed_188_zone_corner_inside_a_crown_is_climbed_over():
@@ -33,18 +34,90 @@ def test_seed_188_zone_corner_inside_a_crown_is_climbed_over():
         assert_plan_ok(sc, res.path, label=method)
 
 
-def test_seed_188_message_never_claims_obstacles_above_the_ceiling():
-    """`basic` on seed 188 still finds no way past the run (its virtual A″ lies in the no-fly
-    zone and the vertex after it in the crown's clearance); its message used to say the
-    obstacles "stand above uav.max_altitude", which is false here: every obstacle is below."""
+def scenario_doc(sc) -> dict:
+    """A scenario file's mapping (SPEC §9) for a generated local-metre scenario: what
+    `eaoa plan` reads back as the same scenario (floats written exactly by YAML)."""
+    def solid(ob) -> dict:
+        common = {"name": ob.name}
+        if isinstance(ob, Box):
+            return {"type": "box", "footprint": [list(p) for p in ob.footprint_xy],
+                    "base": ob.base, "top": ob.top, **common}
+        if isinstance(ob, Cylinder):
+            return {"type": "cylinder", "x": ob.x, "y": ob.y, "radius": ob.radius,
+                    "base": ob.base, "top": ob.top, **common}
+        if isinstance(ob, Plate):
+            return {"type": "plate", "x": ob.x, "y": ob.y, "width": ob.width,
+                    "thickness": ob.thickness, "yaw": ob.yaw, "bottom": ob.bottom, "top": ob.top,
+                    "posts": list(ob.posts), "post_radius": ob.post_radius, **common}
+        if isinstance(ob, Tree):  # a palm is a tree
+            return {"type": ob.kind, "x": ob.x, "y": ob.y, "top": ob.top,
+                    "trunk_radius": ob.trunk_radius, "crown_radius": ob.crown_radius,
+                    "crown_base": ob.crown_base, **common}
+        raise TypeError(type(ob))
+
+    u, g, f = sc.uav, sc.grid, sc.frame
+    return {
+        "name": sc.name,
+        "area": {"polygon": [list(p) for p in sc.area.exterior.coords[:-1]]},
+        "no_fly_zones": [{"polygon": [list(p) for p in z.exterior.coords[:-1]]}
+                         for z in sc.no_fly_zones],
+        "uav": {"altitude": u.altitude, "clearance": u.clearance, "max_altitude": u.max_altitude},
+        "grid": {"cell_width": g.cell_width, "cell_length": g.cell_length,
+                 "sweep_angle": g.sweep_angle},
+        "frame": {"h_min": f.h_min, "h_max": f.h_max},
+        "obstacles": [solid(ob) for ob in sc.obstacles],
+    }
+
+
+def _plan_cli(tmp_path, capsys, sc, *methods) -> dict:
+    import json
+
+    import yaml
+
+    from eaoa.cli.main import main
+
+    f = tmp_path / f"{sc.name}.yaml"
+    f.write_text(yaml.safe_dump(scenario_doc(sc)), encoding="utf-8")
+    args = ["plan", str(f), "--json", "--out", str(tmp_path / "out")]
+    for m in methods:
+        args += ["-m", m]
+    with pytest.raises(SystemExit) as ex:
+        main(args)
+    captured = capsys.readouterr()
+    assert ex.value.code == 0, captured.err
+    return json.loads(captured.out)
+
+
+def test_seed_188_basic_reaches_the_vertex_beyond_one_inside_the_crowns_clearance(tmp_path, capsys):
+    """`basic` on seed 188 raised InfeasibleError while a way exists: its run ends at a virtual
+    A″ inside the no-fly zone, and the phase-1 vertex after it (a transition's corner round the
+    zone) lies inside the tree's crown clearance, so no bypass could reach it — yet `mend`
+    drops that vertex anyway. SPEC §5: never fail while a way exists. The bypass now heads for
+    the first admissible vertex beyond it. Through the library and the CLI."""
     sc = random_scenario(188, auto=False)
-    res = _plan_all(sc)["basic"]
-    if isinstance(res, InfeasibleError):
-        msg = str(res)
-        assert "stand above" not in msg and "stands above" not in msg, msg
-        assert "max_altitude" in msg and "\n" not in msg
-    else:
-        assert_plan_ok(sc, res.path, label="basic")
+    assert all(ob.bounds()[5] < sc.uav.max_altitude for ob in sc.obstacles)
+    results = _plan_all(sc)
+    assert isinstance(results["basic"], PlanResult), results["basic"]
+    _assert_all_ok(sc, results)
+    out = _plan_cli(tmp_path, capsys, sc, "basic", "eaoa")
+    from eaoa.export.pathio import read_path_csv
+
+    for method in ("basic", "eaoa"):
+        assert out["methods"][method]["length_m"] > 0
+        assert_plan_ok(sc, read_path_csv(tmp_path / "out" / f"{method}.csv"), tol=1e-5,
+                       label=method)
+
+
+def test_no_method_raises_on_seed_188_and_messages_never_claim_obstacles_above_the_ceiling():
+    """The message of a walk's InfeasibleError used to say the obstacles "stand above
+    uav.max_altitude" when none did; on seed 188 (every obstacle below the ceiling) no method
+    raises now, and a shut-in run's message names only what truly stands above it."""
+    sc = random_scenario(188, auto=False)
+    for method, res in _plan_all(sc).items():
+        if isinstance(res, InfeasibleError):
+            msg = str(res)
+            assert "stand above" not in msg and "stands above" not in msg, f"{method}: {msg}"
+        assert isinstance(res, PlanResult), f"{method}: {res}"
 
 
 def test_seed_243_flyover_falls_back_beside_a_building_taller_than_the_ceiling():

@@ -198,30 +198,45 @@ def test_start_corner_chosen_with_the_transit_legs(tmp_path):
     assert np.hypot(*first[:2]) < 30.0  # next to home at the north-east corner
 
 
-def _assert_no_flight(capsys, argv, needle: str):
-    """`plan --json` still plans the coverage path, plans no whole flight ("flight": null) and
-    says why in each method's warnings (one line naming the problem)."""
+def _assert_refused(capsys, argv, needle: str, written=None):
+    """The command refuses the scenario: exit 2, one line on stderr naming the problem (and
+    that the origin has to move; the scenario's own warnings may precede it), nothing on
+    stdout, nothing written under ``written``."""
     with pytest.raises(SystemExit) as ex:
         main(argv)
-    out = capsys.readouterr().out
-    assert ex.value.code == 0
-    for method, figures in json.loads(out)["methods"].items():
-        assert figures["flight"] is None, method
-        said = [w for w in figures["warnings"] if "whole flight is not planned" in w]
-        assert len(said) == 1 and needle in said[0] and "\n" not in said[0], figures["warnings"]
+    captured = capsys.readouterr()
+    assert ex.value.code == 2, captured.err
+    errors = [ln for ln in captured.err.strip().splitlines() if not ln.startswith("warning:")]
+    assert len(errors) == 1 and needle in errors[0] and "origin" in errors[0], captured.err
+    assert captured.out == ""
+    if written is not None:
+        assert not written.exists() or not any(written.iterdir())
 
 
-def test_home_inside_a_building_plans_no_flight_and_says_why(tmp_path, capsys):
+def _refused_everywhere(tmp_path, capsys, doc, needle: str):
+    """`plan --json`, `plan --out` and `export` all refuse a home no take-off can leave (SPEC
+    §14: the take-off and return legs pass the checks of every segment, or there is no plan)."""
+    f = _write(tmp_path, doc)
+    _assert_refused(capsys, ["plan", str(f), "--json"], needle)
+    out = tmp_path / "out"
+    _assert_refused(capsys, ["plan", str(f), "--out", str(out)], needle, out)
+    mission = tmp_path / "m" / "mission.waypoints"
+    mission.parent.mkdir()
+    _assert_refused(capsys, ["export", str(f), "--format", "waypoints", "--out", str(mission)],
+                    needle, mission.parent)
+
+
+def test_home_inside_a_building_is_refused_with_one_line(tmp_path, capsys):
     doc = _silo_doc()
     doc["obstacles"].append({"type": "box", "name": "farmhouse", "base": 0, "top": 8,
                              "footprint": [[-5, -5], [5, -5], [5, 5], [-5, 5]]})
-    _assert_no_flight(capsys, ["plan", str(_write(tmp_path, doc)), "--json"], "farmhouse")
+    _refused_everywhere(tmp_path, capsys, doc, "farmhouse")
 
 
-def test_home_in_a_no_fly_zone_plans_no_flight_and_says_why(tmp_path, capsys):
+def test_home_in_a_no_fly_zone_is_refused_with_one_line(tmp_path, capsys):
     doc = _silo_doc()
     doc["no_fly_zones"] = [{"polygon": [[-20, -20], [20, -20], [20, 20], [-20, 20]]}]
-    _assert_no_flight(capsys, ["plan", str(_write(tmp_path, doc)), "--json"], "no-fly zone")
+    _refused_everywhere(tmp_path, capsys, doc, "no-fly zone")
 
 
 def test_transit_climbs_over_a_wall_no_level_route_passes(tmp_path):
@@ -237,7 +252,7 @@ def test_transit_climbs_over_a_wall_no_level_route_passes(tmp_path):
     assert o.flight.path.points[:, 2].max() > 18.0 + CLEARANCE
 
 
-def test_home_shut_in_plans_no_flight_and_says_why(tmp_path, capsys):
+def test_home_shut_in_is_refused_with_one_line(tmp_path, capsys):
     """Four walls round home, taller than the ceiling: no way out."""
     doc = _silo_doc()
     doc["area"] = {"polygon": [[-280, -300], [-100, -300], [-100, -100], [-280, -100]]}
@@ -246,7 +261,7 @@ def test_home_shut_in_plans_no_flight_and_says_why(tmp_path, capsys):
                                    "east": (30, -32, 32, 32), "west": (-32, -32, -30, 32)}.items():
         doc["obstacles"].append({"type": "box", "name": name, "base": 0, "top": 25,
                                  "footprint": [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]})
-    _assert_no_flight(capsys, ["plan", str(_write(tmp_path, doc)), "--json"], "shut in")
+    _refused_everywhere(tmp_path, capsys, doc, "shut in")
 
 
 # ----------------------------------------------------------------------- random fields and homes

@@ -86,7 +86,8 @@ def plan_discard(
         line), TRANSITION (between lines) or DETOUR (routes round removed cells);
         ``uncovered_cells`` the removed cells (row, col), sorted. The path runs from the
         first remaining cell centre to the last one (phase 1's path before its first and after
-        its last visit is not part of the sweep).
+        its last visit is not part of the sweep), but for a one-cell field, flown across its
+        cell as phase 1 flies it.
     """
     grid = coverage.grid
     blocked = _check_inputs(coverage, blocked, altitude)
@@ -153,6 +154,10 @@ def plan_discard(
     z = float(altitude)
     pts: list[np.ndarray] = [np.append(phase1.points[vertex[kept_idx[0]], :2], z)]
     kinds: list[int] = []
+    one_cell = len(cells) == 1 and kept_idx.size == 1
+    if one_cell and vertex[0] > 0:  # a one-cell field is flown across its cell (phase 1)
+        pts = [np.append(p, z) for p in phase1.points[: vertex[0] + 1, :2]]
+        kinds = phase1.kinds[: vertex[0]].tolist()
     for (a, b, cand, link_kinds), is_bad in zip(links, link_bad, strict=True):
         if not is_bad:
             pts.extend(np.column_stack([cand[1:], np.full(len(cand) - 1, z)]))
@@ -171,6 +176,9 @@ def plan_discard(
         xy = grid.centres(route[1:, 0], route[1:, 1])
         pts.extend(np.column_stack([xy, np.full(len(xy), z)]))
         kinds.extend([int(SegmentKind.DETOUR)] * len(xy))
+    if one_cell:
+        pts.extend(np.append(p, z) for p in phase1.points[vertex[0] + 1:, :2])
+        kinds.extend(phase1.kinds[vertex[0]:].tolist())
     path = Path(np.array(pts).reshape(-1, 3), np.array(kinds, dtype=np.int8)).merged()
     return PlanResult(
         method="discard",

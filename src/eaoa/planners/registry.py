@@ -87,6 +87,10 @@ class EgcppPlanner:
             phase1_start=start, progress=ctx.report(self.name),
             keep_in=ctx.checker.router.keep_in,
         )
+        if len(result.path) == 1 and len(coverage.cells) == 1 and not result.uncovered_cells:
+            # a one-cell field: flown across its cell as phase 1 flies it (one waypoint would
+            # have no heading for the camera)
+            result = replace(result, path=coverage.path.merged())
         return replace(result, blocked_cells=n_blocked)
 
 

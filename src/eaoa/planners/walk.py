@@ -156,7 +156,8 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     pts = coverage.path.points
     blocked = blocked_visits(coverage, ctx.scene, H, checker.clearance, mode=policy.mode)
     steps = _steps(ctx, coverage, policy, blocked_runs(coverage, blocked))
-    quick = _first_choices(steps, checker, pts, H)
+    anchors = _anchor_vertices(steps, checker, pts)
+    quick = _first_choices(steps, checker, pts, H, anchors)
     settled: list[_Settled] = []
     warnings: list[str] = []
     last_point: np.ndarray | None = None  # where the previous bypass left the UAV
@@ -164,15 +165,12 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     for k, st in enumerate(steps):
         if tick is not None:
             tick(k, len(steps))
-        run, (i0, i1) = st.run, st.span
-        # the vertex flown just before a virtual A: a phase-1 vertex, or the end of the
-        # previous bypass when that one ends at a virtual A″ right before this run
-        before = None
-        if run.a_virtual and i0 >= 0:
-            before = last_point if st.after_prev and last_point is not None else pts[i0]
-        # the vertex after a virtual A″, unless it belongs to the next run (which checks the
-        # leg from this bypass's end itself)
-        after = pts[i1] if run.a2_virtual and i1 < len(pts) and not st.chained else None
+        run = st.run
+        # the vertex flown just before a virtual A: a phase-1 vertex (`_anchor_vertices`), or
+        # the end of the previous bypass when that one ends at a virtual A″ right before this run
+        before, after = anchors[k]
+        if before is not None and st.after_prev and last_point is not None:
+            before = last_point
         bp = quick[k]
         if bp is None:
             bp = bypass_run(run, st.proposal.all_targets(), checker, H, st.ctx.in_way, before,
@@ -339,18 +337,50 @@ def _cheaper_fallbacks(steps: list[_Step], settled: list[_Settled], checker: Pat
     return out
 
 
-def _first_choices(steps: list[_Step], checker: PathChecker, pts, H: float) -> list[Bypass | None]:
+#: How many phase-1 vertices beyond a virtual A / A″ `_anchor_vertices` looks for one that is
+#: admissible itself.
+_ANCHOR_LOOKAHEAD = 3
+
+
+def _anchor_vertices(steps: list[_Step], checker: PathChecker, pts) -> list[tuple]:
+    """Per run, (before, after): the phase-1 vertex flown just before a virtual A and just after
+    a virtual A″ (None where the run has none, or where the vertex after belongs to the next,
+    chained run, which checks the leg from this bypass's end itself).
+
+    A vertex that breaks the rules itself (a transition's corner round a no-fly zone inside a
+    tree's crown clearance) can be reached by no bypass, and `mend` drops it from the path
+    anyway: the nearest admissible vertex beyond it (up to `_ANCHOR_LOOKAHEAD`, never past the
+    neighbouring run's span) is the one the bypass has to reach instead."""
+    vertex_ok = checker.unfenced.segments_ok(pts, pts)
+    out = []
+    for k, st in enumerate(steps):
+        run, (i0, i1) = st.run, st.span
+        before = after = None
+        if run.a_virtual and i0 >= 0:
+            lo = max(steps[k - 1].span[1] if k > 0 else 0, i0 - _ANCHOR_LOOKAHEAD)
+            j = next((j for j in range(i0, lo - 1, -1) if vertex_ok[j]), i0)
+            before = pts[j]
+        if run.a2_virtual and i1 < len(pts) and not st.chained:
+            hi = min(steps[k + 1].span[0] if k + 1 < len(steps) else len(pts) - 1,
+                     i1 + _ANCHOR_LOOKAHEAD, len(pts) - 1)
+            j = next((j for j in range(i1, hi + 1) if vertex_ok[j]), i1)
+            after = pts[j]
+        out.append((before, after))
+    return out
+
+
+def _first_choices(steps: list[_Step], checker: PathChecker, pts, H: float,
+                   anchors: list[tuple]) -> list[Bypass | None]:
     """Each run's first choice (first target, first shape, both anchors) checked in ONE
     vectorised clearance query over all runs; None where it fails or depends on the bypass
     before (a run chained to the previous one), which the walk then settles run by run."""
     out: list[Bypass | None] = [None] * len(steps)
     cands = []
     for k, st in enumerate(steps):
-        run, (i0, i1) = st.run, st.span
+        run = st.run
         if not st.proposal.targets or st.after_prev:
             continue  # after_prev: its `before` is where the previous bypass leaves the UAV
-        before = pts[i0] if run.a_virtual and i0 >= 0 else None
-        after = pts[i1] if run.a2_virtual and i1 < len(pts) and not st.chained else None
+        before, after = anchors[k]
         bp, poly = first_candidate(run, st.proposal.targets[0], checker, H, st.ctx.in_way,
                                    before, after)
         cands.append((k, bp, poly))

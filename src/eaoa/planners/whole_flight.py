@@ -22,7 +22,9 @@ checked against the obstacle solids and the no-fly zones; they are the only legs
 
 A home that no admissible flight can leave — inside a no-fly zone, within clearance of an
 obstacle (no vertical take-off there), or shut in — is the user's mistake: `ScenarioError`
-naming the problem (the origin has to move).
+naming the problem (the origin has to move). `eaoa.pipeline` checks it before planning
+(`check_home`), so `eaoa plan` and `eaoa export` refuse such a scenario with one line, exit 2,
+nothing written: a plan whose take-off or return cannot be flown is not a plan (SPEC §14).
 """
 
 from __future__ import annotations
@@ -35,7 +37,7 @@ from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.detour import MARGIN, PathChecker, level_route
 
-__all__ = ["Flight", "flight_figures", "plan_flight", "route_leg"]
+__all__ = ["Flight", "check_home", "flight_figures", "plan_flight", "route_leg"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -156,6 +158,15 @@ def route_leg(checker: PathChecker, p, q, kind: SegmentKind, cost=None) -> Path:
     costs = [cost(o) for o in options]
     best = options[int(np.argmin(costs))]  # ties: the first
     return Path.from_points(best, kind)
+
+
+def check_home(scenario, checker: PathChecker) -> None:
+    """`ScenarioError` (one line naming the problem) unless the scenario's home is a take-off
+    site: outside every no-fly zone, its vertical column from the ground to H clear of every
+    obstacle by the clearance (SPEC §14: no plan whose take-off goes through a building)."""
+    hx, hy = (float(v) for v in scenario.home_xy)
+    _check_home(checker.unfenced, np.array([hx, hy, 0.0]),
+                np.array([hx, hy, float(scenario.uav.altitude)]))
 
 
 def _check_home(checker: PathChecker, home: np.ndarray, top: np.ndarray) -> None:

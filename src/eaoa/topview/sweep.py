@@ -10,8 +10,13 @@ phase 1 sees it (`flight_cost`): take-off at home to H, the transit to the candi
 waypoint, the path, the return from its last waypoint and the landing, the transit legs routed
 round the no-fly zones (phase 1 knows no obstacles; phase 2 routes the legs round them).
 
+A field of one kept cell is flown across that cell along the track, from its entry edge through
+its centre to its exit edge (shortened where that would leave the fence or enter a zone): a plan
+of one waypoint would have no heading for the camera, no length and no energy.
+
 Segments:
-- ``SWEEP`` — between the centres of two kept cells adjacent on one sweep line;
+- ``SWEEP`` — between the centres of two kept cells adjacent on one sweep line (and across the
+  cell of a one-cell field);
 - ``TRANSITION`` — from the end of one sweep line to the start of the next, between the pieces
   of a sweep line split by non-kept cells, a hole or a no-fly zone, and every segment routed
   round a no-fly zone.
@@ -254,6 +259,36 @@ def _visit_points(grid: Grid, rows: np.ndarray, cols: np.ndarray, router: NoFlyR
     return pts
 
 
+def _across_one_cell(grid: Grid, router: NoFlyRouter, c: np.ndarray, direction: int):
+    """The path of a field of one kept cell: through its visit point ``c`` along the track
+    (``direction`` · u), from its entry edge to its exit edge — the camera, heading along the
+    track, then sweeps the cell it claims (a single waypoint would have no heading, no length
+    and no energy). Each half is shortened, by bisection, where it would leave the fence or
+    enter a no-fly zone. (points (M, 2), kinds (M − 1,), cell_vertex (1,))"""
+    u = np.asarray(grid.u, dtype=float) * float(direction)
+    ends = []
+    for sign in (-1.0, 1.0):
+        e = c + sign * 0.5 * grid.cell_length * u
+        if router.enters(c[None], e[None])[0]:
+            lo, hi = 0.0, 1.0
+            for _ in range(30):
+                mid = 0.5 * (lo + hi)
+                if router.enters(c[None], (c + mid * (e - c))[None])[0]:
+                    hi = mid
+                else:
+                    lo = mid
+            e = c + lo * (e - c)
+        ends.append(e)
+    pts = [p for p in (ends[0], c, ends[1])]
+    keep = [0, 1, 2]
+    if np.linalg.norm(ends[0] - c) <= 1e-6:
+        keep.remove(0)
+    if np.linalg.norm(ends[1] - c) <= 1e-6:
+        keep.remove(2)
+    out = np.array([pts[i] for i in keep])
+    return out, np.full(len(out) - 1, _SWEEP, dtype=np.int8), np.array([keep.index(1)])
+
+
 def _route(router: NoFlyRouter, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, int]:
     """A routed transition's points after ``a`` and its kind: inside the fence (``TRANSITION``)
     when a way exists there, else round the no-fly zones outside it (``TRANSIT``: the only
@@ -366,8 +401,10 @@ def sweep_candidates(
             else:
                 start = k
         p2 = np.vstack(pts)
-        p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
         kinds_all = np.concatenate(kind_parts) if kind_parts else np.zeros(0, dtype=np.int8)
+        if len(xy) == 1:  # one cell in all: fly across it along the track (module doc)
+            p2, kinds_all, vertex = _across_one_cell(grid, router, xy[0], first_dir)
+        p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
         path = Path(p3, kinds_all)
         plans.append(CoveragePlan(
             grid=grid,

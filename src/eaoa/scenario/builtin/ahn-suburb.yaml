@@ -7,8 +7,10 @@
 # frontal view rendered from the raster itself.
 name: ahn-suburb
 description: "Real surface model: a 100 x 80 m field over a Dutch suburb (AHN 0.5 m DSM), houses and trees as raster prisms."
-area: {polygon: [[-50, -40], [50, -40], [50, 40], [-50, 40]]}
-origin: {lat: 52.045736726221875, lon: 4.201266913323769, alt: 0.0}
+# origin is home, the take-off point (SPEC §14): a free spot in the field (no roof or crown
+# within 5 m of its column), 8 m east and 18 m south of the field's centre
+area: {polygon: [[-58, -22], [42, -22], [42, 58], [-58, 58]]}
+origin: {lat: 52.04557495490638, lon: 4.201383517375339, alt: 0.0}
 uav: {altitude: 12, speed: 8, rotation_rate: 30, width: 0.69, height: 0.375,
       clearance: 1.0, max_altitude: 40}
 frame: {h_min: 0, h_max: 25, max_growth: 3}

@@ -5,8 +5,10 @@
 # return per 2 m cell (the cloud holds about 2 returns per m²: finer cells leave holes in the roofs), the ground the lowest class-2 return per cell.
 name: autzen-stadium
 description: "LiDAR obstacles: a 120 x 100 m field by Autzen Stadium, Oregon (LAZ point cloud gridded at 2 m)."
-area: {polygon: [[-60, -50], [60, -50], [60, 50], [-60, 50]]}
-origin: {lat: 44.050710342098746, lon: -123.07119116832698, alt: 120.0}
+# origin is home, the take-off point (SPEC §14): a free spot in the field (nothing within 5 m
+# of its column), 4 m west and 4 m south of the field's centre
+area: {polygon: [[-56, -46], [64, -46], [64, 54], [-56, 54]]}
+origin: {lat: 44.05067434277495, lon: -123.07124108228999, alt: 120.0}
 uav: {altitude: 12, speed: 8, rotation_rate: 30, width: 0.69, height: 0.375,
       clearance: 1.0, max_altitude: 50}
 frame: {h_min: 0, h_max: 30, max_growth: 3}
