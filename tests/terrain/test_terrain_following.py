@@ -463,3 +463,17 @@ def test_the_3d_view_draws_the_flight_over_the_real_ground(slope):
     import matplotlib.pyplot as plt
 
     plt.close(fig)
+
+
+def test_an_origin_alt_far_from_the_dtm_is_warned_about(tmp_path):
+    src = builtin_path("autzen-slope")
+    doc = yaml.safe_load(src.read_text())
+    data = src.parent / "data" / "terrain"
+    doc["terrain"] = {"dtm": str(data / "autzen-slope-dtm.tif")}
+    doc["obstacles"] = []
+    doc["origin"]["alt"] = 0.0  # the DTM says about 130 m
+    f = tmp_path / "alt.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    sc = load_scenario(f)
+    assert any("origin.alt" in w and "terrain.dtm" in w for w in sc.warnings)
+    assert not any("origin.alt" in w for w in load_scenario("autzen-slope").warnings)

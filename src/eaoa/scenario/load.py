@@ -530,6 +530,11 @@ def _mesh(spec: S.MeshSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
     return [Mesh(str(path), spec.x, spec.y, spec.z, spec.scale, spec.yaw, name=spec.name)]
 
 
+#: Warn when origin.alt and the DTM's ground at home differ by more than this [m] (more than any
+#: geoid undulation between an ellipsoidal and a sea-level datum).
+_ALT_MISMATCH_M = 120.0
+
+
 def _terrain(ctx: _Ctx, spec: S.TerrainSpec, home_xy: tuple[float, float]) -> Any:
     """The real ground of ``terrain:`` (SPEC §16, `eaoa.terrain.ground`)."""
     from eaoa.terrain import _require
@@ -887,6 +892,12 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
     ctx.area = area
     if spec.terrain is not None:
         ctx.ground = _terrain(ctx, spec.terrain, home_xy)
+        if home is not None and abs(float(home.alt) - ctx.ground.datum) > _ALT_MISMATCH_M:
+            ctx.warn(
+                f"terrain.dtm: the ground at home is {ctx.ground.datum:.1f} m in the DTM, origin.alt "
+                f"{float(home.alt):g} m: AMSL heights (--altitude amsl, KML, CSV) start from "
+                "origin.alt; is it the home's altitude above mean sea level?"
+            )
     if isinstance(spec.obstacles, S.ObstacleFileSpec):
         obstacles = _geojson_obstacles(ctx, spec.obstacles)
     else:
