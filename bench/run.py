@@ -6,7 +6,8 @@ registered keys are measured and printed, so a new figure (``plan_2km_s``, ``pap
 calls (fewer with ``--quick``), timed with ``time.perf_counter`` after a warm-up.
 
 ``plan_2km_dsm`` (SPEC §16) is the 2 km square with real DSM patches instead of the solids:
-its time, and its ratio to ``plan_2km_s`` (target ≤ 2). Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 5 × read_ms; heatmap ≤ 5 ms; the 2 km × 2 km
+its time, and its ratio to ``plan_2km_s`` (target ≤ 2); ``plan_2km_terrain`` the same square over
+rolling ground (terrain following) and the time to cut its path to follow the ground. Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 5 × read_ms; heatmap ≤ 5 ms; the 2 km × 2 km
 square with 1 000 obstacles (``plan_2km_s``, method eaoa) ≤ 2 s; both paper scenarios with every
 method but egcpp (``paper_all_s``) ≤ 0.5 s; ``scaling`` reports [kept cells, obstacles, seconds]
 over four squares (0.5, 1, 1.5, 2 km); ``pictures_1km_s`` (every picture of ``plan --out`` for
@@ -223,6 +224,41 @@ def plan_2km_dsm(opts: Options) -> dict[str, float]:
     analytic = _square_s(2000.0, 1000, _mission_repeats(opts))[1]
     return {"seconds": secs, "ratio": secs / analytic, "blocks": float(blocks),
             "cells": float(cells)}
+
+
+@measurement("plan_2km_terrain")
+def plan_2km_terrain(opts: Options) -> dict[str, float]:
+    """SPEC §16 terrain following: the 2 km square of `plan_2km_s` over rolling ground (a smooth
+    synthetic DTM of 2 m cells, 1 001 × 1 001, hills of ±15 m, slopes up to about 0.25):
+    ``seconds`` (`compare(scenario, ["eaoa"])`: the planner works in the ground-following frame,
+    with the clearance grown by 1/σ(slope)), ``ratio`` to `plan_2km_s`, ``follow_s`` (the
+    eaoa path cut to follow the ground within 0.1 m, `eaoa.terrain.ground.follow_ground`),
+    ``vertices`` and ``followed`` (its vertex count before and after)."""
+    from dataclasses import replace
+
+    from eaoa.terrain.ground import Ground, follow_ground
+    from eaoa.terrain.local import LocalGrid
+    from scenarios import square_scenario
+
+    sc = square_scenario(2000.0, 1000, SEED)
+    x0, y0 = sc.area.bounds[:2]
+    grid = LocalGrid(x0 - 1.0, y0 - 1.0, 2.0, 1001, 1001)
+    xc, yc = grid.centres()
+    X, Y = np.meshgrid(xc, yc)
+    dtm = 100.0 + 15.0 * np.sin(X / 190.0) * np.cos(Y / 230.0) + 4.0 * np.sin((X + Y) / 60.0)
+    ground = Ground.build(grid, dtm, sc.home_xy, "synthetic hills")
+    sc = replace(sc, terrain=ground, uav=replace(
+        sc.uav, clearance=sc.uav.clearance * ground.clearance_factor))
+    res = _plan(sc, ["eaoa"])
+    path = res.outcomes["eaoa"].result.path.merged()
+    secs = median_s(lambda: _plan(sc, ["eaoa"]), _mission_repeats(opts))
+    follow = median_s(lambda: follow_ground(path.points, path.kinds, ground),
+                      _mission_repeats(opts))
+    followed = len(follow_ground(path.points, path.kinds, ground)[0])
+    analytic = _square_s(2000.0, 1000, _mission_repeats(opts))[1]
+    return {"seconds": secs, "ratio": secs / analytic, "follow_s": follow,
+            "vertices": float(len(path)), "followed": float(followed),
+            "max_slope": ground.max_slope}
 
 
 @measurement("paper_all_s")
