@@ -477,3 +477,18 @@ def test_an_origin_alt_far_from_the_dtm_is_warned_about(tmp_path):
     sc = load_scenario(f)
     assert any("origin.alt" in w and "terrain.dtm" in w for w in sc.warnings)
     assert not any("origin.alt" in w for w in load_scenario("autzen-slope").warnings)
+
+
+def test_the_top_view_draws_the_ground_as_contours(slope):
+    import matplotlib.pyplot as plt
+    from matplotlib.contour import ContourSet
+
+    from eaoa.terrain.draw import draw_ground_contours
+
+    sc = slope[0]
+    fig, ax = plt.subplots()
+    cs = draw_ground_contours(sc.terrain, sc.area.bounds, ax)
+    assert isinstance(cs, ContourSet) and len(cs.levels) >= 4
+    assert min(cs.levels) <= -4.0 <= 0.0 <= max(cs.levels)  # down the embankment from home
+    assert draw_ground_contours(None, sc.area.bounds, ax) is None
+    plt.close(fig)

@@ -4,7 +4,8 @@
 `eaoa.terrain.raster.RasterBlock`s) and draws each one's obstacle heights [m] as height colours
 lit by a hillshade (matplotlib's ``LightSource``: sun at azimuth 315°, altitude 45°; colours from
 0 m to the 98th percentile of the heights), the ground between them left clear, under the
-obstacles' outlines and the paths.
+obstacles' outlines and the paths. `draw_ground_contours` draws the real ground of a
+``terrain:`` DTM as contour lines (heights above the ground at home).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import numpy as np
 
 from eaoa.terrain.raster import RasterBlock
 
-__all__ = ["draw_surface", "raster_owners"]
+__all__ = ["draw_ground_contours", "draw_surface", "raster_owners"]
 
 
 def raster_owners(obstacles: Sequence[Any]) -> list[Any]:
@@ -55,3 +56,27 @@ def draw_surface(obstacles: Sequence[Any], ax, *, zorder: float = 2.5, cmap: str
     if images:
         images[-1].set_label("surface height")
     return images
+
+
+def draw_ground_contours(terrain: Any, bounds: Sequence[float], ax, *, zorder: float = 2.6):
+    """Contour lines of the real ground (``terrain:``, `eaoa.terrain.ground.Ground`) over
+    ``bounds`` (xmin, ymin, xmax, ymax) [m], heights above the ground at home, labelled; an
+    interval of 1, 2 or 5 × 10^k m giving about ten lines. Returns the contour set, or None
+    (no terrain, or flat ground)."""
+    if terrain is None:
+        return None
+    x0, y0, x1, y1 = bounds
+    n = int(min(400, max(50, max(x1 - x0, y1 - y0) / terrain.grid.res)))
+    X, Y = np.meshgrid(np.linspace(x0, x1, n), np.linspace(y0, y1, n))
+    Z = terrain.height(X, Y)
+    relief = float(Z.max() - Z.min())
+    if relief < 0.05:
+        return None
+    raw = relief / 10.0
+    k = 10.0 ** np.floor(np.log10(raw))
+    step = next(m * k for m in (1.0, 2.0, 5.0, 10.0) if m * k >= raw)
+    levels = np.arange(np.floor(Z.min() / step) * step, Z.max() + step, step)
+    cs = ax.contour(X, Y, Z, levels=levels, colors="#7a6a4f", linewidths=0.6, alpha=0.8,
+                    zorder=zorder)
+    ax.clabel(cs, fmt=lambda v: f"{v:+g} m", fontsize=7)
+    return cs
