@@ -215,3 +215,21 @@ def test_scenario_without_origin_flies_its_coverage_path_and_says_so(capsys, tmp
     entry = json.loads(out)["methods"]["eaoa"]
     assert entry["flight"] is None and entry["predicted_flight"]["time_s"] > 0
     assert any("no whole flight planned" in w for w in entry["warnings"])
+
+
+def test_over_real_ground_the_flight_follows_the_ground(capsys):
+    """autzen-slope (terrain: a DTM): the vehicle flies the heights above the real ground, so
+    its climbs are in the route and priced."""
+    from eaoa.pipeline import compare
+    from eaoa.scenario.load import load_scenario
+    from eaoa.terrain.ground import flown
+
+    sc = load_scenario("autzen-slope")
+    outcome = compare(sc, ["eaoa"], with_coverage=False).outcomes["eaoa"]
+    rep = planned_flight(sc, outcome, "m100")
+    air = flown(outcome.flight.path.merged(), sc.terrain)
+    route = rep.trajectory.route.points + np.array([*outcome.flight.home[:2], 0.0])
+    assert route[:, 2].max() == pytest.approx(air.points[:, 2].max())
+    assert route[:, 2].max() > outcome.flight.path.points[:, 2].max() + 1.0  # climbs the slope
+    flat = fly_mission(mission_from_flight(outcome.flight.path.merged().points, speed=sc.uav.speed), "m100")
+    assert rep.energy_kj > flat.energy_kj

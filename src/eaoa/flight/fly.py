@@ -215,18 +215,50 @@ def flight_mission(scenario, flight, method: str = "", *, clear_corners: bool = 
     """The mission of a planned whole flight (`eaoa.planners.whole_flight.Flight`) of
     `scenario` at ``uav.speed`` (`mission_from_flight`). With `clear_corners`, as `eaoa export`
     writes it: every waypoint's acceptance radius the largest whose corner cut keeps SPEC §8,
-    and a stop where none does (`eaoa.flight.clearance`)."""
+    and a stop where none does (`eaoa.flight.clearance`).
+
+    Over real ground (``terrain:``, SPEC §16) the vehicle flies the path along the ground
+    (`eaoa.terrain.ground.flown`: absolute heights above home, vertices added where the ground
+    bends), so its climbs and descents are priced; the radii are those of the planned vertices
+    (checked in the ground-following frame), the added vertices keep the default radius."""
+    from eaoa.flight.clearance import DEFAULT_CORNER_RADIUS_M, MIN_CORNER_RADIUS_M, STOP_HOLD_S
+
     name = f"{scenario.name} ({method})" if method else scenario.name
-    pts = flight.path.merged().points
-    hold: np.ndarray | float = 0.0
-    radius: np.ndarray | float = 0.0
+    path = flight.path.merged()
+    pts = path.points
+    r = np.full(len(pts), DEFAULT_CORNER_RADIUS_M)
     if clear_corners:
-        from eaoa.flight.clearance import MIN_CORNER_RADIUS_M, STOP_HOLD_S, safe_corner_radii
+        from eaoa.flight.clearance import safe_corner_radii
         from eaoa.planners.context import PlanContext
 
         r = safe_corner_radii(pts, PlanContext.build(scenario).checker.segments_ok)
+    terrain = getattr(scenario, "terrain", None)
+    if terrain is not None:
+        from eaoa.terrain.ground import flown
+
+        air = flown(path, terrain).points
+        r = _carry(pts, air, r, DEFAULT_CORNER_RADIUS_M)
+        pts = air
+    hold: np.ndarray | float = 0.0
+    radius: np.ndarray | float = 0.0
+    if clear_corners:
         stop = r <= 0.0
         hold = np.where(stop, STOP_HOLD_S, 0.0)
         radius = np.where(stop, MIN_CORNER_RADIUS_M, r)
     return mission_from_flight(pts, speed=scenario.uav.speed, hold_s=hold, radius_m=radius,
                                source=name)
+
+
+def _carry(planned: np.ndarray, flown_pts: np.ndarray, values: np.ndarray, fill: float) -> np.ndarray:
+    """`values` of the `planned` vertices carried onto `flown_pts`, which keep every planned
+    vertex in order (same x, y) and add others between them (given `fill`)."""
+    out = np.full(len(flown_pts), float(fill))
+    j = 0
+    for i, p in enumerate(planned[:, :2].tolist()):
+        while j < len(flown_pts) and (abs(flown_pts[j, 0] - p[0]) > 1e-6 or abs(flown_pts[j, 1] - p[1]) > 1e-6):
+            j += 1
+        if j == len(flown_pts):
+            break
+        out[j] = values[i]
+        j += 1
+    return out
