@@ -439,3 +439,56 @@ def test_metrics_over_real_ground_fly_along_it(slope):
     # the lifted flight stays at the planned heights above the ground
     agl = air.points[:, 2] - sc.terrain.height(air.points[:, 0], air.points[:, 1])
     assert agl.min() >= sc.frame.h_min - FOLLOW_TOLERANCE_M
+
+
+
+def test_the_3d_view_draws_the_flight_over_the_real_ground(slope):
+    """Over a DTM the 3-D view leaves the frame: the path drawn is the flight along the ground
+    (its heights = the ground + the planned height), and the ground reaches below home."""
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection
+
+    from eaoa.terrain.ground import flown
+    from eaoa.viz.view3d import plot_3d
+
+    sc, comp = slope[:2]
+    result = comp.outcomes["eaoa"].result
+    fig = plot_3d(sc, result)
+    ax = fig.axes[0]
+    lines = [c for c in ax.collections if isinstance(c, Line3DCollection)]
+    assert len(lines) == 1
+    drawn = np.concatenate([np.asarray(s) for s in lines[0]._segments3d])
+    air = flown(result.path, sc.terrain).points
+    assert np.allclose(np.unique(drawn[:, 2].round(6)), np.unique(air[:, 2].round(6)))
+    assert ax.get_zlim()[0] < -3.0  # the embankment's foot lies below home
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+
+
+def test_an_origin_alt_far_from_the_dtm_is_warned_about(tmp_path):
+    src = builtin_path("autzen-slope")
+    doc = yaml.safe_load(src.read_text())
+    data = src.parent / "data" / "terrain"
+    doc["terrain"] = {"dtm": str(data / "autzen-slope-dtm.tif")}
+    doc["obstacles"] = []
+    doc["origin"]["alt"] = 0.0  # the DTM says about 130 m
+    f = tmp_path / "alt.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    sc = load_scenario(f)
+    assert any("origin.alt" in w and "terrain.dtm" in w for w in sc.warnings)
+    assert not any("origin.alt" in w for w in load_scenario("autzen-slope").warnings)
+
+
+def test_the_top_view_draws_the_ground_as_contours(slope):
+    import matplotlib.pyplot as plt
+    from matplotlib.contour import ContourSet
+
+    from eaoa.terrain.draw import draw_ground_contours
+
+    sc = slope[0]
+    fig, ax = plt.subplots()
+    cs = draw_ground_contours(sc.terrain, sc.area.bounds, ax)
+    assert isinstance(cs, ContourSet) and len(cs.levels) >= 4
+    assert min(cs.levels) <= -4.0 <= 0.0 <= max(cs.levels)  # down the embankment from home
+    assert draw_ground_contours(None, sc.area.bounds, ax) is None
+    plt.close(fig)
