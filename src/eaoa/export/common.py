@@ -278,8 +278,10 @@ class GeoMission:
 
     @property
     def leg_lengths_m(self) -> np.ndarray:
-        """3-D length of each leg, shape (N - 1,). [m]"""
-        return np.linalg.norm(np.diff(self.xyz, axis=0), axis=1)
+        """3-D length of each leg as flown, shape (N - 1,): over x, y and the height above home
+        (over real ground the DTM's rise included; on flat ground = over ``xyz``). [m]"""
+        flown = np.column_stack([self.xyz[:, :2], self.alt_rel])
+        return np.linalg.norm(np.diff(flown, axis=0), axis=1)
 
     def part(self, start: int, stop: int) -> GeoMission:
         """Waypoints ``start`` to ``stop`` inclusive, as a mission of their own."""

@@ -54,7 +54,7 @@ def geojson_document(
     ]
     given = {str(k): _plain(v) for k, v in (metrics or {}).items()}
     props: dict[str, Any] = {key: None for key in METRIC_KEYS}
-    props["length_m"] = float(np.linalg.norm(np.diff(mission.xyz, axis=0), axis=1).sum())
+    props["length_m"] = float(mission.leg_lengths_m.sum())
     props.update(given)
     props.update(
         {
