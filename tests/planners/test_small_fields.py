@@ -144,14 +144,13 @@ def _square(x: float, y: float, w: float, h: float) -> Polygon:
     return Polygon([(x, y), (x + w, y), (x + w, y + h), (x, y + h)])
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "open: a cell whose centre lies in a zone is visited at the nearest free point, reached by a "
-    "last 0.25 m leg off the route round the zone's corner; that leg's heading turns the camera "
-    "footprint and EAOA (phase 1's path) sees 0.997186 where discard, which drops the cell, sees "
-    "0.997215 (SPEC §8.5)"))
 def test_eaoa_covers_at_least_discard_with_two_tiny_zones_and_no_obstacle():
     """Found by a hypothesis search over fields with two small zones and no obstacle (68 × 56 m,
-    two 2 m zones by a corner, 20 × 10 m cells at 155°)."""
+    two 2 m zones by a corner, 20 × 10 m cells at 155°): a cell whose centre lies in a zone was
+    visited at the nearest free point, reached by a last 0.25 m leg off the route round the
+    zone's corner; that leg's heading turned the camera footprint, and EAOA (phase 1's path)
+    saw 0.997186 where discard, which drops the cell, saw 0.997215. Phase 1 now visits such a
+    cell at the route's vertex (`eaoa.topview.sweep._snap_visits`)."""
     sc = Scenario(name="two-tiny-zones", area=_square(0, 0, 68, 56),
                   no_fly_zones=(_square(2, 2, 2, 2), _square(10, 4, 2, 2)),
                   uav=UAV(altitude=10.0, max_altitude=30.0),
@@ -159,6 +158,10 @@ def test_eaoa_covers_at_least_discard_with_two_tiny_zones_and_no_obstacle():
     cmp = compare(sc, ["eaoa", "discard"])
     cover = {m: o.metrics.coverage for m, o in cmp.outcomes.items()}
     assert cover["eaoa"] >= cover["discard"], cover
+    assert check_plan(sc, cmp.outcomes["eaoa"].result.path) == []
+    # no leg shorter than the snap distance is left in phase 1's path
+    legs = np.linalg.norm(np.diff(cmp.coverage.path.points[:, :2], axis=0), axis=1)
+    assert legs.min() >= 0.05 * 10.0 - 1e-9
 
 
 @pytest.mark.parametrize("angle", [0.0, 30.0, 90.0])

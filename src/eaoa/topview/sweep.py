@@ -30,7 +30,9 @@ inside the fence (the graph gains the fence's reflex corners); only where no way
 it (a zone cutting the field in two) is the transition flown outside, as a ``TRANSIT`` leg.
 Flying over the bounding rectangle within half a cell of the area is allowed. A kept cell whose centre lies inside a no-fly zone (it is kept for
 its free part) is visited at the point of its free part nearest to its centre, pulled
-`NFZ_MARGIN` away from the zone when the free part is wide enough.
+`NFZ_MARGIN` away from the zone when the free part is wide enough — or at the vertex of the
+route round the zone just before it, when that lies within `SNAP_FRACTION` of a cell (a tiny
+last leg would only turn the camera's heading, `_snap_visits`).
 """
 
 from __future__ import annotations
@@ -259,6 +261,42 @@ def _visit_points(grid: Grid, rows: np.ndarray, cols: np.ndarray, router: NoFlyR
     return pts
 
 
+#: A visit point moved out of a zone that lies within this fraction of the cell's smaller side
+#: of the route vertex before it is visited at that vertex (`_snap_visits`).
+SNAP_FRACTION = 0.05
+
+
+def _snap_visits(p2: np.ndarray, kinds: np.ndarray, vertex: np.ndarray, router: NoFlyRouter,
+                 snap: float):
+    """Merge a visit point into the route vertex just before it when they are less than
+    ``snap`` [m] apart and the way on from that vertex is clear: a cell whose centre lies in a
+    zone is visited at the nearest free point, which the route round the zone's corner passes
+    a few decimetres away; the tiny last leg between them would turn the camera's heading (and
+    its footprint) for nothing — the plan then sees less than one that skips the cell (SPEC
+    §8.5). (points, kinds, cell_vertex)"""
+    drop = []
+    is_visit = np.zeros(len(p2), dtype=bool)
+    is_visit[vertex] = True
+    for k, v in enumerate(vertex):
+        if v == 0 or v + 1 >= len(p2) or is_visit[v - 1]:
+            continue
+        if np.linalg.norm(p2[v] - p2[v - 1]) >= snap:
+            continue
+        if router.enters(p2[v - 1][None], p2[v + 1][None])[0]:
+            continue
+        drop.append(v)
+        vertex[k] = v - 1
+    if not drop:
+        return p2, kinds, vertex
+    keep = np.ones(len(p2), dtype=bool)
+    keep[drop] = False
+    seg_keep = np.ones(len(kinds), dtype=bool)
+    seg_keep[np.asarray(drop) - 1] = False  # the tiny leg into each merged visit
+    shift = np.cumsum(~keep)
+    vertex = vertex - shift[vertex]
+    return p2[keep], kinds[seg_keep], vertex
+
+
 def _across_one_cell(grid: Grid, router: NoFlyRouter, c: np.ndarray, direction: int):
     """The path of a field of one kept cell: through its visit point ``c`` along the track
     (``direction`` · u), from its entry edge to its exit edge — the camera, heading along the
@@ -404,6 +442,9 @@ def sweep_candidates(
         kinds_all = np.concatenate(kind_parts) if kind_parts else np.zeros(0, dtype=np.int8)
         if len(xy) == 1:  # one cell in all: fly across it along the track (module doc)
             p2, kinds_all, vertex = _across_one_cell(grid, router, xy[0], first_dir)
+        else:
+            p2, kinds_all, vertex = _snap_visits(p2, kinds_all, vertex, router,
+                                                 SNAP_FRACTION * min(grid.cell_width, grid.cell_length))
         p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
         path = Path(p3, kinds_all)
         plans.append(CoveragePlan(
