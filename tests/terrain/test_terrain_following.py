@@ -323,6 +323,10 @@ def test_dji_and_litchi_altitude_modes(slope, tmp_path):
     assert wl.findtext(".//wpml:executeHeightMode", namespaces=ns) == "relativeToStartPoint"
     hr = np.array([float(e.text) for e in wl.findall(".//wpml:executeHeight", namespaces=ns)])
     assert len(hr) > len(h) and hr.min() < 15.0 - 3.0  # down the embankment: below 15 m
+    # the wayline's distance is the flight's along the ground, as the plan's figures say
+    flight_m = comp.outcomes["eaoa"].flight_figures["length_m"]
+    assert float(wl.findtext(".//wpml:distance", namespaces=ns)) == pytest.approx(flight_m,
+                                                                                  rel=5e-3)
     # Litchi: altitudemode 1 (above ground) or 0 (above take-off, over the DTM)
     for alt, mode in (("terrain", "1"), (None, "0")):
         f = tmp_path / f"l-{alt}.csv"
@@ -462,4 +466,33 @@ def test_the_3d_view_draws_the_flight_over_the_real_ground(slope):
     assert ax.get_zlim()[0] < -3.0  # the embankment's foot lies below home
     import matplotlib.pyplot as plt
 
+    plt.close(fig)
+
+
+def test_an_origin_alt_far_from_the_dtm_is_warned_about(tmp_path):
+    src = builtin_path("autzen-slope")
+    doc = yaml.safe_load(src.read_text())
+    data = src.parent / "data" / "terrain"
+    doc["terrain"] = {"dtm": str(data / "autzen-slope-dtm.tif")}
+    doc["obstacles"] = []
+    doc["origin"]["alt"] = 0.0  # the DTM says about 130 m
+    f = tmp_path / "alt.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    sc = load_scenario(f)
+    assert any("origin.alt" in w and "terrain.dtm" in w for w in sc.warnings)
+    assert not any("origin.alt" in w for w in load_scenario("autzen-slope").warnings)
+
+
+def test_the_top_view_draws_the_ground_as_contours(slope):
+    import matplotlib.pyplot as plt
+    from matplotlib.contour import ContourSet
+
+    from eaoa.terrain.draw import draw_ground_contours
+
+    sc = slope[0]
+    fig, ax = plt.subplots()
+    cs = draw_ground_contours(sc.terrain, sc.area.bounds, ax)
+    assert isinstance(cs, ContourSet) and len(cs.levels) >= 4
+    assert min(cs.levels) <= -4.0 <= 0.0 <= max(cs.levels)  # down the embankment from home
+    assert draw_ground_contours(None, sc.area.bounds, ax) is None
     plt.close(fig)

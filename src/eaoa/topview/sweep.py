@@ -10,8 +10,13 @@ phase 1 sees it (`flight_cost`): take-off at home to H, the transit to the candi
 waypoint, the path, the return from its last waypoint and the landing, the transit legs routed
 round the no-fly zones (phase 1 knows no obstacles; phase 2 routes the legs round them).
 
+A field of one kept cell is flown across that cell along the track, from its entry edge through
+its centre to its exit edge (shortened where that would leave the fence or enter a zone): a plan
+of one waypoint would have no heading for the camera, no length and no energy.
+
 Segments:
-- ``SWEEP`` — between the centres of two kept cells adjacent on one sweep line;
+- ``SWEEP`` — between the centres of two kept cells adjacent on one sweep line (and across the
+  cell of a one-cell field);
 - ``TRANSITION`` — from the end of one sweep line to the start of the next, between the pieces
   of a sweep line split by non-kept cells, a hole or a no-fly zone, and every segment routed
   round a no-fly zone.
@@ -25,7 +30,9 @@ inside the fence (the graph gains the fence's reflex corners); only where no way
 it (a zone cutting the field in two) is the transition flown outside, as a ``TRANSIT`` leg.
 Flying over the bounding rectangle within half a cell of the area is allowed. A kept cell whose centre lies inside a no-fly zone (it is kept for
 its free part) is visited at the point of its free part nearest to its centre, pulled
-`NFZ_MARGIN` away from the zone when the free part is wide enough.
+`NFZ_MARGIN` away from the zone when the free part is wide enough — or at the vertex of the
+route round the zone just before it, when that lies within `SNAP_FRACTION` of a cell (a tiny
+last leg would only turn the camera's heading, `_snap_visits`).
 """
 
 from __future__ import annotations
@@ -274,6 +281,72 @@ def _visit_points(grid: Grid, rows: np.ndarray, cols: np.ndarray, router: NoFlyR
     return pts
 
 
+#: A visit point moved out of a zone that lies within this fraction of the cell's smaller side
+#: of the route vertex before it is visited at that vertex (`_snap_visits`).
+SNAP_FRACTION = 0.05
+
+
+def _snap_visits(p2: np.ndarray, kinds: np.ndarray, vertex: np.ndarray, router: NoFlyRouter,
+                 snap: float):
+    """Merge a visit point into the route vertex just before it when they are less than
+    ``snap`` [m] apart and the way on from that vertex is clear: a cell whose centre lies in a
+    zone is visited at the nearest free point, which the route round the zone's corner passes
+    a few decimetres away; the tiny last leg between them would turn the camera's heading (and
+    its footprint) for nothing — the plan then sees less than one that skips the cell (SPEC
+    §8.5). (points, kinds, cell_vertex)"""
+    drop = []
+    is_visit = np.zeros(len(p2), dtype=bool)
+    is_visit[vertex] = True
+    for k, v in enumerate(vertex):
+        if v == 0 or v + 1 >= len(p2) or is_visit[v - 1]:
+            continue
+        if np.linalg.norm(p2[v] - p2[v - 1]) >= snap:
+            continue
+        if router.enters(p2[v - 1][None], p2[v + 1][None])[0]:
+            continue
+        drop.append(v)
+        vertex[k] = v - 1
+    if not drop:
+        return p2, kinds, vertex
+    keep = np.ones(len(p2), dtype=bool)
+    keep[drop] = False
+    seg_keep = np.ones(len(kinds), dtype=bool)
+    seg_keep[np.asarray(drop) - 1] = False  # the tiny leg into each merged visit
+    shift = np.cumsum(~keep)
+    vertex = vertex - shift[vertex]
+    return p2[keep], kinds[seg_keep], vertex
+
+
+def _across_one_cell(grid: Grid, router: NoFlyRouter, c: np.ndarray, direction: int):
+    """The path of a field of one kept cell: through its visit point ``c`` along the track
+    (``direction`` · u), from its entry edge to its exit edge — the camera, heading along the
+    track, then sweeps the cell it claims (a single waypoint would have no heading, no length
+    and no energy). Each half is shortened, by bisection, where it would leave the fence or
+    enter a no-fly zone. (points (M, 2), kinds (M − 1,), cell_vertex (1,))"""
+    u = np.asarray(grid.u, dtype=float) * float(direction)
+    ends = []
+    for sign in (-1.0, 1.0):
+        e = c + sign * 0.5 * grid.cell_length * u
+        if router.enters(c[None], e[None])[0]:
+            lo, hi = 0.0, 1.0
+            for _ in range(30):
+                mid = 0.5 * (lo + hi)
+                if router.enters(c[None], (c + mid * (e - c))[None])[0]:
+                    hi = mid
+                else:
+                    lo = mid
+            e = c + lo * (e - c)
+        ends.append(e)
+    pts = [p for p in (ends[0], c, ends[1])]
+    keep = [0, 1, 2]
+    if np.linalg.norm(ends[0] - c) <= 1e-6:
+        keep.remove(0)
+    if np.linalg.norm(ends[1] - c) <= 1e-6:
+        keep.remove(2)
+    out = np.array([pts[i] for i in keep])
+    return out, np.full(len(out) - 1, _SWEEP, dtype=np.int8), np.array([keep.index(1)])
+
+
 def _route(router: NoFlyRouter, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, int]:
     """A routed transition's points after ``a`` and its kind: inside the fence (``TRANSITION``)
     when a way exists there, else round the no-fly zones outside it (``TRANSIT``: the only
@@ -386,8 +459,13 @@ def sweep_candidates(
             else:
                 start = k
         p2 = np.vstack(pts)
-        p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
         kinds_all = np.concatenate(kind_parts) if kind_parts else np.zeros(0, dtype=np.int8)
+        if len(xy) == 1:  # one cell in all: fly across it along the track (module doc)
+            p2, kinds_all, vertex = _across_one_cell(grid, router, xy[0], first_dir)
+        else:
+            p2, kinds_all, vertex = _snap_visits(p2, kinds_all, vertex, router,
+                                                 SNAP_FRACTION * min(grid.cell_width, grid.cell_length))
+        p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
         path = Path(p3, kinds_all)
         plans.append(CoveragePlan(
             grid=grid,
