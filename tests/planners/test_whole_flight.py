@@ -319,8 +319,10 @@ def test_homes_anywhere_round_random_fields_fly_safely(seed, bearing, reach, wal
     for method in METHODS:
         try:
             result = run_method(ctx, cov, method)
-        except InfeasibleError:
-            assert too_tall
+        except InfeasibleError as err:
+            # a method fails only where walls above the ceiling close the way, or — discard —
+            # where every cell holds an obstacle and nothing is left to fly (a tiny field)
+            assert too_tall or (method == "discard" and "every cell" in str(err)), str(err)
             continue
         try:
             flight = plan_flight(sc, result.path, checker, legs)
