@@ -35,10 +35,6 @@ no_fly_zones:
     - 9.175
   - - 10.072
     - 4.68
-origin:
-  lat: 44.050710342098746
-  lon: -123.07119116832698
-  alt: 120.0
 obstacles:
 - type: plate
   name: ob0
