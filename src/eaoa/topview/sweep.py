@@ -287,8 +287,9 @@ SNAP_FRACTION = 0.05
 
 
 def _snap_visits(p2: np.ndarray, kinds: np.ndarray, vertex: np.ndarray, router: NoFlyRouter,
-                 snap: float):
-    """Merge a visit point into the route vertex just before it when they are less than
+                 snap: float, moved: np.ndarray):
+    """Merge a visit point moved out of a zone (``moved``, per visit) into the route vertex
+    just before it when they are less than
     ``snap`` [m] apart and the way on from that vertex is clear: a cell whose centre lies in a
     zone is visited at the nearest free point, which the route round the zone's corner passes
     a few decimetres away; the tiny last leg between them would turn the camera's heading (and
@@ -298,6 +299,8 @@ def _snap_visits(p2: np.ndarray, kinds: np.ndarray, vertex: np.ndarray, router: 
     is_visit = np.zeros(len(p2), dtype=bool)
     is_visit[vertex] = True
     for k, v in enumerate(vertex):
+        if not moved[k]:  # a cell visited at its centre stays there
+            continue
         if v == 0 or v + 1 >= len(p2) or is_visit[v - 1]:
             continue
         if np.linalg.norm(p2[v] - p2[v - 1]) >= snap:
@@ -463,8 +466,10 @@ def sweep_candidates(
         if len(xy) == 1:  # one cell in all: fly across it along the track (module doc)
             p2, kinds_all, vertex = _across_one_cell(grid, router, xy[0], first_dir)
         else:
+            moved = np.any(np.abs(xy - grid.centres(rows, cols).reshape(-1, 2)) > 1e-9, axis=1)
             p2, kinds_all, vertex = _snap_visits(p2, kinds_all, vertex, router,
-                                                 SNAP_FRACTION * min(grid.cell_width, grid.cell_length))
+                                                 SNAP_FRACTION * min(grid.cell_width, grid.cell_length),
+                                                 moved)
         p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
         path = Path(p3, kinds_all)
         plans.append(CoveragePlan(
