@@ -12,8 +12,13 @@ only each obstacle solid's own exact functions and shapely, so that it can judge
 2. never inside a no-fly zone — each segment's 2-D line must not meet a zone's interior
    (``relate_pattern(line, zone, 'T********')``);
 3. altitude within [frame.h_min, uav.max_altitude];
+4. the fence (SPEC §14) — no segment but the whole flight's legs (take-off, transit, return,
+   landing) leaves the area plus half a cell, h = ½·√(W² + L²) of the scenario's grid cell
+   (`eaoa.topview.fence`): each segment must be covered by area ⊕ disc(h) (drawn finely, with
+   the tolerance; a coverage path without kinds is checked on every segment);
 
-plus: at least 2 points, all finite, kinds aligned and valid. The batch runs it on every plan
+plus: at least one point (a single waypoint — a hover over the one cell a method keeps — is
+checked as a segment of length 0), all finite, kinds aligned and valid. The batch runs it on every plan
 (`eaoa.batch`) and the tests on every method's output.
 
 Over real ground (``terrain:``, `eaoa.terrain.ground`) the path is in the ground-following frame
@@ -35,7 +40,7 @@ import shapely
 from eaoa.path import Path, SegmentKind
 from eaoa.scenario.types import Scenario
 
-__all__ = ["SAMPLE_STEP", "check_flight", "check_plan"]
+__all__ = ["LEG_KINDS", "SAMPLE_STEP", "check_flight", "check_plan"]
 
 SAMPLE_STEP = 0.1  #: spacing of the dense-sampling cross-check [m]
 
@@ -63,17 +68,24 @@ def _box_gap(lo: np.ndarray, hi: np.ndarray, bounds) -> np.ndarray:
     return np.sqrt((gap * gap).sum(axis=1))
 
 
-def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool = False) -> list[str]:
-    """Every violation of SPEC §8.1–8.3 by ``path`` (a `Path` or an (N, 3) array [m]); [] = ok.
+def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool = False,
+               fence: bool | None = None) -> list[str]:
+    """Every violation of SPEC §8.1–8.3 and of the fence (§14) by ``path`` (a `Path` or an
+    (N, 3) array [m]); [] = ok.
 
     ``tol`` [m] absorbs rounding (a path written with 1e-9 m digits still passes).
     ``ground_ends``: the first and last points may stand on the ground (z = 0) below
-    ``frame.h_min`` (a whole flight's home).
+    ``frame.h_min`` (a whole flight's home). ``fence``: check the fence (4); by default on a
+    `Path` (its whole-flight legs exempt by their kinds) and on a bare (N, 3) array that is a
+    coverage path, but not on a bare array with ``ground_ends`` (a whole flight given as points:
+    its legs to and from home cannot be told from the coverage part).
     """
+    if fence is None:
+        fence = isinstance(path, Path) or not ground_ends
     problems: list[str] = []
     pts = _points_of(path)
-    if len(pts) < 2:
-        return [f"path has {len(pts)} point(s), needs at least 2"]
+    if len(pts) == 0:
+        return ["path has no point"]
     if not np.all(np.isfinite(pts)):
         return ["path has non-finite coordinates"]
     if isinstance(path, Path):
@@ -93,7 +105,9 @@ def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool
     low = np.flatnonzero((z < lo - tol) | (z > z_hi + tol))
     for i in low[:5]:
         problems.append(f"point {i} at altitude {z[i]:.4f} m outside [{float(lo[i])}, {z_hi}]")
-    p0, p1 = pts[:-1], pts[1:]
+    # a single waypoint (a hover over the one cell a method keeps) is checked as a segment of
+    # length 0: its point must keep every rule
+    p0, p1 = (pts[:-1], pts[1:]) if len(pts) > 1 else (pts, pts)
     # (1) brute force over every obstacle with its own exact segment distance (a segment the
     # bounds' gap already puts beyond the clearance is not measured: the gap is a lower bound)
     lo_s, hi_s = np.minimum(p0, p1), np.maximum(p0, p1)
@@ -139,7 +153,42 @@ def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool
             for i in hit:
                 problems.append(f"segment {i} {a[i].round(3).tolist()}→{b[i].round(3).tolist()} "
                                 f"enters no-fly zone {zi}")
+    if fence:
+        problems += _fence_problems(scenario, pts, path.kinds if isinstance(path, Path) else None, tol)
     return problems
+
+
+#: The whole flight's legs: the only segments allowed to leave the fence (SPEC §14).
+LEG_KINDS = frozenset(int(k) for k in (SegmentKind.TAKEOFF, SegmentKind.TRANSIT,
+                                        SegmentKind.RETURN, SegmentKind.LANDING))
+
+
+def _fence_problems(scenario: Scenario, pts: np.ndarray, kinds, tol: float) -> list[str]:
+    """The segments (not legs) that leave the area plus half a cell (module doc, 4)."""
+    from eaoa.topview.fence import fence_polygon
+    from eaoa.topview.plan import scenario_fence_half_width
+
+    half = scenario_fence_half_width(scenario)
+    area = scenario.area
+    region = fence_polygon(area, half, tol)
+    shapely.prepare(region)
+    a, b = pts[:-1, :2], pts[1:, :2]
+    test = np.ones(len(a), dtype=bool)
+    if kinds is not None and len(kinds) == len(a):
+        test = ~np.isin(np.asarray(kinds), list(LEG_KINDS))
+    idx = np.flatnonzero(test)
+    if len(idx) == 0:
+        return []
+    still = np.all(np.abs(a[idx] - b[idx]) <= 1e-12, axis=1)
+    geoms = np.where(still, shapely.points(a[idx]),
+                     shapely.linestrings(np.stack([a[idx], b[idx]], axis=1)))
+    out = []
+    for i in idx[~shapely.covers(region, geoms)][:5]:
+        t = np.linspace(0.0, 1.0, 65)[:, None]
+        d = float(shapely.distance(area, shapely.points(a[i] + t * (b[i] - a[i]))).max())
+        out.append(f"segment {i} {a[i].round(3).tolist()}→{b[i].round(3).tolist()} leaves the "
+                   f"area plus half a cell ({half:.2f} m) by {max(d - half, 0.0):.2f} m")
+    return out
 
 
 def check_flight(scenario: Scenario, path: Path, home=None, *, tol: float = 1e-6) -> list[str]:

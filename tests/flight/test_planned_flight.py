@@ -153,7 +153,9 @@ def test_fly_warns_of_a_mission_beyond_the_battery(capsys, tmp_path):
     battery = [w for w in doc["warnings"] if w.startswith("battery:")]
     assert len(battery) == 1 and "cannot be flown on one battery" in battery[0]
     code, out, _ = run(capsys, "fly", mission, "--vehicle", "iris-plus")
-    assert code == 0 and "warning: battery:" in out
+    assert code == 0 and "(84 h 01 min)" in out  # + take-off and RTL
+    (line,) = [ln for ln in out.splitlines() if "battery:" in ln]  # one line, not wrapped
+    assert line.startswith("warning: battery:") and line.endswith("splits it)")
     # a short one is not warned about
     code, out, _ = run(capsys, "fly", _long_hold_mission(tmp_path, 0.0), "--vehicle", "iris-plus", "--json")
     assert not [w for w in json.loads(out)["warnings"] if w.startswith("battery:")]
@@ -170,6 +172,8 @@ def test_battery_reserve_warning():
         assert "reserve" in w
     (w,) = battery_warnings(2 * usable, v)
     assert "cannot be flown on one battery" in w and "200 %" in w
+    n = int(np.ceil(2 / (1 - v.reserve_fraction)))
+    assert f"at least {n} sorties" in w
 
 
 def test_plan_warns_of_a_flight_beyond_the_battery(capsys, tmp_path):
@@ -211,3 +215,21 @@ def test_scenario_without_origin_flies_its_coverage_path_and_says_so(capsys, tmp
     entry = json.loads(out)["methods"]["eaoa"]
     assert entry["flight"] is None and entry["predicted_flight"]["time_s"] > 0
     assert any("no whole flight planned" in w for w in entry["warnings"])
+
+
+def test_over_real_ground_the_flight_follows_the_ground(capsys):
+    """autzen-slope (terrain: a DTM): the vehicle flies the heights above the real ground, so
+    its climbs are in the route and priced."""
+    from eaoa.pipeline import compare
+    from eaoa.scenario.load import load_scenario
+    from eaoa.terrain.ground import flown
+
+    sc = load_scenario("autzen-slope")
+    outcome = compare(sc, ["eaoa"], with_coverage=False).outcomes["eaoa"]
+    rep = planned_flight(sc, outcome, "m100")
+    air = flown(outcome.flight.path.merged(), sc.terrain)
+    route = rep.trajectory.route.points + np.array([*outcome.flight.home[:2], 0.0])
+    assert route[:, 2].max() == pytest.approx(air.points[:, 2].max())
+    assert route[:, 2].max() > outcome.flight.path.points[:, 2].max() + 1.0  # climbs the slope
+    flat = fly_mission(mission_from_flight(outcome.flight.path.merged().points, speed=sc.uav.speed), "m100")
+    assert rep.energy_kj > flat.energy_kj

@@ -257,9 +257,11 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
     def check(part_or_flight):
         if vehicle is None:
             return check_plan(sc, part_or_flight)
-        # the out and back legs checked as flown straight (the vehicle's RTL climbs first)
+        # the out and back legs checked as flown straight (the vehicle's RTL climbs first); they
+        # leave the area's fence (SPEC §14) as transit legs do, so the fence is not checked here
         n = len(part_or_flight)
-        return check_plan(sc, _sortie_path(part_or_flight, 0, n - 1, hxyz, vertical_then_level))
+        return check_plan(sc, _sortie_path(part_or_flight, 0, n - 1, hxyz, vertical_then_level),
+                          fence=False)
 
     try:
         if vehicle is not None:

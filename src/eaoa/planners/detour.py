@@ -80,6 +80,8 @@ class Bypass:
     points: np.ndarray
     use_a: bool = True  #: a virtual A is flown through (False: the leg goes straight to S)
     use_a2: bool = True  #: a virtual A″ is flown through (False: straight on from the last S)
+    #: flown as a transit leg (SPEC §14): the only way past leaves the area plus half a cell
+    transit: bool = False
 
     @property
     def uncovered(self) -> bool:
@@ -98,7 +100,9 @@ class Bypass:
 
 
 class PathChecker:
-    """Checks polylines against SPEC §8: clearance from every solid, no-fly zones, altitude band."""
+    """Checks polylines against SPEC §8: clearance from every solid, no-fly zones, altitude band,
+    and (with ``keep_in``) the fence of SPEC §14: a coverage segment never leaves the area plus
+    half a cell (`eaoa.topview.fence`). `unfenced` checks the whole flight's transit legs."""
 
     def __init__(
         self,
@@ -107,12 +111,31 @@ class PathChecker:
         clearance: float,
         z_min: float,
         z_max: float,
+        keep_in: Polygon | None = None,
     ) -> None:
         self.scene = scene
-        self.router = NoFlyRouter(no_fly_zones)
+        self.router = NoFlyRouter(no_fly_zones, keep_in=keep_in)
         self.clearance = float(clearance)
         self.z_min = float(z_min)
         self.z_max = float(z_max)
+        self._free: PathChecker | None = None
+
+    @property
+    def fenced(self) -> bool:
+        return self.router.keep_in is not None
+
+    @property
+    def unfenced(self) -> PathChecker:
+        """The same checks without the fence (for the transit legs to and from home)."""
+        if not self.fenced:
+            return self
+        if self._free is None:
+            free = PathChecker.__new__(PathChecker)
+            free.scene, free.router = self.scene, self.router.unfenced
+            free.clearance, free.z_min, free.z_max = self.clearance, self.z_min, self.z_max
+            free._free = None
+            self._free = free
+        return self._free
 
     def segments_ok(self, p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
         """(K,) bool: each segment p0[i] → p1[i] (K, 3) keeps every rule."""
@@ -299,17 +322,20 @@ def level_route(
                 # an end point (clear in 3-D) stands in the coarse outline: go round the outline
                 # shrunk to leave it just outside; the checks decide on the real clearance
                 core = level_footprint(ob, altitude, checker.clearance, grow=0.0)
-                d = float(shapely.distance(core, ends).min())
+                # an obstacle that only grazes the band (a crown's top at its edge) has no core
+                d = 0.0 if core.is_empty else float(shapely.distance(core, ends).min())
                 if d <= 2 * MARGIN:
                     continue
                 fp = level_footprint(ob, altitude, checker.clearance, grow=d - 2 * MARGIN)
                 if shapely.intersects(fp, ends).any():
                     continue
             zones.append(fp)
-        if checker.router.active:
+        if checker.router.blocked is not None:
             zones.append(checker.router.blocked)
+        keep_in = checker.router.keep_in
         try:
-            xy = NoFlyRouter(zones, margin=MARGIN).route(p, q) if zones else np.vstack([p, q])
+            xy = (NoFlyRouter(zones, margin=MARGIN, keep_in=keep_in).route(p, q)
+                  if zones or keep_in is not None else np.vstack([p, q]))
         except InfeasibleError:
             return None
         poly = np.column_stack([xy, np.full(len(xy), altitude)])
@@ -371,7 +397,7 @@ def splice(path: Path, cell_vertex: np.ndarray, bypasses: Sequence[Bypass], alti
     """The phase-1 path with each run's blocked cell centres replaced by its bypass.
 
     A bypass's segments are ``DETOUR``; the legs to a virtual A or from a virtual A″ keep the
-    kind of the phase-1 segment they replace.
+    kind of the phase-1 segment they replace; a ``transit`` bypass's are all ``TRANSIT``.
     """
     pts, kinds = path.points, path.kinds
     out_pts: list[np.ndarray] = []
@@ -401,6 +427,8 @@ def splice(path: Path, cell_vertex: np.ndarray, bypasses: Sequence[Bypass], alti
                 new_kinds.append(kinds[i1 - 1] if i1 - 1 < len(kinds) else int(SegmentKind.TRANSITION))
             else:
                 new_kinds.append(int(SegmentKind.DETOUR))
+        if bp.transit:  # its legs may leave the fence: all of them are transit legs
+            new_kinds = [int(SegmentKind.TRANSIT)] * len(new_kinds)
         if (i0 < 0 or i0 < pos) and new_kinds:
             # the path starts at the bypass, or the previous bypass (ending at a virtual A″ just
             # before this run) already gave the kind of the segment that leads into it

@@ -4,7 +4,8 @@ Phase 1's visit order is kept; every visit of a blocked cell is dropped. Between
 remaining visits the phase-1 path is kept when it stays clear of every blocked cell's rectangle;
 otherwise the link is replaced by the least-energy route through neighbouring cell centres on
 the 8-connected grid of non-blocked cells (the whole bounding grid, kept or not: flying over the
-part of the rectangle outside the area is allowed), with no diagonal cutting a blocked cell's
+part of the rectangle within half a cell of the area is allowed; with the fence of SPEC §14 no
+move leaves it), with no diagonal cutting a blocked cell's
 corner, and its collinear points removed. The removed cells stay uncovered (the paper, §2,
 criticises exactly this: "the whole cell won't be covered").
 """
@@ -27,6 +28,7 @@ from eaoa.planners.gridgraph import (
     route_cells,
     segments_enter_no_fly,
     segments_hit_cells,
+    segments_leave,
     simplify_collinear,
 )
 from eaoa.planners.types import PlanResult
@@ -62,6 +64,7 @@ def plan_discard(
     no_fly=None,
     lam: float = LAMBDA_KJ_PER_M,
     gamma: float = GAMMA_KJ_PER_DEG,
+    keep_in=None,
 ) -> PlanResult:
     """Phase 1's sweep with the obstacle cells removed and routed around (method ``discard``).
 
@@ -73,6 +76,8 @@ def plan_discard(
     no_fly : optional no-fly polygons (shapely geometry or sequence of polygons) [m]; detours
         and shortened links never enter them
     lam, gamma : linear energy model of Eq. 12 used to choose the detour routes [kJ/m], [kJ/deg]
+    keep_in : optional polygon, the fence of SPEC §14 (the area plus half a cell,
+        `eaoa.topview.fence.keep_in`); detours and shortened links never leave it
 
     Returns
     -------
@@ -81,7 +86,8 @@ def plan_discard(
         line), TRANSITION (between lines) or DETOUR (routes round removed cells);
         ``uncovered_cells`` the removed cells (row, col), sorted. The path runs from the
         first remaining cell centre to the last one (phase 1's path before its first and after
-        its last visit is not part of the sweep).
+        its last visit is not part of the sweep), but for a one-cell field, flown across its
+        cell as phase 1 flies it.
     """
     grid = coverage.grid
     blocked = _check_inputs(coverage, blocked, altitude)
@@ -93,7 +99,7 @@ def plan_discard(
     phase1 = coverage.path
     warnings: list[str] = []
 
-    graph = build_grid_graph(grid, ~blocked, forbidden=blocked, no_fly=no_fly)
+    graph = build_grid_graph(grid, ~blocked, forbidden=blocked, no_fly=no_fly, keep_in=keep_in)
     keep = ~blocked[cells[:, 0], cells[:, 1]] if len(cells) else np.zeros(0, dtype=bool)
     if keep.any():
         # visits outside the largest connected part of the free grid cannot be reached
@@ -133,10 +139,13 @@ def plan_discard(
     seg_a = np.concatenate([p[:-1] for _, _, p, _ in links] or [np.zeros((0, 2))])
     seg_b = np.concatenate([p[1:] for _, _, p, _ in links] or [np.zeros((0, 2))])
     bad = segments_hit_cells(grid, seg_a, seg_b, np.argwhere(blocked))
-    if no_fly is not None:
+    if no_fly is not None or keep_in is not None:
         shortened = np.array([b != a + 1 for a, b, _, _ in links], dtype=bool)
         test = shortened[seg_link.astype(int)] if seg_link.size else np.zeros(0, dtype=bool)
-        bad[test] |= segments_enter_no_fly(seg_a[test], seg_b[test], no_fly)
+        if no_fly is not None:
+            bad[test] |= segments_enter_no_fly(seg_a[test], seg_b[test], no_fly)
+        if keep_in is not None:
+            bad[test] |= segments_leave(seg_a[test], seg_b[test], keep_in)
     link_bad = np.zeros(len(links), dtype=bool)
     link_bad[seg_link[bad].astype(int)] = True
 
@@ -145,6 +154,10 @@ def plan_discard(
     z = float(altitude)
     pts: list[np.ndarray] = [np.append(phase1.points[vertex[kept_idx[0]], :2], z)]
     kinds: list[int] = []
+    one_cell = len(cells) == 1 and kept_idx.size == 1
+    if one_cell and vertex[0] > 0:  # a one-cell field is flown across its cell (phase 1)
+        pts = [np.append(p, z) for p in phase1.points[: vertex[0] + 1, :2]]
+        kinds = phase1.kinds[: vertex[0]].tolist()
     for (a, b, cand, link_kinds), is_bad in zip(links, link_bad, strict=True):
         if not is_bad:
             pts.extend(np.column_stack([cand[1:], np.full(len(cand) - 1, z)]))
@@ -163,6 +176,9 @@ def plan_discard(
         xy = grid.centres(route[1:, 0], route[1:, 1])
         pts.extend(np.column_stack([xy, np.full(len(xy), z)]))
         kinds.extend([int(SegmentKind.DETOUR)] * len(xy))
+    if one_cell:
+        pts.extend(np.append(p, z) for p in phase1.points[vertex[0] + 1:, :2])
+        kinds.extend(phase1.kinds[vertex[0]:].tolist())
     path = Path(np.array(pts).reshape(-1, 3), np.array(kinds, dtype=np.int8)).merged()
     return PlanResult(
         method="discard",

@@ -156,7 +156,8 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     pts = coverage.path.points
     blocked = blocked_visits(coverage, ctx.scene, H, checker.clearance, mode=policy.mode)
     steps = _steps(ctx, coverage, policy, blocked_runs(coverage, blocked))
-    quick = _first_choices(steps, checker, pts, H)
+    anchors = _anchor_vertices(steps, checker, pts)
+    quick = _first_choices(steps, checker, pts, H, anchors)
     settled: list[_Settled] = []
     warnings: list[str] = []
     last_point: np.ndarray | None = None  # where the previous bypass left the UAV
@@ -164,15 +165,12 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     for k, st in enumerate(steps):
         if tick is not None:
             tick(k, len(steps))
-        run, (i0, i1) = st.run, st.span
-        # the vertex flown just before a virtual A: a phase-1 vertex, or the end of the
-        # previous bypass when that one ends at a virtual A″ right before this run
-        before = None
-        if run.a_virtual and i0 >= 0:
-            before = last_point if st.after_prev and last_point is not None else pts[i0]
-        # the vertex after a virtual A″, unless it belongs to the next run (which checks the
-        # leg from this bypass's end itself)
-        after = pts[i1] if run.a2_virtual and i1 < len(pts) and not st.chained else None
+        run = st.run
+        # the vertex flown just before a virtual A: a phase-1 vertex (`_anchor_vertices`), or
+        # the end of the previous bypass when that one ends at a virtual A″ right before this run
+        before, after = anchors[k]
+        if before is not None and st.after_prev and last_point is not None:
+            before = last_point
         bp = quick[k]
         if bp is None:
             bp = bypass_run(run, st.proposal.all_targets(), checker, H, st.ctx.in_way, before,
@@ -182,8 +180,10 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
             if bp is not None:
                 warnings.append(f"run at cells {_cells(coverage, run)}: 2-D detour (no 3-D bypass fits)")
         if bp is None:
-            bp = _skip(run, checker, H, before, after, st.chained)
-            warnings.append(f"cells {_cells(coverage, run)} left uncovered: no admissible bypass")
+            bp = _skip_or_leave(run, checker, H, before, after, st.chained)
+            warnings.append(f"cells {_cells(coverage, run)} left uncovered: no admissible bypass"
+                            + ("; the way past leaves the area plus half a cell (a transit leg)"
+                               if bp.transit else ""))
         settled.append(_Settled(bp, before, after))
         last_point = _end_point(bp, before, H)
     if tick is not None:
@@ -339,18 +339,50 @@ def _cheaper_fallbacks(steps: list[_Step], settled: list[_Settled], checker: Pat
     return out
 
 
-def _first_choices(steps: list[_Step], checker: PathChecker, pts, H: float) -> list[Bypass | None]:
+#: How many phase-1 vertices beyond a virtual A / A″ `_anchor_vertices` looks for one that is
+#: admissible itself.
+_ANCHOR_LOOKAHEAD = 3
+
+
+def _anchor_vertices(steps: list[_Step], checker: PathChecker, pts) -> list[tuple]:
+    """Per run, (before, after): the phase-1 vertex flown just before a virtual A and just after
+    a virtual A″ (None where the run has none, or where the vertex after belongs to the next,
+    chained run, which checks the leg from this bypass's end itself).
+
+    A vertex that breaks the rules itself (a transition's corner round a no-fly zone inside a
+    tree's crown clearance) can be reached by no bypass, and `mend` drops it from the path
+    anyway: the nearest admissible vertex beyond it (up to `_ANCHOR_LOOKAHEAD`, never past the
+    neighbouring run's span) is the one the bypass has to reach instead."""
+    vertex_ok = checker.unfenced.segments_ok(pts, pts)
+    out = []
+    for k, st in enumerate(steps):
+        run, (i0, i1) = st.run, st.span
+        before = after = None
+        if run.a_virtual and i0 >= 0:
+            lo = max(steps[k - 1].span[1] if k > 0 else 0, i0 - _ANCHOR_LOOKAHEAD)
+            j = next((j for j in range(i0, lo - 1, -1) if vertex_ok[j]), i0)
+            before = pts[j]
+        if run.a2_virtual and i1 < len(pts) and not st.chained:
+            hi = min(steps[k + 1].span[0] if k + 1 < len(steps) else len(pts) - 1,
+                     i1 + _ANCHOR_LOOKAHEAD, len(pts) - 1)
+            j = next((j for j in range(i1, hi + 1) if vertex_ok[j]), i1)
+            after = pts[j]
+        out.append((before, after))
+    return out
+
+
+def _first_choices(steps: list[_Step], checker: PathChecker, pts, H: float,
+                   anchors: list[tuple]) -> list[Bypass | None]:
     """Each run's first choice (first target, first shape, both anchors) checked in ONE
     vectorised clearance query over all runs; None where it fails or depends on the bypass
     before (a run chained to the previous one), which the walk then settles run by run."""
     out: list[Bypass | None] = [None] * len(steps)
     cands = []
     for k, st in enumerate(steps):
-        run, (i0, i1) = st.run, st.span
+        run = st.run
         if not st.proposal.targets or st.after_prev:
             continue  # after_prev: its `before` is where the previous bypass leaves the UAV
-        before = pts[i0] if run.a_virtual and i0 >= 0 else None
-        after = pts[i1] if run.a2_virtual and i1 < len(pts) and not st.chained else None
+        before, after = anchors[k]
         bp, poly = first_candidate(run, st.proposal.targets[0], checker, H, st.ctx.in_way,
                                    before, after)
         cands.append((k, bp, poly))
@@ -398,6 +430,19 @@ def _outcome(coverage: CoveragePlan, scene: Scene, st: _Step, done: _Settled) ->
         decision=st.proposal.decision,
         notes=(*st.proposal.notes, *done.notes),
     )
+
+
+def _skip_or_leave(run: Run, checker: PathChecker, H: float, before, after,
+                   chained: bool = False) -> Bypass:
+    """`_skip` inside the fence, else — when the only way past leaves the area plus half a cell
+    (an obstacle or a zone on the field's edge) — the same way without it, flown as a transit
+    leg (SPEC §5: never fail while a way exists; §14: only transit legs leave the fence)."""
+    try:
+        return _skip(run, checker, H, before, after, chained)
+    except InfeasibleError:
+        if not checker.fenced:
+            raise
+    return replace(_skip(run, checker.unfenced, H, before, after, chained), transit=True)
 
 
 def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool = False) -> Bypass:
@@ -493,25 +538,36 @@ def mend(path: Path, checker: PathChecker) -> tuple[Path, int]:
     Inner vertices that break the rules themselves are dropped first. A level segment is
     replaced by a level route at its altitude (`level_route`); a climbing or descending one by
     a vertical move at one end and a level route at the other end's altitude (both orders are
-    tried); failing those, by a climb over the obstacles near it (`_climb_over`). Raises
+    tried); failing those, by a climb over the obstacles near it (`_climb_over`). The routes stay
+    inside the checker's fence (SPEC §14, the area plus half a cell) except the whole flight's
+    legs; a segment with no way inside it is routed outside and becomes a ``TRANSIT`` leg. Raises
     `InfeasibleError` when none exists. Returns the path and how many segments were re-routed.
     """
     c = checker.clearance
     pts, kinds = path.points, path.kinds
     if len(pts) < 2:
         return path, 0
-    ok = checker.segments_ok(pts[:-1], pts[1:])
+    ok = _segments_ok(checker, pts, kinds)
     if ok.all():
         return path, 0
-    pts, kinds = _drop_bad_vertices(pts, kinds, checker)
-    ok = checker.segments_ok(pts[:-1], pts[1:])
+    pts, kinds = _drop_bad_vertices(pts, kinds, checker.unfenced)
+    ok = _segments_ok(checker, pts, kinds)
     bad = np.flatnonzero(~ok)
     out_pts = [pts[: bad[0] + 1]]
     out_kinds = [kinds[: bad[0]]]
     mended = 0
     for n, i in enumerate(bad):
         p, q = pts[i], pts[i + 1]
-        mid = _mend_segment(checker, p, q, float(np.linalg.norm(q - p)) + 10 * c + 10.0)
+        k = int(kinds[i])
+        reach = float(np.linalg.norm(q - p)) + 10 * c + 10.0
+        leg = k in _LEG_KINDS
+        mid = _mend_segment(checker.unfenced if leg else checker, p, q, reach)
+        if mid is None and not leg and checker.fenced:
+            # no way inside the fence (SPEC §14): round it, flown as a transit leg
+            mid = _mend_segment(checker.unfenced, p, q, reach)
+            if mid is not None:
+                k = int(SegmentKind.TRANSIT)
+                log.warning("segment %d re-routed outside the area plus half a cell", i)
         if mid is None:
             raise InfeasibleError(
                 f"segment {i} of the path, ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f}) → "
@@ -521,13 +577,26 @@ def mend(path: Path, checker: PathChecker) -> tuple[Path, int]:
         mended += 1
         out_pts.append(mid)
         out_pts.append(q[None])
-        k = int(kinds[i])
         out_kinds.append(np.full(len(mid) + 1, k if k != SegmentKind.SWEEP else SegmentKind.DETOUR))
         nxt = bad[n + 1] if n + 1 < len(bad) else len(pts) - 1
         out_pts.append(pts[i + 2: nxt + 1])
         out_kinds.append(kinds[i + 1: nxt])
     out = Path(np.vstack(out_pts), np.concatenate(out_kinds).astype(np.int8)).merged()
     return out, mended
+
+
+#: The whole flight's legs (SPEC §14), the only segments that may leave the fence.
+_LEG_KINDS = frozenset(int(k) for k in (SegmentKind.TAKEOFF, SegmentKind.TRANSIT,
+                                         SegmentKind.RETURN, SegmentKind.LANDING))
+
+
+def _segments_ok(checker: PathChecker, pts: np.ndarray, kinds: np.ndarray) -> np.ndarray:
+    """`PathChecker.segments_ok` of a path's segments, the transit legs without the fence."""
+    ok = checker.segments_ok(pts[:-1], pts[1:])
+    leg = np.isin(kinds, list(_LEG_KINDS)) if checker.fenced else np.zeros(len(ok), dtype=bool)
+    if leg.any():
+        ok[leg] = checker.unfenced.segments_ok(pts[:-1][leg], pts[1:][leg])
+    return ok
 
 
 def _drop_bad_vertices(pts: np.ndarray, kinds: np.ndarray, checker: PathChecker):

@@ -22,7 +22,9 @@ checked against the obstacle solids and the no-fly zones; they are the only legs
 
 A home that no admissible flight can leave — inside a no-fly zone, within clearance of an
 obstacle (no vertical take-off there), or shut in — is the user's mistake: `ScenarioError`
-naming the problem (the origin has to move).
+naming the problem (the origin has to move). `eaoa.pipeline` checks it before planning
+(`check_home`), so `eaoa plan` and `eaoa export` refuse such a scenario with one line, exit 2,
+nothing written: a plan whose take-off or return cannot be flown is not a plan (SPEC §14).
 """
 
 from __future__ import annotations
@@ -35,7 +37,7 @@ from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.detour import MARGIN, PathChecker, level_route
 
-__all__ = ["Flight", "flight_figures", "plan_flight", "route_leg"]
+__all__ = ["Flight", "check_home", "flight_figures", "plan_flight", "route_leg"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -111,6 +113,7 @@ def route_leg(checker: PathChecker, p, q, kind: SegmentKind, cost=None) -> Path:
     """
     from eaoa.planners.walk import mend
 
+    checker = checker.unfenced  # a transit leg may leave the area (SPEC §14)
     p = np.asarray(p, dtype=float)
     q = np.asarray(q, dtype=float)
     straight = Path.from_points(np.vstack([p, q]), kind)
@@ -155,6 +158,15 @@ def route_leg(checker: PathChecker, p, q, kind: SegmentKind, cost=None) -> Path:
     costs = [cost(o) for o in options]
     best = options[int(np.argmin(costs))]  # ties: the first
     return Path.from_points(best, kind)
+
+
+def check_home(scenario, checker: PathChecker) -> None:
+    """`ScenarioError` (one line naming the problem) unless the scenario's home is a take-off
+    site: outside every no-fly zone, its vertical column from the ground to H clear of every
+    obstacle by the clearance (SPEC §14: no plan whose take-off goes through a building)."""
+    hx, hy = (float(v) for v in scenario.home_xy)
+    _check_home(checker.unfenced, np.array([hx, hy, 0.0]),
+                np.array([hx, hy, float(scenario.uav.altitude)]))
 
 
 def _check_home(checker: PathChecker, home: np.ndarray, top: np.ndarray) -> None:
@@ -202,7 +214,8 @@ def plan_flight(scenario, coverage_path: Path, checker: PathChecker,
     ----------
     scenario : gives home (``home_xy``), the altitude H, clearance and band
     coverage_path : a method's planned coverage path [m]
-    checker : the SPEC §8 checker of the scenario (`PlanContext.checker`)
+    checker : the SPEC §8 checker of the scenario (`PlanContext.checker`; its fence is lifted:
+        transit legs may leave the area)
     cache : a dict shared by the methods of one comparison: legs already routed (most methods
         start and end where phase 1 does)
     model : the energy model that prices the legs' options (default: the scenario's)
@@ -213,6 +226,7 @@ def plan_flight(scenario, coverage_path: Path, checker: PathChecker,
         Home cannot be flown from: inside a no-fly zone, too close to an obstacle for a
         vertical take-off, or with no admissible way to or from the coverage path.
     """
+    checker = checker.unfenced  # the legs to and from home may leave the area (SPEC §14)
     hx, hy = (float(v) for v in scenario.home_xy)
     H = float(scenario.uav.altitude)
     home = np.array([hx, hy, 0.0])

@@ -4,13 +4,30 @@ from __future__ import annotations
 
 import math
 
+import shapely
+
 from eaoa.energy import EnergyModel, get_model
 from eaoa.errors import ScenarioError
+from eaoa.geometry import union
+from eaoa.topview.fence import fence_half_width, keep_in
 from eaoa.topview.grid import build_grid, cell_size, sweep_angle_longest_side
-from eaoa.topview.sweep import NoFlyRouter, flight_cost, plan_boustrophedon, sweep_candidates
+from eaoa.topview.sweep import (
+    NFZ_MARGIN,
+    NoFlyRouter,
+    flight_cost,
+    plan_boustrophedon,
+    sweep_candidates,
+)
 from eaoa.topview.types import CoveragePlan
 
-__all__ = ["AUTO_ANGLES", "plan_coverage", "scenario_cell_size"]
+__all__ = [
+    "AUTO_ANGLES",
+    "plan_coverage",
+    "scenario_cell_size",
+    "scenario_fence_half_width",
+    "scenario_keep_in",
+    "turn_off_region",
+]
 
 #: Angles tried by ``sweep_angle="auto"`` (after the longest-side angle). [deg]
 AUTO_ANGLES: tuple[float, ...] = tuple(float(a) for a in range(180))
@@ -26,6 +43,42 @@ def scenario_cell_size(scenario) -> tuple[float, float]:
         raise ScenarioError(f"{missing}: must be given together with the other cell size")
     cam = scenario.camera
     return cell_size(scenario.uav.altitude, cam.footprint_fov, cam.aspect)
+
+
+def scenario_fence_half_width(scenario) -> float:
+    """Half a cell of the scenario's grid, ½·√(W² + L²) [m]: how far beyond the area its
+    coverage path may fly (SPEC §14, `eaoa.topview.fence`)."""
+    return fence_half_width(*scenario_cell_size(scenario))
+
+
+def scenario_keep_in(scenario):
+    """The fence the planners keep the scenario's coverage path in (`eaoa.topview.fence.keep_in`)."""
+    return keep_in(scenario.area, scenario_fence_half_width(scenario))
+
+
+def turn_off_region(scenario, margin: float = NFZ_MARGIN):
+    """Where phase 1's routes round the no-fly zones must not turn: the clearance footprints
+    (inflated by ``uav.clearance`` + ``margin``) of the obstacles standing at the flight level
+    within reach of a zone's corners, or None. A transition that turned at a zone's corner
+    inside such an obstacle would leave phase 2 no way on (the batch found boxes overlapping a
+    zone, the corner 0.07 m off the zone and inside the box)."""
+    zones = [z for z in scenario.no_fly_zones if z is not None and not z.is_empty]
+    if not zones or not scenario.obstacles:
+        return None
+    H, c = float(scenario.uav.altitude), float(scenario.uav.clearance)
+    near = shapely.buffer(union(zones), 2.0 * margin + c)
+    nx0, ny0, nx1, ny1 = near.bounds
+    feet = []
+    for ob in scenario.obstacles:
+        x0, y0, z0, x1, y1, z1 = ob.bounds()
+        if z1 <= H - c or z0 >= H + c:  # passed above or below at the flight level
+            continue
+        if x1 < nx0 or x0 > nx1 or y1 < ny0 or y0 > ny1:
+            continue
+        fp = ob.footprint(inflate=c + margin)
+        if fp.intersects(near):
+            feet.append(fp)
+    return union(feet) if feet else None
 
 
 def _resolve(angle) -> float | str:
@@ -77,7 +130,10 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
     uav = scenario.uav
     nfz = tuple(scenario.no_fly_zones)
     home = scenario.home_xy if scenario.home is not None else None
-    router = NoFlyRouter(nfz)  # shared: its routes do not depend on the grid
+    # shared: its routes do not depend on the grid; the fence keeps the path's transitions
+    # within the area plus half a cell (SPEC §14), the transit legs to and from home may leave
+    router = NoFlyRouter(nfz, keep_in=scenario_keep_in(scenario),
+                         turn_off=turn_off_region(scenario))
 
     def one(a: float) -> CoveragePlan:
         grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,
@@ -93,21 +149,26 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
         return one(longest)
     if angle != "auto":
         return one(float(angle))
-    best, best_e = None, math.inf
+    best, best_e, kept = None, math.inf, False
     for a in (longest, *AUTO_ANGLES):
         grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,
                           scenario.grid.anchor)
         if not grid.kept.any():
             continue
+        kept = True
         if scenario.grid.start is not None:
             plans = [one(a)]
         else:
             plans = sweep_candidates(grid, uav.altitude, no_fly_zones=nfz, router=router)
         for p in plans:
-            e = flight_cost(p.path, home, uav.altitude, router, model, uav.speed,
+            e = flight_cost(p.path, home, uav.altitude, router.unfenced, model, uav.speed,
                             uav.rotation_rate)
             if e < best_e - 1e-9 * max(1.0, abs(best_e) if math.isfinite(best_e) else 1.0):
                 best, best_e = p, e
+    if best is None and kept:  # every candidate's whole flight is infinite: home is shut in
+        hx, hy = home
+        raise ScenarioError(f"origin: home ({hx:.1f}, {hy:.1f}) has no way to the coverage path "
+                            "round the no-fly zones (is it inside one?)")
     if best is None:
         raise ScenarioError("grid: no cell is kept at any sweep angle")
     return best

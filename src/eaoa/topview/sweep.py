@@ -10,18 +10,29 @@ phase 1 sees it (`flight_cost`): take-off at home to H, the transit to the candi
 waypoint, the path, the return from its last waypoint and the landing, the transit legs routed
 round the no-fly zones (phase 1 knows no obstacles; phase 2 routes the legs round them).
 
+A field of one kept cell is flown across that cell along the track, from its entry edge through
+its centre to its exit edge (shortened where that would leave the fence or enter a zone): a plan
+of one waypoint would have no heading for the camera, no length and no energy.
+
 Segments:
-- ``SWEEP`` — between the centres of two kept cells adjacent on one sweep line;
+- ``SWEEP`` — between the centres of two kept cells adjacent on one sweep line (and across the
+  cell of a one-cell field);
 - ``TRANSITION`` — from the end of one sweep line to the start of the next, between the pieces
   of a sweep line split by non-kept cells, a hole or a no-fly zone, and every segment routed
   round a no-fly zone.
 
 A segment that would enter a no-fly zone (meet its interior) is replaced by the shortest path
 round the zones: a visibility graph over the vertices of the zones buffered outwards by
-`NFZ_MARGIN`, solved with `scipy.sparse.csgraph.dijkstra`. Flying over the bounding rectangle
-outside the area is allowed. A kept cell whose centre lies inside a no-fly zone (it is kept for
+`NFZ_MARGIN`, solved with `scipy.sparse.csgraph.dijkstra`. With a fence (``keep_in``, SPEC §14:
+the coverage path never leaves the area plus half a cell, `eaoa.topview.fence`) the outside of
+the fence is one more no-fly region: a transition across a concave field's bay goes round it
+inside the fence (the graph gains the fence's reflex corners); only where no way exists inside
+it (a zone cutting the field in two) is the transition flown outside, as a ``TRANSIT`` leg.
+Flying over the bounding rectangle within half a cell of the area is allowed. A kept cell whose centre lies inside a no-fly zone (it is kept for
 its free part) is visited at the point of its free part nearest to its centre, pulled
-`NFZ_MARGIN` away from the zone when the free part is wide enough.
+`NFZ_MARGIN` away from the zone when the free part is wide enough — or at the vertex of the
+route round the zone just before it, when that lies within `SNAP_FRACTION` of a cell (a tiny
+last leg would only turn the camera's heading, `_snap_visits`).
 """
 
 from __future__ import annotations
@@ -35,6 +46,7 @@ import shapely
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 from shapely.geometry import Polygon
+from shapely.geometry.polygon import orient
 from shapely.ops import nearest_points
 
 from eaoa.energy import get_model
@@ -72,28 +84,63 @@ class NoFlyRouter:
     ----------
     no_fly_zones : polygons never to be entered (their interiors) [m]
     margin : outward buffer of the zones' vertices used as the graph's nodes [m]
+    keep_in : the fence (SPEC §14) the routes stay in, or None
+    turn_off : where a route must not turn (the obstacles' clearance footprints beside the
+        zones, `turn_off_region`): graph nodes inside it are dropped and the corners of its
+        outline, ``margin`` out, are added. The legs may still cross it (phase 2 bypasses the
+        obstacles on them); only a turning point there could not be left in 3-D.
     """
 
-    def __init__(self, no_fly_zones: Sequence[Polygon], margin: float = NFZ_MARGIN) -> None:
+    def __init__(self, no_fly_zones: Sequence[Polygon], margin: float = NFZ_MARGIN,
+                 keep_in: Polygon | None = None, turn_off: Polygon | None = None) -> None:
         self.margin = float(margin)
+        self.turn_off = None if turn_off is None or turn_off.is_empty else turn_off
         zones = [z for z in no_fly_zones if z is not None and not z.is_empty]
         self.blocked = shapely.union_all(zones) if zones else None
         if self.blocked is not None:
             shapely.prepare(self.blocked)
+        self.keep_in = None if keep_in is None or keep_in.is_empty else keep_in
+        if self.keep_in is not None:
+            shapely.prepare(self.keep_in)
         self._nodes: np.ndarray | None = None
         self._adj: np.ndarray | None = None
         self._cache: dict[tuple, np.ndarray] = {}
+        self._free: NoFlyRouter | None = None
 
     @property
     def active(self) -> bool:
-        return self.blocked is not None and not self.blocked.is_empty
+        return (self.blocked is not None and not self.blocked.is_empty) or self.keep_in is not None
+
+    @property
+    def unfenced(self) -> NoFlyRouter:
+        """The same zones without the fence (the whole flight's transit legs may leave it)."""
+        if self.keep_in is None:
+            return self
+        if self._free is None:
+            self._free = NoFlyRouter([] if self.blocked is None else [self.blocked], self.margin,
+                                     turn_off=self.turn_off)
+        return self._free
+
+    def leaves(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Whether each segment a[i] → b[i] leaves the fence ``keep_in``. (K,) bool"""
+        a = np.atleast_2d(np.asarray(a, dtype=float))
+        b = np.atleast_2d(np.asarray(b, dtype=float))
+        if self.keep_in is None or len(a) == 0:
+            return np.zeros(len(a), dtype=bool)
+        same = np.all(np.abs(a - b) <= 1e-12, axis=1)
+        geoms = np.empty(len(a), dtype=object)
+        if (~same).any():
+            geoms[~same] = shapely.linestrings(np.stack([a[~same], b[~same]], axis=1))
+        if same.any():
+            geoms[same] = shapely.points(a[same])
+        return ~shapely.covers(self.keep_in, geoms)
 
     def enters(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Whether each segment a[i] → b[i] meets a zone's interior. (K,) bool"""
         a = np.atleast_2d(np.asarray(a, dtype=float))
         b = np.atleast_2d(np.asarray(b, dtype=float))
-        out = np.zeros(len(a), dtype=bool)
-        if not self.active or len(a) == 0:
+        out = self.leaves(a, b)
+        if self.blocked is None or self.blocked.is_empty or len(a) == 0:
             return out
         same = np.all(np.abs(a - b) <= 1e-12, axis=1)
         geoms = np.empty(len(a), dtype=object)
@@ -103,7 +150,7 @@ class NoFlyRouter:
             geoms[same] = shapely.points(a[same])
         near = shapely.intersects(self.blocked, geoms)  # prepared: cheap filter
         if near.any():
-            out[near] = shapely.relate_pattern(geoms[near], self.blocked, "T********")
+            out[near] |= shapely.relate_pattern(geoms[near], self.blocked, "T********")
         return out
 
     def inside(self, pts: np.ndarray) -> np.ndarray:
@@ -111,16 +158,35 @@ class NoFlyRouter:
         pts = np.atleast_2d(np.asarray(pts, dtype=float))
         if not self.active or len(pts) == 0:
             return np.zeros(len(pts), dtype=bool)
-        return shapely.contains_properly(self.blocked, shapely.points(pts))
+        out = np.zeros(len(pts), dtype=bool)
+        if self.blocked is not None and not self.blocked.is_empty:
+            out |= shapely.contains_properly(self.blocked, shapely.points(pts))
+        if self.keep_in is not None:
+            out |= ~shapely.covers(self.keep_in, shapely.points(pts))
+        return out
 
     def _graph(self) -> tuple[np.ndarray, np.ndarray]:
         if self._nodes is None:
-            grown = shapely.buffer(self.blocked, self.margin, join_style="mitre", mitre_limit=2.0)
-            rings = [shapely.get_exterior_ring(g) for g in shapely.get_parts(grown)]
-            for g in shapely.get_parts(grown):
-                rings.extend(shapely.get_interior_ring(g, i) for i in range(shapely.get_num_interior_rings(g)))
-            nodes = np.vstack([shapely.get_coordinates(r)[:-1] for r in rings])
+            rings = []
+            if self.blocked is not None and not self.blocked.is_empty:
+                grown = shapely.buffer(self.blocked, self.margin, join_style="mitre", mitre_limit=2.0)
+                rings += [shapely.get_exterior_ring(g) for g in shapely.get_parts(grown)]
+                for g in shapely.get_parts(grown):
+                    rings.extend(shapely.get_interior_ring(g, i) for i in range(shapely.get_num_interior_rings(g)))
+            parts = [shapely.get_coordinates(r)[:-1] for r in rings if r is not None and not r.is_empty]
+            if self.keep_in is not None:  # the fence's reflex corners, pulled inwards by the margin
+                parts += _fence_nodes(self.keep_in, self.margin)
+            if self.turn_off is not None:  # round the obstacles beside the zones, not in them
+                ring = shapely.buffer(self.turn_off, self.margin, join_style="mitre", mitre_limit=2.0)
+                parts += [shapely.get_coordinates(shapely.get_exterior_ring(g))[:-1]
+                          for g in shapely.get_parts(ring)]
+            if not parts or sum(len(q) for q in parts) == 0:
+                self._nodes, self._adj = np.zeros((0, 2)), np.zeros((0, 0))
+                return self._nodes, self._adj
+            nodes = np.vstack(parts)
             nodes = nodes[~self.inside(nodes)]
+            if self.turn_off is not None:
+                nodes = nodes[~shapely.intersects_xy(self.turn_off, nodes[:, 0], nodes[:, 1])]
             n = len(nodes)
             i, j = np.triu_indices(n, 1)
             vis = ~self.enters(nodes[i], nodes[j])
@@ -157,6 +223,13 @@ class NoFlyRouter:
                 full[k, :n] = np.where(vis, d, 0.0)
                 full[:n, k] = full[k, :n]
             dist, pred = dijkstra(csr_matrix(full), indices=n, return_predecessors=True)
+            if not np.isfinite(dist[n + 1]) and self.turn_off is not None:
+                # no way turning only off the obstacles: turn where the zones alone allow
+                out = NoFlyRouter([] if self.blocked is None else [self.blocked], self.margin,
+                                  keep_in=self.keep_in).route(a, b)
+                self._cache[key] = out
+                self._cache[(*b.round(9), *a.round(9))] = out[::-1]
+                return out
             if not np.isfinite(dist[n + 1]):
                 raise InfeasibleError(
                     f"no route from ({a[0]:.3f}, {a[1]:.3f}) to ({b[0]:.3f}, {b[1]:.3f}) "
@@ -172,10 +245,28 @@ class NoFlyRouter:
         return out
 
 
+def _fence_nodes(keep_in: Polygon, margin: float) -> list[np.ndarray]:
+    """The reflex corners of the fence, pulled ``margin`` inwards: the only places a shortest
+    route inside the fence bends at (its convex arcs never are)."""
+    shrunk = shapely.buffer(keep_in, -margin, join_style="mitre", mitre_limit=2.0)
+    out = []
+    for g in shapely.get_parts(shrunk):
+        g = orient(g, sign=1.0)  # exterior counter-clockwise, holes clockwise: inside on the left
+        for ring in [g.exterior, *g.interiors]:
+            xy = np.asarray(ring.coords)[:-1]
+            if len(xy) < 3:
+                continue
+            d_in = xy - np.roll(xy, 1, axis=0)
+            d_out = np.roll(xy, -1, axis=0) - xy
+            cross = d_in[:, 0] * d_out[:, 1] - d_in[:, 1] * d_out[:, 0]
+            out.append(xy[cross < 0])
+    return out
+
+
 def _visit_points(grid: Grid, rows: np.ndarray, cols: np.ndarray, router: NoFlyRouter) -> np.ndarray:
     """Where each kept cell is visited: its centre, or the nearest free point (module doc)."""
     pts = grid.centres(rows, cols).reshape(-1, 2)
-    bad = np.flatnonzero(router.inside(pts))
+    bad = np.flatnonzero(router.unfenced.inside(pts))  # a centre is within the fence
     if len(bad):
         polys = cell_polygons(grid, rows[bad], cols[bad])
         keep_off = shapely.buffer(router.blocked, router.margin)
@@ -188,6 +279,91 @@ def _visit_points(grid: Grid, rows: np.ndarray, cols: np.ndarray, router: NoFlyR
             log.debug("cell (%d, %d): centre in a no-fly zone, visited at (%.3f, %.3f)",
                       rows[k], cols[k], q.x, q.y)
     return pts
+
+
+#: A visit point moved out of a zone that lies within this fraction of the cell's smaller side
+#: of the route vertex before it is visited at that vertex (`_snap_visits`).
+SNAP_FRACTION = 0.05
+
+
+def _snap_visits(p2: np.ndarray, kinds: np.ndarray, vertex: np.ndarray, router: NoFlyRouter,
+                 snap: float, moved: np.ndarray):
+    """Merge a visit point moved out of a zone (``moved``, per visit) into the route vertex
+    just before it when they are less than
+    ``snap`` [m] apart and the way on from that vertex is clear: a cell whose centre lies in a
+    zone is visited at the nearest free point, which the route round the zone's corner passes
+    a few decimetres away; the tiny last leg between them would turn the camera's heading (and
+    its footprint) for nothing — the plan then sees less than one that skips the cell (SPEC
+    §8.5). (points, kinds, cell_vertex)"""
+    drop = []
+    is_visit = np.zeros(len(p2), dtype=bool)
+    is_visit[vertex] = True
+    for k, v in enumerate(vertex):
+        if not moved[k]:  # a cell visited at its centre stays there
+            continue
+        if v == 0 or v + 1 >= len(p2) or is_visit[v - 1]:
+            continue
+        if np.linalg.norm(p2[v] - p2[v - 1]) >= snap:
+            continue
+        if router.enters(p2[v - 1][None], p2[v + 1][None])[0]:
+            continue
+        drop.append(v)
+        vertex[k] = v - 1
+    if not drop:
+        return p2, kinds, vertex
+    keep = np.ones(len(p2), dtype=bool)
+    keep[drop] = False
+    seg_keep = np.ones(len(kinds), dtype=bool)
+    seg_keep[np.asarray(drop) - 1] = False  # the tiny leg into each merged visit
+    shift = np.cumsum(~keep)
+    vertex = vertex - shift[vertex]
+    return p2[keep], kinds[seg_keep], vertex
+
+
+def _across_one_cell(grid: Grid, router: NoFlyRouter, c: np.ndarray, direction: int):
+    """The path of a field of one kept cell: through its visit point ``c`` along the track
+    (``direction`` · u), from its entry edge to its exit edge — the camera, heading along the
+    track, then sweeps the cell it claims (a single waypoint would have no heading, no length
+    and no energy). Each half is shortened, by bisection, where it would leave the fence or
+    enter a no-fly zone. (points (M, 2), kinds (M − 1,), cell_vertex (1,))"""
+    u = np.asarray(grid.u, dtype=float) * float(direction)
+    ends = []
+    for sign in (-1.0, 1.0):
+        e = c + sign * 0.5 * grid.cell_length * u
+        if router.enters(c[None], e[None])[0]:
+            lo, hi = 0.0, 1.0
+            for _ in range(30):
+                mid = 0.5 * (lo + hi)
+                if router.enters(c[None], (c + mid * (e - c))[None])[0]:
+                    hi = mid
+                else:
+                    lo = mid
+            e = c + lo * (e - c)
+        ends.append(e)
+    pts = [p for p in (ends[0], c, ends[1])]
+    keep = [0, 1, 2]
+    if np.linalg.norm(ends[0] - c) <= 1e-6:
+        keep.remove(0)
+    if np.linalg.norm(ends[1] - c) <= 1e-6:
+        keep.remove(2)
+    out = np.array([pts[i] for i in keep])
+    return out, np.full(len(out) - 1, _SWEEP, dtype=np.int8), np.array([keep.index(1)])
+
+
+def _route(router: NoFlyRouter, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, int]:
+    """A routed transition's points after ``a`` and its kind: inside the fence (``TRANSITION``)
+    when a way exists there, else round the no-fly zones outside it (``TRANSIT``: the only
+    kind of coverage segment allowed to leave the fence, e.g. between two parts of the area a
+    zone separates; logged)."""
+    try:
+        return router.route(a, b)[1:], _TRANS
+    except InfeasibleError:
+        if router.keep_in is None:
+            raise
+    via = router.unfenced.route(a, b)[1:]
+    log.warning("no way from (%.1f, %.1f) to (%.1f, %.1f) inside the area plus half a cell: "
+                "flown as a transit leg outside it", a[0], a[1], b[0], b[1])
+    return via, int(SegmentKind.TRANSIT)
 
 
 def _corner_name(grid: Grid, col_side: int, direction: int) -> str:
@@ -277,17 +453,24 @@ def sweep_candidates(
                 vertex[start + 1 : k + 1] = n_pts + np.arange(k - start)
                 n_pts += k - start
             if k < len(xy) - 1 and blocked[k]:
-                via = router.route(xy[k], xy[k + 1])[1:]
+                via, kind = _route(router, xy[k], xy[k + 1])
                 pts.append(via)
-                kind_parts.append(np.full(len(via), _TRANS))
+                kind_parts.append(np.full(len(via), kind))
                 n_pts += len(via)
                 vertex[k + 1] = n_pts - 1
                 start = k + 1
             else:
                 start = k
         p2 = np.vstack(pts)
-        p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
         kinds_all = np.concatenate(kind_parts) if kind_parts else np.zeros(0, dtype=np.int8)
+        if len(xy) == 1:  # one cell in all: fly across it along the track (module doc)
+            p2, kinds_all, vertex = _across_one_cell(grid, router, xy[0], first_dir)
+        else:
+            moved = np.any(np.abs(xy - grid.centres(rows, cols).reshape(-1, 2)) > 1e-9, axis=1)
+            p2, kinds_all, vertex = _snap_visits(p2, kinds_all, vertex, router,
+                                                 SNAP_FRACTION * min(grid.cell_width, grid.cell_length),
+                                                 moved)
+        p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
         path = Path(p3, kinds_all)
         plans.append(CoveragePlan(
             grid=grid,
@@ -338,6 +521,7 @@ def plan_boustrophedon(
     start: str | None = None,
     home=None,
     router: NoFlyRouter | None = None,
+    keep_in: Polygon | None = None,
 ) -> CoveragePlan:
     """The boustrophedon coverage path of least energy among the four candidates (SPEC §2).
 
@@ -352,12 +536,14 @@ def plan_boustrophedon(
         grid corner lies furthest in that compass direction; None = least energy
     home : (x, y) of the take-off point [m], or None: with a home the least energy is that of
         the whole flight (`flight_cost`)
-    router : reuse a `NoFlyRouter` of ``no_fly_zones``
+    router : reuse a `NoFlyRouter` of ``no_fly_zones`` (and its fence)
+    keep_in : the fence (`eaoa.topview.fence.keep_in`) the path's transitions are routed
+        inside, when ``router`` is None; None = no fence
     """
     if start is not None and start not in CORNERS:
         raise ScenarioError(f"grid.start: must be one of {', '.join(CORNERS)}, got {start!r}")
     if router is None:
-        router = NoFlyRouter(no_fly_zones)
+        router = NoFlyRouter(no_fly_zones, keep_in=keep_in)
     plans = sweep_candidates(grid, altitude, no_fly_zones=no_fly_zones, router=router)
     if start is not None:
         v = np.asarray(CORNERS[start])
@@ -373,7 +559,7 @@ def plan_boustrophedon(
         idx = next(i for i, s in enumerate(scores) if s >= best - 1e-9 * (1 + abs(best)))
         return plans[idx]
     model = energy_model if energy_model is not None else get_model("linear")
-    energies = [flight_cost(p.path, home, altitude, router, model, speed, rotation_rate)
+    energies = [flight_cost(p.path, home, altitude, router.unfenced, model, speed, rotation_rate)
                 for p in plans]
     least = min(energies)
     idx = next(i for i, e in enumerate(energies) if e <= least + 1e-9 * max(1.0, abs(least)))
