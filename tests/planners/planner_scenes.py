@@ -49,3 +49,25 @@ def plan(scenario: Scenario):
     """(context, phase-1 coverage plan) of a scenario."""
     ctx = PlanContext.build(scenario)
     return ctx, plan_coverage(scenario, model=ctx.energy)
+
+
+def plan_cli_json(tmp_path, capsys, doc: dict, methods) -> dict:
+    """`eaoa plan FILE --json --out DIR -m ...` on the scenario document ``doc`` written as
+    YAML; asserts exit 0 and returns the printed JSON."""
+    import json
+
+    import pytest
+    import yaml
+
+    from eaoa.cli.main import main
+
+    f = tmp_path / f"{doc['name']}.yaml"
+    f.write_text(yaml.safe_dump(doc), encoding="utf-8")
+    args = ["plan", str(f), "--json", "--out", str(tmp_path / "out")]
+    for m in methods:
+        args += ["-m", m]
+    with pytest.raises(SystemExit) as ex:
+        main(args)
+    captured = capsys.readouterr()
+    assert ex.value.code == 0, captured.err
+    return json.loads(captured.out)

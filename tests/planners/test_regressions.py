@@ -11,6 +11,7 @@ from pathlib import Path as FsPath
 sys.path.insert(0, str(FsPath(__file__).resolve().parents[1]))
 sys.path.insert(0, str(FsPath(__file__).resolve().parent))
 import pytest
+from planner_scenes import plan_cli_json
 from test_random_scenarios import _assert_all_ok, _plan_all, random_scenario
 
 from checkers import assert_plan_ok
@@ -70,22 +71,7 @@ def scenario_doc(sc) -> dict:
 
 
 def _plan_cli(tmp_path, capsys, sc, *methods) -> dict:
-    import json
-
-    import yaml
-
-    from eaoa.cli.main import main
-
-    f = tmp_path / f"{sc.name}.yaml"
-    f.write_text(yaml.safe_dump(scenario_doc(sc)), encoding="utf-8")
-    args = ["plan", str(f), "--json", "--out", str(tmp_path / "out")]
-    for m in methods:
-        args += ["-m", m]
-    with pytest.raises(SystemExit) as ex:
-        main(args)
-    captured = capsys.readouterr()
-    assert ex.value.code == 0, captured.err
-    return json.loads(captured.out)
+    return plan_cli_json(tmp_path, capsys, scenario_doc(sc), methods)
 
 
 def test_seed_188_basic_reaches_the_vertex_beyond_one_inside_the_crowns_clearance(tmp_path, capsys):

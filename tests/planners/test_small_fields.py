@@ -15,7 +15,6 @@
 from __future__ import annotations
 
 import itertools
-import json
 import math
 import sys
 from pathlib import Path as FsPath
@@ -23,12 +22,13 @@ from pathlib import Path as FsPath
 import numpy as np
 import pytest
 import shapely
-import yaml
 from shapely.geometry import Polygon
 
 sys.path.insert(0, str(FsPath(__file__).resolve().parents[1]))
+sys.path.insert(0, str(FsPath(__file__).resolve().parent))
+from planner_scenes import plan_cli_json
+
 from checkers import check_plan
-from eaoa.cli.main import main
 from eaoa.export.pathio import read_path_csv
 from eaoa.pipeline import compare
 from eaoa.scenario.load import load_scenario
@@ -71,16 +71,7 @@ def swath_coverage(sc: Scenario, points, width: float, length: float) -> float:
 
 
 def _plan_cli(tmp_path, capsys, doc: dict, methods=ALL) -> dict:
-    f = tmp_path / f"{doc['name']}.yaml"
-    f.write_text(yaml.safe_dump(doc), encoding="utf-8")
-    args = ["plan", str(f), "--json", "--out", str(tmp_path / "out")]
-    for m in methods:
-        args += ["-m", m]
-    with pytest.raises(SystemExit) as ex:
-        main(args)
-    captured = capsys.readouterr()
-    assert ex.value.code == 0, captured.err
-    return json.loads(captured.out)
+    return plan_cli_json(tmp_path, capsys, doc, methods)
 
 
 def _one_cell_doc(angle: float, extra_obstacles=()) -> dict:
