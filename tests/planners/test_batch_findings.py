@@ -122,3 +122,9 @@ def test_home_inside_a_zone_under_auto_sweep_says_so_not_no_cell_kept():
     sc = parse_scenario(doc, Path("home-in-zone.yaml"))
     with pytest.raises(ScenarioError, match=r"origin: home \(0\.0, 0\.0\) has no way"):
         plan_coverage(sc)
+
+
+def test_mend_keeps_the_path_when_dropping_bad_vertices_was_enough():
+    sc = load_scenario(DATA / "gen-1676-paper-2.yaml")
+    for method, o in compare(sc, ["basic", "basic-edge"]).outcomes.items():
+        assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method

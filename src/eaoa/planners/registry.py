@@ -125,11 +125,9 @@ def run_method(ctx: PlanContext, coverage: CoveragePlan, name: str) -> PlanResul
     """Plan with one method and check the result against SPEC §8 (mending what breaks it)."""
     result = get_planner(name).plan(ctx, coverage)
     path, mended = mend(result.path, ctx.checker)
-    if mended:
-        result = replace(
-            result, path=path,
-            warnings=(*result.warnings, f"{mended} segment(s) re-routed round obstacles in 2-D"),
-        )
+    if path is not result.path:  # re-routed segments, or only vertices that broke the rules dropped
+        said = (f"{mended} segment(s) re-routed round obstacles in 2-D",) if mended else ()
+        result = replace(result, path=path, warnings=(*result.warnings, *said))
     outside = int((result.path.kinds == SegmentKind.TRANSIT).sum())
     if outside:  # SPEC §14: only where no way exists inside the area plus half a cell
         result = replace(result, warnings=(

@@ -541,7 +541,8 @@ def mend(path: Path, checker: PathChecker) -> tuple[Path, int]:
     tried); failing those, by a climb over the obstacles near it (`_climb_over`). The routes stay
     inside the checker's fence (SPEC §14, the area plus half a cell) except the whole flight's
     legs; a segment with no way inside it is routed outside and becomes a ``TRANSIT`` leg. Raises
-    `InfeasibleError` when none exists. Returns the path and how many segments were re-routed.
+    `InfeasibleError` when none exists. Returns the path (the same object when nothing broke
+    the rules) and how many segments were re-routed.
     """
     c = checker.clearance
     pts, kinds = path.points, path.kinds
@@ -552,6 +553,8 @@ def mend(path: Path, checker: PathChecker) -> tuple[Path, int]:
         return path, 0
     pts, kinds = _drop_bad_vertices(pts, kinds, checker.unfenced)
     ok = _segments_ok(checker, pts, kinds)
+    if ok.all():  # dropping the bad vertices was enough
+        return Path(pts, kinds), 0
     bad = np.flatnonzero(~ok)
     out_pts = [pts[: bad[0] + 1]]
     out_kinds = [kinds[: bad[0]]]
