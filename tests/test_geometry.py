@@ -7,7 +7,7 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from eaoa.geometry import GRID, union
+from eaoa.geometry import GRID, checked_union, union
 
 # four swaths of a planned sweep (a generated Pisa-field scene of the wide batch): GEOS 3.14's
 # floating-point union_all drops the second one whole (the field's coverage fell 10 %)
@@ -36,6 +36,7 @@ def test_the_swath_that_geos_drops_is_kept():
     assert not _covers_all(shapely.union_all(geoms), geoms)  # the floating union drops one
     u = union(geoms)
     assert _covers_all(u, geoms)
+    assert _covers_all(checked_union(geoms), geoms)  # the check sees the dropped one
     # the iterated pairwise union is the reference area
     ref = geoms[0]
     for g in geoms[1:]:

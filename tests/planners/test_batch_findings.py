@@ -14,6 +14,7 @@ from eaoa.check import check_flight, check_plan
 from eaoa.cli.main import app
 from eaoa.errors import ScenarioError
 from eaoa.metrics import footprint_region
+from eaoa.path import Path as FlightPath
 from eaoa.path import SegmentKind
 from eaoa.pipeline import compare
 from eaoa.scenario.load import load_scenario, parse_scenario
@@ -128,3 +129,19 @@ def test_mend_keeps_the_path_when_dropping_bad_vertices_was_enough():
     sc = load_scenario(DATA / "gen-1676-paper-2.yaml")
     for method, o in compare(sc, ["basic", "basic-edge"]).outcomes.items():
         assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
+
+
+def test_a_union_that_loses_part_of_a_swath_with_its_vertices_kept():
+    sc = load_scenario(DATA / "gen-0626-paper-2.yaml")
+    cmp = compare(sc, ["eaoa", "discard"])
+    e, d = cmp.outcomes["eaoa"], cmp.outcomes["discard"]
+    assert e.metrics.coverage >= d.metrics.coverage  # SPEC §8.5
+    g = cmp.coverage.grid
+    seen = footprint_region(e.result.path, g.cell_width, g.cell_length, sc.uav.altitude)
+    # oracle: the swaths united one at a time
+    pts = e.result.path.merged().points
+    ref = shapely.Polygon()
+    for k in range(len(pts) - 1):
+        ref = ref.union(footprint_region(FlightPath.from_points(pts[k:k + 2]), g.cell_width,
+                                         g.cell_length, sc.uav.altitude))
+    assert abs(seen.area - ref.area) < 1e-3 * ref.area

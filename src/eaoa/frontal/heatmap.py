@@ -6,9 +6,9 @@ travel [m], z = height [m]. A cell's value v ∈ [0, 1] is the fraction of its a
 union of the silhouettes (v = 0: the cell is in Γʷ, Eq. 4; v > 0: in Γᶜ, Eq. 5).
 
 Method: exact area, computed analytically and vectorised in numpy. The silhouettes are merged
-with `eaoa.geometry.union` (so overlaps count once, and no silhouette is lost); the area of the union inside every
-sub-cell then follows from Green's theorem over the union's oriented boundary (see
-`_coverage`), in time linear in the number of (edge piece, row) pairs. Per-cell
+with `eaoa.geometry.checked_union` (so overlaps count once, and no silhouette is lost); the
+area of the union inside every sub-cell then follows from Green's theorem over the union's
+oriented boundary (see `_coverage`), in time linear in the number of (edge piece, row) pairs. Per-cell
 ``shapely.intersection`` gives the same numbers (the tests use it as the oracle) but costs
 about 12 ms for 10 obstacles against under 1 ms here. A cell's value is the mean of its 2×2
 sub-cells, which is exactly its covered fraction (the four sub-cells tile it with equal areas).
@@ -28,7 +28,7 @@ from shapely.geometry.base import BaseGeometry
 
 from eaoa.errors import FrameError
 from eaoa.frontal.types import Frame, Heatmap
-from eaoa.geometry import union
+from eaoa.geometry import checked_union
 
 __all__ = ["heatmap_from_scene", "heatmap_to_image", "render_silhouettes"]
 
@@ -159,7 +159,7 @@ def render_silhouettes(
     sub = np.zeros((2 * frame.rows, 2 * frame.cols))
     if geoms:
         moved = shapely.transform(np.asarray(geoms, dtype=object), lambda xy: xy + np.array([shift, 0.0]))
-        sub = _coverage(frame, union(moved, grid=FRAME_GRID))
+        sub = _coverage(frame, checked_union(moved, grid=FRAME_GRID))
     values = sub.reshape(frame.rows, 2, frame.cols, 2).mean(axis=(1, 3))
     return Heatmap(frame=frame, values=values, sub=sub)
 
