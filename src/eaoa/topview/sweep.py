@@ -123,34 +123,24 @@ class NoFlyRouter:
 
     def leaves(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Whether each segment a[i] → b[i] leaves the fence ``keep_in``. (K,) bool"""
-        a = np.atleast_2d(np.asarray(a, dtype=float))
-        b = np.atleast_2d(np.asarray(b, dtype=float))
+        a, b = _as_xy(a), _as_xy(b)
         if self.keep_in is None or len(a) == 0:
             return np.zeros(len(a), dtype=bool)
-        same = np.all(np.abs(a - b) <= 1e-12, axis=1)
-        geoms = np.empty(len(a), dtype=object)
-        if (~same).any():
-            geoms[~same] = shapely.linestrings(np.stack([a[~same], b[~same]], axis=1))
-        if same.any():
-            geoms[same] = shapely.points(a[same])
-        return ~shapely.covers(self.keep_in, geoms)
+        return ~shapely.covers(self.keep_in, _segment_geoms(a, b))
 
     def enters(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """Whether each segment a[i] → b[i] meets a zone's interior. (K,) bool"""
-        a = np.atleast_2d(np.asarray(a, dtype=float))
-        b = np.atleast_2d(np.asarray(b, dtype=float))
-        out = self.leaves(a, b)
-        if self.blocked is None or self.blocked.is_empty or len(a) == 0:
-            return out
-        same = np.all(np.abs(a - b) <= 1e-12, axis=1)
-        geoms = np.empty(len(a), dtype=object)
-        if (~same).any():
-            geoms[~same] = shapely.linestrings(np.stack([a[~same], b[~same]], axis=1))
-        if same.any():
-            geoms[same] = shapely.points(a[same])
-        near = shapely.intersects(self.blocked, geoms)  # prepared: cheap filter
-        if near.any():
-            out[near] |= shapely.relate_pattern(geoms[near], self.blocked, "T********")
+        """Whether each segment a[i] → b[i] leaves the fence or meets a zone's interior. (K,) bool"""
+        a, b = _as_xy(a), _as_xy(b)
+        zones = self.blocked is not None and not self.blocked.is_empty
+        if len(a) == 0 or (self.keep_in is None and not zones):
+            return np.zeros(len(a), dtype=bool)
+        geoms = _segment_geoms(a, b)  # built once for both tests
+        out = (~shapely.covers(self.keep_in, geoms) if self.keep_in is not None
+               else np.zeros(len(a), dtype=bool))
+        if zones:
+            near = shapely.intersects(self.blocked, geoms)  # prepared: cheap filter
+            if near.any():
+                out[near] |= shapely.relate_pattern(geoms[near], self.blocked, "T********")
         return out
 
     def inside(self, pts: np.ndarray) -> np.ndarray:
@@ -243,6 +233,21 @@ class NoFlyRouter:
         self._cache[key] = out
         self._cache[(*b.round(9), *a.round(9))] = out[::-1]
         return out
+
+
+def _as_xy(a) -> np.ndarray:
+    return np.atleast_2d(np.asarray(a, dtype=float))
+
+
+def _segment_geoms(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The segments a[i] → b[i] as shapely geometries (K,): a point where a[i] = b[i]."""
+    same = np.all(np.abs(a - b) <= 1e-12, axis=1)
+    geoms = np.empty(len(a), dtype=object)
+    if (~same).any():
+        geoms[~same] = shapely.linestrings(np.stack([a[~same], b[~same]], axis=1))
+    if same.any():
+        geoms[same] = shapely.points(a[same])
+    return geoms
 
 
 def _fence_nodes(keep_in: Polygon, margin: float) -> list[np.ndarray]:
