@@ -1,8 +1,9 @@
 """The exception hierarchy of eaoa.
 
 `UserInputError` and its subclasses are the user's mistakes (a bad scenario, frame, path or
-export request): the CLI prints their message on one line and exits with code 2. Everything
-else that escapes is an internal error (exit code 1).
+export request): the CLI prints their message on one line and exits with code 2. So does an
+`InfeasibleError` (the scenario admits no plan by a method: every cell blocked, no way past a
+fence), prefixed "no plan:". Everything else that escapes is an internal error (exit code 1).
 """
 
 from __future__ import annotations

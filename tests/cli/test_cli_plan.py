@@ -103,6 +103,31 @@ def test_bad_arguments_one_line_exit_2(tmp_path, args):
     assert not (tmp_path / "o").exists()
 
 
+ALL_BLOCKED = ("area: {polygon: [[0,0],[30,0],[30,30],[0,30]]}\n"
+               "obstacles: [{type: box, footprint: [[-5,-5],[35,-5],[35,35],[-5,35]], base: 0,"
+               " top: 8}]\n")
+
+
+@pytest.mark.parametrize("method", ["discard", "egcpp"])
+def test_no_plan_is_one_line_exit_2_nothing_written(tmp_path, method):
+    """A field whose every cell is blocked leaves the top-view methods nothing to fly: the
+    scenario's cause, so one line naming the method, exit 2 and no output (the bypassing
+    methods still plan it)."""
+    f = tmp_path / "blocked.yaml"
+    f.write_text(ALL_BLOCKED)
+    out = tmp_path / "out"
+    proc = subprocess.run([EAOA, "plan", str(f), "-m", method, "--out", str(out), "--json"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.strip().splitlines() == [proc.stderr.strip()]
+    assert proc.stderr.startswith(f"eaoa: error: no plan: {method}: ")
+    assert proc.stdout == "" and not out.exists()
+    ok = subprocess.run([EAOA, "plan", str(f), "-m", "eaoa", "--json"], capture_output=True,
+                        text=True, timeout=120)
+    assert ok.returncode == 0, ok.stderr
+    assert json.loads(ok.stdout)["methods"]["eaoa"]["uncovered_cells"] == 0
+
+
 def test_unknown_method_lists_the_choices():
     proc = subprocess.run([EAOA, "plan", "demo", "-m", "teleport"], capture_output=True, text=True)
     assert "eaoa-optimal" in proc.stderr and "egcpp" in proc.stderr

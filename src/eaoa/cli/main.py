@@ -1,6 +1,7 @@
 """The `eaoa` command line (SPEC §10): a thin layer over the library.
 
-Exit codes: 0 success, 2 bad input (one line on stderr), 1 internal error.
+Exit codes: 0 success, 2 bad input or a scenario that admits no plan (one line on stderr),
+1 internal error.
 """
 
 from __future__ import annotations
@@ -9,7 +10,7 @@ import sys
 
 import typer
 
-from eaoa.errors import UserInputError
+from eaoa.errors import InfeasibleError, UserInputError
 
 app = typer.Typer(
     name="eaoa",
@@ -62,6 +63,8 @@ def main(argv: list[str] | None = None) -> None:
         rc = app(args=argv, standalone_mode=False)
     except UserInputError as err:
         _fail(str(err), 2)
+    except InfeasibleError as err:  # the scenario admits no plan by a method: the input's cause
+        _fail(f"no plan: {err}", 2)
     except typer.Exit as ex:
         sys.exit(ex.exit_code)
     except typer.Abort:
