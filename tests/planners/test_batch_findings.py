@@ -145,3 +145,21 @@ def test_a_union_that_loses_part_of_a_swath_with_its_vertices_kept():
         ref = ref.union(footprint_region(FlightPath.from_points(pts[k:k + 2]), g.cell_width,
                                          g.cell_length, sc.uav.altitude))
     assert abs(seen.area - ref.area) < 1e-3 * ref.area
+
+
+def test_runs_with_only_bad_corners_between_them_are_chained():
+    sc = load_scenario(DATA / "gen-2341-paper-1.yaml")
+    cov = plan_coverage(sc)
+    pts = cov.path.points
+    turning = np.ones(len(pts), dtype=bool)
+    turning[np.asarray(cov.cell_vertex)] = False
+    c = sc.uav.clearance  # oracle: each solid's own distance at the phase-1 corners
+    inside = [k for k in np.flatnonzero(turning)
+              if min(float(ob.distance(pts[k:k + 1])[0]) for ob in sc.obstacles) < c]
+    assert inside, "the scene still has a phase-1 corner inside an obstacle's clearance"
+    for method, o in compare(sc, BYPASSING).outcomes.items():
+        assert o.flight is not None, method
+        assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
+        flown = o.result.path.points
+        for ob in sc.obstacles:  # the bad corners are not flown
+            assert np.all(np.asarray(ob.distance(flown)) >= c - 1e-9), (method, ob.name)

@@ -243,12 +243,33 @@ def _steps(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy,
     spans = [run_vertices(run, coverage.cell_vertex, n) for run in runs]
     corridors = [corridor(ctx.scene, run, half_width, c) for run in runs]
     blockers = _blockers(ctx.scene, runs, corridors, H, c)
+    joined = _joined(runs, spans, ctx.checker, coverage.path.points)
     out = []
     for k, run in enumerate(runs):
         rctx = RunContext(ctx, run, H, corridors[k])
-        chained = k + 1 < len(runs) and runs[k + 1].a_virtual and spans[k + 1][0] < spans[k][1]
-        after_prev = run.a_virtual and spans[k][0] >= 0 and k > 0 and spans[k][0] < spans[k - 1][1]
+        chained = joined[k]
+        after_prev = run.a_virtual and spans[k][0] >= 0 and k > 0 and joined[k - 1]
         out.append(_Step(rctx, spans[k], chained, after_prev, blockers[k], policy.propose(rctx)))
+    return out
+
+
+def _joined(runs: list[Run], spans: list[tuple[int, int]], checker: PathChecker,
+            pts: np.ndarray) -> list[bool]:
+    """Per run, whether it is chained to the next one: the next starts at a virtual A and no
+    admissible phase-1 vertex stands between them — their spans overlap, or every vertex
+    between a virtual A″ and that A breaks the rules itself (a transition's corner round the
+    field's notch inside the box both runs are blocked by). The next run then starts where
+    this one's bypass leaves the UAV; the vertices between are dropped by `mend`."""
+    out = []
+    for k, run in enumerate(runs):
+        nxt = runs[k + 1] if k + 1 < len(runs) else None
+        if nxt is None or not nxt.a_virtual:
+            out.append(False)
+            continue
+        lo, hi = spans[k][1], spans[k + 1][0]
+        between = pts[max(lo, 0): hi + 1]
+        out.append(hi < lo or (run.a2_virtual and len(between) > 0
+                               and not checker.unfenced.segments_ok(between, between).any()))
     return out
 
 
