@@ -9,6 +9,7 @@ fence), prefixed "no plan:". Everything else that escapes is an internal error (
 from __future__ import annotations
 
 __all__ = [
+    "NO_PLAN",
     "EaoaError",
     "ExportError",
     "FrameError",
@@ -45,3 +46,7 @@ class ExportError(UserInputError):
 
 class InfeasibleError(EaoaError):
     """A search found no admissible solution (e.g. no free window in a frontal frame)."""
+
+
+#: How the one-line report of an `InfeasibleError` begins, in the CLI and in a batch's table.
+NO_PLAN = "no plan: "

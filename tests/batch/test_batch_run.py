@@ -12,7 +12,7 @@ import yaml
 from eaoa import batch as B
 from eaoa.batch.engine import PROGRESS, results_digest
 from eaoa.cli.main import main
-from eaoa.errors import EaoaError
+from eaoa.errors import NO_PLAN, EaoaError
 from eaoa.scenario.load import load_scenario
 
 METHODS = ["eaoa", "basic", "discard", "egcpp"]
@@ -105,6 +105,28 @@ def test_a_failing_scene_is_written_as_a_scenario_that_reproduces_it(tmp_path):
     assert [f.name for f in files] == ["broken--basic.yaml", "broken--eaoa.yaml"]
     with pytest.raises(EaoaError, match=r"trees\.geojson"):  # the same failure, from anywhere
         load_scenario(files[0])
+
+
+def test_a_scene_without_a_plan_is_its_answer_not_an_error(tmp_path):
+    scene = tmp_path / "scenes" / "blocked.yaml"
+    scene.parent.mkdir()
+    # one box over the whole field: discard keeps no cell; eaoa climbs over it
+    scene.write_text(yaml.safe_dump({
+        "area": {"polygon": [[0, 0], [30, 0], [30, 30], [0, 30]]},
+        "obstacles": [{"type": "box", "footprint": [[-5, -5], [35, -5], [35, 35], [-5, 35]],
+                       "base": 0, "top": 8}]}))
+    cfg = tmp_path / "blocked-batch.yaml"
+    cfg.write_text(yaml.safe_dump({"scenarios": ["scenes/*.yaml"], "methods": ["eaoa", "discard"]}))
+    report = B.run(cfg, tmp_path / "out", workers=1)
+    eaoa, discard = report.run.table.to_pylist()
+    assert eaoa["error"] == "" and eaoa["check_ok"] is True
+    assert discard["error"].startswith(NO_PLAN + "discard: every cell")
+    s = report.summary
+    assert (s["errors"], s["no_plan"]) == (0, 1)
+    assert s["methods"]["discard"]["no_plan"] == 1
+    # still written out, as a scenario that gives the same answer
+    assert [f.name for f in (tmp_path / "out" / "failures").glob("*.yaml")] == [
+        "blocked--discard.yaml"]
 
 
 def _cli(capsys, *args):

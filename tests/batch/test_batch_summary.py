@@ -10,6 +10,7 @@ from scipy import stats
 
 from eaoa.batch.engine import table_of
 from eaoa.batch.summary import LOSS_MARGIN, bootstrap_ci, paired, summarize
+from eaoa.errors import NO_PLAN
 
 
 def _naive_ci(x, resamples, seed, level=0.95):
@@ -79,8 +80,11 @@ def test_summary_counts_errors_and_violations():
     rows = [_row("a", "eaoa", 1, 1, 1), {**_row("a", "basic", 1, 1, 1), "check_ok": False},
             {**_row("b", "eaoa", 1, 1, 1), "error": "no way", "check_ok": None},
             _row("b", "basic", 1, 1, 1)]
-    s = summarize(table_of(rows), resamples=100)
-    assert s["violations"] == 1 and s["errors"] == 1
+    s = summarize(table_of([*rows, {**_row("b", "discard", 1, 1, 1), "error": NO_PLAN + "none kept",
+                                    "check_ok": None}]), resamples=100)
+    assert s["violations"] == 1 and s["errors"] == 1  # a scene without a plan is no error
+    assert s["no_plan"] == 1 and s["methods"]["discard"] == {**s["methods"]["discard"],
+                                                              "errors": 0, "no_plan": 1}
     assert s["methods"]["eaoa"]["error_messages"] == {"no way": 1}
     assert s["paired"]["basic"]["scenes"] == 1
     one = summarize(table_of([{**_row("a", "discard", 0, 0, 0.02), "waypoints": 1},

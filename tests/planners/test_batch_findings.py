@@ -147,8 +147,9 @@ def test_a_union_that_loses_part_of_a_swath_with_its_vertices_kept():
     assert abs(seen.area - ref.area) < 1e-3 * ref.area
 
 
-def test_runs_with_only_bad_corners_between_them_are_chained():
-    sc = load_scenario(DATA / "gen-2341-paper-1.yaml")
+@pytest.mark.parametrize("name", ["gen-2341-paper-1", "gen-3445-paper-1"])
+def test_runs_with_only_bad_corners_between_them_are_chained(name):
+    sc = load_scenario(DATA / f"{name}.yaml")
     cov = plan_coverage(sc)
     pts = cov.path.points
     turning = np.ones(len(pts), dtype=bool)
@@ -163,3 +164,14 @@ def test_runs_with_only_bad_corners_between_them_are_chained():
         flown = o.result.path.points
         for ob in sc.obstacles:  # the bad corners are not flown
             assert np.all(np.asarray(ob.distance(flown)) >= c - 1e-9), (method, ob.name)
+
+
+def test_a_chained_run_whose_virtual_end_is_in_an_obstacle_stops_above_it():
+    sc = load_scenario(DATA / "gen-2532-demo.yaml")
+    c = sc.uav.clearance
+    for method, o in compare(sc, ["basic", "flyover"]).outcomes.items():
+        assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
+        pts = o.result.path.points
+        for ob in sc.obstacles:  # oracle: each solid's own distance at every vertex flown
+            assert np.all(np.asarray(ob.distance(pts)) >= c - 1e-9), (method, ob.name)
+        assert any("left uncovered: no admissible bypass" in w for w in o.result.warnings), method

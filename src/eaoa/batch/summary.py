@@ -23,6 +23,8 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 
+from eaoa.errors import NO_PLAN
+
 __all__ = ["LOSS_MARGIN", "bootstrap_ci", "paired", "paired_gains", "summarize"]
 
 LOSS_MARGIN = 0.01  #: EAOA "loses" to B on a scene when E_eaoa > (1 + margin)·E_B
@@ -110,6 +112,10 @@ def paired(table: pa.Table, ref: str, other: str, resamples: int = 2000,
     }
 
 
+def _no_plan(row: dict[str, Any]) -> bool:
+    return bool(row["error"]) and str(row["error"]).startswith(NO_PLAN)
+
+
 def summarize(table: pa.Table, *, ref: str = "eaoa", resamples: int = 2000,
               seed: int = 0) -> dict[str, Any]:
     """The summary of a result table: counts, failures and paired gains of ``ref``."""
@@ -120,7 +126,10 @@ def summarize(table: pa.Table, *, ref: str = "eaoa", resamples: int = 2000,
         mine = [r for r in rows if r["method"] == m]
         per_method[m] = {
             "rows": len(mine),
-            "errors": sum(1 for r in mine if r["error"]),
+            # a crash or an input error; a scene that admits no plan by the method is counted
+            # apart (``no_plan``: its answer, not a failure — each is still written out)
+            "errors": sum(1 for r in mine if r["error"] and not _no_plan(r)),
+            "no_plan": sum(1 for r in mine if _no_plan(r)),
             "check_failures": sum(1 for r in mine if r["check_ok"] is False),
             "error_messages": dict(Counter(r["error"] for r in mine if r["error"]).most_common(5)),
             # plans of one waypoint (e.g. discard on a field where one cell holds no obstacle):
@@ -133,6 +142,7 @@ def summarize(table: pa.Table, *, ref: str = "eaoa", resamples: int = 2000,
         "methods": per_method,
         "violations": sum(v["check_failures"] for v in per_method.values()),
         "errors": sum(v["errors"] for v in per_method.values()),
+        "no_plan": sum(v["no_plan"] for v in per_method.values()),
         "reference": ref if ref in methods else None,
         "paired": {},
     }

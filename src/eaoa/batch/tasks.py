@@ -24,7 +24,7 @@ import numpy as np
 from eaoa.batch.config import BatchConfig
 from eaoa.batch.generate import Field, GenerateOptions, generate_scene, load_field
 from eaoa.check import check_flight, check_plan
-from eaoa.errors import EaoaError, UserInputError
+from eaoa.errors import NO_PLAN, EaoaError, InfeasibleError, UserInputError
 from eaoa.pipeline import Prepared, plan_one, prepare, resolve_methods
 from eaoa.planners.types import PlanResult
 from eaoa.scenario.builtin import builtin_names, builtin_path
@@ -229,6 +229,8 @@ def scene_document(scene: Scene) -> dict[str, Any] | str:
 
 def _one_line(err: BaseException) -> str:
     text = " ".join(str(err).split())
+    if isinstance(err, InfeasibleError):
+        return NO_PLAN + text
     return text if isinstance(err, EaoaError) else f"{type(err).__name__}: {text}"
 
 

@@ -60,7 +60,8 @@ def _print(console, report) -> None:
 
     s = report.summary
     console.print(f"{s['scenes']} scenes, {s['rows']} plans: {s['violations']} SPEC 8 violation(s), "
-                  f"{s['errors']} error(s)")
+                  f"{s['errors']} error(s), {s['no_plan']} without a plan (the scene admits none "
+                  "by that method)")
     if s["paired"]:
         table = Table(title=f"{s['reference']} against each method (paired, 95 % bootstrap CI)")
         for col in ("vs", "scenes", "energy gain [%]", "time gain [%]", "coverage gain [pp]",

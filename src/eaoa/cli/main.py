@@ -10,7 +10,7 @@ import sys
 
 import typer
 
-from eaoa.errors import InfeasibleError, UserInputError
+from eaoa.errors import NO_PLAN, InfeasibleError, UserInputError
 
 app = typer.Typer(
     name="eaoa",
@@ -64,7 +64,7 @@ def main(argv: list[str] | None = None) -> None:
     except UserInputError as err:
         _fail(str(err), 2)
     except InfeasibleError as err:  # the scenario admits no plan by a method: the input's cause
-        _fail(f"no plan: {err}", 2)
+        _fail(f"{NO_PLAN}{err}", 2)
     except typer.Exit as ex:
         sys.exit(ex.exit_code)
     except typer.Abort:

@@ -525,6 +525,17 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool
         return Bypass(run, BypassShape.NONE, None, cut, use_a=False, use_a2=False)
     if run.a2_virtual and after is None and not chained:
         return Bypass(run, BypassShape.NONE, None, cut, use_a=False, use_a2=False)
+    if chained and run.a2_virtual:
+        # a virtual A″ inside an obstacle, the next run chained to this one: stop over A″ at a
+        # level of the band, and the next run comes down from there (tried last, after every
+        # way that flies A″ itself)
+        heads = [True] + ([False] if run.a_virtual and before is not None else [])
+        for z in levels:
+            for use_a in heads:
+                bp = Bypass(run, BypassShape.CEILING, None, np.array([[*run.a, z], [*run.a2, z]]),
+                            use_a=use_a, use_a2=False)
+                if checker.polyline_ok(bp.polyline(H, before, None)):
+                    return bp
     raise InfeasibleError(
         f"no admissible way past the blocked cells from ({run.a[0]:.1f}, {run.a[1]:.1f}) to "
         f"({run.a2[0]:.1f}, {run.a2[1]:.1f}): " + _closed_because(checker, near)
