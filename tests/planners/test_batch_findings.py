@@ -17,6 +17,7 @@ from eaoa.metrics import footprint_region
 from eaoa.path import Path as FlightPath
 from eaoa.path import SegmentKind
 from eaoa.pipeline import compare
+from eaoa.planners.detour import level_footprint
 from eaoa.scenario.load import load_scenario, parse_scenario
 from eaoa.topview.plan import plan_coverage
 from eaoa.topview.sweep import NFZ_MARGIN
@@ -175,3 +176,23 @@ def test_a_chained_run_whose_virtual_end_is_in_an_obstacle_stops_above_it():
         for ob in sc.obstacles:  # oracle: each solid's own distance at every vertex flown
             assert np.all(np.asarray(ob.distance(pts)) >= c - 1e-9), (method, ob.name)
         assert any("left uncovered: no admissible bypass" in w for w in o.result.warnings), method
+
+
+@pytest.mark.parametrize("name", ["gen-4665-liechtenstein-farm", "gen-4940-paper-2",
+                                  "gen-5210-paper-2", "gen-6894-demo"])
+def test_a_route_to_an_end_just_beyond_the_clearance_keeps_the_clearance(name):
+    sc = load_scenario(DATA / f"{name}.yaml")
+    c = sc.uav.clearance
+    pts = plan_coverage(sc).path.points
+    # oracle: each solid's own distance at the phase-1 vertices; a clear one inside a coarse outline
+    dist = np.min([np.asarray(ob.distance(pts)) for ob in sc.obstacles], axis=0)
+    held = [k for k in np.flatnonzero(dist >= c)
+            if any(level_footprint(ob, pts[k, 2], c).covers(shapely.Point(pts[k, :2]))
+                   for ob in sc.obstacles)]
+    assert held, "no clear phase-1 vertex inside an obstacle's level outline"
+    for method, o in compare(sc, BYPASSING).outcomes.items():
+        assert o.flight is not None, method
+        assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
+        flown = o.result.path.points
+        for ob in sc.obstacles:
+            assert np.all(np.asarray(ob.distance(flown)) >= c - 1e-9), (method, ob.name)

@@ -66,6 +66,11 @@ log = logging.getLogger(__name__)
 
 #: Extra distance kept beyond the clearance by held detours and 2-D routes. [m]
 MARGIN = 0.05
+
+#: Vertices of the circles of `level_route`'s second try round an end point just beyond the
+#: clearance (their bulge, 0.03 % of the radius, stays under a millimetre).
+_FINE = 128
+
 #: Tolerance of the clearance checks. [m]
 TOL = 1e-6
 
@@ -249,20 +254,21 @@ def _level_obstacles(scene: Scene, idx, altitude: float, c: float) -> list[int]:
     return out
 
 
-def level_footprint(ob, altitude: float, c: float, grow: float | None = None):
+def level_footprint(ob, altitude: float, c: float, grow: float | None = None, n: int = 12):
     """The top view of the part of ``ob`` within ``altitude`` ± c, inflated by c + `MARGIN`: what
     a level flight at ``altitude`` must stay out of (tighter than the whole footprint for a
     tree's crown above or a signboard's posts below the flight). ``grow`` overrides the
     inflation (the height band stays ± c + `MARGIN`). [m]
 
-    Outlines are kept coarse (12-gons circumscribing the circles, mitred offsets of polygons,
-    both containing the exact inflated outline) so the visibility graph of a route stays small.
+    Outlines are kept coarse (``n``-gons circumscribing the circles, 12 by default, mitred
+    offsets of polygons, both containing the exact inflated outline) so the visibility graph of
+    a route stays small.
     """
     lo, hi = altitude - c - MARGIN, altitude + c + MARGIN
     grow = c + MARGIN if grow is None else float(grow)
 
     def disk(x, y, r):
-        return circle_polygon(x, y, r + grow, n=12)
+        return circle_polygon(x, y, r + grow, n=n)
 
     def offset(poly):
         return poly.buffer(grow, join_style="mitre", mitre_limit=2.0) if grow > 0 else poly
@@ -302,17 +308,30 @@ def level_route(
     the footprints (inflated by clearance + `MARGIN`) of the obstacles that reach that altitude
     and the no-fly zones; None when there is none.
 
-    Footprints holding an end point are left out (an end point is known to be clear: the
-    footprint of a tree's crown is wider than its trunk at that height); obstacles the route
-    then passes too close to are added and the route computed again, up to ``rounds`` times.
+    Footprints holding an end point (an end point is known to be clear: the footprint of a
+    tree's crown is wider than its trunk at that height) are shrunk to leave it just outside,
+    2·`MARGIN` inside it, or left out when a corner of the shrunk outline still holds it;
+    obstacles the route then passes too close to are added and the route computed again, up
+    to ``rounds`` times. When nothing is left to add and an outline was shrunk (an end point
+    less than `MARGIN` beyond the clearance, between an obstacle and a no-fly zone's corner or
+    a second obstacle: a route along the shrunk outline, or from its nearest corner to the end
+    point, passes under the clearance), the route is tried once more round those outlines
+    drawn with fine circles (`_FINE`-gons) and offset with round joins to 2·m inside the end
+    point, their corners m out, m a third of the end points' least 3-D distance beyond the
+    clearance (0.5 mm to `MARGIN`): no corner holds the end point, and a route as far from the
+    band's widest section as the end point is as clear as the end point (the solids are
+    round about their axes or straight-sided).
     """
     scene = checker.scene
     p, q = np.asarray(p, dtype=float)[:2], np.asarray(q, dtype=float)[:2]
     idx = set(scene.near([*p, altitude], [*q, altitude], reach)) if len(scene) else set()
     idx = set(_level_obstacles(scene, idx, altitude, checker.clearance))
     ends = shapely.points([p, q])
+    c = checker.clearance
+    shrunk = tight = False
+    slack = 0.0  # how far the nearer end point stands beyond the clearance (3-D) [m]
     for _ in range(rounds):
-        zones = []
+        zones, margin = [], MARGIN
         for i in sorted(idx):
             ob = scene.obstacles[i]
             fp = level_footprint(ob, altitude, checker.clearance)
@@ -326,15 +345,23 @@ def level_route(
                 d = 0.0 if core.is_empty else float(shapely.distance(core, ends).min())
                 if d <= 2 * MARGIN:
                     continue
-                fp = level_footprint(ob, altitude, checker.clearance, grow=d - 2 * MARGIN)
-                if shapely.intersects(fp, ends).any():
-                    continue
+                shrunk = True
+                if tight:  # fine circles, round joins 2 m inside the end point, corners m out
+                    core = level_footprint(ob, altitude, c, grow=0.0, n=_FINE)
+                    d = float(shapely.distance(core, ends).min())
+                    m = min(MARGIN, max(slack / 3.0, 5e-4))
+                    fp = shapely.buffer(core, d - 2 * m, quad_segs=16)
+                    margin = min(margin, m)
+                else:
+                    fp = level_footprint(ob, altitude, c, grow=d - 2 * MARGIN)
+                    if shapely.intersects(fp, ends).any():
+                        continue
             zones.append(fp)
         if checker.router.blocked is not None:
             zones.append(checker.router.blocked)
         keep_in = checker.router.keep_in
         try:
-            xy = (NoFlyRouter(zones, margin=MARGIN, keep_in=keep_in).route(p, q)
+            xy = (NoFlyRouter(zones, margin=margin, keep_in=keep_in).route(p, q)
                   if zones or keep_in is not None else np.vstack([p, q]))
         except InfeasibleError:
             return None
@@ -347,7 +374,11 @@ def level_route(
             extra |= set(scene.near(poly[k], poly[k + 1], checker.clearance)) if len(scene) else set()
         extra = set(_level_obstacles(scene, extra, altitude, checker.clearance)) - idx
         if not extra:
-            return None
+            if not shrunk or tight:
+                return None
+            tight = True
+            ends3 = np.array([[*p, altitude], [*q, altitude]])
+            slack = float(scene.segment_clearance(ends3, ends3, max_distance=c + 3 * MARGIN).min()) - c
         idx |= extra
     return None
 
