@@ -105,6 +105,15 @@ def test_a_failing_scene_is_written_as_a_scenario_that_reproduces_it(tmp_path):
     assert [f.name for f in files] == ["broken--basic.yaml", "broken--eaoa.yaml"]
     with pytest.raises(EaoaError, match=r"trees\.geojson"):  # the same failure, from anywhere
         load_scenario(files[0])
+    # the scene mended and its tasks run again: their failure files go, a file of one's own stays
+    bad.write_text(yaml.safe_dump({"area": {"polygon": [[0, 0], [80, 0], [80, 60], [0, 60]]}}))
+    progress = tmp_path / "out" / PROGRESS
+    progress.write_text("".join(line for line in progress.read_text().splitlines(keepends=True)
+                                if '"broken"' not in line))
+    (tmp_path / "out" / "failures" / "notes.txt").write_text("mine")
+    again = B.run(cfg, tmp_path / "out", workers=1)
+    assert again.run.ran == 2 and again.run.failures == ()
+    assert sorted(f.name for f in (tmp_path / "out" / "failures").iterdir()) == ["notes.txt"]
 
 
 def test_a_scene_without_a_plan_is_its_answer_not_an_error(tmp_path):

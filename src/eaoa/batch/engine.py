@@ -11,7 +11,8 @@ At the end ``DIR/results.parquet`` holds one row per task IN TASK ORDER (the ord
 config, never the order of completion), so the table does not depend on how many workers ran
 it; only the ``seconds`` column (run time) differs between two runs. ``results_digest`` in the
 summary is the SHA-256 of the table without that column. Failing tasks (an error, or a plan
-that breaks SPEC §8) are written to ``DIR/failures/`` as scenario files that reproduce them.
+that breaks SPEC §8) are written to ``DIR/failures/`` as scenario files that reproduce them;
+a task that passes on a later run (its rows dropped from the progress file) removes its own.
 """
 
 from __future__ import annotations
@@ -99,10 +100,13 @@ def _done(out_dir: Path) -> dict[str, dict[str, Any]]:
     return out
 
 
+def _failure_path(out_dir: Path, task: Task) -> Path:
+    return out_dir / FAILURES / f"{file_stem(task.scenario)}--{task.method}.yaml"
+
+
 def _write_failure(out_dir: Path, task: Task, row: dict[str, Any]) -> Path:
-    folder = out_dir / FAILURES
-    folder.mkdir(parents=True, exist_ok=True)
-    path = folder / f"{file_stem(task.scenario)}--{task.method}.yaml"
+    path = _failure_path(out_dir, task)
+    path.parent.mkdir(parents=True, exist_ok=True)
     doc = standalone(task.scene.document(), task.scene.doc_path)
     extra = dict(doc.get("extra") or {})
     extra["batch"] = {"method": task.method, "error": row.get("error") or "",
@@ -179,8 +183,12 @@ def run_batch(
     tmp = out / (RESULTS + ".tmp")
     pq.write_table(table, tmp)
     os.replace(tmp, out / RESULTS)
-    failures = tuple(_write_failure(out, t, done[t.key]) for t in tasks
-                     if done[t.key].get("error") or done[t.key].get("check_ok") is False)
+    failing = {t.key for t in tasks
+               if done[t.key].get("error") or done[t.key].get("check_ok") is False}
+    failures = tuple(_write_failure(out, t, done[t.key]) for t in tasks if t.key in failing)
+    for t in tasks:  # a task that failed on an earlier run and now passes leaves no file
+        if t.key not in failing:
+            _failure_path(out, t).unlink(missing_ok=True)
     return BatchRun(out, table, len(todo), failures)
 
 
