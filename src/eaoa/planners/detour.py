@@ -325,22 +325,22 @@ def level_route(
     scene = checker.scene
     p, q = np.asarray(p, dtype=float)[:2], np.asarray(q, dtype=float)[:2]
     idx = set(scene.near([*p, altitude], [*q, altitude], reach)) if len(scene) else set()
-    idx = set(_level_obstacles(scene, idx, altitude, checker.clearance))
-    ends = shapely.points([p, q])
     c = checker.clearance
+    idx = set(_level_obstacles(scene, idx, altitude, c))
+    ends = shapely.points([p, q])
     shrunk = tight = False
-    slack = 0.0  # how far the nearer end point stands beyond the clearance (3-D) [m]
+    slack = 0.0  # the end points' least 3-D distance beyond the clearance [m]
     for _ in range(rounds):
         zones, margin = [], MARGIN
         for i in sorted(idx):
             ob = scene.obstacles[i]
-            fp = level_footprint(ob, altitude, checker.clearance)
+            fp = level_footprint(ob, altitude, c)
             if fp.is_empty:
                 continue
             if shapely.intersects(fp, ends).any():
                 # an end point (clear in 3-D) stands in the coarse outline: go round the outline
                 # shrunk to leave it just outside; the checks decide on the real clearance
-                core = level_footprint(ob, altitude, checker.clearance, grow=0.0)
+                core = level_footprint(ob, altitude, c, grow=0.0)
                 # an obstacle that only grazes the band (a crown's top at its edge) has no core
                 d = 0.0 if core.is_empty else float(shapely.distance(core, ends).min())
                 if d <= 2 * MARGIN:
@@ -371,14 +371,13 @@ def level_route(
         bad = ~checker.segments_ok(poly[:-1], poly[1:])
         extra = set()
         for k in np.flatnonzero(bad):
-            extra |= set(scene.near(poly[k], poly[k + 1], checker.clearance)) if len(scene) else set()
-        extra = set(_level_obstacles(scene, extra, altitude, checker.clearance)) - idx
+            extra |= set(scene.near(poly[k], poly[k + 1], c)) if len(scene) else set()
+        extra = set(_level_obstacles(scene, extra, altitude, c)) - idx
         if not extra:
             if not shrunk or tight:
                 return None
             tight = True
-            ends3 = np.array([[*p, altitude], [*q, altitude]])
-            slack = float(scene.segment_clearance(ends3, ends3, max_distance=c + 3 * MARGIN).min()) - c
+            slack = float(scene.point_clearance([[*p, altitude], [*q, altitude]]).min()) - c
         idx |= extra
     return None
 
