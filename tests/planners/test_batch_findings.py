@@ -148,6 +148,20 @@ def test_a_union_that_loses_part_of_a_swath_with_its_vertices_kept():
     assert abs(seen.area - ref.area) < 1e-3 * ref.area
 
 
+def _flown_keeps_spec_8(sc, methods):
+    """Each method's outcome, once its whole flight passes `check_flight` and every vertex it
+    flies keeps the clearance from each solid (oracle: the solid's own distance)."""
+    c = sc.uav.clearance
+    outcomes = compare(sc, methods).outcomes
+    for method, o in outcomes.items():
+        assert o.flight is not None, method
+        assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
+        flown = o.result.path.points
+        for ob in sc.obstacles:
+            assert np.all(np.asarray(ob.distance(flown)) >= c - 1e-9), (method, ob.name)
+    return outcomes
+
+
 @pytest.mark.parametrize("name", ["gen-2341-paper-1", "gen-3445-paper-1"])
 def test_runs_with_only_bad_corners_between_them_are_chained(name):
     sc = load_scenario(DATA / f"{name}.yaml")
@@ -159,22 +173,12 @@ def test_runs_with_only_bad_corners_between_them_are_chained(name):
     inside = [k for k in np.flatnonzero(turning)
               if min(float(ob.distance(pts[k:k + 1])[0]) for ob in sc.obstacles) < c]
     assert inside, "the scene still has a phase-1 corner inside an obstacle's clearance"
-    for method, o in compare(sc, BYPASSING).outcomes.items():
-        assert o.flight is not None, method
-        assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
-        flown = o.result.path.points
-        for ob in sc.obstacles:  # the bad corners are not flown
-            assert np.all(np.asarray(ob.distance(flown)) >= c - 1e-9), (method, ob.name)
+    _flown_keeps_spec_8(sc, BYPASSING)  # the bad corners are not flown
 
 
 def test_a_chained_run_whose_virtual_end_is_in_an_obstacle_stops_above_it():
     sc = load_scenario(DATA / "gen-2532-demo.yaml")
-    c = sc.uav.clearance
-    for method, o in compare(sc, ["basic", "flyover"]).outcomes.items():
-        assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
-        pts = o.result.path.points
-        for ob in sc.obstacles:  # oracle: each solid's own distance at every vertex flown
-            assert np.all(np.asarray(ob.distance(pts)) >= c - 1e-9), (method, ob.name)
+    for method, o in _flown_keeps_spec_8(sc, ["basic", "flyover"]).items():
         assert any("left uncovered: no admissible bypass" in w for w in o.result.warnings), method
 
 
@@ -190,9 +194,4 @@ def test_a_route_to_an_end_just_beyond_the_clearance_keeps_the_clearance(name):
             if any(level_footprint(ob, pts[k, 2], c).covers(shapely.Point(pts[k, :2]))
                    for ob in sc.obstacles)]
     assert held, "no clear phase-1 vertex inside an obstacle's level outline"
-    for method, o in compare(sc, BYPASSING).outcomes.items():
-        assert o.flight is not None, method
-        assert check_flight(sc, o.flight.path, o.flight.home[:2]) == [], method
-        flown = o.result.path.points
-        for ob in sc.obstacles:
-            assert np.all(np.asarray(ob.distance(flown)) >= c - 1e-9), (method, ob.name)
+    _flown_keeps_spec_8(sc, BYPASSING)
