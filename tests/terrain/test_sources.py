@@ -29,7 +29,9 @@ def test_dsm_cells_above_min_height_become_prisms(data_dir, terrain_log):
     assert blocks, "the suburb has houses and trees"
     owner = blocks[0].owner
     top = owner.grid.top[np.isfinite(owner.grid.top)]
-    assert np.all(top > 2.0) and top.max() < 20.0  # heights above the ground, NAP −0.4 … 16 m
+    # heights above the ground at home (SPEC §16), NAP −0.4 … 16 m over a flat suburb
+    assert np.all(top > 0.0) and top.max() < 20.0
+    assert np.median(top) > 2.0
     assert owner.grid.res == pytest.approx(0.5, rel=1e-3)  # the file's own cell size
     # the margin reaches beyond the 60 m sample: reported, never silent
     assert any("lie outside the file; taken as bare ground" in r.getMessage()
@@ -187,7 +189,10 @@ def _strip_origin(path):
 
 
 def test_lidar_grids_the_highest_return_over_the_ground_class(data_dir):
-    path = _strip_origin(_lidar_scenario(data_dir.parent, classes=[6]))
+    # home (the area's centre) on the open ground west of the building, whose returns tell the
+    # ground there: heights are above that ground (SPEC §16)
+    off = [PDAL_OFFSET[0] - 32.6, PDAL_OFFSET[1] + 2.8]
+    path = _strip_origin(_lidar_scenario(data_dir.parent, classes=[6], offset=off))
     sc = load_scenario(path)
     blocks = _blocks(sc)
     assert blocks and {b.kind for b in blocks} == {"lidar"}

@@ -356,6 +356,8 @@ class _Ctx:
         self.area: Polygon | None = None
         #: the real ground (``terrain:``, `eaoa.terrain.ground.Ground`), once read
         self.ground: Any = None
+        #: home, the take-off point, in local metres, once known
+        self.home_xy: tuple[float, float] = (0.0, 0.0)
 
     def warn(self, msg: str) -> None:
         log.warning("%s: %s", self.path, msg)
@@ -562,7 +564,8 @@ def _source(spec: Any, ctx: _Ctx, key: str) -> list[Obstacle]:
     from eaoa.terrain import obstacles_from_source
 
     try:
-        return obstacles_from_source(spec, ctx.resolve, ctx.proj, ctx.area, key, ctx.ground)
+        return obstacles_from_source(spec, ctx.resolve, ctx.proj, ctx.area, key, ctx.ground,
+                                     home=ctx.home_xy)
     except ScenarioError as e:  # "<key path>: <problem>" from the readers
         msg = str(e)
         if msg.startswith(key):
@@ -889,7 +892,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
                 "no_fly_zones", f"area minus no-fly zones is invalid: {explain_validity(free)}"
             )
 
-    ctx.area = area
+    ctx.area, ctx.home_xy = area, home_xy
     if spec.terrain is not None:
         ctx.ground = _terrain(ctx, spec.terrain, home_xy)
         if home is not None and abs(float(home.alt) - ctx.ground.datum) > _ALT_MISMATCH_M:

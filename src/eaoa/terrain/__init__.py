@@ -47,9 +47,11 @@ def _require(source: str, key: str) -> None:
 
 
 def surface_from_source(
-    spec: Any, resolve: Callable[[str], Path], proj: Any, area: Any, key: str
+    spec: Any, resolve: Callable[[str], Path], proj: Any, area: Any, key: str,
+    home: tuple[float, float] | None = None,
 ) -> SurfaceModel:
-    """The surface model of a ``dsm`` or ``lidar`` source entry on the local grid."""
+    """The surface model of a ``dsm`` or ``lidar`` source entry on the local grid (grown to hold
+    ``home`` (x, y) [m] when given)."""
     _require(spec.source, key)
     dst = local_crs(proj) if proj is not None else None
     if spec.source == "dsm":
@@ -64,7 +66,7 @@ def surface_from_source(
             resolve(spec.file), dst, area,
             dtm=resolve(spec.dtm) if spec.dtm else None, margin=spec.margin,
             resolution=spec.resolution, crs=spec.crs, ground_window=spec.ground_window, where=key,
-            nodata=spec.nodata,
+            nodata=spec.nodata, home=home,
         )
     if spec.source == "lidar":
         from eaoa.terrain.lidar import load_lidar
@@ -72,7 +74,7 @@ def surface_from_source(
         return load_lidar(
             resolve(spec.file), dst, area, classes=spec.classes, margin=spec.margin,
             resolution=spec.resolution, crs=spec.crs, offset=tuple(spec.offset),
-            ground_window=spec.ground_window, where=key,
+            ground_window=spec.ground_window, where=key, home=home,
         )
     raise ScenarioError(f"{key}.source: {spec.source!r} is not a surface source")
 
@@ -127,9 +129,23 @@ def _warn_gap_obstacles(prisms: RasterPrisms, surface: SurfaceModel, spec: Any, 
         )
 
 
+def home_ground(surface: SurfaceModel, home: tuple[float, float], key: str, file: str) -> float:
+    """The ground at home [m, the source's datum] that a flat world's heights start from
+    (SPEC §16), or a one-line refusal asking for ``terrain:`` where the source does not tell it."""
+    g = surface.ground_at(*home)
+    if g is None:
+        raise ScenarioError(
+            f"{key}: {Path(file).name} does not tell the ground at home ({home[0]:.1f}, "
+            f"{home[1]:.1f}) m (home lies outside it, or it measures no ground near home): without "
+            "terrain: heights are above home's ground; give terrain: {dtm: FILE} so that they "
+            "follow the real ground"
+        )
+    return g
+
+
 def obstacles_from_source(
     spec: Any, resolve: Callable[[str], Path], proj: Any, area: Any, key: str,
-    ground: Any = None,
+    ground: Any = None, home: tuple[float, float] = (0.0, 0.0),
 ) -> list[Any]:
     """The obstacles of one source entry (``source: dsm | lidar | osm``, SPEC §16).
 
@@ -140,8 +156,10 @@ def obstacles_from_source(
     proj : `eaoa.geo.LocalProjection` of the scenario, or None (local metres only)
     area : the area polygon in local metres
     key : the entry's key path for messages (``obstacles[2]``)
-    ground : the scenario's `eaoa.terrain.ground.Ground` (``terrain:``), or None (flat world):
-        the prisms are then in the ground-following frame (`SurfaceModel.height_grid`)
+    ground : the scenario's `eaoa.terrain.ground.Ground` (``terrain:``): the prisms are then in
+        the ground-following frame; or None (flat world): heights above the ground at ``home``
+        (`SurfaceModel.height_grid`)
+    home : the take-off point (x, y) in local metres
 
     Raises
     ------
@@ -156,11 +174,15 @@ def obstacles_from_source(
             resolve(spec.file), proj, area, kinds=spec.kinds, margin=spec.margin,
             storey_height=spec.storey_height, heights=dict(spec.heights), where=key,
         )
-    surface = surface_from_source(spec, resolve, proj, area, key)
     if ground is not None:
-        surface = _on_ground(surface, ground, spec, area, key)
+        surface = _on_ground(surface_from_source(spec, resolve, proj, area, key), ground, spec,
+                             area, key)
+        at_home = None
+    else:  # the grid holds home, whose ground every height starts from
+        surface = surface_from_source(spec, resolve, proj, area, key, home=home)
+        at_home = home_ground(surface, home, key, spec.file)
     prisms = surface.prisms(spec.min_height, spec.source, f"{spec.source} {Path(spec.file).name}",
-                            ground=ground)
+                            ground=ground, home_ground=at_home)
     _warn_gap_obstacles(prisms, surface, spec, key)
     if len(prisms) == 0:
         import logging

@@ -10,7 +10,9 @@
 - Ground: ``dtm:`` if given (warped the same way), else a morphological opening of the DSM
   (`eaoa.terrain.dtm`). Cells standing more than ``min_height`` (default 2 m) above the ground
   are obstacles: vertical prisms from the ground to the surface, exact for clearance
-  (`eaoa.terrain.raster`).
+  (`eaoa.terrain.raster`). Without ``terrain:`` the heights are above the ground at home
+  (`eaoa.terrain.local.SurfaceModel.height_grid`): the grid is grown to hold home, and a DSM
+  (or ``dtm:``) that does not cover home is refused, asking for ``terrain:``.
 - Refused with one line: a file rasterio cannot read, no CRS (unless ``crs:`` is given), a DSM
   that does not cover the whole area, no data at all over the area. Warned about: no-data cells
   over the area (filled from the nearest cell with data, or with ``nodata: ground`` the ground
@@ -32,7 +34,7 @@ from shapely.geometry import Polygon
 
 from eaoa.errors import ScenarioError
 from eaoa.terrain.dtm import GROUND_WINDOW_M, fill_nearest, ground_from_surface
-from eaoa.terrain.local import LocalGrid, SurfaceModel, parse_crs
+from eaoa.terrain.local import LocalGrid, SurfaceModel, grown_bounds, parse_crs
 
 __all__ = ["load_dsm", "read_raster"]
 
@@ -158,14 +160,16 @@ def load_dsm(
     ground_window: float = GROUND_WINDOW_M,
     where: str = "obstacles",
     nodata: str = "nearest",
+    home: tuple[float, float] | None = None,
 ) -> SurfaceModel:
     """The surface model of a DSM GeoTIFF (and DTM) on the local grid (see the module docstring).
 
     ``nodata``: what a no-data cell of the file becomes — ``nearest`` (the nearest cell with
     data: conservative next to a roof, but it may raise false obstacles in a gap) or ``ground``
-    (the ground there: no obstacle unless the ground says so).
+    (the ground there: no obstacle unless the ground says so). ``home`` (x, y) [m]: the grid is
+    grown to hold it, so that the ground at home is known (`SurfaceModel.ground_at`).
     """
-    bounds = area.bounds
+    bounds = grown_bounds(area.bounds, home)
     dsm, inside, grid = read_raster(
         path, dst_crs, bounds, margin=margin, resolution=resolution, resampling="max", crs=crs,
         where=f"{where}.file", area=area,
@@ -193,6 +197,7 @@ def load_dsm(
             dtm, dst_crs, bounds, margin=margin, resolution=grid.res, resampling="bilinear",
             crs=crs, where=f"{where}.dtm", area=area, grid=grid,
         )
+        _raw_ground = ground
         if not np.any(np.isfinite(ground) & over):
             raise ScenarioError(f"{where}.dtm: {dtm} holds no data over the area")
         gaps = (g_inside & np.isnan(ground)) & over
@@ -200,9 +205,12 @@ def load_dsm(
             log.warning("%s.dtm: %s: %d cells over the area have no data; filled from the nearest "
                         "cells with data", where, dtm, int(np.count_nonzero(gaps)))
         ground = fill_nearest(ground)
+        measured = g_inside & ~np.isnan(_raw_ground)
     else:
         ground = ground_from_surface(dsm, grid.res, ground_window)
+        measured = inside
     if nodata == "ground":
         dsm = np.where(gaps, ground, dsm)
     dsm = np.where(inside, np.maximum(dsm, ground), ground)
-    return SurfaceModel(grid=grid, dsm=dsm, dtm=ground, source=path.name, gaps=gaps)
+    return SurfaceModel(grid=grid, dsm=dsm, dtm=ground, source=path.name, gaps=gaps,
+                        measured=measured)

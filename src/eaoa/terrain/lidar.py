@@ -16,7 +16,9 @@
 - Ground: the **lowest** class-2 return per cell, gaps filled from the nearest ground cell; a
   cloud without class-2 returns: the lowest return of any class per cell, then a morphological
   opening (`eaoa.terrain.dtm`). Cells more than ``min_height`` (default 2 m) above the ground are
-  prisms from the ground to the surface.
+  prisms up to the surface (`eaoa.terrain.local.SurfaceModel.height_grid`: without ``terrain:``
+  the heights are above the ground at home, which the grid is grown to hold; a home with no
+  ground return within 3 m is refused, asking for ``terrain:``).
 - Refused with one line: an unreadable file, no CRS (and no ``crs:``), no points at all in the
   area, no points of the selected classes in the area. Warned about: a cloud that covers only part
   of the area (no return in more than 10 % of the area's cells: no obstacle known there).
@@ -36,7 +38,7 @@ from shapely.geometry import Polygon
 
 from eaoa.errors import ScenarioError
 from eaoa.terrain.dtm import GROUND_WINDOW_M, fill_nearest, ground_from_points, ground_from_surface
-from eaoa.terrain.local import LocalGrid, SurfaceModel, parse_crs
+from eaoa.terrain.local import LocalGrid, SurfaceModel, grown_bounds, parse_crs
 
 __all__ = ["DEFAULT_EXCLUDED_CLASSES", "load_lidar"]
 
@@ -45,6 +47,8 @@ log = logging.getLogger(__name__)
 #: ASPRS classes never taken as obstacles by default: ground, low noise, water, high noise.
 DEFAULT_EXCLUDED_CLASSES = (2, 7, 9, 18)
 GROUND_CLASS = 2
+#: The ground of a cell counts as measured when a ground return lies within this distance [m].
+_GROUND_REACH_M = 3.0
 
 
 def _unit_factors(crs: CRS) -> tuple[float, float]:
@@ -78,8 +82,13 @@ def load_lidar(
     offset: Sequence[float] = (0.0, 0.0),
     ground_window: float = GROUND_WINDOW_M,
     where: str = "obstacles",
+    home: tuple[float, float] | None = None,
 ) -> SurfaceModel:
-    """The surface model of a point cloud on the local grid (see the module docstring)."""
+    """The surface model of a point cloud on the local grid (see the module docstring).
+
+    ``home`` (x, y) [m]: the grid is grown to hold it, so that the ground at home is known
+    (`SurfaceModel.ground_at`) where ground returns lie within `_GROUND_REACH_M` of it.
+    """
     import laspy
 
     key = f"{where}.file"
@@ -123,7 +132,7 @@ def load_lidar(
         x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
         z = z * v
         del h
-    grid = LocalGrid.over(area.bounds, float(resolution), margin)
+    grid = LocalGrid.over(grown_bounds(area.bounds, home), float(resolution), margin)
     i, j, ok = grid.index(x, y)
     near = shapely.contains_xy(area.buffer(grid.res), x, y)
     if not np.any(near):
@@ -166,11 +175,16 @@ def load_lidar(
     # ground: class 2, else an opening of the lowest returns
     g = (cls == GROUND_CLASS) & ok
     if np.any(g):
-        ground = fill_nearest(ground_from_points(i[g], j[g], z[g], shape))
+        raw = ground_from_points(i[g], j[g], z[g], shape)
+        ground = fill_nearest(raw)
     else:
-        low = fill_nearest(ground_from_points(i[ok], j[ok], z[ok], shape))
+        raw = ground_from_points(i[ok], j[ok], z[ok], shape)
+        low = fill_nearest(raw)
         ground = ground_from_surface(low, grid.res, ground_window)
         log.warning("%s: %s has no ground (class 2) returns; the ground is a %g m opening of the "
                     "lowest returns", key, path, ground_window)
     dsm = np.where(np.isfinite(surf), np.maximum(surf, ground), ground)
-    return SurfaceModel(grid=grid, dsm=dsm, dtm=ground, source=path.name)
+    # the ground is measured where a ground return lies within _GROUND_REACH_M
+    reach = max(1, int(np.ceil(_GROUND_REACH_M / grid.res)))
+    measured = ndimage.binary_dilation(np.isfinite(raw), iterations=reach)
+    return SurfaceModel(grid=grid, dsm=dsm, dtm=ground, source=path.name, measured=measured)

@@ -20,7 +20,7 @@ from eaoa.errors import ScenarioError
 from eaoa.geo import LocalProjection
 from eaoa.terrain.raster import HeightGrid, RasterPrisms
 
-__all__ = ["LocalGrid", "SurfaceModel", "local_crs", "parse_crs"]
+__all__ = ["LocalGrid", "SurfaceModel", "grown_bounds", "local_crs", "parse_crs"]
 
 #: Heights of a surface model are clipped to this band around the ground [m] (outliers: birds,
 #: noise returns, nodata values stored as numbers).
@@ -93,6 +93,22 @@ class LocalGrid:
         return from_origin(self.x0, self.y0 + self.ny * self.res, self.res, self.res)
 
 
+def grown_bounds(
+    bounds: tuple[float, float, float, float], point: tuple[float, float] | None
+) -> tuple[float, float, float, float]:
+    """``bounds`` (xmin, ymin, xmax, ymax) [m] grown to hold ``point`` (x, y) [m] (e.g. home, so
+    that a source's grid holds the ground at home: SPEC §16)."""
+    if point is None:
+        return bounds
+    x, y = float(point[0]), float(point[1])
+    return (min(bounds[0], x), min(bounds[1], y), max(bounds[2], x), max(bounds[3], y))
+
+
+#: The ground at home is the lowest ground within this many cells of home's cell (a 3 × 3 block):
+#: a lower home ground only makes the obstacles stand higher.
+_HOME_REACH_CELLS = 1
+
+
 @dataclass(frozen=True, eq=False)
 class SurfaceModel:
     """A surface (DSM) and the bare ground (DTM) on a `LocalGrid`, heights in the source's
@@ -104,21 +120,53 @@ class SurfaceModel:
     source: str  #: what it came from, for messages ("ahn.tif", "cloud.laz"...)
     #: (ny, nx) cells the file holds no data for (filled by the loader), or None
     gaps: np.ndarray | None = None
+    #: (ny, nx) cells whose ground the source measured (the file covers them, ground returns lie
+    #: near), as opposed to filled from farther cells or taken as bare ground; None = every cell
+    measured: np.ndarray | None = None
 
-    def height_grid(self, min_height: float, ground: Any = None) -> HeightGrid:
+    def ground_at(self, x: float, y: float) -> float | None:
+        """The ground at (x, y) [m, local]: the lowest ground of the cells within one cell of the
+        point's cell (conservative: a lower ground makes what stands on the surface higher above
+        it), or None where the point lies off the grid or the source did not measure the
+        ground there."""
+        g = self.grid
+        i, j, ok = g.index(np.array([float(x)]), np.array([float(y)]))
+        if not ok[0]:
+            return None
+        r = _HOME_REACH_CELLS
+        rows = slice(max(0, int(i[0]) - r), int(i[0]) + r + 1)
+        cols = slice(max(0, int(j[0]) - r), int(j[0]) + r + 1)
+        if self.measured is not None and not self.measured[int(i[0]), int(j[0])]:
+            return None
+        return float(np.min(self.dtm[rows, cols]))
+
+    def height_grid(
+        self, min_height: float, ground: Any = None, home_ground: float | None = None
+    ) -> HeightGrid:
         """The obstacle cells as a `HeightGrid` in the local z [m].
 
-        A cell is an obstacle when its surface stands more than ``min_height`` [m] above its
-        ground. Flat world (``ground`` None, SPEC §1): the prism of a cell spans z ∈ [0, dsm −
-        dtm] (its height above its own ground). Over real ground (``ground`` a
-        `eaoa.terrain.ground.Ground`, z = height above the ground below): [0, dsm − the lowest
-        ground over the cell] (`Ground.cell_floor`), which holds the real prism from the ground
-        up to the surface in the ground-following frame.
+        Over real ground (``ground`` a `eaoa.terrain.ground.Ground`, z = height above the ground
+        below): a cell is an obstacle when its surface stands more than ``min_height`` [m] above
+        its ground, and its prism spans [0, dsm − the lowest ground over the cell]
+        (`Ground.cell_floor`), which holds the real prism from the ground up to the surface in
+        the ground-following frame.
+
+        Flat world (``ground`` None, SPEC §1, §16): z is the height above the ground at home,
+        ``home_ground`` [m, the source's datum], everywhere. A cell's prism spans [0, dsm −
+        home_ground], so where the ground rises from home the obstacles stand higher, never
+        lower; a cell is an obstacle when its surface stands more than ``min_height`` above its
+        own ground (a house, a tree) or when the ground itself rises more than ``min_height``
+        above home (a slope the flat frame would otherwise fly into).
         """
         h = np.clip(self.dsm - self.dtm, 0.0, _MAX_HEIGHT)
         obstacle = h > float(min_height)
         if ground is None:
-            top = np.where(obstacle, h, np.nan)
+            if home_ground is None:
+                raise ValueError("a flat-world height grid needs the ground at home")
+            rise = self.dtm - float(home_ground)
+            obstacle |= rise > float(min_height)
+            top = np.where(obstacle, np.clip(self.dsm - float(home_ground), 0.0, _MAX_HEIGHT),
+                           np.nan)
         else:
             floor = ground.cell_floor(self.grid)
             top = np.where(obstacle, np.clip(self.dsm - floor, 0.0, None), np.nan)
@@ -128,8 +176,9 @@ class SurfaceModel:
 
     def prisms(
         self, min_height: float, kind: str, name: str, ground: Any = None,
-        block_m: float = 8.0,
+        block_m: float = 8.0, home_ground: float | None = None,
     ) -> RasterPrisms:
         """The obstacle cells as blocks of prisms (blocks of about ``block_m`` metres)."""
         cells = max(1, round(block_m / self.grid.res))
-        return RasterPrisms(self.height_grid(min_height, ground), kind, name, block_cells=cells)
+        return RasterPrisms(self.height_grid(min_height, ground, home_ground), kind, name,
+                            block_cells=cells)
