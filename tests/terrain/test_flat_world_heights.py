@@ -16,6 +16,7 @@ import laspy
 import numpy as np
 import pytest
 import rasterio
+import shapely
 import yaml
 from pyproj import CRS, Transformer
 from rasterio.transform import from_origin
@@ -97,7 +98,7 @@ def test_the_field_stands_above_home_and_its_trees_reach_the_flight(slope):
     ground (the field's ground is higher than home's), so the old heights above each cell's own
     ground would have missed them."""
     sc, _, pts, _ = slope
-    inside = np.array([sc.area.covers(__import__("shapely").Point(p[0], p[1])) for p in pts[::7]])
+    inside = shapely.covers(sc.area, shapely.points(pts[::7, :2]))
     tall = pts[::7][inside][:, 2]
     assert tall.max() > sc.uav.altitude - CLEARANCE
 
@@ -106,7 +107,7 @@ def test_the_field_stands_above_home_and_its_trees_reach_the_flight(slope):
 def test_every_flown_sample_keeps_the_clearance_from_every_lidar_return(slope, method):
     """Every return that stands more than ``min_height`` (2 m) above home's ground — lower ones
     (the grass round home, beside the take-off column) are below the source's obstacle rule."""
-    sc, comp, pts, _ = slope
+    _, comp, pts, _ = slope
     tree = cKDTree(pts[pts[:, 2] > 2.0])
     for p in _flown(comp.outcomes[method]):
         d, _ = tree.query(_samples(p), k=1)
