@@ -20,6 +20,7 @@ from eaoa.energy import EnergyModel, get_model
 from eaoa.geometry import union
 from eaoa.kinematics import completion_time, merge_points, turn_angles
 from eaoa.path import Path
+from eaoa.survey import image_footprints, photo_positions, scenario_survey
 from eaoa.topview.grid import cell_polygons
 from eaoa.topview.plan import plan_coverage
 
@@ -33,6 +34,7 @@ __all__ = [
     "evaluate",
     "footprint_region",
     "merge_points",
+    "survey_region",
     "turn_angles",
 ]
 
@@ -89,6 +91,15 @@ def footprint_region(path: Path, cell_width: float, cell_length: float, altitude
     return union(geoms)
 
 
+def survey_region(path: Path, survey):
+    """The ground seen by a survey's photos along ``path`` (`eaoa.survey`, SPEC §17): the union
+    of the W × L images taken every ``trigger_m`` from the first survey leg to the last."""
+    xyz, dirs = photo_positions(path.points, path.kinds, survey.trigger_m)
+    if len(xyz) == 0:
+        return shapely.Polygon()
+    return union(image_footprints(xyz, dirs, survey.image_ground_m, survey.height_m))
+
+
 def _drop_collinear(pts: np.ndarray) -> np.ndarray:
     """Drop interior vertices where the 3-D polyline goes straight on (the swept region is the
     same: a straight run sweeps the hull of its end footprints)."""
@@ -133,7 +144,8 @@ def coverage_report(path: Path, scenario, grid) -> CoverageReport:
     Parameters
     ----------
     path : the flown path (local frame) [m]
-    scenario : `eaoa.scenario.types.Scenario` (area, no-fly zones, UAV altitude H)
+    scenario : `eaoa.scenario.types.Scenario` (area, no-fly zones, UAV altitude H; with
+        ``survey:`` the camera's images are what is seen, `survey_region`)
     grid : `eaoa.topview.types.Grid` (footprint size = its cell; kept cells)
 
     Notes
@@ -144,7 +156,11 @@ def coverage_report(path: Path, scenario, grid) -> CoverageReport:
     """
     free = _free_region(scenario)
     free_area = float(shapely.area(free))
-    seen = footprint_region(path, grid.cell_width, grid.cell_length, scenario.uav.altitude)
+    survey = scenario_survey(scenario)
+    if survey is None:
+        seen = footprint_region(path, grid.cell_width, grid.cell_length, scenario.uav.altitude)
+    else:  # SPEC §17: the images the camera takes, W × L at each photo position
+        seen = survey_region(path, survey)
     seen_free = shapely.intersection(seen, free)
     rate = float(shapely.area(seen_free)) / free_area if free_area > 0 else 0.0
 

@@ -19,6 +19,7 @@ from eaoa.planners.types import PlanResult
 from eaoa.planners.whole_flight import Flight, check_home, flight_figures, plan_flight
 from eaoa.scenario.sanity import waypoint_warnings
 from eaoa.scenario.types import Scenario
+from eaoa.survey import photo_positions, scenario_survey
 from eaoa.topview.plan import plan_coverage
 from eaoa.topview.types import CoveragePlan
 
@@ -72,11 +73,17 @@ class Comparison:
     outcomes: dict[str, Outcome]
 
     def as_json(self) -> dict:
-        return {
+        doc = {
             "scenario": self.scenario.name,
             "methods": {name: o.summary() for name, o in self.outcomes.items()},
             "warnings": list(self.scenario.warnings),  # the scenario's own (SPEC §14)
         }
+        survey = scenario_survey(self.scenario)
+        if survey is not None:  # SPEC §17; the photos of phase 1's survey legs
+            path = self.coverage.path
+            photos = len(photo_positions(path.points, path.kinds, survey.trigger_m)[0])
+            doc["survey"] = survey.as_json(photos)
+        return doc
 
 
 def resolve_methods(methods: Sequence[str] | None) -> list[str]:

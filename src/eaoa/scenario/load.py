@@ -64,6 +64,7 @@ from eaoa.scenario.types import (
     GridSpec,
     Origin,
     Scenario,
+    Survey,
 )
 from eaoa.scene.solids import (
     Box,
@@ -705,6 +706,12 @@ def _cell_diagonal(spec: S.ScenarioSpec) -> float:
     g = spec.grid
     if g.cell_width is not None and g.cell_length is not None:
         return math.hypot(g.cell_width, g.cell_length)
+    if spec.survey is not None:  # the survey's cell (SPEC §17, `eaoa.survey`)
+        from eaoa.survey import camera_of, survey_geometry
+
+        sv = survey_geometry(camera_of(spec.camera), spec.survey.side_overlap,
+                             spec.survey.front_overlap, spec.uav.altitude)
+        return math.hypot(sv.line_spacing_m, sv.trigger_m)
     return 2 * spec.uav.altitude * math.tan(math.radians(spec.camera.footprint_fov) / 2)
 
 
@@ -925,7 +932,11 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
         uav=UAV(
             u.altitude, u.speed, u.rotation_rate, u.width, u.height, clearance, u.max_altitude
         ),
-        camera=Camera(cam.footprint_fov, cam.aspect, cam.front_fov),
+        camera=Camera(cam.footprint_fov, cam.aspect, cam.front_fov, cam.model,
+                      None if cam.sensor_mm is None else tuple(cam.sensor_mm), cam.focal_mm,
+                      None if cam.image_px is None else tuple(cam.image_px)),
+        survey=None if spec.survey is None else Survey(spec.survey.side_overlap,
+                                                       spec.survey.front_overlap),
         grid=GridSpec(
             g.cell_width,
             g.cell_length,

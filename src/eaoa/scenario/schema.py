@@ -61,6 +61,7 @@ __all__ = [
     "PalmSpec",
     "PlateSpec",
     "ScenarioSpec",
+    "SurveySchema",
     "TreeSpec",
     "UAVSpec",
     "suggest",
@@ -102,6 +103,12 @@ TREE_FRACTIONS: dict[str, float] = {"trunk_radius": 0.025, "crown_radius": 0.25,
 
 #: Default board thickness of a ``plate`` (a signboard with its frame) [m].
 PLATE_THICKNESS = 0.2
+
+
+def _camera_names() -> list[str]:
+    from eaoa.survey import CAMERAS
+
+    return list(CAMERAS)
 
 
 def _default(cls: type, name: str) -> Any:
@@ -230,10 +237,49 @@ class UAVSpec(_Strict):
 FovDeg = Annotated[float, Field(gt=0, lt=180, allow_inf_nan=False)]
 
 
+PositiveInt = Annotated[int, Field(gt=0)]
+
+
 class CameraSpec(_Strict):
     footprint_fov: FovDeg = _default(T.Camera, "footprint_fov")  #: [deg]
     aspect: Positive = _default(T.Camera, "aspect")  #: width / length
     front_fov: FovDeg = _default(T.Camera, "front_fov")  #: φ [deg]
+    #: the survey camera (SPEC §17): a name of `eaoa.survey.CAMERAS`, or the three below
+    model: str | None = None
+    sensor_mm: Annotated[list[Positive], Field(min_length=2, max_length=2)] | None = None
+    focal_mm: Positive | None = None
+    image_px: Annotated[list[PositiveInt], Field(min_length=2, max_length=2)] | None = None
+
+    @model_validator(mode="after")
+    def _survey_camera(self) -> CameraSpec:
+        from eaoa.survey import CAMERA_ALIASES, CAMERAS
+
+        own = {"sensor_mm": self.sensor_mm, "focal_mm": self.focal_mm, "image_px": self.image_px}
+        given = [k for k, v in own.items() if v is not None]
+        if self.model is not None:
+            if self.model not in CAMERAS and self.model not in CAMERA_ALIASES:
+                names = list(CAMERAS)
+                raise _fail("model", f"{self.model!r} is not a known camera"
+                            f"{suggest(self.model, [*names, *CAMERA_ALIASES])}; known: "
+                            f"{', '.join(names)} (or give sensor_mm, focal_mm and image_px)")
+            if given:
+                raise _fail(given[0], "give camera.model or the camera's own sensor_mm, "
+                            "focal_mm and image_px, not both")
+        elif given and len(given) < 3:
+            missing = [k for k in own if own[k] is None]
+            raise _fail(missing[0], "sensor_mm, focal_mm and image_px go together (the camera's "
+                        "sensor [mm], focal length [mm] and image size [px])")
+        return self
+
+
+Overlap = Annotated[float, Field(ge=0, lt=1, allow_inf_nan=False)]
+
+
+class SurveySchema(_Strict):
+    """``survey:`` (SPEC §17): image overlaps of the survey camera (`eaoa.survey`)."""
+
+    side_overlap: Overlap = _default(T.Survey, "side_overlap")  #: S, in [0, 1)
+    front_overlap: Overlap = _default(T.Survey, "front_overlap")  #: F, in [0, 1)
 
 
 class GridSchema(_Strict):
@@ -685,6 +731,7 @@ class ScenarioSpec(_Strict):
     energy: EnergySchema = Field(default_factory=EnergySchema)
     obstacles: ObstaclesField = Field(default_factory=list)
     terrain: TerrainSpec | None = None
+    survey: SurveySchema | None = None
     extra: dict[str, Any] = Field(default_factory=dict)
 
     @model_validator(mode="after")
@@ -701,6 +748,17 @@ class ScenarioSpec(_Strict):
                 "frame.h_max",
                 f"{frame.h_max:g} m is above uav.max_altitude {uav.max_altitude:g} m",
             )
+        if self.survey is not None:
+            cam = self.camera
+            if cam.model is None and cam.sensor_mm is None:
+                raise _fail("survey", "needs a survey camera: camera: {model: NAME} (one of "
+                            + ", ".join(_camera_names()) + ") or camera: {sensor_mm: [w, h], "
+                            "focal_mm: f, image_px: [w, h]}")
+            for k in ("cell_width", "cell_length"):
+                if getattr(self.grid, k) is not None:
+                    raise _fail(f"grid.{k}", "the survey sets the cells ((1 - side_overlap)·W x "
+                                "(1 - front_overlap)·L of the camera's images): give survey: or "
+                                "grid cell sizes, not both")
         return self
 
     def no_fly_list(self) -> list[AreaSpec]:

@@ -13,7 +13,7 @@ from shapely.geometry import Polygon
 
 from eaoa.scene.solids import Obstacle
 
-__all__ = ["UAV", "Camera", "EnergySpec", "FrameSpec", "GridSpec", "Origin", "Scenario"]
+__all__ = ["UAV", "Camera", "EnergySpec", "FrameSpec", "GridSpec", "Origin", "Scenario", "Survey"]
 
 
 @dataclass(frozen=True)
@@ -32,6 +32,20 @@ class Camera:
     footprint_fov: float = 62.0  #: downward camera field of view [deg]
     aspect: float = 1.45  #: k = width / length of the inscribed cell
     front_fov: float = 62.0  #: φ, front camera angle (Eq. 1–2) [deg]
+    #: a survey camera (SPEC §17, `eaoa.survey`): a name of `eaoa.survey.CAMERAS`, or the
+    #: sensor (w, h) [mm], focal length [mm] and image (w, h) [px]; None = the footprint only
+    model: str | None = None
+    sensor_mm: tuple[float, float] | None = None
+    focal_mm: float | None = None
+    image_px: tuple[int, int] | None = None
+
+
+@dataclass(frozen=True)
+class Survey:
+    """``survey:`` (SPEC §17): the overlaps of the survey camera's images (`eaoa.survey`)."""
+
+    side_overlap: float = 0.7  #: S, between neighbouring lines' images, in [0, 1)
+    front_overlap: float = 0.8  #: F, between consecutive photos, in [0, 1)
 
 
 @dataclass(frozen=True)
@@ -96,3 +110,6 @@ class Scenario:
     #: the real ground (`eaoa.terrain.ground.Ground`, SPEC §16 ``terrain:``): z is then the
     #: height above the ground below (x, y); None = flat ground at home (SPEC §1)
     terrain: Any = None
+    #: the survey (SPEC §17, `eaoa.survey`): cells, lines, trigger and coverage from the
+    #: camera's images; None = the paper's footprint model (SPEC §2)
+    survey: Survey | None = None

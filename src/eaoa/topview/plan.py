@@ -9,6 +9,7 @@ import shapely
 from eaoa.energy import EnergyModel, get_model
 from eaoa.errors import ScenarioError
 from eaoa.geometry import union
+from eaoa.survey import scenario_survey
 from eaoa.topview.fence import fence_half_width, keep_in
 from eaoa.topview.grid import build_grid, cell_size, sweep_angle_longest_side
 from eaoa.topview.sweep import (
@@ -34,13 +35,17 @@ AUTO_ANGLES: tuple[float, ...] = tuple(float(a) for a in range(180))
 
 
 def scenario_cell_size(scenario) -> tuple[float, float]:
-    """(width, length) of the grid cell [m]: the scenario's ``grid`` block, else the camera."""
+    """(width, length) of the grid cell [m]: the scenario's ``grid`` block, else the survey's
+    cell (``survey:``, `eaoa.survey`), else the paper's camera footprint (SPEC §2)."""
     g = scenario.grid
     if g.cell_width is not None and g.cell_length is not None:
         return float(g.cell_width), float(g.cell_length)
     if (g.cell_width is None) != (g.cell_length is None):
         missing = "grid.cell_length" if g.cell_length is None else "grid.cell_width"
         raise ScenarioError(f"{missing}: must be given together with the other cell size")
+    survey = scenario_survey(scenario)
+    if survey is not None:  # SPEC §17: (1 − S)·W × (1 − F)·L of the survey camera's images
+        return survey.line_spacing_m, survey.trigger_m
     cam = scenario.camera
     return cell_size(scenario.uav.altitude, cam.footprint_fov, cam.aspect)
 
