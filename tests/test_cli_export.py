@@ -294,7 +294,7 @@ area: {polygon: [[0, 0], [60, 0], [60, 50], [0, 50]]}
         (
             "side-overlap",
             ["paper-2", "--side-overlap", "0.6", "--out", "{d}/m.plan"],
-            "grid.cell_width",
+            "add survey: {side_overlap: 0.6}",
         ),
         (
             "unknown-vehicle",

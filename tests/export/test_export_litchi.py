@@ -65,7 +65,7 @@ def test_values_per_column(tmp_path):
     from eaoa.export.survey import photo_plan
 
     d = photo_plan(sc, 0.7).trigger_distance_m
-    for r, lo, la, al in zip(rows, lon, lat, alt_rel, strict=True):
+    for i, (r, lo, la, al) in enumerate(zip(rows, lon, lat, alt_rel, strict=True)):
         assert float(r["latitude"]) == pytest.approx(la, abs=1e-9)
         assert float(r["longitude"]) == pytest.approx(lo, abs=1e-9)
         assert float(r["altitude(m)"]) == pytest.approx(al, abs=1e-3)
@@ -74,7 +74,9 @@ def test_values_per_column(tmp_path):
         assert (r["gimbalmode"], float(r["gimbalpitchangle"])) == ("2", -90.0)
         assert (r["actiontype1"], r["actionparam1"]) == ("0", "1500")  # stay 1.5 s
         assert all(r[f"actiontype{k}"] == "-1" for k in range(2, 16))
-        assert float(r["photo_distinterval"]) == pytest.approx(d, abs=0.005)
+        # every leg is a survey leg here: photos on each leg, none beyond the last waypoint
+        want = d if i < len(rows) - 1 else -1.0
+        assert float(r["photo_distinterval"]) == pytest.approx(want, abs=0.005)
         assert float(r["curvesize(m)"]) == 0.0
         assert 0 <= float(r["heading(deg)"]) < 360
 

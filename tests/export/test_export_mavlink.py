@@ -91,7 +91,9 @@ def test_camera_trigger_distance_from_the_front_overlap(tmp_path):
 
 def test_side_overlap_the_grid_cannot_give_is_refused():
     sc = make_scenario()
-    with pytest.raises(ExportError, match=r"grid.cell_width to at most \d+\.\d\d m"):
+    # the way to the overlap is the survey camera model (SPEC §17): lines (1 - S)·W apart
+    with pytest.raises(ExportError, match=r"add survey: \{side_overlap: 0.6\} and a survey "
+                       r"camera, camera: \{model: NAME\} \(zenmuse-p1-35, .*\d+\.\d\d m with"):
         photo_plan(sc, 0.7, 0.6)
     w, _ = image_footprint(10.5, 62.0, 1.45)
     dense = make_scenario(grid=GridSpec(cell_width=0.4 * w, cell_length=5.0))

@@ -151,9 +151,11 @@ class MissionOptions:
         ``px4`` or ``ardupilot``: the autopilot a ``.plan``/``.waypoints`` mission is for.
     front_overlap, side_overlap : float or None
         Photo overlaps, fractions in [0, 1): camera triggering by distance
-        (`eaoa.export.survey`). None = no camera triggering (the side overlap is only checked).
+        (`eaoa.export.survey`). None = no camera triggering (the side overlap is only checked),
+        unless the scenario has ``survey:`` (its front overlap then).
     gimbal_pitch_deg : float or None
-        Gimbal pitch set at the start [deg] (−90 = nadir); None = gimbal left alone.
+        Gimbal pitch set at the start [deg] (−90 = nadir); None = gimbal left alone, or nadir
+        (`eaoa.survey.DEFAULT_GIMBAL_PITCH_DEG`) when the camera is triggered.
     hover_s : float
         Hold at every waypoint [s] (0 = fly through).
     speeds : mapping of segment kind to speed, optional
@@ -222,6 +224,10 @@ class GeoMission:
         leg reaching it), clockwise from north in [0, 360). [deg]
     photo : PhotoPlan or None
         Camera triggering by distance (`eaoa.export.survey`), None = no triggering.
+    photo_span : (int, int) or None
+        The camera is on from waypoint i (the start of the first survey leg) to waypoint j (the
+        end of the last), indices in the whole mission (`eaoa.survey.survey_span`); never over
+        take-off, transit or return. See `trigger_span` for a part's own indices.
     options : MissionOptions
     accept_m : ndarray, shape (N,), optional
         Acceptance (corner) radius to write at each waypoint, MAVLink NAV_WAYPOINT p2 [m]; 0 =
@@ -255,6 +261,7 @@ class GeoMission:
     alt_agl: np.ndarray | None = None
     accept_m: np.ndarray | None = None
     stop: np.ndarray | None = None
+    photo_span: tuple[int, int] | None = None
 
     def __post_init__(self) -> None:
         n = len(self.lon)
@@ -282,6 +289,15 @@ class GeoMission:
         (over real ground the DTM's rise included; on flat ground = over ``xyz``). [m]"""
         flown = np.column_stack([self.xyz[:, :2], self.alt_rel])
         return np.linalg.norm(np.diff(flown, axis=0), axis=1)
+
+    def trigger_span(self) -> tuple[int, int] | None:
+        """(lo, hi): this mission's (or part's) waypoints where the camera goes on and off
+        (``photo_span`` clipped to it, local indices), or None when it takes no photo."""
+        if self.photo is None or self.photo_span is None:
+            return None
+        a, b = (int(k) - self.first_index for k in self.photo_span)
+        lo, hi = max(a, 0), min(b, len(self) - 1)
+        return (lo, hi) if lo < hi else None
 
     def part(self, start: int, stop: int) -> GeoMission:
         """Waypoints ``start`` to ``stop`` inclusive, as a mission of their own."""
@@ -431,6 +447,7 @@ def geo_mission(
     """
     from eaoa.export.merge import merge_straight_runs
     from eaoa.export.survey import photo_plan
+    from eaoa.survey import DEFAULT_GIMBAL_PITCH_DEG, survey_span
 
     options = options or MissionOptions()
     if len(path) == 0:
@@ -449,10 +466,12 @@ def geo_mission(
     if not (math.isfinite(float(options.hover_s)) and float(options.hover_s) >= 0):
         raise ExportError(f"--hover {options.hover_s!r}: must be a time >= 0 s")
     photo = None
-    if options.front_overlap is not None:
+    if options.front_overlap is not None or scenario.survey is not None:
         photo = photo_plan(scenario, options.front_overlap, options.side_overlap)
     elif options.side_overlap is not None:
         photo_plan(scenario, 0.0, options.side_overlap)  # checked even without triggering
+    if photo is not None and options.gimbal_pitch_deg is None:  # mapping: nadir unless set
+        options = replace(options, gimbal_pitch_deg=DEFAULT_GIMBAL_PITCH_DEG)
     lon, lat, alt_rel, alt_amsl = mission_geodetic(path, scenario)
     home = scenario.home
     hx, hy = proj.to_local(home.lon, home.lat)
@@ -483,6 +502,7 @@ def geo_mission(
         hold_s=np.full(len(path), float(options.hover_s)),
         yaw_deg=headings_deg(lon, lat),
         photo=photo,
+        photo_span=None if photo is None else survey_span(path.kinds),
         options=options,
     )
 

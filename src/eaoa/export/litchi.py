@@ -18,7 +18,9 @@ The header is Litchi's own (every column its mission hub reads, in its order, as
 - ``speed(m/s)`` the speed of the leg leaving the waypoint;
 - no point of interest (``poi_*`` 0, ``poi_altitudemode`` 0);
 - ``photo_timeinterval`` -1 and ``photo_distinterval`` d [m] (camera triggering by distance,
-  `eaoa.export.survey`) or -1 when no triggering.
+  `eaoa.export.survey`) on the rows from the start of the first survey leg to the one before
+  the end of the last (Litchi's interval holds from a waypoint to the next), else -1: no photo
+  over take-off, transit or return.
 
 Litchi takes at most 99 waypoints a mission: a longer mission is split into several files by the
 exporter (`eaoa.export.common.split_mission`; consecutive files share their end / start point).
@@ -64,7 +66,8 @@ def render_litchi(mission: GeoMission, **_: Any) -> str:
     """The CSV text of one Litchi mission (at most `LITCHI_MAX_WAYPOINTS` rows expected)."""
     pitch = mission.options.gimbal_pitch_deg
     gimbal = ("0", "0.0") if pitch is None else (str(GIMBAL_INTERPOLATE), fixed(pitch, 1))
-    dist = "-1.0" if mission.photo is None else fixed(mission.photo.trigger_distance_m, 2)
+    span = mission.trigger_span()
+    dist = "-1.0" if span is None else fixed(mission.photo.trigger_distance_m, 2)
     if mission.options.altitude == "amsl":
         raise ExportError("Litchi has no altitude above mean sea level: use --altitude relative "
                           "(above take-off) or terrain (above ground)")
@@ -93,7 +96,7 @@ def render_litchi(mission: GeoMission, **_: Any) -> str:
             "0.0",
             "0",
             "-1.0",
-            dist,
+            dist if span is not None and span[0] <= i < span[1] else "-1.0",
         ]
         rows.append(",".join(row))
     return "\n".join(rows) + "\n"

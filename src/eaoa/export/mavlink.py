@@ -16,10 +16,13 @@ Order::
                                 when not computed); p1 is at least 1 s where the vehicle must
                                 stop (no safe cut; ArduPilot: also where the safe radius is
                                 below its 2 m WPNAV_RADIUS, as it ignores p2)
-      after waypoint 0:         DO_SET_CAM_TRIGG_DIST (206) p1 = d [m], p3 = 1 (one photo now)
+      after the waypoint where the first survey leg starts:
+                                DO_SET_CAM_TRIGG_DIST (206) p1 = d [m], p3 = 1 (one photo now)
+      after the waypoint where the last survey leg ends:
+                                DO_SET_CAM_TRIGG_DIST p1 = 0 (stop): no photo over take-off,
+                                transit or return (`GeoMission.trigger_span`)
       after waypoint i:         DO_CHANGE_SPEED when leg i → i+1 flies another speed than leg
                                 i−1 → i (the speed flown, not only the plan's cruiseSpeed)
-      after the last waypoint:  DO_SET_CAM_TRIGG_DIST p1 = 0 (stop)
     NAV_RETURN_TO_LAUNCH (20)   or NAV_LAND (21) at home when the last waypoint is over home
                                 (the whole flight of SPEC §14 ends there: landing straight down
                                 flies it exactly, where RTL would first climb to RTL altitude)
@@ -191,6 +194,7 @@ def mission_items(mission: GeoMission) -> list[MissionItem]:
     if opts.gimbal_pitch_deg is not None:
         items.append(_gimbal(firmware, float(opts.gimbal_pitch_deg)))
     current = float(mission.speeds[0])
+    span = mission.trigger_span()
     for i in range(n):
         hold, radius = waypoint_hold_radius(mission, i, firmware)
         items.append(
@@ -205,13 +209,13 @@ def mission_items(mission: GeoMission) -> list[MissionItem]:
                 radius=radius,
             )
         )
-        if i == 0 and mission.photo is not None:
+        if span is not None and i == span[0]:  # the first survey leg starts here
             items.append(_do(MAV_CMD_DO_SET_CAM_TRIGG_DIST, mission.photo.trigger_distance_m, 0, 1))
+        if span is not None and i == span[1]:  # the last survey leg ends here
+            items.append(_do(MAV_CMD_DO_SET_CAM_TRIGG_DIST, 0.0, 0.0, 0.0))
         if i < n - 1 and not math.isclose(float(mission.speeds[i]), current, abs_tol=1e-9):
             current = float(mission.speeds[i])
             items.append(_speed(current))
-    if mission.photo is not None:
-        items.append(_do(MAV_CMD_DO_SET_CAM_TRIGG_DIST, 0.0, 0.0, 0.0))
     if ends_over_home(mission):
         # p1 abort altitude 0 (default), p2 land mode 0 (normal), p4 yaw: the last heading
         items.append(

@@ -1,8 +1,10 @@
 """Camera triggering by distance from a front/side overlap (SPEC §17).
 
-The image footprint on the ground is the rectangle inscribed in the camera's circular footprint
-(SPEC §2, the same rectangle as the grid cell): at height H [m] with the downward field of view
-``fov`` (across the diagonal) and aspect ratio k = width / length,
+The image on the ground is the survey camera's (`eaoa.survey`: W = H·w/f across the track,
+L = H·h/f along) when the scenario names one (``camera: {model: NAME}`` or its sensor, focal
+length and image size); otherwise the rectangle inscribed in the paper's circular footprint (SPEC
+§2, the same rectangle as the grid cell): at height H [m] with the downward field of view ``fov``
+(across the diagonal) and aspect ratio k = width / length,
 
     r = H · tan(fov / 2),   W = 2 r k / √(1 + k²)   (across track),   L = 2 r / √(1 + k²)   (along).
 
@@ -12,11 +14,12 @@ front overlap
     d = L · (1 − o_f)                                  (DO_SET_CAM_TRIGG_DIST param 1, Litchi
                                                         photo_distinterval, WPML multipleDistance)
 
-and sweep lines s metres apart (the grid's cell width) give the side overlap o_s = 1 − s / W. The
-line spacing is the planner's (phase 1 covers cell by cell), so a wanted side overlap is checked,
-not imposed: when the grid's spacing gives less than asked, the export is refused with the cell
-width that would give it, s = W · (1 − o_s). The nominal height ``uav.altitude`` is used: over a
-detour the UAV is higher and the overlap larger.
+and sweep lines s metres apart (the grid's cell width) give the side overlap o_s = 1 − s / W.
+With ``survey: {side_overlap, front_overlap}`` the lines are already (1 − S)·W apart and d is
+(1 − F)·L (`eaoa.survey`); ``--front-overlap`` then overrides F for the trigger only. A wanted
+``--side-overlap`` is checked, not imposed: when the lines give less than asked, the export is
+refused, naming the ``survey.side_overlap`` that would give it. The nominal height
+``uav.altitude`` is used: over a detour the UAV is higher and the overlap larger.
 """
 
 from __future__ import annotations
@@ -26,8 +29,9 @@ from dataclasses import dataclass
 
 from eaoa.errors import ExportError
 from eaoa.scenario.types import Scenario
+from eaoa.survey import CAMERAS, camera_of, image_ground, scenario_survey
 
-__all__ = ["PhotoPlan", "image_footprint", "photo_plan"]
+__all__ = ["PhotoPlan", "image_footprint", "photo_plan", "scenario_image_ground"]
 
 
 def image_footprint(height_m: float, fov_deg: float, aspect: float) -> tuple[float, float]:
@@ -35,6 +39,16 @@ def image_footprint(height_m: float, fov_deg: float, aspect: float) -> tuple[flo
     r = float(height_m) * math.tan(math.radians(float(fov_deg)) / 2.0)
     d = math.sqrt(1.0 + float(aspect) ** 2)
     return 2.0 * r * float(aspect) / d, 2.0 * r / d
+
+
+def scenario_image_ground(scenario: Scenario) -> tuple[float, float]:
+    """(W, L) [m] of one image at ``uav.altitude``: the survey camera's when the scenario has one
+    (`eaoa.survey.image_ground`), else the paper's footprint rectangle (`image_footprint`)."""
+    cam = camera_of(scenario.camera)
+    if cam is not None:
+        return image_ground(scenario.uav.altitude, cam.sensor_mm, cam.focal_mm)
+    return image_footprint(scenario.uav.altitude, scenario.camera.footprint_fov,
+                           scenario.camera.aspect)
 
 
 @dataclass(frozen=True)
@@ -67,29 +81,43 @@ def _fraction(name: str, value: float) -> float:
     return v
 
 
+def _short_of(scenario: Scenario, o_s: float, o_s_actual: float, spacing: float,
+              w: float) -> str:
+    """The refusal of a ``--side-overlap`` the lines do not give, naming what would."""
+    head = (f"--side-overlap {o_s:g}: the sweep lines are {spacing:.2f} m apart, which gives "
+            f"{max(o_s_actual, 0.0):.2f} with images {w:.2f} m wide; ")
+    if scenario.survey is not None:
+        return head + f"set survey.side_overlap to {o_s:g} (lines (1 - S)·W apart)"
+    camera = "" if camera_of(scenario.camera) is not None else (
+        " and a survey camera, camera: {model: NAME} (" + ", ".join(CAMERAS) + ")")
+    return head + (f"add survey: {{side_overlap: {o_s:g}}}{camera} to the scenario: its lines "
+                   f"are then (1 - S)·W apart ({w * (1 - o_s):.2f} m with these images)")
+
+
 def photo_plan(
-    scenario: Scenario, front_overlap: float, side_overlap: float | None = None
+    scenario: Scenario, front_overlap: float | None, side_overlap: float | None = None
 ) -> PhotoPlan:
-    """The trigger distance for ``front_overlap`` over ``scenario``'s grid (see the module doc).
+    """The trigger distance for ``front_overlap`` (None = the scenario's ``survey``) over
+    ``scenario``'s grid (see the module doc).
 
     Raises `ExportError` for an overlap outside [0, 1) or a side overlap the grid's line spacing
     cannot give.
     """
     from eaoa.topview.plan import scenario_cell_size
 
+    survey = scenario_survey(scenario)
+    if front_overlap is None:
+        if survey is None:
+            raise ExportError("--front-overlap: needed for camera triggering without survey:")
+        front_overlap = survey.front_overlap
     o_f = _fraction("--front-overlap", front_overlap)
-    cam = scenario.camera
-    w, ln = image_footprint(scenario.uav.altitude, cam.footprint_fov, cam.aspect)
+    w, ln = scenario_image_ground(scenario)
     spacing, _ = scenario_cell_size(scenario)
     o_s_actual = 1.0 - float(spacing) / w
     if side_overlap is not None:
         o_s = _fraction("--side-overlap", side_overlap)
         if o_s_actual + 1e-9 < o_s:
-            raise ExportError(
-                f"--side-overlap {o_s:g}: the grid's sweep lines are {spacing:.2f} m apart, which "
-                f"gives {max(o_s_actual, 0.0):.2f} with images {w:.2f} m wide; set grid.cell_width "
-                f"to at most {w * (1 - o_s):.2f} m"
-            )
+            raise ExportError(_short_of(scenario, o_s, o_s_actual, float(spacing), w))
     d = ln * (1.0 - o_f)
     if d <= 0:
         raise ExportError("--front-overlap leaves no distance between photos")
