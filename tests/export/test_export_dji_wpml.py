@@ -4,6 +4,7 @@ Pilot 2's own WPML 1.0.6 export (tests/data/formats/pilot2-seed-wpml-1.0.6.kmz).
 from __future__ import annotations
 
 import io
+import re
 import zipfile
 from pathlib import Path as FsPath
 
@@ -16,7 +17,7 @@ from eaoa.errors import ExportError
 from eaoa.export import MissionOptions, export_mission, mission_geodetic, validate_options
 from eaoa.export.dji_wpml import DRONES, PAYLOADS, WPML_NS
 from eaoa.export.merge import merge_straight_runs
-from eaoa.path import SegmentKind
+from eaoa.path import Path, SegmentKind
 
 SAMPLE = FsPath(__file__).resolve().parents[1] / "data" / "formats" / "pilot2-seed-wpml-1.0.6.kmz"
 NS = {"k": "http://www.opengis.net/kml/2.2", "wpml": WPML_NS}
@@ -74,9 +75,11 @@ def _children_as_in_sample(ours, theirs, where: str, allowed_extra=()):
     assert not extra, f"{where}: extra {extra}"
 
 
-#: What our Placemarks hold beyond the sample's: the per-waypoint speed in the template
-#: (useGlobalSpeed 0 needs it) and the action groups (the sample has no action).
-PLACEMARK_EXTRA = {"wpmz/template.kml": ("waypointSpeed",), "wpmz/waylines.wpml": ("actionGroup",)}
+#: What our Placemarks hold beyond the sample's: the per-waypoint speed and turn in the template
+#: (useGlobalSpeed 0 and useGlobalTurnParam 0 need them: DJI's reference, template.kml "Waypoint
+#: Info") and the action groups (the sample has no action).
+PLACEMARK_EXTRA = {"wpmz/template.kml": ("waypointSpeed", "waypointTurnParam"),
+                   "wpmz/waylines.wpml": ("actionGroup",)}
 
 
 @pytest.mark.parametrize("name", FILES)
@@ -127,7 +130,26 @@ def test_waypoints_heights_speeds(tmp_path):
     assert folder.findtext("wpml:executeHeightMode", namespaces=NS) == "relativeToStartPoint"
     legs = np.linalg.norm(np.diff(mission.points, axis=0), axis=1)
     assert float(folder.findtext("wpml:distance", namespaces=NS)) == pytest.approx(legs.sum(), 1e-3)
-    duration = float(np.sum(legs / np.array(want_speed[:-1])))
+    v = np.array(want_speed)
+    # the stops read back from the file: brake to rest and speed up again (v/2a each way), turn
+    # on the spot to the next leg's heading; a = the fitted DJI M100's, at its yaw rate
+    from eaoa.flight.vehicle import load_vehicle
+
+    m100 = load_vehicle("m100")
+    modes = [pm.findtext("wpml:waypointTurnParam/wpml:waypointTurnMode", namespaces=NS)
+             for pm in wl]
+    stop = np.array([m == "toPointAndStopWithDiscontinuityCurvature" for m in modes])
+    d = np.diff(mission.points[:, :2], axis=0)
+    heading = np.degrees(np.arctan2(d[:, 0], d[:, 1]))
+    turn = np.abs((np.diff(heading) + 180) % 360 - 180)
+    stop_s = 0.0
+    for i in np.flatnonzero(stop):
+        v_in = v[i - 1] if i > 0 else 0.0
+        v_out = v[i] if i < len(v) - 1 else 0.0
+        spin = turn[i - 1] if 0 < i < len(v) - 1 else 0.0
+        stop_s += (v_in + v_out) / (2 * m100.accel) + spin / m100.yaw_rate
+    duration = float(np.sum(legs / v[:-1])) + stop_s
+    assert stop[0] and stop[-1] and stop_s > 0
     assert float(folder.findtext("wpml:duration", namespaces=NS)) == pytest.approx(duration, 1e-3)
     assert len(set(want_speed)) == 2  # the test does see a speed change
 
@@ -305,3 +327,108 @@ def test_waylines_hold_every_element_of_each_shared_sample(tmp_path):
             mine, ref = ours.find(xpath, NS), theirs.find(xpath, ns)
             missing = set(_tags(ref)) - set(_tags(mine))
             assert not missing, (kmz.name, xpath, missing)
+
+
+# ------------------------------------------------------------------ turns (SPEC §17, issue 24)
+
+#: DJI's ``waypointTurnMode`` enum (WPML Common Elements, ``wpml:waypointTurnParam``)
+TURN_MODES = ("coordinateTurn", "toPointAndStopWithDiscontinuityCurvature",
+              "toPointAndStopWithContinuityCurvature", "toPointAndPassWithContinuityCurvature")
+STOP, PASS = TURN_MODES[1], TURN_MODES[3]
+
+
+def _turns(doc) -> tuple[np.ndarray, np.ndarray, list[str], np.ndarray]:
+    """(turn mode, damping distance [m], useStraightLine, local x y z [m]) per Placemark of one
+    document read back."""
+    from eaoa.geo import LocalProjection
+
+    pms = doc.findall(".//k:Placemark", NS)
+    mode = np.array([pm.findtext("wpml:waypointTurnParam/wpml:waypointTurnMode", namespaces=NS)
+                     for pm in pms])
+    damp = np.array([float(pm.findtext("wpml:waypointTurnParam/wpml:waypointTurnDampingDist",
+                                       namespaces=NS)) for pm in pms])
+    straight = [pm.findtext("wpml:useStraightLine", namespaces=NS) for pm in pms]
+    ll = np.array([[float(v) for v in pm.findtext("k:Point/k:coordinates", namespaces=NS)
+                    .split(",")] for pm in pms])
+    h = np.array([float(pm.findtext("wpml:executeHeight", namespaces=NS)
+                        or pm.findtext("wpml:height", namespaces=NS)) for pm in pms])
+    proj = LocalProjection(HOME_LAT, HOME_LON)
+    x, y = proj.to_local(ll[:, 0], ll[:, 1])
+    return mode, damp, straight, np.column_stack([x, y, h])
+
+
+HOME_LAT, HOME_LON = make_scenario().projection_origin.lat, make_scenario().projection_origin.lon
+
+
+def _angles(pts) -> np.ndarray:
+    u = np.diff(pts, axis=0)
+    u /= np.linalg.norm(u, axis=1)[:, None]
+    return np.degrees(np.arccos(np.clip(np.einsum("ij,ij->i", u[:-1], u[1:]), -1, 1)))
+
+
+@pytest.mark.parametrize(("drone", "through"), [("m3e", PASS), ("m30t", PASS),
+                                                ("m350", "coordinateTurn")])
+def test_turns_fly_through_the_straight_runs(tmp_path, drone, through):
+    """The boustrophedon's right-angle turns and the detours' bends are flown through (DJI
+    Pilot 2's "turns before waypoint, flies through", or the M300/M350's coordinated turn),
+    turning at most the safe corner radius before the point; the ends stop. Before, every
+    waypoint was stop-and-turn."""
+    from eaoa.flight.clearance import DEFAULT_CORNER_RADIUS_M
+
+    ours = _export(tmp_path, drone=drone)
+    for name, doc in ours.items():
+        mode, damp, straight, pts = _turns(doc)
+        assert set(mode) <= set(TURN_MODES), name
+        stop = mode == STOP
+        assert stop[0] and stop[-1]
+        assert set(mode[~stop]) == {through}
+        assert (~stop).sum() >= 0.8 * (len(mode) - 2), name  # most corners flown through
+        assert (damp[stop] == 0).all() and (damp[~stop] > 0).all()
+        assert damp.max() <= DEFAULT_CORNER_RADIUS_M
+        # DJI: "the wayline segment between two waypoints should be greater than the sum of
+        # the turn intercepts of two waypoints"
+        legs = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+        assert (damp[:-1] + damp[1:] < legs).all()
+        assert set(straight) == {"1"}  # DJI: pass + useStraightLine 1 = flies through
+
+
+def test_sharp_turns_and_holds_stop(tmp_path):
+    """A turn sharper than a right angle is taken stopped; a gentle one flown through; with a
+    hold everywhere every waypoint stops."""
+    pts = np.array([[-40, -40], [0, -40], [-30, -30], [-30, 10], [-10, 30], [-10, 50]], float)
+    path = Path(np.column_stack([pts, np.full(len(pts), 10.5)]),
+                np.zeros(len(pts) - 1, dtype=np.int8))
+    out = tmp_path / "t.kmz"
+    export_mission(path, make_scenario(), "dji-wpml", out)
+    mode, damp, _, got = _turns(_docs(out)["wpmz/waylines.wpml"])
+    angle = _angles(got)
+    assert angle[0] > 150 and (angle[1:] < 90).all()  # the test's own geometry
+    assert list(mode) == [STOP, STOP, PASS, PASS, PASS, STOP]
+    export_mission(path, make_scenario(), "dji-wpml", out, options=MissionOptions(hover_s=1))
+    mode, damp, _, _ = _turns(_docs(out)["wpmz/waylines.wpml"])
+    assert set(mode) == {STOP} and (damp == 0).all()
+
+
+@pytest.mark.skipif(_shared_formats() is None, reason="../shared/data/formats not present")
+def test_enums_written_are_the_references(tmp_path):
+    """Every turn and height mode we write is in the row of DJI's WPML reference that defines
+    it, and ``realTimeFollowSurface`` — which the reference applies to mapping templates only —
+    is never a ``waypoint`` template's height mode."""
+    ref = {p.name: p.read_text() for p in _shared_formats().glob("spec-*.md")}
+
+    def row(doc: str, element: str) -> str:
+        return next(ln for ln in ref[doc].splitlines() if ln.startswith(f"| wpml:{element} "))
+
+    turn_row = row("spec-40.common-element.md", "waypointTurnMode")
+    for m in TURN_MODES:
+        assert f"`{m}`" in turn_row
+    height_row = row("spec-20.template-kml.md", "heightMode")
+    assert re.search(r"realTimeFollowSurface:[^<]*\(Only applies for mapping\)", height_row)
+    for drone in ("m3e", "m350"):
+        for doc in _export(tmp_path, drone=drone).values():
+            mode, *_ = _turns(doc)
+            assert set(mode) <= set(TURN_MODES)
+    tpl = _export(tmp_path)["wpmz/template.kml"]
+    assert tpl.findtext(".//wpml:templateType", namespaces=NS) == "waypoint"
+    assert tpl.findtext(".//wpml:heightMode", namespaces=NS) in re.findall(r"`(\w+)`",
+                                                                           height_row)

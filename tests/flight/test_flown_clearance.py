@@ -189,19 +189,73 @@ def test_cli_export_then_fly_it_back(tmp_path, capsys):
     assert doc["time_s"] > 0 and not [w for w in doc["warnings"] if "battery" in w]
 
 
-# ------------------------------------------------------------------ apps that stop everywhere
+# ------------------------------------------------------------------ DJI turns, Litchi stops
 
-def test_wpml_and_litchi_stop_at_every_waypoint(planned):
-    """DJI WPML and Litchi missions fly through every waypoint (no corner cut): the polyline is
-    the flown path, and it is clear."""
+STOP = "toPointAndStopWithDiscontinuityCurvature"
+
+
+def _wpml_flown(kmz: bytes, sc, damping=None) -> tuple[np.ndarray, np.ndarray]:
+    """The waylines of a KMZ read back with lxml, flown as DJI describes its turns: the drone
+    stops on the point where the turn mode says so and otherwise starts turning
+    ``waypointTurnDampingDist`` before it (the corner cut of `corner_arcs` with that distance).
+    ``damping`` replaces the file's distances at the pass-through points. Returns (flown path
+    in the scenario's frame, the damping distances used)."""
+    with zipfile.ZipFile(io.BytesIO(kmz)) as z:
+        root = etree.fromstring(z.read("wpmz/waylines.wpml"))
+    ns = {"k": "http://www.opengis.net/kml/2.2", "wpml": "http://www.dji.com/wpmz/1.0.6"}
+    assert root.findtext(".//wpml:executeHeightMode", namespaces=ns) == "relativeToStartPoint"
+    pms = root.findall(".//k:Placemark", ns)
+    lonlat = np.array([[float(v) for v in pm.findtext("k:Point/k:coordinates", namespaces=ns)
+                        .split(",")] for pm in pms])
+    z = np.array([float(pm.findtext("wpml:executeHeight", namespaces=ns)) for pm in pms])
+    mode = [pm.findtext("wpml:waypointTurnParam/wpml:waypointTurnMode", namespaces=ns)
+            for pm in pms]
+    stop = np.array([m == STOP for m in mode])
+    dist = np.array([float(pm.findtext("wpml:waypointTurnParam/wpml:waypointTurnDampingDist",
+                                       namespaces=ns)) for pm in pms])
+    if damping is not None:
+        dist = np.where(stop, 0.0, damping)
+    proj = LocalProjection(float(sc.projection_origin.lat), float(sc.projection_origin.lon))
+    x, y = proj.to_local(lonlat[:, 0], lonlat[:, 1])
+    pts = np.column_stack([x, y, z])
+    arcs, turning = corner_arcs(pts, dist, n_arc=8)
+    pieces = [pts[:1]]
+    for k in range(len(pts) - 2):
+        cut = not stop[k + 1] and turning[k]
+        pieces.append(arcs[k] if cut else pts[k + 1][None])
+    pieces.append(pts[-1:])
+    return np.vstack(pieces), dist
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_wpml_turns_flown_back_clear_every_obstacle(planned, name):
+    """DJI WPML missions fly through the gentle turns (``waypointTurnDampingDist`` before the
+    point) and stop elsewhere; the trajectory so flown, from the file read back, keeps SPEC §8
+    under the independent checker. With the same turns taken at the 2 m default (no safe
+    radius) it would not on these scenarios: the check can fail."""
+    sc, comparison = planned[name]
+    naive_problems = 0
+    passed = 0
+    for m, outcome in comparison.outcomes.items():
+        kmz = render_mission(outcome.flight.airborne, sc, "dji-wpml")
+        home = np.array([*outcome.flight.home[:2], 0.0])
+        flown, dist = _wpml_flown(kmz, sc)
+        passed += int((dist > 0).sum())
+        flown = np.vstack([home, flown, home])
+        assert check_plan(sc, flown, ground_ends=True, tol=TOL) == [], m
+        naive, _ = _wpml_flown(kmz, sc, damping=np.full(len(dist), DEFAULT_CORNER_RADIUS_M))
+        naive_problems += len(check_plan(sc, np.vstack([home, naive, home]), ground_ends=True,
+                                         tol=TOL))
+    assert passed > 0  # the missions do fly through
+    assert naive_problems > 0  # the check can fail: a 2 m cut breaks SPEC §8 here
+
+
+def test_litchi_stops_at_every_waypoint(planned):
+    """Litchi missions stop at every waypoint (curve size 0): the polyline is the flown path,
+    and it is clear."""
     sc, comparison = planned["demo"]
     outcome = comparison.outcomes["flyover"]
     path = outcome.flight.airborne
-    kmz = render_mission(path, sc, "dji-wpml")
-    with zipfile.ZipFile(io.BytesIO(kmz)) as z:
-        root = etree.fromstring(z.read("wpmz/waylines.wpml"))
-    modes = [e.text for e in root.iter("{*}waypointTurnMode")]
-    assert modes and set(modes) == {"toPointAndStopWithDiscontinuityCurvature"}
     rows = list(csv.DictReader(io.StringIO(render_mission(path, sc, "litchi"))))
     assert rows and {float(r["curvesize(m)"]) for r in rows} == {0.0}
     proj = LocalProjection(float(sc.projection_origin.lat), float(sc.projection_origin.lon))

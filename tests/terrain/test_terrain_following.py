@@ -308,7 +308,10 @@ def test_dji_and_litchi_altitude_modes(slope, tmp_path):
         tpl = etree.fromstring(z.read("wpmz/template.kml"))
         wl = etree.fromstring(z.read("wpmz/waylines.wpml"))
     ns = {"wpml": "http://www.dji.com/wpmz/1.0.6", "k": "http://www.opengis.net/kml/2.2"}
-    assert tpl.findtext(".//wpml:heightMode", namespaces=ns) == "realTimeFollowSurface"
+    # DJI applies realTimeFollowSurface to mapping templates only: the waypoint template keeps
+    # the heights above the take-off point over the DTM, the waylines follow the surface
+    assert tpl.findtext(".//wpml:templateType", namespaces=ns) == "waypoint"
+    assert tpl.findtext(".//wpml:heightMode", namespaces=ns) == "relativeToStartPoint"
     assert wl.findtext(".//wpml:executeHeightMode", namespaces=ns) == "realTimeFollowSurface"
     h = np.array([float(e.text) for e in wl.findall(".//wpml:executeHeight", namespaces=ns)])
     assert h.max() <= sc.uav.max_altitude + 1e-6 and np.median(h) == pytest.approx(15, abs=0.5)

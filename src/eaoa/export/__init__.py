@@ -211,8 +211,8 @@ def mission_parts(
     spec = _format(fmt)
     options = options or MissionOptions()
     mission: GeoMission = geo_mission(path, scenario, options)
-    if spec.name in ("plan", "waypoints"):  # autopilots cut corners: radii and stops that keep
-        from eaoa.export.corners import with_flown_clearance  # the flown path clear (§13)
+    if spec.name in ("plan", "waypoints", "dji-wpml"):  # autopilots cut corners: radii and
+        from eaoa.export.corners import with_flown_clearance  # stops that keep it clear (§13)
 
         mission = with_flown_clearance(mission, scenario)
     parts = split_mission(mission, _limit(spec, options))

@@ -9,9 +9,9 @@ writer (`eaoa.export.mavlink`) writes the radius as NAV_WAYPOINT p2 and a hold o
 at the stops — and, for ArduPilot, whose copters take every pass-through waypoint with their own
 WPNAV_RADIUS and ignore p2, at every waypoint whose safe radius is below the 2 m default.
 
-DJI WPML and Litchi missions need none of this: they stop at every waypoint
-(``toPointAndStopWithDiscontinuityCurvature``, Litchi curve size 0), so the planned polyline is
-what they fly.
+DJI WPML missions use the same radii as their turns' damping distances and stop where
+``stop`` says (`eaoa.export.dji_wpml.waypoint_turns`). Litchi missions need none of this: they
+stop at every waypoint (curve size 0), so the planned polyline is what they fly.
 """
 
 from __future__ import annotations

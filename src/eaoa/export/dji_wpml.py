@@ -8,18 +8,26 @@ reference (Cloud API docs, DJI WPML) and DJI Pilot 2's own 1.0.6 export write th
   ``takeOffSecurityHeight`` = the first waypoint's height (within DJI's [1.2, 1500] m),
   ``globalTransitionalSpeed`` = the cruise speed, ``droneInfo`` / ``payloadInfo`` from the
   chosen enums (`DRONES`, `PAYLOADS`).
-- template.kml: a ``waypoint`` template, ``waylineCoordinateSysParam`` (WGS84, the height mode,
-  GPS), one Placemark per waypoint with its own height (``useGlobalHeight`` 0, ``height`` and
-  ``ellipsoidHeight``) and its own speed (``useGlobalSpeed`` 0, ``waypointSpeed``).
+- template.kml: a ``waypoint`` template, ``waylineCoordinateSysParam`` (WGS84, the height mode —
+  never ``realTimeFollowSurface``, which DJI applies to mapping templates only
+  (`template_height_mode`) — GPS), one Placemark per waypoint with its own height
+  (``useGlobalHeight`` 0, ``height`` and ``ellipsoidHeight``), its own speed
+  (``useGlobalSpeed`` 0, ``waypointSpeed``) and its own turn (``useGlobalTurnParam`` 0).
 - waylines.wpml: the executable wayline: ``executeHeightMode``, ``distance`` [m] and
-  ``duration`` [s] of the wayline, one Placemark per waypoint (``executeHeight``,
-  ``waypointSpeed``, heading followWayline, turn mode
-  ``toPointAndStopWithDiscontinuityCurvature`` — straight legs through every waypoint, so the
-  planned line is flown and SPEC §8's clearance holds, ``waypointGimbalHeadingParam``) and the
-  actions:
-  waypoint 0 ``gimbalRotate`` to the gimbal pitch (when set); photos every d metres from the first
-  waypoint to the last (``multipleDistance`` trigger with ``takePhoto``, when a front overlap is
-  set; `eaoa.export.survey`); ``hover`` for the hold time at each waypoint (when holding).
+  ``duration`` [s] of the wayline (the legs at their speeds, the holds and what each stop costs,
+  `wayline_duration_s`), one Placemark per waypoint (``executeHeight``, ``waypointSpeed``,
+  heading followWayline, its turn, ``waypointGimbalHeadingParam``) and the actions: waypoint 0
+  ``gimbalRotate`` to the gimbal pitch (when set; −90° when the camera is triggered); photos
+  every d metres from the start of the first survey leg to the end of the last
+  (``multipleDistance`` trigger with ``takePhoto`` over those indices, when a front overlap or
+  ``survey:`` is set; `eaoa.export.survey`); ``hover`` for the hold time at each waypoint.
+- Turns (`waypoint_turns`): the straight runs and the gentle turns are flown through
+  (``toPointAndPassWithContinuityCurvature`` with ``useStraightLine`` 1 — DJI Pilot 2's "turns
+  before waypoint, flies through" — or ``coordinateTurn`` on the M300/M350), the turn starting
+  at most the safe corner radius before the point (``waypointTurnDampingDist``, the radius
+  whose cut keeps SPEC §8, `eaoa.export.corners`); the drone stops
+  (``toPointAndStopWithDiscontinuityCurvature``) at the ends, at a hold, where no cut is safe
+  and at a turn sharper than `SHARP_TURN_DEG`.
 
 Height modes: ``relativeToStartPoint`` (heights above the take-off point, exact: the planner's z)
 or ``EGM96`` (template ``height`` above the EGM96 geoid = home.alt + z, with home.alt AMSL;
@@ -28,9 +36,9 @@ must be installed — the export is refused otherwise rather than guess it). Ove
 (``terrain:``, SPEC §16) both carry the heights over the DTM (the legs cut where the ground bends,
 `eaoa.export.common`), and a third mode, ``realTimeFollowSurface`` (DJI: Mavic 3 Enterprise
 M3E/M3T/M3M only), carries the height above the ground (z) for the drone's own real-time terrain
-following (template ``heightMode`` and waylines ``executeHeightMode`` both
-``realTimeFollowSurface``). ``MissionOptions.altitude`` picks the mode too: relative →
-relativeToStartPoint, amsl → EGM96, terrain → realTimeFollowSurface.
+following (waylines ``executeHeightMode`` ``realTimeFollowSurface``; the waypoint template
+keeps ``relativeToStartPoint`` with the heights over the DTM). ``MissionOptions.altitude`` picks
+the mode too: relative → relativeToStartPoint, amsl → EGM96, terrain → realTimeFollowSurface.
 """
 
 from __future__ import annotations
@@ -252,7 +260,126 @@ def _heights(mission: GeoMission, mode: str) -> tuple[np.ndarray, np.ndarray]:
     return amsl, amsl + geoid_undulation_m(mission.lon, mission.lat)
 
 
-def _template(mission, drone, payload, mode, heights, ellipsoid) -> bytes:
+def template_height_mode(mode: str) -> str:
+    """The template's ``heightMode`` for the wayline's mode: DJI applies
+    ``realTimeFollowSurface`` to mapping templates only, so a ``waypoint`` template carries
+    the heights above the take-off point over the DTM (``relativeToStartPoint``) and only the
+    executable waylines follow the surface."""
+    return "relativeToStartPoint" if mode == "realTimeFollowSurface" else mode
+
+
+TURN_STOP = "toPointAndStopWithDiscontinuityCurvature"  #: straight to the point, stop there
+TURN_PASS = "toPointAndPassWithContinuityCurvature"  #: with useStraightLine 1: DJI Pilot 2's
+#: "turns before waypoint, flies through" (M30/M3E/M3D: the drones with useStraightLine)
+TURN_COORDINATED = "coordinateTurn"  #: the pass-through turn of the M300/M350 RTK
+SHARP_TURN_DEG = 90.0  #: a turn sharper than a right angle is taken stopped [deg]
+#: a turn's damping distance is at most this share of either leg (DJI: a segment must be longer
+#: than the two turn intercepts on it)
+DAMPING_LEG_SHARE = 0.45
+#: the drones that take ``useStraightLine`` (DJI's reference): they fly TURN_PASS
+_STRAIGHT_LINE_DRONES = ("m30", "m30t", "m3e", "m3t", "m3m", "m3d", "m3td")
+
+
+@dataclass(frozen=True)
+class Turns:
+    """How the wayline takes each waypoint (`waypoint_turns`).
+
+    Attributes
+    ----------
+    stop : (N,) bool, the drone stops at the waypoint (``TURN_STOP``)
+    mode : (N,) str, the ``waypointTurnMode`` of each waypoint
+    damping_m : (N,) float, ``waypointTurnDampingDist`` (0 at a stop) [m]
+    """
+
+    stop: np.ndarray
+    mode: np.ndarray
+    damping_m: np.ndarray
+
+
+def turn_angles_deg(xyz: np.ndarray) -> np.ndarray:
+    """The 3-D turn at each waypoint (0 at the ends, and where a leg has no length) [deg]."""
+    xyz = np.asarray(xyz, dtype=float)
+    out = np.zeros(len(xyz))
+    if len(xyz) < 3:
+        return out
+    d = np.diff(xyz, axis=0)
+    n = np.linalg.norm(d, axis=1)
+    u = d / np.maximum(n, 1e-12)[:, None]
+    cos = np.clip(np.einsum("ij,ij->i", u[:-1], u[1:]), -1.0, 1.0)
+    ok = (n[:-1] > 1e-9) & (n[1:] > 1e-9)
+    out[1:-1] = np.where(ok, np.degrees(np.arccos(cos)), 0.0)
+    return out
+
+
+def waypoint_turns(mission: GeoMission, drone_name: str | None) -> Turns:
+    """The turn mode of every waypoint. The rule: stop (``TURN_STOP``) at the first and the last
+    waypoint, where the mission holds (``hold_s`` > 0), where no corner cut keeps SPEC §8's
+    clearance (``mission.stop``, `eaoa.export.corners`), at a turn sharper than
+    `SHARP_TURN_DEG`, and where the safe damping distance would be below
+    `eaoa.flight.clearance.MIN_CORNER_RADIUS_M`; fly through everywhere else (``TURN_PASS`` with
+    ``useStraightLine`` 1, or ``TURN_COORDINATED`` on the M300/M350) with the damping distance
+    = the safe corner radius (``mission.accept_m``: a cut that starts that far before the point,
+    as the MAVLink acceptance radius) capped at `DAMPING_LEG_SHARE` of either leg."""
+    from eaoa.flight.clearance import MIN_CORNER_RADIUS_M
+
+    n = len(mission)
+    legs = np.linalg.norm(np.diff(np.column_stack([mission.xyz[:, :2], mission.alt_rel]),
+                                  axis=0), axis=1)
+    near = np.full(n, np.inf)
+    if n > 1:
+        near[1:] = legs
+        near[:-1] = np.minimum(near[:-1], legs)
+    damping = np.minimum(np.asarray(mission.accept_m, dtype=float), DAMPING_LEG_SHARE * near)
+    stop = (np.asarray(mission.hold_s) > 0) | np.asarray(mission.stop, dtype=bool)
+    stop |= turn_angles_deg(mission.xyz) > SHARP_TURN_DEG
+    stop |= damping < MIN_CORNER_RADIUS_M - 1e-9
+    stop[[0, -1]] = True
+    through = TURN_PASS if (drone_name or DEFAULT_DRONE).strip().lower() in (
+        _STRAIGHT_LINE_DRONES) else TURN_COORDINATED
+    mode = np.where(stop, TURN_STOP, through)
+    return Turns(stop, mode, np.where(stop, 0.0, damping))
+
+
+def _turn_param(w, pm, turns: Turns, i: int) -> None:
+    tp = w.w(pm, "waypointTurnParam")
+    w.w(tp, "waypointTurnMode", turns.mode[i])
+    w.w(tp, "waypointTurnDampingDist", _num(turns.damping_m[i], 2))
+
+
+def wayline_duration_s(mission: GeoMission, turns: Turns) -> float:
+    """``wpml:duration`` [s]: each leg at its speed, plus every hold, plus what each stop costs
+    — braking to rest and speeding up again (v_in/2a + v_out/2a beyond cruising through, at the
+    vehicle profile `STOP_PROFILE`'s horizontal acceleration a) and turning on the spot to the
+    next leg's heading at its yaw rate (the heading follows the wayline)."""
+    legs = mission.leg_lengths_m
+    if len(legs) == 0:
+        return float(np.sum(mission.hold_s))
+    a, yaw_rate = _stop_profile()
+    v = np.asarray(mission.speeds, dtype=float)
+    v_in = np.concatenate([[0.0], v[:-1]])
+    v_out = v.copy()
+    v_out[-1] = 0.0
+    brake = (v_in + v_out) / (2.0 * a)
+    yaw = np.abs((np.diff(mission.yaw_deg) + 180.0) % 360.0 - 180.0)
+    spin = np.concatenate([[0.0], yaw, [0.0]])[: len(v)] / yaw_rate
+    stops = np.where(turns.stop, brake + spin, 0.0)
+    return float(np.sum(legs / v[:-1]) + np.sum(mission.hold_s) + np.sum(stops))
+
+
+#: the vehicle profile whose acceleration and yaw rate price a stop (`eaoa.flight.vehicle`):
+#: the DJI multirotor the project has fitted on flights
+STOP_PROFILE = "m100"
+
+
+def _stop_profile() -> tuple[float, float]:
+    """(horizontal acceleration [m/s²], yaw rate [deg/s]) of `STOP_PROFILE`."""
+    from eaoa.flight.vehicle import load_vehicle
+
+    v = load_vehicle(STOP_PROFILE)
+    return float(v.accel), float(v.yaw_rate)
+
+
+def _template(mission, drone, payload, mode, heights, ellipsoid, turns) -> bytes:
     w = _Writer()
     w.w(w.doc, "author", "eaoa")
     _mission_config(w, mission, drone, payload)
@@ -261,7 +388,7 @@ def _template(mission, drone, payload, mode, heights, ellipsoid) -> bytes:
     w.w(f, "templateId", 0)
     cs = w.w(f, "waylineCoordinateSysParam")
     w.w(cs, "coordinateMode", "WGS84")
-    w.w(cs, "heightMode", mode)
+    w.w(cs, "heightMode", template_height_mode(mode))
     w.w(cs, "positioningType", "GPS")
     w.w(f, "autoFlightSpeed", _num(mission.speed))
     w.w(f, "globalHeight", _num(heights[0]))
@@ -284,7 +411,8 @@ def _template(mission, drone, payload, mode, heights, ellipsoid) -> bytes:
         w.w(pm, "useGlobalHeight", 0)
         w.w(pm, "useGlobalSpeed", 0)
         w.w(pm, "useGlobalHeadingParam", 1)
-        w.w(pm, "useGlobalTurnParam", 1)
+        w.w(pm, "useGlobalTurnParam", 0)
+        _turn_param(w, pm, turns, i)
         w.w(pm, "useStraightLine", 1)
         w.w(pm, "isRisky", 0)
     pp = w.w(f, "payloadParam")
@@ -340,7 +468,7 @@ def _gimbal_params(pitch: float) -> dict:
     }
 
 
-def _waylines(mission, drone, payload, mode, ellipsoid) -> bytes:
+def _waylines(mission, drone, payload, mode, ellipsoid, turns) -> bytes:
     w = _Writer()
     _mission_config(w, mission, drone, payload)
     f = w.kml(w.doc, "Folder")
@@ -348,12 +476,12 @@ def _waylines(mission, drone, payload, mode, ellipsoid) -> bytes:
     w.w(f, "executeHeightMode", "WGS84" if mode == "EGM96" else mode)
     w.w(f, "waylineId", 0)
     legs = mission.leg_lengths_m
-    duration = float(np.sum(legs / mission.speeds[:-1])) + float(np.sum(mission.hold_s))
     w.w(f, "distance", _num(float(legs.sum())))
-    w.w(f, "duration", _num(duration))
+    w.w(f, "duration", _num(wayline_duration_s(mission, turns)))
     w.w(f, "autoFlightSpeed", _num(mission.speed))
     pitch = mission.options.gimbal_pitch_deg
     n = len(mission)
+    span = mission.trigger_span()
     group = 0
     for i in range(n):
         pm = w.kml(f, "Placemark")
@@ -367,9 +495,7 @@ def _waylines(mission, drone, payload, mode, ellipsoid) -> bytes:
         w.w(hp, "waypointPoiPoint", "0.000000,0.000000,0.000000")
         w.w(hp, "waypointHeadingAngleEnable", 0)
         w.w(hp, "waypointHeadingPoiIndex", 0)
-        tp = w.w(pm, "waypointTurnParam")
-        w.w(tp, "waypointTurnMode", "toPointAndStopWithDiscontinuityCurvature")
-        w.w(tp, "waypointTurnDampingDist", 0)
+        _turn_param(w, pm, turns, i)
         w.w(pm, "useStraightLine", 1)
         if i == 0 and pitch is not None:
             _action_group(
@@ -383,13 +509,13 @@ def _waylines(mission, drone, payload, mode, ellipsoid) -> bytes:
                 [("gimbalRotate", _gimbal_params(float(pitch)))],
             )
             group += 1
-        if i == 0 and mission.photo is not None:
+        if span is not None and i == span[0]:  # photos from the first survey leg to the last
             _action_group(
                 w,
                 pm,
                 group,
-                0,
-                n - 1,
+                span[0],
+                span[1],
                 "multipleDistance",
                 mission.photo.trigger_distance_m,
                 [
@@ -438,9 +564,12 @@ def wpml_documents(mission: GeoMission) -> dict[str, bytes]:
         raise ExportError(f"a DJI wayline holds at most {MAX_WAYPOINTS} waypoints")
     heights, ellipsoid = _heights(mission, mode)
     exec_heights = ellipsoid if mode == "EGM96" else heights
+    if mode == "realTimeFollowSurface":  # the template: above the take-off point (DTM's ground)
+        heights = ellipsoid = mission.alt_rel
+    turns = waypoint_turns(mission, opts.drone)
     return {
-        "wpmz/template.kml": _template(mission, drone, payload, mode, heights, ellipsoid),
-        "wpmz/waylines.wpml": _waylines(mission, drone, payload, mode, exec_heights),
+        "wpmz/template.kml": _template(mission, drone, payload, mode, heights, ellipsoid, turns),
+        "wpmz/waylines.wpml": _waylines(mission, drone, payload, mode, exec_heights, turns),
     }
 
 
