@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -10,7 +11,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from eaoa.errors import UserInputError
-from eaoa.flight.mission import mission_from_path
+from eaoa.flight.mission import (
+    DO_CHANGE_SPEED,
+    NAV_TAKEOFF,
+    NAV_WAYPOINT,
+    Mission,
+    mission_from_path,
+)
 from eaoa.flight.power import hover_power_w
 from eaoa.flight.trajectory import _ramp_dist, _reach, build_route, solve
 from eaoa.flight.vehicle import load_vehicle
@@ -119,15 +126,79 @@ def test_hold_adds_its_time_at_hover_power():
     assert (b.energy_kj - a.energy_kj) * 1000 == pytest.approx(14.0 * hover_power_w(M100), rel=1e-9)
 
 
-def test_pass_through_corner_speed():
+def test_pass_through_corner_speed_arc_law():
+    """corner_law arc: a coordinated turn of radius r/tan(δ/2) at the lateral limit."""
+    arc = dataclasses.replace(IRIS, corner_law="arc")
     pts = np.array([[0, 0, 10.0], [100, 0, 10], [100, 100, 10]])
-    route = build_route(mission_from_path(pts, speed=IRIS.max_speed), IRIS)
-    tr = solve(route, IRIS)
+    route = build_route(mission_from_path(pts, speed=8.0), arc)
+    tr = solve(route, arc)
     k = int(np.flatnonzero((route.points == [100, 0, 10]).all(axis=1))[0])
-    expect = math.sqrt(IRIS.accel * IRIS.corner_radius / math.tan(math.radians(45)))
-    assert tr.v_out[k - 1] == pytest.approx(min(expect, IRIS.max_speed))
-    stop = solve(route.__class__(**{**route.__dict__, "stop": np.ones_like(route.stop)}), IRIS)
+    expect = math.sqrt(arc.accel * arc.corner_radius / math.tan(math.radians(45)))
+    assert tr.v_out[k - 1] == pytest.approx(min(expect, 8.0))
+    stop = solve(route.__class__(**{**route.__dict__, "stop": np.ones_like(route.stop)}), arc)
     assert stop.time_s > tr.time_s  # stopping at the corner costs time
+
+
+def _corner(deg: float, v=IRIS, speed=6.0):
+    """A level corner of deflection `deg` between two 150 m legs."""
+    d = np.radians(deg)
+    pts = np.array([[0, 0, 10.0], [150, 0, 10], [150 + 150 * np.cos(d), 150 * np.sin(d), 10]])
+    route = build_route(mission_from_path(pts, speed=speed, rtl=False), v)
+    tr = solve(route, v)
+    k = int(np.flatnonzero((np.abs(route.points - [150, 0, 10]) < 1e-9).all(axis=1))[0])
+    return tr, k
+
+
+@pytest.mark.parametrize("deg", [20.0, 45.0, 90.0, 120.0, 160.0])
+def test_wpnav3_corner_speed_follows_the_turn_angle(deg):
+    """corner_law wpnav3: v·max(k + (1 − k)·cos δ, 0), and a sharp corner (δ > 90°) also pays
+    the time to reverse the along-track overshoot, 2·v·|cos δ|/a (SPEC §13)."""
+    tr, k = _corner(deg)
+    keep = max(IRIS.corner_keep + (1 - IRIS.corner_keep) * math.cos(math.radians(deg)), 0.0)
+    assert tr.v_out[k - 1] == pytest.approx(keep * 6.0, rel=1e-9)
+    assert tr.v_in[k] == pytest.approx(tr.v_out[k - 1])
+    back = max(-math.cos(math.radians(deg)), 0.0) * tr.v_peak[k - 1]
+    assert tr.dwell[k - 1] == pytest.approx(2 * back / IRIS.accel, abs=1e-9)
+
+
+def test_wpnav3_sharper_corners_cost_more_time():
+    times = [_corner(d)[0].time_s for d in (10.0, 45.0, 90.0, 135.0, 170.0)]
+    assert np.all(np.diff(times) > 0)
+
+
+def _speed_mission(speeds, v):
+    """Waypoints 200 m apart, each leg with its own DO_CHANGE_SPEED (as the EG-CPP missions)."""
+    rows = [(1, NAV_TAKEOFF, 0, 0, 0.0, 0.0, 10.0)]
+    seq = 2
+    for i, s in enumerate(speeds):
+        rows.append((seq, DO_CHANGE_SPEED, 1, s, np.nan, np.nan, np.nan))
+        rows.append((seq + 1, NAV_WAYPOINT, 0, 0, 200.0 * (i + 1), 0.0, 10.0))
+        seq += 2
+    return Mission(np.array(rows, dtype=float))
+
+
+def test_next_leg_speed_change_raises_on_the_leg_after():
+    """speed_change next-leg (ArduCopter 3.x, measured in the EG-CPP logs): a raise takes
+    effect one leg later, a cut at once; immediate: every leg at its own speed."""
+    speeds = [5.0, 9.0, 7.0, 4.0, 8.0]
+    lag = build_route(_speed_mission(speeds, IRIS), IRIS)
+    mission = lag.phase == 1
+    assert lag.speed[mission].tolist() == pytest.approx([5.0, 7.0, 4.0, 4.0])
+    now = dataclasses.replace(IRIS, speed_change="immediate")
+    assert build_route(_speed_mission(speeds, now), now).speed[mission].tolist() == \
+        pytest.approx(speeds[1:])
+
+
+def test_commanded_speed_is_flown_up_to_the_airframe_limit():
+    """A long leg at a commanded 10 m/s is flown at 10 m/s (no fitted cap below it)."""
+    route = build_route(_speed_mission([10.0, 10.0], IRIS), IRIS)
+    tr = solve(route, IRIS)
+    assert tr.v_peak[route.phase == 1].max() == pytest.approx(10.0)
+
+
+def test_a_speed_the_vehicle_cannot_fly_is_refused():
+    with pytest.raises(UserInputError, match="DO_CHANGE_SPEED 25 m/s is faster"):
+        build_route(_speed_mission([5.0, 25.0], IRIS), IRIS)
 
 
 def test_phases_cover_the_flight():

@@ -79,3 +79,32 @@ def test_with_params_checks_and_records_source():
     assert v.mass == 2.0 and v.sources["mass"] == "test"
     with pytest.raises(UserInputError):
         v.with_params(mass=-1.0)
+
+
+def test_parameter_outside_its_profile_range_is_refused(tmp_path):
+    """The profile's own physical range holds (efficiencies strictly inside (0, 1))."""
+    p = _write(tmp_path, lambda d: d["parameters"]["climb_efficiency"].update(value=1.0))
+    with pytest.raises(UserInputError, match=r"climb_efficiency = 1 1 is outside its physical range"):
+        load_vehicle(p)
+
+
+def test_prior_outside_the_range_is_refused(tmp_path):
+    p = _write(tmp_path, lambda d: d["parameters"]["drag_area"].update(prior=5.0))
+    with pytest.raises(UserInputError, match=r"drag_area = 5 m\^2 is outside"):
+        load_vehicle(p)
+
+
+def test_range_wider_than_physics_is_refused(tmp_path):
+    p = _write(tmp_path, lambda d: d["parameters"]["climb_efficiency"].update(range=[0.5, 1.5]))
+    with pytest.raises(UserInputError, match=r"climb_efficiency: range \[0.5, 1.5\] must be"):
+        load_vehicle(p)
+
+
+@pytest.mark.parametrize("name", ["iris-plus", "m100"])
+def test_builtin_power_parameters_have_ranges_priors_and_fit_info(name):
+    v = load_vehicle(name)
+    for k in ("induced_factor", "profile_power", "drag_area", "climb_efficiency", "accel_factor"):
+        lo, hi = v.range_of(k)
+        assert lo <= getattr(v, k) <= hi and k in v.priors
+        assert k in v.identified and k in v.intervals
+    assert 0 < v.range_of("climb_efficiency")[0] and v.range_of("climb_efficiency")[1] < 1

@@ -122,10 +122,19 @@ def _waypoint_run(b: _Builder, run: np.ndarray, speed: float, pass_mode: bool,
     cmds = run[:, 1].astype(int)
     p1, p2 = run[:, 2], run[:, 3]
     is_speed = (cmds == DO_CHANGE_SPEED) & (p2 > 0)
-    spd = _ffill(np.where(is_speed, np.minimum(p2, v.max_speed), np.nan), speed)
+    too_fast = np.flatnonzero(is_speed & (p2 > v.max_speed + 1e-9))
+    if len(too_fast):
+        k = int(too_fast[0])
+        raise UserInputError(
+            f"item {int(run[k, 0])}: DO_CHANGE_SPEED {p2[k]:g} m/s is faster than vehicle "
+            f"{v.name!r} can fly (max_speed {v.max_speed:g} m/s)")
+    spd = _ffill(np.where(is_speed, p2, np.nan), speed)
     wps = np.flatnonzero(cmds != DO_CHANGE_SPEED)
     if not len(wps):
         return float(spd[-1])
+    leg_spd = spd[wps]
+    if v.speed_change == "next-leg":  # a raise takes effect on the leg after (see Vehicle)
+        leg_spd = np.minimum(leg_spd, np.concatenate([[speed], leg_spd[:-1]]))
     cx, cy, cz = b.cur
     x = _ffill(run[wps, 4], cx)
     y = _ffill(run[wps, 5], cy)
@@ -139,7 +148,7 @@ def _waypoint_run(b: _Builder, run: np.ndarray, speed: float, pass_mode: bool,
     stop = np.broadcast_to(stop, hold.shape).copy()
     stop[-1] = True  # the next item does not continue the run: stop there
     n = len(wps)
-    chunk = np.column_stack([x, y, z, stop, hold, radius, np.ones(n), spd[wps],
+    chunk = np.column_stack([x, y, z, stop, hold, radius, np.ones(n), leg_spd,
                              np.full(n, v.descent_speed)])
     b.extend(chunk)
     return float(spd[-1])
@@ -462,13 +471,18 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     n = len(pts)
     # corner speed caps at the vertices
     cap = np.zeros(n)
+    cosd = np.ones(max(n - 2, 0))
     if n > 2:
         u_in, u_out = d[:-1] / L[:-1, None], d[1:] / L[1:, None]
         cosd = np.clip(np.einsum("ij,ij->i", u_in, u_out), -1.0, 1.0)
         half = 0.5 * np.arccos(cosd)
         with np.errstate(divide="ignore"):
             radius = np.where(half > 1e-6, route.radius[1:-1] / np.tan(half), np.inf)
-        corner = np.sqrt(v.accel * radius)
+        if v.corner_law == "wpnav3":  # ArduCopter 3.x fast waypoints (see `solve`)
+            keep = np.maximum(v.corner_keep + (1.0 - v.corner_keep) * cosd, 0.0)
+            corner = keep * vmax[:-1]
+        else:
+            corner = np.sqrt(v.accel * radius)
         cap[1:-1] = np.minimum.reduce([corner, vmax[:-1], vmax[1:]])
     cap[route.stop] = 0.0
     # forward and backward passes: what the S-curve can reach over each leg
@@ -503,6 +517,9 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
         yaw[1:-1] = np.where(both, turn / v.yaw_rate, 0.0)
     stop_extra = np.where(route.stop, v.stop_settle + yaw, 0.0)
     stop_extra[-1] = 0.0  # touch-down / end of the flight
+    if v.corner_law == "wpnav3" and n > 2:  # reversing the along-track overshoot of a sharp corner
+        back = np.maximum(-cosd, 0.0) * vp[:-1]
+        stop_extra[1:-1] += np.where(route.stop[1:-1], 0.0, 2.0 * back / v.accel)
     dwell = (route.hold + stop_extra)[1:]
     t_pre = float(route.hold[0])
     # energy: quadrature of P over the ramps, cruise at vp, hover over the dwell

@@ -41,51 +41,57 @@ __all__ = [
 
 @dataclass(frozen=True)
 class ParamSpec:
-    """One profile parameter: its unit, meaning and whether it must be > 0 (else >= 0)."""
+    """One profile parameter: its unit, meaning, whether it must be > 0 (else >= 0), and its
+    default physical range [lo, hi] (a profile may state a narrower one as ``range``)."""
 
     unit: str
     doc: str
     positive: bool = True
     at_most_one: bool = False
+    lo: float = 0.0
+    hi: float = math.inf
 
 
 #: name → spec of every profile parameter (the YAML must give all of them).
 PARAMETERS: Mapping[str, ParamSpec] = MappingProxyType({
     # airframe
-    "mass": ParamSpec("kg", "take-off mass without payload, battery included"),
-    "rotor_area": ParamSpec("m^2", "total rotor disc area A (all rotors)"),
-    "air_density": ParamSpec("kg/m^3", "air density rho"),
+    "mass": ParamSpec("kg", "take-off mass without payload, battery included", lo=0.1, hi=50.0),
+    "rotor_area": ParamSpec("m^2", "total rotor disc area A (all rotors)", lo=0.005, hi=5.0),
+    "air_density": ParamSpec("kg/m^3", "air density rho", lo=0.9, hi=1.4),
     # kinematics
-    "cruise_speed": ParamSpec("m/s", "horizontal speed when the mission sets none (WPNAV_SPEED)"),
-    "max_speed": ParamSpec("m/s", "highest horizontal speed the autopilot holds on a leg"),
-    "accel": ParamSpec("m/s^2", "horizontal acceleration limit (also the lateral limit in corners)"),
-    "jerk": ParamSpec("m/s^3", "horizontal jerk limit"),
-    "accel_z": ParamSpec("m/s^2", "vertical acceleration limit"),
-    "climb_speed": ParamSpec("m/s", "climb speed (take-off, RTL climb, climbing legs)"),
-    "descent_speed": ParamSpec("m/s", "descent speed (descending legs, RTL/land above land_slow_alt)"),
-    "land_speed": ParamSpec("m/s", "final landing speed below land_slow_alt"),
-    "land_slow_alt": ParamSpec("m", "height above home below which land_speed applies", positive=False),
+    "cruise_speed": ParamSpec("m/s", "horizontal speed when the mission sets none (WPNAV_SPEED)", lo=0.5, hi=30.0),
+    "max_speed": ParamSpec("m/s", "highest horizontal speed the autopilot holds on a leg", lo=1.0, hi=30.0),
+    "accel": ParamSpec("m/s^2", "horizontal acceleration limit (also the lateral limit in corners)", lo=0.2, hi=8.0),
+    "jerk": ParamSpec("m/s^3", "horizontal jerk limit", lo=0.2, hi=30.0),
+    "accel_z": ParamSpec("m/s^2", "vertical acceleration limit", lo=0.2, hi=8.0),
+    "climb_speed": ParamSpec("m/s", "climb speed (take-off, RTL climb, climbing legs)", lo=0.3, hi=8.0),
+    "descent_speed": ParamSpec("m/s", "descent speed (descending legs, RTL/land above land_slow_alt)", lo=0.3, hi=6.0),
+    "land_speed": ParamSpec("m/s", "final landing speed below land_slow_alt", lo=0.1, hi=3.0),
+    "land_slow_alt": ParamSpec("m", "height above home below which land_speed applies", positive=False, lo=0.0, hi=100.0),
     "takeoff_delay": ParamSpec(
-        "s", "motors spinning on the ground before lift-off, inside the flight (window)", positive=False),
-    "rtl_alt": ParamSpec("m", "RTL altitude: climb to it (if lower) before flying home", positive=False),
-    "rtl_loiter": ParamSpec("s", "hover over home before the RTL descent", positive=False),
-    "corner_radius": ParamSpec("m", "pass-through corners: distance from the corner where the turn starts"),
-    "stop_settle": ParamSpec("s", "time spent settling at every stop (beyond the braking)", positive=False),
-    "yaw_rate": ParamSpec("deg/s", "yaw rate when turning to the next leg at a stop"),
+        "s", "motors spinning on the ground before lift-off, inside the flight (window)", positive=False, lo=0.0, hi=30.0),
+    "rtl_alt": ParamSpec("m", "RTL altitude: climb to it (if lower) before flying home", positive=False, lo=0.0, hi=500.0),
+    "rtl_loiter": ParamSpec("s", "hover over home before the RTL descent", positive=False, lo=0.0, hi=120.0),
+    "corner_radius": ParamSpec("m", "pass-through corners: distance from the corner where the turn starts", lo=0.05, hi=20.0),
+    "corner_keep": ParamSpec(
+        "1", "corner_law wpnav3: share k of the speed kept through a pass-through corner of "
+        "deflection δ, v_corner = v·max(k + (1 − k)·cos δ, 0)", positive=False, at_most_one=True, lo=0.0, hi=1.0),
+    "stop_settle": ParamSpec("s", "time spent settling at every stop (beyond the braking)", positive=False, lo=0.0, hi=10.0),
+    "yaw_rate": ParamSpec("deg/s", "yaw rate when turning to the next leg at a stop", lo=10.0, hi=360.0),
     # power (electrical, at the battery)
     "induced_factor": ParamSpec(
-        "1", "kappa: electrical induced power / ideal momentum-theory induced power T·v_i"),
-    "profile_power": ParamSpec("W", "blade profile power in hover (electrical)", positive=False),
-    "tip_speed": ParamSpec("m/s", "rotor blade tip speed U_tip (profile power grows as 1+3V²/U²)"),
-    "drag_area": ParamSpec("m^2", "parasitic drag area Cd·S (electrical, efficiency included)", positive=False),
-    "accel_factor": ParamSpec("1", "share of the kinetic-energy rate m·a·v drawn from the battery", positive=False),
-    "climb_efficiency": ParamSpec("1", "climb power = m·g·vz / climb_efficiency", at_most_one=False),
-    "descent_factor": ParamSpec("1", "power saved in descent = descent_factor·m·g·|vz|", positive=False, at_most_one=True),
-    "avionics_power": ParamSpec("W", "constant draw of avionics, payload electronics", positive=False),
+        "1", "kappa: electrical induced power / ideal momentum-theory induced power T·v_i", lo=1.0, hi=6.0),
+    "profile_power": ParamSpec("W", "blade profile power in hover (electrical)", positive=False, lo=0.0, hi=1000.0),
+    "tip_speed": ParamSpec("m/s", "rotor blade tip speed U_tip (profile power grows as 1+3V²/U²)", lo=30.0, hi=250.0),
+    "drag_area": ParamSpec("m^2", "parasitic drag area Cd·S (electrical, efficiency included)", positive=False, lo=0.0, hi=2.0),
+    "accel_factor": ParamSpec("1", "share of the kinetic-energy rate m·a·v drawn from the battery", positive=False, lo=0.0, hi=4.0),
+    "climb_efficiency": ParamSpec("1", "climb power = m·g·vz / climb_efficiency", at_most_one=False, lo=0.05, hi=0.95),
+    "descent_factor": ParamSpec("1", "power saved in descent = descent_factor·m·g·|vz|", positive=False, at_most_one=True, lo=0.0, hi=0.95),
+    "avionics_power": ParamSpec("W", "constant draw of avionics, payload electronics", positive=False, lo=0.0, hi=500.0),
     # battery
-    "battery_capacity": ParamSpec("Wh", "battery capacity"),
-    "usable_fraction": ParamSpec("1", "share of the capacity usable in flight", at_most_one=True),
-    "reserve_fraction": ParamSpec("1", "share of the usable energy kept as reserve", positive=False, at_most_one=True),
+    "battery_capacity": ParamSpec("Wh", "battery capacity", lo=1.0, hi=5000.0),
+    "usable_fraction": ParamSpec("1", "share of the capacity usable in flight", at_most_one=True, lo=0.05, hi=1.0),
+    "reserve_fraction": ParamSpec("1", "share of the usable energy kept as reserve", positive=False, at_most_one=True, lo=0.0, hi=0.9),
 })
 
 
@@ -94,6 +100,10 @@ class _Param(BaseModel):
     value: float
     unit: str
     source: str
+    range: tuple[float, float] | None = None
+    prior: float | None = None
+    identified: bool | None = None
+    interval: tuple[float, float] | None = None
 
     @field_validator("source")
     @classmethod
@@ -108,6 +118,8 @@ class _Profile(BaseModel):
     name: str
     description: str = ""
     waypoint_mode: Literal["stop", "pass"] = "pass"
+    speed_change: Literal["immediate", "next-leg"] = "immediate"
+    corner_law: Literal["arc", "wpnav3"] = "arc"
     parameters: dict[str, _Param]
 
 
@@ -137,6 +149,7 @@ class Vehicle:
     rtl_alt: float
     rtl_loiter: float
     corner_radius: float
+    corner_keep: float
     stop_settle: float
     yaw_rate: float
     induced_factor: float
@@ -151,6 +164,21 @@ class Vehicle:
     usable_fraction: float
     reserve_fraction: float
     sources: Mapping[str, str] = field(default_factory=dict, compare=False)
+    speed_change: str = "immediate"
+    corner_law: str = "arc"
+    #: physical range [lo, hi] of each parameter (the profile's ``range``, else `PARAMETERS`')
+    ranges: Mapping[str, tuple[float, float]] = field(default_factory=dict, compare=False)
+    #: fitted parameters: whether the data identify them, and their 95 % interval
+    identified: Mapping[str, bool] = field(default_factory=dict, compare=False)
+    intervals: Mapping[str, tuple[float, float]] = field(default_factory=dict, compare=False)
+    #: the value a fit draws a parameter towards where the data say little (the profile's
+    #: ``prior``, else the parameter's value): physics, never a fit on the flights
+    priors: Mapping[str, float] = field(default_factory=dict, compare=False)
+
+    def range_of(self, key: str) -> tuple[float, float]:
+        """The physical range [lo, hi] of parameter `key`."""
+        spec = PARAMETERS[key]
+        return self.ranges.get(key, (spec.lo, spec.hi))
 
     @property
     def usable_energy_kj(self) -> float:
@@ -161,11 +189,18 @@ class Vehicle:
         """A copy with some parameters replaced (checked like a profile), `source` recorded."""
         srcs = dict(self.sources)
         for key, v in values.items():
-            _check_value(self.name, key, float(v))
+            _check_value(self.name, key, float(v), self.range_of(key) if key in PARAMETERS else None)
             if source:
                 srcs[key] = source
         return replace(self, **{k: float(v) for k, v in values.items()},
                        sources=MappingProxyType(srcs))
+
+    def with_fit_info(self, identified: Mapping[str, bool],
+                      intervals: Mapping[str, tuple[float, float]]) -> Vehicle:
+        """A copy recording which parameters the data identify and their intervals."""
+        ident = {**self.identified, **identified}
+        ivals = {**self.intervals, **intervals}
+        return replace(self, identified=MappingProxyType(ident), intervals=MappingProxyType(ivals))
 
     def params(self) -> dict[str, float]:
         """Parameter name → value, in the order of `PARAMETERS`."""
@@ -179,7 +214,7 @@ assert set(PARAMETERS) <= _FIELDS
 BUILTIN_VEHICLES: tuple[str, ...] = ("iris-plus", "m100")
 
 
-def _check_value(name: str, key: str, v: float) -> None:
+def _check_value(name: str, key: str, v: float, rng: tuple[float, float] | None = None) -> None:
     spec = PARAMETERS.get(key)
     if spec is None:
         raise UserInputError(f"vehicle {name!r}: unknown parameter {key!r}")
@@ -190,6 +225,19 @@ def _check_value(name: str, key: str, v: float) -> None:
         raise UserInputError(f"vehicle {name!r}: parameter {key} must be {bound} {spec.unit}, got {v!r}")
     if spec.at_most_one and v > 1:
         raise UserInputError(f"vehicle {name!r}: parameter {key} must be <= 1, got {v!r}")
+    lo, hi = rng if rng is not None else (spec.lo, spec.hi)
+    if not lo - 1e-9 <= v <= hi + 1e-9:
+        raise UserInputError(f"vehicle {name!r}: parameter {key} = {v:g} {spec.unit} is outside its "
+                             f"physical range [{lo:g}, {hi:g}]")
+
+
+def _check_range(name: str, key: str, rng: tuple[float, float]) -> None:
+    """A profile's own range must be ordered and inside the parameter's physical range."""
+    spec = PARAMETERS[key]
+    lo, hi = rng
+    if not (math.isfinite(lo) and math.isfinite(hi) and spec.lo <= lo <= hi <= spec.hi):
+        raise UserInputError(f"vehicle {name!r}: parameter {key}: range [{lo:g}, {hi:g}] must be "
+                             f"ordered and inside [{spec.lo:g}, {spec.hi:g}] {spec.unit}")
 
 
 def vehicle_from_dict(doc: Any, where: str) -> Vehicle:
@@ -206,14 +254,27 @@ def vehicle_from_dict(doc: Any, where: str) -> Vehicle:
     if missing:
         raise UserInputError(f"{where}: vehicle {prof.name!r} is missing parameter(s) {', '.join(missing)}")
     values: dict[str, float] = {}
+    ranges: dict[str, tuple[float, float]] = {}
     for key, p in prof.parameters.items():
-        _check_value(prof.name, key, p.value)
+        if key in PARAMETERS and p.range is not None:
+            _check_range(prof.name, key, p.range)
+            ranges[key] = p.range
+        _check_value(prof.name, key, p.value, ranges.get(key))
+        if p.prior is not None:
+            _check_value(prof.name, key, p.prior, ranges.get(key))
         if p.unit != PARAMETERS[key].unit:
             raise UserInputError(
                 f"{where}: parameter {key} must be given in {PARAMETERS[key].unit}, not {p.unit!r}")
         values[key] = p.value
     return Vehicle(
         name=prof.name, description=prof.description, waypoint_mode=prof.waypoint_mode,
+        speed_change=prof.speed_change, corner_law=prof.corner_law,
+        ranges=MappingProxyType(ranges),
+        identified=MappingProxyType({k: p.identified for k, p in prof.parameters.items()
+                                     if p.identified is not None}),
+        intervals=MappingProxyType({k: p.interval for k, p in prof.parameters.items()
+                                    if p.interval is not None}),
+        priors=MappingProxyType({k: p.prior for k, p in prof.parameters.items() if p.prior is not None}),
         sources=MappingProxyType({k: p.source for k, p in prof.parameters.items()}), **values,
     )
 
@@ -253,16 +314,28 @@ def _round(x: float) -> float:
     return 0.0 if abs(x) < 1e-9 else float(f"{x:.6g}")
 
 
+def _param_doc(v: Vehicle, k: str) -> dict[str, Any]:
+    doc: dict[str, Any] = {"value": _round(getattr(v, k)), "unit": PARAMETERS[k].unit,
+                           "source": v.sources.get(k, "unknown")}
+    if k in v.ranges:
+        doc["range"] = [_round(x) for x in v.ranges[k]]
+    if k in v.priors:
+        doc["prior"] = _round(v.priors[k])
+    if k in v.identified:
+        doc["identified"] = bool(v.identified[k])
+    if k in v.intervals:
+        doc["interval"] = [_round(x) for x in v.intervals[k]]
+    return doc
+
+
 def dump_vehicle(v: Vehicle) -> str:
     """The YAML text of `v` (read back by `load_vehicle`)."""
     doc = {
         "name": v.name,
         "description": v.description,
         "waypoint_mode": v.waypoint_mode,
-        "parameters": {
-            k: {"value": _round(getattr(v, k)), "unit": spec.unit,
-                "source": v.sources.get(k, "unknown")}
-            for k, spec in PARAMETERS.items()
-        },
+        "speed_change": v.speed_change,
+        "corner_law": v.corner_law,
+        "parameters": {k: _param_doc(v, k) for k in PARAMETERS},
     }
     return yaml.safe_dump(doc, sort_keys=False, allow_unicode=True, width=120)
