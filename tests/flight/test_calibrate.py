@@ -125,10 +125,10 @@ def test_m100_measured_windows_match_the_table():
         assert c.payload_kg == pytest.approx(float(table[c.name]["payload_kg"]))
 
 
-def test_speed_bins_separate_induced_from_profile_and_drag(tmp_path):
-    """One payload: the energies alone cannot split κ from P0 and CdS; with the steady-flight
-    power per speed bin the fit recovers all three on flights the model flew itself."""
-    # the M100 (above the CMU layout's 250 W flight threshold), one payload
+def test_one_payload_power_fit_reports_what_it_cannot_split(tmp_path):
+    """One payload at three speeds: the logged power samples and energies pin the power where it
+    was flown, but κ and P0 trade off against each other (both scale the hover power of one
+    mass): the fit says P0 is not identified, and every 95 % interval covers the truth."""
     truth = load_vehicle("m100").with_params(induced_factor=1.7, profile_power=60.0, drag_area=0.15)
     cases = []
     for k, speed in enumerate((3.0, 5.0, 8.0)):
@@ -139,12 +139,37 @@ def test_speed_bins_separate_induced_from_profile_and_drag(tmp_path):
         log = tmp_path / f"s{k}.csv"
         _synthetic_log(log, mpath, truth, 0.0, m.home_lat, m.home_lon)
         cases.append(load_case(str(log), str(mpath), 0.0))
-    from eaoa.flight.calibrate import speed_bins
+    from eaoa.flight.fit_power import sample_rows
 
-    spd, pw = speed_bins(cases[1])
-    assert len(spd) >= 1 and np.all(pw > 0)
-    start = truth.with_params(induced_factor=2.5, profile_power=5.0, drag_area=0.01)
-    got = fit(cases, start, kinematics=(), power=("induced_factor", "profile_power", "drag_area"))
-    assert got.induced_factor == pytest.approx(1.7, rel=0.05)
-    assert got.profile_power == pytest.approx(60.0, abs=12.0)
-    assert got.drag_area == pytest.approx(0.15, rel=0.1)
+    _, P = sample_rows(cases[1], truth)
+    assert len(P) > 100 and np.all(P > 0)
+    start = truth.with_params(induced_factor=2.5, profile_power=5.0, drag_area=0.05)
+    names = ("induced_factor", "profile_power", "drag_area")
+    got = fit(cases, start, kinematics=(), power=names)
+    assert got.identified["induced_factor"] and got.identified["drag_area"]
+    assert not got.identified["profile_power"]
+    for k in names:
+        lo, hi = got.intervals[k]
+        assert lo <= getattr(truth, k) <= hi, (k, lo, hi)
+    for r in residuals(cases, got):
+        assert abs(r.energy_err) < 0.01
+
+
+@needs_shared
+def test_iris_same_path_at_10_mps_with_1_s_holds_takes_the_october_time():
+    """Issue 20: a real mission over energy14's path at 10 m/s with a 1 s hold at every waypoint
+    took within about 2 % of the October flight's time (the model of the time predicted +40 %,
+    its commanded speeds capped at a fitted 4.7 m/s). Flown as commanded, with stops, waits and
+    re-accelerations, the prediction stays within 5 %."""
+    import dataclasses
+
+    from eaoa.flight.calibrate import predict_case
+    from eaoa.flight.mission import DO_CHANGE_SPEED, NAV_WAYPOINT
+
+    case = _iris_cases()[0]
+    t = case.mission.table.copy()
+    t[t[:, 1] == DO_CHANGE_SPEED, 3] = 10.0
+    t[t[:, 1] == NAV_WAYPOINT, 2] = 1.0
+    held = dataclasses.replace(case, mission=dataclasses.replace(case.mission, table=t))
+    r = predict_case(held, load_vehicle("iris-plus"))
+    assert abs(r.time_s / case.measured.time_s - 1) <= 0.05, r

@@ -23,12 +23,12 @@ from dataclasses import dataclass
 from pathlib import Path as FsPath
 
 import numpy as np
-from scipy.optimize import least_squares, lsq_linear
+from scipy.optimize import least_squares
 
 from eaoa.errors import UserInputError
+from eaoa.flight.fit_power import fit_power
 from eaoa.flight.logs import FlightLog, Window, read_log
 from eaoa.flight.mission import NAV_WAYPOINT, Mission, read_mission
-from eaoa.flight.power import THETA, theta
 from eaoa.flight.trajectory import Trajectory, build_route, solve
 from eaoa.flight.vehicle import Vehicle
 
@@ -43,17 +43,6 @@ __all__ = [
     "residuals",
     "summary",
 ]
-
-#: bounds of every fitted parameter (physical ranges) in the units of `PARAMETERS`
-BOUNDS: dict[str, tuple[float, float]] = {
-    "max_speed": (1.0, 30.0), "accel": (0.2, 8.0), "accel_z": (0.2, 5.0), "jerk": (0.2, 20.0),
-    "climb_speed": (0.3, 8.0), "descent_speed": (0.3, 6.0), "land_speed": (0.2, 3.0),
-    "stop_settle": (0.0, 10.0), "takeoff_delay": (0.0, 15.0), "corner_radius": (0.2, 20.0), "yaw_rate": (10.0, 300.0),
-    "induced_factor": (1.0, 8.0), "profile_power": (0.0, 500.0), "drag_area": (0.0, 1.0),
-    "climb_efficiency": (0.2, 1.0), "descent_factor": (0.0, 1.0), "accel_factor": (0.0, 3.0),
-    "avionics_power": (0.0, 200.0),
-}
-
 
 @dataclass(frozen=True)
 class FlightCase:
@@ -244,10 +233,52 @@ def _predicted_marks(tr: Trajectory, height: float) -> tuple[float, float]:
     return t_up, tr.time_s - t_down
 
 
-def _kin_residuals(cases, v: Vehicle) -> np.ndarray:
+#: spacing [s] of the speed series `_speed_residuals` compares, and the lags it tries
+SPEED_DT = 0.5
+#: both speed series are averaged over this window [s] before they are compared
+SMOOTH_S = 2.0
+LAGS = np.arange(-6.0, 6.001, 0.1)
+
+
+def _speed_residuals(case: FlightCase, tr: Trajectory) -> np.ndarray:
+    """Predicted minus measured horizontal speed along the case's window, every `SPEED_DT`,
+    divided by the window's mean measured speed: the shape of the speed profile — the ramps,
+    the corner slowdowns, the cruise — not only its duration (SPEC §13, "a model that
+    generalises"). The predicted window is stretched onto the measured one and shifted by the
+    lag in `LAGS` that fits best (an autopilot reports a waypoint reached when its target, a
+    leash ahead of the vehicle, gets there)."""
+    sel = _window_legs(tr, case.window)
+    legs = np.flatnonzero(sel)
+    if not len(legs):
+        return np.zeros(0)
+    smp = tr.samples(0.1)
+    t0p = float(tr.t_start[legs[0]] - (tr.t_pre if legs[0] == 0 else 0.0))
+    t1p = float(tr.t_start[legs[-1]] + tr.t_move[legs[-1]] + tr.dwell[legs[-1]])
+    w = case.measured
+    n = max(int(w.time_s / SPEED_DT), 2)
+    frac = (np.arange(n) + 0.5) / n
+    t_meas, v_meas = case.log.speed()
+    tm = w.t0 + frac[None, :] * w.time_s + LAGS[:, None]
+    vm = np.interp(tm, t_meas, v_meas)
+    k = max(round(SMOOTH_S / SPEED_DT), 1)  # both series over the same window: no sampling ripple
+    vm = np.apply_along_axis(_smooth, 1, vm, k)
+    d = np.diff(tr.route.points, axis=0)
+    flat = np.hypot(d[:, 0], d[:, 1]) / np.maximum(tr.length, 1e-12)  # horizontal share of a leg
+    speed_h = smp["speed"] * flat[smp["leg"].astype(int)]  # the log's speed is horizontal
+    vp = _smooth(np.interp(t0p + frac * (t1p - t0p), smp["t"], speed_h), k)
+    err = vp[None, :] - vm
+    best = int(np.argmin((err**2).sum(axis=1)))
+    scale = max(float(np.mean(vm[best])), 0.5)
+    return err[best] / scale
+
+
+def _kin_residuals(cases, v: Vehicle, speeds: bool = True) -> np.ndarray:
     out = []
     for c in cases:
         tr = _solve(c, v)
+        if speeds:
+            r = _speed_residuals(c, tr)
+            out.extend(r / math.sqrt(max(len(r), 1)))
         if math.isfinite(c.climb_s):
             up, down = _predicted_marks(tr, _mission_height(c.mission))
             if math.isfinite(up):
@@ -332,31 +363,32 @@ def _power_system(cases, v: Vehicle, bins: bool = True) -> tuple[np.ndarray, np.
     return np.vstack(rows), np.concatenate(rhs)
 
 
-_THETA_BOUNDS = {
-    "induced_factor": BOUNDS["induced_factor"], "profile_power": BOUNDS["profile_power"],
-    "drag_area": BOUNDS["drag_area"], "climb_efficiency": (1.0, 1.0 / BOUNDS["climb_efficiency"][0]),
-    "descent_factor": (-BOUNDS["descent_factor"][1], 0.0), "accel_factor": BOUNDS["accel_factor"],
-    "avionics_power": BOUNDS["avionics_power"],
-}
-
-
 def default_fit_params(cases: Sequence[FlightCase], v: Vehicle) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    """Which parameters the data can identify: kinematics by waypoint mode; the power split
-    between induced and constant terms only when the flights carry different payloads."""
+    """The parameters fitted by default: kinematics by waypoint mode, every power term."""
     if v.waypoint_mode == "stop":
         kin = ("accel", "jerk", "accel_z", "climb_speed", "descent_speed", "land_speed",
                "stop_settle", "takeoff_delay")
     else:
-        kin = ("max_speed", "accel")  # jerk and corner radius: autopilot defaults (LOO-checked)
-    payloads = {round(c.payload_kg, 3) for c in cases}
-    windows = {c.window for c in cases}
-    if len(payloads) > 1:
-        power = ("induced_factor", "profile_power", "drag_area", "climb_efficiency", "accel_factor")
-    else:  # one mass: the speed bins tell induced (falls with speed) from profile and drag
-        power = ("induced_factor", "profile_power", "drag_area")
-    if windows == {"mission"}:  # no climbs in a mission window: climb power is not seen
-        power = tuple(p for p in power if p != "climb_efficiency")
+        kin = ("corner_keep",)  # accel, jerk, max_speed: firmware and datasheet (docs/flight-model.md)
+    # every power term is free: the priors (`fit_power`) hold what the data do not see
+    power = ("induced_factor", "profile_power", "drag_area", "climb_efficiency", "accel_factor")
     return kin, power
+
+
+def _kin_intervals(sol, names, x, lo, hi):
+    """Identified flags and 95 % intervals of the kinematic fit from its Jacobian: a parameter
+    is identified when its interval spans less than half its range."""
+    J = sol.jac * (1.0 / (hi - lo))[None, :]  # d residual / d x
+    dof = max(len(sol.fun) - len(names), 1)
+    s2 = float(np.sum(sol.fun**2)) / dof
+    cov = np.linalg.pinv(J.T @ J) * s2
+    sd = np.sqrt(np.maximum(np.diag(cov), 0.0))
+    ident, ivals = {}, {}
+    for k, name in enumerate(names):
+        a, z = max(x[k] - 1.96 * sd[k], lo[k]), min(x[k] + 1.96 * sd[k], hi[k])
+        ivals[name] = (float(a), float(z))
+        ident[name] = bool(z - a < 0.5 * (hi[k] - lo[k]))
+    return ident, ivals
 
 
 def fit(cases: Sequence[FlightCase], v: Vehicle, *, kinematics: Sequence[str] | None = None,
@@ -374,8 +406,8 @@ def fit(cases: Sequence[FlightCase], v: Vehicle, *, kinematics: Sequence[str] | 
     label = label or f"fitted on {len(cases)} flight(s): " + ", ".join(c.name for c in cases[:8]) + (
         " …" if len(cases) > 8 else "")
     if kinematics:
-        lo = np.array([BOUNDS[k][0] for k in kinematics])
-        hi = np.array([BOUNDS[k][1] for k in kinematics])
+        lo = np.array([v.range_of(k)[0] for k in kinematics])
+        hi = np.array([v.range_of(k)[1] for k in kinematics])
         x0 = np.array([getattr(v, k) for k in kinematics])
         # solve in z = 1 + (x − lo)/(hi − lo) ∈ [1, 2]: comparable steps for every parameter
         z0 = 1.0 + np.clip((x0 - lo) / (hi - lo), 0.01, 0.99)
@@ -386,28 +418,22 @@ def fit(cases: Sequence[FlightCase], v: Vehicle, *, kinematics: Sequence[str] | 
         def f(z):
             return _kin_residuals(cases, v.with_params(**dict(zip(kinematics, to_x(z), strict=True))))
 
-        sol = least_squares(f, z0, bounds=(1.0, 2.0), diff_step=1e-3, max_nfev=300)
-        sol.x = to_x(sol.x)
-        v = v.with_params(source=f"{label} (times, least squares)",
-                          **dict(zip(kinematics, sol.x, strict=True)))
+        sol = least_squares(f, z0, bounds=(1.0, 2.0), diff_step=1e-2, max_nfev=300)
+        x = to_x(sol.x)
+        v = v.with_params(source=f"{label} (speed series and times, least squares)",
+                          **dict(zip(kinematics, x, strict=True)))
+        v = v.with_fit_info(*_kin_intervals(sol, kinematics, x, lo, hi))
     if power:
-        if bins is None:  # the bins tell induced from constant power when one mass flew
-            bins = len({round(c.payload_kg, 3) for c in cases}) == 1
-        A, b = _power_system(cases, v, bins=bins)
-        th = theta(v)
-        free = [THETA.index(k) for k in power]
-        fixed = [i for i in range(len(THETA)) if i not in free]
-        b = b - A[:, fixed] @ th[fixed]
-        lo = np.array([_THETA_BOUNDS[THETA[i]][0] for i in free])
-        hi = np.array([_THETA_BOUNDS[THETA[i]][1] for i in free])
-        sol = lsq_linear(A[:, free], b, bounds=(lo, hi))
-        th[free] = sol.x
-        vals = {THETA[i]: th[i] for i in free}
-        if "climb_efficiency" in vals:
-            vals["climb_efficiency"] = 1.0 / vals["climb_efficiency"]
-        if "descent_factor" in vals:
-            vals["descent_factor"] = -vals["descent_factor"]
-        v = v.with_params(source=f"{label} (energies, linear least squares)", **vals)
+        if bins is None:
+            bins = False
+
+        def energy_rows(cs, veh):
+            return _power_system(cs, veh, bins=bins)
+
+        pf = fit_power(cases, v, power, energy_rows)
+        v = v.with_params(source=f"{label} (logged power and energies, bounded least squares "
+                                 "with priors)", **pf.values)
+        v = v.with_fit_info(pf.identified, pf.intervals)
     return v
 
 

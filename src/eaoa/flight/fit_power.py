@@ -1,0 +1,155 @@
+"""The power stage of calibration (SPEC §13, "a model that generalises").
+
+With the trajectories fixed, power is linear in θ (`eaoa.flight.power`): P = F·θ. The fit is a
+bounded, regularised least squares:
+
+* **logged power samples** — at every battery sample inside a flight's window, the features of
+  the *measured* motion there (the log's ground speed, its rate of change and the climb rate,
+  smoothed over 1 s) against the measured V·I;
+* **energies** — each window's (and each timed leg's) energy over the predicted trajectory;
+* **priors** — every free parameter is drawn towards its ``prior`` in the profile (else the
+  starting profile's value) with the
+  standard deviation a quarter of its physical range (the profile's ``range``), so a parameter
+  the data do not see keeps its prior instead of running to a bound.
+
+The energy rows and the sample rows are two groups, each whitened by its own residual scale
+(from a first fit without priors): the samples carry wind gusts and transients where the
+logged motion lags the power, so they weigh less than the energies wherever the two disagree
+(on the M100 the samples alone ask for P0 ≈ 90 W, the energies over two payloads for P0 ≈ 0). From the
+Jacobian of the whitened system, ``(AᵀA)⁻¹`` gives each parameter's standard deviation; a
+parameter is *identified* when the data alone shrink its prior standard deviation at least
+two-fold; its interval is the 95 % one (±1.96 sd), clipped to the range.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from scipy.optimize import lsq_linear
+
+from eaoa.flight.power import THETA, power_features, theta
+from eaoa.flight.vehicle import Vehicle
+
+__all__ = ["PowerFit", "fit_power", "sample_rows", "theta_bounds"]
+
+
+
+def theta_bounds(v: Vehicle, name: str) -> tuple[float, float]:
+    """The physical range of the θ entry `name` (θ holds 1/η_c and −k_d)."""
+    lo, hi = v.range_of(name)
+    if name == "climb_efficiency":
+        return 1.0 / hi, 1.0 / lo
+    if name == "descent_factor":
+        return -hi, -lo
+    return lo, hi
+
+
+def _smooth(y: np.ndarray, n: int) -> np.ndarray:
+    if n <= 1 or len(y) < n:
+        return y
+    return np.convolve(y, np.ones(n) / n, mode="same")
+
+
+def sample_rows(case, v: Vehicle) -> tuple[np.ndarray, np.ndarray]:
+    """(F, P): the power features of the measured motion at every battery sample inside the
+    case's window, and the measured power there [W]. Empty when the track is too short."""
+    log = case.log
+    t = log.t_pos
+    w = case.measured
+    if len(t) < 20 or not log.has_battery:
+        return np.zeros((0, len(THETA))), np.zeros(0)
+    dt = float(np.median(np.diff(t)))
+    n = max(round(1.0 / dt), 1)
+    vh = _smooth(log.speed()[1], n)
+    ah = _smooth(np.gradient(vh, t), n)
+    vz = _smooth(np.gradient(_smooth(log.z, n), t), n)
+    tp = log.t_power
+    inside = (tp > w.t0 + 1.0) & (tp < w.t1 - 1.0)
+    ts = tp[inside]
+    feats = power_features(v, case.payload_kg, np.interp(ts, t, vh), np.interp(ts, t, ah),
+                           np.interp(ts, t, vz))
+    # the power is averaged like the motion, so a peak on either side lines up with the other's
+    dtp = float(np.median(np.diff(tp))) if len(tp) > 1 else dt
+    power = _smooth(log.power, max(round(1.0 / dtp), 1))
+    return feats, power[inside]
+
+
+class PowerFit:
+    """The result of `fit_power`: parameter name → value, identified, 95 % interval."""
+
+    def __init__(self, values: dict[str, float], identified: dict[str, bool],
+                 intervals: dict[str, tuple[float, float]]):
+        self.values = values
+        self.identified = identified
+        self.intervals = intervals
+
+
+def _to_param(name: str, x):
+    """θ entry → profile parameter (1/η_c → η_c, −k_d → k_d)."""
+    if name == "climb_efficiency":
+        return 1.0 / x
+    if name == "descent_factor":
+        return -x
+    return x
+
+
+def fit_power(cases: Sequence, v: Vehicle, free: Sequence[str], energy_rows) -> PowerFit:
+    """Fit the power parameters `free` of `v` on `cases` (see the module's text).
+
+    `energy_rows(cases, v)` gives the energy rows (A, b), relative to the measured energies."""
+    th = theta(v)
+    idx = [THETA.index(k) for k in free]
+    fixed = [i for i in range(len(THETA)) if i not in idx]
+    # blocks of data rows: (A, b, how many independent rows the block stands for)
+    A_e, b_e = energy_rows(cases, v)
+    blocks = [(A_e, b_e, len(b_e))]
+    for c in cases:  # logged power samples: a flight's samples weigh like one row together
+        F, P = sample_rows(c, v)
+        if len(P) < 5:
+            continue
+        scale = float(np.mean(P))
+        wgt = 1.0 / math.sqrt(len(P))
+        blocks.append((wgt * F / scale, wgt * P / scale, 1))
+    # energy rows in one block, every flight's samples in the other
+    groups = [blocks[:1], blocks[1:]]
+    bounds = [theta_bounds(v, THETA[i]) for i in idx]
+    lo = np.array([x[0] for x in bounds])
+    hi = np.array([x[1] for x in bounds])
+    th_prior = theta(v.with_params(**{k: x for k, x in v.priors.items() if k in THETA}))
+    x0 = np.clip(th_prior[idx], lo, hi)
+    sd_prior = (hi - lo) / 4.0
+
+    def stack(gs):
+        A = np.vstack([a for g in gs for a, _, _ in g])
+        b = np.concatenate([bb for g in gs for _, bb, _ in g])
+        return A[:, idx], b - A[:, fixed] @ th[fixed]
+
+    # each group's noise scale from a fit without priors (never below 0.5 %): a group of
+    # noisy rows (the samples: wind, transients) weighs less than the energies
+    A_all, b_all = stack([g for g in groups if g])
+    first = lsq_linear(A_all, b_all, bounds=(lo, hi))
+    Aw_parts, bw_parts = [], []
+    for g in groups:
+        if not g:
+            continue
+        A_g, b_g = stack([g])
+        n_g = sum(n for _, _, n in g)
+        s_g = max(math.sqrt(float(np.sum((A_g @ first.x - b_g) ** 2)) / max(n_g, 1)), 0.005)
+        Aw_parts.append(A_g / s_g)
+        bw_parts.append(b_g / s_g)
+    Aw = np.vstack([*Aw_parts, np.diag(1.0 / sd_prior)])
+    bw = np.concatenate([*bw_parts, x0 / sd_prior])
+    sol = lsq_linear(Aw, bw, bounds=(lo, hi))
+    cov = np.linalg.pinv(Aw.T @ Aw)
+    sd = np.sqrt(np.maximum(np.diag(cov), 0.0))
+    values, identified, intervals = {}, {}, {}
+    for k, i in enumerate(idx):
+        name = THETA[i]
+        values[name] = float(_to_param(name, sol.x[k]))
+        identified[name] = bool(sd[k] <= 0.5 * sd_prior[k])
+        a = _to_param(name, max(sol.x[k] - 1.96 * sd[k], lo[k]))
+        z = _to_param(name, min(sol.x[k] + 1.96 * sd[k], hi[k]))
+        intervals[name] = (float(min(a, z)), float(max(a, z)))
+    return PowerFit(values, identified, intervals)
