@@ -1,6 +1,8 @@
 name: iris-plus
 description: 3DR Iris+ quadrotor, ArduCopter (EG-CPP flights near Pisa, Oct 2017)
 waypoint_mode: pass
+speed_change: next-leg
+corner_law: wpnav3
 parameters:
   mass:
     value: 1.282
@@ -19,17 +21,24 @@ parameters:
     unit: m/s
     source: ArduCopter WPNAV_SPEED default 500 cm/s
   max_speed:
-    value: 4.72491
+    value: 18.0
     unit: m/s
-    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (times, least squares)'
+    source: '3DR Iris+ spec sheet: top speed about 40 mph (18 m/s); WPNAV_SPEED accepts up to 20 m/s'
   accel:
-    value: 1.50416
+    value: 2.0
     unit: m/s^2
-    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (times, least squares)'
+    source: 'ArduCopter 3.x: the waypoint target accelerates at 2·WPNAV_ACCEL (default 100 cm/s²); NTUN DAcc 99th percentile
+      1.94 and 2.00 m/s² in both flights'
+    range:
+    - 1.0
+    - 4.0
   jerk:
-    value: 1.0
+    value: 5.0
     unit: m/s^3
-    source: assumed, ArduCopter-like; fitting it on the two flights made the held-out error 7-9 %
+    source: 'assumed: ArduCopter 3.x has no jerk limit (the attitude response sets it); not identified by pass-through flights'
+    range:
+    - 1.0
+    - 20.0
   accel_z:
     value: 1.0
     unit: m/s^2
@@ -66,6 +75,17 @@ parameters:
     value: 2.0
     unit: m
     source: ArduCopter WPNAV_RADIUS default 200 cm
+  corner_keep:
+    value: 0.0843319
+    unit: '1'
+    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (speed series and times, least squares)'
+    range:
+    - 0.0
+    - 1.0
+    identified: true
+    interval:
+    - 0.0709432
+    - 0.0977206
   stop_settle:
     value: 0.0
     unit: s
@@ -75,33 +95,81 @@ parameters:
     unit: deg/s
     source: assumed (ArduCopter-class yaw rate); used only at stops, none in these missions
   induced_factor:
-    value: 2.85211
+    value: 2.01322
     unit: '1'
-    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (energies, linear least squares)'
+    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
+      with priors)'
+    range:
+    - 1.5
+    - 4.0
+    prior: 1.8
+    identified: false
+    interval:
+    - 1.5
+    - 2.78709
   profile_power:
-    value: 42.8724
+    value: 102.715
     unit: W
-    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (energies, linear least squares)'
+    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
+      with priors)'
+    range:
+    - 0.0
+    - 120.0
+    prior: 100.0
+    identified: false
+    interval:
+    - 58.2634
+    - 120.0
   tip_speed:
     value: 120.0
     unit: m/s
     source: 9.5 in props at ~9500 rpm hover
   drag_area:
-    value: 0.215301
+    value: 0.00674433
     unit: m^2
-    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (energies, linear least squares)'
+    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
+      with priors)'
+    range:
+    - 0.005
+    - 0.1
+    prior: 0.03
+    identified: false
+    interval:
+    - 0.005
+    - 0.0525076
   accel_factor:
-    value: 1.0
+    value: 0.725367
     unit: '1'
-    source: 'assumed: the kinetic-energy rate at unit efficiency'
+    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
+      with priors)'
+    range:
+    - 0.3
+    - 3.0
+    prior: 1.0
+    identified: false
+    interval:
+    - 0.3
+    - 2.04313
   climb_efficiency:
-    value: 0.5
+    value: 0.708099
     unit: '1'
-    source: assumed; the mission windows hold no climb
+    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
+      with priors)'
+    range:
+    - 0.2
+    - 0.9
+    prior: 0.7
+    identified: false
+    interval:
+    - 0.301591
+    - 0.9
   descent_factor:
     value: 0.2
     unit: '1'
     source: 'assumed: a fifth of m·g·|vz| saved in descent'
+    range:
+    - 0.0
+    - 0.5
   avionics_power:
     value: 6.0
     unit: W

@@ -1,6 +1,8 @@
 name: m100
 description: DJI Matrice 100 package-delivery quadcopter (CMU flights, Pittsburgh 2019)
 waypoint_mode: stop
+speed_change: immediate
+corner_law: arc
 parameters:
   mass:
     value: 3.68
@@ -23,37 +25,65 @@ parameters:
     unit: m/s
     source: 'DJI M100 datasheet: max speed 17 m/s (ATTI)'
   accel:
-    value: 2.09891
+    value: 2.09051
     unit: m/s^2
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (times, least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
+    identified: true
+    interval:
+    - 2.07541
+    - 2.10561
   jerk:
-    value: 20.0
+    value: 15.22
     unit: m/s^3
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (times, least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
+    identified: true
+    interval:
+    - 10.3682
+    - 20.0718
   accel_z:
-    value: 3.98049
+    value: 3.87787
     unit: m/s^2
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (times, least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
+    identified: true
+    interval:
+    - 3.82715
+    - 3.92858
   climb_speed:
-    value: 3.04857
+    value: 3.15072
     unit: m/s
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (times, least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
+    identified: true
+    interval:
+    - 3.1439
+    - 3.15755
   descent_speed:
-    value: 2.55649
+    value: 2.62362
     unit: m/s
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (times, least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
+    identified: true
+    interval:
+    - 2.61582
+    - 2.63142
   land_speed:
-    value: 0.948967
+    value: 0.948664
     unit: m/s
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (times, least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
+    identified: true
+    interval:
+    - 0.945286
+    - 0.952041
   land_slow_alt:
     value: 20.0
     unit: m
     source: 'CMU logs: the descent slows from about 3 m/s to about 1 m/s some 20 m above ground'
   takeoff_delay:
-    value: 4.25962
+    value: 4.63008
     unit: s
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (times, least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
+    identified: true
+    interval:
+    - 4.58406
+    - 4.67611
   rtl_alt:
     value: 20.0
     unit: m
@@ -66,42 +96,98 @@ parameters:
     value: 1.0
     unit: m
     source: 'unused: the M100 stops at waypoints'
+  corner_keep:
+    value: 1.0
+    unit: '1'
+    source: 'unused: the M100 stops at waypoints'
   stop_settle:
-    value: 0.0
+    value: 0.0696587
     unit: s
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (times, least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
+    identified: true
+    interval:
+    - 0.042463
+    - 0.0968544
   yaw_rate:
     value: 90.0
     unit: deg/s
     source: assumed DJI yaw rate; one route only, so its share of the stop time is not identifiable
   induced_factor:
-    value: 1.9808
+    value: 1.95284
     unit: '1'
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (energies, linear least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
+      priors)'
+    range:
+    - 1.2
+    - 4.0
+    prior: 1.8
+    identified: true
+    interval:
+    - 1.77369
+    - 2.13199
   profile_power:
-    value: 0.0
+    value: 2.8806
     unit: W
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (energies, linear least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
+      priors)'
+    range:
+    - 0.0
+    - 250.0
+    prior: 0.0
+    identified: true
+    interval:
+    - 0.0
+    - 45.7173
   tip_speed:
     value: 140.0
     unit: m/s
     source: 13 in props
   drag_area:
-    value: 0.216877
+    value: 0.199775
     unit: m^2
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (energies, linear least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
+      priors)'
+    range:
+    - 0.02
+    - 0.5
+    prior: 0.2
+    identified: true
+    interval:
+    - 0.148543
+    - 0.251008
   accel_factor:
-    value: 0.0
+    value: 1.21563
     unit: '1'
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (energies, linear least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
+      priors)'
+    range:
+    - 0.3
+    - 3.0
+    prior: 1.0
+    identified: false
+    interval:
+    - 0.360947
+    - 2.07032
   climb_efficiency:
-    value: 1.0
+    value: 0.95
     unit: '1'
-    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (energies, linear least squares)'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
+      priors)'
+    range:
+    - 0.3
+    - 0.95
+    prior: 0.7
+    identified: true
+    interval:
+    - 0.741111
+    - 0.95
   descent_factor:
     value: 0.2
     unit: '1'
     source: 'assumed: a fifth of m·g·|vz| saved in descent'
+    range:
+    - 0.0
+    - 0.5
   avionics_power:
     value: 30.0
     unit: W
