@@ -147,3 +147,21 @@ def test_calibrate_bad_input(capsys, tmp_path, case):
     code, stdout, err = run(capsys, "calibrate", *logs, "--vehicle", vehicle, "--out", str(out), *extra)
     assert code == 2 and err.count("\n") == 1 and stdout == ""
     assert not out.exists()
+
+
+def test_calibrate_cv_group_holds_out_whole_conditions(capsys, tmp_path):
+    out = tmp_path / "fitted.yaml"
+    code, stdout, err = run(capsys, "calibrate", str(CMU / "logs" / "12.csv"), str(CMU / "logs" / "98.csv"),
+                            "--vehicle", "m100", "--out", str(out), "--json", "--cv", "group")
+    assert code == 0, err
+    doc = json.loads(stdout)
+    held = {(g["condition"], g["value"]): [r["flight"] for r in g["flights"]] for g in doc["grouped_validation"]}
+    assert held[("payload", "0 kg")] == ["12"] and held[("payload", "0.5 kg")] == ["98"]
+    assert "day" in doc["grouped_not_held_out"]
+
+
+def test_calibrate_bad_cv(capsys, tmp_path):
+    out = tmp_path / "v.yaml"
+    code, stdout, err = run(capsys, "calibrate", str(CMU / "logs" / "12.csv"), "--vehicle", "m100",
+                            "--out", str(out), "--cv", "days")
+    assert code == 2 and err.count("\n") == 1 and "--cv" in err and not out.exists()

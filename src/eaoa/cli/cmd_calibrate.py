@@ -16,6 +16,7 @@ def calibrate(
     vehicle: str = typer.Option("iris-plus", "--vehicle", help="Starting profile: its fixed parameters are kept."),
     payload: list[float] = typer.Option(None, "--payload", help="Payload of each log [kg], in order (default: 0, or the CMU table's)."),
     folds: int = typer.Option(0, "--folds", help="Also cross-validate: k folds (0: none; 1: leave-one-out)."),
+    cv_mode: str = typer.Option("", "--cv", help="group: also hold out whole conditions (a day, a commanded speed, a payload, an altitude) and print each group's held-out errors."),
     json_out: bool = typer.Option(False, "--json", help="Print residuals (and held-out errors) as JSON."),
 ) -> None:
     """Fit the power and kinematic parameters of --vehicle on LOG... by least squares, print each
@@ -35,6 +36,8 @@ def calibrate(
         raise UserInputError(f"--payload: give one per log ({len(logs)}), got {len(payload)}")
     if folds < 0:
         raise UserInputError(f"--folds: must be >= 0, got {folds}")
+    if cv_mode not in ("", "group"):
+        raise UserInputError(f"--cv: must be 'group', got {cv_mode!r}")
     outp = FsPath(out)
     if not outp.parent.exists():
         raise UserInputError(f"--out: folder {outp.parent} does not exist")
@@ -48,6 +51,13 @@ def calibrate(
         if len(cases) < 2:
             raise UserInputError("--folds: cross-validation needs at least 2 logs")
         cv = cross_validate(cases, base, folds=None if folds == 1 else folds)
+    groups = skipped = None
+    if cv_mode == "group":
+        from eaoa.flight.validate import all_held_out, group_summary, group_validate
+
+        if len(cases) < 2:
+            raise UserInputError("--cv group: needs at least 2 logs")
+        groups, skipped = group_validate(cases, base)
     text = dump_vehicle(fitted)
     tmp = outp.with_name(outp.name + ".tmp")
     tmp.write_text(text, encoding="utf-8")
@@ -67,6 +77,13 @@ def calibrate(
         if cv is not None:
             doc["cross_validation"] = rows(cv)
             doc["cross_validation_summary"] = summary(cv)
+        if groups is not None:
+            doc["grouped_validation"] = [
+                {"condition": g.condition, "value": g.value, **group_summary(g), "flights": rows(g.results)}
+                for g in groups]
+            doc["grouped_not_held_out"] = skipped
+            if groups:
+                doc["grouped_summary"] = summary(all_held_out(groups))
         print_json(doc)
         return
     from rich.table import Table
@@ -91,4 +108,16 @@ def calibrate(
     if cv is not None:
         console.print(table("held-out predictions (cross-validation)", cv))
         console.print(line("cross-validation", cv))
+    if groups is not None:
+        gt = Table("held out", "flights", "time mean", "time worst", "energy mean", "energy worst",
+                   title="grouped validation (whole conditions held out)")
+        for g in groups:
+            s = group_summary(g)
+            gt.add_row(f"{g.condition} = {g.value}", f"{s['flights']:.0f}", f"{s['time_mean_pct']:+.2f} %",
+                       f"{s['time_max_pct']:.2f} %", f"{s['energy_mean_pct']:+.2f} %", f"{s['energy_max_pct']:.2f} %")
+        console.print(gt)
+        if groups:
+            console.print(line("grouped validation", all_held_out(groups)))
+        if skipped:
+            console.print(f"not held out (one value over these flights): {', '.join(skipped)}")
     console.print(f"written: {outp}")
