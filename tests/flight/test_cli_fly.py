@@ -162,6 +162,6 @@ def test_calibrate_cv_group_holds_out_whole_conditions(capsys, tmp_path):
 
 def test_calibrate_bad_cv(capsys, tmp_path):
     out = tmp_path / "v.yaml"
-    code, stdout, err = run(capsys, "calibrate", str(CMU / "logs" / "12.csv"), "--vehicle", "m100",
+    code, _, err = run(capsys, "calibrate", str(CMU / "logs" / "12.csv"), "--vehicle", "m100",
                             "--out", str(out), "--cv", "days")
     assert code == 2 and err.count("\n") == 1 and "--cv" in err and not out.exists()
