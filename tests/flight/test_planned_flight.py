@@ -153,7 +153,7 @@ def test_fly_warns_of_a_mission_beyond_the_battery(capsys, tmp_path):
     battery = [w for w in doc["warnings"] if w.startswith("battery:")]
     assert len(battery) == 1 and "cannot be flown on one battery" in battery[0]
     code, out, _ = run(capsys, "fly", mission, "--vehicle", "iris-plus")
-    assert code == 0 and "(84 h 01 min)" in out  # + take-off and RTL
+    assert code == 0 and "(84 h 00 min)" in out  # + take-off and RTL: 53 s with the refitted Iris+ limits
     (line,) = [ln for ln in out.splitlines() if "battery:" in ln]  # one line, not wrapped
     assert line.startswith("warning: battery:") and line.endswith("splits it)")
     # a short one is not warned about
