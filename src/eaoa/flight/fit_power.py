@@ -8,17 +8,17 @@ bounded, regularised least squares:
   smoothed over 1 s) against the measured V·I;
 * **energies** — each window's (and each timed leg's) energy over the predicted trajectory;
 * **priors** — every free parameter is drawn towards its ``prior`` in the profile (else the
-  starting profile's value) with the
-  standard deviation a quarter of its physical range (the profile's ``range``), so a parameter
-  the data do not see keeps its prior instead of running to a bound.
+  starting profile's value) with the standard deviation a quarter of its physical range (the
+  profile's ``range``), so a parameter the data do not see keeps its prior instead of running
+  to a bound.
 
 The energy rows and the sample rows are two groups, each whitened by its own residual scale
 (from a first fit without priors): the samples carry wind gusts and transients where the
 logged motion lags the power, so they weigh less than the energies wherever the two disagree
-(on the M100 the samples alone ask for P0 ≈ 90 W, the energies over two payloads for P0 ≈ 0). From the
-Jacobian of the whitened system, ``(AᵀA)⁻¹`` gives each parameter's standard deviation; a
-parameter is *identified* when the data alone shrink its prior standard deviation at least
-two-fold; its interval is the 95 % one (±1.96 sd), clipped to the range.
+(on the M100, energies and samples weighed alike give P0 ≈ 52 W and miss a held-out payload by
+7 %; the energies over two payloads say P0 ≈ 0). From the whitened system, ``(AᵀA)⁻¹`` gives
+each parameter's standard deviation; a parameter is *identified* when that is at most half its
+prior standard deviation; its interval is the 95 % one (±1.96 sd), clipped to the range.
 """
 
 from __future__ import annotations
