@@ -234,18 +234,68 @@ def test_egm96_heights(tmp_path, monkeypatch):
     )
 
 
-def test_egm96_without_the_geoid_grid_is_refused(tmp_path):
-    import eaoa.export.dji_wpml as dji
+#: NGA's published EGM96 test points (lat, lon [deg], N [m]) — the file OUTINTPT.DAT of its
+#: EGM96 interpolation program INTPT, computed from the spherical-harmonic model (so the 15′
+#: grid's bilinear value may differ by a few centimetres; GeographicLib's GeoidEval documents
+#: the same points).
+NGA_POINTS = [
+    (38.6281550, 269.7791550, -31.628),
+    (-14.6212170, 305.0211140, -2.969),
+    (46.8743190, 102.4487290, -43.575),
+    (-23.6174460, 133.8747120, 15.871),
+    (38.6254730, 359.9995000, 50.066),
+    (-0.4667440, 0.0023000, 17.329),
+]
 
-    try:
-        dji.geoid_undulation_m(np.array([10.46]), np.array([43.71]))
-    except ExportError as e:
-        assert "geoid" in str(e)
-        with pytest.raises(ExportError, match="geoid"):
-            _export(tmp_path, height_mode="EGM96")
-        assert list(tmp_path.iterdir()) == []
-    else:
-        pytest.skip("PROJ has the EGM96 grid here: nothing to refuse")
+
+def test_geoid_undulation_at_nga_test_points_offline():
+    from eaoa.geoid import undulation_m
+
+    lat, lon, ref = map(np.array, zip(*NGA_POINTS, strict=True))
+    # longitudes as given (0..360) and folded to (-180, 180]: the same N
+    for lo in (lon, np.where(lon > 180, lon - 360, lon)):
+        assert np.abs(undulation_m(lo, lat) - ref).max() < 0.1
+    # the sample fields, loosely (EGM96 maps: about +47 m over Tuscany, −21 m over the
+    # Willamette valley): Pisa's tower and Autzen stadium, Eugene, OR
+    assert 46.0 < undulation_m(10.3966, 43.7230) < 48.0
+    assert -23.5 < undulation_m(-123.0687, 44.0582) < -20.5
+
+
+def test_geoid_matches_proj_where_proj_has_its_grid():
+    """An independent implementation: PROJ's own EGM96 transformation, when PROJ finds its grid
+    (PROJ_DATA with us_nga_egm96_15.tif); skipped offline without it."""
+    from pyproj import Transformer
+
+    from eaoa.geoid import undulation_m
+
+    lat, lon, _ = map(np.array, zip(*NGA_POINTS, strict=True))
+    lon = np.where(lon > 180, lon - 360, lon)
+    t = Transformer.from_crs("EPSG:4326+5773", "EPSG:4979", always_xy=True)
+    _, _, h = t.transform(lon, lat, np.zeros(len(lon)))
+    if np.all(np.asarray(h) == 0.0):
+        pytest.skip("PROJ has no EGM96 grid here")
+    assert np.abs(undulation_m(lon, lat) - np.asarray(h)).max() < 0.02
+
+
+def test_egm96_export_works_offline_with_the_shipped_grid(tmp_path, monkeypatch):
+    """--height-mode EGM96 needs no PROJ grid (PROJ pointed at an empty folder, network off):
+    the ellipsoid heights are AMSL + N of the shipped grid at each waypoint."""
+    from eaoa.geoid import undulation_m
+
+    monkeypatch.setenv("PROJ_NETWORK", "OFF")
+    ours = _export(tmp_path, height_mode="EGM96")
+    m = mission_geodetic(merge_straight_runs(make_path()), make_scenario())
+    t = ours["wpmz/template.kml"].findall(".//k:Placemark", NS)
+    w = ours["wpmz/waylines.wpml"].findall(".//k:Placemark", NS)
+    assert len(t) == len(w) == len(m[0])
+    n = undulation_m(m[0], m[1])
+    assert abs(float(n[0])) > 1.0  # a real undulation, not a silent 0
+    for k in range(len(t)):
+        amsl = float(t[k].findtext("wpml:height", namespaces=NS))
+        ell = float(t[k].findtext("wpml:ellipsoidHeight", namespaces=NS))
+        assert amsl == pytest.approx(m[3][k], abs=1e-3)
+        assert ell == pytest.approx(m[3][k] + n[k], abs=2e-3)
+        assert float(w[k].findtext("wpml:executeHeight", namespaces=NS)) == pytest.approx(ell)
 
 
 def test_too_fast_for_dji_is_refused(tmp_path):

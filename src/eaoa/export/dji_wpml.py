@@ -31,8 +31,8 @@ reference (Cloud API docs, DJI WPML) and DJI Pilot 2's own 1.0.6 export write th
 
 Height modes: ``relativeToStartPoint`` (heights above the take-off point, exact: the planner's z)
 or ``EGM96`` (template ``height`` above the EGM96 geoid = home.alt + z, with home.alt AMSL;
-waylines ``WGS84`` ellipsoid heights = that + the geoid undulation from PROJ's EGM96 grid, which
-must be installed — the export is refused otherwise rather than guess it). Over real ground
+waylines ``WGS84`` ellipsoid heights = that + the geoid undulation N of NGA's EGM96 15′ grid,
+which the package ships: `eaoa.geoid`, offline, no PROJ grid needed). Over real ground
 (``terrain:``, SPEC §16) both carry the heights over the DTM (the legs cut where the ground bends,
 `eaoa.export.common`), and a third mode, ``realTimeFollowSurface`` (DJI: Mavic 3 Enterprise
 M3E/M3T/M3M only), carries the height above the ground (z) for the drone's own real-time terrain
@@ -180,20 +180,11 @@ def height_mode(options: Any) -> str:
 
 
 def geoid_undulation_m(lon: np.ndarray, lat: np.ndarray) -> np.ndarray:
-    """EGM96 geoid height above the WGS84 ellipsoid N [m] at each point (PROJ's EGM96 grid).
+    """EGM96 geoid height above the WGS84 ellipsoid N [m] at each point (`eaoa.geoid`: the
+    packaged NGA 15′ grid, bilinear)."""
+    from eaoa.geoid import undulation_m
 
-    Raises `ExportError` when PROJ has no EGM96 grid (it would silently return N = 0)."""
-    from pyproj import Transformer
-
-    t = Transformer.from_crs("EPSG:4326+5773", "EPSG:4979", always_xy=True)
-    _, _, h = t.transform(np.asarray(lon), np.asarray(lat), np.zeros(len(lon)))
-    n = np.asarray(h, dtype=float)
-    if np.all(n == 0.0):
-        raise ExportError(
-            "--height-mode EGM96 needs PROJ's EGM96 geoid grid (projsync --file "
-            "us_nga_egm96_15.tif); use --height-mode relativeToStartPoint"
-        )
-    return n
+    return np.asarray(undulation_m(lon, lat), dtype=float)
 
 
 def _num(v: float, decimals: int = 3) -> str:

@@ -1,0 +1,1 @@
+"""Data files the package ships (see README.md beside this file)."""
