@@ -63,15 +63,26 @@ def _source_crs(src: Any, path: Path, crs: str | None, where: str) -> CRS:
     return CRS.from_user_input(src.crs.to_wkt())
 
 
-def _footprint(src: Any, src_crs: CRS, dst_crs: CRS) -> Polygon:
+def _footprint(src: Any, src_crs: CRS, dst_crs: CRS, area: Polygon, key: str,
+               path: Path, given: bool) -> Polygon:
     """The file's extent as a polygon in the local frame (edges densified before the
-    transformation, so a curved image of a straight edge is followed)."""
+    transformation, so a curved image of a straight edge is followed); a file whose extent is
+    no coordinates of its CRS, or lies wholly away from the area, is refused in one line
+    (`eaoa.terrain.locate`)."""
+    from eaoa.terrain.locate import refuse_if_elsewhere
+
     b = src.bounds
     ring = shapely.segmentize(shapely.box(b.left, b.bottom, b.right, b.top), max(
         abs(b.right - b.left), abs(b.top - b.bottom)) / 64)
     xy = shapely.get_coordinates(ring)
     t = Transformer.from_crs(src_crs, dst_crs, always_xy=True)
-    x, y = t.transform(xy[:, 0], xy[:, 1])
+    with np.errstate(invalid="ignore", over="ignore"):
+        x, y = (np.asarray(v, dtype=float) for v in t.transform(xy[:, 0], xy[:, 1]))
+    refuse_if_elsewhere(x, y, area, key=key, path=path, crs=src_crs, given=given,
+                        src_x=xy[:, 0], src_y=xy[:, 1])
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):  # partly outside its CRS
+        ok = np.isfinite(x) & np.isfinite(y)
+        return shapely.MultiPoint(np.column_stack([x[ok], y[ok]])).convex_hull
     return Polygon(np.column_stack([x, y])).buffer(0)
 
 
@@ -111,7 +122,7 @@ def read_raster(
 
     with _open(path, where) as src:
         src_crs = _source_crs(src, path, crs, where)
-        fp = _footprint(src, src_crs, dst_crs)
+        fp = _footprint(src, src_crs, dst_crs, area, where, path, crs is not None)
         if grid is None:
             res = resolution if resolution is not None else _native_res(src, src_crs, dst_crs, where)
             grid = LocalGrid.over(bounds, res, margin)

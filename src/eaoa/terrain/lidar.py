@@ -39,6 +39,7 @@ from shapely.geometry import Polygon
 from eaoa.errors import ScenarioError
 from eaoa.terrain.dtm import GROUND_WINDOW_M, fill_nearest, ground_from_points, ground_from_surface
 from eaoa.terrain.local import LocalGrid, SurfaceModel, grown_bounds, parse_crs
+from eaoa.terrain.locate import refuse_if_elsewhere
 
 __all__ = ["DEFAULT_EXCLUDED_CLASSES", "load_lidar"]
 
@@ -128,8 +129,13 @@ def load_lidar(
             )
         h, v = _unit_factors(src_crs)
         t = Transformer.from_crs(src_crs, dst_crs, always_xy=True)
-        x, y = t.transform(x, y)
-        x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        sx, sy = x, y
+        with np.errstate(invalid="ignore", over="ignore"):
+            x, y = (np.asarray(c, dtype=float) for c in t.transform(x, y))
+        refuse_if_elsewhere(x, y, area.buffer(margin), key=key, path=path, crs=src_crs,
+                            given=crs is not None, src_x=sx, src_y=sy)
+        keep = np.isfinite(x) & np.isfinite(y)  # points outside the CRS's domain: dropped
+        x, y, z, cls = x[keep], y[keep], z[keep], cls[keep]
         z = z * v
         del h
     grid = LocalGrid.over(grown_bounds(area.bounds, home), float(resolution), margin)
