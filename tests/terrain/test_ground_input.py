@@ -85,3 +85,61 @@ def test_a_cloud_with_a_wrong_crs_key_is_one_line(data_dir, capsys, crs, says):
     line = _refused(capsys, scenario)
     assert ": obstacles[0].file: pdal-sample-quarter.las" in line and says in line, line
     assert "inf" not in line
+
+
+# ------------------------------------------------------------------ item 6: OSM roofs
+
+#: (tags, expected top [m], rule) of the buildings of `_osm_file`, by OSM's Simple 3D Buildings
+#: with 3 m storeys: walls = levels × 3 m, the roof above them by roof:height, roof:levels, a flat
+#: roof:shape, else 2 m.
+BUILDINGS = [
+    ({"building:levels": "1", "roof:levels": "0", "roof:shape": "gabled"}, 5.0,
+     "levels+roof allowance"),
+    ({"building:levels": "1", "roof:levels": "0"}, 5.0, "levels+roof allowance"),
+    ({"building:levels": "2", "roof:shape": "flat"}, 6.0, "levels, flat roof"),
+    ({"building:levels": "2", "roof:height": "4", "roof:levels": "1"}, 10.0, "levels+roof:height"),
+    ({"building:levels": "1", "roof:levels": "1", "roof:shape": "gabled"}, 6.0,
+     "levels+roof:levels"),
+    ({"height": "7.5", "building:levels": "1"}, 7.5, "height"),
+    ({}, 10.0, "default"),
+]
+OSM_ORIGIN = {"lat": 47.1735, "lon": 9.4905, "alt": 452.0}
+
+
+def _osm_file(path: Path) -> Path:
+    """A .osm.pbf (pyosmium's writer) with the `BUILDINGS`, 6 m squares 10 m apart east of home."""
+    osmium = pytest.importorskip("osmium")
+    from eaoa.geo import LocalProjection
+
+    proj = LocalProjection(OSM_ORIGIN["lat"], OSM_ORIGIN["lon"])
+    w = osmium.SimpleWriter(str(path))
+    nid = 1
+    for k, (tags, _, _) in enumerate(BUILDINGS):
+        x0, y0 = 12.0 + 10.0 * k, 10.0
+        lon, lat = proj.to_lonlat(np.array([x0, x0 + 6, x0 + 6, x0]),
+                                  np.array([y0, y0, y0 + 6, y0 + 6]))
+        ids = []
+        for a, b in zip(lon.tolist(), lat.tolist(), strict=True):
+            w.add_node(osmium.osm.mutable.Node(id=nid, location=(a, b), tags={}))
+            ids.append(nid)
+            nid += 1
+        w.add_way(osmium.osm.mutable.Way(id=100 + k, nodes=[*ids, ids[0]],
+                                         tags={"building": "house", **tags}))
+    w.close()
+    return path
+
+
+def _osm_scenario(folder: Path) -> Path:
+    _osm_file(folder / "houses.osm.pbf")
+    return write_scenario(folder, [{"source": "osm", "file": "houses.osm.pbf",
+                                    "kinds": ["building"]}], origin=OSM_ORIGIN,
+                          area={"polygon": [[5, 0], [90, 0], [90, 30], [5, 30]]})
+
+
+def test_osm_roofs_follow_simple_3d_buildings(tmp_path):
+    """A one-storey gabled house with roof:levels=0 keeps its 2 m roof (it was 3.0 m)."""
+    sc = load_scenario(_osm_scenario(tmp_path))
+    tops = {int(o.name.split()[-1]): o.top for o in sc.obstacles}
+    assert len(tops) == len(BUILDINGS)
+    for k, (_, top, _) in enumerate(BUILDINGS):
+        assert tops[100 + k] == pytest.approx(top), BUILDINGS[k]

@@ -243,9 +243,10 @@ def test_parse_height_reads_the_osm_forms():
 
 def test_building_height_rules_in_order():
     assert building_height({"height": "14", "building:levels": "2"}) == (14.0, "height")
-    assert building_height({"building:levels": "2"}) == (2 * 3.0 + 2.0, "levels")
-    assert building_height({"building:levels": "2", "roof:levels": "1"}) == (9.0, "levels")
-    assert building_height({"building:levels": "3"}, storey=2.5) == (9.5, "levels")
+    assert building_height({"building:levels": "2"}) == (2 * 3.0 + 2.0, "levels+roof allowance")
+    assert building_height({"building:levels": "2", "roof:levels": "1"}) == (
+        9.0, "levels+roof:levels")
+    assert building_height({"building:levels": "3"}, storey=2.5) == (9.5, "levels+roof allowance")
     assert building_height({"building": "yes"}) == (DEFAULT_HEIGHT_M["building"], "default")
 
 

@@ -8,8 +8,10 @@ solids of `eaoa.scene.solids` (exact for clearance like hand-typed ones):
   and ``building:part=*``): a `Box` over each outer ring (holes filled: conservative), base
   ``min_height`` (else 0), top = the first of
   1. ``height`` (metres; ``12``, ``12 m``, ``12.5m``, feet as ``40'`` or ``40 ft``),
-  2. (``building:levels`` + ``roof:levels``) × ``storey_height`` (default 3.0 m) + 2.0 m of roof
-     when ``roof:levels`` is absent (`ROOF_ALLOWANCE_M`),
+  2. ``building:levels`` × ``storey_height`` (default 3.0 m) for the walls, plus the roof
+     (OSM's Simple 3D Buildings): ``roof:height``, else ``roof:levels`` × ``storey_height``
+     when it is > 0, else nothing for ``roof:shape=flat``, else 2.0 m (`ROOF_ALLOWANCE_M`: a
+     pitched or unknown roof; ``roof:levels=0`` is a roof without a storey, not a flat one),
   3. the default of the kind, `DEFAULT_HEIGHT_M` (building 10 m; override with ``heights:``).
 - **tree** (nodes ``natural=tree``): a `Tree` with top = ``height`` else 10 m; crown radius =
   ``diameter_crown`` / 2 else max(1.5 m, 0.3 × top); crown base = 0.35 × top; trunk radius =
@@ -41,7 +43,10 @@ from eaoa.errors import ScenarioError
 from eaoa.geo import LocalProjection
 from eaoa.scene.solids import Box, Cylinder, Obstacle, Tree
 
-__all__ = ["DEFAULT_HEIGHT_M", "KINDS", "ROOF_ALLOWANCE_M", "load_osm", "parse_height"]
+__all__ = [
+    "DEFAULT_HEIGHT_M", "HEIGHT_RULES", "KINDS", "ROOF_ALLOWANCE_M", "building_height", "load_osm",
+    "parse_height", "rules_line",
+]
 
 log = logging.getLogger(__name__)
 
@@ -92,18 +97,57 @@ def _levels(tags: Mapping[str, str], key: str) -> float | None:
     return n if math.isfinite(n) and n >= 0 else None
 
 
+#: The rules of `building_height`, in the order they are tried (the keys of the counts that
+#: `load_osm` reports).
+HEIGHT_RULES: tuple[str, ...] = (
+    "height", "levels+roof:height", "levels+roof:levels", "levels, flat roof",
+    "levels+roof allowance", "default",
+)
+
+#: How each rule reads in the report line.
+_RULE_TEXT = {
+    "height": "from height",
+    "levels+roof:height": "from building:levels + roof:height",
+    "levels+roof:levels": "from building:levels + roof:levels",
+    "levels, flat roof": "from building:levels with roof:shape=flat",
+    "levels+roof allowance": f"from building:levels + {ROOF_ALLOWANCE_M:g} m of roof",
+    "default": "the default",
+}
+
+
 def building_height(
     tags: Mapping[str, str], storey: float = STOREY_HEIGHT_M, default: float | None = None
 ) -> tuple[float, str]:
-    """(top [m], which rule gave it: "height", "levels" or "default")."""
+    """(top [m], which of `HEIGHT_RULES` gave it), after OSM's Simple 3D Buildings: ``height``
+    is the whole building, roof included; else the walls are ``building:levels`` × ``storey``
+    and the roof above them is ``roof:height``, else ``roof:levels`` × ``storey`` (when > 0),
+    else nothing for ``roof:shape=flat``, else `ROOF_ALLOWANCE_M` (an unknown or pitched roof —
+    ``roof:levels=0`` only says the roof has no storey, not that it is flat)."""
     h = parse_height(tags.get("height"))
     if h is not None and h > 0:
         return h, "height"
     lv = _levels(tags, "building:levels")
     if lv is not None and lv > 0:
-        roof = _levels(tags, "roof:levels")
-        return (lv + (roof or 0.0)) * storey + (ROOF_ALLOWANCE_M if roof is None else 0.0), "levels"
+        walls = lv * storey
+        roof_h = parse_height(tags.get("roof:height"))
+        if roof_h is not None and roof_h >= 0:
+            return walls + roof_h, "levels+roof:height"
+        roof_lv = _levels(tags, "roof:levels")
+        if roof_lv is not None and roof_lv > 0:
+            return walls + roof_lv * storey, "levels+roof:levels"
+        if tags.get("roof:shape", "").strip().lower() == "flat":
+            return walls, "levels, flat roof"
+        return walls + ROOF_ALLOWANCE_M, "levels+roof allowance"
     return (DEFAULT_HEIGHT_M["building"] if default is None else default), "default"
+
+
+def rules_line(counts: Mapping[str, int], default: float) -> str:
+    """``"41 buildings: 3 from height, 22 from building:levels + 2 m of roof, 16 the default
+    10 m"`` (the rules that gave no building are left out)."""
+    n = sum(counts.values())
+    parts = [f"{counts[r]} {_RULE_TEXT[r]}" + (f" {default:g} m" if r == "default" else "")
+             for r in HEIGHT_RULES if counts.get(r)]
+    return f"{n} building{'s' if n != 1 else ''}: {', '.join(parts)}"
 
 
 def load_osm(
@@ -142,7 +186,7 @@ def load_osm(
         return lon0 <= lo <= lon1 and lat0 <= la <= lat1
 
     out: list[Obstacle] = []
-    rules = {"height": 0, "levels": 0, "default": 0}
+    rules = dict.fromkeys(HEIGHT_RULES, 0)
     supports: dict[int, float] = {}
     lines: list[tuple[str, list[tuple[int, float, float]]]] = []
     try:
@@ -196,8 +240,7 @@ def load_osm(
             f"{key}: {path}: nothing of {', '.join(kinds)} within {margin:g} m of the area"
         )
     if any(rules.values()):
-        log.info("%s: %s: building heights from height %d, levels %d, default %d", key, path,
-                 rules["height"], rules["levels"], rules["default"])
+        log.info("%s: %s: %s", key, path.name, rules_line(rules, dflt["building"]))
     return out
 
 
