@@ -4,6 +4,10 @@ through the command line, with no warning printed on the way."""
 
 from __future__ import annotations
 
+import json
+import os
+import subprocess
+import sys
 import warnings
 from pathlib import Path
 
@@ -143,3 +147,43 @@ def test_osm_roofs_follow_simple_3d_buildings(tmp_path):
     assert len(tops) == len(BUILDINGS)
     for k, (_, top, _) in enumerate(BUILDINGS):
         assert tops[100 + k] == pytest.approx(top), BUILDINGS[k]
+
+
+# ------------------------------------------------------------------ item 12: messages
+
+
+def _cli(*argv: str, cwd: Path) -> subprocess.CompletedProcess:
+    """The real command line in a child process: what a user's terminal shows (log records
+    included, which pytest would otherwise capture)."""
+    import eaoa
+
+    env = {**os.environ, "PYTHONPATH": str(Path(eaoa.__file__).resolve().parents[1]),
+           "MPLBACKEND": "Agg"}
+    return subprocess.run([sys.executable, "-c", "from eaoa.cli.main import main; main()", *argv],
+                          cwd=cwd, env=env, capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.parametrize("command", [["plan"], ["export", "--format", "plan", "--out", "m.plan"]])
+def test_home_inside_a_dsm_obstacle_prints_only_the_error(data_dir, command):
+    """The DSM's reader warns twice on this field (margin outside the file, gaps); the planner
+    then refuses the home: the terminal shows the one error line, not the warnings first."""
+    scenario = write_scenario(data_dir.parent, [{"source": "dsm", "file": "data/ahn-60m.tif"}])
+    r = _cli(command[0], str(scenario), *command[1:], "-m", "basic", cwd=data_dir.parent)
+    assert r.returncode == 2, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "no vertical take-off" in lines[0], r.stderr
+    assert not (data_dir.parent / "m.plan").exists()
+
+
+def test_reader_warnings_are_the_scenarios_and_printed_once(data_dir):
+    """The same DSM with home moved off the roofs plans; the reader's warnings are printed once
+    each (after the plan) and listed in plan --json's warnings."""
+    scenario = write_scenario(data_dir.parent, [{"source": "dsm", "file": "data/ahn-60m.tif",
+                                                 "min_height": 30}])
+    r = _cli("plan", str(scenario), "-m", "basic", "--quiet", cwd=data_dir.parent)
+    assert r.returncode == 0, r.stderr
+    margin = "cells of the 30 m margin round the area lie outside the file"
+    assert r.stderr.count(margin) == 1, r.stderr
+    r = _cli("plan", str(scenario), "-m", "basic", "--json", cwd=data_dir.parent)
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+    assert sum(margin in w for w in json.loads(r.stdout)["warnings"]) == 1

@@ -128,11 +128,11 @@ def export(
     Example: eaoa export paper-2 --method eaoa --format plan --firmware ardupilot --out mission.plan
     """
     from eaoa.cli.common import err_console, progress_bar, quiet_logging
+    from eaoa.cli.options import load_scenario_quietly
     from eaoa.errors import UserInputError
     from eaoa.export import EXPORT_FORMATS, MissionOptions, export_mission, validate_options
     from eaoa.path import SegmentKind
     from eaoa.pipeline import compare
-    from eaoa.scenario.load import load_scenario
 
     quiet_logging()
     # Everything is validated before planning, and nothing is written on a bad input.
@@ -161,14 +161,13 @@ def export(
     if battery_kj is not None and not battery_kj > 0:
         raise UserInputError(f"--battery-kj {battery_kj:g}: must be a positive energy [kJ]")
     name = method  # one known method: the option checked it
-    sc = load_scenario(scenario)
+    sc = load_scenario_quietly(scenario)
     check_exportable(sc)
     validate_options(key, options, sc)
-    for w in sc.warnings:
-        err_console.print(f"warning: {w}", markup=False, highlight=False, soft_wrap=True)
-
     with progress_bar(enabled=not quiet) as tick:
         outcome = compare(sc, [name], progress=tick).outcomes[name]
+    for w in sc.warnings:  # after planning: a scenario the planner refuses shows its error only
+        err_console.print(f"warning: {w}", markup=False, highlight=False, soft_wrap=True)
     summary = outcome.summary()
     metrics = {k: summary[k] for k in EXPORT_METRIC_KEYS if k in summary}
     # The whole flight (SPEC §14: from above home, through transit, coverage and return, to

@@ -31,17 +31,17 @@ def _scenario_mission(arg: str, method: str):
     """The mission of a scenario planned with `method`: its whole flight (SPEC §14: take-off at
     home, transit, coverage, return, landing at home — the mission `eaoa export` writes); a
     scenario without a home flies its coverage path from (0, 0) with RTL, and says so."""
+    from eaoa.cli.options import load_scenario_quietly
     from eaoa.flight.fly import flight_mission
     from eaoa.flight.mission import mission_from_path
     from eaoa.pipeline import compare, resolve_methods
-    from eaoa.scenario.load import load_scenario
 
     names = resolve_methods([method])
     if len(names) != 1:
         from eaoa.errors import UserInputError
 
         raise UserInputError("--method: give one method for eaoa fly")
-    sc = load_scenario(arg)
+    sc = load_scenario_quietly(arg)
     outcome = compare(sc, names, with_coverage=False).outcomes[names[0]]
     notes = [*sc.warnings, *outcome.result.warnings]
     if outcome.flight is not None:

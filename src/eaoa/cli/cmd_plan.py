@@ -42,11 +42,11 @@ def plan(
     quiet_logging()
     sc = scenario  # loaded by the argument's callback
     chosen = _vehicle(sc, vehicle, payload)  # checked before planning: nothing written on error
-    if not json_out:  # with --json they are the document's "warnings"
-        for w in sc.warnings:
-            err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     with progress_bar(enabled=not (quiet or json_out)) as tick:
         result = compare(sc, method, progress=tick)
+    if not json_out:  # with --json they are the document's "warnings"; after planning, so that
+        for w in sc.warnings:  # a scenario refused by the planner prints only the error
+            err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     flights = None
     if chosen is not None:
         from eaoa.flight.fly import planned_flight

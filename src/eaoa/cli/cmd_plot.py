@@ -47,6 +47,8 @@ def plot(
     from eaoa.export.outputs import plot_plan
 
     quiet_logging()
+    for w in scenario.warnings:
+        err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     methods = method or ([] if path_file else ["eaoa"])
     with progress_bar(enabled=not quiet) as tick:
         comparison, written = plot_plan(out, scenario, methods, path_file=path_file, what=what,

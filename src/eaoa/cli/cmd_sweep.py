@@ -34,6 +34,11 @@ def sweep(
     from eaoa.paper.sensitivity import write_sweep
 
     quiet_logging()
+    if not json_out:
+        from eaoa.cli.common import err_console
+
+        for w in scenario.warnings:
+            err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     with progress_bar(enabled=not (quiet or json_out)) as tick:
         result = run(scenario, baseline, progress=tick)
     files = write_sweep(out, result)

@@ -49,14 +49,47 @@ def _bad(err: Exception) -> typer.BadParameter:
 # --------------------------------------------------------------------------- scenario, methods
 
 
-def _load_scenario(value: str):
-    """The scenario named by a file or a built-in name, loaded and validated.
+def load_scenario_quietly(value: str):
+    """The scenario named by a file or a built-in name, loaded and validated, with what the
+    readers (DSM, cloud, OSM, DTM) logged while loading added to its warnings
+    (``Scenario.warnings``) instead of printed: the commands print them after their work, so a
+    scenario refused on the way shows its error line only, or put them in their JSON.
 
     Its own errors (`ScenarioError`, which name the key) pass unchanged: they are one line.
     """
+    import logging
+    from dataclasses import replace
+
     from eaoa.scenario.load import load_scenario
 
-    return load_scenario(value)
+    logger = logging.getLogger("eaoa")
+    held: list[logging.LogRecord] = []
+
+    class _Hold(logging.Handler):
+        def emit(self, record: logging.LogRecord) -> None:
+            held.append(record)
+
+    saved = logger.level, logger.propagate
+    hold = _Hold(logging.WARNING)
+    logger.addHandler(hold)
+    logger.setLevel(logging.WARNING)  # even after quiet_logging(): they are the scenario's
+    logger.propagate = False
+    try:
+        scenario = load_scenario(value)
+    finally:
+        logger.removeHandler(hold)
+        logger.setLevel(saved[0])
+        logger.propagate = saved[1]
+    # the loader's own (ctx.warn) are the scenario's warnings already
+    more = [r.getMessage() for r in held if r.name != "eaoa.scenario.load"]
+    if more:
+        scenario = replace(scenario, warnings=(*more, *scenario.warnings))
+    return scenario
+
+
+def _load_scenario(value: str):
+    """The ``SCENARIO`` argument's callback: `load_scenario_quietly`."""
+    return load_scenario_quietly(value)
 
 
 #: SCENARIO: a file (YAML/JSON) or built-in name; the command receives the loaded Scenario.
