@@ -77,6 +77,8 @@ class Comparison:
             "scenario": self.scenario.name,
             "methods": {name: o.summary() for name, o in self.outcomes.items()},
             "warnings": list(self.scenario.warnings),  # the scenario's own (SPEC §14)
+            # per OSM source: how many buildings each height rule gave (beyond SPEC §10)
+            "building_heights": [b.as_json() for b in self.scenario.building_heights],
         }
         survey = scenario_survey(self.scenario)
         if survey is not None:  # SPEC §17; the photos of phase 1's survey legs

@@ -149,6 +149,40 @@ def test_osm_roofs_follow_simple_3d_buildings(tmp_path):
         assert tops[100 + k] == pytest.approx(top), BUILDINGS[k]
 
 
+def test_plan_says_how_many_buildings_each_rule_gave(tmp_path, capsys):
+    """One line per OSM file in the text output, the counts under building_heights in --json
+    (counted here from the table above, by rule)."""
+    from collections import Counter
+
+    scenario = _osm_scenario(tmp_path)
+    by_rule = Counter(r for _, _, r in BUILDINGS)
+    with pytest.raises(SystemExit) as ei:
+        main(["plan", str(scenario), "--json", "-m", "basic"])
+    cap = capsys.readouterr()
+    assert ei.value.code == 0, cap.err
+    doc = json.loads(cap.out)
+    assert doc["building_heights"] == [{
+        "source": "obstacles[0]", "file": "houses.osm.pbf", "buildings": len(BUILDINGS),
+        "rules": {r: by_rule.get(r, 0) for r in doc["building_heights"][0]["rules"]},
+        "default_m": 10.0}]
+    assert set(doc["building_heights"][0]["rules"]) >= set(by_rule)
+    with pytest.raises(SystemExit) as ei:
+        main(["plan", str(scenario), "-m", "basic"])
+    cap = capsys.readouterr()
+    lines = [ln for ln in cap.out.splitlines() if ln.startswith("building heights:")]
+    assert lines == ["building heights: obstacles[0]: houses.osm.pbf: 7 buildings: 1 from height, "
+                     "1 from building:levels + roof:height, 1 from building:levels + roof:levels, "
+                     "1 from building:levels with roof:shape=flat, 2 from building:levels + 2 m "
+                     "of roof, 1 the default 10 m"], cap.out
+    assert "building" not in cap.err
+
+
+def test_plan_json_lists_no_building_heights_without_osm(capsys):
+    with pytest.raises(SystemExit):
+        main(["plan", "paper-1", "--json", "-m", "basic"])
+    assert json.loads(capsys.readouterr().out)["building_heights"] == []
+
+
 # ------------------------------------------------------------------ item 12: messages
 
 

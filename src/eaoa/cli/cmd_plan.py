@@ -68,6 +68,8 @@ def plan(
     if not quiet:
         from eaoa.cli.tables import comparison_table
 
+        for b in sc.building_heights:  # what the OSM heights rest on, one line per file
+            console.print(f"building heights: {b.line()}", highlight=False, soft_wrap=True)
         console.print(comparison_table(result, flights))
         for name, o in result.outcomes.items():
             more = () if flights is None else flights[name].warnings

@@ -353,6 +353,8 @@ class _Ctx:
         self.ref: tuple[float, float] | None = None
         self.ref_name = ""
         self.warnings: list[str] = []
+        #: per OSM source, how many buildings each height rule gave (`Scenario.building_heights`)
+        self.building_heights: list[Any] = []
         #: the area in local metres, once known (obstacle sources are read round it)
         self.area: Polygon | None = None
         #: the real ground (``terrain:``, `eaoa.terrain.ground.Ground`), once read
@@ -562,9 +564,14 @@ def _terrain(ctx: _Ctx, spec: S.TerrainSpec, home_xy: tuple[float, float]) -> An
 
 def _source(spec: Any, ctx: _Ctx, key: str) -> list[Obstacle]:
     """The obstacles of a DSM, point cloud or OSM source (SPEC §16, `eaoa.terrain`)."""
-    from eaoa.terrain import obstacles_from_source
+    from eaoa.terrain import obstacles_from_source, osm_features
 
     try:
+        if spec.source == "osm":  # solids, and how many buildings each height rule gave
+            found = osm_features(spec, ctx.resolve, ctx.proj, ctx.area, key)
+            if found.buildings.total:
+                ctx.building_heights.append(found.buildings)
+            return list(found.obstacles)
         return obstacles_from_source(spec, ctx.resolve, ctx.proj, ctx.area, key, ctx.ground,
                                      home=ctx.home_xy)
     except ScenarioError as e:  # "<key path>: <problem>" from the readers
@@ -954,6 +961,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
         extra=extra,
         warnings=tuple(ctx.warnings),
         terrain=ctx.ground,
+        building_heights=tuple(ctx.building_heights),
     )
 
 

@@ -113,3 +113,6 @@ class Scenario:
     #: the survey (SPEC §17, `eaoa.survey`): cells, lines, trigger and coverage from the
     #: camera's images; None = the paper's footprint model (SPEC §2)
     survey: Survey | None = None
+    #: per OSM source, how many buildings each height rule gave
+    #: (`eaoa.terrain.osm.BuildingHeights`; ``plan`` prints them, ``plan --json`` lists them)
+    building_heights: tuple[Any, ...] = ()

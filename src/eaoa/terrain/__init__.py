@@ -27,6 +27,7 @@ __all__ = [
     "RasterPrisms",
     "SurfaceModel",
     "obstacles_from_source",
+    "osm_features",
     "surface_from_source",
 ]
 
@@ -143,6 +144,20 @@ def home_ground(surface: SurfaceModel, home: tuple[float, float], key: str, file
     return g
 
 
+def osm_features(
+    spec: Any, resolve: Callable[[str], Path], proj: Any, area: Any, key: str,
+) -> Any:
+    """The `eaoa.terrain.osm.OsmFeatures` of an ``osm`` source entry: its solids and how many
+    buildings each height rule gave (arguments as `obstacles_from_source`)."""
+    _require("osm", key)
+    from eaoa.terrain.osm import read_osm
+
+    return read_osm(
+        resolve(spec.file), proj, area, kinds=spec.kinds, margin=spec.margin,
+        storey_height=spec.storey_height, heights=dict(spec.heights), where=key,
+    )
+
+
 def obstacles_from_source(
     spec: Any, resolve: Callable[[str], Path], proj: Any, area: Any, key: str,
     ground: Any = None, home: tuple[float, float] = (0.0, 0.0),
@@ -167,13 +182,7 @@ def obstacles_from_source(
         ``"<key path>: <problem>"``, one line.
     """
     if spec.source == "osm":
-        _require("osm", key)
-        from eaoa.terrain.osm import load_osm
-
-        return load_osm(
-            resolve(spec.file), proj, area, kinds=spec.kinds, margin=spec.margin,
-            storey_height=spec.storey_height, heights=dict(spec.heights), where=key,
-        )
+        return list(osm_features(spec, resolve, proj, area, key).obstacles)
     if ground is not None:
         surface = _on_ground(surface_from_source(spec, resolve, proj, area, key), ground, spec,
                              area, key)

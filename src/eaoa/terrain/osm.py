@@ -22,16 +22,19 @@ solids of `eaoa.scene.solids` (exact for clearance like hand-typed ones):
   higher end support (the wires sag to an unknown depth, so the space under them is blocked as
   well: conservative; no flight under power lines).
 
+How many buildings each height rule gave is `BuildingHeights` (`read_osm`), which
+``plan`` prints as one line and ``plan --json`` lists under ``building_heights``.
+
 Refused with one line: an unreadable file, a scenario without a geographic reference, nothing of
 the listed kinds within the area.
 """
 
 from __future__ import annotations
 
-import logging
 import math
 import re
 from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -44,11 +47,9 @@ from eaoa.geo import LocalProjection
 from eaoa.scene.solids import Box, Cylinder, Obstacle, Tree
 
 __all__ = [
-    "DEFAULT_HEIGHT_M", "HEIGHT_RULES", "KINDS", "ROOF_ALLOWANCE_M", "building_height", "load_osm",
-    "parse_height", "rules_line",
+    "DEFAULT_HEIGHT_M", "HEIGHT_RULES", "KINDS", "ROOF_ALLOWANCE_M", "BuildingHeights",
+    "OsmFeatures", "building_height", "parse_height", "read_osm",
 ]
-
-log = logging.getLogger(__name__)
 
 KINDS = ("building", "tree", "power")
 #: Height of a feature without ``height`` or levels [m].
@@ -98,7 +99,7 @@ def _levels(tags: Mapping[str, str], key: str) -> float | None:
 
 
 #: The rules of `building_height`, in the order they are tried (the keys of the counts that
-#: `load_osm` reports).
+#: `read_osm` reports in `BuildingHeights`).
 HEIGHT_RULES: tuple[str, ...] = (
     "height", "levels+roof:height", "levels+roof:levels", "levels, flat roof",
     "levels+roof allowance", "default",
@@ -141,16 +142,44 @@ def building_height(
     return (DEFAULT_HEIGHT_M["building"] if default is None else default), "default"
 
 
-def rules_line(counts: Mapping[str, int], default: float) -> str:
-    """``"41 buildings: 3 from height, 22 from building:levels + 2 m of roof, 16 the default
-    10 m"`` (the rules that gave no building are left out)."""
-    n = sum(counts.values())
-    parts = [f"{counts[r]} {_RULE_TEXT[r]}" + (f" {default:g} m" if r == "default" else "")
-             for r in HEIGHT_RULES if counts.get(r)]
-    return f"{n} building{'s' if n != 1 else ''}: {', '.join(parts)}"
+@dataclass(frozen=True)
+class BuildingHeights:
+    """How many buildings of one OSM file each rule of `building_height` gave their top."""
+
+    key: str  #: the source's key path (``obstacles[2]``)
+    file: str  #: the file's name
+    counts: Mapping[str, int]  #: rule of `HEIGHT_RULES` → number of buildings
+    default_m: float  #: the top the ``default`` rule gives [m]
+
+    @property
+    def total(self) -> int:
+        return sum(self.counts.values())
+
+    def line(self) -> str:
+        """``"obstacles[0]: town.osm.pbf: 41 buildings: 3 from height, 22 from building:levels
+        + 2 m of roof, 16 the default 10 m"`` (rules that gave no building left out)."""
+        parts = [f"{self.counts[r]} {_RULE_TEXT[r]}" + (f" {self.default_m:g} m" if r == "default"
+                                                        else "")
+                 for r in HEIGHT_RULES if self.counts.get(r)]
+        n = self.total
+        return f"{self.key}: {self.file}: {n} building{'s' if n != 1 else ''}: {', '.join(parts)}"
+
+    def as_json(self) -> dict[str, Any]:
+        """One item of ``plan --json``'s ``building_heights``."""
+        return {"source": self.key, "file": self.file, "buildings": self.total,
+                "rules": {r: int(self.counts.get(r, 0)) for r in HEIGHT_RULES},
+                "default_m": self.default_m}
 
 
-def load_osm(
+@dataclass(frozen=True)
+class OsmFeatures:
+    """What `read_osm` found: the solids and how the buildings' heights were set."""
+
+    obstacles: tuple[Obstacle, ...]
+    buildings: BuildingHeights
+
+
+def read_osm(
     path: Path,
     proj: LocalProjection | None,
     area: Polygon,
@@ -160,8 +189,9 @@ def load_osm(
     storey_height: float = STOREY_HEIGHT_M,
     heights: Mapping[str, float] | None = None,
     where: str = "obstacles",
-) -> list[Obstacle]:
-    """The OSM features near the area as solids (see the module docstring)."""
+) -> OsmFeatures:
+    """The OSM features near the area as solids (see the module docstring), with the count of
+    buildings per height rule."""
     import osmium
 
     key = f"{where}.file"
@@ -239,9 +269,7 @@ def load_osm(
         raise ScenarioError(
             f"{key}: {path}: nothing of {', '.join(kinds)} within {margin:g} m of the area"
         )
-    if any(rules.values()):
-        log.info("%s: %s: %s", key, path.name, rules_line(rules, dflt["building"]))
-    return out
+    return OsmFeatures(tuple(out), BuildingHeights(where, path.name, rules, dflt["building"]))
 
 
 def _tree(x: float, y: float, tags: Mapping[str, str], default: float, oid: int) -> Tree:
