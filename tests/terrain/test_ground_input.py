@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from terrain_helpers import write_scenario
+from terrain_helpers import DATA, write_scenario
 
 from eaoa.cli.main import main
 from eaoa.scenario.load import load_scenario
@@ -27,6 +27,8 @@ def _refused(capsys, scenario: Path) -> str:
     warnings are errors here, so a numpy RuntimeWarning would end as an internal error)."""
     with warnings.catch_warnings():
         warnings.simplefilter("error")
+        # rasterio's own (its Affine * in from_origin), whatever the input
+        warnings.filterwarnings("ignore", category=PendingDeprecationWarning, module="rasterio")
         with pytest.raises(SystemExit) as ei:
             main(["plan", str(scenario), "--json", "-m", "basic"])
     cap = capsys.readouterr()
@@ -89,6 +91,119 @@ def test_a_cloud_with_a_wrong_crs_key_is_one_line(data_dir, capsys, crs, says):
     line = _refused(capsys, scenario)
     assert ": obstacles[0].file: pdal-sample-quarter.las" in line and says in line, line
     assert "inf" not in line
+
+
+# ------------------------------------------------------------------ item 2: a DTM in feet
+
+SLOPE_DTM = DATA / "autzen-slope-dtm.tif"  # the DTM of the built-in autzen-slope (UTM 10N, m)
+
+
+def _slope_scenario(folder: Path, dtm: Path, alt: float = 130.0, **terrain) -> Path:
+    """autzen-slope's field and home over ``dtm``, without its obstacles (origin.alt 130 m: the
+    ground at home is about that in the metre DTM)."""
+    return write_scenario(
+        folder, [], origin={"lat": 44.05035034889137, "lon": -123.07106638409968, "alt": alt},
+        area={"polygon": [[-70, -5], [40, -5], [40, 95], [-70, 95]]},
+        uav={"altitude": 15, "clearance": 1.0, "max_altitude": 45},
+        frame={"h_min": 2, "h_max": 35}, terrain={"dtm": str(dtm), **terrain})
+
+
+def _ground(scenario: Path) -> np.ndarray:
+    """The ground of the scenario's DTM above home's ground [m], on a 5 m lattice of the area."""
+    sc = load_scenario(scenario)
+    x, y = np.meshgrid(np.arange(-70, 41, 5.0), np.arange(-5, 96, 5.0))
+    return sc.terrain.height(x, y)
+
+
+@pytest.fixture(scope="module")
+def metre_ground(tmp_path_factory) -> np.ndarray:
+    return _ground(_slope_scenario(tmp_path_factory.mktemp("m"), SLOPE_DTM))
+
+
+def test_the_metre_dtm_has_a_relief_of_metres(metre_ground):
+    """The oracle: the embankment drops about 6 m (it would be ~20 m read in feet as metres)."""
+    assert 5.0 < float(np.ptp(metre_ground)) < 9.0
+
+
+@pytest.mark.parametrize("crs, per_unit", [("EPSG:26910+6360", 1200 / 3937),  # NAVD88 ftUS
+                                           ("EPSG:26910+8228", 0.3048)])  # NAVD88 ft
+def test_a_dtm_whose_crs_says_feet_is_read_in_feet(tmp_path, metre_ground, crs, per_unit):
+    feet = _restamp(SLOPE_DTM, tmp_path / "ft.tif", crs, scale=1 / per_unit)
+    got = _ground(_slope_scenario(tmp_path, feet))
+    assert np.allclose(got, metre_ground, atol=0.01)
+
+
+@pytest.mark.parametrize("units, per_unit", [("ft", 0.3048), ("us-ft", 1200 / 3937)])
+def test_terrain_units_declares_the_dtm_in_feet(tmp_path, metre_ground, units, per_unit):
+    feet = _restamp(SLOPE_DTM, tmp_path / "ft.tif", "EPSG:26910", scale=1 / per_unit)
+    got = _ground(_slope_scenario(tmp_path, feet, units=units))
+    assert np.allclose(got, metre_ground, atol=0.01)
+
+
+def test_a_dtm_in_feet_that_does_not_say_so_is_refused(tmp_path, capsys):
+    """The ground at home reads 3.28 times origin.alt; in feet it is origin.alt."""
+    home = load_scenario(_slope_scenario(tmp_path, SLOPE_DTM)).terrain.datum  # [m]
+    assert abs(home - 130.0) < 15.0  # origin.alt of _slope_scenario
+    feet = _restamp(SLOPE_DTM, tmp_path / "ft.tif", "EPSG:26910", scale=1 / 0.3048)
+    line = _refused(capsys, _slope_scenario(tmp_path, feet))
+    read = home / 0.3048
+    assert (f": terrain.dtm: ft.tif: the ground at home reads {read:.1f} m (the file names no "
+            f"vertical unit: taken as metres) but origin.alt is 130 m, as if the heights were in "
+            f"feet ({read:.1f} ft = {home:.1f} m): give units: ft") in line, line
+
+
+def test_an_origin_alt_in_feet_over_a_metre_dtm_is_refused(tmp_path, capsys):
+    home = load_scenario(_slope_scenario(tmp_path, SLOPE_DTM)).terrain.datum
+    line = _refused(capsys, _slope_scenario(tmp_path, SLOPE_DTM, alt=round(home / 0.3048)))
+    assert f"as if origin.alt were in feet ({round(home / 0.3048)} ft = " in line, line
+    assert "origin.alt is in metres above mean sea level" in line, line
+
+
+def test_a_declared_unit_is_trusted_and_a_datum_offset_only_warned(tmp_path):
+    """units: m over the same numbers: the user's word (the origin.alt warning stays); and
+    origin.alt 0 (not given) against a metre DTM: a datum, not a unit (no ratio explains it)."""
+    sc = load_scenario(_slope_scenario(tmp_path, SLOPE_DTM, alt=round(130 / 0.3048), units="m"))
+    assert any("origin.alt" in w for w in sc.warnings)
+    sc = load_scenario(_slope_scenario(tmp_path, SLOPE_DTM, alt=0.0))
+    assert any("origin.alt" in w for w in sc.warnings)
+
+
+def test_a_dtm_in_an_unknown_unit_is_one_line(tmp_path, capsys):
+    import rasterio
+
+    odd = _restamp(SLOPE_DTM, tmp_path / "odd.tif", "EPSG:26910")
+    with rasterio.open(odd, "r+") as d:
+        d.units = ("furlong",)
+    line = _refused(capsys, _slope_scenario(tmp_path, odd))
+    assert "terrain.dtm: odd.tif: its heights are in 'furlong'" in line, line
+    assert "give units: (m, ft, us-ft)" in line, line
+
+
+def test_a_dsm_source_reads_units_too(data_dir):
+    """The AHN DSM in feet with units: ft gives the same obstacles as the metre file."""
+    feet = _restamp(data_dir / "ahn-60m.tif", data_dir / "ahn-ft.tif", "EPSG:28992",
+                    scale=1 / 0.3048)
+    assert feet.exists()
+    tops = []
+    for entry in ({"file": "data/ahn-60m.tif"}, {"file": "data/ahn-ft.tif", "units": "ft"}):
+        sc = load_scenario(write_scenario(data_dir.parent, [
+            {"source": "dsm", "min_height": 30, **entry}], terrain={"dtm": "data/ahn-60m.tif"}))
+        tops.append(sorted(round(float(o.top), 2) for o in sc.obstacles))
+    assert tops[0] == tops[1]
+
+
+def test_a_cloud_declared_in_feet_is_scaled(data_dir):
+    """units: ft on a cloud: every height of its surface and ground is 0.3048 of the same cloud
+    read in metres (the gridding takes maxima and minima per cell: it commutes with the scale)."""
+    from shapely.geometry import box
+
+    from eaoa.terrain.lidar import load_lidar
+
+    args = (data_dir / "pdal-sample-quarter.las", None, box(-20, -15, 20, 15))
+    kw = dict(crs="local", offset=(674563.6, 1206777.5), resolution=1.0)
+    m, ft = load_lidar(*args, **kw), load_lidar(*args, **kw, units="ft")
+    assert np.ptp(m.dsm) > 5.0
+    assert np.allclose(ft.dsm, 0.3048 * m.dsm) and np.allclose(ft.dtm, 0.3048 * m.dtm)
 
 
 # ------------------------------------------------------------------ item 6: OSM roofs

@@ -540,6 +540,20 @@ def _mesh(spec: S.MeshSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
 _ALT_MISMATCH_M = 120.0
 
 
+def _check_home_alt(ground: Any, home: Origin | None, declared: bool) -> None:
+    """Refuse a DTM whose ground at home and ``origin.alt`` differ as a foot/metre mix-up would
+    (`eaoa.terrain.units.implausible_home`): the relief would be 3.28 times too steep or too
+    flat. A unit the user declared (``terrain.units``) is trusted: only the warning of `_resolve`
+    remains."""
+    from eaoa.terrain.units import implausible_home
+
+    if home is None or declared:
+        return
+    problem = implausible_home(ground.datum, float(home.alt), ground.unit, _ALT_MISMATCH_M)
+    if problem is not None:
+        raise _Fail("terrain.dtm", f"{ground.source}: {problem}")
+
+
 def _terrain(ctx: _Ctx, spec: S.TerrainSpec, home_xy: tuple[float, float]) -> Any:
     """The real ground of ``terrain:`` (SPEC §16, `eaoa.terrain.ground`)."""
     from eaoa.terrain import _require
@@ -553,7 +567,7 @@ def _terrain(ctx: _Ctx, spec: S.TerrainSpec, home_xy: tuple[float, float]) -> An
         return load_ground(
             ctx.resolve(spec.dtm), local_crs(proj), ctx.area, home_xy, margin=spec.margin,
             resolution=spec.resolution, crs=spec.crs, ground_window=spec.ground_window,
-            where="terrain.dtm",
+            where="terrain.dtm", units=spec.units,
         )
     except ScenarioError as e:
         where, _, problem = str(e).partition(": ")
@@ -909,6 +923,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
     ctx.area, ctx.home_xy = area, home_xy
     if spec.terrain is not None:
         ctx.ground = _terrain(ctx, spec.terrain, home_xy)
+        _check_home_alt(ctx.ground, home, spec.terrain.units is not None)
         if home is not None and abs(float(home.alt) - ctx.ground.datum) > _ALT_MISMATCH_M:
             ctx.warn(
                 f"terrain.dtm: the ground at home is {ctx.ground.datum:.1f} m in the DTM, origin.alt "

@@ -590,6 +590,15 @@ class _SourceBase(_ObstacleBase):
     margin: NonNeg = 30.0  #: how far round the area the file is read [m]
 
 
+#: A height file's vertical unit (`eaoa.terrain.units.VERTICAL_UNITS`).
+Units = Literal["m", "ft", "us-ft"]
+_UNITS_DOC = (
+    "The vertical unit of the file's heights: m, ft (international foot, 0.3048 m) or us-ft "
+    "(US survey foot); default: what the file says (its vertical CRS or band unit; a cloud: its "
+    "CRS's unit), else metres."
+)
+
+
 class DsmSourceSpec(_SourceBase):
     """A DSM GeoTIFF (`eaoa.terrain.dsm`): cells ``min_height`` [m] above the ground (``dtm``,
     else derived) are raster prisms."""
@@ -602,6 +611,7 @@ class DsmSourceSpec(_SourceBase):
     ground_window: Positive = 40.0  #: opening window of the derived DTM [m]
     #: a no-data cell: the nearest cell's surface (conservative) or the ground there
     nodata: Literal["nearest", "ground"] = "nearest"
+    units: Units | None = Field(None, description=_UNITS_DOC)  #: of file and dtm
 
 
 class LidarSourceSpec(_SourceBase):
@@ -612,8 +622,12 @@ class LidarSourceSpec(_SourceBase):
     min_height: NonNeg = 2.0
     resolution: Positive = 1.0  #: [m]
     crs: str | None = None  #: a CRS, or "local" (file x, y minus offset are local metres)
-    offset: Point2 = Field(default_factory=lambda: [0.0, 0.0])
+    #: with crs: local, local (x, y) = the file's (x, y) − offset [m]
+    offset: Point2 = Field(default_factory=lambda: [0.0, 0.0], description=(
+        "With crs: local: the file's (x, y) of the scenario's local (0, 0) [m]; each point's local position is its file (x, y) minus offset (so a survey whose "
+        "home lies at file (1000, 2000) takes offset: [1000, 2000])."))
     ground_window: Positive = 40.0  #: opening window of a derived DTM [m]
+    units: Units | None = Field(None, description=_UNITS_DOC)
 
 
 class OsmSourceSpec(_SourceBase):
@@ -711,6 +725,7 @@ class TerrainSpec(_Strict):
     resolution: Positive | None = None  #: [m]; default: the file's own (1 m for a cloud)
     crs: str | None = None  #: overrides (or supplies) the file's CRS
     ground_window: Positive = 40.0  #: opening window of a cloud without ground class [m]
+    units: Units | None = Field(None, description=_UNITS_DOC)
 
 
 # --------------------------------------------------------------------------- the whole file

@@ -67,7 +67,7 @@ def surface_from_source(
             resolve(spec.file), dst, area,
             dtm=resolve(spec.dtm) if spec.dtm else None, margin=spec.margin,
             resolution=spec.resolution, crs=spec.crs, ground_window=spec.ground_window, where=key,
-            nodata=spec.nodata, home=home,
+            nodata=spec.nodata, home=home, units=spec.units,
         )
     if spec.source == "lidar":
         from eaoa.terrain.lidar import load_lidar
@@ -75,7 +75,7 @@ def surface_from_source(
         return load_lidar(
             resolve(spec.file), dst, area, classes=spec.classes, margin=spec.margin,
             resolution=spec.resolution, crs=spec.crs, offset=tuple(spec.offset),
-            ground_window=spec.ground_window, where=key, home=home,
+            ground_window=spec.ground_window, where=key, home=home, units=spec.units,
         )
     raise ScenarioError(f"{key}.source: {spec.source!r} is not a surface source")
 

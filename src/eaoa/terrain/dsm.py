@@ -13,6 +13,8 @@
   (`eaoa.terrain.raster`). Without ``terrain:`` the heights are above the ground at home
   (`eaoa.terrain.local.SurfaceModel.height_grid`): the grid is grown to hold home, and a DSM
   (or ``dtm:``) that does not cover home is refused, asking for ``terrain:``.
+- Heights in feet: ``units: ft`` (or ``us-ft``), or a file whose vertical CRS or band unit says so
+  (`eaoa.terrain.units`); the values are converted to metres.
 - Refused with one line: a file rasterio cannot read, no CRS (unless ``crs:`` is given), a DSM
   that does not cover the whole area, no data at all over the area. Warned about: no-data cells
   over the area (filled from the nearest cell with data, or with ``nodata: ground`` the ground
@@ -111,17 +113,26 @@ def read_raster(
     where: str,
     area: Polygon,
     grid: LocalGrid | None = None,
-) -> tuple[np.ndarray, np.ndarray, LocalGrid]:
+    units: str | None = None,
+) -> tuple[np.ndarray, np.ndarray, LocalGrid, str]:
     """Band 1 of ``path`` warped onto the local grid over ``bounds`` + ``margin`` [m].
 
-    Returns (values (ny, nx) with NaN for no data, in_file (ny, nx) bool: inside the file's
-    extent, the grid); row 0 is the southern row. Refuses a file that does not cover ``area``.
+    Returns (values (ny, nx) [m] with NaN for no data, in_file (ny, nx) bool: inside the
+    file's extent, the grid, the vertical unit read and why: `eaoa.terrain.units.raster_unit`,
+    ``units`` the user's); row 0 is the southern row. Refuses a file that does not cover ``area``.
     """
+    import rasterio
     from rasterio.enums import Resampling
     from rasterio.warp import reproject
 
-    with _open(path, where) as src:
+    from eaoa.terrain.units import raster_unit
+
+    # GDAL keeps a GeoTIFF's vertical CRS (its unit) only when asked
+    with rasterio.Env(GTIFF_REPORT_COMPD_CS=True), _open(path, where) as src:
         src_crs = _source_crs(src, path, crs, where)
+        per_unit, unit = raster_unit(src, src_crs, units, where)
+        if len(src_crs.sub_crs_list or []) > 1:  # the warp is horizontal: drop the vertical
+            src_crs = src_crs.sub_crs_list[0]
         fp = _footprint(src, src_crs, dst_crs, area, where, path, crs is not None)
         if grid is None:
             res = resolution if resolution is not None else _native_res(src, src_crs, dst_crs, where)
@@ -135,6 +146,7 @@ def read_raster(
         band = src.read(1, masked=True)
         data = np.where(np.ma.getmaskarray(band), np.nan, np.ma.getdata(band)).astype(np.float64)
         data[~np.isfinite(data)] = np.nan
+        data *= per_unit
         out = np.full((grid.ny, grid.nx), np.nan)
         inside = np.zeros((grid.ny, grid.nx), dtype=np.uint8)
         kw = dict(
@@ -148,7 +160,7 @@ def read_raster(
         reproject(np.ones(data.shape, dtype=np.uint8), inside, src_nodata=0, dst_nodata=0,
                   resampling=Resampling.nearest, **kw)
     # rasterio rows run north to south; ours south to north
-    return out[::-1].copy(), inside[::-1].astype(bool), grid
+    return out[::-1].copy(), inside[::-1].astype(bool), grid, unit
 
 
 def _area_cells(grid: LocalGrid, area: Polygon) -> np.ndarray:
@@ -172,6 +184,7 @@ def load_dsm(
     where: str = "obstacles",
     nodata: str = "nearest",
     home: tuple[float, float] | None = None,
+    units: str | None = None,
 ) -> SurfaceModel:
     """The surface model of a DSM GeoTIFF (and DTM) on the local grid (see the module docstring).
 
@@ -179,11 +192,13 @@ def load_dsm(
     data: conservative next to a roof, but it may raise false obstacles in a gap) or ``ground``
     (the ground there: no obstacle unless the ground says so). ``home`` (x, y) [m]: the grid is
     grown to hold it, so that the ground at home is known (`SurfaceModel.ground_at`).
+    ``units``: the vertical unit of the file and its ``dtm`` (`eaoa.terrain.units`; default
+    what the file says, else metres).
     """
     bounds = grown_bounds(area.bounds, home)
-    dsm, inside, grid = read_raster(
+    dsm, inside, grid, _ = read_raster(
         path, dst_crs, bounds, margin=margin, resolution=resolution, resampling="max", crs=crs,
-        where=f"{where}.file", area=area,
+        where=f"{where}.file", area=area, units=units,
     )
     over = _area_cells(grid, area)
     gaps = inside & np.isnan(dsm)
@@ -204,9 +219,9 @@ def load_dsm(
         )
     dsm = fill_nearest(dsm)
     if dtm is not None:
-        ground, g_inside, _ = read_raster(
+        ground, g_inside, _, _ = read_raster(
             dtm, dst_crs, bounds, margin=margin, resolution=grid.res, resampling="bilinear",
-            crs=crs, where=f"{where}.dtm", area=area, grid=grid,
+            crs=crs, where=f"{where}.dtm", area=area, grid=grid, units=units,
         )
         _raw_ground = ground
         if not np.any(np.isfinite(ground) & over):

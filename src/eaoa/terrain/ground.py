@@ -27,7 +27,9 @@ grid over the area, home and a margin) or a LAS/LAZ point cloud: the lowest grou
 return per cell, gaps from the nearest cell, or a morphological opening of the lowest returns
 when the cloud has no ground class (`eaoa.terrain.dtm`). Between cell centres the ground is
 bilinear (`scipy.ndimage.map_coordinates`, order 1). The DTM's vertical datum does not matter:
-heights are used relative to the ground at home, whose altitude is ``origin.alt``.
+heights are used relative to the ground at home, whose altitude is ``origin.alt``. Its unit
+does: heights in feet are converted (``units: ft``, or the file's vertical unit,
+`eaoa.terrain.units`), and a ground at home that origin.alt shows to be in feet is refused.
 """
 
 from __future__ import annotations
@@ -70,6 +72,8 @@ class Ground:
     datum : the ground height at home in that datum [m] (`height` is relative to it)
     source : the file it came from (for messages)
     max_slope : an upper bound of |∇g| over the grid [m/m]
+    unit : the file's vertical unit, converted to metres, and how it was decided
+        (`eaoa.terrain.units`; for messages)
     """
 
     grid: LocalGrid
@@ -77,16 +81,17 @@ class Ground:
     datum: float
     source: str
     max_slope: float
+    unit: str = "m"
 
     @classmethod
     def build(cls, grid: LocalGrid, dtm: np.ndarray, home_xy: tuple[float, float],
-              source: str) -> Ground:
-        """The ground of ``dtm`` (no NaN) with its datum at ``home_xy`` [m]."""
+              source: str, unit: str = "m") -> Ground:
+        """The ground of ``dtm`` [m] (no NaN) with its datum at ``home_xy`` [m]."""
         dtm = np.asarray(dtm, dtype=float)
         r = grid.res
         g = cls(grid, dtm, 0.0, source, _slope_bound(dtm, r))
         datum = float(g._absolute(np.array([home_xy[0]]), np.array([home_xy[1]]))[0])
-        return cls(grid, dtm, datum, source, g.max_slope)
+        return cls(grid, dtm, datum, source, g.max_slope, unit)
 
     def _absolute(self, x: Any, y: Any) -> np.ndarray:
         g = self.grid
@@ -176,8 +181,12 @@ def load_ground(
     crs: str | None = None,
     ground_window: float = 40.0,
     where: str = "terrain.dtm",
+    units: str | None = None,
 ) -> Ground:
     """The ground of a DTM GeoTIFF or a LAS/LAZ cloud over the area and home (module docstring).
+
+    ``units``: the file's vertical unit (`eaoa.terrain.units.VERTICAL_UNITS`), else what the
+    file says, else metres.
 
     Raises `ScenarioError` (one line) for a file without CRS, one that does not cover the area
     or home, one without data over the area, or one whose relief is implausible.
@@ -195,18 +204,19 @@ def load_ground(
             surface = load_lidar(
                 path, dst_crs, reach.envelope, classes=list(range(256)), margin=margin,
                 resolution=1.0 if resolution is None else resolution, crs=crs,
-                offset=(0.0, 0.0), ground_window=ground_window, where="terrain",
+                offset=(0.0, 0.0), ground_window=ground_window, where="terrain", units=units,
             )
         except ScenarioError as e:
             raise ScenarioError(str(e).replace("terrain.file", where)) from None
         grid, dtm = surface.grid, surface.dtm
+        unit = f"units: {units}" if units else "in the unit of the cloud's CRS"
     else:
         from eaoa.terrain.dsm import _area_cells, read_raster
         from eaoa.terrain.dtm import fill_nearest
 
-        dtm, inside, grid = read_raster(
+        dtm, inside, grid, unit = read_raster(
             path, dst_crs, _bounds(area, home_xy), margin=margin, resolution=resolution,
-            resampling="bilinear", crs=crs, where=where, area=reach,
+            resampling="bilinear", crs=crs, where=where, area=reach, units=units,
         )
         over = _area_cells(grid, reach)
         if not np.any(np.isfinite(dtm) & over):
@@ -226,7 +236,7 @@ def load_ground(
             f"{where}: {path}: the ground spans {relief:.0f} m over the area; not heights in "
             "metres (or no-data values stored as numbers)"
         )
-    return Ground.build(grid, dtm, home_xy, path.name)
+    return Ground.build(grid, dtm, home_xy, path.name, unit)
 
 
 def check_over_ground(

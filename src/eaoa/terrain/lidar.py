@@ -4,9 +4,11 @@
 
 - Coordinates: the file's CRS (from its header), or ``crs:`` (any pyproj CRS, which overrides the
   header), transformed to the scenario's local frame with pyproj; ``crs: local`` takes the file's
-  x, y as local metres after subtracting ``offset: [x, y]`` (an unreferenced survey). Heights are
-  multiplied by the CRS's vertical unit when it has one, else by its horizontal unit (Autzen's
-  international feet → metres).
+  x, y as local metres after subtracting ``offset: [x, y]`` (an unreferenced survey: local =
+  file − offset, so ``offset`` is where the scenario's local (0, 0) lies in the file's
+  coordinates). Heights are multiplied by the CRS's vertical unit when it has one, else by its
+  horizontal unit (Autzen's international feet → metres), or by ``units:`` (m, ft, us-ft) when
+  given (`eaoa.terrain.units`).
 - Gridding, on cells of ``resolution`` metres (default 1 m) over the area's bounding box grown
   by ``margin`` (default 30 m): the surface of a cell is the **highest** return of the selected
   ``classes`` in it (default: every class except 2 ground, 7 low noise, 9 water and 18 high
@@ -40,6 +42,7 @@ from eaoa.errors import ScenarioError
 from eaoa.terrain.dtm import GROUND_WINDOW_M, fill_nearest, ground_from_points, ground_from_surface
 from eaoa.terrain.local import LocalGrid, SurfaceModel, grown_bounds, parse_crs
 from eaoa.terrain.locate import refuse_if_elsewhere
+from eaoa.terrain.units import VERTICAL_UNITS
 
 __all__ = ["DEFAULT_EXCLUDED_CLASSES", "load_lidar"]
 
@@ -84,8 +87,12 @@ def load_lidar(
     ground_window: float = GROUND_WINDOW_M,
     where: str = "obstacles",
     home: tuple[float, float] | None = None,
+    units: str | None = None,
 ) -> SurfaceModel:
     """The surface model of a point cloud on the local grid (see the module docstring).
+
+    ``units``: the vertical unit of the file's z (a key of `eaoa.terrain.units.VERTICAL_UNITS`);
+    default: its CRS's (a vertical CRS, else the projected CRS's unit), metres for ``crs: local``.
 
     ``home`` (x, y) [m]: the grid is grown to hold it, so that the ground at home is known
     (`SurfaceModel.ground_at`) where ground returns lie within `_GROUND_REACH_M` of it.
@@ -109,6 +116,8 @@ def load_lidar(
     if crs is not None and crs.strip().lower() == "local":
         x = x - float(offset[0])
         y = y - float(offset[1])
+        if units is not None:
+            z = z * VERTICAL_UNITS[units]
     else:
         if crs is not None:
             src_crs = parse_crs(crs, f"{where}.crs")
@@ -128,6 +137,8 @@ def load_lidar(
                 "give origin: {lat, lon, alt} or a geographic area file"
             )
         h, v = _unit_factors(src_crs)
+        if len(src_crs.sub_crs_list or []) > 1:  # a compound CRS: x, y through the horizontal
+            src_crs = src_crs.sub_crs_list[0]
         t = Transformer.from_crs(src_crs, dst_crs, always_xy=True)
         sx, sy = x, y
         with np.errstate(invalid="ignore", over="ignore"):
@@ -136,7 +147,7 @@ def load_lidar(
                             given=crs is not None, src_x=sx, src_y=sy)
         keep = np.isfinite(x) & np.isfinite(y)  # points outside the CRS's domain: dropped
         x, y, z, cls = x[keep], y[keep], z[keep], cls[keep]
-        z = z * v
+        z = z * (v if units is None else VERTICAL_UNITS[units])
         del h
     grid = LocalGrid.over(grown_bounds(area.bounds, home), float(resolution), margin)
     i, j, ok = grid.index(x, y)
