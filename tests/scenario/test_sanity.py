@@ -90,7 +90,8 @@ def test_a_swapped_field_is_refused_as_swapped_wherever_it_is(f):
     if np.abs(ring[:, 1]).max() > 90:  # read as given, a "latitude" (a longitude) is impossible
         assert "is outside [-90, 90]; the coordinates look swapped" in msg
     else:
-        assert "area.file: the coordinates look swapped: read as [lon, lat]" in msg
+        # the origin could as well be the swapped one: both are named, both fixes given
+        assert "origin or area.file: the coordinates of one look swapped: read as [lon, lat]" in msg
 
 
 @SETTINGS

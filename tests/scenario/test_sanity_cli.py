@@ -80,10 +80,23 @@ def test_swapped_area_file_is_refused_as_swapped(capsys, tmp_path, fmt):
     sc = _scenario(tmp_path, {"area": {"file": f"field.{fmt}"}, "origin": ORIGIN},
                    {f"field.{fmt}": text})
     line = _refused(capsys, tmp_path, sc)
-    assert "area.file: the coordinates look swapped" in line
+    assert "origin or area.file: the coordinates of one look swapped" in line
     order = "[lon, lat]" if fmt == "geojson" else "lon,lat[,alt]"
-    assert f"read as {order} the area lies" in line
+    assert f"read as {order} field.{fmt} lies" in line
     assert " km from origin, read the other way round 0.2 km" in line
+
+
+def test_a_swapped_origin_is_not_blamed_on_the_area_file(capsys, tmp_path):
+    """The field in the right order, origin with lat and lon exchanged: the line names origin
+    first and gives its fix (the numbers cannot tell which of the two is swapped)."""
+    swapped = {"lat": ORIGIN["lon"], "lon": ORIGIN["lat"], "alt": 7.2}
+    sc = _scenario(tmp_path, {"area": {"file": "field.geojson"}, "origin": swapped},
+                   {"field.geojson": _geojson(_field_lonlat())})
+    line = _refused(capsys, tmp_path, sc)
+    assert ": origin or area.file: the coordinates of one look swapped: read as [lon, lat] " \
+        "field.geojson lies " in line, line
+    assert f"write origin: {{lat: {ORIGIN['lat']:g}, lon: {ORIGIN['lon']:g}}} if field.geojson " \
+        "is right, else each position of field.geojson as [lon, lat]" in line, line
 
 
 def test_the_same_field_in_the_right_order_plans(capsys, tmp_path):

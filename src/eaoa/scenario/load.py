@@ -873,6 +873,13 @@ def _geographic_frame(ctx: _Ctx, spec: S.ScenarioSpec, origin: Origin | None, ge
             order=order,
         )
         if found is not None:
+            lon, lat = _lonlat_arrays([ll])
+            if (found[0] == "swapped" and ref_name == "origin" and spec.area.file
+                    and abs(home.lon) <= 90.0  # the origin may be the swapped one
+                    and sanity.farthest_distance_m(home.lat, home.lon, lon, lat)
+                    <= sanity.MAX_ORIGIN_DISTANCE_M):
+                raise _Fail("origin or area.file", sanity.origin_or_file_swapped(
+                    home.lat, home.lon, lon, lat, what=Path(spec.area.file).name, order=order))
             raise _Fail(key, found[1])
     c = Polygon(ll.exterior, ll.holes)
     # an invalid polygon (refused just below, in its own coordinates) has no centroid

@@ -38,6 +38,7 @@ __all__ = [
     "far_or_swapped",
     "farthest_distance_m",
     "missing_home_reason",
+    "origin_or_file_swapped",
     "waypoint_warnings",
 ]
 
@@ -98,6 +99,24 @@ def far_or_swapped(
         "far",
         f"{what} lies {_km(given)} from {ref_name}, more than {_km(limit_m)}: check {ref_name} "
         "and the coordinates",
+    )
+
+
+def origin_or_file_swapped(
+    lat0: float, lon0: float, lon: Sequence[float], lat: Sequence[float], *, what: str,
+    order: str,
+) -> str:
+    """The one-line problem of an area file ``what`` and an ``origin`` (``lat0``, ``lon0``)
+    that agree only with lat and lon exchanged in one of them, either one (both readings lie
+    near: the numbers cannot tell which), so both fixes are given, the origin's first: a
+    hand-typed origin is the likelier slip than a file a program wrote in its format's
+    ``order``."""
+    given = farthest_distance_m(lon0, lat0, lon, lat)
+    swapped = farthest_distance_m(lon0, lat0, lat, lon)
+    return (
+        f"the coordinates of one look swapped: read as {order} {what} lies {_km(given)} from "
+        f"origin, read the other way round {_km(swapped)}; write origin: {{lat: {lon0:g}, lon: "
+        f"{lat0:g}}} if {what} is right, else each position of {what} as {order}"
     )
 
 
