@@ -336,3 +336,48 @@ def test_reader_warnings_are_the_scenarios_and_printed_once(data_dir):
     r = _cli("plan", str(scenario), "-m", "basic", "--json", cwd=data_dir.parent)
     assert r.returncode == 0 and r.stderr == "", r.stderr
     assert sum(margin in w for w in json.loads(r.stdout)["warnings"]) == 1
+
+
+def test_an_osm_file_of_somewhere_else_says_where_it_lies(data_dir, capsys):
+    """The Liechtenstein extract over the Dutch field: it covers a place 650 km south-east."""
+    scenario = write_scenario(data_dir.parent, [
+        {"source": "osm", "file": "data/liechtenstein-farm.osm.pbf"}])
+    line = _refused(capsys, scenario)
+    assert "obstacles[0].file: " in line and "nothing of building, tree, power within 30 m of " \
+        "the area: the file covers somewhere else, " in line, line
+    from eaoa.scenario.sanity import farthest_distance_m
+
+    km = farthest_distance_m(4.2013, 52.0457, [9.5], [47.19]) / 1000  # the farm from the field
+    said = int(line.split("somewhere else, ")[1].split(" km")[0])
+    assert abs(said - km) < 15 and " km south-east of the area (lon 9." in line, line
+
+
+def test_an_osm_file_of_the_place_without_the_kinds_says_only_that(tmp_path, capsys):
+    _osm_file(tmp_path / "houses.osm.pbf")  # buildings only, beside home
+    scenario = write_scenario(tmp_path, [{"source": "osm", "file": "houses.osm.pbf",
+                                          "kinds": ["tree"]}], origin=OSM_ORIGIN)
+    line = _refused(capsys, scenario)
+    assert line.endswith("houses.osm.pbf: nothing of tree within 30 m of the area"), line
+
+
+def test_the_sign_of_a_lidar_offset_is_documented_and_kept(data_dir):
+    """crs: local: local = file − offset — the schema's description says so, and the cloud's
+    highest return lands in the cell of (its file x, y) − offset."""
+    import laspy
+    from shapely.geometry import box
+
+    from eaoa.scenario.schema import LidarSourceSpec
+    from eaoa.terrain.lidar import load_lidar
+
+    doc = LidarSourceSpec.model_json_schema()["properties"]["offset"]["description"]
+    assert "file (x, y) minus offset" in doc, doc
+    las = laspy.read(data_dir / "pdal-sample-quarter.las")
+    k = int(np.argmax(las.z))
+    top = (float(las.x[k]), float(las.y[k]))
+    offset = (top[0] - 5.0, top[1] - 3.0)  # so the top lies at local (5, 3)
+    sm = load_lidar(data_dir / "pdal-sample-quarter.las", None, box(-20, -15, 20, 15),
+                    crs="local", offset=offset, resolution=1.0, classes=list(range(256)))
+    i, j = np.unravel_index(int(np.argmax(sm.dsm)), sm.dsm.shape)
+    xc, yc = sm.grid.centres()
+    assert abs(xc[j] - 5.0) <= 0.5 and abs(yc[i] - 3.0) <= 0.5
+

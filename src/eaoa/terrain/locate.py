@@ -19,11 +19,11 @@ from shapely.geometry import Polygon
 
 from eaoa.errors import ScenarioError
 
-__all__ = ["crs_label", "describe_offset", "refuse_if_elsewhere"]
+__all__ = ["NEAR_M", "crs_label", "describe_offset", "refuse_if_elsewhere"]
 
 #: Beyond this distance from the area [m] a file is taken to be stamped with the wrong CRS;
 #: nearer, it is only the wrong tile.
-_NEAR_M = 2000.0
+NEAR_M = 2000.0
 
 _COMPASS = ("east", "north-east", "north", "north-west", "west", "south-west", "south",
             "south-east")
@@ -59,7 +59,7 @@ def refuse_if_elsewhere(
 ) -> None:
     """Raise `ScenarioError` (one line) when the file's points or extent, (``x``, ``y``) in the
     local frame transformed from (``src_x``, ``src_y``) in ``crs``, are not finite (no
-    coordinates of that CRS) or lie more than `_NEAR_M` from ``area``. ``given``: the CRS came
+    coordinates of that CRS) or lie more than `NEAR_M` from ``area``. ``given``: the CRS came
     from the ``crs:`` key (else from the file)."""
     label = f"{crs_label(crs)} (the crs: key)" if given else f"its CRS {crs_label(crs)}"
     ok = np.isfinite(x) & np.isfinite(y)
@@ -71,7 +71,7 @@ def refuse_if_elsewhere(
         )
     x, y = x[ok], y[ok]
     extent = shapely.box(float(x.min()), float(y.min()), float(x.max()), float(y.max()))
-    if float(area.distance(extent)) <= _NEAR_M:  # the right place, maybe the wrong tile:
+    if float(area.distance(extent)) <= NEAR_M:  # the right place, maybe the wrong tile:
         return  # the caller's coverage check says how much of the area it covers
     raise ScenarioError(
         f"{key}: {path.name} lies {describe_offset(area, extent)} in {label}: wrong CRS?"

@@ -219,6 +219,7 @@ def read_osm(
     rules = dict.fromkeys(HEIGHT_RULES, 0)
     supports: dict[int, float] = {}
     lines: list[tuple[str, list[tuple[int, float, float]]]] = []
+    seen = _Extent()  # of the features of the file read, for a file of somewhere else
     try:
         fp = osmium.FileProcessor(str(path)).with_areas().with_filter(
             osmium.filter.KeyFilter("building", "building:part", "natural", "power")
@@ -227,7 +228,10 @@ def read_osm(
             tags = {t.k: t.v for t in obj.tags}
             if isinstance(obj, osmium.osm.Node):
                 loc = obj.location
-                if not loc.valid() or not in_box(loc.lon, loc.lat):
+                if not loc.valid():
+                    continue
+                seen.add(loc.lon, loc.lat)
+                if not in_box(loc.lon, loc.lat):
                     continue
                 pw = tags.get("power")
                 if pw in ("tower", "pole"):
@@ -244,6 +248,8 @@ def read_osm(
             elif isinstance(obj, osmium.osm.Way):
                 if tags.get("power") in ("line", "minor_line") and "power" in kinds:
                     nodes = [(n.ref, n.lon, n.lat) for n in obj.nodes if n.location.valid()]
+                    if nodes:
+                        seen.add_all(np.array([(lo, la) for _, lo, la in nodes]))
                     if any(in_box(lo, la) for _, lo, la in nodes):
                         lines.append((tags["power"], nodes))
             elif isinstance(obj, osmium.osm.Area) and "building" in kinds:
@@ -252,6 +258,7 @@ def read_osm(
                     continue
                 for ring in obj.outer_rings():
                     ll = np.array([(n.lon, n.lat) for n in ring])
+                    seen.add_all(ll)
                     if len(ll) < 4 or not np.any((ll[:, 0] >= lon0) & (ll[:, 0] <= lon1)
                                                  & (ll[:, 1] >= lat0) & (ll[:, 1] <= lat1)):
                         continue
@@ -268,8 +275,56 @@ def read_osm(
     if not out:
         raise ScenarioError(
             f"{key}: {path}: nothing of {', '.join(kinds)} within {margin:g} m of the area"
+            + _elsewhere(path, seen, proj, area)
         )
     return OsmFeatures(tuple(out), BuildingHeights(where, path.name, rules, dflt["building"]))
+
+
+class _Extent:
+    """The lon/lat box [deg] of the positions added."""
+
+    def __init__(self) -> None:
+        self.box = [math.inf, math.inf, -math.inf, -math.inf]  # lon0, lat0, lon1, lat1
+
+    def add(self, lon: float, lat: float) -> None:
+        b = self.box
+        b[0], b[1], b[2], b[3] = min(b[0], lon), min(b[1], lat), max(b[2], lon), max(b[3], lat)
+
+    def add_all(self, ll: np.ndarray) -> None:
+        if len(ll):
+            self.add(float(ll[:, 0].min()), float(ll[:, 1].min()))
+            self.add(float(ll[:, 0].max()), float(ll[:, 1].max()))
+
+
+def _elsewhere(path: Path, seen: _Extent, proj: LocalProjection, area: Polygon) -> str:
+    """``": the file covers somewhere else, 600 km north-east of the area (lon .., lat ..)"``
+    when its extent (its header's box, else that of the features read) lies farther than
+    `eaoa.terrain.locate.NEAR_M` from the area; else "" (the right place, nothing there)."""
+    import osmium
+
+    from eaoa.terrain.locate import NEAR_M, describe_offset
+
+    try:
+        reader = osmium.io.Reader(str(path), osmium.osm.osm_entity_bits.NOTHING)
+        hb = reader.header().box()
+        reader.close()
+    except Exception:  # pragma: no cover - the file was read just before
+        hb = None
+    if hb is not None and hb.valid():
+        lon0, lat0 = hb.bottom_left.lon, hb.bottom_left.lat
+        lon1, lat1 = hb.top_right.lon, hb.top_right.lat
+    elif math.isfinite(seen.box[0]):
+        lon0, lat0, lon1, lat1 = seen.box
+    else:
+        return ""
+    lon = np.array([lon0, lon1, lon1, lon0])
+    lat = np.array([lat0, lat0, lat1, lat1])
+    x, y = proj.to_local(lon, lat)
+    extent = shapely.MultiPoint(np.column_stack([x, y])).envelope
+    if float(area.distance(extent)) <= NEAR_M:
+        return ""
+    return (f": the file covers somewhere else, {describe_offset(area, extent)} (lon "
+            f"{lon0:.4f}..{lon1:.4f}, lat {lat0:.4f}..{lat1:.4f})")
 
 
 def _tree(x: float, y: float, tags: Mapping[str, str], default: float, oid: int) -> Tree:
