@@ -8,8 +8,7 @@ grid PROJ's CDN names ``us_nga_egm96_15.tif``): 721 × 1440 nodes, 0.25° apart 
 its geoid grids; longitudes wrap round.
 
 Used by the exports that write ellipsoid heights (DJI WPML ``EGM96`` mode: ``ellipsoidHeight =
-AMSL + N``) and by the DTM's datum check (`eaoa.terrain.units`). Nothing is downloaded; no PROJ
-grid is needed.
+AMSL + N``). Nothing is downloaded; no PROJ grid is needed.
 """
 
 from __future__ import annotations

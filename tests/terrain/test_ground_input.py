@@ -381,3 +381,24 @@ def test_the_sign_of_a_lidar_offset_is_documented_and_kept(data_dir):
     xc, yc = sm.grid.centres()
     assert abs(xc[j] - 5.0) <= 0.5 and abs(yc[i] - 3.0) <= 0.5
 
+
+# ------------------------------------------------------------------ item 5: EGM96 offline
+
+
+def test_dji_altitude_amsl_exports_without_any_proj_grid(tmp_path):
+    """eaoa export --format dji-wpml --altitude amsl with PROJ pointed at an empty folder and
+    its network off: exit 0 (it was exit 2 naming --height-mode, a flag not given)."""
+    empty = tmp_path / "no-proj-data"
+    empty.mkdir()
+    scenario = write_scenario(tmp_path, [])
+    import eaoa
+
+    env = {**os.environ, "PYTHONPATH": str(Path(eaoa.__file__).resolve().parents[1]),
+           "PROJ_NETWORK": "OFF", "PROJ_DATA": str(empty), "PROJ_LIB": str(empty)}
+    r = subprocess.run([sys.executable, "-c", "from eaoa.cli.main import main; main()", "export",
+                        str(scenario), "--format", "dji-wpml", "--altitude", "amsl", "--out",
+                        str(tmp_path / "m.kmz")], env=env, capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "height-mode" not in r.stderr and (tmp_path / "m.kmz").stat().st_size > 0
+
