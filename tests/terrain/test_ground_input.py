@@ -312,7 +312,8 @@ def _cli(*argv: str, cwd: Path) -> subprocess.CompletedProcess:
                           cwd=cwd, env=env, capture_output=True, text=True, timeout=300)
 
 
-@pytest.mark.parametrize("command", [["plan"], ["export", "--format", "plan", "--out", "m.plan"]])
+@pytest.mark.parametrize("command", [["plan"], ["export", "--format", "plan", "--out", "m.plan"],
+                                     ["plot", "--out", "m.plan"]])
 def test_home_inside_a_dsm_obstacle_prints_only_the_error(data_dir, command):
     """The DSM's reader warns twice on this field (margin outside the file, gaps); the planner
     then refuses the home: the terminal shows the one error line, not the warnings first."""

@@ -47,12 +47,12 @@ def plot(
     from eaoa.export.outputs import plot_plan
 
     quiet_logging()
-    for w in scenario.warnings:
-        err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     methods = method or ([] if path_file else ["eaoa"])
     with progress_bar(enabled=not quiet) as tick:
         comparison, written = plot_plan(out, scenario, methods, path_file=path_file, what=what,
                                         progress=tick)
+    for w in scenario.warnings:  # after the work: a scenario refused on the way shows its error
+        err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     if not quiet:
         n_png = sum(1 for p in written if p.suffix == ".png")
         typer.echo(f"{scenario.name}: {n_png} picture(s) of {', '.join(comparison.outcomes)} "

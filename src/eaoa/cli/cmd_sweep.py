@@ -34,13 +34,13 @@ def sweep(
     from eaoa.paper.sensitivity import write_sweep
 
     quiet_logging()
-    if not json_out:
+    with progress_bar(enabled=not (quiet or json_out)) as tick:
+        result = run(scenario, baseline, progress=tick)
+    if not json_out:  # after the work: a scenario refused on the way shows its error only
         from eaoa.cli.common import err_console
 
         for w in scenario.warnings:
             err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
-    with progress_bar(enabled=not (quiet or json_out)) as tick:
-        result = run(scenario, baseline, progress=tick)
     files = write_sweep(out, result)
     doc = {"scenario": result.scenario, "baseline": result.baseline,
            "speeds_mps": result.speeds, "rotation_rates_dps": result.rates,
