@@ -36,6 +36,11 @@ def sweep(
     quiet_logging()
     with progress_bar(enabled=not (quiet or json_out)) as tick:
         result = run(scenario, baseline, progress=tick)
+    if not json_out:  # after the work: a scenario refused on the way shows its error only
+        from eaoa.cli.common import err_console
+
+        for w in scenario.warnings:
+            err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     files = write_sweep(out, result)
     doc = {"scenario": result.scenario, "baseline": result.baseline,
            "speeds_mps": result.speeds, "rotation_rates_dps": result.rates,

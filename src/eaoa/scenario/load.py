@@ -353,6 +353,8 @@ class _Ctx:
         self.ref: tuple[float, float] | None = None
         self.ref_name = ""
         self.warnings: list[str] = []
+        #: per OSM source, how many buildings each height rule gave (`Scenario.building_heights`)
+        self.building_heights: list[Any] = []
         #: the area in local metres, once known (obstacle sources are read round it)
         self.area: Polygon | None = None
         #: the real ground (``terrain:``, `eaoa.terrain.ground.Ground`), once read
@@ -538,6 +540,20 @@ def _mesh(spec: S.MeshSpec, ctx: _Ctx, key: str) -> list[Obstacle]:
 _ALT_MISMATCH_M = 120.0
 
 
+def _check_home_alt(ground: Any, home: Origin | None, declared: bool) -> None:
+    """Refuse a DTM whose ground at home and ``origin.alt`` differ as a foot/metre mix-up would
+    (`eaoa.terrain.units.implausible_home`): the relief would be 3.28 times too steep or too
+    flat. A unit the user declared (``terrain.units``) is trusted: only the warning of `_resolve`
+    remains."""
+    from eaoa.terrain.units import implausible_home
+
+    if home is None or declared:
+        return
+    problem = implausible_home(ground.datum, float(home.alt), ground.unit, _ALT_MISMATCH_M)
+    if problem is not None:
+        raise _Fail("terrain.dtm", f"{ground.source}: {problem}")
+
+
 def _terrain(ctx: _Ctx, spec: S.TerrainSpec, home_xy: tuple[float, float]) -> Any:
     """The real ground of ``terrain:`` (SPEC §16, `eaoa.terrain.ground`)."""
     from eaoa.terrain import _require
@@ -551,7 +567,7 @@ def _terrain(ctx: _Ctx, spec: S.TerrainSpec, home_xy: tuple[float, float]) -> An
         return load_ground(
             ctx.resolve(spec.dtm), local_crs(proj), ctx.area, home_xy, margin=spec.margin,
             resolution=spec.resolution, crs=spec.crs, ground_window=spec.ground_window,
-            where="terrain.dtm",
+            where="terrain.dtm", units=spec.units,
         )
     except ScenarioError as e:
         where, _, problem = str(e).partition(": ")
@@ -562,9 +578,14 @@ def _terrain(ctx: _Ctx, spec: S.TerrainSpec, home_xy: tuple[float, float]) -> An
 
 def _source(spec: Any, ctx: _Ctx, key: str) -> list[Obstacle]:
     """The obstacles of a DSM, point cloud or OSM source (SPEC §16, `eaoa.terrain`)."""
-    from eaoa.terrain import obstacles_from_source
+    from eaoa.terrain import obstacles_from_source, osm_features
 
     try:
+        if spec.source == "osm":  # solids, and how many buildings each height rule gave
+            found = osm_features(spec, ctx.resolve, ctx.proj, ctx.area, key)
+            if found.buildings.total:
+                ctx.building_heights.append(found.buildings)
+            return list(found.obstacles)
         return obstacles_from_source(spec, ctx.resolve, ctx.proj, ctx.area, key, ctx.ground,
                                      home=ctx.home_xy)
     except ScenarioError as e:  # "<key path>: <problem>" from the readers
@@ -852,6 +873,13 @@ def _geographic_frame(ctx: _Ctx, spec: S.ScenarioSpec, origin: Origin | None, ge
             order=order,
         )
         if found is not None:
+            lon, lat = _lonlat_arrays([ll])
+            if (found[0] == "swapped" and ref_name == "origin" and spec.area.file
+                    and abs(home.lon) <= 90.0  # the origin may be the swapped one
+                    and sanity.farthest_distance_m(home.lat, home.lon, lon, lat)
+                    <= sanity.MAX_ORIGIN_DISTANCE_M):
+                raise _Fail("origin or area.file", sanity.origin_or_file_swapped(
+                    home.lat, home.lon, lon, lat, what=Path(spec.area.file).name, order=order))
             raise _Fail(key, found[1])
     c = Polygon(ll.exterior, ll.holes)
     # an invalid polygon (refused just below, in its own coordinates) has no centroid
@@ -902,6 +930,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
     ctx.area, ctx.home_xy = area, home_xy
     if spec.terrain is not None:
         ctx.ground = _terrain(ctx, spec.terrain, home_xy)
+        _check_home_alt(ctx.ground, home, spec.terrain.units is not None)
         if home is not None and abs(float(home.alt) - ctx.ground.datum) > _ALT_MISMATCH_M:
             ctx.warn(
                 f"terrain.dtm: the ground at home is {ctx.ground.datum:.1f} m in the DTM, origin.alt "
@@ -954,6 +983,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
         extra=extra,
         warnings=tuple(ctx.warnings),
         terrain=ctx.ground,
+        building_heights=tuple(ctx.building_heights),
     )
 
 

@@ -8,8 +8,10 @@ solids of `eaoa.scene.solids` (exact for clearance like hand-typed ones):
   and ``building:part=*``): a `Box` over each outer ring (holes filled: conservative), base
   ``min_height`` (else 0), top = the first of
   1. ``height`` (metres; ``12``, ``12 m``, ``12.5m``, feet as ``40'`` or ``40 ft``),
-  2. (``building:levels`` + ``roof:levels``) × ``storey_height`` (default 3.0 m) + 2.0 m of roof
-     when ``roof:levels`` is absent (`ROOF_ALLOWANCE_M`),
+  2. ``building:levels`` × ``storey_height`` (default 3.0 m) for the walls, plus the roof
+     (OSM's Simple 3D Buildings): ``roof:height``, else ``roof:levels`` × ``storey_height``
+     when it is > 0, else nothing for ``roof:shape=flat``, else 2.0 m (`ROOF_ALLOWANCE_M`: a
+     pitched or unknown roof; ``roof:levels=0`` is a roof without a storey, not a flat one),
   3. the default of the kind, `DEFAULT_HEIGHT_M` (building 10 m; override with ``heights:``).
 - **tree** (nodes ``natural=tree``): a `Tree` with top = ``height`` else 10 m; crown radius =
   ``diameter_crown`` / 2 else max(1.5 m, 0.3 × top); crown base = 0.35 × top; trunk radius =
@@ -20,16 +22,19 @@ solids of `eaoa.scene.solids` (exact for clearance like hand-typed ones):
   higher end support (the wires sag to an unknown depth, so the space under them is blocked as
   well: conservative; no flight under power lines).
 
+How many buildings each height rule gave is `BuildingHeights` (`read_osm`), which
+``plan`` prints as one line and ``plan --json`` lists under ``building_heights``.
+
 Refused with one line: an unreadable file, a scenario without a geographic reference, nothing of
 the listed kinds within the area.
 """
 
 from __future__ import annotations
 
-import logging
 import math
 import re
 from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -41,9 +46,10 @@ from eaoa.errors import ScenarioError
 from eaoa.geo import LocalProjection
 from eaoa.scene.solids import Box, Cylinder, Obstacle, Tree
 
-__all__ = ["DEFAULT_HEIGHT_M", "KINDS", "ROOF_ALLOWANCE_M", "load_osm", "parse_height"]
-
-log = logging.getLogger(__name__)
+__all__ = [
+    "DEFAULT_HEIGHT_M", "HEIGHT_RULES", "KINDS", "ROOF_ALLOWANCE_M", "BuildingHeights",
+    "OsmFeatures", "building_height", "parse_height", "read_osm",
+]
 
 KINDS = ("building", "tree", "power")
 #: Height of a feature without ``height`` or levels [m].
@@ -92,21 +98,88 @@ def _levels(tags: Mapping[str, str], key: str) -> float | None:
     return n if math.isfinite(n) and n >= 0 else None
 
 
+#: The rules of `building_height`, in the order they are tried (the keys of the counts that
+#: `read_osm` reports in `BuildingHeights`).
+HEIGHT_RULES: tuple[str, ...] = (
+    "height", "levels+roof:height", "levels+roof:levels", "levels, flat roof",
+    "levels+roof allowance", "default",
+)
+
+#: How each rule reads in the report line.
+_RULE_TEXT = {
+    "height": "from height",
+    "levels+roof:height": "from building:levels + roof:height",
+    "levels+roof:levels": "from building:levels + roof:levels",
+    "levels, flat roof": "from building:levels with roof:shape=flat",
+    "levels+roof allowance": f"from building:levels + {ROOF_ALLOWANCE_M:g} m of roof",
+    "default": "the default",
+}
+
+
 def building_height(
     tags: Mapping[str, str], storey: float = STOREY_HEIGHT_M, default: float | None = None
 ) -> tuple[float, str]:
-    """(top [m], which rule gave it: "height", "levels" or "default")."""
+    """(top [m], which of `HEIGHT_RULES` gave it), after OSM's Simple 3D Buildings: ``height``
+    is the whole building, roof included; else the walls are ``building:levels`` × ``storey``
+    and the roof above them is ``roof:height``, else ``roof:levels`` × ``storey`` (when > 0),
+    else nothing for ``roof:shape=flat``, else `ROOF_ALLOWANCE_M` (an unknown or pitched roof —
+    ``roof:levels=0`` only says the roof has no storey, not that it is flat)."""
     h = parse_height(tags.get("height"))
     if h is not None and h > 0:
         return h, "height"
     lv = _levels(tags, "building:levels")
     if lv is not None and lv > 0:
-        roof = _levels(tags, "roof:levels")
-        return (lv + (roof or 0.0)) * storey + (ROOF_ALLOWANCE_M if roof is None else 0.0), "levels"
+        walls = lv * storey
+        roof_h = parse_height(tags.get("roof:height"))
+        if roof_h is not None and roof_h >= 0:
+            return walls + roof_h, "levels+roof:height"
+        roof_lv = _levels(tags, "roof:levels")
+        if roof_lv is not None and roof_lv > 0:
+            return walls + roof_lv * storey, "levels+roof:levels"
+        if tags.get("roof:shape", "").strip().lower() == "flat":
+            return walls, "levels, flat roof"
+        return walls + ROOF_ALLOWANCE_M, "levels+roof allowance"
     return (DEFAULT_HEIGHT_M["building"] if default is None else default), "default"
 
 
-def load_osm(
+@dataclass(frozen=True)
+class BuildingHeights:
+    """How many buildings of one OSM file each rule of `building_height` gave their top."""
+
+    key: str  #: the source's key path (``obstacles[2]``)
+    file: str  #: the file's name
+    counts: Mapping[str, int]  #: rule of `HEIGHT_RULES` → number of buildings
+    default_m: float  #: the top the ``default`` rule gives [m]
+
+    @property
+    def total(self) -> int:
+        return sum(self.counts.values())
+
+    def line(self) -> str:
+        """``"obstacles[0]: town.osm.pbf: 41 buildings: 3 from height, 22 from building:levels
+        + 2 m of roof, 16 the default 10 m"`` (rules that gave no building left out)."""
+        parts = [f"{self.counts[r]} {_RULE_TEXT[r]}" + (f" {self.default_m:g} m" if r == "default"
+                                                        else "")
+                 for r in HEIGHT_RULES if self.counts.get(r)]
+        n = self.total
+        return f"{self.key}: {self.file}: {n} building{'s' if n != 1 else ''}: {', '.join(parts)}"
+
+    def as_json(self) -> dict[str, Any]:
+        """One item of ``plan --json``'s ``building_heights``."""
+        return {"source": self.key, "file": self.file, "buildings": self.total,
+                "rules": {r: int(self.counts.get(r, 0)) for r in HEIGHT_RULES},
+                "default_m": self.default_m}
+
+
+@dataclass(frozen=True)
+class OsmFeatures:
+    """What `read_osm` found: the solids and how the buildings' heights were set."""
+
+    obstacles: tuple[Obstacle, ...]
+    buildings: BuildingHeights
+
+
+def read_osm(
     path: Path,
     proj: LocalProjection | None,
     area: Polygon,
@@ -116,8 +189,9 @@ def load_osm(
     storey_height: float = STOREY_HEIGHT_M,
     heights: Mapping[str, float] | None = None,
     where: str = "obstacles",
-) -> list[Obstacle]:
-    """The OSM features near the area as solids (see the module docstring)."""
+) -> OsmFeatures:
+    """The OSM features near the area as solids (see the module docstring), with the count of
+    buildings per height rule."""
     import osmium
 
     key = f"{where}.file"
@@ -142,9 +216,10 @@ def load_osm(
         return lon0 <= lo <= lon1 and lat0 <= la <= lat1
 
     out: list[Obstacle] = []
-    rules = {"height": 0, "levels": 0, "default": 0}
+    rules = dict.fromkeys(HEIGHT_RULES, 0)
     supports: dict[int, float] = {}
     lines: list[tuple[str, list[tuple[int, float, float]]]] = []
+    seen = _Extent()  # of the features of the file read, for a file of somewhere else
     try:
         fp = osmium.FileProcessor(str(path)).with_areas().with_filter(
             osmium.filter.KeyFilter("building", "building:part", "natural", "power")
@@ -153,7 +228,10 @@ def load_osm(
             tags = {t.k: t.v for t in obj.tags}
             if isinstance(obj, osmium.osm.Node):
                 loc = obj.location
-                if not loc.valid() or not in_box(loc.lon, loc.lat):
+                if not loc.valid():
+                    continue
+                seen.add(loc.lon, loc.lat)
+                if not in_box(loc.lon, loc.lat):
                     continue
                 pw = tags.get("power")
                 if pw in ("tower", "pole"):
@@ -170,6 +248,8 @@ def load_osm(
             elif isinstance(obj, osmium.osm.Way):
                 if tags.get("power") in ("line", "minor_line") and "power" in kinds:
                     nodes = [(n.ref, n.lon, n.lat) for n in obj.nodes if n.location.valid()]
+                    if nodes:
+                        seen.add_all(np.array([(lo, la) for _, lo, la in nodes]))
                     if any(in_box(lo, la) for _, lo, la in nodes):
                         lines.append((tags["power"], nodes))
             elif isinstance(obj, osmium.osm.Area) and "building" in kinds:
@@ -178,6 +258,7 @@ def load_osm(
                     continue
                 for ring in obj.outer_rings():
                     ll = np.array([(n.lon, n.lat) for n in ring])
+                    seen.add_all(ll)
                     if len(ll) < 4 or not np.any((ll[:, 0] >= lon0) & (ll[:, 0] <= lon1)
                                                  & (ll[:, 1] >= lat0) & (ll[:, 1] <= lat1)):
                         continue
@@ -194,11 +275,56 @@ def load_osm(
     if not out:
         raise ScenarioError(
             f"{key}: {path}: nothing of {', '.join(kinds)} within {margin:g} m of the area"
+            + _elsewhere(path, seen, proj, area)
         )
-    if any(rules.values()):
-        log.info("%s: %s: building heights from height %d, levels %d, default %d", key, path,
-                 rules["height"], rules["levels"], rules["default"])
-    return out
+    return OsmFeatures(tuple(out), BuildingHeights(where, path.name, rules, dflt["building"]))
+
+
+class _Extent:
+    """The lon/lat box [deg] of the positions added."""
+
+    def __init__(self) -> None:
+        self.box = [math.inf, math.inf, -math.inf, -math.inf]  # lon0, lat0, lon1, lat1
+
+    def add(self, lon: float, lat: float) -> None:
+        b = self.box
+        b[0], b[1], b[2], b[3] = min(b[0], lon), min(b[1], lat), max(b[2], lon), max(b[3], lat)
+
+    def add_all(self, ll: np.ndarray) -> None:
+        if len(ll):
+            self.add(float(ll[:, 0].min()), float(ll[:, 1].min()))
+            self.add(float(ll[:, 0].max()), float(ll[:, 1].max()))
+
+
+def _elsewhere(path: Path, seen: _Extent, proj: LocalProjection, area: Polygon) -> str:
+    """``": the file covers somewhere else, 600 km north-east of the area (lon .., lat ..)"``
+    when its extent (its header's box, else that of the features read) lies farther than
+    `eaoa.terrain.locate.NEAR_M` from the area; else "" (the right place, nothing there)."""
+    import osmium
+
+    from eaoa.terrain.locate import NEAR_M, describe_offset
+
+    try:
+        reader = osmium.io.Reader(str(path), osmium.osm.osm_entity_bits.NOTHING)
+        hb = reader.header().box()
+        reader.close()
+    except Exception:  # pragma: no cover - the file was read just before
+        hb = None
+    if hb is not None and hb.valid():
+        lon0, lat0 = hb.bottom_left.lon, hb.bottom_left.lat
+        lon1, lat1 = hb.top_right.lon, hb.top_right.lat
+    elif math.isfinite(seen.box[0]):
+        lon0, lat0, lon1, lat1 = seen.box
+    else:
+        return ""
+    lon = np.array([lon0, lon1, lon1, lon0])
+    lat = np.array([lat0, lat0, lat1, lat1])
+    x, y = proj.to_local(lon, lat)
+    extent = shapely.MultiPoint(np.column_stack([x, y])).envelope
+    if float(area.distance(extent)) <= NEAR_M:
+        return ""
+    return (f": the file covers somewhere else, {describe_offset(area, extent)} (lon "
+            f"{lon0:.4f}..{lon1:.4f}, lat {lat0:.4f}..{lat1:.4f})")
 
 
 def _tree(x: float, y: float, tags: Mapping[str, str], default: float, oid: int) -> Tree:
