@@ -28,6 +28,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 
 from eaoa.errors import UserInputError
+from eaoa.safeio import yaml_compose_checked
 
 __all__ = [
     "BUILTIN_VEHICLES",
@@ -243,7 +244,7 @@ def load_vehicle(spec: str | Vehicle) -> Vehicle:
             raise UserInputError(f"{spec}: cannot read the vehicle profile ({exc})") from None
         where = str(spec)
     try:
-        doc = yaml.safe_load(text)
+        doc = yaml_compose_checked(text, yaml.SafeLoader, where)
     except yaml.YAMLError as exc:
         raise UserInputError(f"{where}: not valid YAML ({str(exc).splitlines()[0]})") from None
     return vehicle_from_dict(doc, where)

@@ -48,6 +48,7 @@ from shapely.validation import explain_validity
 
 from eaoa.errors import ScenarioError
 from eaoa.geo import LocalProjection
+from eaoa.safeio import not_text, yaml_compose_checked
 from eaoa.scenario import sanity
 from eaoa.scenario import schema as S
 from eaoa.scenario.readers import (
@@ -142,7 +143,8 @@ def read_document(path: Path) -> dict[str, Any]:
     try:
         text = path.read_text(encoding="utf-8-sig")
     except UnicodeDecodeError as e:
-        raise ScenarioError(f"{path}: not a text file ({e.reason} at byte {e.start})") from e
+        what = "a JSON file" if path.suffix.lower() == ".json" else "a YAML/JSON file"
+        raise ScenarioError(f"{path}: {not_text(path, what)} ({e.reason} at byte {e.start})") from e
     except OSError as e:
         raise ScenarioError(f"{path}: cannot read ({e.strerror})") from e
     if not text.strip():
@@ -156,7 +158,7 @@ def read_document(path: Path) -> dict[str, Any]:
             ) from e
     else:
         try:
-            doc = yaml.load(text, Loader=_UniqueKeyLoader)
+            doc = yaml_compose_checked(text, _UniqueKeyLoader, str(path))
         except yaml.YAMLError as e:
             mark = getattr(e, "problem_mark", None) or getattr(e, "context_mark", None)
             where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
