@@ -17,7 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from eaoa.errors import ScenarioError
+from eaoa.errors import ScenarioError, UserInputError
+from eaoa.safeio import WPL_FIELDS, not_text, read_zip_member
 
 __all__ = [
     "POLYGON_SUFFIXES",
@@ -44,7 +45,11 @@ ORDER_PLAN = "[lat, lon]"
 
 
 #: File suffixes of polygon files and the reader of each.
-POLYGON_SUFFIXES: tuple[str, ...] = (".geojson", ".json", ".kml", ".waypoints", ".plan")
+POLYGON_SUFFIXES: tuple[str, ...] = (".geojson", ".json", ".kml", ".kmz", ".waypoints", ".plan")
+
+#: What each suffix promises, for the message of a file that is something else.
+_FORMAT_NAMES = {".geojson": "a GeoJSON file", ".json": "a JSON file", ".kml": "a KML file",
+                 ".waypoints": "a QGC WPL file", ".plan": "a QGroundControl plan"}
 
 
 @dataclass(frozen=True)
@@ -93,7 +98,8 @@ def _read_text(path: Path) -> str:
     try:
         text = path.read_text(encoding="utf-8-sig")
     except UnicodeDecodeError as e:
-        raise _err(path, f"not a text file ({e.reason} at byte {e.start})") from e
+        expected = _FORMAT_NAMES.get(path.suffix.lower(), "a text file")
+        raise _err(path, f"{not_text(path, expected)} ({e.reason} at byte {e.start})") from e
     except OSError as e:
         raise _err(path, f"cannot read ({e.strerror})") from e
     if not text.strip():
@@ -263,18 +269,48 @@ def _kml_coords(path: Path, where: str, text: str | None) -> Ring:
         parts = tup.split(",")
         if len(parts) < 2:
             raise _err(path, f"{where}: coordinate {k} {tup!r} is not lon,lat[,alt]")
+        if len(parts) > 2 and not math.isfinite(_number(parts[2], float("nan"))):
+            raise _err(path, f"{where}: coordinate {k} {tup!r}: the altitude must be a finite number")
         points.append(parts[:2])
     return _ring(path, where, points, order=ORDER_KML)
 
 
+def _number(text: str, default: float) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        return default
+
+
 def read_kml_polygons(path: os.PathLike | str) -> PolygonFile:
     """Polygons of a KML file (every ``<Polygon>``, ``outerBoundaryIs`` / ``innerBoundaryIs``),
-    lon/lat; the KML namespace version does not matter."""
+    lon/lat; the KML namespace version does not matter. A ``.kmz`` is read through its
+    ``doc.kml`` (or first ``.kml``), after its uncompressed size is checked (`eaoa.safeio`)."""
+    path = Path(path)
+    if path.suffix.lower() == ".kmz":
+        return _read_kml(path, _kmz_text(path))
+    return _read_kml(path, _read_text(path))
+
+
+def _kmz_text(path: Path) -> str:
+    """The KML inside a KMZ (``doc.kml`` or the first ``.kml``), its size checked first."""
+    if not path.is_file():
+        raise _err(path, "no such file")
+    try:
+        name, data = read_zip_member(path, ".kml")
+    except UserInputError as e:
+        raise ScenarioError(str(e)) from None
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        raise _err(path, f"{name}: not a text KML ({e.reason} at byte {e.start})") from None
+
+
+def _read_kml(path: Path, text: str) -> PolygonFile:
     from lxml import etree
 
-    path = Path(path)
-    text = _read_text(path)
-    parser = etree.XMLParser(resolve_entities=False, no_network=True, remove_comments=True)
+    parser = etree.XMLParser(resolve_entities=False, no_network=True, remove_comments=True,
+                             huge_tree=False)
     try:
         root = etree.fromstring(text.encode("utf-8"), parser)
     except etree.XMLSyntaxError as e:
@@ -335,10 +371,14 @@ def read_wpl_polygon(path: os.PathLike | str) -> PolygonFile:
         if len(fields) != 12:
             raise _err(path, f"line {n}: expected 12 tab-separated fields, got {len(fields)}")
         try:
+            values = [float(f) for f in fields]
             command = int(fields[3])
-            lat, lon, alt = float(fields[8]), float(fields[9]), float(fields[10])
         except ValueError:
-            raise _err(path, f"line {n}: command, lat, lon, alt must be numbers") from None
+            raise _err(path, f"line {n}: the 12 fields must be numbers (command an integer)") from None
+        for k, v in enumerate(values):
+            if not math.isfinite(v):
+                raise _err(path, f"line {n}: {WPL_FIELDS[k]} must be finite, got {fields[k]!r}")
+        lat, lon, alt = values[8:11]
         lon, lat = _lonlat(path, f"line {n}", lon, lat, order=ORDER_WPL)
         if home is None:
             home = (lon, lat, alt)
@@ -390,6 +430,8 @@ def read_plan_polygons(path: os.PathLike | str) -> PolygonFile:
         halt = float(home_v[2])
     except (TypeError, ValueError):
         raise _err(path, "mission.plannedHomePosition: altitude must be a number") from None
+    if not math.isfinite(halt):
+        raise _err(path, f"mission.plannedHomePosition: altitude must be finite, got {halt!r}")
     polygons = []
     items = mission.get("items") or []
     for k, item in enumerate(items if isinstance(items, list) else []):
@@ -431,6 +473,7 @@ _READERS = {
     ".geojson": read_geojson_polygons,
     ".json": read_geojson_polygons,
     ".kml": read_kml_polygons,
+    ".kmz": read_kml_polygons,
     ".waypoints": read_wpl_polygon,
     ".plan": read_plan_polygons,
 }
