@@ -13,6 +13,8 @@ trapezoid of V·I over the power time stamps, window ends interpolated.
 from __future__ import annotations
 
 import math
+import os
+from contextlib import redirect_stderr, redirect_stdout
 from dataclasses import dataclass
 from pathlib import Path as FsPath
 
@@ -20,6 +22,7 @@ import numpy as np
 
 from eaoa.errors import UserInputError
 from eaoa.flight.mission import NAV_WAYPOINT, lonlat_to_local
+from eaoa.safeio import sniff
 
 __all__ = ["FlightLog", "Window", "read_log"]
 
@@ -123,9 +126,26 @@ def _need(module: str, what: str):
             f"reading {what} needs the package {module.split('.')[0]} (pip install 'eaoa[flight]')") from None
 
 
+#: The samples a log gives, by their name in messages.
+_SAMPLES = ("battery time", "power (voltage x current)", "position time", "latitude", "longitude",
+            "altitude", "ground speed")
+
+
+def _all_finite(source: str, arrays) -> None:
+    """Every sample of the log is a finite number (no real log holds NaN or infinity; one
+    that does is damaged or forged): the first one that is not is refused, named."""
+    for name, a in zip(_SAMPLES, arrays, strict=False):
+        bad = np.flatnonzero(~np.isfinite(a))
+        if len(bad):
+            raise UserInputError(f"{source}: {name} sample {bad[0] + 1} of {len(a)} is not a "
+                                 f"finite number ({float(a[bad[0]])!r}); the log is damaged")
+
+
 def _local(source, layout, tp, p, tg, lat, lon, alt, events=(), speed=None) -> FlightLog:
     tp, p = np.asarray(tp, float), np.asarray(p, float)
     tg, lat, lon, alt = (np.asarray(a, float) for a in (tg, lat, lon, alt))
+    _all_finite(source, (tp, p, tg, lat, lon, alt,
+                         *(() if speed is None else (np.asarray(speed, float),))))
     ok = np.isfinite(tp) & np.isfinite(p)
     tp, p = tp[ok], p[ok]
     order = np.argsort(tp, kind="stable")
@@ -191,6 +211,19 @@ def _read_mat(path: str) -> FlightLog:
 def _read_dataflash(path: str) -> FlightLog:
     mavutil = _need("pymavlink.mavutil", "DataFlash logs")
 
+    if path.lower().endswith(".bin"):
+        with open(path, "rb") as fh:
+            head = fh.read(32)
+        if not head.startswith(b"\xa3\x95"):
+            what = sniff(path, head)
+            raise UserInputError(f"{path}: not an ArduPilot DataFlash log ("
+                                 + (f"it is {what})" if what else "no 0xA3 0x95 message header)"))
+    with open(os.devnull, "w") as quiet, redirect_stdout(quiet), redirect_stderr(quiet):
+        # pymavlink prints a line per bad byte of a damaged log; the one line is ours
+        return _dataflash_samples(mavutil, path)
+
+
+def _dataflash_samples(mavutil, path: str) -> FlightLog:
     try:
         mlog = mavutil.mavlink_connection(path)
     except Exception as exc:

@@ -30,6 +30,7 @@ from typing import NamedTuple
 import numpy as np
 
 from eaoa.errors import UserInputError
+from eaoa.safeio import WPL_FIELDS, first_non_finite
 
 __all__ = [
     "DO_CHANGE_SPEED",
@@ -160,6 +161,11 @@ def _parse_wpl(text: str, where: str) -> tuple[np.ndarray, np.ndarray | None]:
             table = flat.reshape(-1, 12)
     if table is None:
         table = _wpl_rows_slow([ln for ln in body.splitlines() if ln.strip()], where)
+    bad = first_non_finite(table)
+    if bad is not None:
+        r, c = bad
+        raise UserInputError(f"{where}: item {r}: {WPL_FIELDS[c]} is not a finite number "
+                             f"({float(table[r, c])!r})")
     # columns: index, current, frame, command, p1..p4, lat, lon, alt, autocontinue
     rows = table[:, [0, 2, 3, 4, 5, 6, 7, 8, 9, 10]]
     home = None
@@ -206,7 +212,24 @@ def _parse_plan(text: str, where: str) -> tuple[np.ndarray, np.ndarray | None]:
     return np.asarray(rows, dtype=float).reshape(-1, 10), home
 
 
+_COLUMN_NAMES = ("index", "frame", "command", "p1", "p2", "p3", "p4", "lat", "lon", "alt")
+
+
+def _check_finite(rows: np.ndarray, home: np.ndarray | None, where: str) -> None:
+    """Every number of the mission is finite (a NaN or an infinity refused, named)."""
+    for what, table in (("home", None if home is None else home[None, :]), ("item", rows)):
+        bad = None if table is None else first_non_finite(table)
+        if bad is not None:
+            r, c = bad
+            seq = table[r, _SEQ]
+            label = "home" if what == "home" else (
+                f"item {int(seq)}" if np.isfinite(seq) else f"item {r + 1}")
+            raise UserInputError(f"{where}: {label}: {_COLUMN_NAMES[c]} is not a finite number "
+                                 f"({float(table[r, c])!r})")
+
+
 def _to_mission(rows: np.ndarray, home: np.ndarray | None, where: str) -> Mission:
+    _check_finite(rows, home, where)
     warnings: list[str] = []
     cmd = rows[:, _CMD].astype(int)
     has_pos = (rows[:, _LAT] != 0) | (rows[:, _LON] != 0)

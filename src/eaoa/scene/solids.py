@@ -613,6 +613,9 @@ class Mesh:
         f = np.asarray(m.faces, dtype=np.intp)
         if len(f) == 0:
             raise ScenarioError(f"mesh: file {self.file!r} holds no triangles")
+        if not np.all(np.isfinite(v)):
+            raise ScenarioError(f"mesh: file {self.file!r} has vertices that are not finite "
+                                "numbers (NaN or infinity)")
         a = math.radians(self.yaw)
         rot = np.array([[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]])
         v[:, :2] = v[:, :2] @ rot.T
