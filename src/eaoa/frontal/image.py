@@ -154,9 +154,22 @@ def _as_occupancy(
     return a
 
 
+#: The most pixels a frame may have (a 4K frame has 8.3 M); a bigger header is refused unread.
+MAX_FRAME_PIXELS = 50_000_000
+
+
+def _check_pixels(path: Path, shape: tuple[int, ...]) -> None:
+    if int(np.prod(shape, dtype=object)) > MAX_FRAME_PIXELS:
+        raise FrameError(f"frame {path} is {' x '.join(map(str, shape))}, over the "
+                         f"{MAX_FRAME_PIXELS:,}-pixel limit of a frame")
+
+
 def _read_npy(path: Path) -> np.ndarray:
-    try:
-        return np.load(path, allow_pickle=False)
+    try:  # mapped first: the header's shape is checked before anything is allocated
+        mapped = np.load(path, allow_pickle=False, mmap_mode="r")
+        if isinstance(mapped, np.ndarray):
+            _check_pixels(path, mapped.shape)
+        return np.array(mapped)
     except (OSError, ValueError, EOFError) as err:
         raise FrameError(f"cannot read frame array {path}: {err}") from err
 
@@ -166,6 +179,7 @@ def _read_image(path: Path, depth: bool) -> np.ndarray:
 
     try:
         with Image.open(path) as im:
+            _check_pixels(path, (im.height, im.width))
             im.load()
             mode = im.mode
             if depth:
@@ -181,7 +195,7 @@ def _read_image(path: Path, depth: bool) -> np.ndarray:
             return np.asarray(im.convert("L"), dtype=np.float64) / 255.0
     except FrameError:
         raise
-    except (OSError, UnidentifiedImageError, ValueError) as err:
+    except (OSError, UnidentifiedImageError, ValueError, Image.DecompressionBombError) as err:
         raise FrameError(f"cannot read frame image {path}: {err}") from err
 
 

@@ -40,6 +40,9 @@ __all__ = ["load_dsm", "read_raster"]
 
 log = logging.getLogger(__name__)
 
+#: The most cells a raster may have (read whole as float64: 800 MB).
+MAX_RASTER_CELLS = 100_000_000
+
 
 def _open(path: Path, where: str) -> Any:
     import rasterio
@@ -121,7 +124,16 @@ def read_raster(
                 f"{where}: {path} does not cover the area ({100 * (1 - missing):.1f} % covered); "
                 "the surface model must cover the whole area"
             )
-        band = src.read(1, masked=True)
+        if src.width * src.height > MAX_RASTER_CELLS:
+            raise ScenarioError(
+                f"{where}: {path} is {src.width} x {src.height} cells, over the "
+                f"{MAX_RASTER_CELLS:,}-cell limit; crop it round the area first "
+                "(gdal_translate -projwin ...)")
+        try:
+            band = src.read(1, masked=True)
+        except Exception as e:  # a truncated or damaged file fails here, not at open
+            msg = " ".join(str(e).replace("See previous exception for details.", "").split())
+            raise ScenarioError(f"{where}: {path}: damaged or truncated raster ({msg})") from None
         data = np.where(np.ma.getmaskarray(band), np.nan, np.ma.getdata(band)).astype(np.float64)
         data[~np.isfinite(data)] = np.nan
         out = np.full((grid.ny, grid.nx), np.nan)

@@ -27,6 +27,7 @@
 from __future__ import annotations
 
 import logging
+import struct
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -70,6 +71,51 @@ def _unit_factors(crs: CRS) -> tuple[float, float]:
     return h, v
 
 
+#: The most points a cloud may hold (read whole: about 70 bytes a point in memory); crop
+#: a bigger one round the area first (``pdal translate ... --filter crop``).
+MAX_LIDAR_POINTS = 60_000_000
+
+#: The most a LAZ may expand: bytes of point records per byte of its compressed points (LAZ
+#: gives 5 to 10; a header claiming far more is damaged or forged).
+MAX_LAZ_RATIO = 64
+
+
+def _check_header(path: Path, key: str) -> None:
+    """The LAS public header read with `struct` and checked against the file's size before
+    laspy reads anything: a truncated file, or a header of random bytes claiming billions of
+    points or VLRs (laspy would allocate or loop for what it says), is refused with one line."""
+    size = path.stat().st_size
+    with path.open("rb") as fh:
+        head = fh.read(375)
+
+    def bad(why: str) -> ScenarioError:
+        return ScenarioError(f"{key}: {path}: truncated or damaged LAS/LAZ ({why})")
+
+    if len(head) < 227 or head[:4] != b"LASF":
+        raise bad("no LAS header" if head[:4] != b"LASF" else f"{size} bytes, shorter than a header")
+    minor = head[25]
+    header_size, offset, n_vlr = struct.unpack_from("<HII", head, 94)
+    fmt, rec, n = struct.unpack_from("<BHI", head, 104)
+    if minor >= 4 and len(head) >= 375:
+        evlr_start, n_evlr, n14 = struct.unpack_from("<QIQ", head, 235)
+        n = n14 or n
+        if n_evlr and evlr_start + 60 * n_evlr > size:
+            raise bad(f"{n_evlr:,} extended VLRs claimed past the end of the file")
+    if header_size < 227 or offset > size or header_size + 54 * n_vlr > offset:
+        raise bad(f"header of {header_size} bytes and {n_vlr:,} VLRs before byte {offset:,} "
+                  f"of {size:,}")
+    if (fmt & 0x3F) > 10 or rec < 20:
+        raise bad(f"point format {fmt & 0x3F} of {rec} bytes")
+    if n > MAX_LIDAR_POINTS:
+        raise ScenarioError(f"{key}: {path}: the header claims {n:,} points, over the "
+                            f"{MAX_LIDAR_POINTS:,}-point limit; crop the cloud round the area first")
+    body = size - offset
+    compressed = bool(fmt & 0x80)
+    if n * rec > (body * MAX_LAZ_RATIO if compressed else body):
+        raise bad(f"the header claims {n:,} points of {rec} bytes, the file holds {body:,} bytes "
+                  "of points")
+
+
 def load_lidar(
     path: Path,
     dst_crs: CRS | None,
@@ -95,7 +141,10 @@ def load_lidar(
     if not path.is_file():
         raise ScenarioError(f"{key}: {path}: no such file")
     try:
+        _check_header(path, key)
         las = laspy.read(path)
+    except ScenarioError:
+        raise
     except Exception as e:  # laspy.errors.LaspyException, lazrs errors, OSError
         msg = str(e).splitlines()[0] if str(e) else type(e).__name__
         raise ScenarioError(f"{key}: {path}: not a LAS/LAZ file laspy can read ({msg})") from None
