@@ -16,6 +16,7 @@ __all__ = [
     "InfeasibleError",
     "PathFileError",
     "ScenarioError",
+    "StorageError",
     "UserInputError",
 ]
 
@@ -42,6 +43,12 @@ class PathFileError(UserInputError):
 
 class ExportError(UserInputError):
     """A mission cannot be exported as asked (unknown format, no geographic origin...)."""
+
+
+class StorageError(UserInputError):
+    """The disk refused a write (full, over a quota, read-only): one line naming the file and
+    what stays readable; exit code 2 like a user's mistake (the user frees space or picks
+    another folder, nothing is wrong with the program)."""
 
 
 class InfeasibleError(EaoaError):

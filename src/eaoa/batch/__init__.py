@@ -19,11 +19,11 @@ from typing import Any
 import yaml
 
 from eaoa.batch.config import BatchConfig, load_config
-from eaoa.batch.engine import BatchRun, read_results, results_digest, run_batch
+from eaoa.batch.engine import BatchRun, atomic_write, read_results, results_digest, run_batch
 from eaoa.batch.plots import plot_gains
 from eaoa.batch.summary import summarize
 from eaoa.batch.tasks import file_stem, scenes, standalone
-from eaoa.errors import UserInputError
+from eaoa.errors import StorageError, UserInputError
 
 __all__ = ["BatchConfig", "BatchReport", "load_config", "run", "summary_of", "write_scenes"]
 
@@ -48,11 +48,18 @@ def _write_summary(out_dir: Path, table, cfg: BatchConfig | None) -> tuple[dict,
     summary["config"] = cfg.name if cfg is not None else None
     summary["results_digest"] = results_digest(table)
     path = out_dir / SUMMARY
-    tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(summary, indent=2, sort_keys=False) + "\n", encoding="utf-8")
-    os.replace(tmp, path)
+    text = json.dumps(summary, indent=2, sort_keys=False) + "\n"
+    kept = f"the results are whole in {out_dir / 'results.parquet'}; free space and run again"
+    atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"), kept=kept)
     files = [out_dir / "results.parquet", path]
-    if plot_gains(table, out_dir / PICTURE):
+    try:
+        drawn = plot_gains(table, out_dir / PICTURE)  # itself through a file renamed when whole
+    except OSError as err:
+        for tmp in out_dir.glob(PICTURE + ".tmp*"):
+            tmp.unlink(missing_ok=True)
+        raise StorageError(f"{out_dir / PICTURE}: cannot write it ({err.strerror or err}); "
+                           + kept) from None
+    if drawn:
         files.append(out_dir / PICTURE)
     return summary, tuple(files)
 

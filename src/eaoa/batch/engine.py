@@ -13,6 +13,13 @@ it; only the ``seconds`` column (run time) differs between two runs. ``results_d
 summary is the SHA-256 of the table without that column. Failing tasks (an error, or a plan
 that breaks SPEC §8) are written to ``DIR/failures/`` as scenario files that reproduce them;
 a task that passes on a later run (its rows dropped from the progress file) removes its own.
+
+Faults lose nothing (SPEC §15): a task whose worker process dies is run again (by Dask, then by
+the run itself, `WORKER_RETRIES` times, before its row says so); a run killed at any moment
+resumes from ``progress.jsonl``, whose torn last line is skipped; a write the disk refuses
+(full, quota, read-only) ends the run with one line (`StorageError`), the rows already kept
+readable and nothing half-written left as a result file; ``DIR/batch.lock`` (an advisory
+``flock``, freed by the system when its holder dies) refuses a second run on the same folder.
 """
 
 from __future__ import annotations
@@ -22,7 +29,9 @@ import io
 import json
 import logging
 import os
-from collections.abc import Callable
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -41,7 +50,7 @@ from eaoa.batch.tasks import (
     scene_document,
     standalone,
 )
-from eaoa.errors import UserInputError
+from eaoa.errors import StorageError, UserInputError
 
 __all__ = ["BatchRun", "local_cluster", "read_results", "results_digest", "run_batch", "table_of"]
 
@@ -50,6 +59,11 @@ log = logging.getLogger(__name__)
 PROGRESS = "progress.jsonl"
 RESULTS = "results.parquet"
 FAILURES = "failures"
+LOCK = "batch.lock"
+
+#: Times a task whose worker died is submitted again by the run, after Dask's own retries
+#: (``distributed.scheduler.allowed-failures``), before its row records the deaths.
+WORKER_RETRIES = 2
 
 
 @dataclass(frozen=True, eq=False)
@@ -90,10 +104,10 @@ def _done(out_dir: Path) -> dict[str, dict[str, Any]]:
     out: dict[str, dict[str, Any]] = {}
     if not path.exists():
         return out
-    for line in path.read_text(encoding="utf-8").splitlines():
+    for line in path.read_bytes().splitlines():
         try:
-            item = json.loads(line)
-        except json.JSONDecodeError:
+            item = json.loads(line.decode("utf-8"))
+        except (UnicodeDecodeError, json.JSONDecodeError):  # torn by a kill or a full disk
             continue
         if isinstance(item, dict) and "key" in item and "row" in item:
             out[item["key"]] = item["row"]
@@ -115,10 +129,61 @@ def _write_failure(out_dir: Path, task: Task, row: dict[str, Any]) -> Path:
     doc = {**doc, "extra": extra}
     head = (f"# Reproduce: eaoa plan {path.name} --method {task.method}\n"
             f"# {row.get('error') or row.get('check_problems')}\n")
-    tmp = path.with_suffix(".yaml.tmp")
-    tmp.write_text(head + yaml.safe_dump(doc, sort_keys=False, allow_unicode=True), encoding="utf-8")
-    os.replace(tmp, path)
+    text = head + yaml.safe_dump(doc, sort_keys=False, allow_unicode=True)
+    atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
     return path
+
+
+def atomic_write(path: Path, write: Callable[[Path], Any], *, kept: str = "") -> None:
+    """``write(tmp)`` then rename ``tmp`` to ``path``: ``path`` is whole or as it was. A write
+    the disk refuses removes ``tmp`` and raises `StorageError` (``kept``: what stays)."""
+    tmp = path.with_name(path.name + ".tmp")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except OSError as err:
+        tmp.unlink(missing_ok=True)
+        raise StorageError(f"{path}: cannot write it ({err.strerror or err})"
+                           + (f"; {kept}" if kept else "")) from None
+
+
+def _open_progress(path: Path):
+    """``progress.jsonl`` open to append (binary), on a new line after a torn last row."""
+    fh = path.open("a+b")
+    if fh.tell() > 0:
+        fh.seek(fh.tell() - 1)
+        if fh.read(1) != b"\n":
+            fh.write(b"\n")
+            fh.flush()
+    return fh
+
+
+@contextmanager
+def folder_lock(out: Path) -> Iterator[None]:
+    """Hold ``out/batch.lock`` (``flock``, exclusive, not waiting) for the run: a second run
+    on the same folder is refused with one line naming the holder. The system frees the lock
+    when the process ends, killed or not, so a stale file never blocks a resume."""
+    try:
+        import fcntl
+    except ImportError:  # no flock (Windows): no lock
+        yield
+        return
+    path = out / LOCK
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            holder = os.pread(fd, 200, 0).decode("utf-8", "replace").strip() or "unknown"
+            raise UserInputError(
+                f"--out: {out} is held by another eaoa batch ({holder}); wait for it to end "
+                f"or give another --out") from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"pid {os.getpid()}, since {time.strftime('%Y-%m-%d %H:%M:%S')}\n"
+                  .encode(), 0)
+        yield
+    finally:
+        os.close(fd)  # frees the flock
 
 
 def _client(scheduler: str | None, workers: int | None):
@@ -168,6 +233,11 @@ def run_batch(
         raise UserInputError(f"--out: {out} exists and is not a folder")
     tasks = build_tasks(cfg)
     out.mkdir(parents=True, exist_ok=True)
+    with folder_lock(out):
+        return _run_locked(tasks, out, workers, scheduler, fresh, progress)
+
+
+def _run_locked(tasks: list[Task], out: Path, workers, scheduler, fresh, progress) -> BatchRun:
     if fresh:
         for stale in (out / PROGRESS, out / RESULTS):
             stale.unlink(missing_ok=True)
@@ -180,9 +250,8 @@ def run_batch(
         _run(todo, out, done, workers, scheduler, progress, total)
     rows = [done[t.key] for t in tasks]
     table = table_of(rows)
-    tmp = out / (RESULTS + ".tmp")
-    pq.write_table(table, tmp)
-    os.replace(tmp, out / RESULTS)
+    atomic_write(out / RESULTS, lambda tmp: pq.write_table(table, tmp),
+                 kept=f"every row is kept in {out / PROGRESS}: free space and run again")
     failing = {t.key for t in tasks
                if done[t.key].get("error") or done[t.key].get("check_ok") is False}
     failures = tuple(_write_failure(out, t, done[t.key]) for t in tasks if t.key in failing)
@@ -193,7 +262,7 @@ def run_batch(
 
 
 def _run(todo: list[Task], out: Path, done: dict, workers, scheduler, progress, total) -> None:
-    from distributed import as_completed
+    from distributed import KilledWorker, as_completed
 
     client, cluster = _client(scheduler, workers)
     by_key = {f"eaoa-task-{t.key}": t for t in todo}
@@ -205,23 +274,39 @@ def _run(todo: list[Task], out: Path, done: dict, workers, scheduler, progress, 
             if t.scene.name not in docs:
                 docs[t.scene.name] = client.submit(scene_document, t.scene, key=f"eaoa-scene-{t.key}")
         futures = [client.submit(run_task, t, docs[t.scene.name], key=k) for k, t in by_key.items()]
-        with (out / PROGRESS).open("a+", encoding="utf-8") as fh:
-            if fh.tell() > 0:  # a run stopped mid-line left a torn row: start on a new line
-                fh.seek(fh.tell() - 1)
-                if fh.read(1) != "\n":
-                    fh.write("\n")
-            for fut in as_completed(futures):
+        tries = {t.key: 0 for t in todo}
+        path = out / PROGRESS
+        try:
+            fh = _open_progress(path)
+        except OSError as err:
+            raise StorageError(f"{path}: cannot write it ({err.strerror or err})") from None
+        with fh:
+            queue = as_completed(futures)
+            for fut in queue:
                 task = by_key[fut.key]
                 try:
                     row = fut.result()
+                except KilledWorker as err:  # its worker died (Dask gave up): again, elsewhere
+                    if tries[task.key] < WORKER_RETRIES:
+                        tries[task.key] += 1
+                        key = f"eaoa-task-{task.key}-retry{tries[task.key]}"
+                        by_key[key] = task
+                        queue.add(client.submit(run_task, task, docs[task.scene.name], key=key))
+                        continue
+                    row = _lost(task, f"its worker died {tries[task.key] + 1} time(s) running it "
+                                f"(out of memory, or a crash in a library?): {err}")
                 except Exception as err:  # a worker lost: the row says so
-                    row = {c: None for c in COLUMNS}
-                    row.update(scenario=task.scenario, method=task.method, seed=task.scene.seed,
-                               params=task.scene.params,
-                               error=f"task failed on its worker: {type(err).__name__}: {err}")
+                    row = _lost(task, f"task failed on its worker: {type(err).__name__}: {err}")
+                line = (json.dumps({"key": task.key, "row": row}, sort_keys=True) + "\n").encode()
+                try:
+                    fh.write(line)
+                    fh.flush()
+                except OSError as err:
+                    raise StorageError(
+                        f"{path}: cannot write it ({err.strerror or err}) after {finished} of "
+                        f"{total} results; those are kept in it, free space and run again to "
+                        "resume") from None
                 done[task.key] = row
-                fh.write(json.dumps({"key": task.key, "row": row}, sort_keys=True) + "\n")
-                fh.flush()
                 finished += 1
                 if progress is not None:
                     progress(finished, total)
@@ -229,3 +314,10 @@ def _run(todo: list[Task], out: Path, done: dict, workers, scheduler, progress, 
         client.close()
         if cluster is not None:
             cluster.close()
+
+
+def _lost(task: Task, why: str) -> dict[str, Any]:
+    row: dict[str, Any] = {c: None for c in COLUMNS}
+    row.update(scenario=task.scenario, method=task.method, seed=task.scene.seed,
+               params=task.scene.params, error=why)
+    return row
