@@ -302,12 +302,27 @@ def _explain(poly: Polygon, to_lonlat: Move | None) -> str:
     return f"{text[: m.start()]} at lon {float(lon[0]):.7f}, lat {float(lat[0]):.7f}"
 
 
+#: The most vertices a polygon (its rings together) may have; more is refused before it is built.
+MAX_POLYGON_VERTICES = 1_000_000
+
+#: Polygons of more vertices are simplified (`_simplified`) for planning...
+SIMPLIFY_ABOVE = 5_000
+
+#: ... to within this share of the grid cell's diagonal (1/200: 8 cm for a 16 m cell).
+SIMPLIFY_TOLERANCE_PER_CELL = 1 / 200
+
+
 def _polygon(key: str, exterior, holes=(), to_lonlat: Move | None = None) -> Polygon:
     """A valid shapely polygon [m] (oriented counter-clockwise) or a _Fail naming ``key``.
 
     ``to_lonlat`` maps local metres back to the lon/lat the polygon was given in, so that a
-    problem is located in the file's own coordinates.
+    problem is located in the file's own coordinates. Above `MAX_POLYGON_VERTICES` vertices
+    the polygon is refused unbuilt (time and memory stay bounded).
     """
+    count = len(exterior) + sum(len(h) for h in holes)
+    if count > MAX_POLYGON_VERTICES:
+        raise _Fail(key, f"the polygon has {count:,} vertices, over the limit of "
+                    f"{MAX_POLYGON_VERTICES:,}; simplify it first (e.g. ogr2ogr -simplify 0.05)")
     ext = [tuple(map(float, p)) for p in exterior]
     if len(ext) >= 2 and ext[0] == ext[-1]:
         ext.pop()
@@ -320,8 +335,8 @@ def _polygon(key: str, exterior, holes=(), to_lonlat: Move | None = None) -> Pol
         if len(set(r)) < 3:
             raise _Fail(f"{key}.holes", "a hole needs at least 3 distinct vertices")
         rings.append(r)
-    poly = Polygon(ext, rings)
-    if not MultiPoint(ext).convex_hull.area > 0:  # all vertices on one line
+    poly = Polygon(np.asarray(ext), [np.asarray(r) for r in rings])  # arrays: no per-vertex objects
+    if not shapely.multipoints(np.asarray(ext)).convex_hull.area > 0:  # all vertices on one line
         raise _Fail(key, f"the polygon has zero area (shapely: {explain_validity(poly)})")
     if not poly.is_valid:
         raise _Fail(key, f"invalid polygon: {_explain(poly, to_lonlat)}")
@@ -877,6 +892,28 @@ def _geographic_frame(ctx: _Ctx, spec: S.ScenarioSpec, origin: Origin | None, ge
     return area, home, (float(hx), float(hy)), proj_origin
 
 
+def _vertex_count(poly: Polygon) -> int:
+    return len(poly.exterior.coords) - 1 + sum(len(r.coords) - 1 for r in poly.interiors)
+
+
+def _simplified(ctx: _Ctx, key: str, poly: Polygon, tolerance: float) -> Polygon:
+    """``poly`` with fewer vertices when it has more than `SIMPLIFY_ABOVE` (a boundary traced
+    from a raster has hundreds of thousands, and planning time grows with them): Douglas-Peucker
+    within ``tolerance`` [m], topology kept, said in a warning; as it was when the simplified
+    one would not be valid."""
+    n = _vertex_count(poly)
+    if n <= SIMPLIFY_ABOVE:
+        return poly
+    simple = poly.simplify(tolerance, preserve_topology=True)
+    if not isinstance(simple, Polygon) or simple.is_empty or not simple.is_valid:
+        return poly  # pragma: no cover - preserve_topology keeps a valid polygon valid
+    simple = orient(simple, 1.0)
+    ctx.warn(f"{key}: {n:,} vertices simplified to {_vertex_count(simple):,} for planning "
+             f"(within {tolerance:.3g} m, 1/{round(1 / SIMPLIFY_TOLERANCE_PER_CELL)} of the cell "
+             f"diagonal; the area changes by {abs(simple.area - poly.area):.3g} m²)")
+    return simple
+
+
 def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -> Scenario:
     ctx = _Ctx(path)
     origin = _origin(spec.origin)
@@ -885,12 +922,14 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
         area, home, home_xy, proj_origin = _local_frame(ctx, spec, origin)
     else:
         area, home, home_xy, proj_origin = _geographic_frame(ctx, spec, origin, geo)
+    tolerance = _cell_diagonal(spec) * SIMPLIFY_TOLERANCE_PER_CELL
+    area = _simplified(ctx, "area", area, tolerance)
 
     zones: list[tuple[str, Polygon]] = []
     for i, z in enumerate(spec.no_fly_list()):
         key = f"no_fly_zones[{i}]"
         for poly in _zone_polygons(ctx, key, z):
-            zones.append((key, poly))
+            zones.append((key, _simplified(ctx, key, poly, tolerance)))
     if zones:
         free = area.difference(unary_union([z for _, z in zones]))
         if free.is_empty or free.area <= 0:

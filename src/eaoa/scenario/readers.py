@@ -17,6 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from eaoa.errors import ScenarioError, UserInputError
 from eaoa.safeio import WPL_FIELDS, not_text, read_zip_member
 
@@ -128,9 +130,25 @@ def _lonlat(
     return lon_f, lat_f
 
 
+def _fast_ring(points) -> list[tuple[float, float]] | None:
+    """The (lon, lat) of ``points`` at once (a traced boundary has 10^5 vertices), None when
+    one is not a finite number in range (`_lonlat` then names it)."""
+    try:
+        a = np.array([p[:2] for p in points], dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if a.ndim != 2 or a.shape[1] != 2 or not np.isfinite(a).all():
+        return None
+    if not ((np.abs(a[:, 0]) <= 180).all() and (np.abs(a[:, 1]) <= 90).all()):
+        return None
+    return list(zip(a[:, 0].tolist(), a[:, 1].tolist(), strict=True))
+
+
 def _ring(path: Path, where: str, points, order: str = ORDER_GEOJSON) -> Ring:
     """A ring of (lon, lat), closing vertex dropped, at least 3 distinct vertices."""
-    ring = [_lonlat(path, f"{where}[{i}]", *p[:2], order=order) for i, p in enumerate(points)]
+    ring = _fast_ring(points)
+    if ring is None:  # a bad vertex: found one at a time, for its message
+        ring = [_lonlat(path, f"{where}[{i}]", *p[:2], order=order) for i, p in enumerate(points)]
     if len(ring) >= 2 and ring[0] == ring[-1]:
         ring.pop()
     if len(set(ring)) < 3:
