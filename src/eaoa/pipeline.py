@@ -12,6 +12,7 @@ from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 from typing import Any
 
+from eaoa.errors import InfeasibleError
 from eaoa.metrics import Metrics, evaluate
 from eaoa.planners.context import PlanContext, Progress
 from eaoa.planners.registry import ALL_METHODS, get_planner, run_method
@@ -23,8 +24,8 @@ from eaoa.survey import photo_positions, scenario_survey
 from eaoa.topview.plan import plan_coverage
 from eaoa.topview.types import CoveragePlan
 
-__all__ = ["Comparison", "Outcome", "Prepared", "compare", "measure", "plan_one", "prepare",
-           "resolve_methods"]
+__all__ = ["Comparison", "Outcome", "Prepared", "compare", "measure", "no_plan_reason",
+           "plan_one", "prepare", "resolve_methods"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -66,16 +67,36 @@ class Outcome:
 
 @dataclass(frozen=True, eq=False)
 class Comparison:
-    """Every method's outcome on one scenario, over one phase-1 plan."""
+    """Every method's outcome on one scenario, over one phase-1 plan.
+
+    ``outcomes`` holds the methods that planned; ``no_plan`` the others, each with the reason
+    it has none (SPEC §14: one method without a plan never costs the others theirs).
+    """
 
     scenario: Scenario
     coverage: CoveragePlan
     outcomes: dict[str, Outcome]
+    no_plan: Mapping[str, str] = field(default_factory=dict)  #: method -> reason (one line)
+    order: tuple[str, ...] = ()  #: the methods in the order asked (empty: outcomes, no_plan)
+
+    @property
+    def methods(self) -> list[str]:
+        """Every method of the comparison, planned or not, in the order asked."""
+        known = [*self.outcomes, *self.no_plan]
+        return [*(m for m in self.order if m in known), *(m for m in known if m not in self.order)]
 
     def as_json(self) -> dict:
+        """`eaoa plan --json` (SPEC §10): a method without a plan is ``{"no_plan": reason}``,
+        without metric keys (SPEC §14)."""
+        methods = {}
+        for name in self.methods:
+            if name in self.outcomes:
+                methods[name] = self.outcomes[name].summary()
+            else:
+                methods[name] = {"no_plan": self.no_plan[name]}
         doc = {
             "scenario": self.scenario.name,
-            "methods": {name: o.summary() for name, o in self.outcomes.items()},
+            "methods": methods,
             "warnings": list(self.scenario.warnings),  # the scenario's own (SPEC §14)
             # per OSM source: how many buildings each height rule gave (beyond SPEC §10)
             "building_heights": [b.as_json() for b in self.scenario.building_heights],
@@ -165,8 +186,14 @@ def compare(
     with_coverage: bool = True,
     progress: Progress | None = None,
     options: Mapping[str, Any] | None = None,
+    partial: bool = True,
 ) -> Comparison:
     """Plan ``scenario`` with each method and measure the results.
+
+    A method that admits no plan (`InfeasibleError`) goes to ``no_plan`` with its reason and
+    the others are kept (SPEC §14); only when no method has a plan is an `InfeasibleError`
+    raised, naming each method's reason on one line (with ``partial=False``: as soon as one
+    has none, its own error).
 
     ``progress(task, done, total)`` hears of phase 1 ("phase 1", 0|1, 1), the methods
     ("methods", k, n), each walk's blocked runs ("runs (eaoa)", k, n) and the long searches
@@ -176,13 +203,28 @@ def compare(
     names = resolve_methods(methods)
     prepared = prepare(scenario, progress=progress, options=options)
     outcomes: dict[str, Outcome] = {}
+    no_plan: dict[str, str] = {}
     for k, name in enumerate(names):
         if progress is not None:
             progress("methods", k, len(names))
-        outcomes[name] = plan_one(prepared, name, with_coverage=with_coverage)
+        try:
+            outcomes[name] = plan_one(prepared, name, with_coverage=with_coverage)
+        except InfeasibleError as err:
+            if not partial:
+                raise
+            no_plan[name] = no_plan_reason(name, err)
     if progress is not None:
         progress("methods", len(names), len(names))
-    return Comparison(scenario, prepared.coverage, outcomes)
+    if not outcomes:
+        raise InfeasibleError("; ".join(f"{m}: {why}" for m, why in no_plan.items()))
+    return Comparison(scenario, prepared.coverage, outcomes, no_plan, tuple(names))
+
+
+def no_plan_reason(method: str, err: Exception) -> str:
+    """The one-line reason ``method`` has no plan: the error's message without the method's
+    name in front (the row or key already names it)."""
+    line = " ".join(str(err).split())
+    return line.removeprefix(f"{method}: ") or "no admissible path"
 
 
 def measure(ctx: PlanContext, coverage: CoveragePlan, result: PlanResult, *,

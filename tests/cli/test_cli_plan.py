@@ -108,24 +108,60 @@ ALL_BLOCKED = ("area: {polygon: [[0,0],[30,0],[30,30],[0,30]]}\n"
                " top: 8}]\n")
 
 
-@pytest.mark.parametrize("method", ["discard", "egcpp"])
-def test_no_plan_is_one_line_exit_2_nothing_written(tmp_path, method):
-    """A field whose every cell is blocked leaves the top-view methods nothing to fly: the
-    scenario's cause, so one line naming the method, exit 2 and no output (the bypassing
-    methods still plan it)."""
+@pytest.mark.parametrize("methods", [["discard"], ["egcpp"], ["discard", "egcpp"]])
+def test_no_plan_is_one_line_exit_2_nothing_written(tmp_path, methods):
+    """A field whose every cell is blocked leaves the top-view methods nothing to fly: when no
+    method asked has a plan, the scenario's cause, so one line naming each method, exit 2 and
+    no output (the bypassing methods still plan it)."""
     f = tmp_path / "blocked.yaml"
     f.write_text(ALL_BLOCKED)
     out = tmp_path / "out"
-    proc = subprocess.run([EAOA, "plan", str(f), "-m", method, "--out", str(out), "--json"],
+    args = [a for m in methods for a in ("-m", m)]
+    proc = subprocess.run([EAOA, "plan", str(f), *args, "--out", str(out), "--json"],
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.strip().splitlines() == [proc.stderr.strip()]
-    assert proc.stderr.startswith(f"eaoa: error: no plan: {method}: ")
+    assert proc.stderr.startswith(f"eaoa: error: no plan: {methods[0]}: ")
+    assert all(f"{m}: " in proc.stderr for m in methods)
     assert proc.stdout == "" and not out.exists()
     ok = subprocess.run([EAOA, "plan", str(f), "-m", "eaoa", "--json"], capture_output=True,
                         text=True, timeout=120)
     assert ok.returncode == 0, ok.stderr
     assert json.loads(ok.stdout)["methods"]["eaoa"]["uncovered_cells"] == 0
+
+
+def test_one_method_without_a_plan_keeps_the_others(tmp_path):
+    """SPEC §14: `--method all` on a field where discard and egcpp have no plan (every cell
+    blocked) exits 0 with a `no plan` entry for each — `{"no_plan": reason}` in the JSON, no
+    metric keys, no files — and every other method's entry, CSV files and pictures."""
+    f = tmp_path / "blocked.yaml"
+    f.write_text(ALL_BLOCKED)
+    out = tmp_path / "out"
+    res = CliRunner().invoke(app, ["plan", str(f), "-m", "all", "--json", "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    methods = doc["methods"]
+    assert list(methods) == ["eaoa", "eaoa-optimal", "basic", "discard", "egcpp", "flyover"]
+    assert methods["discard"] == {"no_plan": "every cell of the coverage path is blocked"}
+    assert methods["egcpp"] == {"no_plan": "no free cell to cover"}
+    planned = [m for m in methods if m not in ("discard", "egcpp")]
+    for m in planned:
+        assert SPEC_KEYS <= set(methods[m]) and "no_plan" not in methods[m]
+    csvs = sorted(p.name for p in out.glob("*.csv"))
+    assert csvs == sorted(f"{m}.csv" for m in planned)
+    for m in planned:  # each file read back: the path the JSON measured
+        rows = (out / f"{m}.csv").read_text().splitlines()
+        assert rows[0] == "x,y,z" and len(rows) - 1 == methods[m]["waypoints"]
+    page = (out / "index.html").read_text(encoding="utf-8")
+    assert "no plan: every cell of the coverage path is blocked" in page
+    assert (out / "top_view.png").stat().st_size > 0
+
+    table = CliRunner().invoke(app, ["plan", str(f), "-m", "discard", "-m", "eaoa"])
+    assert table.exit_code == 0, table.output
+    rows = [ln for ln in table.stdout.splitlines() if ln.startswith(("│ discard", "│ eaoa"))]
+    assert [r.split("│")[1].strip() for r in rows] == ["discard", "eaoa"]  # the order asked
+    assert rows[0].split("│")[2].strip() == "no plan"
+    assert "discard: no plan: every cell of the coverage path is blocked" in table.stdout
 
 
 def test_unknown_method_lists_the_choices():

@@ -32,7 +32,9 @@ def plan(
 
     With a vehicle (--vehicle, or the scenario's energy model `flight`) the table adds each
     method's predicted whole flight as that vehicle flies it (SPEC §13): time, energy and share
-    of the usable battery; a flight beyond the battery is warned about.
+    of the usable battery; a flight beyond the battery is warned about. A method without a
+    plan gets a `no plan: <reason>` row and the others are kept (exit 0); exit 2 only when no
+    method has a plan.
 
     Example: eaoa plan paper-1 --method all --out out/
     """
@@ -59,6 +61,8 @@ def plan(
     if json_out:
         doc = result.as_json()
         for name, entry in doc["methods"].items():
+            if name in result.no_plan:  # {"no_plan": reason}, no metric keys (SPEC §14)
+                continue
             rep = None if flights is None else flights[name]
             entry["predicted_flight"] = None if rep is None else _predicted(rep)
             if rep is not None:
@@ -71,6 +75,8 @@ def plan(
         for b in sc.building_heights:  # what the OSM heights rest on, one line per file
             console.print(f"building heights: {b.line()}", highlight=False, soft_wrap=True)
         console.print(comparison_table(result, flights))
+        for name, why in result.no_plan.items():
+            console.print(f"{name}: no plan: {why}", style="red", soft_wrap=True, highlight=False)
         for name, o in result.outcomes.items():
             more = () if flights is None else flights[name].warnings
             for w in (*o.result.warnings, *more):

@@ -57,6 +57,9 @@ def plot(
         n_png = sum(1 for p in written if p.suffix == ".png")
         typer.echo(f"{scenario.name}: {n_png} picture(s) of {', '.join(comparison.outcomes)} "
                    f"-> {written[-1]}")
+        for name, why in comparison.no_plan.items():
+            err_console.print(f"{name}: no plan: {why}", markup=False, highlight=False,
+                              soft_wrap=True)
         for name, o in comparison.outcomes.items():
             for w in o.result.warnings:
                 err_console.print(f"{name}: {w}", markup=False, highlight=False, soft_wrap=True)

@@ -14,7 +14,8 @@ def _f(v, fmt: str) -> str:
 def comparison_table(result: Comparison, flights: dict | None = None) -> Table:
     """One row per method: length, turns, time, energy, coverage, least clearance, uncovered;
     with `flights` (method → `eaoa.flight.fly.FlightReport`) also the predicted whole flight
-    of the vehicle: its time [s], energy [kJ] and share of the usable battery."""
+    of the vehicle: its time [s], energy [kJ] and share of the usable battery. A method without
+    a plan gets a ``no plan`` row (its reason is printed under the table, on one line)."""
     table = Table(title=f"{result.scenario.name}: methods compared")
     cols = ["method", "T [m]", "ΣΦ [°]", "τ [s]", "E [kJ]", "cover", "clear [m]", "uncov"]
     if flights:
@@ -24,8 +25,11 @@ def comparison_table(result: Comparison, flights: dict | None = None) -> Table:
                          f"payload {rep.payload_kg:g} kg (SPEC §13 flight model)")
     for col in cols:
         table.add_column(col, justify="left" if col == "method" else "right")
-    for name, o in result.outcomes.items():
-        s = o.summary()
+    for name in result.methods:  # in the order asked
+        if name in result.no_plan:
+            table.add_row(name, "no plan", *([""] * (len(cols) - 2)), style="red")
+            continue
+        s = result.outcomes[name].summary()
         cov = None if s["coverage"] is None else 100.0 * s["coverage"]
         row = [
             name, _f(s["length_m"], ".3f"), _f(s["turn_deg"], ".1f"), _f(s["time_s"], ".3f"),

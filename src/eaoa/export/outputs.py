@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path as FsPath
 
 from eaoa.export.pathio import write_path_csv
@@ -75,7 +76,8 @@ def with_path(comparison: Comparison, path, name: str) -> Comparison:
 
     sc = comparison.scenario
     outcome = measure(PlanContext.build(sc), comparison.coverage, PlanResult(name, path))
-    return Comparison(sc, comparison.coverage, {**comparison.outcomes, name: outcome})
+    return replace(comparison, outcomes={**comparison.outcomes, name: outcome},
+                   order=(*comparison.methods, name))
 
 
 def plot_plan(out_dir, scenario, methods, *, path_file=None, what=None, progress=None):

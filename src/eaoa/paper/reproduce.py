@@ -162,7 +162,7 @@ def scenario_report(
     """The paper's table beside ours for one scenario ("scenario-1" or "scenario-2")."""
     spec = PAPER[key]
     sc = load_scenario(spec.builtin)
-    comparison = compare(sc, [spec.baseline, "eaoa"], progress=progress)
+    comparison = compare(sc, [spec.baseline, "eaoa"], progress=progress, partial=False)
     ours = {m: _row(o.summary()) for m, o in comparison.outcomes.items()}
     paper = {m: row.as_json() for m, row in spec.rows.items()}
     doc = {

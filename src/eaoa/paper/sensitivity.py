@@ -103,7 +103,8 @@ def sweep(
     if base == "eaoa":
         raise UserInputError("--baseline: must differ from eaoa")
     resolve_methods([base])
-    cmp = compare(scenario, [base, "eaoa"], with_coverage=False, progress=progress)
+    cmp = compare(scenario, [base, "eaoa"], with_coverage=False, progress=progress,
+                  partial=False)
     e, b = cmp.outcomes["eaoa"].metrics, cmp.outcomes[base].metrics
     return time_gain_sweep(scenario.name, base, (e.length_m, e.turn_deg), (b.length_m, b.turn_deg))
 

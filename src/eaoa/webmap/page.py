@@ -227,7 +227,8 @@ def write_map_page(
     else:
         frame = ("Map: local metres (x east, y north) — the scenario has no geographic origin, "
                  "so there is no basemap and the readout is in metres.")
-    warnings = [(m["name"], w) for m in methods for w in m["warnings"]]
+    warnings = [(m, f"no plan: {why}") for m, why in comparison.no_plan.items()]
+    warnings += [(m["name"], w) for m in methods for w in m["warnings"]]
 
     from eaoa import __version__
 
