@@ -164,6 +164,25 @@ def test_one_method_without_a_plan_keeps_the_others(tmp_path):
     assert "discard: no plan: every cell of the coverage path is blocked" in table.stdout
 
 
+WALL = ("area: {polygon: [[0,0],[100,0],[100,100],[0,100]]}\n"
+        "obstacles: [{type: box, footprint: [[-5,45],[105,45],[105,58],[-5,58]], base: 0,"
+        " top: 8}]\n")
+
+
+def test_a_warning_names_its_method_once(tmp_path):
+    """A wall across the field cuts the top-view methods' far side off: each warns once, its
+    name in front of the line once (it read `discard: discard: 56 cell(s) ...`)."""
+    f = tmp_path / "wall.yaml"
+    f.write_text(WALL)
+    res = CliRunner().invoke(app, ["plan", str(f), "-m", "discard", "-m", "egcpp"])
+    assert res.exit_code == 0, res.output
+    said = [ln for ln in res.stdout.splitlines() if "left uncovered" in ln]
+    assert [ln.split(":")[0] for ln in said] == ["discard", "egcpp"]
+    for line in said:
+        name = line.split(":")[0]
+        assert line.count(f"{name}:") == 1, line
+
+
 def test_unknown_method_lists_the_choices():
     proc = subprocess.run([EAOA, "plan", "demo", "-m", "teleport"], capture_output=True, text=True)
     assert "eaoa-optimal" in proc.stderr and "egcpp" in proc.stderr

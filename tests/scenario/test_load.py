@@ -31,7 +31,8 @@ def test_inline_minimal_gets_the_defaults_of_types(write):
     s = load_scenario(write({"area": {"polygon": SQUARE}}, "field.yaml"))
     assert s.name == "field"  # the file's stem when no name is given
     assert s.uav == T.UAV() and s.camera == T.Camera() and s.grid == T.GridSpec()
-    assert s.frame == T.FrameSpec() and s.energy == T.EnergySpec()
+    # the frame spans the ground to the ceiling (SPEC §14), its other keys the types' defaults
+    assert s.frame == T.FrameSpec(h_max=s.uav.max_altitude) and s.energy == T.EnergySpec()
     assert s.area.area == pytest.approx(100 * 115)
     assert s.projection_origin is None and s.home is None and s.obstacles == ()
 

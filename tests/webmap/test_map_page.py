@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import json
+from dataclasses import replace
 from importlib import resources
 from io import BytesIO
 
@@ -146,3 +147,20 @@ def test_no_method_and_a_bare_path(geo_plan, tmp_path):
     assert m["name"] == "flown" and m["detours"] == [] and m["pieces"] == []
     assert m["metrics"]["min_clearance_m"] is None
     assert "No blocked run" in doc.text_content()
+
+
+def test_map_page_bolds_the_cost_of_the_method_at_the_highest_coverage(geo_plan, tmp_path):
+    """Through the page: basic made cheaper than eaoa but covering 6 pp less gets no bold
+    energy; eaoa, at the highest coverage, gets it."""
+    eaoa, basic = geo_plan.outcomes["eaoa"], geo_plan.outcomes["basic"]
+    top = eaoa.metrics.coverage
+    cheap = replace(basic, metrics=replace(basic.metrics, energy_kj=eaoa.metrics.energy_kj - 1.0,
+                                           coverage=top - 0.06))
+    comparison = replace(geo_plan, outcomes={"eaoa": eaoa, "basic": cheap})
+    page = write_map_page(comparison, tmp_path)
+    doc = lxml.html.fromstring(page.read_text(encoding="utf-8"))
+    rows = {r.xpath("string(td[1])"): r for r in doc.xpath('//table[@id="comparison"]/tbody/tr')}
+    energy = 4  # after the method's cell: length, turns, time, energy
+    assert rows["eaoa"][energy].get("class") == "best"
+    assert rows["basic"][energy].get("class") is None
+    assert "at the highest coverage" in doc.xpath('string(//table[@id="comparison"]/../..)')

@@ -111,11 +111,11 @@ def plan_discard(
         if unreachable.size:
             keep[unreachable] = False
             msg = (
-                f"discard: {unreachable.size} cell(s) cut off by obstacles or no-fly zones"
+                f"{unreachable.size} cell(s) cut off by obstacles or no-fly zones"
                 " left uncovered"
             )
-            warnings.append(msg)
-            log.warning(msg)
+            warnings.append(msg)  # the CLI and the page name the method in front
+            log.warning("discard: %s", msg)
     kept_idx = np.flatnonzero(keep)
     removed = sorted({(int(r), int(c)) for r, c in cells[~keep]})
     if kept_idx.size == 0:

@@ -358,9 +358,9 @@ def plan_egcpp(
         inside = shapely.contains_xy(zone, xy[:, 0], xy[:, 1])
         if inside.any():
             passable[rr[inside], cc[inside]] = False
-            msg = f"egcpp: {int(inside.sum())} free cell(s) centred in a no-fly zone left uncovered"
-            warnings.append(msg)
-            log.warning(msg)
+            msg = f"{int(inside.sum())} free cell(s) centred in a no-fly zone left uncovered"
+            warnings.append(msg)  # the CLI and the page name the method in front
+            log.warning("egcpp: %s", msg)
     graph = build_grid_graph(grid, passable, forbidden=blocked, no_fly=no_fly,
                              keep_in=keep_in)
     if graph.n_nodes == 0:
@@ -371,10 +371,10 @@ def plan_egcpp(
         cut = labels != main
         passable[graph.cells[cut, 0], graph.cells[cut, 1]] = False
         msg = (
-            f"egcpp: {int(cut.sum())} free cell(s) cut off from the main free region left uncovered"
+            f"{int(cut.sum())} free cell(s) cut off from the main free region left uncovered"
         )
-        warnings.append(msg)
-        log.warning(msg)
+        warnings.append(msg)  # the CLI and the page name the method in front
+        log.warning("egcpp: %s", msg)
         graph = build_grid_graph(grid, passable, forbidden=blocked, no_fly=no_fly,
                              keep_in=keep_in)
 

@@ -1015,7 +1015,7 @@ def _resolve(spec: S.ScenarioSpec, path: Path, default_name: str, extra: dict) -
             g.start,
             _anchor(ctx, g.anchor),
         ),
-        frame=FrameSpec(fr.h_min, fr.h_max, fr.width, fr.max_growth),
+        frame=FrameSpec(fr.h_min, spec.frame_top, fr.width, fr.max_growth),
         energy=EnergySpec(en.model, dict(en.params)),
         projection_origin=proj_origin,
         home=home,

@@ -318,14 +318,17 @@ class GridSchema(_Strict):
 
 
 class FrameSchema(_Strict):
+    """``frame:``; ``h_max`` not given (or no ``frame:`` at all) follows the flight: the frame's
+    top is ``uav.max_altitude`` (`ScenarioSpec.frame_top`, SPEC §14)."""
+
     h_min: NonNeg = _default(T.FrameSpec, "h_min")  #: [m]
-    h_max: Positive = _default(T.FrameSpec, "h_max")  #: [m]
+    h_max: Positive | None = None  #: [m]; None = uav.max_altitude
     width: Positive | None = _default(T.FrameSpec, "width")  #: b override [m]
     max_growth: Annotated[int, Field(ge=0)] = _default(T.FrameSpec, "max_growth")
 
     @model_validator(mode="after")
     def _order(self) -> FrameSchema:
-        if self.h_min >= self.h_max:
+        if self.h_max is not None and self.h_min >= self.h_max:
             raise _fail("h_max", f"h_min ({self.h_min:g}) must be < h_max ({self.h_max:g})")
         return self
 
@@ -749,6 +752,13 @@ class ScenarioSpec(_Strict):
     survey: SurveySchema | None = None
     extra: dict[str, Any] = Field(default_factory=dict)
 
+    @property
+    def frame_top(self) -> float:
+        """The frame's top h_max [m]: ``frame.h_max``, else ``uav.max_altitude`` (SPEC §14: the
+        frame defaults follow the flight, from the ground to the ceiling)."""
+        h_max = self.frame.h_max
+        return float(self.uav.max_altitude if h_max is None else h_max)
+
     @model_validator(mode="after")
     def _bands(self) -> ScenarioSpec:
         uav, frame = self.uav, self.frame
@@ -758,7 +768,13 @@ class ScenarioSpec(_Strict):
                 f"{uav.altitude:g} m is below frame.h_min {frame.h_min:g} m "
                 "(must be in [h_min, max_altitude])",
             )
-        if frame.h_max > uav.max_altitude:
+        if frame.h_max is None and frame.h_min >= uav.max_altitude:
+            raise _fail(
+                "frame.h_min",
+                f"{frame.h_min:g} m must be below uav.max_altitude {uav.max_altitude:g} m "
+                "(the frame's top when frame.h_max is not given)",
+            )
+        if frame.h_max is not None and frame.h_max > uav.max_altitude:
             raise _fail(
                 "frame.h_max",
                 f"{frame.h_max:g} m is above uav.max_altitude {uav.max_altitude:g} m",

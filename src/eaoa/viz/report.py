@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from eaoa.errors import UserInputError
+from eaoa.viz.best import BEST_RULE, best_cells
 from eaoa.viz.decisions import decision_summary
 
 __all__ = [
@@ -52,7 +53,8 @@ FIGURE_KEYS: dict[str, str] = {
     "decisions": "All avoidance decisions (frontal heatmaps)",
 }
 
-#: The comparison table: metrics key -> (column title, format, best is "min"/"max"/None).
+#: The comparison table: metrics key -> (column title, format, best rule of
+#: `eaoa.viz.best.best_cells`: "min" a cost, won at the highest coverage; "least"/"max" over all).
 _COLUMNS: tuple[tuple[str, str, str, str | None], ...] = (
     ("length_m", "Length [m]", "{:.3f}", "min"),
     ("turn_deg", "Turns [deg]", "{:.1f}", "min"),
@@ -60,7 +62,7 @@ _COLUMNS: tuple[tuple[str, str, str, str | None], ...] = (
     ("energy_kj", "Energy [kJ]", "{:.3f}", "min"),
     ("coverage", "Coverage [%]", "{:.2f}", "max"),
     ("min_clearance_m", "Least clearance [m]", "{:.2f}", None),
-    ("uncovered_cells", "Uncovered cells", "{:.0f}", "min"),
+    ("uncovered_cells", "Uncovered cells", "{:.0f}", "least"),
 )
 
 _CSS = """
@@ -194,28 +196,24 @@ def _table(methods: list[str], metrics: Mapping[str, Mapping[str, Any]]) -> str:
         cov = vals["coverage"]
         vals["coverage"] = np.where(cov <= 1.0 + 1e-9, cov * 100.0, cov)  # a ratio, shown in %
     head = "".join(f"<th>{_e(title)}</th>" for _, title, _, _ in _COLUMNS)
+    best = best_cells([{key: vals[key][i] for key in vals} for i in range(len(methods))],
+                      {key: rule for key, _, _, rule in _COLUMNS})
     body = []
     for i, m in enumerate(methods):
         cells = []
-        for key, _, fmt, best in _COLUMNS:
-            col = vals[key]
-            v = col[i]
+        for key, _, fmt, _ in _COLUMNS:
+            v = vals[key][i]
             if not np.isfinite(v):
                 cells.append('<td class="muted">—</td>')
                 continue
-            ok = col[np.isfinite(col)]
-            is_best = (
-                best is not None
-                and len(methods) > 1
-                and (v == (ok.min() if best == "min" else ok.max()))
-            )
-            cls = ' class="best"' if is_best else ""
+            cls = ' class="best"' if key in best[i] else ""
             cells.append(f"<td{cls}>{_e(fmt.format(v))}</td>")
         body.append(f"<tr><td>{_e(m)}</td>{''.join(cells)}</tr>")
     return (
         f'<table id="comparison"><thead><tr><th>Method</th>{head}</tr></thead>'
         f"<tbody>{''.join(body)}</tbody></table>"
-        '<p class="muted">Bold: the best value of the column. Time τ = T/v + ΣΦ/ω (Eq. 11); '
+        f'<p class="muted">Bold: the best value of the column; {_e(BEST_RULE)} '
+        "Time τ = T/v + ΣΦ/ω (Eq. 11); "
         "energy E = λT + γΣΦ (Eq. 12) or the scenario's energy model.</p>"
     )
 

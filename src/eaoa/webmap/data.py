@@ -35,7 +35,8 @@ def method_line(method: str, index: int) -> tuple[str, str]:
     return str(style["color"]), dash
 
 
-#: The comparison table: metrics key -> (column title, format, best is "min"/"max"/None).
+#: The comparison table: metrics key -> (column title, format, best rule of
+#: `eaoa.viz.best.best_cells`: "min" a cost, won at the highest coverage; "least"/"max" over all).
 METRIC_COLUMNS: tuple[tuple[str, str, str, str | None], ...] = (
     ("length_m", "Length [m]", "{:.1f}", "min"),
     ("turn_deg", "Turns [deg]", "{:.0f}", "min"),
@@ -43,7 +44,7 @@ METRIC_COLUMNS: tuple[tuple[str, str, str, str | None], ...] = (
     ("energy_kj", "Energy [kJ]", "{:.2f}", "min"),
     ("coverage", "Coverage [%]", "{:.1f}", "max"),
     ("min_clearance_m", "Least clearance [m]", "{:.2f}", None),
-    ("uncovered_cells", "Uncovered cells", "{:.0f}", "min"),
+    ("uncovered_cells", "Uncovered cells", "{:.0f}", "least"),
 )
 
 

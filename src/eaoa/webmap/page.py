@@ -23,6 +23,7 @@ from importlib import resources
 from pathlib import Path as FsPath
 from typing import Any
 
+from eaoa.viz.best import BEST_RULE, best_cells
 from eaoa.viz.report import image_data_uri
 from eaoa.webmap.data import METRIC_COLUMNS, map_data
 
@@ -100,11 +101,8 @@ def _kv(items) -> str:
 def _table(methods: list[dict]) -> str:
     """The comparison table; the best value of each column in bold."""
     head = "".join(f"<th>{_e(title)}</th>" for _, title, _, _ in METRIC_COLUMNS)
-    best: dict[str, float] = {}
-    for key, _, _, rule in METRIC_COLUMNS:
-        vals = [m["metrics"][key] for m in methods if m["metrics"][key] is not None]
-        if rule and vals and len(methods) > 1:
-            best[key] = min(vals) if rule == "min" else max(vals)
+    best = best_cells([m["metrics"] for m in methods],
+                      {key: rule for key, _, _, rule in METRIC_COLUMNS})
     body = []
     for k, m in enumerate(methods):
         cells = []
@@ -113,7 +111,7 @@ def _table(methods: list[dict]) -> str:
             if v is None:
                 cells.append('<td class="muted">—</td>')
             else:
-                cls = ' class="best"' if best.get(key) == v else ""
+                cls = ' class="best"' if key in best[k] else ""
                 cells.append(f"<td{cls}>{_e(fmt.format(v))}</td>")
         swatch = f'<span class="swatch" style="background:{_e(m["colour"])}"></span>'
         body.append(
@@ -122,7 +120,8 @@ def _table(methods: list[dict]) -> str:
     return (
         f'<div class="table-wrap"><table id="comparison"><thead><tr><th>Method</th>{head}</tr>'
         f"</thead><tbody>{''.join(body)}</tbody></table></div>"
-        '<p class="muted small">Bold: the best of the column. Time τ = T/v + ΣΦ/ω (Eq. 11); '
+        f'<p class="muted small">Bold: the best of the column; {_e(BEST_RULE)} '
+        "Time τ = T/v + ΣΦ/ω (Eq. 11); "
         "energy E = λT + γΣΦ (Eq. 12) or the scenario's energy model.</p>"
     )
 
