@@ -37,14 +37,12 @@ _READERS = {"dsm": ("rasterio",), "lidar": ("laspy", "lazrs"), "osm": ("osmium",
 
 
 def _require(source: str, key: str) -> None:
-    import importlib.util
+    """The readers of ``source`` import, or a `ScenarioError` at ``key`` naming the extra
+    (`eaoa.extras.require`)."""
+    from eaoa.extras import require_extra
 
-    for mod in _READERS.get(source, ()):
-        if importlib.util.find_spec(mod) is None:
-            raise ScenarioError(
-                f"{key}.source: {source!r} needs {mod}: install the 'terrain' extra "
-                "(pip install 'eaoa[terrain]')"
-            )
+    require_extra("terrain", f"{key}.source: {source!r}", modules=_READERS.get(source, ()),
+                  error=ScenarioError)
 
 
 def surface_from_source(

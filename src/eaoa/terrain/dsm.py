@@ -35,6 +35,7 @@ from pyproj import CRS, Transformer
 from shapely.geometry import Polygon
 
 from eaoa.errors import ScenarioError
+from eaoa.extras import require
 from eaoa.terrain.dtm import GROUND_WINDOW_M, fill_nearest, ground_from_surface
 from eaoa.terrain.local import LocalGrid, SurfaceModel, grown_bounds, parse_crs
 
@@ -47,8 +48,7 @@ MAX_RASTER_CELLS = 100_000_000
 
 
 def _open(path: Path, where: str) -> Any:
-    import rasterio
-
+    rasterio = require("rasterio", "terrain", f"{where}: a GeoTIFF", error=ScenarioError)
     if not path.is_file():
         raise ScenarioError(f"{where}: {path}: no such file")
     try:
@@ -124,9 +124,11 @@ def read_raster(
     file's extent, the grid, the vertical unit read and why: `eaoa.terrain.units.raster_unit`,
     ``units`` the user's); row 0 is the southern row. Refuses a file that does not cover ``area``.
     """
-    import rasterio
-    from rasterio.enums import Resampling
-    from rasterio.warp import reproject
+    rasterio = require("rasterio", "terrain", f"{where}: a GeoTIFF", error=ScenarioError)
+    Resampling = require("rasterio.enums", "terrain", "warping a GeoTIFF",
+                         error=ScenarioError).Resampling
+    reproject = require("rasterio.warp", "terrain", "warping a GeoTIFF",
+                        error=ScenarioError).reproject
 
     from eaoa.terrain.units import raster_unit
 

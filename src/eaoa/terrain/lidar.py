@@ -40,6 +40,7 @@ from scipy import ndimage
 from shapely.geometry import Polygon
 
 from eaoa.errors import ScenarioError
+from eaoa.extras import require
 from eaoa.terrain.dtm import GROUND_WINDOW_M, fill_nearest, ground_from_points, ground_from_surface
 from eaoa.terrain.local import LocalGrid, SurfaceModel, grown_bounds, parse_crs
 from eaoa.terrain.locate import refuse_if_elsewhere
@@ -143,9 +144,8 @@ def load_lidar(
     ``home`` (x, y) [m]: the grid is grown to hold it, so that the ground at home is known
     (`SurfaceModel.ground_at`) where ground returns lie within `_GROUND_REACH_M` of it.
     """
-    import laspy
-
     key = f"{where}.file"
+    laspy = require("laspy", "terrain", f"{key}: a LAS/LAZ cloud", error=ScenarioError)
     if not path.is_file():
         raise ScenarioError(f"{key}: {path}: no such file")
     try:

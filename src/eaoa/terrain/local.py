@@ -88,7 +88,9 @@ class LocalGrid:
 
     def rasterio_transform(self) -> Any:
         """The affine transform of the grid stored north-up (row 0 = the northern row)."""
-        from rasterio.transform import from_origin
+        from eaoa.extras import require
+
+        from_origin = require("rasterio.transform", "terrain", "a raster's transform").from_origin
 
         return from_origin(self.x0, self.y0 + self.ny * self.res, self.res, self.res)
 

@@ -43,6 +43,7 @@ import shapely
 from shapely.geometry import Polygon
 
 from eaoa.errors import ScenarioError
+from eaoa.extras import require
 from eaoa.geo import LocalProjection
 from eaoa.scene.solids import Box, Cylinder, Obstacle, Tree
 
@@ -192,9 +193,8 @@ def read_osm(
 ) -> OsmFeatures:
     """The OSM features near the area as solids (see the module docstring), with the count of
     buildings per height rule."""
-    import osmium
-
     key = f"{where}.file"
+    osmium = require("osmium", "terrain", f"{key}: an OSM file", error=ScenarioError)
     kinds = tuple(kinds)
     bad = [k for k in kinds if k not in KINDS]
     if bad:
