@@ -28,7 +28,7 @@ def generate(
     """
     from eaoa.cli.common import batch_package
 
-    B = batch_package()
+    B = batch_package("generate")
     from eaoa.cli.common import console, quiet_logging
 
     quiet_logging()

@@ -82,13 +82,12 @@ class progress_bar:
             self._progress.__exit__(*exc)
 
 
-def batch_package():
-    """`eaoa.batch`, or one clear line when its extra (dask, pyarrow) is not installed."""
-    from eaoa.errors import UserInputError
+def batch_package(command: str = "batch"):
+    """`eaoa.batch`, or one clear line naming the 'batch' extra when one of its packages (dask,
+    distributed, pyarrow) is not installed — checked before anything is written."""
+    from eaoa.extras import require_extra
 
-    try:
-        from eaoa import batch
-    except ImportError as err:
-        raise UserInputError(f"batch runs need the 'batch' extra ({err.name} is missing): "
-                             "pip install 'eaoa[batch]'") from None
+    require_extra("batch", f"eaoa {command}")
+    from eaoa import batch
+
     return batch

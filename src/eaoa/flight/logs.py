@@ -116,14 +116,10 @@ class FlightLog:
 
 
 def _need(module: str, what: str):
-    """Import an optional reader library, or say which extra brings it."""
-    import importlib
+    """Import an optional reader library, or one line saying which extra brings it."""
+    from eaoa.extras import require
 
-    try:
-        return importlib.import_module(module)
-    except ImportError:
-        raise UserInputError(
-            f"reading {what} needs the package {module.split('.')[0]} (pip install 'eaoa[flight]')") from None
+    return require(module, "flight", f"reading {what}", error=UserInputError)
 
 
 #: The samples a log gives, by their name in messages.

@@ -598,13 +598,9 @@ class Mesh:
     @cached_property
     def _triangles(self) -> np.ndarray:
         """(F, 3, 3) triangles in the local frame [m]."""
-        try:
-            import trimesh
-        except ImportError as err:  # pragma: no cover - depends on the environment
-            raise MeshSupportError(
-                f"mesh obstacle {self.file!r} needs trimesh: install the 'mesh' extra "
-                "(pip install 'eaoa[mesh]')"
-            ) from err
+        from eaoa.extras import require
+
+        trimesh = require("trimesh", "mesh", f"mesh obstacle {self.file!r}", error=MeshSupportError)
         try:
             m = trimesh.load(self.file, force="mesh")
         except Exception as err:
