@@ -270,10 +270,11 @@ def run_task(task: Task, doc: dict[str, Any] | str | None = None) -> dict[str, A
             row[key] = s.get(key)
         row["proven_optimal"] = s.get("proven_optimal")
         # SPEC §15: the checker on the whole flight when there is one (home given), else on the
-        # coverage path
+        # coverage path — both as planned and as flown (SPEC §13: corner cuts, holds)
         flight = outcome.flight
         problems = (check_flight(sc, flight.path, flight.home[:2]) if flight is not None
                     else check_plan(sc, outcome.result.path))
+        problems += _flown_problems(sc, flight, outcome.result.path, prepared.context.checker)
         row["check_ok"] = not problems
         row["flight"] = flight is not None
         row["check_problems"] = "; ".join(problems[:3])
@@ -284,6 +285,22 @@ def run_task(task: Task, doc: dict[str, Any] | str | None = None) -> dict[str, A
         row["check_ok"] = None
     row["seconds"] = time.perf_counter() - start
     return row
+
+
+def _flown_problems(sc: Any, flight: Any, path: Any, checker: Any = None) -> list[str]:
+    """SPEC §8 on the trajectory the vehicle flies (`eaoa.flight.fly.flown_trajectory`: the
+    exported mission's corner cuts inside the polyline, its stops and holds), each problem marked
+    ``flown:``. Its clearance, no-fly zones and altitude band are checked; the fence stays the
+    polyline's (a corner cut lies inside its corner)."""
+    from eaoa.flight.fly import flown_trajectory
+
+    if flight is not None:
+        flown = flown_trajectory(sc, flight=flight, checker=checker)
+        problems = check_plan(sc, flown, ground_ends=True, fence=False)
+    else:
+        flown = flown_trajectory(sc, path=path, checker=checker)
+        problems = check_plan(sc, flown, fence=False)
+    return [f"flown: {p}" for p in problems]
 
 
 #: the last scenes prepared on this worker (scenario, context, phase 1, whole-flight legs), by

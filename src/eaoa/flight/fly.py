@@ -7,6 +7,7 @@ scenario): a planned path, home, speed, vehicle and payload → a `FlightReport`
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, replace
 
@@ -22,6 +23,7 @@ __all__ = [
     "battery_warnings",
     "compare_with_log",
     "flight_mission",
+    "flown_trajectory",
     "fly_mission",
     "fly_path",
     "planned_flight",
@@ -221,17 +223,12 @@ def flight_mission(scenario, flight, method: str = "", *, clear_corners: bool = 
     (`eaoa.terrain.ground.flown`: absolute heights above home, vertices added where the ground
     bends), so its climbs and descents are priced; the radii are those of the planned vertices
     (checked in the ground-following frame), the added vertices keep the default radius."""
-    from eaoa.flight.clearance import DEFAULT_CORNER_RADIUS_M, MIN_CORNER_RADIUS_M, STOP_HOLD_S
+    from eaoa.flight.clearance import DEFAULT_CORNER_RADIUS_M
 
     name = f"{scenario.name} ({method})" if method else scenario.name
     path = flight.path.merged()
     pts = path.points
-    r = np.full(len(pts), DEFAULT_CORNER_RADIUS_M)
-    if clear_corners:
-        from eaoa.flight.clearance import safe_corner_radii
-        from eaoa.planners.context import PlanContext
-
-        r = safe_corner_radii(pts, PlanContext.build(scenario).checker.segments_ok)
+    r = _safe_radii(scenario, pts) if clear_corners else np.full(len(pts), DEFAULT_CORNER_RADIUS_M)
     terrain = getattr(scenario, "terrain", None)
     if terrain is not None:
         from eaoa.terrain.ground import flown
@@ -242,11 +239,80 @@ def flight_mission(scenario, flight, method: str = "", *, clear_corners: bool = 
     hold: np.ndarray | float = 0.0
     radius: np.ndarray | float = 0.0
     if clear_corners:
-        stop = r <= 0.0
-        hold = np.where(stop, STOP_HOLD_S, 0.0)
-        radius = np.where(stop, MIN_CORNER_RADIUS_M, r)
+        hold, radius = _hold_radius(r)
     return mission_from_flight(pts, speed=scenario.uav.speed, hold_s=hold, radius_m=radius,
                                source=name)
+
+
+def _safe_radii(scenario, pts: np.ndarray, checker=None) -> np.ndarray:
+    """The largest safe corner radius per vertex of `pts` (0: stop), from the scenario's own
+    SPEC §8 checker (`eaoa.flight.clearance.safe_corner_radii`; ``checker``: its
+    `eaoa.planners.detour.PathChecker` when already built)."""
+    from eaoa.flight.clearance import safe_corner_radii
+
+    if checker is None:
+        from eaoa.planners.context import PlanContext
+
+        checker = PlanContext.build(scenario).checker
+    return safe_corner_radii(pts, checker.segments_ok)
+
+
+def _hold_radius(r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(hold [s], acceptance radius [m]) per vertex of the safe radii `r`: a stop of
+    `STOP_HOLD_S` where no radius is safe."""
+    from eaoa.flight.clearance import MIN_CORNER_RADIUS_M, STOP_HOLD_S
+
+    stop = r <= 0.0
+    return np.where(stop, STOP_HOLD_S, 0.0), np.where(stop, MIN_CORNER_RADIUS_M, r)
+
+
+#: The vehicle that flies a plan whose scenario names none (``energy: {model: flight}``) when
+#: the flown trajectory is checked: the Iris+ passes its waypoints with ArduCopter's 2 m corner
+#: radius, so its trajectory leaves the polyline at every corner (the M100 stops at each).
+CHECK_VEHICLE = "iris-plus"
+
+
+@functools.cache
+def _check_vehicle() -> Vehicle:
+    """`CHECK_VEHICLE`'s profile, read once (a YAML parse costs more than checking a flight)."""
+    return load_vehicle(CHECK_VEHICLE)
+
+
+def flown_trajectory(scenario, flight=None, path=None, vehicle: Vehicle | str | None = None,
+                     checker=None) -> np.ndarray:
+    """The polyline (M, 3) [m] the vehicle flies (SPEC §13: pass-through corners cut inside
+    their acceptance radius, stops and holds kept), in the scenario's own frame (over real
+    ground the ground-following one, as the planner and `eaoa.check` see it), for SPEC §15's
+    ``check_ok``.
+
+    ``flight`` (a whole flight: `eaoa.planners.whole_flight.Flight` or its `Path`, a sortie's
+    flight) is flown as `eaoa export` writes its mission: home → take-off → the waypoints with their safe acceptance radii and
+    stops → landing at home. Without one, ``path`` (the coverage path, a `Path` or (N, 3)) is
+    flown from rest at its first vertex to rest at its last through the same safe radii. The
+    vehicle: ``vehicle``, else the scenario's own (`scenario_vehicle`), else `CHECK_VEHICLE`.
+    ``checker``: the scenario's `eaoa.planners.detour.PathChecker` when already built.
+    """
+    from eaoa.flight.trajectory import flown_path
+
+    chosen = scenario_vehicle(scenario, vehicle)
+    v = chosen[0] if chosen is not None else _check_vehicle()
+    if flight is not None:
+        pts = getattr(flight, "path", flight).merged().points
+        hold, radius = _hold_radius(_safe_radii(scenario, pts, checker))
+        mission = mission_from_flight(pts, speed=scenario.uav.speed, hold_s=hold,
+                                      radius_m=radius, source=scenario.name)
+        return flown_path(build_route(mission, v)) + np.array([pts[0, 0], pts[0, 1], 0.0])
+    if path is None:
+        raise ValueError("flown_trajectory needs a flight or a path")
+    pts = np.asarray(path.merged().points if hasattr(path, "merged") else path, dtype=float)
+    if len(pts) < 3:
+        return pts.copy()
+    hold, radius = _hold_radius(_safe_radii(scenario, pts, checker))
+    route = path_route(pts, scenario.uav.speed, v)
+    stop = route.stop | (hold > 0)
+    route = replace(route, stop=stop, hold=np.maximum(route.hold, hold),
+                    radius=np.where(stop, route.radius, radius))
+    return flown_path(route)
 
 
 def _carry(planned: np.ndarray, flown_pts: np.ndarray, values: np.ndarray, fill: float) -> np.ndarray:
