@@ -275,3 +275,37 @@ def test_cli_vehicle_sorties_each_fit_its_battery_flown_from_the_file(tmp_path):
     for a, b in itertools.pairwise(summary["sorties"]):
         assert a["coverage_vertices"][1] == b["coverage_vertices"][0]
         assert a["stop"] == b["resume"]
+
+
+def test_cli_a_sortie_whose_return_leg_hits_an_obstacle_is_refused(tmp_path, monkeypatch, capsys):
+    """Each sortie's whole flight — the legs between the sorties and home too — is checked again
+    by the independent checker, as planned and as flown: a return leg bent through an obstacle
+    (a planner fault) refuses the export with one line, and nothing is written."""
+    import eaoa.cli.cmd_export as cmd_export
+    from eaoa.cli.main import main
+    from eaoa.scenario.load import load_scenario
+
+    sc = load_scenario("paper-2")
+    box = np.asarray(sc.obstacles[0].bounds(), dtype=float)  # (xmin, ymin, zmin, xmax, ymax, zmax)
+    inside = (box[:3] + box[3:]) / 2
+    real = cmd_export._whole_flight_planner
+
+    def bent(scenario):
+        fly = real(scenario)
+
+        def flight(part):
+            p = fly(part)  # ... return, then the landing's two points above and on home
+            pts = np.insert(p.points, len(p) - 2, inside, axis=0)
+            kinds = np.insert(p.kinds, len(p.kinds) - 1, int(SegmentKind.RETURN))
+            return Path(pts, kinds)
+
+        return flight
+
+    monkeypatch.setattr(cmd_export, "_whole_flight_planner", bent)
+    out = tmp_path / "m.plan"
+    with pytest.raises(SystemExit) as ex:
+        main(["export", "paper-2", "-f", "plan", "--battery-kj", "60", "--out", str(out)])
+    err = capsys.readouterr().err
+    assert ex.value.code == 2, err
+    assert "breaks the flight rules" in err and err.count("\n") == 1, err
+    assert list(tmp_path.iterdir()) == []

@@ -253,6 +253,17 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
     home = (float(sc.home_xy[0]), float(sc.home_xy[1]), 0.0)
     hxyz = np.array(home)
 
+    def check_whole(flight):
+        """SPEC §8 and §14 on a sortie's whole flight — its legs to and from home included — as
+        planned and as flown (its mission's corner cuts, stops), by the independent checker."""
+        from eaoa.check import check_flight
+        from eaoa.flight.fly import flown_trajectory
+
+        problems = check_flight(sc, flight, home[:2])
+        flown = flown_trajectory(sc, flight=flight, vehicle=vehicle)
+        return problems + [f"flown: {p}" for p in check_plan(sc, flown, ground_ends=True,
+                                                            fence=False)]
+
     def check(part_or_flight):
         if vehicle is None:
             return check_plan(sc, part_or_flight)
@@ -268,14 +279,14 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
             budget = float(battery_kj) if battery_kj is not None else budget
         else:
             energy, budget = scenario_energy(sc), float(battery_kj)
-        if fly is not None:  # each sortie is the whole flight of its part (checked by its planner)
+        if fly is not None:  # each sortie is the whole flight of its part, checked again
             if vehicle is not None:
                 part_energy = energy
 
                 def energy(flight_path):  # the vehicle flies the airborne part, then lands
                     return part_energy(Path(flight_path.points[1:-1], flight_path.kinds[1:-1]))
 
-            sorties = split_sorties(path, home, energy, budget, fly=fly)
+            sorties = split_sorties(path, home, energy, budget, fly=fly, check=check_whole)
         elif vehicle is not None:
             sorties = split_sorties(path, home, energy, budget, connect=None, check=check)
         else:
