@@ -195,3 +195,12 @@ def test_a_route_to_an_end_just_beyond_the_clearance_keeps_the_clearance(name):
                    for ob in sc.obstacles)]
     assert held, "no clear phase-1 vertex inside an obstacle's level outline"
     _flown_keeps_spec_8(sc, BYPASSING)
+
+
+def test_a_chained_run_whose_straight_way_to_above_its_end_crosses_a_zone_routes_round_it():
+    """gen-9885: ``basic``'s run ends at a virtual A″ inside a box and is chained to the next run;
+    the straight way from A to above A″ crosses a no-fly zone. Both top-view methods had no plan
+    while the others planned; a level route round the zone to above A″ is now taken."""
+    sc = load_scenario(DATA / "gen-9885-liechtenstein-farm.yaml")
+    for method, o in _flown_keeps_spec_8(sc, ["basic", "basic-edge"]).items():
+        assert any("left uncovered" in w for w in o.result.warnings), method

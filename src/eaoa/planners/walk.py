@@ -536,6 +536,17 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool
                             use_a=use_a, use_a2=False)
                 if checker.polyline_ok(bp.polyline(H, before, None)):
                     return bp
+        # the straight way to above A″ crosses a no-fly zone: a level route round it to there
+        for z in [*sorted(z for z in route_levels if z >= H), *band]:
+            for use_a, p in starts:
+                for up in _climb_points(checker, p, z):
+                    route = level_route(checker, up[-1], np.array([*run.a2, z]), z, reach)
+                    if route is None:
+                        continue
+                    bp = Bypass(run, BypassShape.CEILING, None, np.vstack([up, route[1:]]),
+                                use_a=use_a, use_a2=False)
+                    if checker.polyline_ok(bp.polyline(H, before, None)):
+                        return bp
     raise InfeasibleError(
         f"no admissible way past the blocked cells from ({run.a[0]:.1f}, {run.a[1]:.1f}) to "
         f"({run.a2[0]:.1f}, {run.a2[1]:.1f}): " + _closed_because(checker, near)
