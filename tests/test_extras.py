@@ -4,6 +4,7 @@ a ``pip install eaoa`` without that extra would have it, and runs the feature fr
 
 from __future__ import annotations
 
+import importlib
 import re
 import sys
 import tomllib
@@ -24,7 +25,14 @@ _MODULE_OF: dict[str, str] = {}
 
 
 def _hide(monkeypatch, package: str) -> None:
-    """``import package`` (and any of its submodules) raises ModuleNotFoundError from now on."""
+    """``import package`` (and any of its submodules) raises ModuleNotFoundError from now on.
+
+    Every other optional package is imported first, with nothing hidden: one imported while a
+    sibling is hidden would keep its absence (laspy without lazrs keeps no LAZ backend) for
+    the tests that run after this one."""
+    for modules in EXTRAS.values():
+        for module in modules:
+            importlib.import_module(module)
     for name in list(sys.modules):
         if name == package or name.startswith(package + "."):
             monkeypatch.delitem(sys.modules, name)
