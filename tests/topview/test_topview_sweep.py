@@ -9,6 +9,7 @@ import pytest
 import shapely
 from _topview_helpers import check_plan, scenes
 from hypothesis import HealthCheck, given, settings
+from shapely import affinity
 from shapely.geometry import Polygon, box
 
 from eaoa.energy import get_model
@@ -131,3 +132,36 @@ def test_no_kept_cell():
     g = build_grid(box(0, 0, 10, 10), (box(-1, -1, 11, 11),), 5, 5, 0.0, 0.1)
     with pytest.raises(ScenarioError, match="no cell is kept"):
         plan_boustrophedon(g, H, no_fly_zones=(box(-1, -1, 11, 11),))
+
+
+def _relate_enters(zones, a, b):
+    """The reference of `NoFlyRouter.enters` without a fence: relate "T********" per segment."""
+    blocked = shapely.union_all(zones)
+    geoms = [shapely.Point(p) if np.allclose(p, q, atol=1e-12, rtol=0) else
+             shapely.LineString([p, q]) for p, q in zip(a, b, strict=True)]
+    return np.array([shapely.relate_pattern(g, blocked, "T********") for g in geoms])
+
+
+def test_enters_is_relate_interior_on_grazing_and_crossing_segments():
+    # LiDAR-like cells (2 m squares, some touching at a corner only) and a rotated block: the
+    # segments join their corners, their buffered corners, points on their edges and inside,
+    # so that many run along an edge, touch a corner, pass through two corners or end inside
+    rng = np.random.default_rng(7)
+    cells = [box(2 * i, 2 * j, 2 * i + 2, 2 * j + 2) for i, j in
+             [(0, 0), (1, 0), (1, 1), (3, 3), (4, 4), (6, 1), (6, 2)]]
+    zones = [*cells, affinity.rotate(box(20, 0, 26, 3), 30, origin=(20, 0))]
+    blocked = shapely.union_all(zones)
+    corners = shapely.get_coordinates(shapely.get_parts(blocked).tolist())
+    grown = shapely.get_coordinates(shapely.buffer(blocked, NFZ_MARGIN, join_style="mitre"))
+    edge = shapely.get_coordinates(shapely.line_interpolate_point(
+        shapely.get_exterior_ring(shapely.get_parts(blocked)[0]), [0.25, 1.5, 3.0, 7.0]))
+    inner = np.array([[1.0, 1.0], [3.0, 3.0], [9.0, 9.0], [22.0, 1.5], [13.0, 4.0]])
+    pts = np.unique(np.vstack([corners, grown, edge, inner]), axis=0)
+    i, j = np.triu_indices(len(pts), 1)
+    a, b = pts[i], pts[j]
+    a = np.vstack([a, pts, rng.uniform(-2, 28, (300, 2))])  # + points, + random segments
+    b = np.vstack([b, pts, rng.uniform(-2, 28, (300, 2))])
+    got = NoFlyRouter(zones).enters(a, b)
+    want = _relate_enters(zones, a, b)
+    assert want.any() and not want.all()
+    np.testing.assert_array_equal(got, want)

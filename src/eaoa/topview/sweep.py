@@ -69,6 +69,10 @@ log = logging.getLogger(__name__)
 #: Distance kept from the no-fly zones by routed transitions (the graph's vertex buffer). [m]
 NFZ_MARGIN = 0.05
 
+#: Depth [m] inside a no-fly zone past which a segment meets the zone's interior beyond any
+#: rounding doubt (`NoFlyRouter.enters`: the zones shrunk by it are a quick, exact first test).
+DEEP_INSIDE = 1e-6
+
 #: Compass names of the start corners and their directions (x east, y north).
 CORNERS: dict[str, tuple[float, float]] = {
     "sw": (-1.0, -1.0), "se": (1.0, -1.0), "nw": (-1.0, 1.0), "ne": (1.0, 1.0),
@@ -97,6 +101,7 @@ class NoFlyRouter:
         self.turn_off = None if turn_off is None or turn_off.is_empty else turn_off
         zones = [z for z in no_fly_zones if z is not None and not z.is_empty]
         self.blocked = shapely.union_all(zones) if zones else None
+        self._deep = None  # the zones shrunk by DEEP_INSIDE (`enters`' quick test), lazily
         if self.blocked is not None:
             shapely.prepare(self.blocked)
         self.keep_in = None if keep_in is None or keep_in.is_empty else keep_in
@@ -138,8 +143,25 @@ class NoFlyRouter:
         out = (~shapely.covers(self.keep_in, geoms) if self.keep_in is not None
                else np.zeros(len(a), dtype=bool))
         if zones:
-            near = shapely.intersects(self.blocked, geoms)  # prepared: cheap filter
-            if near.any():
+            # Meeting the interior is relate "T********" (slow: no prepared form). A segment
+            # reaching DEEP_INSIDE into a zone meets it beyond doubt — first tried at three of
+            # its points, then as a whole — and one that misses the zone never does: both are
+            # prepared tests; relate decides only the segments grazing a zone's edge.
+            if self._deep is None:
+                self._deep = shapely.buffer(self.blocked, -DEEP_INSIDE, join_style="mitre",
+                                            mitre_limit=2.0)
+                shapely.prepare(self._deep)
+            deep = np.zeros(len(a), dtype=bool)
+            for f in (0.5, 0.25, 0.75):
+                k = np.flatnonzero(~deep)
+                p = a[k] + f * (b[k] - a[k])
+                deep[k] = shapely.intersects_xy(self._deep, p[:, 0], p[:, 1])
+            k = np.flatnonzero(~deep)
+            deep[k] = shapely.intersects(self._deep, geoms[k])
+            out |= deep
+            near = np.flatnonzero(~deep)
+            near = near[shapely.intersects(self.blocked, geoms[near])]
+            if len(near):
                 out[near] |= shapely.relate_pattern(geoms[near], self.blocked, "T********")
         return out
 
