@@ -29,6 +29,7 @@ from eaoa.viz.styles import (
 __all__ = [
     "draw_area",
     "draw_grid",
+    "draw_home",
     "draw_no_fly_zones",
     "draw_north_arrow",
     "draw_obstacles",
@@ -162,6 +163,18 @@ def draw_starts(points, ax):
                       linewidths=1.2, zorder=8, label="start")
 
 
+#: Fill and edge of the home marker (the map page draws home the same way).
+HOME_FILL, HOME_EDGE = "#ffd400", "black"
+
+
+def draw_home(xy, ax):
+    """The home, the take-off and landing point (SPEC §14), at ``xy`` (x, y) [m]: a yellow
+    disc with a black edge, above the paths (the transit legs start and end under it)."""
+    x, y = (float(v) for v in np.asarray(xy, dtype=float).reshape(-1)[:2])
+    return ax.scatter([x], [y], marker="o", s=120, color=HOME_FILL, edgecolors=HOME_EDGE,
+                      linewidths=1.6, zorder=9, label="home (take-off)")
+
+
 def draw_north_arrow(ax):
     """An arrow marked N to the right of the axes (y is north)."""
     return ax.annotate(
@@ -188,6 +201,7 @@ def plot_top_view(scenario, grid=None, results=None, ax=None, *, title: str | No
     results : dict[str, PlanResult] or list of PlanResult, optional
         One polyline per method in its own colour and line style (`METHOD_STYLES`); detour
         segments drawn thicker; uncovered cells marked with × in the method's colour.
+        The scenario's home (SPEC §14), when it has one, is a yellow disc inside the axes.
     ax : matplotlib Axes, optional
     title : str, optional; default "<scenario name> — top view".
 
@@ -256,6 +270,8 @@ def plot_top_view(scenario, grid=None, results=None, ax=None, *, title: str | No
         handles.append(Line2D([], [], color="black", lw=4.5, label="detour segment"))
     if starts:
         handles.append(draw_starts(starts, ax))
+    if getattr(scenario, "home", None) is not None:
+        handles.append(draw_home(scenario.home_xy, ax))
 
     ax.set_aspect("equal", adjustable="box")
     ax.autoscale_view()
