@@ -466,9 +466,15 @@ def test_plot_3d_solids_and_aspect(scenario, results, tmp_path):
     det = kinds == SegmentKind.DETOUR
     assert len({tuple(c) for c in colors[det]}) == 1
     assert {tuple(c) for c in colors[det]}.isdisjoint({tuple(c) for c in colors[~det]})
-    # palm: trunk + crown, plate: board + 2 posts, tree: trunk + crown, box: walls, pole: 1
-    polys = [c for c in ax.collections if isinstance(c, Poly3DCollection)]
-    assert len(polys) == 2 + 3 + 2 + 1 + 1
+    # every solid's faces in one collection, sorted by depth face by face: palm (trunk +
+    # crown), plate (board + 2 posts), tree (trunk + crown), box (walls), pole
+    from eaoa.viz.view3d import FaceBatch, draw_solid
+
+    batch = FaceBatch()
+    for ob in scenario.obstacles:
+        assert draw_solid(ob, batch)
+    (polys,) = [c for c in ax.collections if isinstance(c, Poly3DCollection)]
+    assert len(polys.get_paths()) == sum(len(v) for v in batch.faces.values())
     # box aspect from the data: x and y spans of the area (100 m × 115 m, padded 3 %)
     bx, by, _bz = ax.get_box_aspect()
     assert by / bx == pytest.approx(115 / 100, rel=0.01)

@@ -3,7 +3,9 @@
 Each solid is drawn from its own convex parts (``parts()``: prisms, cylinders, spheroids); a
 solid without parts (a mesh, a raster) is drawn as the prism of its ``footprint()`` over its
 height. Round parts get fewer facets when the scene holds many obstacles (they are small in
-the picture then). Over real ground (``terrain:``, SPEC §16) the picture leaves the
+the picture then). A raster source (DSM, LiDAR) is drawn as the tops of its obstacle cells,
+coloured by height (`draw_raster_tops`), not as prisms whose walls would hide each other. The
+faces of all obstacles are one collection sorted by depth; the path is drawn over them. Over real ground (``terrain:``, SPEC §16) the picture leaves the
 ground-following frame: every face, the path (as flown along the ground, `eaoa.terrain.ground.
 flown`) and the area's outline are raised by the ground below them, and the ground itself is
 drawn as a shaded surface.
@@ -47,31 +49,46 @@ def _shaded(faces: np.ndarray, color: str, alpha: float) -> np.ndarray:
     return rgba
 
 
+#: Draw order of the 3-D view (``computed_zorder`` off: mplot3d's depth sort of whole
+#: collections by their mean depth put a path over the field behind the buildings it flies
+#: over). The faces of all obstacles are one collection, depth-sorted face by face; the path
+#: and its start are drawn over them.
+Z_GROUND, Z_OUTLINE, Z_OBSTACLES, Z_PATH, Z_START = 0.5, 0.8, 1.0, 3.0, 4.0
+
+
 class FaceBatch:
-    """Faces gathered from many solids, added as one Poly3DCollection per style by `flush`
-    (hundreds of obstacles: a few collections to project and sort instead of one per part)."""
+    """Faces gathered from many solids, added by `flush` as one Poly3DCollection (its faces
+    sorted by depth among themselves, whatever solid they belong to)."""
 
     def __init__(self) -> None:
         self.faces: dict[tuple, list] = {}
 
-    def add(self, faces, color: str, edge: str | None, alpha: float, shade: bool) -> None:
+    def add(self, faces, color: str | None, edge: str | None, alpha: float, shade: bool,
+            colors=None) -> None:
+        """Faces (M, K, 3) in ``color`` (lit when ``shade``), or in the RGBA ``colors`` (M, 4)."""
         faces = [np.asarray(f, dtype=float) for f in faces]
-        colors = (_shaded(np.asarray(faces), color, alpha) if shade
-                  else np.tile(_rgba(color, alpha), (len(faces), 1)))
-        self.faces.setdefault((edge,), []).extend(zip(faces, colors, strict=True))
+        if colors is None:
+            colors = (_shaded(np.asarray(faces), color, alpha) if shade
+                      else np.tile(_rgba(color, alpha), (len(faces), 1)))
+        self.faces.setdefault((edge,), []).extend(zip(faces, np.asarray(colors), strict=True))
 
     def flush(self, ax) -> list:
+        """One Poly3DCollection of every face gathered (edges per face), or none."""
         from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-        out = []
+        faces, colors, edges = [], [], []
         for (edge,), items in self.faces.items():
-            coll = Poly3DCollection([f for f, _ in items], facecolors=[c for _, c in items],
-                                    edgecolors=edge if edge else "none",
-                                    linewidths=0.4 if edge else 0.0)
-            ax.add_collection3d(coll)
-            out.append(coll)
+            e = _rgba(edge, 1.0) if edge else np.zeros(4)
+            faces += [f for f, _ in items]
+            colors += [c for _, c in items]
+            edges += [e] * len(items)
         self.faces.clear()
-        return out
+        if not faces:
+            return []
+        coll = Poly3DCollection(faces, facecolors=colors, edgecolors=edges, linewidths=0.4,
+                                zorder=Z_OBSTACLES)
+        ax.add_collection3d(coll, autolim=False)  # see _faces3d
+        return [coll]
 
 
 def _rgba(color: str, alpha: float) -> np.ndarray:
@@ -80,18 +97,23 @@ def _rgba(color: str, alpha: float) -> np.ndarray:
     return np.asarray(to_rgba(color, alpha))
 
 
-def _faces3d(ax, faces, color: str, edge: str | None, alpha: float, shade: bool):
+def _faces3d(ax, faces, color: str | None, edge: str | None, alpha: float, shade: bool,
+             colors=None, zorder: float = Z_OBSTACLES):
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     if isinstance(ax, FaceBatch):
-        ax.add(faces, color, edge, alpha, shade)
+        ax.add(faces, color, edge, alpha, shade, colors=colors)
         return ax
-    colors = _shaded(np.asarray(faces), color, alpha) if shade else color
+    if colors is None:
+        colors = _shaded(np.asarray(faces), color, alpha) if shade else _rgba(color, alpha)
     coll = Poly3DCollection(
         faces, facecolors=colors, edgecolors=edge if edge else "none",
-        linewidths=0.6 if edge else 0.0, alpha=None if shade else alpha,
+        linewidths=0.6 if edge else 0.0, zorder=zorder,
     )
-    ax.add_collection3d(coll)
+    # no autoscaling (plot_3d sets the limits): faces of unequal vertex counts are padded in
+    # the collection, and mplot3d's autoscale over the padding overflowed ("overflow
+    # encountered in scalar subtract", printed by `plan --out` on the LiDAR scenarios)
+    ax.add_collection3d(coll, autolim=False)
     return coll
 
 
@@ -156,6 +178,64 @@ def draw_solid(ob, ax, *, facets: int = FACETS[0]) -> list:
                        edge=st["edge"], alpha=0.5) for p in polygons(fp)]
 
 
+#: At most this many raster cells are drawn as tops; a larger surface is drawn on a coarser
+#: grid (blocks of k × k cells, each at the highest top within it).
+MAX_RASTER_TOPS = 12_000
+
+#: Colour map of the raster tops' heights (the top view's hillshade uses the same).
+RASTER_CMAP = "YlOrBr"
+
+
+def raster_tops(owner, max_cells: int = MAX_RASTER_TOPS):
+    """The tops of a raster source's obstacle cells (`eaoa.terrain.raster.RasterPrisms`):
+    (quads (M, 4, 3) [m], top heights (M,) [m], k) — one quad per cell at its top, or per block
+    of k × k cells at its highest top when there are more than ``max_cells``."""
+    g = owner.grid
+    i, j = np.asarray(owner.cell_i), np.asarray(owner.cell_j)
+    top = np.asarray(owner.hi, dtype=float)[:, 2]
+    k = max(1, int(np.ceil(np.sqrt(len(i) / max_cells)))) if len(i) else 1
+    if k > 1:
+        ncol = int(j.max()) // k + 1
+        key = (i // k) * ncol + j // k
+        uniq, inv = np.unique(key, return_inverse=True)
+        high = np.full(len(uniq), -np.inf)
+        np.maximum.at(high, inv, top)
+        i, j, top = (uniq // ncol) * k, (uniq % ncol) * k, high
+    x0 = g.x0 + j * g.res
+    y0 = g.y0 + i * g.res
+    x1, y1 = x0 + k * g.res, y0 + k * g.res
+    quads = np.stack([np.c_[x0, y0, top], np.c_[x1, y0, top], np.c_[x1, y1, top],
+                      np.c_[x0, y1, top]], axis=1)
+    return quads, top, k
+
+
+def draw_raster_tops(owners, ax) -> tuple[list, Any]:
+    """Each raster source's cells as their tops, coloured by height (`RASTER_CMAP`, 0 m to the
+    highest top), on ``ax`` or a `FaceBatch`: a readable surface where the prisms' walls would
+    be one brown mass. (legend handles, a ScalarMappable for a colour bar or None)"""
+    from matplotlib import colormaps
+    from matplotlib.cm import ScalarMappable
+    from matplotlib.colors import ListedColormap, Normalize
+    from matplotlib.patches import Patch
+
+    drawn = [(o, *raster_tops(o)) for o in owners]
+    drawn = [d for d in drawn if len(d[2])]
+    if not drawn:
+        return [], None
+    high = max(float(t.max()) for _, _, t, _ in drawn)
+    norm = Normalize(0.0, max(high, 1e-6))
+    # without the map's palest quarter: low roofs stay visible on the light grey panes
+    cmap = ListedColormap(colormaps[RASTER_CMAP](np.linspace(0.25, 1.0, 256)))
+    handles = []
+    for owner, quads, top, k in drawn:
+        rgba = cmap(norm(top))
+        rgba[:, 3] = 0.9
+        _faces3d(ax, quads, None, None, 0.9, shade=False, colors=rgba)
+        label = f"{owner.kind} cell tops" + (f" ({k}×{k} cells each)" if k > 1 else "")
+        handles.append(Patch(facecolor=cmap(0.6), label=label))
+    return handles, ScalarMappable(norm=norm, cmap=cmap)
+
+
 def _extent(ob) -> np.ndarray | None:
     """(xmin, ymin, 0, xmax, ymax, top) of an obstacle for the axes limits [m]."""
     fp = footprint_of(ob)
@@ -172,13 +252,14 @@ def _draw_ground(scenario, ax) -> list:
 
     for poly in polygons(scenario.area):
         ring = np.asarray(poly.exterior.coords)
-        ax.plot(ring[:, 0], ring[:, 1], np.zeros(len(ring)), color=AREA_EDGE, lw=1.4)
+        ax.plot(ring[:, 0], ring[:, 1], np.zeros(len(ring)), color=AREA_EDGE, lw=1.4,
+                zorder=Z_OUTLINE)
     handles = [Line2D([], [], color=AREA_EDGE, lw=1.4, label="area (ground)")]
     nfz = [p for z in scenario.no_fly_zones for p in polygons(z)]
     for poly in nfz:
         ring = np.asarray(poly.exterior.coords)
         ax.plot(ring[:, 0], ring[:, 1], np.zeros(len(ring)), color=NFZ_COLOR, lw=1.4,
-                linestyle="--")
+                linestyle="--", zorder=Z_OUTLINE)
     if nfz:
         handles.append(Line2D([], [], color=NFZ_COLOR, lw=1.4, linestyle="--", label="no-fly zone"))
     return handles
@@ -206,11 +287,12 @@ def _draw_terrain(scenario, ax) -> tuple[list, float]:
     X, Y = np.meshgrid(np.linspace(x0, x1, 41), np.linspace(y0, y1, 41))
     Z = t.height(X, Y)
     faces = _quads(X, Y, Z)
-    _faces3d(ax, faces, "#c9b99a", None, 0.45, shade=True)
+    _faces3d(ax, faces, "#c9b99a", None, 0.45, shade=True, zorder=Z_GROUND)
     for poly in polygons(scenario.area):
         ring = densify(np.c_[np.asarray(poly.exterior.coords)[:, :2], np.zeros(
             len(poly.exterior.coords))], t.grid.res)
-        ax.plot(ring[:, 0], ring[:, 1], t.height(ring[:, 0], ring[:, 1]), color=AREA_EDGE, lw=1.4)
+        ax.plot(ring[:, 0], ring[:, 1], t.height(ring[:, 0], ring[:, 1]), color=AREA_EDGE, lw=1.4,
+                zorder=Z_OUTLINE)
     handles = [Line2D([], [], color=AREA_EDGE, lw=1.4, label="area (on the ground)"),
                Patch(facecolor="#c9b99a", label=f"ground ({t.source})")]
     return handles, float(Z.min())
@@ -227,13 +309,14 @@ def draw_path_3d(path, ax) -> list:
     kinds = np.asarray(path.kinds, dtype=int)
     styles = [KIND_STYLES.get(int(k), KIND_STYLES[0]) for k in kinds]
     ax.add_collection3d(Line3DCollection(segments(pts), colors=[s["color"] for s in styles],
-                                         linewidths=[s["lw"] for s in styles]))
+                                         linewidths=[s["lw"] for s in styles], zorder=Z_PATH),
+                       autolim=False)
     handles = []
     for k in sorted(set(kinds.tolist())):
         ks = KIND_STYLES.get(int(k), KIND_STYLES[0])
         handles.append(Line2D([], [], color=ks["color"], lw=ks["lw"], label=f"path: {ks['label']}"))
     ax.scatter([pts[0, 0]], [pts[0, 1]], [pts[0, 2]], marker="^", s=70, color="black",
-               depthshade=False)
+               depthshade=False, zorder=Z_START)
     handles.append(Line2D([], [], marker="^", color="black", linestyle="", markersize=8,
                           label="start"))
     return handles
@@ -280,13 +363,24 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
 
         handles, z_floor = _draw_terrain(scenario, ax)
         path = flown(path, terrain)
+    ax.computed_zorder = False  # the draw order is Z_GROUND ... Z_START (see there)
     ext = [np.asarray(scenario.area.bounds)[[0, 1, 0, 2, 3, 2]] * np.array([1, 1, 0, 1, 1, 0])]
     many = len(scenario.obstacles) > MANY_OBSTACLES
     facets = FACETS[1] if many else FACETS[0]
-    # many obstacles: a few collections, one per style; over real ground the faces are lifted
-    target = FaceBatch() if many or terrain is not None else ax
+    # one collection of every obstacle face, sorted by depth; over real ground the faces are lifted
+    target = FaceBatch()
     kinds_seen: list[str] = []
+    from eaoa.terrain.draw import raster_owners
+    from eaoa.terrain.raster import RasterBlock
+
+    owners = raster_owners(scenario.obstacles)
+    raster_handles, heights = draw_raster_tops(owners, target)
     for ob in scenario.obstacles:
+        if isinstance(ob, RasterBlock):  # drawn as the tops of its source's cells
+            e = _extent(ob)
+            if e is not None:
+                ext.append(e)
+            continue
         if not draw_solid(ob, target, facets=facets):
             log.warning("obstacle %r cannot be drawn in 3-D", getattr(ob, "name", ""))
             continue
@@ -299,11 +393,11 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
         _lift_faces(target, terrain.height)
         rise = float(terrain.height(*np.asarray(scenario.area.bounds).reshape(2, 2).T).max())
         ext = [e + np.array([0, 0, 0, 0, 0, max(rise, 0.0)]) for e in ext]
-    if many or terrain is not None:
-        target.flush(ax)
+    target.flush(ax)
     for kind in kinds_seen:
         st = obstacle_style(kind)
         handles.append(Patch(facecolor=st["color"], edgecolor=st["edge"], label=st["label"]))
+    handles += raster_handles
     handles += draw_path_3d(path, ax)
     pts = np.asarray(path.points, dtype=float)
     if len(pts):
@@ -328,4 +422,7 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
     ax.set_title(title if title is not None else f"{scenario.name} — {method} in 3-D")
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.06), ncol=4,
               fontsize=9, frameon=False)
+    if heights is not None:
+        cb = fig.colorbar(heights, ax=ax, shrink=0.5, pad=0.08)
+        cb.set_label("cell top [m]" + (" above the ground below" if terrain is not None else ""))
     return fig
