@@ -272,15 +272,52 @@ def plot_decision(decision, ax=None, sub: bool = True, *, cmap: str = "Greys",
     return fig
 
 
+#: Font sizes of the overview's panel titles and of its heading [pt].
+PANEL_TITLE_PT, HEADING_PT = 10.0, 12.0
+
+
+def _fit_line(text, line: str, width: float, renderer) -> str:
+    """``line`` shortened with "…" until ``text`` (a Text artist) shows it within ``width`` [px]."""
+    text.set_text(line)
+    if text.get_window_extent(renderer).width <= width:
+        return line
+    lo, hi = 0, len(line)  # the longest prefix that fits, by bisection
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        text.set_text(line[:mid].rstrip() + "…")
+        if text.get_window_extent(renderer).width <= width:
+            lo = mid
+        else:
+            hi = mid - 1
+    return line[:lo].rstrip() + "…"
+
+
+def fit_titles(fig, axes, width_ratio: float) -> None:
+    """Shorten each line of the axes' titles (with "…") to ``width_ratio`` × its axes' width,
+    so that titles side by side never overlap (the obstacle names of LiDAR blocks are long)."""
+    renderer = fig.canvas.get_renderer()
+    for ax in axes:
+        t = ax.title
+        full = t.get_text()
+        width = width_ratio * ax.get_window_extent(renderer).width
+        t.set_text("\n".join(_fit_line(t, line, width, renderer) for line in full.split("\n")))
+
+
 def plot_decisions(decisions: Sequence, *, ncols: int = 3, sub: bool = True,
-                   titles: Sequence[str] | None = None, cmap: str = "Greys"):
+                   titles: Sequence[str] | None = None, cmap: str = "Greys",
+                   heading: str | None = None):
     """Small multiples of `plot_decision`, one panel per decision, one colour bar and legend.
+
+    The space above each row of panels is that of its titles' lines; a line too long for its
+    panel is shortened with "…" (`fit_titles`), so no two titles overlap, nor do they meet the
+    ``heading``.
 
     Parameters
     ----------
     decisions : sequence of Decision (at least one)
     ncols : panels per row
     titles : optional panel titles (default: the decision summaries)
+    heading : optional text above all the panels
 
     Returns
     -------
@@ -293,24 +330,35 @@ def plot_decisions(decisions: Sequence, *, ncols: int = 3, sub: bool = True,
         raise UserInputError(f"plot_decisions: ncols = {ncols} must be >= 1")
     ncols = min(ncols, len(decisions))
     nrows = -(-len(decisions) // ncols)
-    width, height = 3.6 * ncols + 1.4, 3.6 * nrows + 1.4
+    texts = [titles[i] if titles is not None else f"#{i + 1}: {decision_summary(d)}"
+             for i, d in enumerate(decisions)]
+    lines = max(t.count("\n") + 1 for t in texts)
+    title_in = (lines * 1.25 * PANEL_TITLE_PT + 8.0) / 72.0  # the titles' lines and pad [inch]
+    head_in = (1.6 * HEADING_PT) / 72.0 if heading else 0.0
+    panel = 3.6  # panel height with its tick labels [inch]
+    top_in = 0.2 + head_in + title_in
+    gap_in = 0.55 + title_in  # x tick labels, then the next row's titles
+    width = 3.6 * ncols + 1.4
+    height = top_in + nrows * panel + (nrows - 1) * gap_in + 0.95
     fig = new_figure((width, height), layout=None)
     right = 1.0 - 1.1 / width
     axes = fig.subplots(nrows, ncols, squeeze=False, gridspec_kw={
-        "left": 0.55 / width, "right": right, "bottom": 0.95 / height, "top": 1.0 - 0.75 / height,
-        "wspace": 0.25, "hspace": 0.55,
+        "left": 0.55 / width, "right": right, "bottom": 0.95 / height, "top": 1.0 - top_in / height,
+        "wspace": 0.25, "hspace": gap_in / panel,
     })
     for i, ax in enumerate(axes.flat):
         if i >= len(decisions):
             ax.set_visible(False)
             continue
-        d = decisions[i]
-        t = titles[i] if titles is not None else f"#{i + 1}: {decision_summary(d)}"
-        plot_decision(d, ax=ax, sub=sub, cmap=cmap, title=t, colorbar=False, legend=False)
-        ax.title.set_fontsize(10)
+        plot_decision(decisions[i], ax=ax, sub=sub, cmap=cmap, title=texts[i], colorbar=False,
+                      legend=False)
+        ax.title.set_fontsize(PANEL_TITLE_PT)
         if i % ncols:
             ax.set_ylabel("")
         ax.set_xlabel("" if i < len(decisions) - ncols else "lateral [m]")
+    fit_titles(fig, [ax for ax in axes.flat if ax.get_visible()], 1.2)
+    if heading:
+        fig.suptitle(heading, y=1.0 - 0.12 / height, va="top", fontsize=HEADING_PT)
     cax = fig.add_axes((right + 0.25 / width, 0.3, 0.15 / width, 0.4))
     cb = fig.colorbar(axes.flat[0].images[0], cax=cax)
     cb.set_label("occupancy")

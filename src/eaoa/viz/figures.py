@@ -139,10 +139,10 @@ def render_figures(
             obstacle = decision_obstacle(i, d, results[m], scenario, grid)
             head = (f"{m} " if several else "") + f"#{i + 1}" + (f" — {obstacle}" if obstacle else "")
             titles.append(f"{head}\n{decision_summary(d)}")
-        fig = plot_decisions([d for _, _, d in shown], ncols=min(4, len(shown)), titles=titles)
-        if len(shown) < len(every):
-            fig.suptitle(f"the first {len(shown)} of {len(every)} decisions",
-                         y=1.0 - 0.12 / fig.get_figheight(), va="top")
+        heading = (f"the first {len(shown)} of {len(every)} decisions"
+                   if len(shown) < len(every) else None)
+        fig = plot_decisions([d for _, _, d in shown], ncols=min(4, len(shown)), titles=titles,
+                             heading=heading)
         save("decisions", fig, "decisions.png", tight=False)
     for m, i, d in every:
         if i < n_figures:
