@@ -169,3 +169,70 @@ def test_projection_round_trip_within_two_centimetres(lat0, lon0, xy):
     latlng = np.asarray(project(np.asarray(xy)))
     x, y = LocalProjection(lat0, lon0).to_local(latlng[:, 1], latlng[:, 0])
     assert np.hypot(x - np.asarray(xy)[:, 0], y - np.asarray(xy)[:, 1]).max() < 0.02
+
+
+@pytest.fixture(scope="module")
+def away_plan(tmp_path_factory):
+    """The demo field moved 40 m east and 30 m north of its home: home outside the area."""
+    import yaml
+    from importlib import resources
+
+    from eaoa.pipeline import compare
+    from eaoa.scenario.load import parse_scenario
+
+    src = resources.files("eaoa.scenario.builtin").joinpath("demo.yaml")
+    doc = yaml.safe_load(src.read_text(encoding="utf-8"))
+    doc["area"] = {"polygon": [[x + 40, y + 30] for x, y in doc["area"]["polygon"]]}
+    doc.pop("obstacles")
+    doc.pop("no_fly_zones")
+    doc["name"] = "demo-away"
+    target = tmp_path_factory.mktemp("away") / "demo-away.yaml"
+    target.write_text(yaml.safe_dump(doc), encoding="utf-8")
+    return compare(parse_scenario(doc, target), ["basic"])
+
+
+def test_home_outside_the_area_is_in_the_bounds_fitted(away_plan):
+    sc = away_plan.scenario
+    doc = map_data(away_plan)
+    lat, lon = doc["home"]
+    assert (lat, lon) == (pytest.approx(sc.home.lat, abs=2e-7), pytest.approx(sc.home.lon, abs=2e-7))
+    (s, w), (n, e) = doc["bounds"]
+    assert s <= lat <= n and w <= lon <= e  # the page fits home in view, not only the area
+    for m in doc["methods"]:
+        p = np.asarray(m["path"])
+        assert (s <= p[:, 0]).all() and (p[:, 0] <= n).all()
+        assert (w <= p[:, 1]).all() and (p[:, 1] <= e).all()
+
+
+def test_page_lists_home_not_the_centre_as_origin(away_plan, tmp_path):
+    import lxml.html
+
+    from eaoa.webmap import write_map_page
+
+    page = write_map_page(away_plan, tmp_path)
+    html = lxml.html.fromstring(page.read_text(encoding="utf-8"))
+    terms = [dt.text_content() for dt in html.xpath('//dl[@class="kv"]/dt')]
+    assert "Home (take-off)" in terms and not any(t.startswith("Origin") for t in terms)
+    (dd,) = html.xpath('//dl[@class="kv"]/dt[.="Home (take-off)"]/following-sibling::dd[1]')
+    h = away_plan.scenario.home
+    assert f"{h.lat:.7f}° N" in dd.text_content() and f"{h.lon:.7f}° E" in dd.text_content()
+    assert "7.2 m above mean sea level" in dd.text_content()
+
+
+def test_lon_lat_area_lists_home_and_the_frame_centre(tmp_path):
+    from eaoa.webmap.page import _scenario_items
+
+    class Comparison:  # what _scenario_items reads
+        coverage = None
+
+    from shapely.geometry import Polygon
+
+    from eaoa.scenario.types import Origin, Scenario
+
+    Comparison.scenario = Scenario(
+        name="ll", area=Polygon([(0, 0), (10, 0), (10, 10), (0, 10)]),
+        projection_origin=Origin(lat=-33.5, lon=-70.6), home=Origin(lat=-33.5001, lon=-70.6002, alt=500),
+        home_xy=(-18.6, -11.1))
+    items = dict(_scenario_items(Comparison))
+    assert items["Home (take-off)"].startswith("33.5001000° S, 70.6002000° W, 500 m")
+    assert items["Local (0, 0)"].startswith("33.5000000° S, 70.6000000° W")

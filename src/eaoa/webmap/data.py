@@ -223,7 +223,8 @@ def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
     """The JSON document the map page draws, for a `eaoa.pipeline.Comparison`.
 
     Keys: ``crs`` ("geographic" or "local-metres"), ``origin`` ({lat, lon} or None), ``bounds``
-    ([[south, west], [north, east]] of the area), ``area``, ``zones`` and ``obstacles`` (each
+    ([[south, west], [north, east]] of the area, the home and the paths:
+    the page fits them in view), ``area``, ``zones`` and ``obstacles`` (each
     with ``rings``), ``home``, and ``methods`` (name, colour, dash, the 2-D ``path``, its detour
     ``pieces``, ``detours`` with their numbers and the ``image_key`` of their heatmap in ``images``, and
     ``metrics``). ``images`` maps ``"decision:<method>:<i>"`` (0-based) to PNG files; only its
@@ -233,7 +234,13 @@ def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
     images = dict(images or {})
     project = _Projector(sc)
     x0, y0, x1, y1 = sc.area.bounds
-    corners = project([[x0, y0], [x1, y1], [x0, y1], [x1, y0]])
+    # what the page fits in view: the area, the home (often outside it) and every path
+    seen = [np.array([[x0, y0], [x1, y1], [x0, y1], [x1, y0]]), np.atleast_2d(sc.home_xy)]
+    seen += [np.asarray(o.result.path.points, dtype=float)[:, :2]
+             for o in comparison.outcomes.values() if len(o.result.path.points)]
+    xy = np.vstack(seen)
+    corners = project([[xy[:, 0].min(), xy[:, 1].min()], [xy[:, 0].max(), xy[:, 1].max()],
+                       [xy[:, 0].min(), xy[:, 1].max()], [xy[:, 0].max(), xy[:, 1].min()]])
     lat = [c[0] for c in corners]
     lng = [c[1] for c in corners]
     obstacles = []

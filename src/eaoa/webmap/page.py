@@ -127,6 +127,12 @@ def _table(methods: list[dict]) -> str:
     )
 
 
+def _lat_lon(lat: float, lon: float) -> str:
+    """"52.1234567° N, 4.1234567° E" (south and west without a sign)."""
+    return (f"{abs(lat):.7f}° {'N' if lat >= 0 else 'S'}, "
+            f"{abs(lon):.7f}° {'E' if lon >= 0 else 'W'}")
+
+
 def _scenario_items(comparison) -> list[tuple[str, Any]]:
     sc = comparison.scenario
     x0, y0, x1, y1 = sc.area.bounds
@@ -136,9 +142,14 @@ def _scenario_items(comparison) -> list[tuple[str, Any]]:
         ("Area", f"{x1 - x0:.1f} m × {y1 - y0:.1f} m (bounding box), {sc.area.area:,.0f} m² "
                  f"({sc.area.area / 1e4:.2f} ha)"),
     ]
-    if sc.projection_origin is not None:
-        o = sc.projection_origin
-        items.append(("Origin (local 0, 0)", f"{o.lat:.7f}° N, {o.lon:.7f}° E"))
+    home, o = sc.home, sc.projection_origin
+    if home is not None:
+        hx, hy = sc.home_xy
+        items.append(("Home (take-off)", f"{_lat_lon(home.lat, home.lon)}, {home.alt:g} m above "
+                                         f"mean sea level; local ({hx:.1f}, {hy:.1f}) m"))
+    if o is not None and (home is None or (o.lat, o.lon) != (home.lat, home.lon)):
+        items.append(("Local (0, 0)", f"{_lat_lon(o.lat, o.lon)}, the area's centre (centre of "
+                                      "the map's projection)"))
     if grid is not None:
         items.append(("Grid", f"{grid.n_rows} rows × {grid.n_cols} columns of "
                               f"{grid.cell_width:.3f} m × {grid.cell_length:.3f} m, track "
