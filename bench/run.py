@@ -13,7 +13,9 @@ method but egcpp (``paper_all_s``) ≤ 0.5 s; ``scaling`` reports [kept cells, o
 over four squares (0.5, 1, 1.5, 2 km); ``pictures_1km_s`` (every picture of ``plan --out`` for
 the 1 km square with 200 obstacles) ≤ 5 s (issue #13). Mission figures are medians of 7 calls (3 with
 ``--quick``; ``paper_all_s`` 21 / 9) after one warm-up call; scenario generation and loading
-are not timed. ``--only KEY`` (repeatable) measures a subset.
+are not timed. ``plan_lidar_85x75_s``: an 85 m × 75 m field over the Autzen LiDAR sample of
+``../shared/data`` (issue 24), eaoa and flyover each, wall and CPU seconds. ``--only KEY``
+(repeatable) measures a subset.
 """
 
 from __future__ import annotations
@@ -322,6 +324,57 @@ def pictures_1km_cpu_s(opts: Options) -> float:
     return _PICTURES_CPU[-1]
 
 
+#: The LiDAR sample of ``shared/data`` beside the checkout or further up (laspy's Autzen trim,
+#: about 110 k points).
+AUTZEN_TRIM = next((p / "shared" / "data" / "terrain" / "autzen_trim.laz"
+                    for p in Path(__file__).resolve().parents[1:]
+                    if (p / "shared" / "data" / "terrain" / "autzen_trim.laz").is_file()),
+                   Path("shared/data/terrain/autzen_trim.laz"))
+
+
+def lidar_field_scenario():
+    """An 85 m × 75 m field on the plateau by Autzen Stadium over the `AUTZEN_TRIM` cloud
+    (class 1 at 2 m cells), home on the river bank 30 m south of it (issue 24, item 10): the
+    take-off transit and the detours are routed round the cloud's blocks. None without the file."""
+    from eaoa.scenario.load import parse_scenario
+
+    if not AUTZEN_TRIM.is_file():
+        return None
+    doc = {
+        "name": "autzen-85x75",
+        "area": {"polygon": [[-100, 30], [-15, 30], [-15, 105], [-100, 105]]},
+        "origin": {"lat": 44.05035034889137, "lon": -123.07106638409968, "alt": 125.3},
+        "uav": {"altitude": 12, "speed": 8, "rotation_rate": 30, "width": 0.69, "height": 0.375,
+                "clearance": 2.0, "max_altitude": 50},
+        "frame": {"h_min": 0, "h_max": 30, "max_growth": 3},
+        "obstacles": [{"source": "lidar", "file": str(AUTZEN_TRIM.resolve()), "classes": [1],
+                       "resolution": 2.0}],
+    }
+    return parse_scenario(doc, Path(__file__).resolve().parent / "autzen-85x75.yaml")
+
+
+@measurement("plan_lidar_85x75_s")
+def plan_lidar_85x75_s(opts: Options) -> dict[str, float] | None:
+    """`compare` per method (eaoa, flyover) on `lidar_field_scenario` [s], wall and CPU
+    (``*_cpu``; the machine may be shared); None without ``../shared/data``."""
+    sc = lidar_field_scenario()
+    if sc is None:
+        return None
+    out: dict[str, float] = {}
+    repeats = 1 if opts.repeats < 100 else 3
+    for m in ("eaoa", "flyover"):
+        cpu: list[float] = []
+
+        def once(m=m, cpu=cpu):
+            t = time.process_time()
+            _plan(sc, [m])
+            cpu.append(time.process_time() - t)
+
+        out[m] = round(median_s(once, repeats, warmup=0), 3)
+        out[f"{m}_cpu"] = round(statistics.median(cpu), 3)
+    return out
+
+
 def _survey_wpl(path: Path, n: int = 10_000) -> None:
     """A QGC WPL 110 lawnmower survey of `n` waypoints (200 m sweeps 5 m apart, 30 m up)
     near Pisa, with take-off, one speed change and RTL."""
@@ -424,6 +477,8 @@ def _table(doc: dict[str, Any]) -> str:
         if key == "scaling":
             lines.append("scaling           cells  obstacles  seconds")
             lines += [f"                  {c:>5}  {o:>9}  {t:7.3f}" for c, o, t in value]
+        elif value is None:
+            lines.append(f"{key:<17} (not measured: its data is missing)")
         elif isinstance(value, dict):
             inner = ", ".join(f"{k} {v:.4g}" for k, v in value.items())
             lines.append(f"{key:<17} {inner}")
