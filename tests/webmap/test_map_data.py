@@ -174,8 +174,9 @@ def test_projection_round_trip_within_two_centimetres(lat0, lon0, xy):
 @pytest.fixture(scope="module")
 def away_plan(tmp_path_factory):
     """The demo field moved 40 m east and 30 m north of its home: home outside the area."""
-    import yaml
     from importlib import resources
+
+    import yaml
 
     from eaoa.pipeline import compare
     from eaoa.scenario.load import parse_scenario
