@@ -139,7 +139,8 @@ def _long_titled_overview(heading=None):
     ds = [make_decision(k) for k in ("tree", "board", "tree", "board", "tree", "none")]
     titles = [f"eaoa-optimal #{i + 1} — lidar 'autzen-stadium.laz classes 1 cells #{100 + i}'"
               f"\nclimb 2.2 m, right 0.4 m" for i in range(len(ds))]
-    return plot_decisions(ds, ncols=3, titles=titles, heading=heading)
+    extra = {} if heading is None else {"heading": heading}
+    return plot_decisions(ds, ncols=3, titles=titles, **extra)
 
 
 def test_decision_overview_titles_do_not_overlap():
