@@ -72,21 +72,23 @@ class FaceBatch:
                       else np.tile(_rgba(color, alpha), (len(faces), 1)))
         self.faces.setdefault((edge,), []).extend(zip(faces, np.asarray(colors), strict=True))
 
-    def flush(self, ax) -> list:
-        """One Poly3DCollection of every face gathered (edges per face), or none."""
+    def flush(self, ax, edges: bool = True) -> list:
+        """One Poly3DCollection of every face gathered (edges per face; none without
+        ``edges``: their strokes, even transparent, double the drawing time of a scene of
+        hundreds of solids), or none."""
         from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-        faces, colors, edges = [], [], []
+        faces, colors, edge_rgba = [], [], []
         for (edge,), items in self.faces.items():
             e = _rgba(edge, 1.0) if edge else np.zeros(4)
             faces += [f for f, _ in items]
             colors += [c for _, c in items]
-            edges += [e] * len(items)
+            edge_rgba += [e] * len(items)
         self.faces.clear()
         if not faces:
             return []
-        coll = Poly3DCollection(faces, facecolors=colors, edgecolors=edges, linewidths=0.4,
-                                zorder=Z_OBSTACLES)
+        coll = Poly3DCollection(faces, facecolors=colors, edgecolors=edge_rgba,
+                                linewidths=0.4 if edges else 0.0, zorder=Z_OBSTACLES)
         ax.add_collection3d(coll, autolim=False)  # see _faces3d
         return [coll]
 
@@ -393,7 +395,7 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
         _lift_faces(target, terrain.height)
         rise = float(terrain.height(*np.asarray(scenario.area.bounds).reshape(2, 2).T).max())
         ext = [e + np.array([0, 0, 0, 0, 0, max(rise, 0.0)]) for e in ext]
-    target.flush(ax)
+    target.flush(ax, edges=not many)
     for kind in kinds_seen:
         st = obstacle_style(kind)
         handles.append(Patch(facecolor=st["color"], edgecolor=st["edge"], label=st["label"]))
