@@ -4,8 +4,9 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+DOCS_STAMP := $(VENV)/.docs-installed
 
-.PHONY: all install demo test lint bench clean browser
+.PHONY: all install demo test lint docs bench clean browser
 
 all: test
 
@@ -26,6 +27,15 @@ install: $(STAMP)
 demo: $(STAMP)
 	@$(BIN)/eaoa plan paper-1 --method all --out demo-out
 
+# The reference of docs/ as a static site in site/ (open site/index.html): strict, so a broken
+# link, anchor or API reference fails; offline (no plugin or font fetches anything).
+$(DOCS_STAMP): $(STAMP) pyproject.toml
+	@set -o pipefail; $(PIP) install -e '.[docs]' 2>&1 | { grep -v "$(NOISE)" || true; } >&2
+	@touch $(DOCS_STAMP)
+
+docs: $(DOCS_STAMP)
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict
+
 lint: $(STAMP)
 	$(BIN)/ruff check src tests bench examples
 
@@ -40,4 +50,4 @@ bench: $(STAMP)
 	$(BIN)/python bench/run.py
 
 clean:
-	rm -rf $(VENV) demo-out .pytest_cache .ruff_cache
+	rm -rf $(VENV) demo-out site .pytest_cache .ruff_cache

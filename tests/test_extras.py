@@ -62,7 +62,8 @@ def test_every_extra_in_pyproject_is_listed_with_its_modules():
     for extra, modules in EXTRAS.items():
         dists = [re.split(r"[<>=!~\[ ;]", r, maxsplit=1)[0] for r in req[extra]]
         assert [_MODULE_OF.get(d, d) for d in dists] == list(modules), extra
-    optional = {k for k in req if k not in ("test", "all")}
+    # test and docs are the checkout's tools (make test, make docs), not features eaoa imports
+    optional = {k for k in req if k not in ("test", "all", "docs")}
     assert optional == set(EXTRAS)
 
 

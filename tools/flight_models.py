@@ -1,5 +1,5 @@
 """Calibrate the built-in vehicle profiles on the real flights in ../shared/data/flights and
-write the README's "Flight model" table: per flight, measured vs predicted time and energy of
+write the tables of docs/flight-model.md: per flight, measured vs predicted time and energy of
 every energy model (linear, zeng, difranco, flight), fit residuals and held-out errors.
 
     python tools/flight_models.py [--shared DIR] [--write-profiles] [--folds K] [--out FILE.md]
