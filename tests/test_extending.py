@@ -1,4 +1,4 @@
-"""The README's "Extending" recipes work as written: a new export format (and, below, a new
+"""The recipes of docs/extending.md work as written: a new export format (and, below, a new
 energy model and planner method) is one file plus one registry entry, and the command line
 picks it up. Each recipe's file is written into a temporary module here, as a newcomer would."""
 
