@@ -18,6 +18,7 @@ nav:
   - Using it:
       - Scenario files: scenarios.md
       - Real data and terrain: terrain.md
+      - "Surveys: camera, overlaps, photos": survey.md
       - Commands: commands.md
       - The methods: methods.md
       - Conventions: conventions.md
