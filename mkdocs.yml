@@ -41,6 +41,7 @@ nav:
           - Comparing methods: api/pipeline.md
           - Energy models: api/energy.md
           - Flight model: api/flight.md
+          - Surveys: api/survey.md
           - Missions: api/export.md
           - The independent checker: api/check.md
           - "The paper's experiments": api/paper.md
