@@ -120,7 +120,12 @@ def _name(page: Path) -> str:
     return str(page.relative_to(ROOT))
 
 
-@pytest.mark.parametrize("page", PAGES, ids=_name)
+#: the pages with a console or sh block (the others have no command sample to run)
+SAMPLE_PAGES = [p for p in PAGES
+                if any(b.group("lang") in ("console", "sh") for b in FENCE.finditer(p.read_text()))]
+
+
+@pytest.mark.parametrize("page", SAMPLE_PAGES, ids=_name)
 def test_command_samples_run_and_show_their_output(page, tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(common.console, "width", 110)  # as printed into a pipe
