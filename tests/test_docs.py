@@ -255,7 +255,7 @@ def test_site_builds_strictly_offline(tmp_path):
 
 
 SPEEDS = re.compile(
-    r"caps it at its fitted speed cap, (?P<iris_cap>[\d.]+) m/s .*? the M100 \(cap (?P<m100_cap>[\d.]+)"
+    r"profile's limit is its airframe's, (?P<iris_cap>[\d.]+) m/s .*? M100 \(limit (?P<m100_cap>[\d.]+)"
     r" m/s\).*? the Iris\+ peaks at (?P<iris_peak_1>[\d.]+) m/s \(Scenario 1\) and "
     r"(?P<iris_peak_2>[\d.]+) m/s \(Scenario 2\) and averages (?P<iris_mean_1>[\d.]+) and "
     r"(?P<iris_mean_2>[\d.]+) m/s; the M100 peaks at (?P<m100_peak_1>[\d.]+) and "
