@@ -37,7 +37,9 @@ def _write_table(path: Path, messages: dict[str, str]) -> None:
     rows = ["| case | the one line (exit code 2) |", "|---|---|"]
     for name in sorted(messages):
         msg = messages[name].removeprefix("eaoa: error: ").replace("|", "\\|")
-        rows.append(f"| `{name}` | {msg} |")
+        # a code span: a message's [0][1] or <file> is not Markdown (the strict docs build fails
+        # on [..][0] as a reference to nothing)
+        rows.append(f"| `{name}` | ``{msg}`` |" if "`" in msg else f"| `{name}` | `{msg}` |")
     path.write_text(head + "<!-- cases -->\n" + "\n".join(rows) + "\n", encoding="utf-8")
 
 
