@@ -22,6 +22,7 @@ nav:
       - Commands: commands.md
       - The methods: methods.md
       - Conventions: conventions.md
+      - Hostile input and faults: hostile-input.md
   - Results:
       - The paper reproduced: paper.md
       - Flight model: flight-model.md
