@@ -15,12 +15,14 @@ validation:
   anchors: warn
 nav:
   - Home: index.md
+  - Install: install.md
   - Using it:
       - Scenario files: scenarios.md
       - Real data and terrain: terrain.md
       - "Surveys: camera, overlaps, photos": survey.md
       - Commands: commands.md
       - The methods: methods.md
+      - "Comparing methods: no plan, best, frame defaults": comparison.md
       - Conventions: conventions.md
       - Hostile input and faults: hostile-input.md
   - Results:
@@ -39,7 +41,7 @@ nav:
           - "Phase 2: one decision": api/avoidance.md
           - Obstacles: api/scene.md
           - Planners: api/planners.md
-          - Comparing methods: api/pipeline.md
+          - Pipeline and metrics: api/pipeline.md
           - Energy models: api/energy.md
           - Flight model: api/flight.md
           - Surveys: api/survey.md
