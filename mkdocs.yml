@@ -23,6 +23,7 @@ nav:
       - Commands: commands.md
       - The methods: methods.md
       - "Comparing methods: no plan, best, frame defaults": comparison.md
+      - Reading the pictures: pictures.md
       - Conventions: conventions.md
       - Hostile input and faults: hostile-input.md
   - Results:
