@@ -53,6 +53,13 @@ class Visit:
         self.context = browser.new_context(viewport={"width": 1280, "height": 800})
         self.context.set_default_timeout(TIMEOUT_MS)
         self.context.set_offline(offline)
+        if offline:
+            # Chromium 150 with playwright 1.66 applies the context's offline emulation to the
+            # network but not to navigator.onLine on a page's first load (it reads true there and
+            # false only after a toggle); a browser that is really offline reads false
+            self.context.add_init_script(
+                "Object.defineProperty(Navigator.prototype, 'onLine', {get: () => false});"
+            )
         self.errors: list[str] = []
         self.outside: list[str] = []
         self.tiles: list[str] = []
