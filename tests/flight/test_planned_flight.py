@@ -13,11 +13,12 @@ import yaml
 
 from eaoa.cli.main import main
 from eaoa.flight.fly import fly_mission, planned_flight
+from eaoa.flight.merge import merge_straight_runs
 from eaoa.flight.mission import NAV_LAND, NAV_TAKEOFF, NAV_WAYPOINT, mission_from_flight
 from eaoa.flight.trajectory import build_route
 from eaoa.flight.vehicle import dump_vehicle, load_vehicle
 
-PREDICTED = {"vehicle", "payload_kg", "time_s", "energy_kj", "battery_pct", "phases"}
+PREDICTED = {"vehicle", "payload_kg", "time_s", "energy_kj", "battery_pct", "phases", "sorties"}
 
 
 def run(capsys, *args):
@@ -227,7 +228,7 @@ def test_over_real_ground_the_flight_follows_the_ground(capsys):
     sc = load_scenario("autzen-slope")
     outcome = compare(sc, ["eaoa"], with_coverage=False).outcomes["eaoa"]
     rep = planned_flight(sc, outcome, "m100")
-    air = flown(outcome.flight.path.merged(), sc.terrain)
+    air = flown(merge_straight_runs(outcome.flight.airborne), sc.terrain)  # the waypoints flown
     route = rep.trajectory.route.points + np.array([*outcome.flight.home[:2], 0.0])
     assert route[:, 2].max() == pytest.approx(air.points[:, 2].max())
     assert route[:, 2].max() > outcome.flight.path.points[:, 2].max() + 1.0  # climbs the slope

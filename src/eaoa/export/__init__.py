@@ -39,6 +39,7 @@ from eaoa.export.common import (
     GeoMission,
     MissionOptions,
     atomic_write_many,
+    cuts_corners,
     geo_mission,
     mission_geodetic,
     split_mission,
@@ -57,6 +58,7 @@ __all__ = [
     "EXPORT_FORMATS",
     "ExportFormat",
     "MissionOptions",
+    "cuts_corners",
     "export_mission",
     "format_for_suffix",
     "mission_files",
@@ -205,16 +207,16 @@ def render_mission(
 
 
 def mission_parts(
-    path: Path, scenario: Scenario, fmt: str, *, options: MissionOptions | None = None
+    path: Path, scenario: Scenario, fmt: str, *, options: MissionOptions | None = None,
+    flown=None,
 ) -> list[GeoMission]:
-    """The mission split at the format's (or ``options.max_waypoints``') waypoint limit."""
+    """The mission split at the format's (or ``options.max_waypoints``') waypoint limit;
+    ``flown`` the flown mission (`eaoa.flight.flown.FlownMission`) of ``path`` when it has
+    been built (and priced) already, so that it is written as it is."""
     spec = _format(fmt)
     options = options or MissionOptions()
-    mission: GeoMission = geo_mission(path, scenario, options)
-    if spec.name in ("plan", "waypoints", "dji-wpml"):  # autopilots cut corners: radii and
-        from eaoa.export.corners import with_flown_clearance  # stops that keep it clear (§13)
-
-        mission = with_flown_clearance(mission, scenario)
+    # autopilots cut corners: radii and stops that keep the flown path clear (SPEC §13)
+    mission: GeoMission = geo_mission(path, scenario, options, fmt=spec.name, flown=flown)
     parts = split_mission(mission, _limit(spec, options))
     if spec.name in ("plan", "waypoints"):
         parts = _fit_autopilot(mission, parts, options)
@@ -335,49 +337,52 @@ def sortie_files(
     method: str = "eaoa",
     budget_kj: float | None = None,
     options: MissionOptions | None = None,
+    vehicle: str | None = None,
+    payload_kg: float | None = None,
 ) -> dict[FsPath, str | bytes]:
-    """The files of a mission flown in sorties (`eaoa.export.sorties.split_sorties`): one mission
-    per sortie, ``name-sortie-1.ext``, ``name-sortie-2.ext``, ... (each split further at the
-    format's waypoint limit: ``name-sortie-1-1.ext``, ...), and ``name-sorties.json`` with each
-    sortie's files, coverage vertices, energy [kJ] and resume point (lat, lon [deg], height above
-    home [m]). Write them with `atomic_write_many` (all or none)."""
+    """The files of a mission flown in sorties (`eaoa.export.sorties.split_sorties`, or
+    `eaoa.export.sorties.vehicle_sorties`' priced sorties, whose flown missions are written as
+    they were priced): one mission per sortie, ``name-sortie-1.ext``, ``name-sortie-2.ext``, ...
+    (each split further at the format's waypoint limit: ``name-sortie-1-1.ext``, ...), and
+    ``name-sorties.json`` with the vehicle and payload, each sortie's files, coverage vertices,
+    energy [kJ] (and, priced by a vehicle, time [s] and battery share [%]) and resume point
+    (lat, lon [deg], height above home [m]). Write them with `atomic_write_many` (all or none)."""
     from eaoa.export.common import dumps_json, mission_geodetic
 
     spec = _format(fmt)
     target = FsPath(os.fspath(out_file))
     files: dict[FsPath, str | bytes] = {}
     summary = []
-    for s in sorties:
+    for item in sorties:
+        s = getattr(item, "sortie", item)
+        report = getattr(item, "report", None)
         base = target.with_name(f"{target.stem}-sortie-{s.index}{target.suffix}")
         metrics = {"energy_kj": float(s.energy_kj), "length_m": float(s.coverage.length_m)}
-        parts = mission_parts(s.mission, scenario, fmt, options=options)
+        parts = mission_parts(s.mission, scenario, fmt, options=options,
+                              flown=getattr(item, "flown", None))
         names = part_file_names(base, len(parts))
         for name, part in zip(names, parts, strict=True):
             files[name] = spec.render(part, method=method, metrics=metrics)
         lon, lat, alt_rel, _ = mission_geodetic(s.coverage, scenario)
-        summary.append(
-            {
-                "sortie": s.index,
-                "files": [n.name for n in names],
-                "coverage_vertices": [int(s.start), int(s.stop)],
-                "energy_kj": float(s.energy_kj),
-                "resume": {
-                    "lat": float(lat[0]),
-                    "lon": float(lon[0]),
-                    "alt_rel_m": float(alt_rel[0]),
-                },
-                "stop": {
-                    "lat": float(lat[-1]),
-                    "lon": float(lon[-1]),
-                    "alt_rel_m": float(alt_rel[-1]),
-                },
-            }
-        )
+        entry = {
+            "sortie": s.index,
+            "files": [n.name for n in names],
+            "coverage_vertices": [int(s.start), int(s.stop)],
+            "energy_kj": float(s.energy_kj),
+            "resume": {"lat": float(lat[0]), "lon": float(lon[0]), "alt_rel_m": float(alt_rel[0])},
+            "stop": {"lat": float(lat[-1]), "lon": float(lon[-1]), "alt_rel_m": float(alt_rel[-1])},
+        }
+        if report is not None:
+            entry.update(time_s=float(report.time_s), battery_pct=float(report.battery_pct),
+                         waypoints=sum(len(p) for p in parts) - (len(parts) - 1))
+        summary.append(entry)
     doc = {
         "scenario": scenario.name,
         "method": method,
         "format": spec.name,
         "budget_kj": None if budget_kj is None else float(budget_kj),
+        "vehicle": vehicle,
+        "payload_kg": None if payload_kg is None else float(payload_kg),
         "sorties": summary,
     }
     files[target.with_name(f"{target.stem}-sorties.json")] = dumps_json(doc)

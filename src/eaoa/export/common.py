@@ -36,6 +36,7 @@ from pyproj import Geod
 from shapely.geometry import Polygon
 
 from eaoa.errors import ExportError
+from eaoa.flight.flown import FlownMission, FlyOptions
 from eaoa.geo import LocalProjection
 from eaoa.path import Path, SegmentKind
 from eaoa.scenario.types import Scenario
@@ -50,8 +51,10 @@ __all__ = [
     "MissionOptions",
     "atomic_write",
     "atomic_write_many",
+    "cuts_corners",
     "dumps_json",
     "fixed",
+    "fly_options",
     "geo_mission",
     "headings_deg",
     "mission_geodetic",
@@ -231,9 +234,10 @@ class GeoMission:
     options : MissionOptions
     accept_m : ndarray, shape (N,), optional
         Acceptance (corner) radius to write at each waypoint, MAVLink NAV_WAYPOINT p2 [m]; 0 =
-        the autopilot's default. Set by `eaoa.export.corners.with_flown_clearance`.
+        the autopilot's default. Set by `geo_mission` with ``corners``.
     stop : ndarray of bool, shape (N,), optional
-        Waypoints where the vehicle must stop (no corner cut keeps the clearance there).
+        Waypoints where the vehicle must stop (no corner cut keeps the clearance there; for
+        ArduPilot also where the safe radius is below its default); ``hold_s`` holds there.
     first_index : int
         Index of the first waypoint in the whole mission (a part of a split mission starts
         later; see `split_mission`).
@@ -262,6 +266,7 @@ class GeoMission:
     accept_m: np.ndarray | None = None
     stop: np.ndarray | None = None
     photo_span: tuple[int, int] | None = None
+    flown: FlownMission | None = None  #: the flown mission these waypoints are (`geo_mission`)
 
     def __post_init__(self) -> None:
         n = len(self.lon)
@@ -317,6 +322,7 @@ class GeoMission:
             accept_m=self.accept_m[sl],
             stop=self.stop[sl],
             first_index=self.first_index + start,
+            flown=None if self.flown is None else self.flown.part(start, stop),
         )
 
 
@@ -418,18 +424,6 @@ def mission_geodetic(
     return np.atleast_1d(lon), np.atleast_1d(lat), alt_rel, alt_amsl
 
 
-def _segment_speeds(path: Path, scenario: Scenario, options: MissionOptions) -> np.ndarray:
-    cruise = float(scenario.uav.speed)
-    seg = np.full(len(path.kinds), cruise)
-    for kind, v in options.speeds.items():
-        if v is None:
-            continue
-        if not (math.isfinite(float(v)) and float(v) > 0):
-            raise ExportError(f"speed of {SegmentKind(kind).name.lower()} legs: must be > 0 m/s")
-        seg[np.asarray(path.kinds) == int(kind)] = float(v)
-    return seg
-
-
 def follows_terrain(options: MissionOptions) -> bool:
     """Whether the vehicle is to follow the ground itself (``altitude`` terrain, or DJI's
     ``realTimeFollowSurface`` height mode): heights above the ground, no legs cut."""
@@ -437,34 +431,61 @@ def follows_terrain(options: MissionOptions) -> bool:
         str(options.height_mode).strip().lower() == "realtimefollowsurface")
 
 
-def geo_mission(
-    path: Path, scenario: Scenario, options: MissionOptions | None = None
-) -> GeoMission:
-    """Everything the writers need, converted once (`mission_geodetic` plus home and zones).
+#: the formats whose vehicles cut corners: MAVLink autopilots (acceptance radii, stops as holds)
+#: and DJI WPML (turns damped by the same radii, stops where none is safe)
+CORNER_FORMATS = ("plan", "waypoints", "dji-wpml")
+MAVLINK_FORMATS = ("plan", "waypoints")  #: the formats ``--firmware`` is for
 
-    With ``options.merge`` (the default) the straight runs are merged first
-    (`eaoa.export.merge.merge_straight_runs`).
+
+def cuts_corners(fmt: str | None) -> bool:
+    """Whether the vehicle flying a mission of format ``fmt`` cuts its corners (`CORNER_FORMATS`:
+    the largest safe corner radius and the stops are part of its flown mission); Litchi missions
+    stop at every waypoint, the others are not flown."""
+    return fmt in CORNER_FORMATS
+
+
+def fly_options(options: MissionOptions, fmt: str | None = None) -> FlyOptions:
+    """The flight-relevant part of ``options`` for a mission of format ``fmt``
+    (`eaoa.flight.flown.FlyOptions`): merging, holds, speeds, ground following, corner radii
+    and stops where the format's vehicle cuts corners (`cuts_corners`), and the firmware for the
+    MAVLink formats (ArduPilot stops below its WPNAV_RADIUS; the others fly as PX4 does)."""
+    firmware = str(options.firmware) if fmt in MAVLINK_FORMATS else "px4"
+    return FlyOptions(merge=bool(options.merge), firmware=firmware,
+                      hover_s=float(options.hover_s), speeds=dict(options.speeds),
+                      corners=cuts_corners(fmt), follow_ground=not follows_terrain(options))
+
+
+def geo_mission(
+    path: Path, scenario: Scenario, options: MissionOptions | None = None, *,
+    fmt: str | None = None, flown: FlownMission | None = None,
+) -> GeoMission:
+    """Everything the writers need, converted once: the flown mission
+    (`eaoa.flight.flown.flown_mission` of ``path`` under ``options``: straight runs merged unless
+    ``options.merge`` is False, legs cut along a DTM, holds, speeds, and for a format ``fmt``
+    whose vehicle cuts corners the acceptance radii and stops: `fly_options`) in geographic
+    coordinates, with home and zones. ``flown`` is that mission when it has been built already
+    (it is then written as it is). ``hold_s`` is the mission's own hold (``--hover``); the
+    MAVLink writer holds at least `eaoa.flight.clearance.STOP_HOLD_S` at the stops, as the
+    flown mission does.
     """
-    from eaoa.export.merge import merge_straight_runs
     from eaoa.export.survey import photo_plan
+    from eaoa.flight.flown import flown_mission
     from eaoa.survey import DEFAULT_GIMBAL_PITCH_DEG, survey_span
 
     options = options or MissionOptions()
-    if len(path) == 0:
+    if len(path) == 0 and flown is None:
         raise ExportError(f"nothing to export: the path of scenario '{scenario.name}' is empty")
     proj = _projection(scenario)
     if options.altitude is not None and options.altitude not in ALTITUDE_MODES:
         raise ExportError(f"--altitude {options.altitude!r}: choose one of "
                           f"{', '.join(ALTITUDE_MODES)}")
-    if options.merge:
-        path = merge_straight_runs(path)
-    if scenario.terrain is not None and not follows_terrain(options):
-        from eaoa.terrain.ground import follow_ground
-
-        pts, kinds = follow_ground(path.points, path.kinds, scenario.terrain)
-        path = Path(pts, kinds)
     if not (math.isfinite(float(options.hover_s)) and float(options.hover_s) >= 0):
         raise ExportError(f"--hover {options.hover_s!r}: must be a time >= 0 s")
+    for kind, v in options.speeds.items():
+        if v is not None and not (math.isfinite(float(v)) and float(v) > 0):
+            raise ExportError(f"speed of {SegmentKind(kind).name.lower()} legs: must be > 0 m/s")
+    if flown is None:
+        flown = flown_mission(scenario, path, fly_options(options, fmt))
     photo = None
     if options.front_overlap is not None or scenario.survey is not None:
         photo = photo_plan(scenario, options.front_overlap, options.side_overlap)
@@ -472,7 +493,9 @@ def geo_mission(
         photo_plan(scenario, 0.0, options.side_overlap)  # checked even without triggering
     if photo is not None and options.gimbal_pitch_deg is None:  # mapping: nadir unless set
         options = replace(options, gimbal_pitch_deg=DEFAULT_GIMBAL_PITCH_DEG)
-    lon, lat, alt_rel, alt_amsl = mission_geodetic(path, scenario)
+    xyz = flown.xyz
+    lon, lat = proj.to_lonlat(xyz[:, 0], xyz[:, 1])
+    lon, lat = np.atleast_1d(lon), np.atleast_1d(lat)
     home = scenario.home
     hx, hy = proj.to_local(home.lon, home.lat)
     off = math.hypot(float(hx) - scenario.home_xy[0], float(hy) - scenario.home_xy[1])
@@ -481,29 +504,30 @@ def geo_mission(
             "scenario '%s': home (%.7f, %.7f) projects %.1f m away from home_xy %s",
             scenario.name, home.lat, home.lon, off, scenario.home_xy,
         )  # fmt: skip
-    seg = _segment_speeds(path, scenario, options)
-    speeds = np.append(seg, seg[-1]) if len(seg) else np.full(len(path), float(scenario.uav.speed))
     return GeoMission(
         scenario_name=scenario.name,
-        xyz=np.asarray(path.points, dtype=float).reshape(-1, 3),
+        xyz=xyz,
         lon=lon,
         lat=lat,
-        alt_rel=alt_rel,
-        alt_amsl=alt_amsl,
-        alt_agl=np.asarray(path.points, dtype=float).reshape(-1, 3)[:, 2].copy(),
+        alt_rel=flown.alt_rel,
+        alt_amsl=float(home.alt) + flown.alt_rel,
+        alt_agl=xyz[:, 2].copy(),
         home_lat=float(home.lat),
         home_lon=float(home.lon),
         home_alt=float(home.alt),
         speed=float(scenario.uav.speed),
         area=_rings_lonlat(scenario.area, proj),
         no_fly_zones=[_rings_lonlat(z, proj) for z in scenario.no_fly_zones],
-        kinds=np.asarray(path.kinds, dtype=np.int8),
-        speeds=speeds,
-        hold_s=np.full(len(path), float(options.hover_s)),
+        kinds=flown.kinds,
+        speeds=flown.speeds,
+        hold_s=np.full(len(flown), float(options.hover_s)),
         yaw_deg=headings_deg(lon, lat),
         photo=photo,
-        photo_span=None if photo is None else survey_span(path.kinds),
+        photo_span=None if photo is None else survey_span(flown.kinds),
         options=options,
+        accept_m=flown.accept_m,
+        stop=flown.stop,
+        flown=flown,
     )
 
 

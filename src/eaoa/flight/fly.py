@@ -13,6 +13,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from eaoa.flight.flown import FlownMission, FlyOptions, flown_mission
 from eaoa.flight.logs import FlightLog
 from eaoa.flight.mission import Mission, mission_from_flight, mission_from_path
 from eaoa.flight.trajectory import PHASES, Trajectory, build_route, path_route, solve
@@ -24,9 +25,11 @@ __all__ = [
     "compare_with_log",
     "flight_mission",
     "flown_trajectory",
+    "fly_flown",
     "fly_mission",
     "fly_path",
     "planned_flight",
+    "planned_mission",
     "predict_path",
     "scenario_flight",
     "scenario_vehicle",
@@ -77,21 +80,30 @@ class FlightReport:
         }
 
 
-def battery_warnings(energy_kj: float, vehicle: Vehicle) -> list[str]:
+def battery_warnings(energy_kj: float, vehicle: Vehicle, sorties: list[float] | None = None) -> list[str]:
     """The warning (one line, or none) for a flight of `energy_kj` [kJ] by `vehicle`: more than
-    the usable battery energy (it cannot be flown on one battery), or into the reserve."""
+    the usable battery energy (it cannot be flown on one battery), or into the reserve.
+    `sorties`, the energies [kJ] of the sorties ``eaoa export --vehicle`` splits it into
+    (`eaoa.export.sorties.vehicle_sorties`), names them; else their least number is estimated."""
     usable = vehicle.usable_energy_kj
     budget = usable * (1.0 - vehicle.reserve_fraction)
     share = 100.0 * energy_kj / usable
-    if energy_kj > usable:
+    if sorties is not None:
+        n = len(sorties)
+        each = " + ".join(f"{e:.1f}" for e in sorties)
+        split = (f"eaoa export --vehicle flies it in {n} sorties of at most {budget:.1f} kJ, "
+                 f"{each} kJ")
+    else:
         n = math.ceil(energy_kj / budget) if budget > 0 else 0
+        split = f"at least {n} sorties within the reserve; eaoa export --vehicle splits it"
+    if energy_kj > usable:
         return [f"battery: the flight needs {energy_kj:.1f} kJ, {share:.0f} % of the usable energy "
                 f"of {vehicle.name}'s battery ({usable:.1f} kJ): it cannot be flown on one battery "
-                f"(at least {n} sorties within the reserve; eaoa export --vehicle splits it)"]
+                f"({split})"]
     if energy_kj > budget:
         return [f"battery: the flight needs {energy_kj:.1f} kJ, {share:.0f} % of the usable energy "
                 f"of {vehicle.name}'s battery: it eats into the {100 * vehicle.reserve_fraction:.0f} % "
-                "reserve"]
+                f"reserve ({split})"]
     return []
 
 
@@ -210,38 +222,34 @@ def planned_flight(scenario, outcome, vehicle: Vehicle | str | None = None,
         note = ("predicted flight: no whole flight planned, so the coverage path flown from home "
                 "with RTL (its transit and return legs unchecked)")
         return replace(rep, warnings=(*rep.warnings, note))
-    return fly_mission(flight_mission(scenario, flight), v, payload)
+    return fly_flown(planned_mission(scenario, flight), v, payload)
 
 
-def flight_mission(scenario, flight, method: str = "", *, clear_corners: bool = True) -> Mission:
+def fly_flown(flown: FlownMission, vehicle: Vehicle | str, payload_kg: float = 0.0) -> FlightReport:
+    """The predicted flight of a flown mission (`eaoa.flight.flown.FlownMission`): what a
+    mission file written from it flies (`eaoa fly FILE`)."""
+    return fly_mission(flown.mission(), vehicle, payload_kg)
+
+
+def flight_mission(scenario, flight, method: str = "", *, clear_corners: bool = True,
+                   checker=None) -> Mission:
     """The mission of a planned whole flight (`eaoa.planners.whole_flight.Flight`) of
-    `scenario` at ``uav.speed`` (`mission_from_flight`). With `clear_corners`, as `eaoa export`
-    writes it: every waypoint's acceptance radius the largest whose corner cut keeps SPEC §8,
-    and a stop where none does (`eaoa.flight.clearance`).
+    `scenario`: the item table of its flown mission (`planned_mission`), what `eaoa export`
+    writes by default (``.plan``/``.waypoints``, PX4). With `clear_corners` every waypoint's
+    acceptance radius is the largest whose corner cut keeps SPEC §8, with a stop where none does
+    (`eaoa.flight.clearance`); over real ground (``terrain:``, SPEC §16) the legs follow the
+    ground, so its climbs and descents are priced."""
+    return planned_mission(scenario, flight, method, clear_corners=clear_corners,
+                           checker=checker).mission()
 
-    Over real ground (``terrain:``, SPEC §16) the vehicle flies the path along the ground
-    (`eaoa.terrain.ground.flown`: absolute heights above home, vertices added where the ground
-    bends), so its climbs and descents are priced; the radii are those of the planned vertices
-    (checked in the ground-following frame), the added vertices keep the default radius."""
-    from eaoa.flight.clearance import DEFAULT_CORNER_RADIUS_M
 
+def planned_mission(scenario, flight, method: str = "", *, clear_corners: bool = True,
+                    checker=None) -> FlownMission:
+    """The flown mission (`eaoa.flight.flown.flown_mission`, default options) of a planned
+    whole flight's airborne part: the one ``eaoa plan`` prices and ``eaoa export`` writes."""
     name = f"{scenario.name} ({method})" if method else scenario.name
-    path = flight.path.merged()
-    pts = path.points
-    r = _safe_radii(scenario, pts) if clear_corners else np.full(len(pts), DEFAULT_CORNER_RADIUS_M)
-    terrain = getattr(scenario, "terrain", None)
-    if terrain is not None:
-        from eaoa.terrain.ground import flown
-
-        air = flown(path, terrain).points
-        r = _carry(pts, air, r, DEFAULT_CORNER_RADIUS_M)
-        pts = air
-    hold: np.ndarray | float = 0.0
-    radius: np.ndarray | float = 0.0
-    if clear_corners:
-        hold, radius = _hold_radius(r)
-    return mission_from_flight(pts, speed=scenario.uav.speed, hold_s=hold, radius_m=radius,
-                               source=name)
+    return flown_mission(scenario, flight.airborne, FlyOptions(corners=clear_corners),
+                         source=name, checker=checker)
 
 
 def _safe_radii(scenario, pts: np.ndarray, checker=None) -> np.ndarray:
@@ -313,18 +321,3 @@ def flown_trajectory(scenario, flight=None, path=None, vehicle: Vehicle | str | 
     route = replace(route, stop=stop, hold=np.maximum(route.hold, hold),
                     radius=np.where(stop, route.radius, radius))
     return flown_path(route)
-
-
-def _carry(planned: np.ndarray, flown_pts: np.ndarray, values: np.ndarray, fill: float) -> np.ndarray:
-    """`values` of the `planned` vertices carried onto `flown_pts`, which keep every planned
-    vertex in order (same x, y) and add others between them (given `fill`)."""
-    out = np.full(len(flown_pts), float(fill))
-    j = 0
-    for i, p in enumerate(planned[:, :2].tolist()):
-        while j < len(flown_pts) and (abs(flown_pts[j, 0] - p[0]) > 1e-6 or abs(flown_pts[j, 1] - p[1]) > 1e-6):
-            j += 1
-        if j == len(flown_pts):
-            break
-        out[j] = values[i]
-        j += 1
-    return out
