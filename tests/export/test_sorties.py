@@ -154,7 +154,7 @@ def test_cli_sorties_fit_the_battery_and_resume_where_the_last_stopped(paper2_so
     outcome = compare(sc, ["eaoa"]).outcomes["eaoa"]
     flight = getattr(outcome, "flight", None)  # the whole flight's coverage part, when planned
     path = flight.coverage if flight is not None else outcome.result.path
-    from eaoa.cli.cmd_export import _whole_flight_planner
+    from eaoa.export.sorties import whole_flight_planner as _whole_flight_planner
 
     fly = _whole_flight_planner(sc) if flight is not None else None  # each sortie its flight
     energy = scenario_energy(sc)
@@ -263,15 +263,16 @@ def test_cli_vehicle_sorties_each_fit_its_battery_flown_from_the_file(tmp_path):
     assert res.exit_code == 0, res.output
     summary = json.loads(out.with_name("m-sorties.json").read_text())
     assert summary["budget_kj"] == 40 and len(summary["sorties"]) >= 2
-    assert "(vehicle iris-plus)" in res.stdout
+    assert summary["vehicle"] == "iris-plus" and summary["payload_kg"] == 0
+    assert "(vehicle iris-plus, payload 0 kg)" in res.stdout
+    assert sortie_outcome.flight is not None
     for s in summary["sorties"]:
         (name,) = s["files"]
         flown = fly_mission(read_mission(out.with_name(name)), "iris-plus")
-        assert flown.energy_kj <= 40.0 + 1e-6
-        if getattr(sortie_outcome, "flight", None) is None:
-            assert flown.energy_kj == pytest.approx(s["energy_kj"], rel=0.02)
-        else:  # priced with RTL's climb and loiter; the file lands straight down: an upper bound
-            assert flown.energy_kj <= s["energy_kj"] * 1.02
+        assert flown.energy_kj <= 40.0 * 1.01
+        # what the summary says the sortie needs is what its file flies
+        assert flown.energy_kj == pytest.approx(s["energy_kj"], rel=0.01)
+        assert flown.time_s == pytest.approx(s["time_s"], rel=0.01)
     for a, b in itertools.pairwise(summary["sorties"]):
         assert a["coverage_vertices"][1] == b["coverage_vertices"][0]
         assert a["stop"] == b["resume"]

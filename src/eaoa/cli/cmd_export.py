@@ -115,6 +115,11 @@ def export(
         "fit its usable battery (minus reserve), energy from its flight model; --battery-kj "
         "overrides the budget.",
     ),
+    payload_kg: float = typer.Option(
+        None, "--payload-kg",
+        help="With --vehicle: the payload carried [kg] (default: the scenario's energy: "
+        "{payload}, else 0).",
+    ),
     every_vertex: bool = typer.Option(
         False, "--every-vertex", help="One waypoint per path vertex (no merging of straight runs)."
     ),
@@ -156,6 +161,13 @@ def export(
         from eaoa.flight.vehicle import load_vehicle
 
         load_vehicle(vehicle)  # an unknown vehicle is refused before planning
+    if payload_kg is not None:
+        import math
+
+        if vehicle is None:
+            raise UserInputError("--payload-kg needs --vehicle (the vehicle that carries it)")
+        if not (math.isfinite(payload_kg) and payload_kg >= 0):
+            raise UserInputError(f"--payload-kg: must be a finite number >= 0 kg, got {payload_kg!r}")
     if (battery_kj is not None or vehicle is not None) and out == "-":
         raise UserInputError("sorties are one file each: give --out a file name, not '-'")
     if battery_kj is not None and not battery_kj > 0:
@@ -178,8 +190,8 @@ def export(
     spec = EXPORT_FORMATS[key]
     if battery_kj is not None or vehicle is not None:
         coverage = flight.coverage if flight is not None else outcome.result.path
-        fly = _whole_flight_planner(sc) if flight is not None else None
-        _export_sorties(sc, coverage, key, out, name, battery_kj, vehicle, options, quiet, fly)
+        _export_sorties(sc, coverage, key, out, name, battery_kj, vehicle, options, quiet,
+                        flight, payload_kg)
         return
     if out == "-":
         import sys
@@ -214,45 +226,27 @@ def export(
             err_console.print(f"{name}: {w}", markup=False, highlight=False, soft_wrap=True)
 
 
-def _whole_flight_planner(sc):
-    """``part -> Path``: the whole flight (SPEC §14: take-off, transit, ``part``, return,
-    landing, every leg checked and routed) of a coverage part, by the pipeline's own planner."""
-    from eaoa.planners.context import PlanContext
-    from eaoa.planners.whole_flight import plan_flight
-
-    ctx = PlanContext.build(sc)
-    cache: dict = {}
-
-    def fly(part):
-        return plan_flight(sc, part, ctx.checker, cache, model=ctx.energy).path
-
-    return fly
-
-
 def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, quiet,
-                    fly=None) -> None:
+                    flight=None, payload_kg=None) -> None:
     """`eaoa export --battery-kj/--vehicle`: the mission split into sorties (SPEC §14), all
-    files or none. With a vehicle its flight model prices each sortie's mission (take-off, the
-    part, return to launch) and its usable battery less reserve is the budget; else the
-    scenario's energy model prices home → climb → part → level → home."""
+    files or none. With a vehicle each sortie is a whole flight (take-off, transit, its part,
+    return, landing) whose flown mission — the one its file holds — the vehicle's flight model
+    prices within its usable battery less reserve (`vehicle_sorties`); else the scenario's
+    energy model prices home → climb → part → level → home."""
     import numpy as np
 
     from eaoa.check import check_plan
     from eaoa.errors import ExportError, InfeasibleError
     from eaoa.export import sortie_files
-    from eaoa.export.common import atomic_write_many
+    from eaoa.export.common import atomic_write_many, fly_options
     from eaoa.export.sorties import (
-        _sortie_path,
         scenario_energy,
         split_sorties,
-        vehicle_energy,
-        vertical_then_level,
+        vehicle_sorties,
+        whole_flight_planner,
     )
-    from eaoa.path import Path
 
     home = (float(sc.home_xy[0]), float(sc.home_xy[1]), 0.0)
-    hxyz = np.array(home)
-
     def check_whole(flight):
         """SPEC §8 and §14 on a sortie's whole flight — its legs to and from home included — as
         planned and as flown (its mission's corner cuts, stops), by the independent checker."""
@@ -264,48 +258,42 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
         return problems + [f"flown: {p}" for p in check_plan(sc, flown, ground_ends=True,
                                                             fence=False)]
 
-    def check(part_or_flight):
-        if vehicle is None:
-            return check_plan(sc, part_or_flight)
-        # the out and back legs checked as flown straight (the vehicle's RTL climbs first); they
-        # leave the area's fence (SPEC §14) as transit legs do, so the fence is not checked here
-        n = len(part_or_flight)
-        return check_plan(sc, _sortie_path(part_or_flight, 0, n - 1, hxyz, vertical_then_level),
-                          fence=False)
-
+    payload = None
     try:
         if vehicle is not None:
-            energy, budget = vehicle_energy(sc, vehicle)
-            budget = float(battery_kj) if battery_kj is not None else budget
-        else:
-            energy, budget = scenario_energy(sc), float(battery_kj)
-        if fly is not None:  # each sortie is the whole flight of its part, checked again
-            if vehicle is not None:
-                part_energy = energy
+            from eaoa.flight.fly import scenario_vehicle
 
-                def energy(flight_path):  # the vehicle flies the airborne part, then lands
-                    return part_energy(Path(flight_path.points[1:-1], flight_path.kinds[1:-1]))
-
-            sorties = split_sorties(path, home, energy, budget, fly=fly, check=check_whole)
-        elif vehicle is not None:
-            sorties = split_sorties(path, home, energy, budget, connect=None, check=check)
-        else:
-            sorties = split_sorties(path, home, energy, budget, check=check)
+            v, payload = scenario_vehicle(sc, vehicle, payload_kg)
+            sorties, budget = vehicle_sorties(
+                sc, path, v, payload, fly_options(options, key),
+                budget_kj=battery_kj, check=check_whole)
+            shown = [p.sortie for p in sorties]
+        else:  # each sortie the whole flight of its part, checked again, when planned
+            budget = float(battery_kj)
+            if flight is not None:
+                sorties = split_sorties(path, home, scenario_energy(sc), budget,
+                                        fly=whole_flight_planner(sc), check=check_whole)
+            else:
+                sorties = split_sorties(path, home, scenario_energy(sc), budget,
+                                        check=lambda p: check_plan(sc, p))
+            shown = sorties
     except InfeasibleError as e:
         raise ExportError(str(e)) from None
-    files = sortie_files(sorties, sc, key, out, method=method, budget_kj=budget, options=options)
+    files = sortie_files(sorties, sc, key, out, method=method, budget_kj=budget, options=options,
+                         vehicle=vehicle, payload_kg=payload)
     atomic_write_many(files)
     if quiet:
         return
     names = list(files)
-    model = f"vehicle {vehicle}" if vehicle is not None else "the scenario's energy model"
-    plural = "sorties" if len(sorties) > 1 else "sortie"
+    model = (f"vehicle {vehicle}, payload {payload:g} kg" if vehicle is not None
+             else "the scenario's energy model")
+    plural = "sorties" if len(shown) > 1 else "sortie"
     typer.echo(
-        f"{sc.name}: {method} mission in {len(sorties)} {plural} of at most {budget:.1f} kJ "
+        f"{sc.name}: {method} mission in {len(shown)} {plural} of at most {budget:.1f} kJ "
         f"each ({model}) -> {', '.join(str(n) for n in names[:-1])}; resume points in {names[-1]}"
     )
-    for s in sorties:
-        x, y, z = s.resume_xyz
+    for s in shown:
+        x, y, z = np.asarray(s.resume_xyz, dtype=float)
         typer.echo(
             f"  sortie {s.index}: coverage vertices {s.start}-{s.stop}, {s.energy_kj:.1f} kJ, "
             f"resumes at x={x:.1f} y={y:.1f} z={z:.1f} m"
