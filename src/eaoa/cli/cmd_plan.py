@@ -50,10 +50,14 @@ def plan(
         for w in sc.warnings:  # a scenario refused by the planner prints only the error
             err_console.print(f"warning: {w}", style="yellow", highlight=False, soft_wrap=True)
     flights = None
+    sorties: dict = {}
     if chosen is not None:
         from eaoa.flight.fly import planned_flight
 
         flights = {name: planned_flight(sc, o, *chosen) for name, o in result.outcomes.items()}
+        sorties = {name: _sorties(sc, o, rep) for name, o in result.outcomes.items()
+                   if (rep := flights[name]) is not None}
+        flights = {name: _with_sorties(rep, sorties.get(name)) for name, rep in flights.items()}
     if out:
         from eaoa.export.outputs import write_outputs
 
@@ -64,7 +68,7 @@ def plan(
             if name in result.no_plan:  # {"no_plan": reason}, no metric keys (SPEC §14)
                 continue
             rep = None if flights is None else flights[name]
-            entry["predicted_flight"] = None if rep is None else _predicted(rep)
+            entry["predicted_flight"] = None if rep is None else _predicted(rep, sorties[name])
             if rep is not None:
                 entry["warnings"] = [*entry["warnings"], *rep.warnings]
         print_json(doc)
@@ -106,10 +110,46 @@ def _vehicle(sc, vehicle: str | None, payload: float | None):
     return chosen
 
 
-def _predicted(rep) -> dict:
+def _sorties(sc, outcome, rep):
+    """The sorties ``eaoa export --vehicle`` flies a flight beyond the battery's usable energy
+    less reserve in (`eaoa.export.sorties.vehicle_sorties`, the default export's missions), or
+    None when it fits one battery (or no whole flight is planned); `_with_sorties` names them
+    in the battery warning."""
+    v = rep.vehicle
+    if outcome.flight is None or rep.energy_kj <= v.usable_energy_kj * (1.0 - v.reserve_fraction):
+        return None
+    from eaoa.errors import InfeasibleError
+    from eaoa.export.sorties import vehicle_sorties
+
+    try:
+        sorties, _ = vehicle_sorties(sc, outcome.flight.coverage, v, rep.payload_kg)
+    except InfeasibleError:
+        return None  # the estimate's warning stays; export says why it cannot split
+    return sorties
+
+
+def _with_sorties(rep, sorties):
+    """``rep`` whose battery warning names the sorties it is flown in (when split)."""
+    if rep is None or sorties is None:
+        return rep
+    from dataclasses import replace
+
+    from eaoa.flight.fly import battery_warnings
+
+    kept = tuple(w for w in rep.warnings if not w.startswith("battery: "))
+    named = battery_warnings(rep.energy_kj, rep.vehicle, [p.report.energy_kj for p in sorties])
+    return replace(rep, warnings=(*kept, *named))
+
+
+def _predicted(rep, sorties=None) -> dict:
     """The ``predicted_flight`` object of a method in `eaoa plan --json` (beyond SPEC §10): the
-    whole flight flown by the vehicle (SPEC §13 figures)."""
+    whole flight flown by the vehicle (SPEC §13 figures); ``sorties``: null when it fits one
+    battery, else each sortie of ``eaoa export --vehicle`` (coverage vertices, time, energy)."""
     return {
+        "sorties": None if sorties is None else [
+            {"coverage_vertices": [int(p.sortie.start), int(p.sortie.stop)],
+             "time_s": p.report.time_s, "energy_kj": p.report.energy_kj,
+             "battery_pct": p.report.battery_pct} for p in sorties],
         "vehicle": rep.vehicle.name,
         "payload_kg": rep.payload_kg,
         "time_s": rep.time_s,
