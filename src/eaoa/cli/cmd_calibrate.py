@@ -27,7 +27,14 @@ def calibrate(
     from pathlib import Path as FsPath
 
     from eaoa.errors import UserInputError
-    from eaoa.flight.calibrate import cross_validate, fit, load_case, residuals, summary
+    from eaoa.flight.calibrate import (
+        cross_validate,
+        fit,
+        load_case,
+        phase_summary,
+        residuals,
+        summary,
+    )
     from eaoa.flight.vehicle import dump_vehicle, load_vehicle
 
     if mission and len(mission) != len(logs):
@@ -67,16 +74,23 @@ def calibrate(
         return [{"flight": r.name, "window": r.window, "payload_kg": r.payload_kg,
                  "time_s": r.time_s, "time_measured_s": r.time_meas_s,
                  "energy_kj": r.energy_kj, "energy_measured_kj": r.energy_meas_kj,
-                 "time_error_pct": 100 * r.time_err, "energy_error_pct": 100 * r.energy_err}
+                 "time_error_pct": 100 * r.time_err, "energy_error_pct": 100 * r.energy_err,
+                 "phases": {name: {"time_s": t, "time_measured_s": tm, "energy_kj": e,
+                                   "energy_measured_kj": em,
+                                   "time_error_pct": 100 * (t - tm) / tm if tm > 0 else None,
+                                   "energy_error_pct": 100 * (e - em) / em if em > 0 else None}
+                            for name, (t, tm, e, em) in r.phases.items()}}
                 for r in rs]
 
     from eaoa.cli.common import console, print_json
 
     if json_out:
-        doc = {"vehicle": fitted.name, "out": str(outp), "fit": rows(res), "fit_summary": summary(res)}
+        doc = {"vehicle": fitted.name, "out": str(outp), "fit": rows(res), "fit_summary": summary(res),
+               "fit_phases": phase_summary(res)}
         if cv is not None:
             doc["cross_validation"] = rows(cv)
             doc["cross_validation_summary"] = summary(cv)
+            doc["cross_validation_phases"] = phase_summary(cv)
         if groups is not None:
             doc["grouped_validation"] = [
                 {"condition": g.condition, "value": g.value, **group_summary(g), "flights": rows(g.results)}
@@ -103,11 +117,32 @@ def calibrate(
                 f"{s['energy_p90_pct']:.2f} %; |time error| median {s['time_median_pct']:.2f} %, "
                 f"p90 {s['time_p90_pct']:.2f} %")
 
+    def phase_table(title, rs):
+        t = Table("flight", "phase", "time [s]", "measured [s]", "error", "energy [kJ]",
+                  "measured [kJ]", "error", title=title)
+        for r in rs:
+            for name, (tp, tm, e, em) in r.phases.items():
+                t.add_row(r.name, name, f"{tp:.1f}", f"{tm:.1f}", _pct(tp, tm), f"{e:.2f}",
+                          f"{em:.2f}", _pct(e, em))
+        return t
+
+    def phase_lines(name, rs):
+        for ph, s in phase_summary(rs).items():
+            yield (f"{name}, {ph} ({s['flights']} flight{'s' if s['flights'] > 1 else ''}): "
+                   f"time error {s['time_min_pct']:+.1f} … {s['time_max_pct']:+.1f} %, energy error "
+                   f"{s['energy_min_pct']:+.1f} … {s['energy_max_pct']:+.1f} %")
+
     console.print(table("fit residuals (flights the profile was fitted on)", res))
     console.print(line("fit", res))
+    console.print(phase_table("fit residuals per phase (what each log measures)", res))
+    for text_line in phase_lines("fit", res):
+        console.print(text_line, soft_wrap=True)
     if cv is not None:
         console.print(table("held-out predictions (cross-validation)", cv))
         console.print(line("cross-validation", cv))
+        console.print(phase_table("held-out predictions per phase", cv))
+        for text_line in phase_lines("cross-validation", cv):
+            console.print(text_line, soft_wrap=True)
     if groups is not None:
         gt = Table("held out", "flights", "time mean", "time worst", "energy mean", "energy worst",
                    title="grouped validation (whole conditions held out)")
@@ -121,3 +156,7 @@ def calibrate(
         if skipped:
             console.print(f"not held out (one value over these flights): {', '.join(skipped)}")
     console.print(f"written: {outp}")
+
+
+def _pct(predicted: float, measured: float) -> str:
+    return f"{100 * (predicted - measured) / measured:+.2f} %" if measured > 0 else "–"

@@ -53,6 +53,8 @@ def _scenario_mission(arg: str, method: str):
         why = " (the scenario has no origin)" if sc.home is None else ""
         notes.append(f"no whole flight planned{why}: the coverage path is flown from home with "
                      "RTL, its transit and return legs unchecked")
+    if sc.home is not None:  # a log of it is then placed by its GPS (`log_mismatch`)
+        mission = replace(mission, home_lat=float(sc.home.lat), home_lon=float(sc.home.lon))
     return replace(mission, warnings=(*mission.warnings, *notes)), sc
 
 
@@ -74,7 +76,7 @@ def fly(
     import math
 
     from eaoa.errors import UserInputError
-    from eaoa.flight.fly import compare_with_log, fly_mission
+    from eaoa.flight.fly import compare_with_log, error_pct, fly_mission, log_mismatch
     from eaoa.flight.logs import read_log
     from eaoa.flight.mission import read_mission
     from eaoa.flight.vehicle import load_vehicle
@@ -95,6 +97,8 @@ def fly(
     if lg is not None:
         lg.require_battery()
     report = fly_mission(m, v, payload)
+    if lg is not None and (why := log_mismatch(m, lg, report)) is not None:
+        raise UserInputError(why)
     measured = compare_with_log(report, lg) if lg is not None else None
     if picture:
         from eaoa.flight.plot import plot_flight
@@ -102,13 +106,20 @@ def fly(
         plot_flight(picture, report, lg, measured)
     doc = report.as_json()
     if measured is not None:
+
+        def beside(pred: dict, got) -> dict | None:
+            """The measured figures and the prediction's error against them [%]."""
+            if got is None:
+                return None
+            return {"time_s": got[0], "energy_kj": got[1],
+                    "time_error_pct": error_pct(pred["time_s"], got[0]),
+                    "energy_error_pct": error_pct(pred["energy_kj"], got[1])}
+
         for name, ph in doc["phases"].items():
-            got = measured.phases.get(name)
-            ph["measured"] = None if got is None else {"time_s": got[0], "energy_kj": got[1]}
+            ph["measured"] = beside(ph, measured.phases.get(name))
         for leg, got in zip(doc["legs"], measured.legs, strict=True):
             leg["measured"] = None if got is None else {"time_s": got[0], "energy_kj": got[1]}
-        t, e = measured.phases["flight"]
-        doc["measured"] = {"time_s": t, "energy_kj": e}
+        doc["measured"] = beside(doc, measured.phases["flight"])
     from eaoa.cli.common import console, print_json
 
     if json_out:
@@ -123,10 +134,10 @@ def _fmt(x, spec: str = ".1f") -> str:
     return "–" if x is None else format(x, spec)
 
 
-def _err(pred: float, meas: dict | None, key: str) -> str:
-    if not meas or not meas.get(key):
-        return "–"
-    return f"{100 * (pred - meas[key]) / meas[key]:+.1f} %"
+def _err(meas: dict | None, key: str) -> str:
+    """The prediction's error against the measured ``key`` (``time_s``, ``energy_kj``) [%]."""
+    got = None if not meas else meas.get(key.split("_")[0] + "_error_pct")
+    return "–" if got is None else f"{got:+.1f} %"
 
 
 def _print_tables(console, doc: dict, vehicle: str, payload: float, source: str) -> None:
@@ -139,7 +150,8 @@ def _print_tables(console, doc: dict, vehicle: str, payload: float, source: str)
                f"battery {doc['battery_pct']:.1f} %")
     if has_log:
         ms = doc["measured"]
-        summary += f"   (measured flight: {ms['time_s']:.1f} s, {ms['energy_kj']:.2f} kJ)"
+        summary += (f"   (measured flight: {ms['time_s']:.1f} s, {ms['energy_kj']:.2f} kJ; "
+                    f"predicted time {_err(ms, 'time_s')}, energy {_err(ms, 'energy_kj')})")
     console.print(summary)
     cols = ["phase", "time [s]", "energy [kJ]"]
     if has_log:
@@ -150,8 +162,12 @@ def _print_tables(console, doc: dict, vehicle: str, payload: float, source: str)
         if has_log:
             m = ph.get("measured")
             row += [_fmt(m and m["time_s"]), _fmt(m and m["energy_kj"], ".2f"),
-                    _err(ph["time_s"], m, "time_s"), _err(ph["energy_kj"], m, "energy_kj")]
+                    _err(m, "time_s"), _err(m, "energy_kj")]
         t.add_row(*row)
+    if has_log:  # the whole flight, lift-off to touch-down
+        m = doc["measured"]
+        t.add_row("flight", f"{doc['time_s']:.1f}", f"{doc['energy_kj']:.2f}", f"{m['time_s']:.1f}",
+                  f"{m['energy_kj']:.2f}", _err(m, "time_s"), _err(m, "energy_kj"))
     console.print(t)
     legs = doc["legs"]
     cols = ["leg", "length [m]", "time [s]", "energy [kJ]", "v_max [m/s]"]

@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import csv
 import math
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path as FsPath
 
 import numpy as np
@@ -39,6 +39,7 @@ __all__ = [
     "find_mission",
     "fit",
     "load_case",
+    "phase_summary",
     "predict_case",
     "residuals",
     "summary",
@@ -72,6 +73,15 @@ class CaseResult:
     time_meas_s: float
     energy_kj: float
     energy_meas_kj: float
+    #: per phase the log measures (``takeoff``, ``mission``, ``return`` where it records the
+    #: waypoints reached; ``flight``, lift-off to touch-down, always): (time [s], measured time
+    #: [s], energy [kJ], measured energy [kJ])
+    phases: Mapping[str, tuple[float, float, float, float]] = field(default_factory=dict)
+
+    def phase_errors(self) -> dict[str, tuple[float, float]]:
+        """Relative (time, energy) error (predicted − measured) / measured of each phase."""
+        return {name: ((t - tm) / tm, (e - em) / em)
+                for name, (t, tm, e, em) in self.phases.items() if tm > 0 and em > 0}
 
     @property
     def time_err(self) -> float:
@@ -131,6 +141,10 @@ def load_case(log_path: str, mission_path: str | None = None, payload_kg: float 
     if mpath is None:
         raise UserInputError(f"{log_path}: no mission file given (--mission) nor found beside the log")
     mission = read_mission(mpath)
+    from eaoa.flight.fly import log_mismatch
+
+    if (why := log_mismatch(mission, log)) is not None:  # fitting on it would fit nonsense
+        raise UserInputError(why)
     if payload_kg is None:
         payload_kg = (_cmu_payload(log_path) if log.layout == "cmu" else None) or 0.0
     reach = _reach_times(log)
@@ -177,12 +191,20 @@ def _window_legs(tr: Trajectory, window: str) -> np.ndarray:
 
 
 def predict_case(case: FlightCase, v: Vehicle) -> CaseResult:
-    """The predicted figures of the case's window flown by `v`."""
+    """The predicted figures of the case's window flown by `v`, and of every phase the log
+    measures (`eaoa.flight.fly.compare_with_log`)."""
+    from eaoa.flight.fly import FlightReport, compare_with_log
+
     tr = _solve(case, v)
     sel = _window_legs(tr, case.window)
+    measured = compare_with_log(FlightReport(v, case.payload_kg, tr, ()), case.log).phases
+    predicted = {**tr.phases, "flight": (tr.time_s, tr.energy_kj)}
+    phases = {name: (float(predicted[name][0]), float(got[0]), float(predicted[name][1]),
+                     float(got[1]))
+              for name, got in measured.items() if got is not None and name in predicted}
     return CaseResult(case.name, case.window, case.payload_kg, float(tr.leg_time[sel].sum()),
                       case.measured.time_s, float(tr.energy_j[sel].sum() / 1000.0),
-                      case.measured.energy_kj)
+                      case.measured.energy_kj, phases)
 
 
 def residuals(cases: Sequence[FlightCase], v: Vehicle) -> list[CaseResult]:
@@ -456,6 +478,21 @@ def cross_validate(cases: Sequence[FlightCase], v: Vehicle, *, folds: int | None
         if progress:
             progress(g + 1, k)
     return [r for r in out if r is not None]
+
+
+def phase_summary(results: Sequence[CaseResult]) -> dict[str, dict[str, float]]:
+    """Per phase, over the flights that measure it: the number of flights and the least and
+    greatest time and energy error [%] (signed: a phase predicted too long shows as +)."""
+    out: dict[str, dict[str, float]] = {}
+    errs = [r.phase_errors() for r in results]
+    for name in ("takeoff", "mission", "return", "flight"):
+        got = np.array([e[name] for e in errs if name in e]) * 100.0
+        if len(got):
+            out[name] = {"flights": len(got), "time_min_pct": float(got[:, 0].min()),
+                         "time_max_pct": float(got[:, 0].max()),
+                         "energy_min_pct": float(got[:, 1].min()),
+                         "energy_max_pct": float(got[:, 1].max())}
+    return out
 
 
 def summary(results: Sequence[CaseResult]) -> dict[str, float]:

@@ -15,7 +15,14 @@ import numpy as np
 
 from eaoa.flight.flown import FlownMission, FlyOptions, flown_mission
 from eaoa.flight.logs import FlightLog
-from eaoa.flight.mission import Mission, mission_from_flight, mission_from_path
+from eaoa.flight.mission import (
+    NAV_LOITER_TIME,
+    NAV_WAYPOINT,
+    Mission,
+    lonlat_to_local,
+    mission_from_flight,
+    mission_from_path,
+)
 from eaoa.flight.trajectory import PHASES, Trajectory, build_route, path_route, solve
 from eaoa.flight.vehicle import Vehicle, load_vehicle
 
@@ -23,11 +30,13 @@ __all__ = [
     "FlightReport",
     "battery_warnings",
     "compare_with_log",
+    "error_pct",
     "flight_mission",
     "flown_trajectory",
     "fly_flown",
     "fly_mission",
     "fly_path",
+    "log_mismatch",
     "planned_flight",
     "planned_mission",
     "predict_path",
@@ -143,6 +152,83 @@ class Measured:
     phases: dict[str, tuple[float, float] | None]
     legs: list[tuple[float, float] | None]
     t0: float  #: the log time [s] matching the prediction's t = 0 (lift-off)
+
+
+#: a log whose track passes a waypoint of the mission farther than this (plus the waypoint's
+#: acceptance radius) did not fly that mission [m]; real flights pass every waypoint of their
+#: mission within 6 m, GPS error and corner cuts included (EG-CPP Pisa: 4.5 and 5.9 m; the 56
+#: CMU M100 flights: 0.4 m)
+LOG_MATCH_M = 15.0
+#: without positions in the log, its flight may last from half to twice the predicted time
+LOG_TIME_RATIO = 2.0
+
+
+def _distance_to_track(p: np.ndarray, track: np.ndarray) -> np.ndarray:
+    """Horizontal distance [m] of each point ``p`` (k, 2) from the polyline ``track`` (m, 2)."""
+    if len(track) == 1:
+        return np.hypot(*(p - track[0]).T)
+    a, ab = track[:-1], np.diff(track, axis=0)
+    denom = np.einsum("ij,ij->i", ab, ab)
+    out = np.empty(len(p))
+    step = max(1, 2_000_000 // len(a))  # bounded memory for long logs
+    for i in range(0, len(p), step):
+        q = p[i:i + step, None, :] - a[None]  # (k, m, 2)
+        t = np.clip(np.einsum("kmj,mj->km", q, ab) / np.where(denom > 0, denom, 1.0), 0.0, 1.0)
+        d = q - t[..., None] * ab[None]
+        out[i:i + step] = np.sqrt(np.einsum("kmj,kmj->km", d, d).min(axis=1))
+    return out
+
+
+def log_mismatch(mission: Mission, log: FlightLog, report: FlightReport | None = None) -> str | None:
+    """Why `log` is not a flight of `mission` (one line), or None when it is.
+
+    With positions in the log, every waypoint of the mission (NAV_WAYPOINT, NAV_LOITER_TIME)
+    must lie within `LOG_MATCH_M` plus its acceptance radius of the log's track, in the
+    mission's frame: the track placed by its first fix relative to the mission's home when
+    both are geographic, else from its take-off at home. Without positions, the log's flight
+    window must last between 1/`LOG_TIME_RATIO` and `LOG_TIME_RATIO` times the predicted
+    flight (`report`; no check without one)."""
+    t = mission.table
+    wp = t[np.isin(t[:, 1], (NAV_WAYPOINT, NAV_LOITER_TIME)) & np.isfinite(t[:, 4]) & np.isfinite(t[:, 5])]
+    name = mission.source or "the mission"
+    if len(log.t_pos) >= 1 and len(wp):
+        dx = dy = 0.0
+        geo = all(math.isfinite(c) for c in (mission.home_lat, mission.home_lon, log.lat0, log.lon0))
+        if geo:
+            dx, dy = (float(c) for c in lonlat_to_local(log.lat0, log.lon0, mission.home_lat,
+                                                        mission.home_lon))
+        track = np.column_stack([log.x + dx, log.y + dy])
+        d = _distance_to_track(wp[:, 4:6], track)
+        tol = LOG_MATCH_M + np.maximum(wp[:, 3], 0.0)
+        miss = np.flatnonzero(d > tol)
+        if not len(miss):
+            return None
+        off = math.hypot(dx, dy)
+        where = (f"its track starts {off / 1000:.1f} km from the mission's home and "
+                 if geo and off > 1000.0 else "its track ")
+        worst = int(miss[np.argmax(d[miss])])
+        return (f"{log.source}: the log did not fly {name}: {where}misses {len(miss)} of its "
+                f"{len(wp)} waypoints by more than {LOG_MATCH_M:g} m (item {int(wp[worst, 0])} by "
+                f"{_km_or_m(d[worst])}); give the log of this mission")
+    if report is not None and log.has_battery:
+        fw = log.flight_window()
+        ratio = fw.time_s / report.time_s if report.time_s > 0 else math.inf
+        if not (1.0 / LOG_TIME_RATIO <= ratio <= LOG_TIME_RATIO):
+            return (f"{log.source}: the log did not fly {name}: its flight lasts {fw.time_s:.1f} s, "
+                    f"the mission's predicted {report.time_s:.1f} s (and the log has no positions "
+                    "to tell); give the log of this mission")
+    return None
+
+
+def _km_or_m(d: float) -> str:
+    return f"{d / 1000:.1f} km" if d >= 1000.0 else f"{d:.1f} m"
+
+
+def error_pct(predicted: float, measured: float) -> float | None:
+    """(predicted − measured) / measured [%]; None when nothing was measured."""
+    if not (math.isfinite(measured) and measured > 0):
+        return None
+    return 100.0 * (predicted - measured) / measured
 
 
 def compare_with_log(report: FlightReport, log: FlightLog) -> Measured:
