@@ -71,11 +71,16 @@ def test_plan_fly_and_every_exported_file_price_the_same_flight(tmp_path):
 
 
 def test_a_flight_beyond_the_battery_is_split_as_plan_says(tmp_path):
-    """iris-plus: beyond its battery. plan names the sorties export writes; each sortie file
-    flown by `eaoa fly` needs what the sorties JSON and plan said, within the budget."""
+    """iris-plus: beyond its battery less the reserve. plan names the sorties export writes;
+    each sortie file flown by `eaoa fly` needs what the sorties JSON and plan said, within the
+    budget."""
+    from eaoa.flight.vehicle import load_vehicle
+
+    v = load_vehicle("iris-plus")
     entry = planned("iris-plus", 0.0)
     pf = entry["predicted_flight"]
-    assert pf["battery_pct"] > 100 and len(pf["sorties"]) >= 2
+    assert pf["energy_kj"] > v.usable_energy_kj * (1.0 - v.reserve_fraction)
+    assert len(pf["sorties"]) >= 2
     (warning,) = [w for w in entry["warnings"] if w.startswith("battery:")]
     assert f"flies it in {len(pf['sorties'])} sorties" in warning
     for fmt in FORMATS:
