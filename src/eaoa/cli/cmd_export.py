@@ -226,6 +226,14 @@ def export(
             err_console.print(f"{name}: {w}", markup=False, highlight=False, soft_wrap=True)
 
 
+def _whole_flight_planner(sc):
+    """``part -> Path``: the whole flight of a coverage part by the pipeline's own planner
+    (`eaoa.export.sorties.whole_flight_planner`)."""
+    from eaoa.export.sorties import whole_flight_planner
+
+    return whole_flight_planner(sc)
+
+
 def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, quiet,
                     flight=None, payload_kg=None) -> None:
     """`eaoa export --battery-kj/--vehicle`: the mission split into sorties (SPEC §14), all
@@ -243,7 +251,6 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
         scenario_energy,
         split_sorties,
         vehicle_sorties,
-        whole_flight_planner,
     )
 
     home = (float(sc.home_xy[0]), float(sc.home_xy[1]), 0.0)
@@ -272,7 +279,7 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
             budget = float(battery_kj)
             if flight is not None:
                 sorties = split_sorties(path, home, scenario_energy(sc), budget,
-                                        fly=whole_flight_planner(sc), check=check_whole)
+                                        fly=_whole_flight_planner(sc), check=check_whole)
             else:
                 sorties = split_sorties(path, home, scenario_energy(sc), budget,
                                         check=lambda p: check_plan(sc, p))
