@@ -71,13 +71,20 @@ def test_plan_fly_and_every_exported_file_price_the_same_flight(tmp_path):
 
 
 def test_a_flight_beyond_the_battery_is_split_as_plan_says(tmp_path):
-    """iris-plus: beyond its battery less the reserve. plan names the sorties export writes;
-    each sortie file flown by `eaoa fly` needs what the sorties JSON and plan said, within the
-    budget."""
-    from eaoa.flight.vehicle import load_vehicle
+    """An iris-plus with 60 % of its battery: the flight is beyond it (less the reserve). plan
+    names the sorties export writes; each sortie file flown by `eaoa fly` needs what the sorties
+    JSON and plan said, within the budget."""
+    import yaml
 
-    v = load_vehicle("iris-plus")
-    entry = planned("iris-plus", 0.0)
+    from eaoa.flight.vehicle import dump_vehicle, load_vehicle
+
+    doc = yaml.safe_load(dump_vehicle(load_vehicle("iris-plus")))
+    doc["parameters"]["battery_capacity"]["value"] *= 0.6
+    small = tmp_path / "small-iris.yaml"
+    small.write_text(yaml.safe_dump(doc))
+    vehicle = str(small)
+    v = load_vehicle(vehicle)
+    entry = planned(vehicle, 0.0)
     pf = entry["predicted_flight"]
     assert pf["energy_kj"] > v.usable_energy_kj * (1.0 - v.reserve_fraction)
     assert len(pf["sorties"]) >= 2
@@ -85,16 +92,16 @@ def test_a_flight_beyond_the_battery_is_split_as_plan_says(tmp_path):
     assert f"flies it in {len(pf['sorties'])} sorties" in warning
     for fmt in FORMATS:
         out = tmp_path / f"m.{fmt}"
-        cli("export", SCENARIO, "--format", fmt, "--vehicle", "iris-plus", "--out", str(out),
+        cli("export", SCENARIO, "--format", fmt, "--vehicle", vehicle, "--out", str(out),
             "--quiet")
         summary = json.loads((tmp_path / "m-sorties.json").read_text())
-        assert summary["vehicle"] == "iris-plus" and summary["payload_kg"] == 0.0
+        assert summary["vehicle"] == vehicle and summary["payload_kg"] == 0.0
         assert len(summary["sorties"]) == len(pf["sorties"])
         for s, p in zip(summary["sorties"], pf["sorties"], strict=True):
             assert s["coverage_vertices"] == p["coverage_vertices"]
             assert close(s["energy_kj"], p["energy_kj"]) and close(s["time_s"], p["time_s"])
             (name,) = s["files"]
-            flown = fly_json(str(tmp_path / name), "iris-plus", 0.0)
+            flown = fly_json(str(tmp_path / name), vehicle, 0.0)
             assert close(flown["energy_kj"], s["energy_kj"]), (fmt, name, flown["energy_kj"])
             assert close(flown["time_s"], s["time_s"]), (fmt, name, flown["time_s"])
             assert flown["energy_kj"] <= summary["budget_kj"] * 1.01
