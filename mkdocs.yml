@@ -29,6 +29,7 @@ nav:
   - Results:
       - The paper reproduced: paper.md
       - Flight model: flight-model.md
+      - "Priced as flown: one mission for plan, fly, sorties, export": priced-is-flown.md
       - Findings of the batch runs: findings.md
       - Benchmarks: benchmarks.md
   - Code:
