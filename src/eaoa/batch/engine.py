@@ -201,13 +201,17 @@ def _client(scheduler: str | None, workers: int | None):
 
 def local_cluster(workers: int):
     """A LocalCluster of ``workers`` one-thread processes, every port on 127.0.0.1 (the
-    scheduler's HTTP endpoints on a free port, no dashboard)."""
+    scheduler's HTTP endpoints on a free port, no dashboard).
+
+    The workers log only what is critical: a task's failure reaches the table as its row, a lost
+    worker as a retried task; what they log above that is noise to the user, such as a heartbeat
+    to the scheduler that is closing at the end of a run (an ERROR with two tracebacks)."""
     from distributed import LocalCluster
 
     return LocalCluster(
         n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
         dashboard_address="127.0.0.1:0", worker_dashboard_address=None,
-        silence_logs=logging.ERROR, scheduler_kwargs={"dashboard": False},
+        silence_logs=logging.CRITICAL, scheduler_kwargs={"dashboard": False},
     )
 
 
