@@ -44,7 +44,7 @@ import numpy as np
 from scipy import ndimage
 
 from eaoa.errors import ScenarioError
-from eaoa.terrain.local import LocalGrid
+from eaoa.terrain.local import LocalGrid, grown_bounds
 
 __all__ = ["Ground", "check_over_ground", "load_ground", "shear_sigma"]
 
@@ -164,12 +164,6 @@ def densify(points: np.ndarray, step: float, *, vertical: bool = False) -> np.nd
     return np.vstack([out, pts[-1:]])
 
 
-def _bounds(area: Any, home_xy: tuple[float, float]) -> tuple[float, float, float, float]:
-    x0, y0, x1, y1 = area.bounds
-    hx, hy = home_xy
-    return (min(x0, hx), min(y0, hy), max(x1, hx), max(y1, hy))
-
-
 def load_ground(
     path: Path,
     dst_crs: Any,
@@ -215,7 +209,7 @@ def load_ground(
         from eaoa.terrain.dtm import fill_nearest
 
         dtm, inside, grid, unit = read_raster(
-            path, dst_crs, _bounds(area, home_xy), margin=margin, resolution=resolution,
+            path, dst_crs, grown_bounds(area.bounds, home_xy), margin=margin, resolution=resolution,
             resampling="bilinear", crs=crs, where=where, area=reach, units=units,
         )
         over = _area_cells(grid, reach)
