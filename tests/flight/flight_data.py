@@ -1,5 +1,6 @@
 """Where the flight test data lives: the small copies in tests/data/flights, and the full sets
-in ../shared/data/flights (or $EAOA_SHARED/data/flights) when present."""
+in ../shared/data/flights (or $EAOA_SHARED/data/flights) when present; and `run`, a command
+line through the CLI's entry point."""
 
 from __future__ import annotations
 
@@ -7,6 +8,8 @@ import os
 from pathlib import Path
 
 import pytest
+
+from eaoa.cli.main import main
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "flights"
 CMU = DATA / "cmu-m100"
@@ -32,3 +35,11 @@ WPL_COMMA = """QGC WPL 110
 6\t0\t3\t16\t0\t0\t0\t0\t43,71571\t10,46293\t10\t1
 7\t0\t3\t20\t0\t0\t0\t0\t0\t0\t0\t1
 """
+
+
+def run(capsys, *args: str) -> tuple[int, str, str]:
+    """``eaoa ARGS`` through `main`: its exit code, stdout and stderr."""
+    with pytest.raises(SystemExit) as ex:
+        main(list(args))
+    out = capsys.readouterr()
+    return ex.value.code, out.out, out.err

@@ -8,19 +8,11 @@ import json
 import pytest
 import yaml
 
-from eaoa.cli.main import main
 from eaoa.flight.vehicle import dump_vehicle, load_vehicle
 
-from .flight_data import CMU, WPL_COMMA
+from .flight_data import CMU, WPL_COMMA, run
 
 TOP = {"time_s", "energy_kj", "battery_pct", "phases", "legs", "vehicle", "warnings"}
-
-
-def run(capsys, *args):
-    with pytest.raises(SystemExit) as ex:
-        main(list(args))
-    out = capsys.readouterr()
-    return ex.value.code, out.out, out.err
 
 
 def test_fly_json_contract(capsys, tmp_path):

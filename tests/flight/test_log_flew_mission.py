@@ -10,22 +10,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from eaoa.cli.main import main
 from eaoa.flight.fly import fly_mission, log_mismatch
 from eaoa.flight.logs import FlightLog, read_log
 from eaoa.flight.mission import read_mission
 
-from .flight_data import CMU, DATA, SHARED, needs_shared
+from .flight_data import CMU, DATA, SHARED, needs_shared, run
 
 PISA = Path(__file__).resolve().parents[1] / "data" / "egcpp" / "2017-10-18_normal29.mission.txt"
 SITL = DATA / "arduplane-sitl-test.BIN"
-
-
-def run(capsys, *args):
-    with pytest.raises(SystemExit) as ex:
-        main(list(args))
-    out = capsys.readouterr()
-    return ex.value.code, out.out, out.err
 
 
 def test_a_log_of_another_flight_is_refused(capsys, tmp_path):

@@ -11,21 +11,15 @@ import numpy as np
 import pytest
 import yaml
 
-from eaoa.cli.main import main
 from eaoa.flight.fly import fly_mission, planned_flight
 from eaoa.flight.merge import merge_straight_runs
 from eaoa.flight.mission import NAV_LAND, NAV_TAKEOFF, NAV_WAYPOINT, mission_from_flight
 from eaoa.flight.trajectory import build_route
 from eaoa.flight.vehicle import dump_vehicle, load_vehicle
 
+from .flight_data import run
+
 PREDICTED = {"vehicle", "payload_kg", "time_s", "energy_kj", "battery_pct", "phases", "sorties"}
-
-
-def run(capsys, *args):
-    with pytest.raises(SystemExit) as ex:
-        main(list(args))
-    out = capsys.readouterr()
-    return ex.value.code, out.out, out.err
 
 
 def _scenario(tmp_path, **changes):

@@ -202,11 +202,18 @@ def _mesh_nan(tmp):
     return argv
 
 
+def _alias_bomb(leaf: str, width: int, depth: int) -> list[str]:
+    """YAML lines ``a0 … a<depth>``, each a list of ``width`` aliases of the one before: ``a<depth>``
+    expands to width ** (depth + 1) leaves (the "billion laughs")."""
+    lines = [f"a0: &a0 [{', '.join([leaf] * width)}]"]
+    for i in range(1, depth + 1):
+        lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * width) + "]")
+    return lines
+
+
 @case("scenario.yaml:billion-laughs")
 def _laughs(tmp):
-    lines = ['a0: &a0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
-    for i in range(1, 10):
-        lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 9) + "]")
+    lines = _alias_bomb('"lol"', 9, 9)
     text = yaml.safe_dump({"area": FULL_SCENARIO["area"], "uav": UAV}) + "extra:\n"
     text += "".join(f"  {ln}\n" for ln in lines)
     p = tmp / "s.yaml"
@@ -216,9 +223,7 @@ def _laughs(tmp):
 
 @case("batch-config.yaml:billion-laughs")
 def _laughs_batch(tmp):
-    lines = ['a0: &a0 ["demo", "demo", "demo", "demo", "demo", "demo", "demo", "demo"]']
-    for i in range(1, 9):
-        lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 8) + "]")
+    lines = _alias_bomb('"demo"', 8, 8)
     p = tmp / "cfg.yaml"
     p.write_text("\n".join(lines) + "\nscenarios: *a8\nmethods: [basic]\n", encoding="utf-8")
     return ["batch", str(p), "--out", str(tmp / "out"), "--workers", "1", "--quiet"]
@@ -226,9 +231,7 @@ def _laughs_batch(tmp):
 
 @case("vehicle.yaml:billion-laughs")
 def _laughs_vehicle(tmp):
-    lines = ["a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]"]
-    for i in range(1, 9):
-        lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]")
+    lines = _alias_bomb("1", 10, 8)
     p = tmp / "v.yaml"
     p.write_text("\n".join(lines) + "\nname: bomb\n", encoding="utf-8")
     return ["fly", str(MISSION), "--vehicle", str(p)]

@@ -10,8 +10,6 @@ against the DSM file's own cells read with rasterio on the file's grid.
 
 from __future__ import annotations
 
-import itertools
-
 import laspy
 import numpy as np
 import pytest
@@ -26,6 +24,7 @@ from eaoa.cli.main import main
 from eaoa.pipeline import compare
 from eaoa.scenario.builtin import builtin_path
 from eaoa.scenario.load import load_scenario
+from eaoa.terrain.ground import densify
 
 LAZ = builtin_path("autzen-slope").parent / "data" / "terrain" / "autzen-stadium.laz"
 METHODS = ["eaoa", "basic", "flyover"]
@@ -35,14 +34,6 @@ CLEARANCE = 2.0
 def _aeqd(origin) -> CRS:
     return CRS.from_proj4(f"+proj=aeqd +lat_0={origin.lat!r} +lon_0={origin.lon!r} +x_0=0 "
                           "+y_0=0 +datum=WGS84 +units=m +no_defs")
-
-
-def _samples(p: np.ndarray, step: float = 0.1) -> np.ndarray:
-    out = [p[:1]]
-    for a, b in itertools.pairwise(p):
-        n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
-        out.append(a + (np.arange(1, n + 1)[:, None] / n) * (b - a))
-    return np.vstack(out)
 
 
 def _flown(outcome) -> list[np.ndarray]:
@@ -110,7 +101,7 @@ def test_every_flown_sample_keeps_the_clearance_from_every_lidar_return(slope, m
     _, comp, pts, _ = slope
     tree = cKDTree(pts[pts[:, 2] > 2.0])
     for p in _flown(comp.outcomes[method]):
-        d, _ = tree.query(_samples(p), k=1)
+        d, _ = tree.query(densify(p, 0.1, vertical=True), k=1)
         assert d.min() >= CLEARANCE - 1e-6, (method, float(d.min()))
 
 
@@ -197,7 +188,7 @@ def _dsm_cells(path, origin, ground) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _clearance(points: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> float:
-    p = _samples(points, 0.1)
+    p = densify(points, 0.1, vertical=True)
     best = np.inf
     for s in range(0, len(p), 64):
         q = p[s:s + 64, None, :]

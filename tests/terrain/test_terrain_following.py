@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import csv
 import io
-import itertools
 import json
 import math
 import zipfile
@@ -32,6 +31,7 @@ from eaoa.terrain.ground import (
     FOLLOW_TOLERANCE_M,
     Ground,
     check_over_ground,
+    densify,
     follow_ground,
     shear_sigma,
 )
@@ -211,14 +211,6 @@ def _clearance(p: np.ndarray, cells) -> float:
     return best
 
 
-def _samples(p: np.ndarray, step: float = 0.25) -> np.ndarray:
-    out = [p[:1]]
-    for a, b in itertools.pairwise(p):
-        n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
-        out.append(a + (np.arange(1, n + 1)[:, None] / n) * (b - a))
-    return np.vstack(out)
-
-
 def test_autzen_slope_has_real_relief_and_obstacles(slope):
     sc, comp, *_ = slope
     g = sc.terrain
@@ -244,7 +236,7 @@ def test_autzen_slope_flies_its_band_above_the_real_ground_and_clears_every_cell
     c_user = 1.0
     for pts, h_lo in ((out.result.path.points, sc.frame.h_min), (out.flight.path.points, 0.0)):
         lifted = sc.terrain.lift(pts, step=0.5)
-        p = _samples(lifted)
+        p = densify(lifted, 0.25, vertical=True)
         agl = p[:, 2] - (ground(p[:, 0], p[:, 1]) - datum)
         assert agl.min() >= h_lo - 0.05 and agl.max() <= sc.uav.max_altitude + 0.05
         assert _clearance(p, cells) >= c_user, method
@@ -274,7 +266,7 @@ def test_exported_waypoints_fly_straight_legs_over_the_real_ground(slope, tmp_pa
     export_mission(path, sc, "waypoints", f)
     pts, frames = _wpl_points(f, proj)
     assert frames == {3}
-    p = _samples(pts, 0.25)
+    p = densify(pts, 0.25, vertical=True)
     agl = p[:, 2] - (ground(p[:, 0], p[:, 1]) - datum)
     tol = FOLLOW_TOLERANCE_M + 0.05
     assert agl.min() >= -tol and agl.max() <= sc.uav.max_altitude + tol
