@@ -29,7 +29,7 @@ from pydantic import Field, ValidationError, field_validator, model_validator
 
 from eaoa.batch.generate import PLACES, GenerateOptions, ObstacleMix
 from eaoa.errors import UserInputError
-from eaoa.scenario.load import format_validation_error, read_document
+from eaoa.scenario.document import format_validation_error, read_document
 from eaoa.scenario.schema import _Strict, suggest
 
 __all__ = ["CONFIG_DIR", "DEFAULT_NODE_BUDGET", "BatchConfig", "builtin_configs", "load_config"]

@@ -28,7 +28,8 @@ from eaoa.errors import NO_PLAN, EaoaError, InfeasibleError, UserInputError
 from eaoa.pipeline import Prepared, plan_one, prepare, resolve_methods
 from eaoa.planners.types import PlanResult
 from eaoa.scenario.builtin import builtin_names, builtin_path
-from eaoa.scenario.load import parse_scenario, read_document
+from eaoa.scenario.document import read_document
+from eaoa.scenario.load import parse_scenario
 
 __all__ = ["COLUMNS", "Scene", "Task", "build_tasks", "file_stem", "run_task", "scene_document",
            "scenes", "standalone"]
