@@ -22,7 +22,6 @@ import yaml
 from eaoa import batch as B
 from eaoa.batch import engine
 from eaoa.batch.engine import LOCK, PROGRESS
-from eaoa.batch.tasks import run_task
 from eaoa.cli.main import main
 from eaoa.errors import UserInputError
 
@@ -58,25 +57,29 @@ def _rows(out: Path) -> list[dict]:
 # --------------------------------------------------------------------------- a worker killed
 
 
-def dies_once(marker: str, task, doc=None):
-    """`run_task`, but the first task to claim ``marker`` kills its own worker process."""
+def dies_once(marker: str, work, *args):
+    """``work(*args)``, but the first call to claim ``marker`` kills its own worker process."""
     try:
         os.rename(marker, marker + ".claimed")
     except FileNotFoundError:
-        return run_task(task, doc)
+        return work(*args)
     os.kill(os.getpid(), signal.SIGKILL)
 
 
 @pytest.mark.parametrize("allowed_failures", [3, 0])
-def test_a_worker_killed_mid_run_loses_nothing(clean, tmp_path, monkeypatch, allowed_failures):
-    """The task of a killed worker is run again elsewhere: the same table as a clean run, no
-    error row. With Dask's own retries off (allowed-failures 0), the run retries it itself."""
+@pytest.mark.parametrize("killed", ["run_task", "scene_document"])
+def test_a_worker_killed_mid_run_loses_nothing(clean, tmp_path, monkeypatch, allowed_failures,
+                                               killed):
+    """The work of a killed worker is done again elsewhere: the same table as a clean run, no
+    error row. With Dask's own retries off (allowed-failures 0), the run retries it itself — a
+    task, or a scene's document that its tasks wait for (their dependency failed with it)."""
     import dask
 
     cfg, digest, _ = clean
     marker = tmp_path / "kill-me"
     marker.touch()
-    monkeypatch.setattr(engine, "run_task", functools.partial(dies_once, str(marker)))
+    monkeypatch.setattr(engine, killed, functools.partial(dies_once, str(marker),
+                                                          getattr(engine, killed)))
     with dask.config.set({"distributed.scheduler.allowed-failures": allowed_failures}):
         report = B.run(cfg, tmp_path / "out", workers=2)
     assert (tmp_path / "kill-me.claimed").exists()  # a worker really died

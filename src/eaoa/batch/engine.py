@@ -293,9 +293,15 @@ def _run(todo: list[Task], out: Path, done: dict, workers, scheduler, progress, 
                 except KilledWorker as err:  # its worker died (Dask gave up): again, elsewhere
                     if tries[task.key] < WORKER_RETRIES:
                         tries[task.key] += 1
-                        key = f"eaoa-task-{task.key}-retry{tries[task.key]}"
-                        by_key[key] = task
-                        queue.add(client.submit(run_task, task, docs[task.scene.name], key=key))
+                        retry = f"{task.key}-retry{tries[task.key]}"
+                        if docs[task.scene.name].status == "error":
+                            # the scene's document died with a worker (its tasks fail with it):
+                            # that too is made again, once for all the scene's tasks
+                            docs[task.scene.name] = client.submit(
+                                scene_document, task.scene, key=f"eaoa-scene-{retry}")
+                        by_key[f"eaoa-task-{retry}"] = task
+                        queue.add(client.submit(run_task, task, docs[task.scene.name],
+                                                key=f"eaoa-task-{retry}"))
                         continue
                     row = _lost(task, f"its worker died {tries[task.key] + 1} time(s) running it "
                                 f"(out of memory, or a crash in a library?): {err}")
