@@ -7,15 +7,16 @@ calls (fewer with ``--quick``), timed with ``time.perf_counter`` after a warm-up
 
 ``plan_2km_dsm`` (SPEC §16) is the 2 km square with real DSM patches instead of the solids:
 its time, and its ratio to ``plan_2km_s`` (target ≤ 2); ``plan_2km_terrain`` the same square over
-rolling ground (terrain following) and the time to cut its path to follow the ground. Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 5 × read_ms; heatmap ≤ 5 ms; the 2 km × 2 km
-square with 1 000 obstacles (``plan_2km_s``, method eaoa) ≤ 2 s; both paper scenarios with every
-method but egcpp (``paper_all_s``) ≤ 0.5 s; ``scaling`` reports [kept cells, obstacles, seconds]
+rolling ground (terrain following) and the time to cut its path to follow the ground. Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 2 × read_ms; heatmap ≤ 3 ms; the 2 km × 2 km
+square with 1 000 obstacles (``plan_2km_s``, method eaoa) ≤ 1.5 s, ``eaoa-energy`` ≤ 3 × that; both
+paper scenarios with every method but egcpp (``paper_all_s``) ≤ 0.2 s; flying 10 000 waypoints ≤ 25 ms; ``scaling`` reports [kept cells, obstacles, seconds]
 over four squares (0.5, 1, 1.5, 2 km); ``pictures_1km_s`` (every picture of ``plan --out`` for
 the 1 km square with 200 obstacles) ≤ 5 s (issue #13). Mission figures are medians of 7 calls (3 with
 ``--quick``; ``paper_all_s`` 21 / 9) after one warm-up call; scenario generation and loading
 are not timed. ``plan_lidar_85x75_s``: an 85 m × 75 m field over the Autzen LiDAR sample of
 ``../shared/data`` (issue 24), eaoa and flyover each, wall and CPU seconds. ``--only KEY``
-(repeatable) measures a subset.
+(repeatable) measures a subset. ``--compare REF [--rounds N]`` runs REF's own bench and this
+tree's in turn and prints the ratios (`bench/compare.py`).
 """
 
 from __future__ import annotations
@@ -447,24 +448,27 @@ def _targets(doc: dict[str, Any]) -> list[tuple[str, float, str, bool]]:
         rows.append(("avoid ≤ 1 ms (worse strategy)", worst, "ms", worst <= 1.0))
         if "read_ms" in doc:
             ratio = worst / doc["read_ms"]
-            rows.append(("avoid ≤ 5 × read", ratio, "×", ratio <= 5.0))
+            rows.append(("avoid ≤ 2 × read", ratio, "×", ratio <= 2.0))
     if "heatmap_ms" in doc:
-        rows.append(("heatmap ≤ 5 ms", doc["heatmap_ms"], "ms", doc["heatmap_ms"] <= 5.0))
+        rows.append(("heatmap ≤ 3 ms", doc["heatmap_ms"], "ms", doc["heatmap_ms"] <= 3.0))
     if "plan_2km_s" in doc:
-        rows.append(("2 km, 1 000 obstacles, eaoa ≤ 2 s", doc["plan_2km_s"], "s",
-                     doc["plan_2km_s"] <= 2.0))
+        rows.append(("2 km, 1 000 obstacles, eaoa ≤ 1.5 s", doc["plan_2km_s"], "s",
+                     doc["plan_2km_s"] <= 1.5))
+    if "plan_2km_energy" in doc:
+        r = doc["plan_2km_energy"]["ratio"]
+        rows.append(("2 km, eaoa-energy ≤ 3 × eaoa", r, "×", r <= 3.0))
     if "plan_2km_dsm" in doc:
         r = doc["plan_2km_dsm"]["ratio"]
         rows.append(("2 km DSM patches ≤ 2 × the same count analytic", r, "×", r <= 2.0))
     if "fly_10k_ms" in doc:
         worst = max(doc["fly_10k_ms"].values())
-        rows.append(("eaoa fly, 10 000 waypoints ≤ 50 ms", worst, "ms", worst <= 50.0))
+        rows.append(("eaoa fly, 10 000 waypoints ≤ 25 ms", worst, "ms", worst <= 25.0))
     if "fly_10k_cpu_ms" in doc:
         worst = max(doc["fly_10k_cpu_ms"].values())
-        rows.append(("eaoa fly, 10 000 waypoints ≤ 50 ms (CPU)", worst, "ms", worst <= 50.0))
+        rows.append(("eaoa fly, 10 000 waypoints ≤ 25 ms (CPU)", worst, "ms", worst <= 25.0))
     if "paper_all_s" in doc:
-        rows.append(("both paper scenarios, all but egcpp ≤ 0.5 s", doc["paper_all_s"], "s",
-                     doc["paper_all_s"] <= 0.5))
+        rows.append(("both paper scenarios, all but egcpp ≤ 0.2 s", doc["paper_all_s"], "s",
+                     doc["paper_all_s"] <= 0.2))
     if "pictures_1km_s" in doc:
         rows.append(("pictures of 1 km², 200 obstacles ≤ 5 s", doc["pictures_1km_s"], "s",
                      doc["pictures_1km_s"] <= 5.0))
@@ -498,7 +502,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--only", action="append", choices=list(MEASUREMENTS), help="measure only this key"
     )
+    parser.add_argument(
+        "--compare", metavar="REF",
+        help="also run the bench of git ref REF, alternating with this tree's, and print ratios")
+    parser.add_argument("--rounds", type=int, default=1,
+                        help="with --compare: alternating runs of each side (medians)")
     args = parser.parse_args(argv)
+    if args.compare:
+        from compare import compare, table
+
+        passed = [*(["--quick"] if args.quick else []),
+                  *(a for key in args.only or [] for a in ("--only", key))]
+        doc = compare(args.compare, passed, rounds=args.rounds)
+        sys.stdout.write(json.dumps(doc) + "\n" if args.json else table(doc) + "\n")
+        return 0
     doc = run(quick=args.quick, only=args.only)
     if args.json:
         sys.stdout.write(json.dumps(doc) + "\n")
