@@ -1,0 +1,204 @@
+"""The flown track as a live MAVLink 2 vehicle (SPEC §19 ``--mavlink``), watched by a pymavlink
+ground station on loopback: positions, mission progress, battery, heartbeat, mission download."""
+
+from __future__ import annotations
+
+import math
+import socket
+import threading
+import time
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pymavlink")
+from pymavlink import mavutil
+from pymavlink.dialects.v20 import ardupilotmega as mavlink2
+
+from eaoa.export.mavlink import MAV_CMD_NAV_LAND, MAV_CMD_NAV_TAKEOFF, MAV_CMD_NAV_WAYPOINT
+from eaoa.geo import LocalProjection
+from eaoa.online.mavlink import (
+    MavlinkURLError,
+    StreamTrack,
+    check_url,
+    served_items,
+    stream,
+    telemetry,
+)
+
+ORIGIN = (47.3977, 8.5456)  # lat, lon [deg]
+HOME_ALT = 488.0  # [m AMSL]
+
+
+def flight(dt: float = 0.05) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Lift-off at home (3, -2), climb, three waypoints, back, land: times, xyz, waypoint times."""
+    corners = np.array([[3, -2, 0], [3, -2, 10], [33, -2, 10], [33, 18, 12], [3, 18, 12],
+                        [3, -2, 10], [3, -2, 0]], dtype=float)
+    legs = np.linalg.norm(np.diff(corners, axis=0), axis=1)
+    tc = np.concatenate([[0.0], np.cumsum(legs / 8.0)])  # 8 m/s along every leg
+    t = np.arange(0.0, tc[-1] + 1e-9, dt)
+    xyz = np.column_stack([np.interp(t, tc, corners[:, i]) for i in range(3)])
+    return t, xyz, tc[2:5]  # the three survey corners are the waypoints
+
+
+def make_track(**kw) -> StreamTrack:
+    t, xyz, wt = flight()
+    energy = 0.2 * t  # 200 W [kJ]
+    return StreamTrack(t_s=t, xyz=xyz, origin_lat=ORIGIN[0], origin_lon=ORIGIN[1],
+                       home_alt_m=HOME_ALT, home_xy=(3.0, -2.0), waypoint_t_s=wt,
+                       energy_kj=energy, battery_kj=10.0, **kw)
+
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class GroundStation(threading.Thread):
+    """A pymavlink client on ``udpin``: records every message, downloads the mission."""
+
+    def __init__(self, port: int) -> None:
+        super().__init__(daemon=True)
+        self.conn = mavutil.mavlink_connection(f"udpin:127.0.0.1:{port}", source_system=255,
+                                               source_component=190)
+        # decode MAVLink 2 without pymavlink's process-wide dialect switch
+        self.conn.mav = mavlink2.MAVLink(self.conn, srcSystem=255, srcComponent=190)
+        self.conn.WIRE_PROTOCOL_VERSION, self.conn.first_byte = "2.0", False
+        self.msgs: list = []
+        self.items: dict[int, object] = {}
+        self.count: int | None = None
+        self.stop = threading.Event()
+
+    def run(self) -> None:
+        asked = False
+        while not self.stop.is_set():
+            msg = self.conn.recv_match(blocking=True, timeout=0.05)
+            if msg is None or msg.get_type() == "BAD_DATA":
+                continue
+            self.msgs.append(msg)
+            kind = msg.get_type()
+            if kind == "HEARTBEAT" and not asked:
+                self.conn.mav.mission_request_list_send(1, 1)
+                asked = True
+            elif kind == "MISSION_COUNT":
+                self.count = msg.count
+                self.conn.mav.mission_request_int_send(1, 1, 0)
+            elif kind == "MISSION_ITEM_INT":
+                self.items[msg.seq] = msg
+                if msg.seq + 1 < self.count:
+                    self.conn.mav.mission_request_int_send(1, 1, msg.seq + 1)
+                else:
+                    self.conn.mav.mission_ack_send(1, 1, 0)
+        self.conn.close()
+
+    def of(self, kind: str) -> list:
+        return [m for m in self.msgs if m.get_type() == kind]
+
+
+@pytest.fixture(scope="module")
+def watched():
+    track = make_track()
+    gcs = GroundStation(free_port())
+    gcs.start()
+    report = stream(track, f"udpout:127.0.0.1:{gcs.conn.port.getsockname()[1]}", speed=25.0,
+                    rate_hz=10.0, hold_s=0.3)
+    deadline = time.monotonic() + 3.0
+    while gcs.count is None or len(gcs.items) < gcs.count:
+        if time.monotonic() > deadline:
+            break
+        time.sleep(0.02)
+    gcs.stop.set()
+    gcs.join(2.0)
+    return track, gcs, report
+
+
+def test_heartbeat_of_a_mavlink2_quadrotor(watched):
+    _, gcs, report = watched
+    beats = gcs.of("HEARTBEAT")
+    assert beats and report.heartbeats >= len(beats)
+    assert all(m.get_srcSystem() == 1 and m.type == mavlink2.MAV_TYPE_QUADROTOR for m in beats)
+    assert all(m.get_msgbuf()[0] == 0xFD for m in gcs.msgs)  # MAVLink 2 magic
+    assert beats[0].base_mode & mavlink2.MAV_MODE_FLAG_SAFETY_ARMED  # flying
+    assert not beats[-1].base_mode & mavlink2.MAV_MODE_FLAG_SAFETY_ARMED  # landed
+
+
+def test_positions_decode_back_to_the_track(watched):
+    track, gcs, report = watched
+    pos = gcs.of("GLOBAL_POSITION_INT")
+    assert len(pos) == report.ticks == len(telemetry(track)["t"])
+    ms = np.array([m.time_boot_ms for m in pos])
+    assert ms[0] == 0 and ms[-1] == round(1000 * track.t_s[-1])
+    proj = LocalProjection(*ORIGIN)
+    x, y = proj.to_local(np.array([m.lon for m in pos]) * 1e-7,
+                         np.array([m.lat for m in pos]) * 1e-7)
+    t = ms / 1000.0
+    want = np.column_stack([np.interp(t, track.t_s, track.xyz[:, i]) for i in range(3)])
+    got = np.column_stack([x, y, np.array([m.relative_alt for m in pos]) / 1000.0])
+    assert np.abs(got - want).max() < 0.1
+    amsl = np.array([m.alt for m in pos]) / 1000.0
+    np.testing.assert_allclose(amsl - got[:, 2], HOME_ALT, atol=2e-3)
+    # flying east on the first survey leg: heading 90°, vy (east) ≈ 8 m/s
+    east = (want[:, 0] > 10) & (want[:, 0] < 25) & (want[:, 1] < -1)
+    assert east.any()
+    assert np.all(np.abs(np.array([m.hdg for m in pos])[east] - 9000) < 100)
+    assert np.all(np.abs(np.array([m.vy for m in pos])[east] - 800) < 10)
+    att = gcs.of("ATTITUDE")
+    assert len(att) == len(pos)
+    yaw = np.degrees(np.array([m.yaw for m in att]))[east]
+    assert np.all(np.abs(yaw - 90.0) < 1.0)
+
+
+def test_mission_sequence_increases_to_the_last_waypoint(watched):
+    track, gcs, _ = watched
+    _, wp_seqs = served_items(track)
+    seq = np.array([m.seq for m in gcs.of("MISSION_CURRENT")])
+    assert len(seq) and np.all(np.diff(seq) >= 0)
+    assert seq[-1] == wp_seqs[-1]
+    assert set(wp_seqs) <= set(seq.tolist())  # flew to every waypoint in turn
+    reached = [m.seq for m in gcs.of("MISSION_ITEM_REACHED")]
+    assert reached == wp_seqs.tolist()
+
+
+def test_battery_runs_down(watched):
+    track, gcs, _ = watched
+    bat = np.array([m.battery_remaining for m in gcs.of("SYS_STATUS")])
+    assert len(bat) and np.all(np.diff(bat) <= 0)
+    want_end = round(100 * (1 - track.energy_kj[-1] / track.battery_kj))
+    assert bat[0] == 100 and bat[-1] == want_end < 100
+
+
+def test_the_mission_downloads_as_served(watched):
+    track, gcs, report = watched
+    items, wp_seqs = served_items(track)
+    assert gcs.count == len(items) == len(gcs.items) == report.items_served
+    got = [gcs.items[k] for k in range(gcs.count)]
+    assert [m.command for m in got] == [MAV_CMD_NAV_TAKEOFF, *[MAV_CMD_NAV_WAYPOINT] * 3,
+                                        MAV_CMD_NAV_LAND]
+    proj = LocalProjection(*ORIGIN)
+    wp = [got[k] for k in wp_seqs]
+    x, y = proj.to_local([m.y * 1e-7 for m in wp], [m.x * 1e-7 for m in wp])
+    want = np.column_stack([np.interp(track.waypoint_t_s, track.t_s, track.xyz[:, i])
+                            for i in range(3)])
+    assert np.abs(np.column_stack([x, y, [m.z for m in wp]]) - want).max() < 0.1
+
+
+def test_ardupilot_serves_home_first():
+    track = make_track(firmware="ardupilot")
+    items, seqs = served_items(track)
+    assert items[0].command == MAV_CMD_NAV_WAYPOINT and items[0].frame == 0  # home, AMSL
+    assert math.isclose(items[0].alt, HOME_ALT)
+    assert items[1].command == MAV_CMD_NAV_TAKEOFF and seqs.tolist() == [2, 3, 4]
+
+
+def test_items_must_match_the_waypoints():
+    items, _ = served_items(make_track())
+    with pytest.raises(ValueError, match="3 waypoint times"):
+        make_track(items=items[:2])
+
+
+@pytest.mark.parametrize("url", ["14550", "udpout:127.0.0.1", "udp:host:0", "file.tlog",
+                                 "serial:/dev/ttyUSB0:57600", "udpout:127.0.0.1:70000"])
+def test_bad_url_is_one_clear_error(url):
+    with pytest.raises(MavlinkURLError, match="--mavlink"):
+        check_url(url)
