@@ -24,6 +24,7 @@ from eaoa.online.mavlink import (
     served_items,
     stream,
     telemetry,
+    waypoint_times,
 )
 
 ORIGIN = (47.3977, 8.5456)  # lat, lon [deg]
@@ -202,3 +203,53 @@ def test_items_must_match_the_waypoints():
 def test_bad_url_is_one_clear_error(url):
     with pytest.raises(MavlinkURLError, match="--mavlink"):
         check_url(url)
+
+
+def test_a_planned_flight_streams_with_its_exported_mission():
+    """The demo's plan flown by the flight model (SPEC §13), its mission the ``.plan`` export's
+    items: each waypoint is reached where its item puts it, in item order, the battery drains."""
+    from eaoa.export.common import MissionOptions, geo_mission
+    from eaoa.export.mavlink import mission_items
+    from eaoa.flight.fly import planned_flight, planned_mission
+    from eaoa.online.mavlink import track_from_trajectory
+    from eaoa.pipeline import compare
+    from eaoa.scenario.load import load_scenario
+
+    sc = load_scenario("demo")
+    out = compare(sc, ["eaoa"]).outcomes["eaoa"]
+    flown = planned_mission(sc, out.flight)
+    items = mission_items(geo_mission(out.flight.airborne, sc, MissionOptions(), fmt="plan",
+                                      flown=flown))
+    traj = planned_flight(sc, out, vehicle="iris-plus").trajectory
+    track = track_from_trajectory(sc, traj, items=items)
+    tel = telemetry(track, rate_hz=2.0)
+    served, wp_seqs = served_items(track)
+    assert served == items and len(wp_seqs) == len(flown)
+    assert np.all(np.diff(tel["seq"]) >= 0) and tel["seq"][-1] == wp_seqs[-1]
+    assert set(wp_seqs) <= set(tel["seq"].tolist())
+    # the track at each waypoint's time is where the exported item is
+    proj = LocalProjection(sc.projection_origin.lat, sc.projection_origin.lon)
+    wp = [items[k] for k in wp_seqs]
+    x, y = proj.to_local([it.lon for it in wp], [it.lat for it in wp])
+    at = np.column_stack([np.interp(track.waypoint_t_s, track.t_s, track.xyz[:, i])
+                          for i in range(3)])
+    assert np.abs(np.column_stack([x, y, [it.alt for it in wp]]) - at).max() < 0.1
+    assert tel["battery"][0] == 100 and np.all(np.diff(tel["battery"]) <= 0)
+    used = traj.energy_kj / (traj.vehicle.battery_capacity * 3.6)
+    assert abs(tel["battery"][-1] - 100 * (1 - used)) <= 1.0
+
+
+def test_waypoint_times_in_order_and_past_a_skipped_one():
+    t, xyz, wt = flight()
+    corners = np.interp(wt, t, xyz[:, 0]), np.interp(wt, t, xyz[:, 1])
+    wps = np.column_stack(corners)
+    got = waypoint_times(t, xyz, wps, tol_m=0.2)
+    assert np.all(np.abs(got - wt) <= 0.05 + 1e-9)  # the first sample within 0.2 m at 8 m/s
+    # a waypoint 5 m off the first leg: the closest sample; the search goes on from there
+    off = np.vstack([[[20.0, 3.0]], wps])
+    got = waypoint_times(t, xyz, off, tol_m=0.2)
+    i = int(np.argmin(np.hypot(xyz[:, 0] - 20.0, xyz[:, 1] - 3.0)))
+    assert got[0] == t[i] and np.all(np.abs(got[1:] - wt) <= 0.05 + 1e-9)
+    # home is passed at the start and at the end: the end is found after the last corner
+    back = waypoint_times(t, xyz, np.vstack([wps, [[3.0, -2.0]]]), tol_m=0.2)
+    assert back[-1] > wt[-1]

@@ -70,6 +70,8 @@ __all__ = [
     "stream",
     "telemetry",
     "track_from_scenario",
+    "track_from_trajectory",
+    "waypoint_times",
 ]
 
 G = 9.80665  #: standard gravity [m/s²]
@@ -122,8 +124,9 @@ class StreamTrack:
         Sample times, non-decreasing (repeated times keep their first sample). ``time_boot_ms``
         of every message counts from ``t_s[0]``. [s]
     xyz : ndarray, shape (N, 3)
-        Local frame of the scenario: x east, y north, z the height above the ground (above the
-        take-off ground on flat ground, SPEC §1). [m]
+        Local frame of the scenario: x east, y north, z up: the height above home, or with
+        ``ground_m`` the height above the ground below (SPEC §1, as the planner's z over a
+        DTM). [m]
     origin_lat, origin_lon : float
         The projection centre of the scenario (``scenario.projection_origin``), where local
         (0, 0) is. [deg]
@@ -225,6 +228,61 @@ def track_from_scenario(scenario, t_s, xyz, waypoint_t_s, **kwargs) -> StreamTra
                        origin_lon=float(origin.lon), home_alt_m=float(home.alt),
                        home_xy=tuple(float(v) for v in scenario.home_xy),
                        waypoint_t_s=waypoint_t_s, **kwargs)
+
+
+def track_from_trajectory(scenario, trajectory, *, dt: float = 0.1, **kwargs) -> StreamTrack:
+    """A `StreamTrack` of a flight-model trajectory (`eaoa.flight.trajectory.Trajectory`, SPEC
+    §13; e.g. ``planned_flight(scenario, outcome).trajectory``): its samples every ``dt`` [s]
+    (positions relative to home moved to the scenario's frame; z the height above home), the
+    energy integrated from their power, the battery capacity of its vehicle (the whole pack, as
+    an autopilot reports it) and the times its NAV_WAYPOINT vertices are reached. ``kwargs``:
+    the other `StreamTrack` fields (``items``: `eaoa.export.mavlink.mission_items` of the same
+    flown mission, one NAV_WAYPOINT per waypoint vertex)."""
+    s = trajectory.samples(dt)
+    hx, hy = (float(v) for v in scenario.home_xy)
+    xyz = np.column_stack([s["x"] + hx, s["y"] + hy, s["z"]])
+    t = s["t"]
+    order = np.argsort(t, kind="stable")
+    t, xyz, power = t[order], xyz[order], s["power"][order]
+    energy = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(t))])
+    vertex_t = np.concatenate([trajectory.t_start[:1],
+                               trajectory.t_start + trajectory.t_move])
+    waypoint_t = vertex_t[np.asarray(trajectory.route.waypoint, dtype=bool)]
+    kwargs.setdefault("energy_kj", energy / 1000.0)
+    kwargs.setdefault("battery_kj", float(trajectory.vehicle.battery_capacity) * 3.6)
+    kwargs.setdefault("ground_m", np.zeros(len(t)))  # z is already the height above home
+    return track_from_scenario(scenario, t, xyz, np.maximum.accumulate(waypoint_t), **kwargs)
+
+
+def waypoint_times(t_s, xyz, waypoints, *, tol_m: float = 1.0) -> np.ndarray:
+    """The time each of ``waypoints`` (K, 2 or 3) [m] is reached along a flown track (``t_s``
+    (N,) [s], ``xyz`` (N, 3) [m]), in order: the first sample within ``tol_m`` [m] of it after
+    the previous waypoint's, else (a waypoint the flight left out, a detour around it) the
+    sample closest to it after the previous one. Non-decreasing, shape (K,). [s]"""
+    t = np.asarray(t_s, dtype=float).reshape(-1)
+    p = np.asarray(xyz, dtype=float)
+    w = np.asarray(waypoints, dtype=float)
+    d = min(p.shape[1], w.shape[1]) if w.ndim == 2 and p.ndim == 2 else 0
+    if d < 2 or len(p) != len(t) or len(t) == 0:
+        raise ValueError(f"waypoints (K, 2 or 3) and xyz (N, 3) with N = len(t_s) >= 1, got "
+                         f"{w.shape} and {p.shape}")
+    out = np.empty(len(w))
+    at = 0
+    for k in range(len(w)):  # a pointer walk: each search starts where the last one ended
+        hit, size = None, 256
+        while hit is None and at < len(t):
+            gap = np.linalg.norm(p[at:at + size, :d] - w[k, :d], axis=1)
+            near = np.flatnonzero(gap <= tol_m)
+            if len(near):
+                hit = at + int(near[0])
+            elif at + size >= len(t):
+                break
+            else:
+                size *= 4
+        if hit is None:
+            hit = at + int(np.argmin(np.linalg.norm(p[at:, :d] - w[k, :d], axis=1)))
+        out[k], at = t[hit], hit
+    return out
 
 
 def _unique_times(track: StreamTrack) -> tuple[np.ndarray, np.ndarray]:
