@@ -167,6 +167,11 @@ def test_battery_runs_down(watched):
     assert len(bat) and np.all(np.diff(bat) <= 0)
     want_end = round(100 * (1 - track.energy_kj[-1] / track.battery_kj))
     assert bat[0] == 100 and bat[-1] == want_end < 100
+    status = gcs.of("BATTERY_STATUS")  # with the heartbeat: what QGroundControl's indicator reads
+    used = np.array([m.energy_consumed for m in status]) / 10.0  # [hJ] -> [kJ]
+    assert len(status) >= 2 and np.all(np.diff(used) >= 0) and used[-1] == pytest.approx(
+        track.energy_kj[-1], abs=0.05)
+    assert status[-1].battery_remaining == want_end
 
 
 def test_the_mission_downloads_as_served(watched):
@@ -253,3 +258,49 @@ def test_waypoint_times_in_order_and_past_a_skipped_one():
     # home is passed at the start and at the end: the end is found after the last corner
     back = waypoint_times(t, xyz, np.vstack([wps, [[3.0, -2.0]]]), tol_m=0.2)
     assert back[-1] > wt[-1]
+
+
+def test_mavsdk_ground_station_watches_and_downloads():
+    """MAVSDK (an independent MAVLink implementation, the one of QGroundControl's peers) sees
+    an armed autopilot, downloads the mission item by item, and reads a position on the track,
+    the battery and the mission progress."""
+    mavsdk = pytest.importorskip("mavsdk")
+    try:
+        from mavsdk.component_type import ComponentType
+        from mavsdk.mavsdk import Configuration, Mavsdk
+        from mavsdk.plugins.mission_raw.mission_raw import MissionRaw
+        from mavsdk.plugins.telemetry.telemetry import Telemetry
+    except (ImportError, OSError) as exc:  # the native library cannot load here
+        pytest.skip(f"mavsdk {getattr(mavsdk, '__version__', '?')} cannot run here: {exc}")
+    port = free_port()
+    gcs = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
+    done = threading.Event()
+    track = make_track()
+    try:
+        assert int(gcs.add_any_connection(f"udpin://127.0.0.1:{port}")) == 0
+        vehicle = threading.Thread(target=stream, args=(track, f"udpout:127.0.0.1:{port}"),
+                                   kwargs={"speed": 4.0, "hold_s": 10.0, "stop": done.is_set},
+                                   daemon=True)
+        vehicle.start()
+        system = gcs.first_autopilot(5.0)
+        assert system is not None, "no vehicle heard on loopback within 5 s"
+        tel, mission = Telemetry(system), MissionRaw(system)
+        got = mission.download_mission()
+        deadline = time.monotonic() + 3.0
+        while math.isnan(tel.position().latitude_deg) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        pos, battery, armed = tel.position(), tel.battery(), tel.armed()
+        progress = mission.mission_progress()
+    finally:
+        done.set()
+        gcs.destroy()
+    items, wp_seqs = served_items(track)
+    assert [(m.seq, m.command) for m in got] == [(k, it.command) for k, it in enumerate(items)]
+    assert [(m.x, m.y) for m in got] == [(round(it.lat * 1e7), round(it.lon * 1e7))
+                                         for it in items]
+    x, y = LocalProjection(*ORIGIN).to_local(pos.longitude_deg, pos.latitude_deg)
+    gap = np.hypot(track.xyz[:, 0] - x, track.xyz[:, 1] - y).min()
+    assert gap < 0.1 and pos.absolute_altitude_m - pos.relative_altitude_m == pytest.approx(
+        HOME_ALT, abs=1e-3)
+    assert armed and 0 < battery.remaining_percent <= 100
+    assert progress.total == len(items) and progress.current in {0, *wp_seqs.tolist()}

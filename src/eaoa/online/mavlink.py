@@ -20,6 +20,7 @@ MISSION_CURRENT        every tick: the sequence number of the mission item flown
                        next waypoint not yet reached; the last waypoint once all are)
 MISSION_ITEM_REACHED   once per waypoint, when it is reached
 SYS_STATUS             every tick: battery remaining [%] = 100·(1 − energy used / capacity)
+BATTERY_STATUS         with the heartbeat: the same remaining share, energy used [hJ]
 HOME_POSITION,         with the heartbeat
 GPS_RAW_INT
 =====================  ==================================================================
@@ -77,7 +78,7 @@ __all__ = [
 G = 9.80665  #: standard gravity [m/s²]
 MAX_TILT_RAD = math.radians(35.0)  #: roll and pitch are clipped to this [rad]
 MOVING_M_S = 0.2  #: below this horizontal speed the heading is held [m/s]
-UINT16_MAX = 65535
+UINT16_MAX, INT16_MAX = 65535, 32767
 MAV_TYPE_QUADROTOR = 2
 MAV_STATE_STANDBY, MAV_STATE_ACTIVE = 3, 4
 #: base_mode: custom mode enabled | auto | guided | stabilize; + safety armed while flying
@@ -336,7 +337,7 @@ def telemetry(track: StreamTrack, rate_hz: float = 10.0) -> dict[str, np.ndarray
     Returns arrays (M,): ``t`` [s], ``time_boot_ms``, ``lat``, ``lon`` [degE7], ``alt`` (AMSL),
     ``relative_alt`` [mm], ``vx``, ``vy``, ``vz`` (north, east, down) [cm/s], ``hdg`` [cdeg],
     ``roll``, ``pitch``, ``yaw`` [rad] and their rates [rad/s], ``battery`` [%] (−1 unknown),
-    ``current`` [cA] (−1 unknown), ``seq`` (the mission item flown to), ``reached`` (the
+    ``current`` [cA] (−1 unknown), ``energy_hj`` the energy used [hJ] (with ``energy_kj``), ``seq`` (the mission item flown to), ``reached`` (the
     waypoints reached since the tick before, as a count), and ``x``, ``y``, ``z`` [m].
     """
     if not (math.isfinite(float(rate_hz)) and float(rate_hz) > 0):
@@ -378,6 +379,7 @@ def telemetry(track: StreamTrack, rate_hz: float = 10.0) -> dict[str, np.ndarray
     current = np.full(len(tt), -1, dtype=int)
     if track.energy_kj is not None:
         e = np.interp(tt, t, track.energy_kj[keep])
+        energy_hj = np.round(e * 10.0).astype(np.int64)  # [hJ]
         if track.battery_kj is not None:
             battery = np.clip(np.round(100.0 * (1.0 - e / float(track.battery_kj))), 0, 100)
             battery = battery.astype(int)
@@ -392,7 +394,9 @@ def telemetry(track: StreamTrack, rate_hz: float = 10.0) -> dict[str, np.ndarray
         seq = seqs[np.minimum(reached, len(seqs) - 1)]
     else:
         seq = np.zeros(len(tt), dtype=int)
+    extra = {} if track.energy_kj is None else {"energy_hj": energy_hj}
     return {
+        **extra,
         "t": tt,
         "time_boot_ms": boot_ms,
         "x": p[:, 0], "y": p[:, 1], "z": p[:, 2],
@@ -465,6 +469,10 @@ class _Vehicle:
         self.mav.gps_raw_int_send(int(tel["time_boot_ms"][i]) * 1000, 3, int(tel["lat"][i]),
                                   int(tel["lon"][i]), int(tel["alt"][i]), 80, 120, vel,
                                   int(tel["hdg"][i]), 12)
+        volt = UINT16_MAX if self.track.battery_v is None else int(self.track.battery_v * 1000)
+        used = -1 if "energy_hj" not in tel else int(min(tel["energy_hj"][i], 2**31 - 1))
+        self.mav.battery_status_send(0, 1, 0, INT16_MAX, [volt] + [UINT16_MAX] * 9,
+                                     int(tel["current"][i]), -1, used, int(tel["battery"][i]))
         self.report.heartbeats += 1
 
     def tick(self, i: int) -> None:
@@ -549,6 +557,7 @@ def stream(
     sysid: int = 1,
     compid: int = 1,
     clock: Callable[[], float] = time.monotonic,
+    stop: Callable[[], bool] | None = None,
 ) -> StreamReport:
     """Stream ``track`` as a simulated MAVLink 2 vehicle to ``url`` and return when it has
     landed (plus ``hold_s``).
@@ -573,6 +582,8 @@ def stream(
         The vehicle's MAVLink system and component ids.
     clock : callable
         The wall clock [s] (a test may pass its own).
+    stop : callable, optional
+        Asked between sends; True ends the stream there (e.g. ``threading.Event().is_set``).
 
     Returns
     -------
@@ -592,9 +603,12 @@ def stream(
         start = clock()
         next_beat_wall, next_beat_sim = start, t[0]
 
+        def stopped() -> bool:
+            return stop is not None and bool(stop())
+
         def wait_until(due: float) -> None:
             nonlocal next_beat_wall
-            while True:
+            while not stopped():
                 v.serve()
                 now = clock()
                 if now >= next_beat_wall:
@@ -605,6 +619,8 @@ def stream(
                 conn.select(min(due - now, next_beat_wall - now, 0.05))
 
         for i in range(n):
+            if stopped():
+                break
             due = start + (t[i] - t[0]) / float(speed) if math.isfinite(speed) else -math.inf
             wait_until(due)
             v.tick(i)
