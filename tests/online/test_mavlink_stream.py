@@ -279,7 +279,7 @@ def test_mavsdk_ground_station_watches_and_downloads():
     try:
         assert int(gcs.add_any_connection(f"udpin://127.0.0.1:{port}")) == 0
         vehicle = threading.Thread(target=stream, args=(track, f"udpout:127.0.0.1:{port}"),
-                                   kwargs={"speed": 4.0, "hold_s": 10.0, "stop": done.is_set},
+                                   kwargs={"speed": 1.0, "hold_s": 10.0, "stop": done.is_set},
                                    daemon=True)
         vehicle.start()
         system = gcs.first_autopilot(5.0)
@@ -287,7 +287,9 @@ def test_mavsdk_ground_station_watches_and_downloads():
         tel, mission = Telemetry(system), MissionRaw(system)
         got = mission.download_mission()
         deadline = time.monotonic() + 3.0
-        while math.isnan(tel.position().latitude_deg) and time.monotonic() < deadline:
+        while time.monotonic() < deadline and (math.isnan(tel.position().latitude_deg)
+                                               or math.isnan(tel.battery().remaining_percent)
+                                               or not tel.armed()):  # from its next heartbeat
             time.sleep(0.05)
         pos, battery, armed = tel.position(), tel.battery(), tel.armed()
         progress = mission.mission_progress()
@@ -300,7 +302,8 @@ def test_mavsdk_ground_station_watches_and_downloads():
                                          for it in items]
     x, y = LocalProjection(*ORIGIN).to_local(pos.longitude_deg, pos.latitude_deg)
     gap = np.hypot(track.xyz[:, 0] - x, track.xyz[:, 1] - y).min()
-    assert gap < 0.1 and pos.absolute_altitude_m - pos.relative_altitude_m == pytest.approx(
-        HOME_ALT, abs=1e-3)
-    assert armed and 0 < battery.remaining_percent <= 100
+    assert gap < 0.1
+    assert pos.absolute_altitude_m - pos.relative_altitude_m == pytest.approx(HOME_ALT, abs=1e-3)
+    assert armed
+    assert 0 < battery.remaining_percent <= 100
     assert progress.total == len(items) and progress.current in {0, *wp_seqs.tolist()}
