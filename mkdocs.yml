@@ -24,6 +24,7 @@ nav:
       - The methods: methods.md
       - "Comparing methods: no plan, best, frame defaults": comparison.md
       - Reading the pictures: pictures.md
+      - "Simulation outputs: animation, live MAVLink": sim-outputs.md
       - Conventions: conventions.md
       - Hostile input and faults: hostile-input.md
   - Results:
