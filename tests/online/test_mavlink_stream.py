@@ -307,3 +307,11 @@ def test_mavsdk_ground_station_watches_and_downloads():
     assert armed
     assert 0 < battery.remaining_percent <= 100
     assert progress.total == len(items) and progress.current in {0, *wp_seqs.tolist()}
+
+
+def test_a_url_that_cannot_open_is_one_clear_error():
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as taken:
+        taken.bind(("127.0.0.1", 0))
+        port = taken.getsockname()[1]
+        with pytest.raises(MavlinkURLError, match="cannot open it"):
+            stream(make_track(), f"udpin:127.0.0.1:{port}", speed=math.inf)

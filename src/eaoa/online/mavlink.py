@@ -104,7 +104,11 @@ class MavlinkURLError(UserInputError):
 
 def check_url(url: str) -> str:
     """``url`` stripped when it is a pymavlink network URL (``udpout:127.0.0.1:14550``), else
-    `MavlinkURLError` naming the form (pymavlink would take any other string for a file)."""
+    `MavlinkURLError` naming the form (pymavlink would take any other string for a file); and
+    pymavlink importable, else `eaoa.extras.MissingExtraError` naming the ``flight`` extra. A
+    command calls it before it flies, so that nothing runs for a stream that cannot start."""
+    from eaoa.extras import require
+
     text = str(url).strip()
     m = _URL.match(text)
     if m is None or not 0 < int(m.group(3)) < 65536:
@@ -112,6 +116,7 @@ def check_url(url: str) -> str:
             f"--mavlink {url!r}: expected udpout|udpin|udp|udpbcast|tcp|tcpin:HOST:PORT "
             "(port 1-65535), e.g. udpout:127.0.0.1:14550"
         )
+    require("pymavlink.mavutil", "flight", "--mavlink (a live MAVLink stream)")
     return text
 
 
@@ -433,7 +438,10 @@ def _connect(url: str, sysid: int, compid: int):
     from pymavlink import mavutil
     from pymavlink.dialects.v20 import ardupilotmega as mavlink2
 
-    conn = mavutil.mavlink_connection(url, source_system=sysid, source_component=compid)
+    try:
+        conn = mavutil.mavlink_connection(url, source_system=sysid, source_component=compid)
+    except OSError as err:  # an unknown host, a port in use, nobody on a TCP port
+        raise MavlinkURLError(f"--mavlink {url!r}: cannot open it: {err}") from None
     # a MAVLink 2 encoder of our own, not pymavlink's process-wide dialect switch
     conn.mav = mavlink2.MAVLink(conn, srcSystem=sysid, srcComponent=compid)
     conn.WIRE_PROTOCOL_VERSION = "2.0"
