@@ -141,7 +141,8 @@ class StreamTrack:
     home_xy : (float, float)
         Home in the local frame (``scenario.home_xy``). [m]
     waypoint_t_s : ndarray, shape (K,)
-        Time each mission waypoint is reached, non-decreasing. [s]
+        Time each mission waypoint is reached, non-decreasing (``t_s[idx]`` from sample
+        indices; `waypoint_times` from positions). [s]
     energy_kj : ndarray, shape (N,), optional
         Energy used since lift-off at each sample. [kJ]
     battery_kj : float, optional

@@ -24,9 +24,8 @@ from eaoa.export.common import atomic_write
 from eaoa.viz.canvas import mpl
 from eaoa.viz.shapes import footprint_of, plot_polygon
 from eaoa.viz.topview import (
-    HOME_EDGE,
-    HOME_FILL,
     draw_area,
+    draw_home,
     draw_no_fly_zones,
     draw_north_arrow,
     draw_obstacles,
@@ -247,9 +246,7 @@ def _background(scenario, xy, planned_xy, unknown, rxy, moving_xy, figsize, dpi,
                           label="planned")
         handles.append(plan)
     if getattr(scenario, "home", None) is not None:
-        hx, hy = (float(v) for v in scenario.home_xy)
-        ax.scatter([hx], [hy], marker="o", s=100, color=HOME_FILL, edgecolors=HOME_EDGE,
-                   linewidths=1.4, zorder=8)
+        draw_home(scenario.home_xy, ax)
     if len(rxy):
         handles.append(Line2D([], [], ls="none", marker="X", color=REPLAN_COLOR, label="replan"))
     if moving_xy:
