@@ -315,3 +315,20 @@ def test_a_url_that_cannot_open_is_one_clear_error():
         port = taken.getsockname()[1]
         with pytest.raises(MavlinkURLError, match="cannot open it"):
             stream(make_track(), f"udpin:127.0.0.1:{port}", speed=math.inf)
+
+
+def test_attitude_tilts_into_the_acceleration():
+    """Speeding up east at 2 m/s² the nose is down by atan(2 / g), heading east; braking north it
+    is the other way round; roll stays level on straight legs."""
+    t = np.arange(0.0, 10.0001, 0.05)
+    acc_east = np.column_stack([0.5 * 2.0 * t**2, 0 * t, 10 + 0 * t])  # 0 -> 20 m/s east
+    acc_north = np.column_stack([0 * t, 20.0 * t - 0.5 * 2.0 * t**2, 10 + 0 * t])  # braking
+    want = math.degrees(math.atan(2.0 / 9.80665))
+    for xyz, heading, sign in ((acc_east, 90.0, -1.0), (acc_north, 0.0, 1.0)):
+        tr = StreamTrack(t_s=t, xyz=xyz, origin_lat=ORIGIN[0], origin_lon=ORIGIN[1],
+                         waypoint_t_s=[10.0])
+        tel = telemetry(tr, rate_hz=5.0)
+        inner = (tel["t"] > 1.0) & (tel["t"] < 9.0)  # away from the ends of the track
+        np.testing.assert_allclose(np.degrees(tel["pitch"][inner]), sign * want, atol=0.05)
+        np.testing.assert_allclose(np.degrees(tel["roll"][inner]), 0.0, atol=0.05)
+        np.testing.assert_allclose(np.degrees(tel["yaw"][inner]) % 360, heading, atol=0.05)

@@ -14,8 +14,9 @@ GLOBAL_POSITION_INT    every tick (``rate_hz`` per second of the track): lat/lon
                        export), alt AMSL = home.alt + height above home [mm], NED velocity
 GLOBAL_POSITION_INT    [cm/s], heading [cdeg]
 ATTITUDE               every tick: yaw = the course over ground (held while hovering), roll
-                       and pitch from the horizontal acceleration (a multirotor tilts into
-                       it: tan θ = a/g); drag tilt at constant speed is not modelled
+                       and pitch from the horizontal acceleration over ``ACCEL_S`` (a
+                       multirotor tilts into it: tan θ = a/g, at most 35°); drag tilt at
+                       constant speed is not modelled
 MISSION_CURRENT        every tick: the sequence number of the mission item flown to (the
                        next waypoint not yet reached; the last waypoint once all are)
 MISSION_ITEM_REACHED   once per waypoint, when it is reached
@@ -78,6 +79,9 @@ __all__ = [
 G = 9.80665  #: standard gravity [m/s²]
 MAX_TILT_RAD = math.radians(35.0)  #: roll and pitch are clipped to this [rad]
 MOVING_M_S = 0.2  #: below this horizontal speed the heading is held [m/s]
+#: windows of the central differences: velocity from positions, acceleration from velocities
+#: (the tilt: a corner passed at speed is a turn of this length, not a jump) [s]
+VELOCITY_S, ACCEL_S = 0.2, 0.5
 UINT16_MAX, INT16_MAX = 65535, 32767
 MAV_TYPE_QUADROTOR = 2
 MAV_STATE_STANDBY, MAV_STATE_ACTIVE = 3, 4
@@ -336,6 +340,16 @@ def served_items(track: StreamTrack) -> tuple[list[MissionItem], np.ndarray]:
     return items, seqs
 
 
+def _central(f: Callable[[np.ndarray], np.ndarray], at_t: np.ndarray, span: float, lo: float,
+             hi: float) -> np.ndarray:
+    """d f / dt at ``at_t``: (f(t + span/2) − f(t − span/2)) / span, the window clipped to
+    [lo, hi] (zero where it is empty)."""
+    a, b = np.maximum(at_t - span / 2, lo), np.minimum(at_t + span / 2, hi)
+    width = (b - a)[:, None]
+    diff = f(b) - f(a)
+    return np.divide(diff, width, out=np.zeros_like(diff), where=width > 0)
+
+
 def telemetry(track: StreamTrack, rate_hz: float = 10.0) -> dict[str, np.ndarray]:
     """Every tick's telemetry, vectorised: ticks every ``1 / rate_hz`` s of the track from its
     first to its last time (the last included).
@@ -356,13 +370,14 @@ def telemetry(track: StreamTrack, rate_hz: float = 10.0) -> dict[str, np.ndarray
         tt = np.append(tt, t[-1])
     p = np.column_stack([np.interp(tt, t, xyz[:, i]) for i in range(3)])
     hh = np.interp(tt, t, h)
-    if len(t) > 1:
-        v = np.gradient(np.column_stack([xyz[:, :2], h]), t, axis=0)
-        acc = np.gradient(v, t, axis=0)
-    else:
-        v = acc = np.zeros((1, 3))
-    vt = np.column_stack([np.interp(tt, t, v[:, i]) for i in range(3)])
-    at = np.column_stack([np.interp(tt, t, acc[:, i]) for i in range(2)])
+    enu = np.column_stack([xyz[:, :2], h])
+
+    def velocity(at_t: np.ndarray) -> np.ndarray:  # central difference over VELOCITY_S
+        return _central(lambda q: np.column_stack([np.interp(q, t, enu[:, i]) for i in range(3)]),
+                        at_t, VELOCITY_S, t[0], t[-1])
+
+    vt = velocity(tt)
+    at = _central(velocity, tt, ACCEL_S, t[0], t[-1])[:, :2]
     # heading [rad, clockwise from north], held while hovering
     vh = np.hypot(vt[:, 0], vt[:, 1])
     moving = vh > MOVING_M_S
