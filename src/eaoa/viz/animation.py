@@ -4,8 +4,9 @@ The background — area, DSM/terrain, no-fly zones, obstacle footprints, the pla
 drawn once with the `eaoa.viz.topview` functions and kept as a bitmap; each frame restores it and
 draws only what moves (the UAV, its trail, the replans so far, moving obstacles, the clock), then
 the frames are written by Pillow (already a dependency: no imageio, no ffmpeg) with one palette
-taken from the last frame (it holds every colour drawn), so the file stays small and the
-colours do not flicker. The number of frames is bounded (`MAX_FRAMES`) whatever the flight's
+taken from the last frame (it holds every colour drawn), so the colours do not flicker, and
+after the first frame only the pixels that changed (the others transparent), so the file stays
+small. The number of frames is bounded (`MAX_FRAMES`) whatever the flight's
 length: frames are spread evenly over the flight time.
 
 Local frame: x east, y north [m]; times [s] from lift-off.
@@ -119,7 +120,6 @@ def render_animation(
     -------
     pathlib.Path of the written GIF.
     """
-    from PIL import Image
 
     t, xy = _check(t_s, xyz)
     if not (float(fps) > 0 and np.isfinite(float(fps))):
@@ -172,17 +172,37 @@ def render_animation(
         uav.set_data([fx[k]], [fy[k]])
         ax.draw_artist(uav)
         frames.append(clock.stamp(canvas.buffer_rgba(), f"t = {ft[k] - t[0]:.1f} s"))
-    images = frames
-    palette = images[-1].quantize(colors=255, method=Image.Quantize.MEDIANCUT)
-    paletted = [im.quantize(palette=palette, dither=Image.Dither.NONE) for im in images]
     target = FsPath(out)
     target.parent.mkdir(parents=True, exist_ok=True)
     blob = io.BytesIO()
-    paletted[0].save(blob, format="GIF", save_all=True, append_images=paletted[1:],
-                     duration=max(round(1000.0 / float(fps)), 20), loop=0, optimize=False,
-                     disposal=1)
+    gif = _gif_frames(frames)
+    gif[0].save(blob, format="GIF", save_all=True, append_images=gif[1:],
+                duration=max(round(1000.0 / float(fps)), 20), loop=0, optimize=False,
+                disposal=1, transparency=CLEAR)
     atomic_write(target, blob.getvalue())  # a reader never sees half a GIF
     return target
+
+
+CLEAR = 255  #: the palette index of "as in the frame before" (the palette has 255 colours)
+
+
+def _gif_frames(frames: list) -> list:
+    """The frames on one palette (from the last frame: it holds every colour drawn), each after
+    the first with the pixels unchanged since the frame before made transparent (index
+    `CLEAR`, kept as they are with disposal 1), so the file holds little more than what moves."""
+    from PIL import Image
+
+    palette = frames[-1].quantize(colors=255, method=Image.Quantize.MEDIANCUT)
+    idx = [np.asarray(f.quantize(palette=palette, dither=Image.Dither.NONE)) for f in frames]
+    colours = palette.getpalette()
+    out = []
+    for k, cur in enumerate(idx):
+        px = cur if k == 0 else np.where(cur == idx[k - 1], np.uint8(CLEAR), cur)
+        im = Image.fromarray(px.astype(np.uint8), mode="P")
+        im.putpalette(colours)
+        im.info["transparency"] = CLEAR
+        out.append(im)
+    return out
 
 
 class _Clock:
