@@ -332,3 +332,11 @@ def test_attitude_tilts_into_the_acceleration():
         np.testing.assert_allclose(np.degrees(tel["pitch"][inner]), sign * want, atol=0.05)
         np.testing.assert_allclose(np.degrees(tel["roll"][inner]), 0.0, atol=0.05)
         np.testing.assert_allclose(np.degrees(tel["yaw"][inner]) % 360, heading, atol=0.05)
+
+
+@pytest.mark.parametrize(("kw", "name"), [({"sysid": 0}, "sysid"), ({"compid": 256}, "compid"),
+                                          ({"speed": 0}, "speed"), ({"hold_s": -1}, "hold_s"),
+                                          ({"rate_hz": 0}, "rate_hz")])
+def test_bad_stream_options_are_refused_before_sending(kw, name):
+    with pytest.raises(ValueError, match=name):
+        stream(make_track(), "udpout:127.0.0.1:9", **kw)

@@ -618,6 +618,9 @@ def stream(
         raise ValueError(f"speed must be > 0, got {speed!r}")
     if not (math.isfinite(float(hold_s)) and float(hold_s) >= 0):
         raise ValueError(f"hold_s must be >= 0, got {hold_s!r}")
+    for name, ident in (("sysid", sysid), ("compid", compid)):
+        if not (int(ident) == ident and 1 <= int(ident) <= 255):
+            raise ValueError(f"{name} must be a MAVLink id in 1-255, got {ident!r}")
     tel = telemetry(track, rate_hz)
     report = StreamReport()
     conn = _connect(url, int(sysid), int(compid))
