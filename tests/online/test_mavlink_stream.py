@@ -102,13 +102,18 @@ def watched():
     track = make_track()
     gcs = GroundStation(free_port())
     gcs.start()
+
+    def landed_and_read() -> bool:  # the vehicle stays on the link until both (or 5 s)
+        beats = gcs.of("HEARTBEAT")
+        landed = bool(beats) and not beats[-1].base_mode & mavlink2.MAV_MODE_FLAG_SAFETY_ARMED
+        return landed and gcs.count is not None and len(gcs.items) >= gcs.count
+
     report = stream(track, f"udpout:127.0.0.1:{gcs.conn.port.getsockname()[1]}", speed=25.0,
-                    rate_hz=10.0, hold_s=0.3)
-    deadline = time.monotonic() + 3.0
-    while gcs.count is None or len(gcs.items) < gcs.count:
-        if time.monotonic() > deadline:
-            break
-        time.sleep(0.02)
+                    rate_hz=10.0, hold_s=5.0, stop=landed_and_read)
+    seen, deadline = -1, time.monotonic() + 2.0
+    while len(gcs.msgs) != seen and time.monotonic() < deadline:  # the last burst read too
+        seen = len(gcs.msgs)
+        time.sleep(0.2)
     gcs.stop.set()
     gcs.join(2.0)
     return track, gcs, report
