@@ -116,8 +116,7 @@ def test_replan_mark_appears_where_the_uav_was(gif):
 
 def test_trail_grows(gif):
     out, _, _ = gif
-    n = [int((np.abs(f.astype(int) - np.array([int(TRAIL_COLOR[i:i + 2], 16) for i in (1, 3, 5)])).sum(axis=2) < 24).sum())
-         for f in _frames(out)]
+    n = [int(_mask(f, TRAIL_COLOR).sum()) for f in _frames(out)]
     assert np.all(np.diff(n) >= 0) and n[-1] > n[0]
 
 

@@ -357,8 +357,9 @@ def telemetry(track: StreamTrack, rate_hz: float = 10.0) -> dict[str, np.ndarray
     Returns arrays (M,): ``t`` [s], ``time_boot_ms``, ``lat``, ``lon`` [degE7], ``alt`` (AMSL),
     ``relative_alt`` [mm], ``vx``, ``vy``, ``vz`` (north, east, down) [cm/s], ``hdg`` [cdeg],
     ``roll``, ``pitch``, ``yaw`` [rad] and their rates [rad/s], ``battery`` [%] (−1 unknown),
-    ``current`` [cA] (−1 unknown), ``energy_hj`` the energy used [hJ] (with ``energy_kj``), ``seq`` (the mission item flown to), ``reached`` (the
-    waypoints reached since the tick before, as a count), and ``x``, ``y``, ``z`` [m].
+    ``current`` [cA] (−1 unknown), ``energy_hj`` the energy used [hJ] (only with
+    ``energy_kj``), ``seq`` (the mission item flown to), ``reached`` (the waypoints reached
+    since the tick before, a count), ``reached_total`` and ``x``, ``y``, ``z`` [m].
     """
     if not (math.isfinite(float(rate_hz)) and float(rate_hz) > 0):
         raise ValueError(f"rate_hz must be > 0, got {rate_hz!r}")
