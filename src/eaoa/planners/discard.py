@@ -2,7 +2,8 @@
 
 Phase 1's visit order is kept; every visit of a blocked cell is dropped. Between two consecutive
 remaining visits the phase-1 path is kept when it stays clear of every blocked cell's rectangle;
-otherwise the link is replaced by the least-energy route through neighbouring cell centres on
+otherwise the link is replaced by the least-energy route (under the scenario's energy model's
+cost of a metre and of a degree, `eaoa.topview.costs.edge_costs`) through neighbouring cell centres on
 the 8-connected grid of non-blocked cells (the whole bounding grid, kept or not: flying over the
 part of the rectangle within half a cell of the area is allowed; with the fence of SPEC §14 no
 move leaves it), with no diagonal cutting a blocked cell's
@@ -18,7 +19,7 @@ import logging
 import numpy as np
 from scipy.sparse.csgraph import connected_components
 
-from eaoa.energy.parameters import PAPER_LINEAR
+from eaoa.energy import get_model
 from eaoa.errors import InfeasibleError, UserInputError
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.gridgraph import (
@@ -32,14 +33,16 @@ from eaoa.planners.gridgraph import (
     simplify_collinear,
 )
 from eaoa.planners.types import PlanResult
+from eaoa.topview.costs import edge_costs
 from eaoa.topview.types import CoveragePlan
 
 __all__ = ["plan_discard"]
 
 log = logging.getLogger(__name__)
 
-LAMBDA_KJ_PER_M = PAPER_LINEAR["lambda"]  #: λ of Eq. 12 that prices the routes [kJ/m]
-GAMMA_KJ_PER_DEG = PAPER_LINEAR["gamma"]  #: γ of Eq. 12 [kJ/deg]
+#: The routes' edge costs when none are given: the default energy model's (``linear``), per
+#: metre [kJ/m] and per degree of turn [kJ/deg] (`eaoa.topview.costs.edge_costs`).
+DEFAULT_COSTS = edge_costs(get_model(), 8.0, 30.0)
 
 
 def _check_inputs(coverage: CoveragePlan, blocked: np.ndarray, altitude: float) -> np.ndarray:
@@ -62,8 +65,8 @@ def plan_discard(
     altitude: float,
     *,
     no_fly=None,
-    lam: float = LAMBDA_KJ_PER_M,
-    gamma: float = GAMMA_KJ_PER_DEG,
+    lam: float = DEFAULT_COSTS.per_m,
+    gamma: float = DEFAULT_COSTS.per_deg,
     keep_in=None,
 ) -> PlanResult:
     """Phase 1's sweep with the obstacle cells removed and routed around (method ``discard``).
@@ -75,7 +78,9 @@ def plan_discard(
     altitude : constant flight altitude of the whole path [m]
     no_fly : optional no-fly polygons (shapely geometry or sequence of polygons) [m]; detours
         and shortened links never enter them
-    lam, gamma : linear energy model of Eq. 12 used to choose the detour routes [kJ/m], [kJ/deg]
+    lam, gamma : what a metre flown [kJ/m] and a degree turned [kJ/deg] cost, pricing the detour
+        routes: the scenario's energy model's (`eaoa.topview.costs.edge_costs`, the method
+        ``discard`` passes them); default the default model's (``linear``)
     keep_in : optional polygon, the fence of SPEC §14 (the area plus half a cell,
         `eaoa.topview.fence.keep_in`); detours and shortened links never leave it
 

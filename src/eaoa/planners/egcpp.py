@@ -10,7 +10,10 @@ What is searched here, precisely:
 
 - Nodes are the free cells (kept and not blocked) of the largest 8-connected part of the free
   grid; a diagonal move never cuts a blocked cell's corner and no move enters a no-fly polygon.
-- The cost of a path is its linear energy, Eq. 12: ``lam·length + gamma·Σ turn[deg]``, where the
+- The cost of a path is its energy in the shape of Eq. 12, ``lam·length + gamma·Σ turn[deg]``,
+  with ``lam`` and ``gamma`` the scenario's energy model's cost of a metre and of a degree
+  (`eaoa.topview.costs.edge_costs`: exact for ``linear``, ``zeng``, ``difranco``, measured
+  on the trajectory for ``flight``; SPEC §18), where the
   turn at a vertex is the angle between the metric directions of the moves in and out (SPEC §7).
   The path is open: it ends at its last new cell.
 - From the current cell the search must move to an unvisited neighbour if there is one (every
@@ -42,7 +45,7 @@ import numpy as np
 import shapely
 from scipy.sparse.csgraph import connected_components, shortest_path
 
-from eaoa.energy.parameters import PAPER_LINEAR
+from eaoa.energy import get_model
 from eaoa.errors import InfeasibleError, UserInputError
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.gridgraph import (
@@ -56,14 +59,16 @@ from eaoa.planners.gridgraph import (
     route_cells,
 )
 from eaoa.planners.types import PlanResult, SearchStats
+from eaoa.topview.costs import edge_costs
 from eaoa.topview.types import Grid
 
 __all__ = ["DEFAULT_NODE_BUDGET", "EgcppSearchSpace", "plan_egcpp"]
 
 log = logging.getLogger(__name__)
 
-LAMBDA_KJ_PER_M = PAPER_LINEAR["lambda"]  #: λ of Eq. 12 that prices the routes [kJ/m]
-GAMMA_KJ_PER_DEG = PAPER_LINEAR["gamma"]  #: γ of Eq. 12 [kJ/deg]
+#: The search's edge costs when none are given: the default energy model's (``linear``), per
+#: metre [kJ/m] and per degree of turn [kJ/deg] (`eaoa.topview.costs.edge_costs`).
+DEFAULT_COSTS = edge_costs(get_model(), 8.0, 30.0)
 #: Expanded nodes of the default run: about 10 s on a 75-cell grid here (≈ 2 µs a node on the
 #: 2-core test machine under load; SPEC §12).  Measured with 8x10 cells, one blocked.
 DEFAULT_NODE_BUDGET = 5_000_000
@@ -297,8 +302,8 @@ def plan_egcpp(
     *,
     start_cells: Sequence[tuple[int, int]] | None = None,
     node_budget: int | None = None,
-    lam: float = LAMBDA_KJ_PER_M,
-    gamma: float = GAMMA_KJ_PER_DEG,
+    lam: float = DEFAULT_COSTS.per_m,
+    gamma: float = DEFAULT_COSTS.per_deg,
     no_fly=None,
     blocked: np.ndarray | None = None,
     phase1_start: tuple[int, int] | None = None,
@@ -317,7 +322,9 @@ def plan_egcpp(
     start_cells : (row, col) cells to start from; default the free cells nearest the grid's
         four corners plus ``phase1_start``
     node_budget : expanded search nodes over all starts (default `DEFAULT_NODE_BUDGET`)
-    lam, gamma : linear energy model, Eq. 12 [kJ/m], [kJ/deg]
+    lam, gamma : what a metre flown [kJ/m] and a degree turned [kJ/deg] cost: the scenario's
+        energy model's (`eaoa.topview.costs.edge_costs`, the method ``egcpp`` passes them);
+        default the default model's (``linear``)
     no_fly : optional no-fly polygons (shapely geometry or sequence of polygons) [m]; no move
         enters one, and a free cell whose centre lies inside one is left uncovered
     blocked : (n_rows, n_cols) bool, obstacle cells whose corners a diagonal must not cut
@@ -336,7 +343,7 @@ def plan_egcpp(
         segments SWEEP (moves to a new cell) or TRANSITION (jumps over visited cells);
         ``uncovered_cells`` the kept cells not covered, sorted; ``proven_optimal``; ``search``
         a `SearchStats` (nodes, node_budget, start_cell, start_cells, and ``cost_kj`` =
-        λ·T + γ·ΣΦ of the path, Eq. 12).
+        λ·T + γ·ΣΦ of the path under ``lam``, ``gamma``).
 
     Raises
     ------

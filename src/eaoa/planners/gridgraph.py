@@ -269,7 +269,7 @@ def simplify_collinear(rc: np.ndarray) -> np.ndarray:
 
 
 def energy_state_graph(graph: GridGraph, grid: Grid, lam: float, gamma: float) -> csr_matrix:
-    """The move graph lifted to headings, weighted by the linear energy of Eq. 12. [kJ]
+    """The move graph lifted to headings, weighted by energy in the shape of Eq. 12. [kJ]
 
     State ``8·i + d`` is "at node i, arrived by a move in direction d"; state ``8·N + i`` is "at
     node i with no heading yet" (a route's start: its first move costs no turn). The move i → j in
@@ -277,7 +277,8 @@ def energy_state_graph(graph: GridGraph, grid: Grid, lam: float, gamma: float) -
 
     Parameters
     ----------
-    lam : energy per metre [kJ/m] (> 0);  gamma : energy per degree of turn [kJ/deg]
+    lam : energy per metre [kJ/m] (> 0);  gamma : energy per degree of turn [kJ/deg] — the
+        scenario's energy model's (`eaoa.topview.costs.edge_costs`, SPEC §18)
     """
     n = graph.n_nodes
     turn = direction_turn_deg(grid)

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from eaoa.energy.parameters import PAPER_LINEAR
 from eaoa.errors import UserInputError
 from eaoa.path import SegmentKind
 from eaoa.planners.base import Planner
@@ -24,6 +23,7 @@ from eaoa.planners.flyover import FlyoverPolicy
 from eaoa.planners.runs import cell_obstacle_mask
 from eaoa.planners.types import PlanResult
 from eaoa.planners.walk import TargetPolicy, mend, walk
+from eaoa.topview.costs import edge_costs
 from eaoa.topview.types import CoveragePlan
 
 __all__ = ["ALL_METHODS", "EXTRA_METHODS", "PLANNERS", "get_planner", "run_method"]
@@ -44,18 +44,13 @@ class WalkPlanner:
 
 
 def _grid_inputs(ctx: PlanContext, coverage: CoveragePlan):
-    """What the grid methods share: the obstacle cells and the linear model's λ, γ [kJ/m],
-    [kJ/deg] (the scenario's, else the paper's) that prices their routes."""
+    """What the grid methods share: the obstacle cells and what a metre flown and a degree
+    turned cost [kJ/m], [kJ/deg] under the scenario's energy model at its speed and rotation
+    rate (`eaoa.topview.costs.edge_costs`, SPEC §18), pricing their routes."""
     sc = ctx.scenario
     blocked = cell_obstacle_mask(coverage.grid, ctx.scene, sc.uav.clearance)
-    lam, gamma = linear_params(sc)
-    return blocked, int((coverage.grid.kept & blocked).sum()), lam, gamma
-
-
-def linear_params(scenario) -> tuple[float, float]:
-    """(λ, γ) of the scenario's ``energy`` block, the paper's (`PAPER_LINEAR`) where not given."""
-    p = scenario.energy.params
-    return float(p.get("lambda", PAPER_LINEAR["lambda"])), float(p.get("gamma", PAPER_LINEAR["gamma"]))
+    costs = edge_costs(ctx.energy, sc.uav.speed, sc.uav.rotation_rate)
+    return blocked, int((coverage.grid.kept & blocked).sum()), costs.per_m, costs.per_deg
 
 
 @dataclass(frozen=True)
