@@ -11,11 +11,12 @@ from eaoa.errors import ScenarioError
 from eaoa.geometry import union
 from eaoa.survey import scenario_survey
 from eaoa.topview.fence import fence_half_width, keep_in
-from eaoa.topview.grid import build_grid, cell_size, sweep_angle_longest_side
+from eaoa.topview.grid import build_grid, cell_size, free_region, sweep_angle_longest_side
 from eaoa.topview.sweep import (
     NFZ_MARGIN,
     NoFlyRouter,
     flight_cost,
+    merge_moved_visits,
     plan_boustrophedon,
     sweep_candidates,
 )
@@ -149,11 +150,17 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
             router=router,
         )
 
+    def refined(plan: CoveragePlan) -> CoveragePlan:
+        if not nfz:
+            return plan
+        return merge_moved_visits(plan, router, free_region(scenario.area, nfz), model,
+                                  uav.speed, uav.rotation_rate)
+
     longest = sweep_angle_longest_side(scenario.area)
     if angle == "longest":
-        return one(longest)
+        return refined(one(longest))
     if angle != "auto":
-        return one(float(angle))
+        return refined(one(float(angle)))
     best, best_e, kept = None, math.inf, False
     for a in (longest, *AUTO_ANGLES):
         grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,
@@ -176,4 +183,4 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
                             "round the no-fly zones (is it inside one?)")
     if best is None:
         raise ScenarioError("grid: no cell is kept at any sweep angle")
-    return best
+    return refined(best)

@@ -40,6 +40,7 @@ from __future__ import annotations
 import logging
 import math
 from collections.abc import Sequence
+from dataclasses import replace
 
 import numpy as np
 import shapely
@@ -51,7 +52,9 @@ from shapely.ops import nearest_points
 
 from eaoa.energy import get_model
 from eaoa.errors import InfeasibleError, ScenarioError
+from eaoa.geometry import union
 from eaoa.path import Path, SegmentKind
+from eaoa.topview.footprint import footprint_hulls
 from eaoa.topview.grid import cell_polygons
 from eaoa.topview.types import CoveragePlan, Grid
 
@@ -60,6 +63,7 @@ __all__ = [
     "NFZ_MARGIN",
     "NoFlyRouter",
     "flight_cost",
+    "merge_moved_visits",
     "plan_boustrophedon",
     "sweep_candidates",
 ]
@@ -591,3 +595,84 @@ def plan_boustrophedon(
     least = min(energies)
     idx = next(i for i, e in enumerate(energies) if e <= least + 1e-9 * max(1.0, abs(least)))
     return plans[idx]
+
+
+def _local_energy(model, pts: np.ndarray, speed: float, rotation_rate: float) -> float:
+    return float(model.breakdown(Path.from_points(pts), speed, rotation_rate).total_kj)
+
+
+#: Passes of `merge_moved_visits` over the visits (a chain of moved visits straightens over a
+#: few: each move changes its neighbours' straight way).
+MERGE_PASSES = 3
+
+
+def merge_moved_visits(plan: CoveragePlan, router: NoFlyRouter, free, model, speed: float,
+                       rotation_rate: float) -> CoveragePlan:
+    """Phase 1's plan with each cell visited away from its centre (the centre lies in a no-fly
+    zone, module doc) visited instead on the straight way between the vertices before and
+    after its visit, where that sees no less and costs less: coverage first, then energy
+    (SPEC §18).
+
+    The visit's vertex v moves to the point of the segment v − 1 → v + 1 nearest to it (kept
+    `SNAP_FRACTION` of the segment from either end), when that segment stays out of the zones
+    and in the fence: the vertex is then on a straight leg, no turn. It moves when the ground
+    seen in ``free`` (area − no-fly zones) along the whole path is not smaller — measured
+    exactly, within the hulls of the two segments that change — and the energy under ``model``
+    of the vertices v − 2 … v + 2 (legs and turns: the part of the path that changes; exact
+    for a segment-wise model) is smaller. The leg to a free point a few decimetres off the
+    route turns the camera's heading twice: `discard`, which leaves such cells, saw as much
+    for less (issue 19's two-zones scene). Visits are tried in visit order, each against the
+    plan as the previous moves left it, in up to `MERGE_PASSES` passes (a chain of such visits
+    straightens over a few); the cells, their vertices and the sweep lines stay.
+    """
+    grid = plan.grid
+    if free is None or free.is_empty or len(plan.cells) < 2:
+        return plan
+    rows, cols = plan.cells[:, 0], plan.cells[:, 1]
+    moved = np.flatnonzero(router.unfenced.inside(grid.centres(rows, cols).reshape(-1, 2)))
+    if not len(moved):
+        return plan
+    pts = plan.path.points.copy()
+    W, L, H = grid.cell_width, grid.cell_length, float(np.median(pts[:, 2]))
+    shapely.prepare(free)
+    changed = False
+    for _ in range(MERGE_PASSES):
+        moved_now = False
+        for k in moved.tolist():
+            v = int(plan.cell_vertex[k])
+            if v == 0 or v + 1 >= len(pts):
+                continue
+            a, b = pts[v - 1], pts[v + 1]
+            ab = b[:2] - a[:2]
+            n2 = float(ab @ ab)
+            if n2 <= 1e-18 or router.enters(a[None, :2], b[None, :2])[0]:
+                continue
+            t = float(np.clip((pts[v, :2] - a[:2]) @ ab / n2, SNAP_FRACTION, 1.0 - SNAP_FRACTION))
+            new = pts.copy()
+            new[v] = a + t * (b - a)
+            lo, hi = max(v - 2, 0), min(v + 3, len(pts))
+            e_old = _local_energy(model, pts[lo:hi], speed, rotation_rate)
+            e_new = _local_energy(model, new[lo:hi], speed, rotation_rate)
+            if not e_new < e_old - 1e-9 * max(1.0, abs(e_old)):
+                continue
+            # the seen ground changes only within the hulls of segments v − 1 and v
+            hulls = footprint_hulls(pts, W, L, H)
+            mine = footprint_hulls(new[v - 1:v + 2], W, L, H)
+            window = shapely.intersection(
+                shapely.union_all([hulls[v - 1], hulls[v], *mine]), free)
+            others = np.delete(np.arange(len(hulls)), [v - 1, v])
+            rest = list(hulls[others[shapely.intersects(hulls[others], window)]])
+            seen_old = shapely.area(shapely.intersection(
+                union(np.array([*rest, hulls[v - 1], hulls[v]], dtype=object)), window))
+            seen_new = shapely.area(shapely.intersection(
+                union(np.array([*rest, *mine], dtype=object)), window))
+            if seen_new < seen_old - 1e-9 * max(1.0, float(seen_old)):
+                continue
+            pts = new
+            changed = moved_now = True
+            log.debug("cell (%d, %d): visited on the way past its zone", rows[k], cols[k])
+        if not moved_now:
+            break
+    if not changed:
+        return plan
+    return replace(plan, path=Path(pts, plan.path.kinds))
