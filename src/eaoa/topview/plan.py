@@ -10,20 +10,24 @@ from eaoa.energy import EnergyModel, get_model
 from eaoa.errors import ScenarioError
 from eaoa.geometry import union
 from eaoa.survey import scenario_survey
+from eaoa.topview.costs import edge_costs
 from eaoa.topview.fence import fence_half_width, keep_in
 from eaoa.topview.grid import build_grid, cell_size, free_region, sweep_angle_longest_side
 from eaoa.topview.sweep import (
     NFZ_MARGIN,
     NoFlyRouter,
+    boustrophedon_estimate,
     flight_cost,
     merge_moved_visits,
     plan_boustrophedon,
-    sweep_candidates,
 )
 from eaoa.topview.types import CoveragePlan
 
 __all__ = [
     "AUTO_ANGLES",
+    "AUTO_FINALISTS",
+    "AUTO_REFINE",
+    "AUTO_STEP",
     "plan_coverage",
     "scenario_cell_size",
     "scenario_fence_half_width",
@@ -31,8 +35,18 @@ __all__ = [
     "turn_off_region",
 ]
 
-#: Angles tried by ``sweep_angle="auto"`` (after the longest-side angle). [deg]
+#: The whole degrees ``sweep_angle="auto"`` may take (besides the longest-side angle). [deg]
 AUTO_ANGLES: tuple[float, ...] = tuple(float(a) for a in range(180))
+
+#: ``auto``'s coarse step: every AUTO_STEP-th angle of `AUTO_ANGLES` is estimated first. [deg]
+AUTO_STEP = 3
+
+#: ``auto`` estimates the whole degrees round this many best coarse angles.
+AUTO_REFINE = 3
+
+#: ``auto`` plans in full (every start, the optimised order, the whole flight priced by the
+#: model) the longest-side angle and this many best-estimated angles.
+AUTO_FINALISTS = 3
 
 
 def scenario_cell_size(scenario) -> tuple[float, float]:
@@ -115,9 +129,16 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
         a number = the track direction, counter-clockwise from east [deg];
         ``"longest"`` = parallel to the longer side of the area's minimum rotated rectangle
         (also what a scenario's null means: the paper's choice);
-        ``"auto"`` (beyond the paper) = the longest-side angle and every whole degree 0…179 are
-        tried and the plan of least energy kept (ties: the longest side, then the smaller
-        angle). Each angle costs one grid and four candidate paths.
+        ``"auto"`` (beyond the paper) = the angle of least whole-flight energy, by a bounded
+        search: every `AUTO_STEP`-th whole degree (and the longest side) is estimated
+        (`eaoa.topview.sweep.boustrophedon_estimate`: its grid's four boustrophedons, straight
+        links priced by the model's edge costs), then the whole degrees round the
+        `AUTO_REFINE` best; the longest side and the `AUTO_FINALISTS` best estimated are
+        planned in full (every start corner, and the column pieces in their optimised order,
+        `eaoa.topview.order`) and priced by the model itself; the least is kept (ties: the
+        longest side, then the better estimate). Never worse than the longest side. A given
+        angle (or the longest side) flies the paper's phase 1: the boustrophedon from the
+        corner of least energy.
     model : the energy model that ranks the candidates (a `PlanContext`'s); default the
         scenario's ``energy`` block
 
@@ -161,22 +182,41 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
         return refined(one(longest))
     if angle != "auto":
         return refined(one(float(angle)))
-    best, best_e, kept = None, math.inf, False
-    for a in (longest, *AUTO_ANGLES):
-        grid = build_grid(scenario.area, nfz, width, length, a, scenario.grid.min_coverage,
-                          scenario.grid.anchor)
+    costs = edge_costs(model, uav.speed, uav.rotation_rate)
+    grids: dict[float, object] = {}
+
+    def estimate(a: float) -> float:
+        if a not in grids:
+            grids[a] = build_grid(scenario.area, nfz, width, length, a,
+                                  scenario.grid.min_coverage, scenario.grid.anchor)
+        g = grids[a]
+        return boustrophedon_estimate(g, home, costs) if g.kept.any() else math.inf
+
+    # bounded (module doc): every AUTO_STEP degrees, then the whole degrees round the best
+    est = {a: estimate(a) for a in (longest, *AUTO_ANGLES[::AUTO_STEP])}
+    coarse = sorted((e, a) for a, e in est.items() if math.isfinite(e))[:AUTO_REFINE]
+    for _, a0 in coarse:
+        for da in range(1 - AUTO_STEP, AUTO_STEP):
+            a = float((round(a0) + da) % 180)
+            if a not in est:
+                est[a] = estimate(a)
+    ranked = [a for e, a in sorted((e, a) for a, e in est.items() if math.isfinite(e))]
+    finalists = [longest, *[a for a in ranked if a != longest][:AUTO_FINALISTS]]
+    kept = bool(ranked)
+    best, best_e = None, math.inf
+    for a in finalists:
+        grid = grids[a]
         if not grid.kept.any():
             continue
-        kept = True
-        if scenario.grid.start is not None:
-            plans = [one(a)]
-        else:
-            plans = sweep_candidates(grid, uav.altitude, no_fly_zones=nfz, router=router)
-        for p in plans:
-            e = flight_cost(p.path, home, uav.altitude, router.unfenced, model, uav.speed,
-                            uav.rotation_rate)
-            if e < best_e - 1e-9 * max(1.0, abs(best_e) if math.isfinite(best_e) else 1.0):
-                best, best_e = p, e
+        p = plan_boustrophedon(
+            grid, uav.altitude, no_fly_zones=nfz, energy_model=model, speed=uav.speed,
+            rotation_rate=uav.rotation_rate, start=scenario.grid.start, home=home,
+            router=router, optimise_order=True,
+        )
+        e = flight_cost(p.path, home, uav.altitude, router.unfenced, model, uav.speed,
+                        uav.rotation_rate)
+        if e < best_e - 1e-9 * max(1.0, abs(best_e) if math.isfinite(best_e) else 1.0):
+            best, best_e = p, e
     if best is None and kept:  # every candidate's whole flight is infinite: home is shut in
         hx, hy = home
         raise ScenarioError(f"origin: home ({hx:.1f}, {hy:.1f}) has no way to the coverage path "

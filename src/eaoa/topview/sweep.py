@@ -54,16 +54,22 @@ from eaoa.energy import get_model
 from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.geometry import union
 from eaoa.path import Path, SegmentKind
+from eaoa.topview.costs import edge_costs
 from eaoa.topview.footprint import footprint_hulls
 from eaoa.topview.grid import cell_polygons
+from eaoa.topview.order import OrderProblem, column_pieces, solve_order
 from eaoa.topview.types import CoveragePlan, Grid
 
 __all__ = [
     "CORNERS",
     "NFZ_MARGIN",
     "NoFlyRouter",
+    "better_order",
+    "boustrophedon_estimate",
     "flight_cost",
     "merge_moved_visits",
+    "order_problem",
+    "ordered_candidate",
     "plan_boustrophedon",
     "sweep_candidates",
 ]
@@ -410,8 +416,71 @@ def _corner_name(grid: Grid, col_side: int, direction: int) -> str:
     return next(n for n, s in scores.items() if s >= best - 1e-9 * (1 + abs(best)))
 
 
+def _assemble(grid: Grid, router: NoFlyRouter, visit_xy: np.ndarray, rows: np.ndarray,
+              cols: np.ndarray, line: np.ndarray, altitude: float, first_dir: int,
+              corner: str) -> CoveragePlan:
+    """The coverage plan visiting cells (rows[i], cols[i]) in this order, ``line`` the sweep
+    line (piece pass) of each visit: straight segments, routed where one would enter a zone or
+    leave the fence, moved visits snapped (module doc)."""
+    xy = visit_xy[rows, cols]
+    kinds = np.where((line[1:] == line[:-1]) & (np.abs(np.diff(rows)) == 1), _SWEEP, _TRANS)
+    blocked = router.enters(xy[:-1], xy[1:]) if len(xy) > 1 else np.zeros(0, dtype=bool)
+
+    pts: list[np.ndarray] = [xy[:1]]
+    kind_parts: list[np.ndarray] = []
+    vertex = np.zeros(len(xy), dtype=int)
+    n_pts = 1
+    # chunks of consecutive straight segments are appended at once; blocked ones are routed
+    bad = np.flatnonzero(blocked)
+    start = 0
+    for k in [*bad.tolist(), len(xy) - 1]:
+        # straight segments start..k-1 (visits start+1..k)
+        if k > start:
+            pts.append(xy[start + 1 : k + 1])
+            kind_parts.append(kinds[start:k])
+            vertex[start + 1 : k + 1] = n_pts + np.arange(k - start)
+            n_pts += k - start
+        if k < len(xy) - 1 and blocked[k]:
+            via, kind = _route(router, xy[k], xy[k + 1])
+            pts.append(via)
+            kind_parts.append(np.full(len(via), kind))
+            n_pts += len(via)
+            vertex[k + 1] = n_pts - 1
+            start = k + 1
+        else:
+            start = k
+    p2 = np.vstack(pts)
+    kinds_all = np.concatenate(kind_parts) if kind_parts else np.zeros(0, dtype=np.int8)
+    if len(xy) == 1:  # one cell in all: fly across it along the track (module doc)
+        p2, kinds_all, vertex = _across_one_cell(grid, router, xy[0], first_dir)
+    else:
+        moved = np.any(np.abs(xy - grid.centres(rows, cols).reshape(-1, 2)) > 1e-9, axis=1)
+        p2, kinds_all, vertex = _snap_visits(p2, kinds_all, vertex, router,
+                                             SNAP_FRACTION * min(grid.cell_width, grid.cell_length),
+                                             moved)
+    p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
+    path = Path(p3, kinds_all)
+    return CoveragePlan(
+        grid=grid,
+        path=path,
+        cells=np.column_stack([rows, cols]).astype(int),
+        cell_vertex=vertex,
+        line=line.astype(int),
+        start_corner=corner,
+        first_direction=int(first_dir),
+    )
+
+
 #: candidate order: (column side 0 = first / 1 = last, first direction)
 _CANDIDATES: tuple[tuple[int, int], ...] = ((0, 1), (0, -1), (1, 1), (1, -1))
+
+
+def _visit_grid(grid: Grid, router: NoFlyRouter) -> np.ndarray:
+    """Where each kept cell is visited (`_visit_points`), as an (n_rows, n_cols, 2) array."""
+    rows_all, cols_all = np.nonzero(np.asarray(grid.kept, dtype=bool))
+    visit_xy = np.zeros((grid.n_rows, grid.n_cols, 2))
+    visit_xy[rows_all, cols_all] = _visit_points(grid, rows_all, cols_all, router)
+    return visit_xy
 
 
 def sweep_candidates(
@@ -446,9 +515,7 @@ def sweep_candidates(
             "or min_coverage too high)"
         )
     cols_present = np.flatnonzero(kept.any(axis=0))
-    rows_all, cols_all = np.nonzero(kept)
-    visit_xy = np.zeros((grid.n_rows, grid.n_cols, 2))
-    visit_xy[rows_all, cols_all] = _visit_points(grid, rows_all, cols_all, router)
+    visit_xy = _visit_grid(grid, router)
 
     plans = []
     for side, first_dir in _CANDIDATES:
@@ -462,56 +529,9 @@ def sweep_candidates(
             rows_l.append(r)
             cols_l.append(np.full(len(r), c))
             line_l.append(np.full(len(r), i))
-        rows = np.concatenate(rows_l)
-        cols = np.concatenate(cols_l)
-        line = np.concatenate(line_l)
-        xy = visit_xy[rows, cols]
-        kinds = np.where((line[1:] == line[:-1]) & (np.abs(np.diff(rows)) == 1), _SWEEP, _TRANS)
-        blocked = router.enters(xy[:-1], xy[1:]) if len(xy) > 1 else np.zeros(0, dtype=bool)
-
-        pts: list[np.ndarray] = [xy[:1]]
-        kind_parts: list[np.ndarray] = []
-        vertex = np.zeros(len(xy), dtype=int)
-        n_pts = 1
-        # chunks of consecutive straight segments are appended at once; blocked ones are routed
-        bad = np.flatnonzero(blocked)
-        start = 0
-        for k in [*bad.tolist(), len(xy) - 1]:
-            # straight segments start..k-1 (visits start+1..k)
-            if k > start:
-                pts.append(xy[start + 1 : k + 1])
-                kind_parts.append(kinds[start:k])
-                vertex[start + 1 : k + 1] = n_pts + np.arange(k - start)
-                n_pts += k - start
-            if k < len(xy) - 1 and blocked[k]:
-                via, kind = _route(router, xy[k], xy[k + 1])
-                pts.append(via)
-                kind_parts.append(np.full(len(via), kind))
-                n_pts += len(via)
-                vertex[k + 1] = n_pts - 1
-                start = k + 1
-            else:
-                start = k
-        p2 = np.vstack(pts)
-        kinds_all = np.concatenate(kind_parts) if kind_parts else np.zeros(0, dtype=np.int8)
-        if len(xy) == 1:  # one cell in all: fly across it along the track (module doc)
-            p2, kinds_all, vertex = _across_one_cell(grid, router, xy[0], first_dir)
-        else:
-            moved = np.any(np.abs(xy - grid.centres(rows, cols).reshape(-1, 2)) > 1e-9, axis=1)
-            p2, kinds_all, vertex = _snap_visits(p2, kinds_all, vertex, router,
-                                                 SNAP_FRACTION * min(grid.cell_width, grid.cell_length),
-                                                 moved)
-        p3 = np.column_stack([p2, np.full(len(p2), float(altitude))])
-        path = Path(p3, kinds_all)
-        plans.append(CoveragePlan(
-            grid=grid,
-            path=path,
-            cells=np.column_stack([rows, cols]).astype(int),
-            cell_vertex=vertex,
-            line=line.astype(int),
-            start_corner=_corner_name(grid, side, first_dir),
-            first_direction=int(first_dir),
-        ))
+        plans.append(_assemble(grid, router, visit_xy, np.concatenate(rows_l),
+                               np.concatenate(cols_l), np.concatenate(line_l), altitude,
+                               first_dir, _corner_name(grid, side, first_dir)))
     return plans
 
 
@@ -553,8 +573,10 @@ def plan_boustrophedon(
     home=None,
     router: NoFlyRouter | None = None,
     keep_in: Polygon | None = None,
+    optimise_order: bool = False,
 ) -> CoveragePlan:
-    """The boustrophedon coverage path of least energy among the four candidates (SPEC §2).
+    """The boustrophedon coverage path of least energy among the four candidates (SPEC §2),
+    or the optimised piece order when its whole flight costs less (SPEC §18).
 
     Parameters
     ----------
@@ -570,6 +592,10 @@ def plan_boustrophedon(
     router : reuse a `NoFlyRouter` of ``no_fly_zones`` (and its fence)
     keep_in : the fence (`eaoa.topview.fence.keep_in`) the path's transitions are routed
         inside, when ``router`` is None; None = no fence
+    optimise_order : also price the column pieces flown in their optimised order
+        (`ordered_candidate`, `eaoa.topview.order`; not with a fixed ``start``), kept only when
+        its whole flight costs less than the best boustrophedon's; False = the paper's phase 1
+        (the boustrophedon, [14]'s start corner)
     """
     if start is not None and start not in CORNERS:
         raise ScenarioError(f"grid.start: must be one of {', '.join(CORNERS)}, got {start!r}")
@@ -594,7 +620,24 @@ def plan_boustrophedon(
                 for p in plans]
     least = min(energies)
     idx = next(i for i, e in enumerate(energies) if e <= least + 1e-9 * max(1.0, abs(least)))
+    if optimise_order:
+        best = better_order(plans[idx], least, altitude, router=router, home=home, model=model,
+                            speed=speed, rotation_rate=rotation_rate)
+        if best is not None:
+            return best
     return plans[idx]
+
+
+def better_order(plan: CoveragePlan, energy: float, altitude: float, *, router: NoFlyRouter,
+                 home, model, speed: float, rotation_rate: float) -> CoveragePlan | None:
+    """The plan of the optimised piece order (`ordered_candidate`) on ``plan``'s grid when its
+    whole flight (`flight_cost`) costs less than ``energy`` [kJ] under ``model``, else None."""
+    cand = ordered_candidate(plan.grid, altitude, router=router, home=home,
+                             costs=edge_costs(model, speed, rotation_rate))
+    if cand is None:
+        return None
+    e = flight_cost(cand.path, home, altitude, router.unfenced, model, speed, rotation_rate)
+    return cand if e < energy - 1e-9 * max(1.0, abs(energy)) else None
 
 
 def _local_energy(model, pts: np.ndarray, speed: float, rotation_rate: float) -> float:
@@ -676,3 +719,158 @@ def merge_moved_visits(plan: CoveragePlan, router: NoFlyRouter, free, model, spe
     if not changed:
         return plan
     return replace(plan, path=Path(pts, plan.path.kinds))
+
+
+#: The optimised order is not searched when more links than this must be routed round the
+#: no-fly zones (each is a shortest-path search).
+ROUTED_LINKS_MAX = 3000
+
+
+def _angle_deg(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Angle between the vectors a[..., :] and b[..., :] (0 where one is zero). [deg]"""
+    cross = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    dot = np.einsum("...i,...i->...", a, b)
+    return np.degrees(np.arctan2(np.abs(cross), dot))
+
+
+def _polyline_cost(poly: np.ndarray, h_in, h_out, costs) -> float:
+    """λ·length + γ·turns of a routed link, with the turns from ``h_in`` into it and out of it
+    into ``h_out`` (either None: no turn there). [kJ]"""
+    seg = np.diff(poly, axis=0)
+    seg = seg[np.hypot(seg[:, 0], seg[:, 1]) > 1e-12]
+    if len(seg) == 0:
+        return 0.0 if h_in is None or h_out is None else costs.per_deg * float(_angle_deg(h_in, h_out))
+    turn = float(_angle_deg(seg[:-1], seg[1:]).sum())
+    if h_in is not None:
+        turn += float(_angle_deg(h_in, seg[0]))
+    if h_out is not None:
+        turn += float(_angle_deg(seg[-1], h_out))
+    return costs.per_m * float(np.hypot(seg[:, 0], seg[:, 1]).sum()) + costs.per_deg * turn
+
+
+def _flyable(router: NoFlyRouter, a, b):
+    """The routed way a → b (inside the fence, else outside it round the zones), or None."""
+    try:
+        return router.route(a, b)
+    except InfeasibleError:
+        try:
+            return router.unfenced.route(a, b)
+        except InfeasibleError:
+            return None
+
+
+def order_problem(grid: Grid, pieces, visit_xy: np.ndarray, router: NoFlyRouter, home,
+                  costs) -> OrderProblem | None:
+    """The link costs of the order search over ``pieces`` (`eaoa.topview.order`), from and to
+    ``home`` (x, y) when given; None when too many links need routing (`ROUTED_LINKS_MAX`)."""
+    u = np.asarray(grid.u, dtype=float)
+    lo = np.array([visit_xy[q.r0, q.col] for q in pieces])
+    hi = np.array([visit_xy[q.r1, q.col] for q in pieces])
+    n = 2 * len(pieces)
+    entry = np.empty((n, 2))
+    leave = np.empty((n, 2))
+    entry[0::2], leave[0::2] = lo, hi
+    entry[1::2], leave[1::2] = hi, lo
+    head = np.tile(u, (n, 1))
+    head[1::2] *= -1.0
+    d = entry[None, :, :] - leave[:, None, :]  # (from, to, 2)
+    dist = np.hypot(d[..., 0], d[..., 1])
+    near = dist <= 1e-9
+    turn = np.where(near, _angle_deg(head[:, None, :], head[None, :, :]),
+                    _angle_deg(head[:, None, :], d) + _angle_deg(d, head[None, :, :]))
+    link = costs.per_m * dist + costs.per_deg * turn
+    piece = np.arange(n) // 2
+    link[piece[:, None] == piece[None, :]] = np.inf  # a piece is flown once
+    i, j = np.nonzero(np.isfinite(link) & ~near)
+    bad = router.enters(leave[i], entry[j]) if len(i) else np.zeros(0, dtype=bool)
+    if int(bad.sum()) > ROUTED_LINKS_MAX:
+        return None
+    for a, b in zip(i[bad].tolist(), j[bad].tolist(), strict=True):
+        poly = _flyable(router, leave[a], entry[b])
+        link[a, b] = np.inf if poly is None else _polyline_cost(poly, head[a], head[b], costs)
+    first, last = np.zeros(n), np.zeros(n)
+    if home is not None:
+        h = np.asarray(home, dtype=float)[:2]
+        free = router.unfenced
+        for k in range(n):
+            go = _flyable(free, h, entry[k]) if free.enters(h[None], entry[k][None])[0] \
+                else np.vstack([h, entry[k]])
+            back = _flyable(free, leave[k], h) if free.enters(leave[k][None], h[None])[0] \
+                else np.vstack([leave[k], h])
+            first[k] = np.inf if go is None else _polyline_cost(go, None, head[k], costs)
+            last[k] = np.inf if back is None else _polyline_cost(back, head[k], None, costs)
+    return OrderProblem(link, first, last)
+
+
+def _corner_at(grid: Grid, point: np.ndarray) -> str:
+    """Compass name of the grid-rectangle corner nearest the direction of ``point`` from the
+    grid's centre."""
+    centre = (np.asarray(grid.origin) + 0.5 * grid.n_cols * grid.cell_width * grid.w
+              + 0.5 * grid.n_rows * grid.cell_length * grid.u)
+    d = np.asarray(point, dtype=float)[:2] - centre
+    scores = {name: float(np.dot(d, v)) for name, v in CORNERS.items()}
+    best = max(scores.values())
+    return next(k for k, v in scores.items() if v >= best - 1e-9 * (1 + abs(best)))
+
+
+def ordered_candidate(grid: Grid, altitude: float, *, router: NoFlyRouter, home=None,
+                      costs) -> CoveragePlan | None:
+    """The coverage plan flying the column pieces in the order of least edge cost
+    (`eaoa.topview.order.solve_order`), or None when no order was searched or it is the
+    boustrophedon's own (nothing new to price)."""
+    kept = np.asarray(grid.kept, dtype=bool)
+    pieces = column_pieces(kept)
+    if len(pieces) < 2:
+        return None
+    visit_xy = _visit_grid(grid, router)
+    problem = order_problem(grid, pieces, visit_xy, router, home, costs)
+    if problem is None:
+        return None
+    order = solve_order(problem)
+    if not order:
+        return None
+    rows_l, cols_l, line_l = [], [], []
+    for ln, k in enumerate(order):
+        q = pieces[k // 2]
+        r = np.arange(q.r0, q.r1 + 1)
+        if k % 2:
+            r = r[::-1]
+        rows_l.append(r)
+        cols_l.append(np.full(len(r), q.col))
+        line_l.append(np.full(len(r), ln))
+    rows, cols = np.concatenate(rows_l), np.concatenate(cols_l)
+    first_dir = 1 if order[0] % 2 == 0 else -1
+    return _assemble(grid, router, visit_xy, rows, cols, np.concatenate(line_l), altitude,
+                     first_dir, _corner_at(grid, visit_xy[rows[0], cols[0]]))
+
+
+def boustrophedon_estimate(grid: Grid, home, costs) -> float:
+    """An estimate [kJ] of the least of the four boustrophedons of ``grid`` (`sweep_candidates`)
+    with the transit legs from and to ``home`` (x, y) when given: the kept cells' centres
+    joined straight, λ·length + γ·turns under ``costs`` (`eaoa.topview.costs.edge_costs`) —
+    no routing round the zones, no plan built: what ranks the angles of ``auto``."""
+    kept = np.asarray(grid.kept, dtype=bool)
+    cols_present = np.flatnonzero(kept.any(axis=0))
+    if not len(cols_present):
+        return math.inf
+    centres = grid.centres()
+    h = None if home is None else np.asarray(home, dtype=float)[:2]
+    best = math.inf
+    for side, first_dir in _CANDIDATES:
+        order = cols_present if side == 0 else cols_present[::-1]
+        parts = []
+        for i, c in enumerate(order):
+            r = np.flatnonzero(kept[:, c])
+            if (first_dir if i % 2 == 0 else -first_dir) < 0:
+                r = r[::-1]
+            parts.append(centres[r, c])
+        xy = np.vstack(parts)
+        if h is not None:
+            xy = np.vstack([h, xy, h])
+        seg = np.diff(xy, axis=0)
+        seg = seg[np.hypot(seg[:, 0], seg[:, 1]) > 1e-9]
+        e = costs.per_m * float(np.hypot(seg[:, 0], seg[:, 1]).sum())
+        if len(seg) > 1:
+            e += costs.per_deg * float(_angle_deg(seg[:-1], seg[1:]).sum())
+        best = min(best, e)
+    return best
