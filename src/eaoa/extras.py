@@ -25,6 +25,7 @@ EXTRAS: dict[str, tuple[str, ...]] = {
     "flight": ("pymavlink", "pyulog", "gpxpy"),
     "terrain": ("rasterio", "laspy", "lazrs", "osmium"),
     "mesh": ("trimesh",),
+    "route": ("ortools",),  # phase 1's optimised order of many pieces (eaoa.topview.order)
 }
 
 

@@ -67,6 +67,7 @@ def test_exact_order_is_the_brute_force_optimum(problem):
 @settings(max_examples=8, deadline=None)
 @given(problems(p_min=4, p_max=7))
 def test_ortools_order_is_valid_and_never_below_the_optimum(problem):
+    pytest.importorskip("ortools")
     got = order_mod._ortools(problem)
     assert got is not None and _valid(problem, got)
     best = order_cost(problem, order_mod._held_karp(problem))
