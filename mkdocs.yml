@@ -22,6 +22,7 @@ nav:
       - "Surveys: camera, overlaps, photos": survey.md
       - Commands: commands.md
       - The methods: methods.md
+      - "Phase 1 by the energy model": phase1.md
       - "Comparing methods: no plan, best, frame defaults": comparison.md
       - Reading the pictures: pictures.md
       - "Simulation outputs: animation, live MAVLink": sim-outputs.md
