@@ -145,3 +145,18 @@ def test_auto_flies_the_optimised_order_only_when_it_costs_less():
     # a given angle keeps the paper's boustrophedon: column after column
     cols = longest.cells[:, 1]
     assert (np.diff(cols[np.r_[True, np.diff(longest.line) != 0]]) != 0).all()
+
+
+def test_unflyable_links_are_never_taken_and_a_shut_in_start_has_no_order():
+    pytest.importorskip("ortools")
+    rng = np.random.default_rng(5)
+    p = 6
+    link = rng.uniform(1, 5, (2 * p, 2 * p))
+    piece = np.arange(2 * p) // 2
+    link[piece[:, None] == piece[None, :]] = np.inf
+    link[0, 2:] = np.inf  # piece 0 flown +u may only be left for piece 1 flown either way
+    prob = OrderProblem(link, rng.uniform(1, 5, 2 * p), rng.uniform(1, 5, 2 * p))
+    for got in (order_mod._ortools(prob), order_mod._held_karp(prob)):
+        assert got is not None and math.isfinite(order_cost(prob, got))
+    shut = OrderProblem(link, np.full(2 * p, np.inf), np.zeros(2 * p))  # home in a zone
+    assert order_mod._ortools(shut) is None and order_mod._held_karp(shut) == []

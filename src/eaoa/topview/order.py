@@ -53,6 +53,10 @@ ORTOOLS_MAX_PIECES = 400
 #: OR-tools works on integers: costs are scaled by this (kJ → mJ).
 _SCALE = 1e6
 
+#: What OR-tools is told an unflyable link costs (more than any real link) [kJ]; an order
+#: that takes one is refused.
+_UNFLYABLE_KJ = 1e4
+
 
 @dataclass(frozen=True)
 class Piece:
@@ -170,17 +174,20 @@ def _ortools(problem: OrderProblem) -> list[int] | None:
     except ImportError:  # the optional extra `route` is not installed
         return None
     n = 2 * problem.n_pieces
-    big = np.where(np.isfinite(problem.link), problem.link, 1e6)
     m = np.zeros((n + 1, n + 1))
     m[0, 1:] = problem.first
     m[1:, 0] = problem.last
-    m[1:, 1:] = big
+    m[1:, 1:] = problem.link
+    finite = np.isfinite(m)
+    if not finite[0, 1:].any() or not finite[1:, 0].any():
+        return None  # no way from or back to the start
+    m = np.where(finite, m, _UNFLYABLE_KJ)  # a link no order can take
     mat = np.rint(m * _SCALE).astype(np.int64).tolist()
     manager = pywrapcp.RoutingIndexManager(n + 1, 1, 0)
     routing = pywrapcp.RoutingModel(manager)
 
     routing.SetArcCostEvaluatorOfAllVehicles(routing.RegisterTransitMatrix(mat))
-    penalty = int(10 * np.abs(m).sum() * _SCALE) + 1
+    penalty = int(min(10.0 * float(np.abs(m).sum()) * _SCALE, 2.0**62))
     for i in range(problem.n_pieces):
         routing.AddDisjunction([manager.NodeToIndex(2 * i + 1), manager.NodeToIndex(2 * i + 2)],
                                penalty, 1)
@@ -198,6 +205,8 @@ def _ortools(problem: OrderProblem) -> list[int] | None:
             order.append(node - 1)
         idx = sol.Value(routing.NextVar(idx))
     if sorted(k // 2 for k in order) != list(range(problem.n_pieces)):
+        return None
+    if not math.isfinite(order_cost(problem, order)):
         return None
     return order
 
