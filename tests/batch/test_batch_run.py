@@ -184,29 +184,31 @@ def test_generate_writes_scenes_that_plan(tmp_path, capsys):
 
 
 def test_figure_19_as_a_batch_gives_the_closed_form_gains(tmp_path):
-    """The shipped Figure 19 config: its mean time gain over the 12 (v, ω) points equals
-    Eq. 11 on the two paths planned once (the paths do not depend on v and ω)."""
+    """The shipped Figure 19 config: its mean time gain over the 12 (v, ω) points equals the
+    mean of `eaoa sweep`'s two panels (Eq. 11 on the two paths planned once: the paths do not
+    depend on v and ω), against each baseline."""
     import numpy as np
 
     from eaoa.batch.config import load_config
+    from eaoa.paper.sensitivity import sweep
     from eaoa.pipeline import compare
 
     cfg = load_config("figure-19")
     report = B.run(cfg, tmp_path / "fig19", workers=2)
     assert report.summary["violations"] == 0 and report.summary["errors"] == 0
-    p = report.summary["paired"]["basic"]
-    assert p["scenes"] == 12
-    cmp = compare(load_scenario("paper-1"), ["eaoa", "basic"], with_coverage=False)
-    e, b = cmp.outcomes["eaoa"].metrics, cmp.outcomes["basic"].metrics
-    v = np.array([4, 6, 8, 10, 12, 14] * 2, dtype=float)
-    w = np.array([10, 20, 30, 40, 50, 60, 60, 50, 40, 30, 20, 10], dtype=float)
-    tau_e = e.length_m / v + e.turn_deg / w
-    tau_b = b.length_m / v + b.turn_deg / w
-    gains = 100 * (tau_b - tau_e) / tau_b
-    assert p["time_gain_pct"]["mean"] == pytest.approx(gains.mean(), abs=1e-9)
+    sc = load_scenario("paper-1")
+    for base in ("basic-edge", "basic"):
+        p = report.summary["paired"][base]
+        assert p["scenes"] == 12
+        s = sweep(sc, base)
+        gains = np.concatenate([s.gains_a, s.gains_b])
+        assert p["time_gain_pct"]["mean"] == pytest.approx(gains.mean(), abs=1e-9)
     # Eq. 12 has neither v nor ω: the same energy gain at every point
+    cmp = compare(sc, ["eaoa", "basic-edge"], with_coverage=False)
+    e, b = cmp.outcomes["eaoa"].metrics, cmp.outcomes["basic-edge"].metrics
     energy = 100 * (b.energy_kj - e.energy_kj) / b.energy_kj
-    assert p["energy_gain_pct"]["ci95"] == pytest.approx([energy, energy], abs=1e-9)
+    assert report.summary["paired"]["basic-edge"]["energy_gain_pct"]["ci95"] == pytest.approx(
+        [energy, energy], abs=1e-9)
 
 
 def test_the_shipped_configs_load():

@@ -66,12 +66,14 @@ def test_cli_json_keeps_its_keys_and_adds_the_flight_model():
     assert res.exit_code == 0, res.output
     doc = json.loads(res.stdout)
     rep = doc["scenario-1"]
-    assert set(rep) - {"baseline_proven_optimal"} == SPEC_KEYS | {"flight_model"}
+    # every key kept; added since: the gains beside the baseline and the rows against the paper's
+    assert set(rep) - {"baseline_proven_optimal"} == SPEC_KEYS | {"flight_model", "gain_vs",
+                                                                  "vs_paper_pct"}
     fm = rep["flight_model"]
     assert set(fm) == {"path", "speed_m_s", "vehicles", "winner"}
     for block in fm["vehicles"].values():
         assert set(block) == {"ours", "gain", "winner"}
-        assert set(block["ours"]) == {"basic", "eaoa"}
+        assert set(block["ours"]) == {"basic-edge", "basic", "eaoa"}
         for row in block["ours"].values():
             assert set(row) == {"time_s", "energy_kj", "battery_pct"}
 

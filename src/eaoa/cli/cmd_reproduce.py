@@ -24,8 +24,10 @@ def reproduce(
 ) -> None:
     """Rebuild the paper's two scenarios and compare our figures with its tables.
 
-    Scenario 1 compares EAOA with the 2-D basic approach (Table 1), Scenario 2 with ref. [31]
-    (EG-CPP, Table 2; an anytime search of about 10 s). Gains are (baseline − eaoa)/baseline.
+    Scenario 1 compares EAOA with the paper's basic approach (Table 1): basic-edge, the detour
+    at the cell's edge, with the 2-D detour basic beside it. Scenario 2 compares EAOA with
+    ref. [31] (EG-CPP, Table 2; an anytime search of 10-30 s) on [31]'s own grid
+    (paper-2-grid31). Gains are (baseline − eaoa)/baseline.
 
     Example: eaoa reproduce --scenario 1 --json
     """
@@ -44,18 +46,26 @@ def reproduce(
         table = Table(title=f"{key} ({rep['table']}, built-in {rep['scenario']})")
         for col in ("", "T [m]", "ΣΦ [deg]", "τ [s]", "E [kJ]", "coverage"):
             table.add_column(col, justify="left" if not col else "right")
-        for who in ("paper", "ours"):
-            for m in (rep["baseline"], "eaoa"):
+        base = rep["baseline"]
+        for who, methods in (("paper", (base, "eaoa")), ("ours", tuple(rep["ours"]))):
+            for m in methods:
                 r = rep[who][m]
                 cov = r.get("coverage")
                 table.add_row(f"{who}: {m}", f"{r['length_m']:.3f}", f"{r['turn_deg']:.1f}",
                               f"{r['time_s']:.3f}", f"{r['energy_kj']:.3f}",
                               "" if cov is None else f"{100 * cov:.2f}%")
-        for who, g in (("paper", rep["paper_gain"]), ("ours", rep["gain"])):
+        gains = [("paper", rep["paper_gain"]), ("ours", rep["gain"])]
+        gains += [(f"ours vs {m}", g) for m, g in rep["gain_vs"].items()]
+        for who, g in gains:
             table.add_row(f"gain ({who})", "", "", f"{g['time_pct']:.2f}%", f"{g['energy_pct']:.2f}%", "")
+        d = rep["vs_paper_pct"][base]
+        table.caption = (f"ours: {base} against the paper's baseline: T {d['length_m']:+.2f}%, "
+                         f"ΣΦ {d['turn_deg']:+.2f}%")
         console.print(table)
         console.print(_flight_table(key, rep))
         dec = Table(title=f"{key}: per-obstacle decisions")
+        if rep["decisions"].get("note"):
+            dec.caption = f"the decisions: {rep['decisions']['note']}"
         for col in ("obstacle", "paper", "ours"):
             dec.add_column(col)
         ours = {d["obstacle"]: d for d in rep["decisions"]["ours"]}
@@ -74,15 +84,14 @@ def _flight_table(key: str, rep: dict):
 
     fm = rep["flight_model"]
     vehicles = fm["vehicles"]
-    table = Table(title=f"{key} under the flight model: the same paths flown rest to rest at "
-                        f"{fm['speed_m_s']:g} m/s (capped by the vehicle)")
+    table = Table(title=f"{key} under the flight model: the same paths, rest to rest, asked "
+                        f"{fm['speed_m_s']:g} m/s (slower at corners and stops)")
     table.add_column("", justify="left")
     for name in vehicles:
         for col in ("t [s]", "E [kJ]", "batt"):
             table.add_column(f"{name} {col}", justify="right")
-    methods = (rep["baseline"], "eaoa")
-    for m in methods:
-        row = [f"ours: {m}"]
+    for m in rep["ours"]:
+        row = [m]
         for v in vehicles.values():
             r = v["ours"][m]
             row += [f"{r['time_s']:.1f}", f"{r['energy_kj']:.3f}", f"{r['battery_pct']:.1f}%"]

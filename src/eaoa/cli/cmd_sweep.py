@@ -16,16 +16,17 @@ def sweep(
     baseline: str = typer.Option(
         None, "--baseline", "-b",
         help="Method compared with (default: the paper's baseline on the scenario it rebuilds: "
-        "egcpp for paper-2, basic otherwise).",
+        "basic-edge for paper-1, egcpp for paper-2 and paper-2-grid31, basic otherwise).",
     ),
     out: out_dir("Folder for the PNG and CSV.") = "sweep-out",
     json_out: Json = False,
     quiet: Quiet = False,
 ) -> None:
-    """Gain of EAOA in completion time for v = 4…14 m/s and ω = 10…60 deg/s.
+    """Gain of EAOA in completion time for v = 4, 6 … 14 m/s and ω = 10, 20 … 60 deg/s.
 
-    Panel (a): both increasing; panel (b): speed increasing, rotation rate decreasing. Writes
-    OUT/sweep-<scenario>.png and OUT/sweep-<scenario>.csv.
+    Panel (a): both increasing; panel (b): speed increasing, rotation rate decreasing (the
+    points of the batch configs figure-19 and figure-23). Writes OUT/sweep-<scenario>.png and
+    OUT/sweep-<scenario>.csv.
 
     Example: eaoa sweep paper-2 --out figures/
     """

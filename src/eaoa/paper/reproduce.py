@@ -1,13 +1,22 @@
 """The paper's two scenarios and tables, reproduced (paper §4.2, Tables 1–2; SPEC §10–11).
 
-Scenario 1 compares EAOA with the paper's 2-D basic approach (`basic`), Scenario 2 with ref.
-[31] (`egcpp`). The paper's rows are quoted as printed; ours come from planning the built-in
-scenarios `paper-1` and `paper-2`. Gains are (baseline − eaoa) / baseline × 100.
+Scenario 1 compares EAOA with the paper's basic approach: its gains are against `basic-edge`,
+the baseline Table 1 prints (it detours at the cell's edge, paper §3.1 and Figure 1's Ob1: its
+length on `paper-1` is Table 1's within 0.3 %), and against `basic` (the 2-D detour round the
+obstacle) beside them, in ``gain_vs``. Scenario 2 compares EAOA with ref. [31] (`egcpp`) on
+[31]'s own grid (`paper-2-grid31`, the cells of its real missions; `paper-2` is the grid the
+text's 172.2 m / 8 rows give). The paper's rows are quoted as printed; ours come from planning
+the built-in scenarios. Gains are (baseline − eaoa) / baseline × 100.
+
+The per-obstacle decisions of Scenario 1 are the text's *by construction*: `paper-1` places and
+sizes its obstacles, where the text is silent, so that EAOA makes each decision the text
+describes (``decisions.note``).
 
 Beside the paper's linear figures (Eq. 11–12), ``flight_model`` prices the same coverage paths
 with the real-flight model of SPEC §13 (`eaoa.flight`): each path flown from rest to rest
-through its waypoints at ``uav.speed`` (capped by the vehicle) by every vehicle of
-`FLIGHT_VEHICLES`, and says which method wins there.
+through its waypoints, asked ``uav.speed`` (each vehicle slows for its corners, or stops at its
+waypoints, as its profile says), by every vehicle of `FLIGHT_VEHICLES`, and says which method
+wins there.
 """
 
 from __future__ import annotations
@@ -23,7 +32,7 @@ from eaoa.pipeline import Comparison, compare
 from eaoa.scenario.load import load_scenario
 
 __all__ = ["FLIGHT_VEHICLES", "PAPER", "PaperScenario", "flight_model_report", "gains", "reproduce",
-           "scenario_report"]
+           "scenario_report", "vs_paper"]
 
 
 @dataclass(frozen=True)
@@ -44,17 +53,34 @@ class PaperRow:
 class PaperScenario:
     key: str  #: "scenario-1"
     builtin: str  #: the built-in scenario that rebuilds it
-    baseline: str  #: the method EAOA is compared with
+    baseline: str  #: the method that rebuilds the table's baseline column; ``gain`` is against it
     table: str
+    #: the table's columns by method; a column under more than one name (Table 1's "basic
+    #: approach" is ``basic`` as it is labelled and ``basic-edge`` as it is rebuilt) is one row
     rows: dict[str, PaperRow]
     decisions: tuple[dict, ...] = ()  #: what the text says of each obstacle
+    beside: tuple[str, ...] = ()  #: other baselines planned beside; their gains in ``gain_vs``
+    also: tuple[str, ...] = ()  #: other built-ins that rebuild the scenario (another grid)
+    decisions_note: str | None = None  #: how far the decisions are the scene's, not the text's
 
+    @property
+    def builtins(self) -> tuple[str, ...]:
+        return (self.builtin, *self.also)
+
+    @property
+    def methods(self) -> list[str]:
+        """The methods planned: the baseline, those beside it, EAOA."""
+        return [self.baseline, *self.beside, "eaoa"]
+
+
+#: Table 1's baseline column, "Basic Approach": the detour at the cell's edge (§3.1), `basic-edge`
+_TABLE_1_BASIC = PaperRow(507.003, 1476.0, 112.575, 84.551)
 
 #: The paper's tables (v = 8 m/s, ω = 30 deg/s) and per-obstacle decisions of Scenario 1.
 PAPER: dict[str, PaperScenario] = {
     "scenario-1": PaperScenario(
-        "scenario-1", "paper-1", "basic", "Table 1",
-        {"basic": PaperRow(507.003, 1476.0, 112.575, 84.551),
+        "scenario-1", "paper-1", "basic-edge", "Table 1",
+        {"basic": _TABLE_1_BASIC, "basic-edge": _TABLE_1_BASIC,
          "eaoa": PaperRow(486.514, 1107.0, 97.714, 75.782)},
         (
             {"obstacle": "palm", "paper": "passes below the crown, 3 deg aside and 3 deg down",
@@ -63,13 +89,21 @@ PAPER: dict[str, PaperScenario] = {
             {"obstacle": "tree", "paper": "small offset, 2 deg aside and 2 deg up", "leg_m": 11.506},
             {"obstacle": "building", "paper": "sideways past its edge, 28 deg", "leg_m": 13.07},
         ),
+        beside=("basic",),
+        decisions_note=(
+            "tuned to the text, not found: paper-1 places and sizes the obstacles where the text "
+            "is silent so that EAOA makes each decision the text describes (its notes say which "
+            "choice moves which decision)"),
     ),
     "scenario-2": PaperScenario(
-        "scenario-2", "paper-2", "egcpp", "Table 2",
+        "scenario-2", "paper-2-grid31", "egcpp", "Table 2",
         {"egcpp": PaperRow(1075.5555, 2025.0, 201.944, 160.229),
          "eaoa": PaperRow(1033.702, 1260.0, 171.212, 142.122)},
         ({"obstacle": "two trees of at most 4 m",
           "paper": "EAOA covers the obstacle cell; [31] discards it", "leg_m": None},),
+        also=("paper-2",),
+        decisions_note=("the trees' positions are not given: paper2_trees.geojson places them "
+                        "in [31]'s obstacle region"),
     ),
 }
 
@@ -80,6 +114,12 @@ def gains(baseline: dict, eaoa: dict) -> dict:
         "energy_pct": 100.0 * (baseline["energy_kj"] - eaoa["energy_kj"]) / baseline["energy_kj"],
         "time_pct": 100.0 * (baseline["time_s"] - eaoa["time_s"]) / baseline["time_s"],
     }
+
+
+def vs_paper(ours: dict, paper: dict) -> dict:
+    """{"length_m", "turn_deg", "time_s", "energy_kj"}: (ours − paper) / paper × 100 [%]."""
+    return {k: 100.0 * (ours[k] - paper[k]) / paper[k]
+            for k in ("length_m", "turn_deg", "time_s", "energy_kj")}
 
 
 #: The vehicles whose flight model prices the paper's paths (SPEC §13): the 3DR Iris+ flew the
@@ -120,7 +160,8 @@ def flight_model_report(comparison: Comparison, baseline: str,
                                "winner": win}
         winners[v.name] = win
     return {
-        "path": "coverage path, rest to rest, at uav.speed capped by the vehicle",
+        "path": "coverage path, rest to rest, asked uav.speed (each vehicle slows for corners "
+                "or stops at waypoints as its profile says)",
         "speed_m_s": speed,
         "vehicles": per_vehicle,
         "winner": winners,
@@ -162,9 +203,12 @@ def scenario_report(
     """The paper's table beside ours for one scenario ("scenario-1" or "scenario-2")."""
     spec = PAPER[key]
     sc = load_scenario(spec.builtin)
-    comparison = compare(sc, [spec.baseline, "eaoa"], progress=progress, partial=False)
+    comparison = compare(sc, spec.methods, progress=progress, partial=False)
     ours = {m: _row(o.summary()) for m, o in comparison.outcomes.items()}
     paper = {m: row.as_json() for m, row in spec.rows.items()}
+    decisions = {"paper": list(spec.decisions), "ours": decisions_of(comparison)}
+    if spec.decisions_note:
+        decisions["note"] = spec.decisions_note
     doc = {
         "scenario": spec.builtin,
         "table": spec.table,
@@ -172,8 +216,12 @@ def scenario_report(
         "paper": paper,
         "ours": ours,
         "gain": gains(ours[spec.baseline], ours["eaoa"]),
+        # against the other baselines planned beside (Scenario 1: the 2-D detour `basic`)
+        "gain_vs": {m: gains(ours[m], ours["eaoa"]) for m in spec.beside},
         "paper_gain": gains(paper[spec.baseline], paper["eaoa"]),
-        "decisions": {"paper": list(spec.decisions), "ours": decisions_of(comparison)},
+        # how far each of our rows is from the paper's column of that method [%]
+        "vs_paper_pct": {m: vs_paper(ours[m], paper[m]) for m in ours if m in paper},
+        "decisions": decisions,
         "flight_model": flight_model_report(comparison, spec.baseline),
     }
     proven = comparison.outcomes[spec.baseline].result.proven_optimal

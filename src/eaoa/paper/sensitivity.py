@@ -17,19 +17,27 @@ from eaoa.errors import UserInputError
 from eaoa.metrics import completion_time
 
 __all__ = [
+    "FIGURES",
     "RATES",
     "SPEEDS",
     "Sweep",
     "default_baseline",
+    "figure_points",
     "sweep",
     "time_gain_sweep",
     "write_csv",
     "write_sweep",
 ]
 
-#: The paper's ranges: v from 4 to 14 m/s, ω from 10 to 60 deg/s (11 values each).
-SPEEDS = np.linspace(4.0, 14.0, 11)
-RATES = np.linspace(10.0, 60.0, 11)
+#: The paper's ranges, v from 4 to 14 m/s and ω from 10 to 60 deg/s, in six steps each (the text
+#: gives the ranges only; over these points the paper's own Table 2 paths give exactly the
+#: 15.95 % mean gain it quotes for Figure 23, where eleven steps give 15.79 %). The shipped batch
+#: configs ``figure-19`` and ``figure-23`` run the same points (`figure_points`).
+SPEEDS = np.linspace(4.0, 14.0, 6)
+RATES = np.linspace(10.0, 60.0, 6)
+
+#: The shipped batch config of each figure and the paper's scenario it sweeps.
+FIGURES: dict[str, str] = {"figure-19": "scenario-1", "figure-23": "scenario-2"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,6 +71,17 @@ class Sweep:
         return a + b
 
 
+def figure_points(speeds=SPEEDS, rates=RATES) -> list[dict[str, float]]:
+    """The (v, ω) points of both panels, in `Sweep.rows` order — panel (a) ``(speeds[i],
+    rates[i])``, then (b) ``(speeds[i], rates[K−1−i])`` — as the batch configs' ``parameters``:
+    ``[{"uav.speed": v [m/s], "uav.rotation_rate": ω [deg/s]}, …]``."""
+    v, w = np.asarray(speeds, dtype=float), np.asarray(rates, dtype=float)
+    if len(v) != len(w):
+        raise ValueError(f"the panels pair speeds with rates: {len(v)} speeds, {len(w)} rates")
+    pairs = [*zip(v, w, strict=True), *zip(v, w[::-1], strict=True)]
+    return [{"uav.speed": float(a), "uav.rotation_rate": float(b)} for a, b in pairs]
+
+
 def time_gain_sweep(
     scenario: str,
     baseline: str,
@@ -82,11 +101,11 @@ def time_gain_sweep(
 
 def default_baseline(scenario_name: str) -> str:
     """The method a scenario's gains are measured against: the baseline the paper compares
-    with on the scenario it rebuilds (`eaoa.paper.reproduce.PAPER`; ref. [31]'s ``egcpp`` for
-    paper-2), else the 2-D ``basic`` approach."""
+    with on the scenario it rebuilds (`eaoa.paper.reproduce.PAPER`: ``basic-edge`` for paper-1,
+    ref. [31]'s ``egcpp`` for paper-2 and paper-2-grid31), else the 2-D ``basic`` approach."""
     from eaoa.paper.reproduce import PAPER
 
-    return next((p.baseline for p in PAPER.values() if p.builtin == scenario_name), "basic")
+    return next((p.baseline for p in PAPER.values() if scenario_name in p.builtins), "basic")
 
 
 def sweep(

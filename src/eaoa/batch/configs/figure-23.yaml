@@ -1,10 +1,12 @@
 # The paper's Figure 23 (Scenario 2): gain in completion time of EAOA over ref. [31] (EG-CPP)
 # while (a) the speed and the rotation rate both increase, (b) the speed increases and the rotation
-# rate decreases: v = 4, 6, ... 14 m/s and omega = 10, 20, ... 60 deg/s, six points a panel.
+# rate decreases: v = 4, 6, ... 14 m/s and omega = 10, 20, ... 60 deg/s, six points a panel — the
+# points `eaoa sweep` draws (eaoa.paper.sensitivity.figure_points; a test keeps the two equal).
 # The paper quotes an average of 15.95 % (its own Table 2 paths give exactly 15.95 % over these 12
-# points). egcpp runs with its full default budget here (about 10 s a plan).
+# points). The scene is `eaoa reproduce`'s for Scenario 2: the field on ref. [31]'s own grid
+# (`paper-2-grid31`). egcpp runs with its full default budget here (about 10-30 s a plan).
 name: figure-23
-scenarios: [paper-2]
+scenarios: [paper-2-grid31]
 methods: [eaoa, egcpp]
 egcpp_node_budget: 5000000
 parameters:
