@@ -280,7 +280,9 @@ def test_paper_page_speeds_are_the_flight_models():
     vehicles = {"iris": load_vehicle("iris-plus"), "m100": load_vehicle("m100")}
     for key, v in vehicles.items():
         assert _as_written(v.max_speed, said[f"{key}_cap"]) == said[f"{key}_cap"]
-    for i, name in ((1, "paper-1"), (2, "paper-2")):
+    from eaoa.paper.reproduce import PAPER
+
+    for i, name in ((1, PAPER["scenario-1"].builtin), (2, PAPER["scenario-2"].builtin)):
         sc = load_scenario(name)
         path = compare(sc, ["eaoa"]).outcomes["eaoa"].result.path.merged().points
         for key, v in vehicles.items():

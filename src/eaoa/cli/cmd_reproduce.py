@@ -84,7 +84,7 @@ def _flight_table(key: str, rep: dict):
 
     fm = rep["flight_model"]
     vehicles = fm["vehicles"]
-    table = Table(title=f"{key} under the flight model: the same paths, rest to rest, asked "
+    table = Table(title=f"{key} under the flight model: rest to rest, asked "
                         f"{fm['speed_m_s']:g} m/s (slower at corners and stops)")
     table.add_column("", justify="left")
     for name in vehicles:
