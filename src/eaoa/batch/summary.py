@@ -11,6 +11,11 @@ draws of the scenes with replacement, seeded: the same table gives the same inte
 of scenes where EAOA needs more than B's energy + 1 % is reported with, for each such scene,
 EAOA's runs that were not a plain ``direct`` bypass (which cells, which shape, which obstacles) —
 the decisions that cost it.
+
+Where EAOA sees less than B (``coverage_deficits``: scenes at least `DEFICIT_PP` behind), each
+scene is given the causes its rows show (`deficit_causes`; what each means is in
+`DEFICIT_CAUSES`, written into the summary as ``coverage_deficit_causes``), the largest with
+their scenes: the causes are read from the runs both methods report (shape, altitude, notes).
 """
 
 from __future__ import annotations
@@ -24,11 +29,77 @@ import pyarrow as pa
 import pyarrow.compute as pc
 
 from eaoa.errors import NO_PLAN
+from eaoa.planners.walk import CHEAPER_2D_NOTE
 
-__all__ = ["LOSS_MARGIN", "bootstrap_ci", "paired", "paired_gains", "summarize"]
+__all__ = ["DEFICIT_CAUSES", "DEFICIT_PP", "LOSS_MARGIN", "bootstrap_ci", "deficit_causes",
+           "paired", "paired_gains", "summarize"]
 
 LOSS_MARGIN = 0.01  #: EAOA "loses" to B on a scene when E_eaoa > (1 + margin)·E_B
 COVER_MARGIN = 1e-4  #: a loss "covers more" when coverage_eaoa > coverage_B + margin
+DEFICIT_PP = 0.5  #: a coverage deficit worth explaining: EAOA this far behind B [pp]
+#: a run of B above EAOA's highest by more than this sees a wider footprint (SPEC §7: z/H) [m]
+HIGHER_M = 0.5
+
+#: Why EAOA sees less than another method on a scene: each cause, as the rows show it. Measured
+#: on 200 generated scenes (docs/findings.md); the scenes are in tests/data/batch/.
+DEFICIT_CAUSES: dict[str, str] = {
+    "higher_footprint": (
+        "the other method climbs higher than EAOA over some obstacle (flyover over everything "
+        "under the ceiling, up to 4 H on the generated scenes), and the camera's footprint grows "
+        "with the altitude (SPEC §7: the cell scaled by z/H), so it sees the neighbouring swaths "
+        "and the field's margins that the grid leaves unseen at H: the metric's definition, at a "
+        "coarser ground resolution, not a defect (gen-016-ahn-suburb: flyover 99.99 % at 33 m "
+        "against EAOA's 92.5 %; flyover's path seen with the footprint held at H: 86.3 %)"),
+    "cheaper_2d_unseen": (
+        "EAOA's frontal window was a climb and the walk flew the 2-D step aside instead, being "
+        "cheaper ('2-D detour flown: cheaper …'), passing the run's cells more than half a cell "
+        "aside: energy put before coverage (planners/walk.py `_cheaper_fallbacks` does not weigh "
+        "the cells the step leaves unseen; gen-085-paper-1)"),
+    "route_2d_unseen": (
+        "no 3-D bypass of the run passed the checks and the walk flew the 2-D route round the "
+        "obstacles, far beside the run's cells; on the scenes looked at, every shape failed on "
+        "the leg between the run's virtual A (A″) and the phase-1 vertex before (after) it, a "
+        "transition blocked by an obstacle outside the run which `mend` would re-route, not on "
+        "the bypass (gen-010-ahn-suburb: over the box at 14.1 m fits; the transition beyond A″ "
+        "crosses a palm's crown)"),
+    "window_aside_unseen": (
+        "EAOA's frontal window (the nearest free one on the frame, the paper's rule) is more than "
+        "half a cell aside, so the run's cells are passed unseen where the other method climbs "
+        "or steps less far"),
+    "cells_left": "EAOA left a run's cells uncovered (no way past, or the ceiling)",
+    "unexplained": "none of the above shows in the rows",
+}
+
+
+def _runs(row: dict[str, Any]) -> list[dict[str, Any]]:
+    return json.loads(row.get("runs") or "[]")
+
+
+def _altitudes(runs: list[dict[str, Any]]) -> list[float]:
+    return [float(r["altitude_m"]) for r in runs if r.get("altitude_m") is not None]
+
+
+def deficit_causes(ref_row: dict[str, Any], other_row: dict[str, Any]) -> list[str]:
+    """The causes (`DEFICIT_CAUSES`) the rows of one scene show for the reference method seeing
+    less than the other: read from the runs each reports (shape, altitude [m], notes)."""
+    mine, theirs = _runs(ref_row), _runs(other_row)
+    causes = []
+    up, base = _altitudes(theirs), _altitudes(mine) + _altitudes(theirs)
+    # the other's highest run above every run of ref and above its own lowest (its H, or about)
+    if up and max(up) > max(_altitudes(mine), default=min(base)) + HIGHER_M:
+        causes.append("higher_footprint")
+    for r in mine:
+        notes = " ".join(r.get("notes") or [])
+        unseen = " not seen: " in notes
+        if unseen and CHEAPER_2D_NOTE in notes:
+            causes.append("cheaper_2d_unseen")
+        elif unseen and r.get("shape") == "route-2d":
+            causes.append("route_2d_unseen")
+        elif unseen:
+            causes.append("window_aside_unseen")
+        elif r.get("shape") in ("none", "ceiling"):
+            causes.append("cells_left")
+    return list(dict.fromkeys(causes)) or ["unexplained"]
 
 
 def bootstrap_ci(values: np.ndarray, resamples: int = 2000, seed: int = 0,
@@ -97,6 +168,11 @@ def paired(table: pa.Table, ref: str, other: str, resamples: int = 2000,
         if len(examples) < 20:
             examples.append({"scenario": s, "energy_kj": a[s]["energy_kj"],
                              f"{other}_energy_kj": b[s]["energy_kj"], "runs": runs[:5]})
+    deficits = [{"scenario": s, "deficit_pp": float(-g), "eaoa_coverage": a[s]["coverage"],
+                 f"{other}_coverage": b[s]["coverage"], "causes": deficit_causes(a[s], b[s])}
+                for s, g in zip(scenes, gains["coverage_gain_pp"], strict=True) if -g >= DEFICIT_PP]
+    deficits.sort(key=lambda d: (-d["deficit_pp"], d["scenario"]))
+    causes: Counter[str] = Counter(c for d in deficits for c in d["causes"])
     return {
         "scenes": len(scenes),
         **{key: _stats(g, resamples, seed + k) for k, (key, g) in enumerate(gains.items())},
@@ -109,6 +185,9 @@ def paired(table: pa.Table, ref: str, other: str, resamples: int = 2000,
                                     if scenes else None),
         "loss_shapes": dict(sorted(shapes.items())),
         "losses": examples,
+        # the scenes where ref sees ≥ DEFICIT_PP less, by cause, the largest with their scenes
+        "coverage_deficits": {"scenes": len(deficits), "causes": dict(sorted(causes.items())),
+                              "largest": deficits[:10]},
     }
 
 
@@ -145,6 +224,7 @@ def summarize(table: pa.Table, *, ref: str = "eaoa", resamples: int = 2000,
         "no_plan": sum(v["no_plan"] for v in per_method.values()),
         "reference": ref if ref in methods else None,
         "paired": {},
+        "coverage_deficit_causes": DEFICIT_CAUSES,
     }
     if ref in methods:
         out["paired"] = {m: paired(table, ref, m, resamples, seed) for m in methods if m != ref}
