@@ -90,3 +90,46 @@ def test_summary_counts_errors_and_violations():
     one = summarize(table_of([{**_row("a", "discard", 0, 0, 0.02), "waypoints": 1},
                               {**_row("b", "discard", 1, 1, 0.5), "waypoints": 9}]), resamples=10)
     assert one["methods"]["discard"]["single_waypoint"] == 1
+
+
+def test_coverage_deficits_by_cause():
+    """Scenes where EAOA sees ≥ DEFICIT_PP less, each with the causes its rows show, largest
+    first; the causes' meanings go into the summary beside them."""
+    from eaoa.batch.summary import DEFICIT_CAUSES, DEFICIT_PP
+    from eaoa.planners.walk import CHEAPER_2D_NOTE
+
+    unseen = "cells [(1, 2)] not seen: the bypass passes them more than half a cell aside"
+    at = {"shape": "direct", "altitude_m": 10.0, "notes": []}
+    rows = [
+        # flyover climbs to 30 m where EAOA stays at 10.2 m: the wider footprint
+        _row("high", "eaoa", 1, 1, 0.90, [{**at, "altitude_m": 10.2}]),
+        _row("high", "flyover", 1, 1, 0.99, [{**at, "altitude_m": 30.0}]),
+        _row("cheap", "eaoa", 1, 1, 0.95, [{**at, "notes": [CHEAPER_2D_NOTE, unseen]}]),
+        _row("cheap", "flyover", 1, 1, 0.97, [at]),
+        _row("route", "eaoa", 1, 1, 0.94, [{"shape": "route-2d", "altitude_m": None,
+                                            "notes": [unseen]}, {**at, "shape": "none"}]),
+        _row("route", "flyover", 1, 1, 0.96, [at]),
+        _row("aside", "eaoa", 1, 1, 0.96, [{**at, "shape": "held", "notes": [unseen]}]),
+        _row("aside", "flyover", 1, 1, 0.97, [at]),
+        _row("level", "eaoa", 1, 1, 0.96), _row("level", "flyover", 1, 1, 0.97),
+        # less than DEFICIT_PP behind: not listed
+        _row("tiny", "eaoa", 1, 1, 0.97, [{**at, "notes": [unseen]}]),
+        _row("tiny", "flyover", 1, 1, 0.97 + 0.9 * DEFICIT_PP / 100, [at]),
+        _row("ahead", "eaoa", 1, 1, 0.99), _row("ahead", "flyover", 1, 1, 0.90),
+    ]
+    table = table_of(rows)
+    d = paired(table, "eaoa", "flyover", resamples=100)["coverage_deficits"]
+    assert d["scenes"] == 5
+    by_scene = {x["scenario"]: x["causes"] for x in d["largest"]}
+    assert by_scene == {"high": ["higher_footprint"], "cheap": ["cheaper_2d_unseen"],
+                        "route": ["route_2d_unseen", "cells_left"],
+                        "aside": ["window_aside_unseen"], "level": ["unexplained"]}
+    assert d["largest"][0]["scenario"] == "high"
+    assert [x["deficit_pp"] for x in d["largest"]] == sorted(
+        (x["deficit_pp"] for x in d["largest"]), reverse=True)
+    assert d["largest"][0]["deficit_pp"] == pytest.approx(9.0)
+    assert d["causes"] == {"cells_left": 1, "cheaper_2d_unseen": 1, "higher_footprint": 1,
+                           "route_2d_unseen": 1, "unexplained": 1, "window_aside_unseen": 1}
+    summary = summarize(table, resamples=100)
+    assert set(summary["coverage_deficit_causes"]) == set(DEFICIT_CAUSES)
+    assert set(d["causes"]) <= set(DEFICIT_CAUSES)

@@ -57,11 +57,11 @@ DEFICIT_CAUSES: dict[str, str] = {
         "the cells the step leaves unseen; gen-085-paper-1)"),
     "route_2d_unseen": (
         "no 3-D bypass of the run passed the checks and the walk flew the 2-D route round the "
-        "obstacles, far beside the run's cells; on the scenes looked at, every shape failed on "
-        "the leg between the run's virtual A (A″) and the phase-1 vertex before (after) it, a "
-        "transition blocked by an obstacle outside the run which `mend` would re-route, not on "
-        "the bypass (gen-010-ahn-suburb: over the box at 14.1 m fits; the transition beyond A″ "
-        "crosses a palm's crown)"),
+        "obstacles, far beside the run's cells. Where every shape failed only on its legs to the "
+        "phase-1 vertices before a virtual A or after a virtual A″ (a transition blocked by an "
+        "obstacle outside the run) the bypass is now flown and `mend` routes those legs "
+        "(planners/detour.py `bypass_run`; gen-0010-ahn-suburb: EAOA 89.9 % -> 99.6 %, basic "
+        "95.9 %); what is left fails on the bypass itself"),
     "window_aside_unseen": (
         "EAOA's frontal window (the nearest free one on the frame, the paper's rule) is more than "
         "half a cell aside, so the run's cells are passed unseen where the other method climbs "

@@ -231,7 +231,16 @@ def bypass_run(
     ``before``/``after`` are the path vertices just before a virtual A and after a virtual A″
     (the legs to them are checked too). ``chained``: the vertex after a virtual A″ starts the
     next run, which checks the leg from this bypass's last point itself.
+
+    When no shape passes, one whose only failing segments are those legs — from ``before`` to
+    A (or S) and from A″ (or the last S) to ``after``, blocked by an obstacle the run does not
+    pass, as the phase-1 transition beside them is — is taken if each such leg has a route
+    round the obstacles at the altitude of one of its ends (`_leg_mendable`), which `mend` (SPEC
+    §6) then flies. Before, every shape failed on a leg no bypass could change, and the run fell
+    to the 2-D route round its obstacles, passing its cells unseen (the wide run's gen-0010:
+    over the box at 14.1 m fits; the transition beyond the run crosses a palm's crown).
     """
+    targets = list(targets)
     extent = _extent(run, checker.scene, obstacles_in_way)
     options = anchor_options(run)
     for target in targets:
@@ -240,7 +249,40 @@ def bypass_run(
                 bp = Bypass(run, shape, target, interior, use_a=use_a, use_a2=use_a2)
                 if checker.polyline_ok(bp.polyline(altitude, before, after)):
                     return bp
+    if before is None and after is None:
+        return None
+    mendable: dict[tuple[float, ...], bool] = {}
+    for target in targets:
+        for shape, interior in _shapes(run, target, extent, checker.clearance):
+            for use_a, use_a2 in options:
+                bp = Bypass(run, shape, target, interior, use_a=use_a, use_a2=use_a2)
+                poly = bp.polyline(altitude, before, after)
+                ok = checker.segments_ok(poly[:-1], poly[1:])
+                legs = np.zeros(len(ok), dtype=bool)  # the legs to `before` and `after`
+                legs[0] |= before is not None
+                legs[-1] |= after is not None
+                if not ok[~legs].all():
+                    continue
+                bad = np.flatnonzero(~ok)
+                for i in bad:
+                    key = (*poly[i], *poly[i + 1])
+                    if key not in mendable:
+                        mendable[key] = _leg_mendable(checker, poly[i], poly[i + 1])
+                if all(mendable[(*poly[i], *poly[i + 1])] for i in bad):
+                    return bp
     return None
+
+
+def _leg_mendable(checker: PathChecker, p: np.ndarray, q: np.ndarray) -> bool:
+    """Whether the leg p → q (3,) has a level route round the obstacles and no-fly zones at the
+    altitude of p or of q (a vertical move at the other end) that keeps every rule: the first
+    replacement `eaoa.planners.walk.mend` tries."""
+    reach = float(np.linalg.norm(q - p)) + 10 * checker.clearance + 10.0
+    for z in dict.fromkeys((float(p[2]), float(q[2]))):
+        route = level_route(checker, p, q, z, reach)
+        if route is not None and checker.polyline_ok(np.vstack([p, route, q])):
+            return True
+    return False
 
 
 def _level_obstacles(scene: Scene, idx, altitude: float, c: float) -> list[int]:

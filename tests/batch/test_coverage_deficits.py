@@ -1,0 +1,100 @@
+"""Where EAOA sees less than `basic` or `flyover` (issue: the wide run's 25–26 pp deficits): three
+scenes of the wide run (tests/data/batch/README.md), the cause `summary.json` gives each, and the
+measurement behind it. Two causes are defects of the walk, kept as strict xfails until fixed."""
+
+from __future__ import annotations
+
+import json
+import logging
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from eaoa.batch.summary import DEFICIT_PP, deficit_causes
+from eaoa.metrics import coverage_report
+from eaoa.path import Path as FlightPath
+from eaoa.pipeline import compare
+from eaoa.planners.walk import CHEAPER_2D_NOTE
+from eaoa.scenario.load import load_scenario
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "batch"
+
+
+def _row(outcome) -> dict:
+    """A result row as the batch writes it (`eaoa.batch.tasks`): coverage and runs."""
+    runs = [{"cells": [list(c) for c in r.cells], "shape": str(r.shape),
+             "lateral_m": r.lateral_m, "altitude_m": r.altitude_m, "notes": list(r.notes)}
+            for r in outcome.result.runs]
+    return {"coverage": outcome.summary()["coverage"], "runs": json.dumps(runs)}
+
+
+@pytest.fixture(scope="module")
+def planned():
+    logging.getLogger("eaoa").setLevel(logging.ERROR)
+    cases = {"gen-0016-ahn-suburb": ["eaoa", "flyover"], "gen-0085-paper-1": ["eaoa", "flyover"],
+             "gen-0010-ahn-suburb": ["eaoa", "basic"]}
+    out = {}
+    for name, methods in cases.items():
+        sc = load_scenario(DATA / f"{name}.yaml")
+        out[name] = (sc, compare(sc, methods))
+    return out
+
+
+def test_flyover_sees_more_by_its_wider_footprint_only(planned):
+    """gen-0016: flyover climbs to 31 m (H 12.4 m) and sees 5.9 pp more than EAOA; seen with
+    the footprint it has at H, its path sees 0.2 pp more (under `DEFICIT_PP`): the deficit is
+    the metric's z/H footprint (SPEC §7), not EAOA missing ground."""
+    sc, cmp = planned["gen-0016-ahn-suburb"]
+    eaoa, fly = cmp.outcomes["eaoa"], cmp.outcomes["flyover"]
+    H = sc.uav.altitude
+    assert fly.result.path.points[:, 2].max() > 2 * H
+    deficit = 100 * (fly.summary()["coverage"] - eaoa.summary()["coverage"])
+    assert deficit > 5.0
+    pts = fly.result.path.points.copy()
+    pts[:, 2] = np.minimum(pts[:, 2], H)  # the same path, the camera's footprint kept at H's
+    held = coverage_report(FlightPath(pts, fly.result.path.kinds), sc, cmp.coverage.grid).rate
+    assert held < eaoa.summary()["coverage"] + DEFICIT_PP / 100
+    assert deficit_causes(_row(eaoa), _row(fly)) == ["higher_footprint"]
+
+
+def test_the_summary_names_a_cheaper_2d_step_that_leaves_cells_unseen(planned):
+    _, cmp = planned["gen-0085-paper-1"]
+    causes = deficit_causes(_row(cmp.outcomes["eaoa"]), _row(cmp.outcomes["flyover"]))
+    assert "cheaper_2d_unseen" in causes and "higher_footprint" in causes
+
+
+@pytest.mark.xfail(strict=True, reason="planners/walk.py `_cheaper_fallbacks` prices the 2-D "
+                   "step aside by energy alone, not by the cells it leaves unseen")
+def test_a_cheaper_2d_step_never_costs_coverage(planned):
+    """gen-0085: EAOA's window over a box (climb) is replaced by a 9.97 m step aside because it
+    is cheaper, and the box's cell (4, 0) is then passed unseen (coverage first, SPEC §18)."""
+    _, cmp = planned["gen-0085-paper-1"]
+    for run in cmp.outcomes["eaoa"].result.runs:
+        notes = " ".join(run.notes)
+        assert not (CHEAPER_2D_NOTE in notes and " not seen: " in notes), run.cells
+
+
+def test_a_blocked_transition_beyond_the_run_does_not_force_the_2d_route(planned):
+    """gen-0010: EAOA's window over the 30 m box is free (14.1 m), but the phase-1 transition
+    from the run's last cell to the next sweep line crosses a palm's crown, outside the run,
+    and A″ stands outside the fence. Every 3-D shape failed on its leg to that transition, and
+    the 2-D route round the box passed its cells (7..9, 2) unseen: EAOA 89.9 % against
+    `basic`'s 95.9 %. The bypass is now flown over the box and `mend` routes the leg round the
+    palm (`eaoa.planners.detour.bypass_run`)."""
+    from eaoa.check import check_flight
+
+    sc, cmp = planned["gen-0010-ahn-suburb"]
+    eaoa, basic = cmp.outcomes["eaoa"], cmp.outcomes["basic"]
+    # the transition after the run's last cell crosses the palm 'ob5', no obstacle of the run
+    pts, cells = cmp.coverage.path.points, list(map(tuple, cmp.coverage.cells))
+    last = int(np.asarray(cmp.coverage.cell_vertex)[cells.index((9, 2))])
+    palm = next(o for o in sc.obstacles if o.name == "ob5")
+    assert np.min(palm.distance(np.linspace(pts[last], pts[last + 1], 200))) < sc.uav.clearance
+    (run,) = [r for r in eaoa.result.runs if r.cells == ((6, 2), (7, 2), (8, 2), (9, 2))]
+    assert "ob5" not in {o.name for o in run.obstacles}
+    box = next(o for o in sc.obstacles if o.name == "ob1")
+    assert str(run.shape) != "route-2d" and run.altitude_m >= box.bounds()[5] + sc.uav.clearance
+    assert eaoa.result.uncovered_cells == ()
+    assert eaoa.summary()["coverage"] >= basic.summary()["coverage"]
+    assert check_flight(sc, eaoa.flight.path, eaoa.flight.home[:2]) == []
