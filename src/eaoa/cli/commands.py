@@ -20,6 +20,7 @@ COMMANDS = (
     "cmd_generate",
     "cmd_batch",
     "cmd_fly", "cmd_calibrate",
+    "cmd_sim",
 )
 
 

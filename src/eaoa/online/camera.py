@@ -324,6 +324,7 @@ def _embree_depth(prim: Primitives, o: np.ndarray, dirs: np.ndarray) -> np.ndarr
     return out
 
 
+@lru_cache(maxsize=1)
 def embree_available() -> bool:
     """Whether trimesh's ray intersector is the Embree one (``embreex`` installed)."""
     try:
@@ -352,17 +353,23 @@ def render_depth(cam: CameraSpec, position, yaw: float, placed, *, embree: bool 
 def sensor(depth: np.ndarray, cam: CameraSpec, rng: np.random.Generator) -> np.ndarray:
     """The measured depth (float32): exact depth + σ·d²·N(0, 1), a fraction ``dropout`` of the
     pixels without return (inf), quantised to ``quantum``; returns beyond range dropped."""
-    d = depth.astype(np.float64, copy=True)
-    hit = np.isfinite(d)
+    d = depth.astype(np.float32)
     if cam.noise > 0:
-        d[hit] += cam.noise * d[hit] ** 2 * rng.standard_normal(int(hit.sum()))
+        noise = rng.standard_normal(d.shape, dtype=np.float32)
+        noise *= np.float32(cam.noise)
+        noise *= d
+        noise *= d  # inf·0 never happens: N(0, 1) draws are never exactly 0 in practice
+        with np.errstate(invalid="ignore"):
+            d += noise
     if cam.dropout > 0:
-        d[rng.random(d.shape) < cam.dropout] = np.inf
+        d[rng.random(d.shape, dtype=np.float32) < cam.dropout] = np.inf
     if cam.quantum > 0:
-        fin = np.isfinite(d)
-        d[fin] = np.round(d[fin] / cam.quantum) * cam.quantum
-    d[(d <= 0) | (d > cam.range_m)] = np.inf
-    return d.astype(np.float32)
+        q = np.float32(cam.quantum)
+        with np.errstate(invalid="ignore"):
+            d = np.round(d / q) * q
+    with np.errstate(invalid="ignore"):
+        d[~((d > 0) & (d <= cam.range_m))] = np.inf
+    return d
 
 
 def render(cam: CameraSpec, pose: Pose, placed, rng: np.random.Generator | None = None

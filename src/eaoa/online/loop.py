@@ -227,7 +227,13 @@ def pooled_points(frame: DepthFrame) -> Points:
     cam = frame.camera
     d = frame.depth
     h, w = (cam.height // POOL) * POOL, (cam.width // POOL) * POOL
-    pooled = d[:h, :w].reshape(h // POOL, POOL, w // POOL, POOL).min(axis=(1, 3))
+    d = d[:h, :w]
+    cols = d[:, 0::POOL].copy()  # element-wise minima of strided views (a reduce over a
+    for k in range(1, POOL):  # 4-long axis is many times slower)
+        np.minimum(cols, d[:, k::POOL], out=cols)
+    pooled = cols[0::POOL].copy()
+    for k in range(1, POOL):
+        np.minimum(pooled, cols[k::POOL], out=pooled)
     a, b = ray_coefficients(cam)
     ap = a[:w].reshape(-1, POOL).mean(axis=1)
     bp = b[:h].reshape(-1, POOL).mean(axis=1)
