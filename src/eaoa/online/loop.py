@@ -65,9 +65,11 @@ DECIDE_BUFFER_M = 3.0  #: decide when the block is within d_stop + clearance + t
 HOLD_SPAN_M = 4.0  #: what lies this far beyond the block is in the decision's heatmap [m]
 DEPTH_GUESS_M = 2.0  #: the unseen depth of a blocking obstacle assumed by the detour [m]
 MARGIN_M = 0.1  #: kept beyond the clearance by every check [m]
-MAX_MOVER_M = 4.0  #: groups of points wider than this are not tracked as movers [m]
+MAX_MOVER_M = 4.0  #: groups of points wider (x or y) than this are not tracked as movers [m]
 MOVING_MPS = 0.6  #: a track faster than this is a moving obstacle [m/s]
 VOXEL_M = 0.5  #: voxel of the grouping of points [m]
+MIN_PLANE_M = 3.0  #: the decision's plane P is never nearer than this [m]
+TIME_SLACK_S = 0.5  #: a mover is avoided where it may be this long before/after the vehicle [s]
 SAMPLE_DT = 0.05  #: step of the flown samples [s]
 MIN_POINTS = 2  #: pooled points needed to call a block (a lone noisy return is not one)
 
@@ -209,7 +211,8 @@ class Points:
     origin: np.ndarray
     fw: np.ndarray
     rt: np.ndarray
-    edge: np.ndarray  #: (N,) bool: the pooled pixel lies on the image's border
+    edge: np.ndarray  #: (N,) bool: the pooled pixel lies on the image's left or right border
+    group: np.ndarray  #: (N,) int: the connected surface each point belongs to (see `_groups`)
 
 
 @dataclass
@@ -249,8 +252,27 @@ def pooled_points(frame: DepthFrame) -> Points:
                            o[2] + up])
     pad = (0.5 * POOL * math.sqrt(2.0)) * lam / cam.focal_px
     ph, pw = pooled.shape
-    edge = (i == 0) | (i == ph - 1) | (j == 0) | (j == pw - 1)
-    return Points(xyz, lam, s, pad, o, fw, rt, edge)
+    edge = (j == 0) | (j == pw - 1)  # cut by the side of the view: its x, y centroid drifts
+    return Points(xyz, lam, s, pad, o, fw, rt, edge, _groups(pooled)[i, j])
+
+
+def _groups(pooled: np.ndarray) -> np.ndarray:
+    """Connected surfaces of the pooled depth image: neighbouring returns whose depths differ
+    by less than 0.3 m + 5 % are one surface. The graph is labelled as an image of twice the
+    resolution whose odd pixels are its edges (`scipy.ndimage.label`, 4-connected)."""
+    valid = np.isfinite(pooled)
+    h, w = pooled.shape
+    with np.errstate(invalid="ignore"):
+        near = np.fmin(pooled[:, 1:], pooled[:, :-1])
+        dh = (np.abs(pooled[:, 1:] - pooled[:, :-1]) < 0.3 + 0.05 * near) & valid[:, 1:] & valid[:, :-1]
+        near = np.fmin(pooled[1:], pooled[:-1])
+        dv = (np.abs(pooled[1:] - pooled[:-1]) < 0.3 + 0.05 * near) & valid[1:] & valid[:-1]
+    g = np.zeros((2 * h - 1, 2 * w - 1), dtype=bool)
+    g[::2, ::2] = valid
+    g[::2, 1::2] = dh
+    g[1::2, ::2] = dv
+    lab, _ = ndimage.label(g)
+    return lab[::2, ::2] - 1
 
 
 def _point_path(xyz: np.ndarray, path: np.ndarray):
@@ -319,26 +341,19 @@ class Onboard:
         """Update the constant-velocity tracks with this frame's small groups; the movers."""
         groups = []
         if len(pts.xyz):
-            key = np.floor(pts.xyz / VOXEL_M).astype(np.int64)
-            lo = key.min(axis=0)
-            idx = key - lo
-            shape = idx.max(axis=0) + 1
-            if int(np.prod(shape)) <= 4_000_000:
-                grid = np.zeros(shape, dtype=bool)
-                grid[idx[:, 0], idx[:, 1], idx[:, 2]] = True
-                lab, n = ndimage.label(grid, structure=np.ones((3, 3, 3), dtype=bool))
-                owner = lab[idx[:, 0], idx[:, 1], idx[:, 2]] - 1
-                order = np.argsort(owner, kind="stable")
-                cuts = np.searchsorted(owner[order], np.arange(n + 1))
-                for g in range(n):
-                    sel = order[cuts[g]:cuts[g + 1]]
-                    if len(sel) < 2:
-                        continue
-                    p = pts.xyz[sel]
-                    ext = p.max(axis=0) - p.min(axis=0)
-                    if ext.max() > MAX_MOVER_M or pts.edge[sel].any():
-                        continue  # too big, or partly out of view: its centroid would drift
-                    groups.append(p)
+            owner = pts.group
+            order = np.argsort(owner, kind="stable")
+            n = int(owner.max()) + 1
+            cuts = np.searchsorted(owner[order], np.arange(n + 1))
+            sizes = np.diff(cuts)
+            for g in np.flatnonzero(sizes >= 3):
+                sel = order[cuts[g]:cuts[g + 1]]
+                if pts.edge[sel].any():
+                    continue  # partly out of view: its centroid would drift
+                p = pts.xyz[sel]
+                if (p[:, :2].max(axis=0) - p[:, :2].min(axis=0)).max() > MAX_MOVER_M:
+                    continue
+                groups.append(p)
         new: list[_Track] = []
         used = set()
         for p in groups:
@@ -400,15 +415,7 @@ class Onboard:
         # movers: the path sampled in time at the current/cruise speed
         v = max(speed, 1.0)
         for m in movers:
-            L = np.linalg.norm(np.diff(path, axis=0), axis=1)
-            total = float(L.sum())
-            s = np.linspace(0.0, min(total, self.cam.range_m), 60)
-            pos = np.array([_path_at(path, x)[0] for x in s])
-            tt = s / v
-            pred = m.c[:2][None] + m.v[None] * tt[:, None]
-            gap = np.hypot(*(pos[:, :2] - pred).T) - m.radius
-            dz = np.abs(pos[:, 2] - m.c[2])
-            bad = (gap < self.c + 2 * MARGIN_M + 0.5) & (dz < m.radius + self.c + 1.0)
+            s, pos, bad = self._conflicts(path, m, v)
             if bad.any():
                 i0 = int(np.argmax(bad))
                 if d_block is None or s[i0] < d_block:
@@ -454,8 +461,11 @@ class Onboard:
         return Heatmap(frame=frame, values=values, sub=sub)
 
     def targets(self, pts: Points, t_block: float, z0: float, movers, t: float, speed: float):
-        """Targets (s, z) in order of preference, and the decision (or None)."""
+        """Targets (s, z) in order of preference, and the decision (or None). The plane P lies
+        at the block, but never nearer than `MIN_PLANE_M` (a frame a metre away is narrower
+        than the room to move in)."""
         sc = self.sc
+        t_block = max(t_block, MIN_PLANE_M)
         b = 2.0 * t_block * math.tan(math.radians(self.cam.hfov_deg) / 2.0)
         try:
             frame = make_frame(b, sc.frame.h_min, sc.frame.h_max, sc.uav.width, sc.uav.height)
@@ -525,23 +535,31 @@ class Onboard:
                 out.append(np.column_stack([s, m.pts[:, 2]]))
         return np.vstack(out)
 
+    def _conflicts(self, path: np.ndarray, m: _Track, v: float, reach: float | None = None):
+        """(arclength, position, conflict) of the path sampled every ~0.3 m, flown at v: a
+        conflict where the mover's predicted position, at any time within ± `TIME_SLACK_S` of
+        the vehicle's (it slows in corners), comes within clearance + margins."""
+        L = np.linalg.norm(np.diff(path, axis=0), axis=1)
+        total = float(min(L.sum(), self.cam.range_m if reach is None else reach))
+        s = np.linspace(0.0, total, max(int(total / 0.3), 2))
+        cum = np.concatenate([[0.0], np.cumsum(L)])
+        k = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(L) - 1)
+        w = ((s - cum[k]) / np.maximum(L[k], 1e-12))[:, None]
+        pos = path[k] + w * (path[k + 1] - path[k])
+        tt = s / v
+        bad = np.zeros(len(s), dtype=bool)
+        dz = np.abs(pos[:, 2] - m.c[2])
+        for slack in np.linspace(-TIME_SLACK_S, TIME_SLACK_S, 5):
+            pred = m.c[:2][None] + m.v[None] * np.maximum(tt + slack, 0.0)[:, None]
+            gap = np.hypot(*(pos[:, :2] - pred).T) - m.radius
+            bad |= (gap < self.c + 2 * MARGIN_M + 0.3) & (dz < m.radius + self.c + 1.0)
+        return s, pos, bad
+
     def movers_clear(self, route_pts: np.ndarray, movers, speed: float) -> bool:
         """Whether the new path, flown at ``speed``, keeps clear of every mover's prediction."""
-        if not movers:
-            return True
         v = max(speed, 1.0)
-        L = np.linalg.norm(np.diff(route_pts, axis=0), axis=1)
-        total = float(min(L.sum(), 3 * self.cam.range_m))
-        s = np.linspace(0.0, total, 120)
-        pos = np.array([_path_at(route_pts, x)[0] for x in s])
-        tt = s / v
-        for m in movers:
-            pred = m.c[:2][None] + m.v[None] * tt[:, None]
-            gap = np.hypot(*(pos[:, :2] - pred).T) - m.radius
-            dz = np.abs(pos[:, 2] - m.c[2])
-            if np.any((gap < self.c + 2 * MARGIN_M) & (dz < m.radius + self.c + 0.5)):
-                return False
-        return True
+        return not any(self._conflicts(route_pts, m, v, reach=3 * self.cam.range_m)[2].any()
+                       for m in movers)
 
 
 # --------------------------------------------------------------------------- the closed loop
@@ -789,7 +807,14 @@ def _detour(onboard: Onboard, plan: Route, j: int, p, v, heading, t_block, s_t, 
     # the far side of what blocks: the points within the corridor of the straight track
     near_track = (np.abs(pts.s) < c + uw) & (pts.t >= t_block - 0.5) & (pts.t <= t_block + HOLD_SPAN_M)
     t_far = float(pts.t[near_track].max()) if near_track.any() else t_block
-    t_out = max(t_far, t_block + DEPTH_GUESS_M) + c + MARGIN_M + 0.5 * uw
+    t_out = max(t_far, t_block) + DEPTH_GUESS_M + c + MARGIN_M + 0.5 * uw
+    vv = max(v, cruise)
+    for m in movers:  # hold S until each mover coming along the track has passed
+        a0 = float((m.c[:2] - p[:2]) @ heading)
+        closing = vv - float(m.v @ heading)
+        if a0 > 0 and closing > 0.1:
+            tau = (a0 + m.radius + c + 1.0) / closing + TIME_SLACK_S
+            t_out = max(t_out, min(vv * tau, 3 * onboard.cam.range_m))
 
     def at(tt, s, z):
         return np.array([p[0] + heading[0] * tt + rt[0] * s, p[1] + heading[1] * tt + rt[1] * s, z])
