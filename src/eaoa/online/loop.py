@@ -251,7 +251,7 @@ def pooled_points(frame: DepthFrame) -> Points:
     xyz = np.column_stack([o[0] + lam * fw[0] + s * rt[0], o[1] + lam * fw[1] + s * rt[1],
                            o[2] + up])
     pad = (0.5 * POOL * math.sqrt(2.0)) * lam / cam.focal_px
-    ph, pw = pooled.shape
+    pw = pooled.shape[1]
     edge = (j == 0) | (j == pw - 1)  # cut by the side of the view: its x, y centroid drifts
     return Points(xyz, lam, s, pad, o, fw, rt, edge, _groups(pooled)[i, j])
 

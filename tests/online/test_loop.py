@@ -1,0 +1,87 @@
+"""The onboard loop flown closed-loop (SPEC §19): pop-ups on the path, moving obstacles head-on
+and from the side, a pop-up right behind a known obstacle, and one too close to stop for. Every
+collision is counted against the true world with each solid's own distance (`scenes`)."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from .scenes import fly, independent_clearance
+
+C = 0.5  # the scenes' clearance [m]
+POPUP = {"type": "box", "x": 20, "y": 2.0, "length": 2, "width": 3, "yaw": 0, "base": 0, "top": 8}
+
+
+def _safe(run) -> None:
+    clear = independent_clearance(run)
+    assert run.online.figures.collisions == int(np.sum(clear < C - 1e-6)) == 0
+    assert run.online.figures.min_clearance_m >= C
+    assert run.online.completed  # back home on the ground
+    assert run.online.samples[-1, 3] == 0.0
+
+
+def test_a_popup_on_the_path_is_avoided_and_the_mission_completed(tmp_path):
+    run = fly(tmp_path, unknown=[POPUP])
+    _safe(run)
+    assert run.online.figures.replans >= 1
+    assert any(e.kind == "detour" for e in run.online.events)
+    assert run.offline.figures.collisions == 0
+    # SPEC §19: coverage within 2 points of the offline plan that knew the pop-up
+    assert abs(run.online.figures.coverage - run.offline.figures.coverage) <= 0.02
+
+
+def test_moving_head_on_is_avoided(tmp_path):
+    mover = {"type": "cylinder", "x": 38, "y": 2.0, "radius": 0.4, "base": 0, "top": 8,
+             "velocity": [-1.5, 0.0]}
+    run = fly(tmp_path, moving=[mover])
+    _safe(run)
+    assert run.offline.figures.collisions > 0  # the plan that does not see it is hit
+
+
+def test_moving_from_the_side_is_avoided(tmp_path):
+    mover = {"type": "cylinder", "x": 20, "y": -9.0, "radius": 0.4, "base": 0, "top": 8,
+             "velocity": [0.0, 1.0]}
+    run = fly(tmp_path, moving=[mover])
+    _safe(run)
+    assert run.offline.figures.collisions > 0
+
+
+def test_a_popup_right_behind_a_known_obstacle_is_avoided(tmp_path):
+    known = {"type": "box", "x": 16, "y": 2.0, "length": 2, "width": 2, "yaw": 0, "base": 0, "top": 7}
+    hidden = {"type": "cylinder", "x": 19.3, "y": 2.0, "radius": 0.6, "base": 0, "top": 9}
+    run = fly(tmp_path, known=[known], unknown=[hidden])
+    _safe(run)
+    assert run.online.figures.replans >= 1
+
+
+def test_a_popup_too_close_to_stop_for_is_said_and_hovered_not_flown_into_silently(tmp_path):
+    # a pole that appears 2.5 m ahead of the vehicle flying at 4 m/s (braking takes ~5 m)
+    pole = {"type": "cylinder", "x": 100, "y": 100, "radius": 0.5, "base": 0, "top": 9,
+            "track": [[0, 100, 100], [12.0, 100, 100], [12.05, 25, 2]]}
+    run = fly(tmp_path, moving=[pole])
+    said = [e for e in run.online.events if e.kind == "hover" and "stopping distance" in e.note]
+    assert said and said[0].t >= 12.0
+    clear = independent_clearance(run)
+    bad = run.online.samples[clear < C - 1e-6, 0]
+    assert run.online.figures.collisions == len(bad)  # counted, not hidden
+    if len(bad):
+        assert said[0].t <= bad[0]  # it said so before the first sample too close
+    assert run.online.completed
+
+
+@settings(max_examples=3, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(x=st.floats(14.0, 30.0), y=st.floats(1.0, 3.0), r=st.floats(0.2, 1.0),
+       box=st.booleans(), top=st.floats(6.0, 10.0))
+def test_generated_popups_on_the_path_are_avoided(tmp_path, x, y, r, box, top):
+    if box:
+        ob = {"type": "box", "x": x, "y": y, "length": 2 * r, "width": 3 * r, "yaw": 20.0,
+              "base": 0, "top": top}
+    else:
+        ob = {"type": "cylinder", "x": x, "y": y, "radius": r, "base": 0, "top": top}
+    _safe(fly(tmp_path, unknown=[ob], seed=1))
+
+
+def test_with_depth_noise_the_popup_is_still_avoided(tmp_path):
+    _safe(fly(tmp_path, unknown=[POPUP], noise=0.002, seed=2))
