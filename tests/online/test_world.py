@@ -34,7 +34,7 @@ def test_collisions_are_the_samples_within_clearance_of_a_true_solid_at_their_ti
 
 
 class _Sc:
-    class uav:  # noqa: N801 - a stand-in for Scenario.uav
+    class uav:
         clearance = 0.5
 
 

@@ -1,0 +1,96 @@
+"""`eaoa sim` through the command line (SPEC §19): the JSON keys, the files of --out, and bad
+input as one line, exit 2, nothing written."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from eaoa.cli.main import main
+
+from .scenes import obstacle_file, scenario_file
+
+KEYS = {"collisions", "min_clearance_m", "replans", "decision_ms", "time_s", "energy_kj", "coverage"}
+CAM = ["--camera", "96x72,87,20,10"]
+
+
+def run(capsys, *args: str) -> tuple[int, str, str]:
+    with pytest.raises(SystemExit) as ex:
+        main(list(args))
+    out = capsys.readouterr()
+    return ex.value.code, out.out, out.err
+
+
+@pytest.fixture
+def field(tmp_path):
+    sc = scenario_file(tmp_path, length=24.0)
+    pop = obstacle_file(tmp_path, [{"type": "cylinder", "x": 13, "y": 2, "radius": 0.5, "base": 0,
+                                    "top": 9}], "pop")
+    return sc, pop
+
+
+def test_json_has_the_method_the_baselines_and_the_offline_figures(capsys, tmp_path, field):
+    sc, pop = field
+    out = tmp_path / "out"
+    code, stdout, err = run(capsys, "sim", str(sc), "--unknown", str(pop), *CAM, "--json",
+                            "--out", str(out))
+    assert code == 0, err
+    doc = json.loads(stdout)
+    assert KEYS <= set(doc) and KEYS <= set(doc["offline"])
+    assert set(doc["baselines"]) == {"stop-and-hover", "sidestep-2d"}
+    assert all(KEYS <= set(b) for b in doc["baselines"].values())
+    assert isinstance(doc["collisions"], int) and isinstance(doc["replans"], int)
+    assert set(doc["decision_ms"]) == {"median", "p99"}
+    assert doc["collisions"] == 0 and doc["replans"] >= 1
+    rows = np.loadtxt(out / "flown.csv", delimiter=",", skiprows=1)
+    assert (out / "flown.csv").read_text().splitlines()[0] == "t,x,y,z"
+    assert rows[0, 0] == 0.0 and np.diff(rows[:, 0]).max() <= 0.1 + 1e-9
+    assert rows[0, 3] == 0.0 and rows[-1, 3] == 0.0  # lift-off to touch-down
+    np.testing.assert_allclose(rows[-1, 1:3], rows[0, 1:3], atol=1e-6)  # at home
+    assert (out / "top-view.png").stat().st_size > 0
+    assert sorted(p.name for p in (out / "frames").iterdir())[0] == "replan-00.png"
+
+
+@pytest.mark.parametrize(("extra", "says"), [
+    (["--unknown", "{bad}"], "top"),
+    (["--moving", "{nomove}"], "velocity"),
+    (["--unknown", "missing.yaml"], "no such file"),
+    (["--camera", "640x480,87"], "--camera"),
+    (["--depth-noise", "-1"], "--depth-noise"),
+    (["--map-error", "nan"], "--map-error"),
+    (["--method", "basic"], "frontal decision"),
+    (["--camera", "96x72,87,2,10", "--strict"], "stopping distance"),
+])
+def test_bad_input_is_one_line_exit_2_nothing_written(capsys, tmp_path, field, extra, says):
+    sc, _ = field
+    bad = obstacle_file(tmp_path, [{"type": "box", "x": 1, "y": 1, "length": 1, "width": 1,
+                                    "base": 0, "top": -1}], "bad")
+    nomove = obstacle_file(tmp_path, [{"type": "cylinder", "x": 1, "y": 1, "radius": 1,
+                                       "base": 0, "top": 3}], "nomove")
+    args = [a.replace("{bad}", str(bad)).replace("{nomove}", str(nomove)) for a in extra]
+    out = tmp_path / "never"
+    code, stdout, err = run(capsys, "sim", str(sc), *CAM, *args, "--out", str(out), "--json")
+    assert code == 2
+    assert len(err.strip().splitlines()) == 1 and says in err
+    assert not out.exists() and stdout == ""
+
+
+def test_a_camera_shorter_than_the_stopping_distance_is_a_warning_without_strict(capsys, field):
+    sc, _ = field
+    code, stdout, _ = run(capsys, "sim", str(sc), "--camera", "96x72,87,2,10", "--json",
+                          "--no-baselines")
+    assert code == 0
+    assert any("stopping distance" in w for w in json.loads(stdout)["warnings"])
+
+
+def test_mavlink_is_refused_until_it_exists(capsys, field):
+    try:
+        import eaoa.online.mavlink  # noqa: F401
+    except ImportError:
+        sc, _ = field
+        code, _, err = run(capsys, "sim", str(sc), *CAM, "--mavlink", "udpout:127.0.0.1:14550")
+        assert code == 2 and "not available yet" in err
+    else:
+        pytest.skip("MAVLink streaming exists: tested with it")
