@@ -48,6 +48,18 @@ def ray_coefficients(cam: CameraSpec) -> tuple[np.ndarray, np.ndarray]:
     return a, b
 
 
+def _rays_world(cam: CameraSpec, yaw: float) -> np.ndarray:
+    """(H·W, 3) the world direction of every pixel's ray (forward component 1), row-major."""
+    a, b = ray_coefficients(cam)
+    fw = np.array([math.cos(yaw), math.sin(yaw)])
+    rt = np.array([math.sin(yaw), -math.cos(yaw)])
+    d = np.empty((cam.height, cam.width, 3))
+    d[..., 0] = fw[0] + a[None, :] * rt[0]
+    d[..., 1] = fw[1] + a[None, :] * rt[1]
+    d[..., 2] = b[:, None]
+    return d.reshape(-1, 3)
+
+
 # --------------------------------------------------------------------------- primitives
 
 

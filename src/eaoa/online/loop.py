@@ -343,17 +343,15 @@ class Onboard:
         if len(pts.xyz):
             owner = pts.group
             order = np.argsort(owner, kind="stable")
-            n = int(owner.max()) + 1
-            cuts = np.searchsorted(owner[order], np.arange(n + 1))
-            sizes = np.diff(cuts)
-            for g in np.flatnonzero(sizes >= 3):
-                sel = order[cuts[g]:cuts[g + 1]]
-                if pts.edge[sel].any():
-                    continue  # partly out of view: its centroid would drift
-                p = pts.xyz[sel]
-                if (p[:, :2].max(axis=0) - p[:, :2].min(axis=0)).max() > MAX_MOVER_M:
-                    continue
-                groups.append(p)
+            so = owner[order]
+            starts = np.flatnonzero(np.r_[True, so[1:] != so[:-1]])
+            size = np.diff(np.r_[starts, len(so)])
+            xy = pts.xyz[order, :2]
+            ext = (np.maximum.reduceat(xy, starts, axis=0) - np.minimum.reduceat(xy, starts, axis=0)).max(axis=1)
+            cut = np.maximum.reduceat(pts.edge[order].astype(np.int8), starts) > 0
+            # partly out of view (cut): its centroid would drift, it is not tracked
+            for g in np.flatnonzero((size >= 3) & ~cut & (ext <= MAX_MOVER_M)):
+                groups.append(pts.xyz[order[starts[g]:starts[g] + size[g]]])
         new: list[_Track] = []
         used = set()
         for p in groups:
@@ -395,8 +393,15 @@ class Onboard:
         blocking points, mover conflict) on the remaining path."""
         if len(pts.xyz) == 0 or len(path) < 2:
             return None
-        dist, arc = _point_path(pts.xyz, path)
         need = self.c + pts.pad + MARGIN_M
+        # only the points in the path's box grown by the largest reach can be near it
+        lo = path.min(axis=0) - float(need.max())
+        hi = path.max(axis=0) + float(need.max())
+        cand = np.flatnonzero(np.all((pts.xyz >= lo) & (pts.xyz <= hi), axis=1))
+        dist = np.full(len(pts.xyz), np.inf)
+        arc = np.zeros(len(pts.xyz))
+        if len(cand):
+            dist[cand], arc[cand] = _point_path(pts.xyz[cand], path)
         hit = dist < need
         scene = self.checker.scene
         if hit.any() and len(scene):
