@@ -28,6 +28,7 @@ nav:
       - "Simulation outputs: animation, live MAVLink": sim-outputs.md
       - Conventions: conventions.md
       - Hostile input and faults: hostile-input.md
+      - "Online: closed-loop with a depth camera": sim.md
   - Results:
       - The paper reproduced: paper.md
       - Flight model: flight-model.md

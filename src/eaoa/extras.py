@@ -26,6 +26,7 @@ EXTRAS: dict[str, tuple[str, ...]] = {
     "terrain": ("rasterio", "laspy", "lazrs", "osmium"),
     "mesh": ("trimesh",),
     "route": ("ortools",),  # phase 1's optimised order of many pieces (eaoa.topview.order)
+    "sim": ("embreex",),  # meshes in `eaoa sim` cast by Embree (else a numpy kernel)
 }
 
 

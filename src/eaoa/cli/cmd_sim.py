@@ -65,7 +65,7 @@ def sim(
     """
     import math
 
-    from eaoa.cli.common import console, print_json, quiet_logging
+    from eaoa.cli.common import console, err_console, print_json, quiet_logging
     from eaoa.errors import UserInputError
     from eaoa.online.run import parse_camera, simulate
     from eaoa.online.world import build_world
@@ -94,7 +94,7 @@ def sim(
         return
     _print(console, doc)
     for w in run.warnings:
-        typer.echo(f"warning: {w}", err=True)
+        err_console.print(f"warning: {w}")
 
 
 def _print(console, doc: dict) -> None:
