@@ -71,6 +71,27 @@ def test_a_popup_too_close_to_stop_for_is_said_and_hovered_not_flown_into_silent
     assert run.online.completed
 
 
+def test_an_obstacle_the_map_has_in_the_wrong_place_is_avoided(tmp_path):
+    from eaoa.flight.fly import CHECK_VEHICLE
+    from eaoa.flight.trajectory import solve
+    from eaoa.flight.vehicle import load_vehicle
+    from eaoa.online.run import _route_of, simulate
+    from eaoa.online.world import build_world
+    from eaoa.scenario import load_scenario
+
+    from .scenes import CAMERA, scenario_file
+
+    pole = {"type": "cylinder", "x": 20, "y": 3.0, "radius": 0.4, "base": 0, "top": 9}
+    sc = load_scenario(scenario_file(tmp_path, [pole]))
+    world = build_world(sc, map_error=1.0, seed=3)  # this seed moves it 0.4 m onto the line
+    v = load_vehicle(CHECK_VEHICLE)
+    route, _ = _route_of(sc, "eaoa", v)
+    s = solve(route, v).samples(dt=0.05)
+    blind = world.clearance(np.column_stack([s["t"], s["x"], s["y"], s["z"]]))
+    assert blind.min() < C  # the plan made on the map, flown blind, comes too close
+    _safe(simulate(sc, world, camera=CAMERA, seed=3, baselines=False))
+
+
 @settings(max_examples=3, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(x=st.floats(14.0, 30.0), y=st.floats(1.0, 3.0), r=st.floats(0.2, 1.0),
        box=st.booleans(), top=st.floats(6.0, 10.0))

@@ -383,7 +383,7 @@ class Onboard:
             if k not in used and t - tr.t < 1.0:
                 new.append(tr)
         self.tracks = new
-        return [tr for tr in new if tr.hits >= 3 and float(np.hypot(*tr.v)) > MOVING_MPS
+        return [tr for tr in new if tr.hits >= 5 and float(np.hypot(*tr.v)) > MOVING_MPS
                 and tr.t == t]
 
     # -- the block test ----------------------------------------------------------------------
@@ -758,7 +758,7 @@ def _decide_frame(onboard, plan, j, frame, p, v, t, hovering, cruise, brake_only
         note = (f"obstacle {d_block:.1f} m ahead, inside the stopping distance {d_stop:.1f} m + "
                 f"clearance {c:g} m: no decision in time, braking to a hover")
         log.warning(note)
-        return "brake", (_brake_route(p, v, heading, ph, vehicle, cruise), note, ms())
+        return "brake", (_brake_route(p, v, heading, ph, vehicle, cruise, path), note, ms())
     opt = onboard.opt
     cands = []
     if opt.policy != "hover":
@@ -771,7 +771,7 @@ def _decide_frame(onboard, plan, j, frame, p, v, t, hovering, cruise, brake_only
         return "hover", (None, "no safe decision yet", ms())
     note = (f"obstacle {d_block:.1f} m ahead: no safe detour from this frame, braking to a hover"
             if opt.policy != "hover" else f"obstacle {d_block:.1f} m ahead: stop and hover")
-    return "brake", (_brake_route(p, v, heading, ph, vehicle, cruise), note, ms())
+    return "brake", (_brake_route(p, v, heading, ph, vehicle, cruise, path), note, ms())
 
 
 def _lead_in(p: np.ndarray, v: float, heading: np.ndarray, vehicle) -> np.ndarray | None:
@@ -782,22 +782,30 @@ def _lead_in(p: np.ndarray, v: float, heading: np.ndarray, vehicle) -> np.ndarra
     return np.array([p[0] - heading[0] * d, p[1] - heading[1] * d, p[2]])
 
 
-def _brake_route(p, v, heading, ph, vehicle, cruise) -> Route:
-    """Straight on from p at speed v to a stop."""
+def _brake_route(p, v, heading, ph, vehicle, cruise, path: np.ndarray | None = None) -> Route:
+    """From p at speed v to a stop along the remaining planned ``path`` (checked free up to the
+    block; an autopilot brakes along its path), else straight on."""
     d = float(_ramp_dist(v, 0.0, vehicle.accel, vehicle.jerk)) if v > 1e-3 else 0.0
-    q = np.array([p[0] + heading[0] * d, p[1] + heading[1] * d, p[2]])
+    if path is not None and len(path) >= 2 and d > 0:
+        L = np.linalg.norm(np.diff(path, axis=0), axis=1)
+        cum = np.concatenate([[0.0], np.cumsum(L)])
+        q, k = _path_at(path, d)
+        along = [path[i] for i in range(1, k) if cum[i] < d]
+        ahead = np.vstack([p, *along, q]) if d < cum[-1] else path
+    else:
+        ahead = np.vstack([p, [p[0] + heading[0] * d, p[1] + heading[1] * d, p[2]]])
     back = _lead_in(p, v, heading, vehicle)
-    pts = [x for x in (back, p, q) if x is not None]
-    P = np.vstack(pts)
+    P = np.vstack([back, ahead]) if back is not None else ahead
     P = P[np.r_[True, np.linalg.norm(np.diff(P, axis=0), axis=1) > 1e-3]]
     if len(P) < 2:
         P = np.vstack([p, p + np.array([heading[0], heading[1], 0.0]) * 1e-2])
     n = len(P)
     stop = np.zeros(n, bool)
     stop[0] = stop[-1] = True
-    return _route(P, stop=stop, hold=np.zeros(n), radius=np.full(n, vehicle.corner_radius), speed=np.full(n - 1, max(cruise, v)),
-                  climb=np.full(n - 1, vehicle.climb_speed), descent=np.full(n - 1, vehicle.descent_speed),
-                  phase=np.full(n - 1, ph), waypoint=np.zeros(n, bool))
+    return _route(P, stop=stop, hold=np.zeros(n), radius=np.full(n, vehicle.corner_radius),
+                  speed=np.full(n - 1, max(cruise, v)), climb=np.full(n - 1, vehicle.climb_speed),
+                  descent=np.full(n - 1, vehicle.descent_speed), phase=np.full(n - 1, ph),
+                  waypoint=np.zeros(n, bool))
 
 
 def _detour(onboard: Onboard, plan: Route, j: int, p, v, heading, t_block, s_t, z_t,
