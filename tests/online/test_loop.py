@@ -24,6 +24,7 @@ def _safe(run) -> None:
 
 def test_a_popup_on_the_path_is_avoided_and_the_mission_completed(tmp_path):
     run = fly(tmp_path, unknown=[POPUP])
+    assert _blind_clearance(run) == 0.0  # flown blind, the plan goes through it
     _safe(run)
     assert run.online.figures.replans >= 1
     assert any(e.kind == "detour" for e in run.online.events)
@@ -49,11 +50,27 @@ def test_moving_from_the_side_is_avoided(tmp_path):
 
 
 def test_a_popup_right_behind_a_known_obstacle_is_avoided(tmp_path):
+    # the plan goes round the known box (x 15..17) at y = 0 and back to y = 2 by x = 22: the
+    # pop-up stands on that way back, hidden behind the box until the vehicle is beside it
     known = {"type": "box", "x": 16, "y": 2.0, "length": 2, "width": 2, "yaw": 0, "base": 0, "top": 7}
-    hidden = {"type": "cylinder", "x": 19.3, "y": 2.0, "radius": 0.6, "base": 0, "top": 9}
+    hidden = {"type": "cylinder", "x": 20, "y": 1.0, "radius": 0.5, "base": 0, "top": 9}
     run = fly(tmp_path, known=[known], unknown=[hidden])
+    assert _blind_clearance(run) < C  # the map's plan, flown blind, would hit it
     _safe(run)
     assert run.online.figures.replans >= 1
+
+
+def _blind_clearance(run) -> float:
+    """The least clearance of the plan made on the map, flown open-loop in the true world."""
+    from eaoa.flight.fly import CHECK_VEHICLE
+    from eaoa.flight.trajectory import solve
+    from eaoa.flight.vehicle import load_vehicle
+    from eaoa.online.run import _route_of
+
+    v = load_vehicle(CHECK_VEHICLE)
+    route, _ = _route_of(run.scenario, "eaoa", v)
+    s = solve(route, v).samples(dt=0.05)
+    return float(run.world.clearance(np.column_stack([s["t"], s["x"], s["y"], s["z"]])).min())
 
 
 def test_a_popup_too_close_to_stop_for_is_said_and_hovered_not_flown_into_silently(tmp_path):
@@ -72,10 +89,7 @@ def test_a_popup_too_close_to_stop_for_is_said_and_hovered_not_flown_into_silent
 
 
 def test_an_obstacle_the_map_has_in_the_wrong_place_is_avoided(tmp_path):
-    from eaoa.flight.fly import CHECK_VEHICLE
-    from eaoa.flight.trajectory import solve
-    from eaoa.flight.vehicle import load_vehicle
-    from eaoa.online.run import _route_of, simulate
+    from eaoa.online.run import simulate
     from eaoa.online.world import build_world
     from eaoa.scenario import load_scenario
 
@@ -84,12 +98,9 @@ def test_an_obstacle_the_map_has_in_the_wrong_place_is_avoided(tmp_path):
     pole = {"type": "cylinder", "x": 20, "y": 3.0, "radius": 0.4, "base": 0, "top": 9}
     sc = load_scenario(scenario_file(tmp_path, [pole]))
     world = build_world(sc, map_error=1.0, seed=3)  # this seed moves it 0.4 m onto the line
-    v = load_vehicle(CHECK_VEHICLE)
-    route, _ = _route_of(sc, "eaoa", v)
-    s = solve(route, v).samples(dt=0.05)
-    blind = world.clearance(np.column_stack([s["t"], s["x"], s["y"], s["z"]]))
-    assert blind.min() < C  # the plan made on the map, flown blind, comes too close
-    _safe(simulate(sc, world, camera=CAMERA, seed=3, baselines=False))
+    run = simulate(sc, world, camera=CAMERA, seed=3, baselines=False)
+    assert _blind_clearance(run) < C  # the plan made on the map, flown blind, comes too close
+    _safe(run)
 
 
 @settings(max_examples=3, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
