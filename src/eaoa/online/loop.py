@@ -211,8 +211,9 @@ class Points:
     origin: np.ndarray
     fw: np.ndarray
     rt: np.ndarray
-    edge: np.ndarray  #: (N,) bool: the pooled pixel lies on the image's left or right border
-    group: np.ndarray  #: (N,) int: the connected surface each point belongs to (see `_groups`)
+    pooled: np.ndarray  #: (h, w) the min-pooled depth image [m]
+    ap: np.ndarray  #: (w,) lateral slope of each pooled column
+    bp: np.ndarray  #: (h,) vertical slope of each pooled row
 
 
 @dataclass
@@ -251,9 +252,27 @@ def pooled_points(frame: DepthFrame) -> Points:
     xyz = np.column_stack([o[0] + lam * fw[0] + s * rt[0], o[1] + lam * fw[1] + s * rt[1],
                            o[2] + up])
     pad = (0.5 * POOL * math.sqrt(2.0)) * lam / cam.focal_px
-    pw = pooled.shape[1]
-    edge = (j == 0) | (j == pw - 1)  # cut by the side of the view: its x, y centroid drifts
-    return Points(xyz, lam, s, pad, o, fw, rt, edge, _groups(pooled)[i, j])
+    return Points(xyz, lam, s, pad, o, fw, rt, pooled, ap, bp)
+
+
+def coarse_points(pts: Points) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The pooled image min-pooled once more 2 × 2 (8 × 8 pixels a point) and back-projected:
+    (xyz (M, 3), surface label (M,) of `_groups`, edge (M,): on the view's left or right
+    border) — what the tracker groups (a quarter of the points, the same surfaces)."""
+    p = pts.pooled
+    h, w = (p.shape[0] // 2) * 2, (p.shape[1] // 2) * 2
+    p = p[:h, :w]
+    c = np.minimum(np.minimum(p[0::2, 0::2], p[0::2, 1::2]), np.minimum(p[1::2, 0::2], p[1::2, 1::2]))
+    ap = 0.5 * (pts.ap[0:w:2] + pts.ap[1:w:2])
+    bp = 0.5 * (pts.bp[0:h:2] + pts.bp[1:h:2])
+    i, j = np.nonzero(np.isfinite(c))
+    lam = c[i, j].astype(np.float64)
+    s = lam * ap[j]
+    o, fw, rt = pts.origin, pts.fw, pts.rt
+    xyz = np.column_stack([o[0] + lam * fw[0] + s * rt[0], o[1] + lam * fw[1] + s * rt[1],
+                           o[2] + lam * bp[i]])
+    edge = (j == 0) | (j == c.shape[1] - 1)  # cut by the side of the view: its centroid drifts
+    return xyz, _groups(c)[i, j], edge
 
 
 def _groups(pooled: np.ndarray) -> np.ndarray:
@@ -340,18 +359,18 @@ class Onboard:
     def track(self, pts: Points, t: float) -> list[_Track]:
         """Update the constant-velocity tracks with this frame's small groups; the movers."""
         groups = []
-        if len(pts.xyz):
-            owner = pts.group
+        xyz, owner, edge = coarse_points(pts)
+        if len(xyz):
             order = np.argsort(owner, kind="stable")
             so = owner[order]
             starts = np.flatnonzero(np.r_[True, so[1:] != so[:-1]])
             size = np.diff(np.r_[starts, len(so)])
-            xy = pts.xyz[order, :2]
+            xy = xyz[order, :2]
             ext = (np.maximum.reduceat(xy, starts, axis=0) - np.minimum.reduceat(xy, starts, axis=0)).max(axis=1)
-            cut = np.maximum.reduceat(pts.edge[order].astype(np.int8), starts) > 0
+            cut = np.maximum.reduceat(edge[order].astype(np.int8), starts) > 0
             # partly out of view (cut): its centroid would drift, it is not tracked
-            for g in np.flatnonzero((size >= 3) & ~cut & (ext <= MAX_MOVER_M)):
-                groups.append(pts.xyz[order[starts[g]:starts[g] + size[g]]])
+            for g in np.flatnonzero((size >= 2) & ~cut & (ext <= MAX_MOVER_M)):
+                groups.append(xyz[order[starts[g]:starts[g] + size[g]]])
         new: list[_Track] = []
         used = set()
         for p in groups:
@@ -435,7 +454,7 @@ class Onboard:
     def _occupancy(self, frame: Frame, pts: Points, t_block: float, z0: float, extra) -> Heatmap:
         sub_w = frame.width / (2 * frame.cols)
         sub_h = frame.height / (2 * frame.rows)
-        reach = self.c + MARGIN_M + POOL * t_block / self.cam.focal_px
+        reach = self.c + MARGIN_M + 2 * POOL * t_block / self.cam.focal_px  # coarse movers' pixels
         mi, mj = math.ceil(reach / sub_h) + 1, math.ceil(reach / sub_w) + 1
         R, C = 2 * frame.rows + 2 * mi, 2 * frame.cols + 2 * mj
         grid = np.zeros((R, C), dtype=bool)
