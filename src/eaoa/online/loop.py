@@ -369,8 +369,15 @@ class Onboard:
             ext = (np.maximum.reduceat(xy, starts, axis=0) - np.minimum.reduceat(xy, starts, axis=0)).max(axis=1)
             cut = np.maximum.reduceat(edge[order].astype(np.int8), starts) > 0
             # partly out of view (cut): its centroid would drift, it is not tracked
+            scene = self.checker.scene
             for g in np.flatnonzero((size >= 2) & ~cut & (ext <= MAX_MOVER_M)):
-                groups.append(xyz[order[starts[g]:starts[g] + size[g]]])
+                p = xyz[order[starts[g]:starts[g] + size[g]]]
+                if len(scene):  # a surface of a mapped solid does not move
+                    lam = np.linalg.norm(p - pts.origin, axis=1)
+                    band = 0.3 + 3.0 * self.cam.noise * lam**2 + 2 * POOL * lam / self.cam.focal_px
+                    if np.median(scene.point_clearance(p) - band) < 0:
+                        continue
+                groups.append(p)
         new: list[_Track] = []
         used = set()
         for p in groups:
