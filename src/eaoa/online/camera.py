@@ -369,9 +369,9 @@ def sensor(depth: np.ndarray, cam: CameraSpec, rng: np.random.Generator) -> np.n
     if cam.noise > 0:
         noise = rng.standard_normal(d.shape, dtype=np.float32)
         noise *= np.float32(cam.noise)
-        noise *= d
-        noise *= d  # inf·0 never happens: N(0, 1) draws are never exactly 0 in practice
-        with np.errstate(invalid="ignore"):
+        with np.errstate(invalid="ignore"):  # no return (inf) stays without one (NaN → inf below)
+            noise *= d
+            noise *= d
             d += noise
     if cam.dropout > 0:
         d[rng.random(d.shape, dtype=np.float32) < cam.dropout] = np.inf
