@@ -17,11 +17,14 @@ from eaoa.scenario import load_scenario
 CAMERA = CameraSpec(96, 72, 87.0, 20.0, 10.0)
 
 
-def scenario_file(tmp: Path, obstacles=(), length: float = 40.0, name: str = "line") -> Path:
+def scenario_file(tmp: Path, obstacles=(), length: float = 40.0, name: str = "line",
+                  origin: bool = False) -> Path:
     doc = {"name": name, "area": {"polygon": [[0, 0], [length, 0], [length, 4], [0, 4]]},
            "uav": {"altitude": 5.0, "speed": 4.0, "clearance": 0.5, "max_altitude": 20.0},
            "grid": {"cell_width": 4, "cell_length": 4}, "frame": {"h_min": 1.0, "h_max": 12.0},
            "obstacles": list(obstacles)}
+    if origin:
+        doc["origin"] = {"lat": 43.7, "lon": 10.4, "alt": 12.0}
     p = tmp / f"{name}.yaml"
     p.write_text(yaml.safe_dump(doc))
     return p

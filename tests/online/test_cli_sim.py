@@ -4,6 +4,9 @@ input as one line, exit 2, nothing written."""
 from __future__ import annotations
 
 import json
+import socket
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -50,6 +53,7 @@ def test_json_has_the_method_the_baselines_and_the_offline_figures(capsys, tmp_p
     assert rows[0, 3] == 0.0 and rows[-1, 3] == 0.0  # lift-off to touch-down
     np.testing.assert_allclose(rows[-1, 1:3], rows[0, 1:3], atol=1e-6)  # at home
     assert (out / "top-view.png").stat().st_size > 0
+    assert (out / "flight.gif").read_bytes()[:6] == b"GIF89a"
     assert sorted(p.name for p in (out / "frames").iterdir())[0] == "replan-00.png"
 
 
@@ -62,6 +66,7 @@ def test_json_has_the_method_the_baselines_and_the_offline_figures(capsys, tmp_p
     (["--map-error", "nan"], "--map-error"),
     (["--method", "basic"], "frontal decision"),
     (["--camera", "96x72,87,2,10", "--strict"], "stopping distance"),
+    (["--mavlink", "14550"], "--mavlink"),
 ])
 def test_bad_input_is_one_line_exit_2_nothing_written(capsys, tmp_path, field, extra, says):
     sc, _ = field
@@ -85,12 +90,56 @@ def test_a_camera_shorter_than_the_stopping_distance_is_a_warning_without_strict
     assert any("stopping distance" in w for w in json.loads(stdout)["warnings"])
 
 
-def test_mavlink_is_refused_until_it_exists(capsys, field):
+def test_mavlink_streams_the_flown_track(capsys, tmp_path):
+    pytest.importorskip("pymavlink")
+    from pymavlink.dialects.v20 import ardupilotmega as mavlink2
+
+    from eaoa.geo import LocalProjection
+
+    sc = scenario_file(tmp_path, length=24.0, origin=True)
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    sock.bind(("127.0.0.1", 0))
+    sock.settimeout(0.1)
+    got, done = [], threading.Event()
+
+    def listen() -> None:
+        mav = mavlink2.MAVLink(None)
+        while not done.is_set():
+            try:
+                data = sock.recv(65535)
+            except TimeoutError:
+                continue
+            got.extend(mav.parse_buffer(data) or [])
+
+    th = threading.Thread(target=listen, daemon=True)
+    th.start()
+    out = tmp_path / "out"
     try:
-        import eaoa.online.mavlink  # noqa: F401
-    except ImportError:
-        sc, _ = field
-        code, _, err = run(capsys, "sim", str(sc), *CAM, "--mavlink", "udpout:127.0.0.1:14550")
-        assert code == 2 and "not available yet" in err
-    else:
-        pytest.skip("MAVLink streaming exists: tested with it")
+        code, _, err = run(capsys, "sim", str(sc), *CAM, "--no-baselines", "--out", str(out),
+                           "--mavlink", f"udpout:127.0.0.1:{sock.getsockname()[1]}",
+                           "--mavlink-speed", "inf")
+        time.sleep(0.3)
+    finally:
+        done.set()
+        th.join()
+        sock.close()
+    assert code == 0, err
+    flown = np.loadtxt(out / "flown.csv", delimiter=",", skiprows=1)
+    pos = [m for m in got if m.get_type() == "GLOBAL_POSITION_INT"]
+    assert len(pos) > 20
+    proj = LocalProjection(43.7, 10.4)
+    x, y = proj.to_local(np.array([m.lon for m in pos]) / 1e7, np.array([m.lat for m in pos]) / 1e7)
+    xy = np.column_stack([x, y])
+    # every streamed position lies on the flown track (within the 1e-7 degree resolution)
+    gap = np.min(np.linalg.norm(xy[:, None, :] - flown[None, :, 1:3], axis=2), axis=1)
+    assert gap.max() < 0.5
+    assert max(m.relative_alt for m in pos) / 1000.0 == pytest.approx(flown[:, 3].max(), abs=0.05)
+    seqs = [m.seq for m in got if m.get_type() == "MISSION_CURRENT"]
+    assert seqs == sorted(seqs) and seqs[-1] > seqs[0]
+
+
+def test_mavlink_needs_a_scenario_with_an_origin(capsys, field):
+    pytest.importorskip("pymavlink")
+    sc, _ = field
+    code, _, err = run(capsys, "sim", str(sc), *CAM, "--mavlink", "udpout:127.0.0.1:14550")
+    assert code == 2 and "origin" in err and len(err.strip().splitlines()) == 1

@@ -25,14 +25,6 @@ def _file(value: str | None, option: str) -> str | None:
     return str(p)
 
 
-def _mavlink_available() -> bool:
-    try:
-        import eaoa.online.mavlink  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
 def sim(
     scenario: ScenarioArg,
     method: str = typer.Option("eaoa", "--method", "-m",
@@ -52,7 +44,9 @@ def sim(
     json_out: bool = typer.Option(False, "--json", help="Print the figures as JSON."),
     out: out_dir("Write DIR/flown.csv, the replan frames and the top view.") = None,
     mavlink: str = typer.Option(None, "--mavlink", metavar="URL",
-                                help="Stream the simulated vehicle as MAVLink 2 (e.g. udpout:127.0.0.1:14550)."),
+                                help="Stream the flown vehicle as MAVLink 2 (e.g. udpout:127.0.0.1:14550), after the flight."),
+    mavlink_speed: float = typer.Option(1.0, "--mavlink-speed", metavar="X",
+                                        help="Playback speed of --mavlink (1: real time; inf: as fast as possible)."),
     strict: bool = typer.Option(False, "--strict", help="Refuse a camera whose range is shorter than the stopping distance."),
     no_baselines: bool = typer.Option(False, "--no-baselines", help="Fly the method only (not stop-and-hover, sidestep-2d)."),
 ) -> None:
@@ -71,8 +65,15 @@ def sim(
     from eaoa.online.world import build_world
 
     quiet_logging()
-    if mavlink is not None and not _mavlink_available():
-        raise UserInputError("--mavlink: not available yet")
+    if mavlink is not None:  # checked before the flight: a bad URL wastes no simulation
+        from eaoa.online.mavlink import check_url
+
+        mavlink = check_url(mavlink)
+        if scenario.projection_origin is None or scenario.home is None:
+            raise UserInputError(f"--mavlink: scenario '{scenario.name}' has no origin: add "
+                                 "origin: {lat, lon, alt} to stream it as MAVLink")
+        if not (mavlink_speed > 0):
+            raise UserInputError(f"--mavlink-speed: must be > 0, got {mavlink_speed!r}")
     if not (math.isfinite(map_error) and map_error >= 0):
         raise UserInputError(f"--map-error: must be a finite number >= 0 m, got {map_error!r}")
     cam = parse_camera(camera, depth_noise)
@@ -84,10 +85,10 @@ def sim(
         from eaoa.online.outputs import write_outputs
 
         write_outputs(run, FsPath(out))
-    if mavlink is not None:  # pragma: no cover - needs the MAVLink module
-        from eaoa.online.mavlink import stream_track
+    if mavlink is not None:
+        from eaoa.online.outputs import stream_flight
 
-        stream_track(mavlink, run.online.samples)
+        stream_flight(run, mavlink, speed=mavlink_speed)
     doc = run.as_json()
     if json_out:
         print_json(doc)

@@ -1,7 +1,9 @@
 """What ``eaoa sim --out DIR`` writes (SPEC §19): ``flown.csv`` (t, x, y, z from lift-off to
-touch-down every 0.05 s), ``frames/replan-NN.png`` (the depth frame of every replan), and
-``top-view.png`` (the flights and the replans over the scenario). Everything is made in a
-temporary folder beside DIR first, then moved in: a failure leaves nothing half-written."""
+touch-down every 0.05 s), ``frames/replan-NN.png`` (the depth frame of every replan),
+``top-view.png`` (the flights and the replans over the scenario) and ``flight.gif`` (the flight
+over the top view, `eaoa.viz.animation`). Everything is made in a temporary folder beside DIR
+first, then moved in: a failure leaves nothing half-written. `stream_flight` plays the flown
+track as a MAVLink 2 vehicle (`eaoa.online.mavlink`, ``--mavlink``)."""
 
 from __future__ import annotations
 
@@ -11,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["write_flown_csv", "write_outputs"]
+__all__ = ["animation_inputs", "stream_flight", "write_flown_csv", "write_outputs"]
 
 
 def write_flown_csv(path: Path, samples: np.ndarray) -> None:
@@ -32,6 +34,10 @@ def write_outputs(run, out: Path) -> list[Path]:
         from eaoa.viz.sim import plot_replan_frames, plot_sim_top_view
 
         plot_sim_top_view(run, tmp / "top-view.png")
+        from eaoa.viz.animation import render_animation
+
+        render_animation(run.scenario, run.online.samples[:, 0], run.online.samples[:, 1:],
+                         tmp / "flight.gif", **animation_inputs(run))
         if run.online.frames:
             (tmp / "frames").mkdir()
             plot_replan_frames(run, tmp / "frames")
@@ -46,3 +52,36 @@ def write_outputs(run, out: Path) -> list[Path]:
         return written
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def animation_inputs(run) -> dict:
+    """The keyword arguments of `eaoa.viz.animation.render_animation` for a run: its replans,
+    the offline plan, the pop-ups and the movers' tracks (t, x, y of their reference point)."""
+    from eaoa.online.world import reference_xy
+
+    world = run.world
+    t_end = float(run.online.samples[-1, 0])
+    tt = np.linspace(0.0, t_end, 200)
+    moving = [np.column_stack([tt, np.asarray(reference_xy(m.solid)) + m.offset(tt)])
+              for m in world.moving]
+    planned = None if run.offline is None else run.offline.samples[:, 1:3]
+    return {"replan_t_s": [e.t for e in run.online.events if e.kind in ("detour", "hover")],
+            "planned_xy": planned,
+            "unknown": list(world.static[len(world.static) - world.n_unknown:]),
+            "moving": moving, "title": f"{run.scenario.name} — flown online by {run.method}"}
+
+
+def stream_flight(run, url: str, *, speed: float = 1.0):
+    """Play the method's flown track to ``url`` as a MAVLink 2 vehicle: its energy from the
+    flight model's power, the waypoints of the mission it flew (reached, or passed nearest on a
+    detour). Returns the `eaoa.online.mavlink.StreamReport`."""
+    from eaoa.online.mavlink import stream, track_from_scenario, waypoint_times
+
+    s, power = run.online.samples, run.online.power_w
+    t, xyz = s[:, 0], s[:, 1:]
+    energy = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(t))])
+    wps = run.mission_waypoints
+    track = track_from_scenario(run.scenario, t, xyz, waypoint_times(t, xyz, wps),
+                                energy_kj=energy / 1000.0, battery_kj=run.battery_kj,
+                                ground_m=np.zeros(len(t)))
+    return stream(track, url, speed=speed)

@@ -9,7 +9,7 @@ not part of it) to touch-down, energy = ∫P dt over its samples (every 0.05 s).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -84,6 +84,8 @@ class SimRun:
     warnings: tuple[str, ...]
     world: object
     scenario: object
+    mission_waypoints: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    battery_kj: float | None = None  #: the vehicle's battery capacity [kJ]
 
     def as_json(self) -> dict:
         doc = self.online.figures.as_json()
@@ -219,4 +221,6 @@ def simulate(scenario, world, *, method: str = "eaoa", camera: CameraSpec | None
             base[name] = fly(name, replace(opt, policy=pol))
     offline, notes = _offline(scenario, world, method, v, pay, grid)
     warnings += notes + list(online.warnings)
-    return SimRun(method, online, base, offline, tuple(dict.fromkeys(warnings)), world, scenario)
+    return SimRun(method, online, base, offline, tuple(dict.fromkeys(warnings)), world, scenario,
+                  route.points[np.asarray(route.waypoint, dtype=bool)],
+                  float(v.battery_capacity) * 3.6)
