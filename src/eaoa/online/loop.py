@@ -553,17 +553,26 @@ class Onboard:
         return cands
 
     def _mover_points(self, pts: Points, movers, t_block: float, speed: float) -> np.ndarray:
-        """(K, 2) (s, z) of the movers' points where they will be while the vehicle passes."""
+        """(K, 2) (s, z) of the movers where they will be while the vehicle passes: each one's
+        points, and its disc of the radius `movers_clear` keeps (so that a free window of the
+        heatmap is one the prediction check accepts), every 0.1 m."""
         if not movers:
             return np.empty((0, 2))
         v = max(speed, 1.0)
         out = []
         for m in movers:
             t_pass = t_block / v
+            z0, z1 = float(m.pts[:, 2].min()), float(m.pts[:, 2].max())
+            big = m.radius + 0.3 + 2 * MARGIN_M - self.c  # the heatmap grows it by c itself
+            zs = np.linspace(z0, z1, max(int((z1 - z0) / 0.1) + 1, 2))
             for tt in np.linspace(max(t_pass - 1.5, 0.0), t_pass + 1.5, 7):
                 q = m.pts[:, :2] + m.v[None] * tt
                 s = (q - pts.origin[:2]) @ pts.rt
                 out.append(np.column_stack([s, m.pts[:, 2]]))
+                sc = float((m.c[:2] + m.v * tt - pts.origin[:2]) @ pts.rt)
+                ss = np.linspace(sc - big, sc + big, max(int(2 * big / 0.1) + 1, 2))
+                g = np.stack(np.meshgrid(ss, zs), axis=-1).reshape(-1, 2)
+                out.append(g)
         return np.vstack(out)
 
     def _conflicts(self, path: np.ndarray, m: _Track, v: float, reach: float | None = None):
