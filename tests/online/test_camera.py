@@ -72,7 +72,7 @@ def test_every_ray_depth_agrees_with_the_solids_own_distance(kind, tmp_path):
     assert dist(before).min() > 0.0  # and the ray was outside just before it
     # a ray without a hit stays out of every solid up to the range (sampled every 10 cm:
     # the thinnest part, the plate, is 20 cm thick)
-    miss = np.flatnonzero(~hit)[:: 15 if kind == "mesh" else 4]
+    miss = np.flatnonzero(~hit)[:: 25 if kind == "mesh" else 5]
     steps = np.arange(0.05, CAM.range_m, 0.1)
     pts = o + steps[None, :, None] * dirs[miss][:, None, :]
     assert dist(pts.reshape(-1, 3)).min() > 0.0

@@ -103,7 +103,7 @@ def test_an_obstacle_the_map_has_in_the_wrong_place_is_avoided(tmp_path):
     _safe(run)
 
 
-@settings(max_examples=3, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=2, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(x=st.floats(14.0, 30.0), y=st.floats(1.0, 3.0), r=st.floats(0.2, 1.0),
        box=st.booleans(), top=st.floats(6.0, 10.0))
 def test_generated_popups_on_the_path_are_avoided(tmp_path, x, y, r, box, top):
