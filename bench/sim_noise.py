@@ -18,11 +18,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "src"), str(ROOT)]
 
+from tests.online import scenes  # noqa: E402
+
 from eaoa.online.run import simulate  # noqa: E402
 from eaoa.online.types import CameraSpec  # noqa: E402
 from eaoa.online.world import build_world  # noqa: E402
 from eaoa.scenario import load_scenario  # noqa: E402
-from tests.online import scenes  # noqa: E402
 
 BOX = {"type": "box", "x": 20, "y": 2.0, "length": 2, "width": 3, "yaw": 0, "base": 0, "top": 8}
 SCENES = {
