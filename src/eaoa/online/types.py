@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -25,12 +26,12 @@ class CameraSpec:
     dropout: float = 0.005
     quantum: float = 0.001
 
-    @property
+    @cached_property
     def focal_px(self) -> float:
         """f = (W / 2) / tan(HFOV / 2) [px]."""
         return 0.5 * self.width / float(np.tan(np.radians(self.hfov_deg) / 2.0))
 
-    @property
+    @cached_property
     def vfov_deg(self) -> float:
         return float(np.degrees(2.0 * np.arctan(0.5 * self.height / self.focal_px)))
 
