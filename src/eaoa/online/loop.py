@@ -687,7 +687,10 @@ def fly_closed_loop(route: Route, world, onboard: Onboard, vehicle, payload: flo
                 close(t)
                 seg_new = _Segment(new_route, vehicle, payload, t, 0.0)
                 if v > 1e-3 and kind != "resume":  # enter it where the vehicle is, at speed v
-                    seg_new.tau0 = float(seg_new.traj.t_start[1])
+                    # (the end of its virtual lead-in; a lead-in too short to keep was dropped)
+                    head = min(len(seg_new.tau), 400)
+                    k = int(np.argmin(np.linalg.norm(seg_new.xyz[:head] - np.asarray(p), axis=1)))
+                    seg_new.tau0 = float(seg_new.tau[k])
                 seg, t_flown = seg_new, t
                 if kind == "brake":
                     if mode == "plan":
