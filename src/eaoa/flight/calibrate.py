@@ -181,7 +181,9 @@ def _vertical_marks(t, z, w: Window, height: float) -> tuple[float, float]:
 
 
 def _solve(case: FlightCase, v: Vehicle, features: bool = False) -> Trajectory:
-    return solve(build_route(case.mission, v), v, case.payload_kg, features=features)
+    """The case's mission flown by `v` in the wind its log estimates (calm without one)."""
+    return solve(build_route(case.mission, v), v, case.payload_kg, features=features,
+                 wind=case.log.wind)
 
 
 def _window_legs(tr: Trajectory, window: str) -> np.ndarray:
@@ -393,7 +395,10 @@ def default_fit_params(cases: Sequence[FlightCase], v: Vehicle) -> tuple[tuple[s
     else:
         kin = ("corner_keep",)  # accel, jerk, max_speed: firmware and datasheet (docs/flight-model.md)
     # every power term is free: the priors (`fit_power`) hold what the data do not see
-    power = ("induced_factor", "profile_power", "drag_area", "climb_efficiency", "accel_factor")
+    power = ("induced_factor", "profile_power", "drag_area", "climb_efficiency", "accel_factor",
+             "descent_factor")
+    if "wake_share" in v.ranges:  # a profile that bounds it has it fitted
+        power = ("wake_share", *power)
     return kin, power
 
 
@@ -452,11 +457,64 @@ def fit(cases: Sequence[FlightCase], v: Vehicle, *, kinematics: Sequence[str] | 
         def energy_rows(cs, veh):
             return _power_system(cs, veh, bins=bins)
 
-        pf = fit_power(cases, v, power, energy_rows)
+        if "wake_share" in power:
+            v, pf = _fit_wake(cases, v, tuple(p for p in power if p != "wake_share"), energy_rows,
+                              label)
+        else:
+            pf = fit_power(cases, v, power, energy_rows)
         v = v.with_params(source=f"{label} (logged power and energies, bounded least squares "
                                  "with priors)", **pf.values)
         v = v.with_fit_info(pf.identified, pf.intervals)
     return v
+
+
+def _fit_wake(cases, v: Vehicle, power: tuple[str, ...], energy_rows, label: str):
+    """`wake_share` β enters the induced feature non-linearly: the linear power fit is solved on
+    a grid of β over its range and refined by golden-section search on the whitened cost (the
+    groups' scales held from the prior's fit, β's prior added like the others'). Its 95 %
+    interval is where the cost stays within 1.92 (χ²₁/2) of the least; identified when that
+    spans at most 1.96 prior sd (a posterior sd at most half the prior's, as `fit_power`)."""
+    lo, hi = v.range_of("wake_share")
+    prior = v.priors.get("wake_share", v.wake_share)
+    sd = (hi - lo) / 4.0
+    first = fit_power(cases, v.with_params(wake_share=prior), power, energy_rows)
+    memo: dict[float, tuple[float, object]] = {}
+
+    def cost(b: float) -> float:
+        b = float(min(max(b, lo), hi))
+        if b not in memo:
+            pf = fit_power(cases, v.with_params(wake_share=b), power, energy_rows, first.scales)
+            memo[b] = (pf.cost + 0.5 * ((b - prior) / sd) ** 2, pf)
+        return memo[b][0]
+
+    grid = np.linspace(lo, hi, 7)
+    k = int(np.argmin([cost(b) for b in grid]))
+    a, z = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
+    phi = (math.sqrt(5.0) - 1.0) / 2.0
+    for _ in range(6):
+        c, d = z - phi * (z - a), a + phi * (z - a)
+        if cost(c) < cost(d):
+            z = d
+        else:
+            a = c
+    best = min(memo, key=lambda b: memo[b][0])
+    c0, pf = memo[best]
+
+    def edge(far: float) -> float:
+        """Where the cost crosses c0 + 1.92 between `best` and `far` (bisection), or `far`."""
+        if cost(far) <= c0 + 1.92:
+            return far
+        inner, outer = best, far
+        for _ in range(4):
+            mid = 0.5 * (inner + outer)
+            inner, outer = (mid, outer) if cost(mid) <= c0 + 1.92 else (inner, mid)
+        return 0.5 * (inner + outer)
+
+    ival = (float(edge(lo)), float(edge(hi)))
+    pf.values = {**pf.values, "wake_share": float(best)}
+    pf.identified = {**pf.identified, "wake_share": bool(ival[1] - ival[0] <= 1.96 * sd)}
+    pf.intervals = {**pf.intervals, "wake_share": ival}
+    return v.with_params(wake_share=best), pf
 
 
 def cross_validate(cases: Sequence[FlightCase], v: Vehicle, *, folds: int | None = None,

@@ -68,8 +68,13 @@ def sample_rows(case, v: Vehicle) -> tuple[np.ndarray, np.ndarray]:
     tp = log.t_power
     inside = (tp > w.t0 + 1.0) & (tp < w.t1 - 1.0)
     ts = tp[inside]
+    air = None
+    if log.wind is not None:  # the air speed: the ground velocity (from the track) less the wind
+        ve = _smooth(np.gradient(log.x, t), n)
+        vn = _smooth(np.gradient(log.y, t), n)
+        air = np.interp(ts, t, np.hypot(ve - log.wind[0], vn - log.wind[1]))
     feats = power_features(v, case.payload_kg, np.interp(ts, t, vh), np.interp(ts, t, ah),
-                           np.interp(ts, t, vz))
+                           np.interp(ts, t, vz), air_h=air)
     # the power is averaged like the motion, so a peak on either side lines up with the other's
     dtp = float(np.median(np.diff(tp))) if len(tp) > 1 else dt
     power = _smooth(log.power, max(round(1.0 / dtp), 1))
@@ -80,10 +85,15 @@ class PowerFit:
     """The result of `fit_power`: parameter name → value, identified, 95 % interval."""
 
     def __init__(self, values: dict[str, float], identified: dict[str, bool],
-                 intervals: dict[str, tuple[float, float]]):
+                 intervals: dict[str, tuple[float, float]], cost: float = 0.0,
+                 scales: tuple[float, ...] = ()):
         self.values = values
         self.identified = identified
         self.intervals = intervals
+        #: ½·Σ of the squared whitened residuals (data and priors) at the solution
+        self.cost = cost
+        #: each group's residual scale the rows were whitened by
+        self.scales = scales
 
 
 def _to_param(name: str, x):
@@ -95,10 +105,13 @@ def _to_param(name: str, x):
     return x
 
 
-def fit_power(cases: Sequence, v: Vehicle, free: Sequence[str], energy_rows) -> PowerFit:
+def fit_power(cases: Sequence, v: Vehicle, free: Sequence[str], energy_rows,
+              scales: Sequence[float] | None = None) -> PowerFit:
     """Fit the power parameters `free` of `v` on `cases` (see the module's text).
 
-    `energy_rows(cases, v)` gives the energy rows (A, b), relative to the measured energies."""
+    `energy_rows(cases, v)` gives the energy rows (A, b), relative to the measured energies;
+    `scales`: the groups' residual scales (default: from a first fit without priors), given
+    when fits of several `v` are to be compared by their cost."""
     th = theta(v)
     idx = [THETA.index(k) for k in free]
     fixed = [i for i in range(len(THETA)) if i not in idx]
@@ -128,15 +141,18 @@ def fit_power(cases: Sequence, v: Vehicle, free: Sequence[str], energy_rows) -> 
 
     # each group's noise scale from a fit without priors (never below 0.5 %): a group of
     # noisy rows (the samples: wind, transients) weighs less than the energies
-    A_all, b_all = stack([g for g in groups if g])
-    first = lsq_linear(A_all, b_all, bounds=(lo, hi))
+    used = [g for g in groups if g]
+    if scales is None:
+        A_all, b_all = stack(used)
+        first = lsq_linear(A_all, b_all, bounds=(lo, hi))
+        scales = []
+        for g in used:
+            A_g, b_g = stack([g])
+            n_g = sum(n for _, _, n in g)
+            scales.append(max(math.sqrt(float(np.sum((A_g @ first.x - b_g) ** 2)) / max(n_g, 1)), 0.005))
     Aw_parts, bw_parts = [], []
-    for g in groups:
-        if not g:
-            continue
+    for g, s_g in zip(used, scales, strict=True):
         A_g, b_g = stack([g])
-        n_g = sum(n for _, _, n in g)
-        s_g = max(math.sqrt(float(np.sum((A_g @ first.x - b_g) ** 2)) / max(n_g, 1)), 0.005)
         Aw_parts.append(A_g / s_g)
         bw_parts.append(b_g / s_g)
     Aw = np.vstack([*Aw_parts, np.diag(1.0 / sd_prior)])
@@ -152,4 +168,4 @@ def fit_power(cases: Sequence, v: Vehicle, free: Sequence[str], energy_rows) -> 
         a = _to_param(name, max(sol.x[k] - 1.96 * sd[k], lo[k]))
         z = _to_param(name, min(sol.x[k] + 1.96 * sd[k], hi[k]))
         intervals[name] = (float(min(a, z)), float(max(a, z)))
-    return PowerFit(values, identified, intervals)
+    return PowerFit(values, identified, intervals, float(sol.cost), tuple(scales))

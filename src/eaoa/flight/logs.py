@@ -57,6 +57,10 @@ class FlightLog:
     lat0: float = math.nan
     lon0: float = math.nan
     ground_speed: np.ndarray | None = None  #: the log's own horizontal speed at t_pos [m/s]
+    #: the wind over the flight, (east, north) [m/s] of the air mass (where it blows to), from
+    #: the log's own estimate (ArduPilot EKF VWN/VWE, PX4 wind topic, the CMU anemometer); None
+    #: when the log has none
+    wind: tuple[float, float] | None = None
 
     @property
     def has_battery(self) -> bool:
@@ -137,7 +141,46 @@ def _all_finite(source: str, arrays) -> None:
                                  f"finite number ({float(a[bad[0]])!r}); the log is damaged")
 
 
-def _local(source, layout, tp, p, tg, lat, lon, alt, events=(), speed=None) -> FlightLog:
+def mean_wind(north, east) -> tuple[float, float] | None:
+    """The mean of a log's wind estimate samples (north, east) [m/s] as (east, north); None
+    when there are none or all are exactly zero (an EKF that does not estimate wind logs 0)."""
+    vn, ve = np.asarray(north, float).ravel(), np.asarray(east, float).ravel()
+    ok = np.isfinite(vn) & np.isfinite(ve) & ((vn != 0) | (ve != 0))
+    if not ok.any():
+        return None
+    return float(np.mean(ve[ok])), float(np.mean(vn[ok]))
+
+
+def wind_from_air_speed(t, x, y, z, air) -> tuple[float, float] | None:
+    """The constant wind (east, north) [m/s] that best explains an onboard anemometer's
+    horizontal air speed `air` [m/s] over the flight, |v_ground − W| ≈ air (least squares over
+    the samples above half the greatest height, ground velocity from the positions smoothed
+    over 1 s): no sensor angle convention needed, the legs' headings tell the direction."""
+    from scipy.optimize import least_squares
+
+    t, x, y, z, air = (np.asarray(a, float) for a in (t, x, y, z, air))
+    if len(t) < 20 or not np.all(np.isfinite(air)):
+        return None
+    dt = float(np.median(np.diff(t)))
+    n = max(round(1.0 / dt), 1)
+    k = np.ones(n) / n
+    ve = np.convolve(np.gradient(x, t), k, mode="same")
+    vn = np.convolve(np.gradient(y, t), k, mode="same")
+    a = np.convolve(air, k, mode="same")
+    up = z > 0.5 * float(np.max(z))
+    if up.sum() < 20:
+        return None
+    ve, vn, a = ve[up], vn[up], a[up]
+
+    def res(w):
+        return np.hypot(ve - w[0], vn - w[1]) - a
+
+    sol = least_squares(res, np.zeros(2), loss="soft_l1", f_scale=1.0)
+    return float(sol.x[0]), float(sol.x[1])
+
+
+def _local(source, layout, tp, p, tg, lat, lon, alt, events=(), speed=None, wind=None,
+           air=None) -> FlightLog:
     tp, p = np.asarray(tp, float), np.asarray(p, float)
     tg, lat, lon, alt = (np.asarray(a, float) for a in (tg, lat, lon, alt))
     _all_finite(source, (tp, p, tg, lat, lon, alt,
@@ -164,7 +207,11 @@ def _local(source, layout, tp, p, tg, lat, lon, alt, events=(), speed=None) -> F
     else:
         x = y = z = np.zeros(0)
         lat0 = lon0 = math.nan
-    return FlightLog(source, layout, tp, p, tg, x, y, z, tuple(events), lat0, lon0, spd)
+    if air is not None and wind is None and len(tg):  # an anemometer's air speed at the fixes
+        air = np.asarray(air, float)
+        if len(air) == len(good):
+            wind = wind_from_air_speed(tg, x, y, z, air[good][order][once])
+    return FlightLog(source, layout, tp, p, tg, x, y, z, tuple(events), lat0, lon0, spd, wind)
 
 
 def _read_mat(path: str) -> FlightLog:
@@ -201,7 +248,9 @@ def _read_mat(path: str) -> FlightLog:
     if cmd and "CId" in cmd:
         tc = cmd.get("TimeMS", np.zeros(len(cmd["CId"]))) / 1000.0
         events = tuple((float(t), int(s), int(c)) for t, s, c in zip(tc, cmd["CNum"], cmd["CId"], strict=True))
-    return _local(path, "mat", tp, p, tg, lat, lon, alt, events, gspd if gps else None)
+    ekf = table("XKF2") or table("NKF2") or table("EKF2")  # ArduPilot's EKF wind estimate
+    wind = mean_wind(ekf["VWN"], ekf["VWE"]) if {"VWN", "VWE"} <= set(ekf) else None
+    return _local(path, "mat", tp, p, tg, lat, lon, alt, events, gspd if gps else None, wind)
 
 
 def _read_dataflash(path: str) -> FlightLog:
@@ -225,10 +274,11 @@ def _dataflash_samples(mavutil, path: str) -> FlightLog:
     except Exception as exc:
         raise UserInputError(f"{path}: not a readable DataFlash log ({exc})") from None
     tp, volt, amp, tg, lat, lon, alt, events, gspd = [], [], [], [], [], [], [], [], []
+    wn, we = [], []
     old_units = None
     try:
         while True:
-            msg = mlog.recv_match(type=["CURR", "BAT", "BATT", "GPS", "CMD"])
+            msg = mlog.recv_match(type=["CURR", "BAT", "BATT", "GPS", "CMD", "NKF2", "XKF2", "EKF2"])
             if msg is None:
                 break
             d = msg.to_dict()
@@ -248,24 +298,31 @@ def _dataflash_samples(mavutil, path: str) -> FlightLog:
                 gspd.append(float(d.get("Spd", math.nan)))
             elif kind == "CMD":
                 events.append((t, int(d["CNum"]), int(d["CId"])))
+            elif "VWN" in d and "VWE" in d and d.get("C", 0) == 0:  # EKF wind, first core
+                wn.append(float(d["VWN"]))
+                we.append(float(d["VWE"]))
     except Exception as exc:
         raise UserInputError(f"{path}: the DataFlash log is damaged ({exc})") from None
     v, a = np.asarray(volt, float), np.asarray(amp, float)
     if old_units:
         v, a = v / 100.0, a / 100.0
     return _local(path, "dataflash", tp, v * a, tg, lat, lon, alt, events,
-                  gspd if np.all(np.isfinite(gspd)) else None)
+                  gspd if np.all(np.isfinite(gspd)) else None, mean_wind(wn, we))
 
 
 def _read_ulog(path: str) -> FlightLog:
     ULog = _need("pyulog", "ULog files").ULog
 
     try:
-        ulog = ULog(path, ["battery_status", "vehicle_gps_position", "sensor_gps"])
+        ulog = ULog(path, ["battery_status", "vehicle_gps_position", "sensor_gps", "wind",
+                           "wind_estimate"])
     except Exception as exc:
         raise UserInputError(f"{path}: not a readable ULog ({exc})") from None
     tp = p = tg = lat = lon = alt = np.zeros(0)
+    wind = None
     for d in ulog.data_list:
+        if d.name in ("wind", "wind_estimate") and "windspeed_north" in d.data and wind is None:
+            wind = mean_wind(d.data["windspeed_north"], d.data["windspeed_east"])
         if d.name == "battery_status" and d.multi_id == 0:
             tp = d.data["timestamp"] / 1e6
             p = d.data["voltage_v"] * d.data["current_a"]
@@ -275,7 +332,7 @@ def _read_ulog(path: str) -> FlightLog:
                 lat, lon, alt = d.data["latitude_deg"], d.data["longitude_deg"], d.data["altitude_msl_m"]
             else:
                 lat, lon, alt = d.data["lat"] / 1e7, d.data["lon"] / 1e7, d.data["alt"] / 1e3
-    return _local(path, "ulog", tp, p, tg, lat, lon, alt)
+    return _local(path, "ulog", tp, p, tg, lat, lon, alt, wind=wind)
 
 
 def _read_gpx(path: str) -> FlightLog:
@@ -311,8 +368,9 @@ def _read_cmu(path: str) -> FlightLog:
     speed = None
     if {"velocity_x", "velocity_y"} <= set(names):
         speed = np.hypot(d["velocity_x"], d["velocity_y"])
+    air = d["wind_speed"] if "wind_speed" in names else None  # the onboard anemometer
     return _local(path, "cmu", tp, p, d["time"], d["position_y"], d["position_x"], d["position_z"],
-                  speed=speed)
+                  speed=speed, air=air)
 
 
 def read_log(path: str | FsPath) -> FlightLog:

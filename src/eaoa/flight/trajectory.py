@@ -31,7 +31,7 @@ from eaoa.flight.mission import (
     NAV_WAYPOINT,
     Mission,
 )
-from eaoa.flight.power import power_features, power_w
+from eaoa.flight.power import air_speed, power_features, power_w
 from eaoa.flight.vehicle import Vehicle
 
 __all__ = ["PHASES", "Route", "Trajectory", "build_route", "corner_arcs", "flown_path", "path_route",
@@ -354,6 +354,8 @@ class Trajectory:
     features: np.ndarray | None
     t_pre: float = 0.0
     phases: Mapping[str, tuple[float, float]] = field(default_factory=dict)
+    #: the wind flown in, (east, north) [m/s] of the air mass (0, 0: calm)
+    wind: tuple[float, float] = (0.0, 0.0)
 
     @property
     def time_s(self) -> float:
@@ -388,14 +390,16 @@ class Trajectory:
             s *= L / s[-1] if s[-1] > 0 else 0.0
             f = s / L
             fh, fz = math.hypot(d[i, 0], d[i, 1]) / L, d[i, 2] / L
-            p = power_w(self.vehicle, self.payload_kg, spd * fh, acc * fh, spd * fz, acc * fz)
+            p = power_w(self.vehicle, self.payload_kg, spd * fh, acc * fh, spd * fz, acc * fz,
+                        self._air(spd * fh, i))
             t0 = self.t_start[i]
             cols = [t0 + tau, pts[i, 0] + f * d[i, 0], pts[i, 1] + f * d[i, 1], pts[i, 2] + f * d[i, 2],
                     spd, p, np.full(n, i)]
             if self.dwell[i] > 0:
                 m = max(math.ceil(self.dwell[i] / dt), 2)
                 td = np.linspace(0.0, self.dwell[i], m)[1:]
-                ph = float(power_w(self.vehicle, self.payload_kg, 0.0, 0.0, 0.0))
+                ph = float(power_w(self.vehicle, self.payload_kg, 0.0, 0.0, 0.0,
+                                   air_h=self._air(0.0, i)))
                 extra = [t0 + self.t_move[i] + td, np.full(m - 1, pts[i + 1, 0]),
                          np.full(m - 1, pts[i + 1, 1]), np.full(m - 1, pts[i + 1, 2]),
                          np.zeros(m - 1), np.full(m - 1, ph), np.full(m - 1, i)]
@@ -411,6 +415,16 @@ class Trajectory:
             for k, c in zip(out, pre, strict=True):
                 out[k].insert(0, c)
         return {k: np.concatenate(v) for k, v in out.items()}
+
+
+    def _air(self, speed_h, leg: int):
+        """Horizontal air speed [m/s] at ground speed `speed_h` along leg `leg` (None: calm)."""
+        if self.wind == (0.0, 0.0):
+            return None
+        d = np.diff(self.route.points[leg:leg + 2], axis=0)[0]
+        lh = math.hypot(d[0], d[1])
+        ue, un = (d[0] / lh, d[1] / lh) if lh > 1e-9 else (0.0, 0.0)
+        return air_speed(speed_h, ue, un, self.wind)
 
 
 def _profile_at(tau, u, vp, w, a, j, L):
@@ -446,11 +460,15 @@ def _profile_at(tau, u, vp, w, a, j, L):
     return spd, acc
 
 
-def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool = False) -> Trajectory:
+def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool = False,
+          wind=None) -> Trajectory:
     """The speed profile, times and energy of `route` flown by `v` carrying `payload_kg` [kg];
-    with `features`, also each leg's integrated `power_features` (for calibration)."""
+    with `features`, also each leg's integrated `power_features` (for calibration). `wind`:
+    (east, north) [m/s], the air mass's velocity; the power terms take the air speed (the
+    kinematics, the autopilot's ground speeds, are the same in any wind it can fly)."""
     if not (math.isfinite(payload_kg) and payload_kg >= 0):
         raise UserInputError(f"--payload must be a finite number >= 0 kg, got {payload_kg!r}")
+    wind = (0.0, 0.0) if wind is None else (float(wind[0]), float(wind[1]))
     pts = route.points
     d = np.diff(pts, axis=0)
     L = np.linalg.norm(d, axis=1)
@@ -529,11 +547,17 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     spd = np.hstack([sa, vp[:, None], sd, np.zeros((len(L), 1))])
     acc = np.hstack([aa, np.zeros((len(L), 1)), ad, np.zeros((len(L), 1))])
     args = (spd * fh[:, None], acc * fh[:, None], spd * fz[:, None], acc * fz[:, None])
-    p = power_w(v, payload_kg, *args)  # clipped at the avionics draw
+    air = None
+    if wind != (0.0, 0.0):  # air speed along each leg's heading (vertical legs: the wind's)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            ue = np.where(Lh > 1e-9, d[:, 0] / Lh, 0.0)[:, None]
+            un = np.where(Lh > 1e-9, d[:, 1] / Lh, 0.0)[:, None]
+        air = air_speed(args[0], ue, un, wind)
+    p = power_w(v, payload_kg, *args, air_h=air)  # clipped at the avionics draw
     energy = (p * wts).sum(axis=1)
     leg_feats = None
     if features:  # per-leg integrated features, for calibration
-        leg_feats = np.einsum("lk,lkf->lf", wts, power_features(v, payload_kg, *args))
+        leg_feats = np.einsum("lk,lkf->lf", wts, power_features(v, payload_kg, *args, air_h=air))
     if t_pre > 0:  # on the ground, motors at hover power, before lift-off
         energy[0] += t_pre * float(power_w(v, payload_kg, 0.0, 0.0, 0.0))
         if leg_feats is not None:
@@ -546,7 +570,7 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
         sel = route.phase == k
         phases[name] = (float(t_leg[sel].sum()), float(energy[sel].sum() / 1000.0))
     return Trajectory(route, v, float(payload_kg), L, u, vp, w, amax, jmax, t_move, dwell,
-                      energy, t_start, leg_feats, t_pre, phases)
+                      energy, t_start, leg_feats, t_pre, phases, wind)
 
 
 def corner_arcs(points: np.ndarray, radius, n_arc: int = 8) -> tuple[np.ndarray, np.ndarray]:

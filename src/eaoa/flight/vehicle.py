@@ -82,6 +82,9 @@ PARAMETERS: Mapping[str, ParamSpec] = MappingProxyType({
     # power (electrical, at the battery)
     "induced_factor": ParamSpec(
         "1", "kappa: electrical induced power / ideal momentum-theory induced power T·v_i", lo=1.0, hi=6.0),
+    "wake_share": ParamSpec(
+        "1", "share beta of the induced power that forward flight (air speed) does not relieve: the "
+        "rear rotors fly in the front rotors' wake", positive=False, at_most_one=True, lo=0.0, hi=0.95),
     "profile_power": ParamSpec("W", "blade profile power in hover (electrical)", positive=False, lo=0.0, hi=1000.0),
     "tip_speed": ParamSpec("m/s", "rotor blade tip speed U_tip (profile power grows as 1+3V²/U²)", lo=30.0, hi=250.0),
     "drag_area": ParamSpec("m^2", "parasitic drag area Cd·S (electrical, efficiency included)", positive=False, lo=0.0, hi=2.0),
@@ -154,6 +157,7 @@ class Vehicle:
     stop_settle: float
     yaw_rate: float
     induced_factor: float
+    wake_share: float
     profile_power: float
     tip_speed: float
     drag_area: float
@@ -211,6 +215,11 @@ class Vehicle:
 _FIELDS = {f.name for f in fields(Vehicle)}
 assert set(PARAMETERS) <= _FIELDS
 
+#: parameters a profile may leave out (profiles written before they existed): value, source
+OPTIONAL: Mapping[str, tuple[float, str]] = MappingProxyType({
+    "wake_share": (0.0, "default: forward flight relieves all induced power (Glauert's inflow)"),
+})
+
 #: names of the profiles shipped with the package
 BUILTIN_VEHICLES: tuple[str, ...] = ("iris-plus", "m100")
 
@@ -251,6 +260,9 @@ def vehicle_from_dict(doc: Any, where: str) -> Vehicle:
         err = exc.errors()[0]
         loc = ".".join(str(p) for p in err["loc"])
         raise UserInputError(f"{where}: {loc}: {err['msg']}") from None
+    for key, (value, source) in OPTIONAL.items():
+        if key not in prof.parameters:
+            prof.parameters[key] = _Param(value=value, unit=PARAMETERS[key].unit, source=source)
     missing = [k for k in PARAMETERS if k not in prof.parameters]
     if missing:
         raise UserInputError(f"{where}: vehicle {prof.name!r} is missing parameter(s) {', '.join(missing)}")

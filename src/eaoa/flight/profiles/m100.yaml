@@ -125,6 +125,14 @@ parameters:
     interval:
     - 1.77369
     - 2.13199
+  wake_share:
+    value: 0.5
+    unit: '1'
+    source: 'prior: half the induced power not relieved by forward flight'
+    range:
+    - 0.0
+    - 0.9
+    prior: 0.5
   profile_power:
     value: 2.8806
     unit: W
@@ -188,6 +196,7 @@ parameters:
     range:
     - 0.0
     - 0.5
+    prior: 0.2
   avionics_power:
     value: 30.0
     unit: W
