@@ -175,3 +175,40 @@ def test_iris_same_path_at_10_mps_with_1_s_holds_takes_the_october_time():
     held = dataclasses.replace(case, mission=dataclasses.replace(case.mission, table=t))
     r = predict_case(held, load_vehicle("iris-plus"))
     assert abs(r.time_s / case.measured.time_s - 1) <= 0.05, r
+
+
+@needs_shared
+@pytest.mark.parametrize("held", [0.0, 0.5])
+def test_m100_held_out_payload_energy(held):
+    """A whole payload held out: the power refitted on (every other of) the flights of the other
+    payload — wake share β at its prior, the built-in kinematics — predicts the held-out
+    payload's flight-window energies with |error| median ≤ 2.5 % and a mean bias within ±1.5 %
+    (an isolated rotor's induced power, β = 0, is biased by ±2.4 %: it falls with air speed
+    where the M100's hardly does)."""
+    cases = _m100_cases()
+    v = load_vehicle("m100")
+    v = v.with_params(wake_share=v.priors["wake_share"])
+    power = ("induced_factor", "profile_power", "drag_area", "climb_efficiency", "accel_factor",
+             "descent_factor")
+    train = [c for c in cases if c.payload_kg != held][::2]
+    fitted = fit(train, v, kinematics=(), power=power)
+    err = np.array([r.energy_err for r in residuals([c for c in cases if c.payload_kg == held], fitted)])
+    assert np.median(np.abs(err)) <= 0.025, err
+    assert abs(err.mean()) <= 0.015, err.mean()
+
+
+@needs_shared
+def test_m100_log_wind_matches_its_anemometer_in_hover():
+    """The wind fitted to a CMU flight's anemometer over its legs equals what the anemometer
+    reads while the drone hovers at altitude (where air speed = wind speed), within 1 m/s."""
+    from eaoa.flight.logs import read_log
+
+    for n in ("84", "86", "126"):
+        path = SHARED / "cmu-m100" / "logs" / f"{n}.csv"
+        log = read_log(path)
+        d = np.genfromtxt(path, delimiter=",", names=True)
+        vh = np.hypot(d["velocity_x"], d["velocity_y"])
+        z = d["position_z"] - d["position_z"][0]
+        still = (vh < 0.3) & (z > 0.8 * z.max())
+        assert still.sum() > 10
+        assert math.hypot(*log.wind) == pytest.approx(float(np.median(d["wind_speed"][still])), abs=1.0)

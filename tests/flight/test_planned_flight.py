@@ -93,8 +93,8 @@ def test_plan_shows_the_vehicle_flight(capsys, tmp_path):
         code, fly_out, _ = run(capsys, "fly", "demo", "--method", name, "--vehicle", "m100",
                                "--payload", "0.5", "--json")
         assert json.loads(fly_out)["energy_kj"] == pytest.approx(pf["energy_kj"])
-    # no vehicle: the key is there, empty
-    code, out, _ = run(capsys, "plan", "demo", "--json")
+    # --vehicle none: the key is there, empty
+    code, out, _ = run(capsys, "plan", "demo", "--vehicle", "none", "--json")
     assert json.loads(out)["methods"]["eaoa"]["predicted_flight"] is None
 
 
@@ -109,17 +109,33 @@ def test_plan_uses_the_scenarios_vehicle(capsys, tmp_path):
 
 
 def test_plan_table_has_the_flight_columns(capsys):
-    code, out, _ = run(capsys, "plan", "demo", "--vehicle", "iris-plus")
+    code, out, _ = run(capsys, "plan", "demo", "--vehicle", "m100")
     assert code == 0
-    assert "fly [s]" in out and "batt" in out and "flown by iris-plus" in out
-    code, out, _ = run(capsys, "plan", "demo")
+    assert "fly [s]" in out and "batt" in out and "flown by m100" in out
+    code, out, _ = run(capsys, "plan", "demo", "--vehicle", "none")
     assert "fly [s]" not in out
+
+
+def test_plan_shows_the_flight_by_default(capsys):
+    """Without --vehicle nor a flight energy model the table and the JSON show the default
+    vehicle's whole flight (what the battery sees), the same as --vehicle iris-plus."""
+    from eaoa.cli.cmd_plan import DEFAULT_VEHICLE
+
+    code, out, _ = run(capsys, "plan", "demo")
+    assert code == 0
+    assert "fly [s]" in out and "fly [kJ]" in out and "batt" in out
+    assert f"flown by {DEFAULT_VEHICLE}" in out
+    code, out, _ = run(capsys, "plan", "demo", "--json")
+    pf = json.loads(out)["methods"]["eaoa"]["predicted_flight"]
+    code, out, _ = run(capsys, "plan", "demo", "--vehicle", DEFAULT_VEHICLE, "--json")
+    assert pf == json.loads(out)["methods"]["eaoa"]["predicted_flight"]
+    assert pf["vehicle"] == DEFAULT_VEHICLE and pf["energy_kj"] > 0
 
 
 @pytest.mark.parametrize("case", ["unknown", "payload", "payload-without-vehicle"])
 def test_plan_bad_vehicle_input(capsys, tmp_path, case):
     args = {"unknown": ["--vehicle", "phantom-4"], "payload": ["--vehicle", "m100", "--payload", "-1"],
-            "payload-without-vehicle": ["--payload", "1"]}[case]
+            "payload-without-vehicle": ["--vehicle", "none", "--payload", "1"]}[case]
     out_dir = tmp_path / "out"
     code, out, err = run(capsys, "plan", "demo", "--out", str(out_dir), *args)
     assert code == 2

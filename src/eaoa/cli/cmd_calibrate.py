@@ -17,6 +17,7 @@ def calibrate(
     payload: list[float] = typer.Option(None, "--payload", help="Payload of each log [kg], in order (default: 0, or the CMU table's)."),
     folds: int = typer.Option(0, "--folds", help="Also cross-validate: k folds (0: none; 1: leave-one-out)."),
     cv_mode: str = typer.Option("", "--cv", help="group: also hold out whole conditions (a day, a commanded speed, a payload, an altitude) and print each group's held-out errors."),
+    bootstrap: int = typer.Option(200, "--bootstrap", help="Power parameters' intervals from this many refits on flights drawn with replacement (0: from the Jacobian)."),
     json_out: bool = typer.Option(False, "--json", help="Print residuals (and held-out errors) as JSON."),
 ) -> None:
     """Fit the power and kinematic parameters of --vehicle on LOG... by least squares, print each
@@ -43,6 +44,8 @@ def calibrate(
         raise UserInputError(f"--payload: give one per log ({len(logs)}), got {len(payload)}")
     if folds < 0:
         raise UserInputError(f"--folds: must be >= 0, got {folds}")
+    if bootstrap < 0:
+        raise UserInputError(f"--bootstrap: must be >= 0, got {bootstrap}")
     if cv_mode not in ("", "group"):
         raise UserInputError(f"--cv: must be 'group', got {cv_mode!r}")
     outp = FsPath(out)
@@ -51,7 +54,7 @@ def calibrate(
     base = load_vehicle(vehicle)
     cases = [load_case(lg, mission[i] if mission else None, payload[i] if payload else None)
              for i, lg in enumerate(logs)]
-    fitted = fit(cases, base)
+    fitted = fit(cases, base, bootstrap=bootstrap)
     res = residuals(cases, fitted)
     cv = None
     if folds:
@@ -83,10 +86,16 @@ def calibrate(
                 for r in rs]
 
     from eaoa.cli.common import console, print_json
+    from eaoa.flight.vehicle import PARAMETERS
 
+    fitted_params = {
+        k: {"value": getattr(fitted, k), "unit": PARAMETERS[k].unit,
+            "range": list(fitted.range_of(k)), "prior": fitted.priors.get(k),
+            "identified": fitted.identified[k], "interval": list(fitted.intervals.get(k, ())) or None}
+        for k in PARAMETERS if k in fitted.identified}
     if json_out:
         doc = {"vehicle": fitted.name, "out": str(outp), "fit": rows(res), "fit_summary": summary(res),
-               "fit_phases": phase_summary(res)}
+               "fit_phases": phase_summary(res), "parameters": fitted_params}
         if cv is not None:
             doc["cross_validation"] = rows(cv)
             doc["cross_validation_summary"] = summary(cv)
@@ -132,6 +141,21 @@ def calibrate(
                    f"time error {s['time_min_pct']:+.1f} … {s['time_max_pct']:+.1f} %, energy error "
                    f"{s['energy_min_pct']:+.1f} … {s['energy_max_pct']:+.1f} %")
 
+    pt = Table("parameter", "value", "unit", "range", "prior", "identified", "95 % interval",
+               title="fitted parameters (identified: the data shrink the prior's spread at least "
+                     "two-fold)")
+    for k, d in fitted_params.items():
+        iv = d["interval"]
+        pt.add_row(k, f"{d['value']:.4g}", d["unit"], f"{d['range'][0]:g} … {d['range'][1]:g}",
+                   "–" if d["prior"] is None else f"{d['prior']:g}", "yes" if d["identified"] else "no",
+                   "–" if not iv else f"{iv[0]:.4g} … {iv[1]:.4g}")
+    from eaoa.flight.fit_power import MIN_BOOTSTRAP
+
+    how = (f"power: 2.5–97.5 % of {bootstrap} refits on the flights drawn with replacement"
+           if bootstrap and len(cases) >= MIN_BOOTSTRAP else "power: from the Jacobian")
+    pt.caption = (f"intervals — {how}; kinematics: from the Jacobian; wake_share: where the fit's "
+                  "cost stays within 1.92 of its least")
+    console.print(pt)
     console.print(table("fit residuals (flights the profile was fitted on)", res))
     console.print(line("fit", res))
     console.print(phase_table("fit residuals per phase (what each log measures)", res))

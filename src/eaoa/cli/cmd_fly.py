@@ -27,6 +27,38 @@ def _is_mission_file(arg: str) -> bool:
     return head.startswith("QGC WPL") or (head.startswith("{") and '"mission"' in head)
 
 
+def parse_wind(text: str, max_speed: float) -> tuple[float, float, tuple[float, float]]:
+    """`--wind SPEED,DIR`: speed [m/s] and the direction it blows FROM [deg, clockwise from
+    north, as a weather report gives it] → (speed, from_deg, (east, north) of the air mass).
+
+    Raises
+    ------
+    UserInputError
+        Not two numbers, a negative or non-finite speed, a direction outside [0, 360], or a
+        wind the vehicle cannot fly against (at or above its max_speed).
+    """
+    import math
+
+    from eaoa.errors import UserInputError
+
+    parts = text.split(",")
+    try:
+        speed, deg = (float(x) for x in parts) if len(parts) == 2 else (math.nan, math.nan)
+    except ValueError:
+        speed = deg = math.nan
+    if not (math.isfinite(speed) and math.isfinite(deg)):
+        raise UserInputError(f"--wind: give SPEED,DIR (m/s and degrees it blows from, e.g. 5,270), got {text!r}")
+    if speed < 0:
+        raise UserInputError(f"--wind: the speed must be >= 0 m/s, got {speed:g}")
+    if not 0.0 <= deg <= 360.0:
+        raise UserInputError(f"--wind: the direction must be in [0, 360] degrees, got {deg:g}")
+    if speed >= max_speed:
+        raise UserInputError(f"--wind: {speed:g} m/s is at or above the vehicle's max_speed "
+                             f"{max_speed:g} m/s: it cannot fly against it")
+    a = math.radians(deg)
+    return speed, deg, (-speed * math.sin(a), -speed * math.cos(a))
+
+
 def _scenario_mission(arg: str, method: str):
     """The mission of a scenario planned with `method`: its whole flight (SPEC §14: take-off at
     home, transit, coverage, return, landing at home — the mission `eaoa export` writes); a
@@ -67,6 +99,8 @@ def fly(
     json_out: bool = typer.Option(False, "--json", help="Print the figures as JSON."),
     log: str = typer.Option(None, "--log", help="A real log of this flight: measured figures beside the predicted."),
     picture: str = typer.Option(None, "--picture", help="Write speed and power over time (PNG) here."),
+    wind: str = typer.Option(None, "--wind", metavar="SPEED,DIR",
+                             help="Fly in a wind of SPEED m/s from DIR degrees (clockwise from north, where it blows from); default calm, or the --log's own wind estimate."),
 ) -> None:
     """Predict the flight time, energy and battery share of MISSION (or of SCENARIO planned with
     --method) flown by --vehicle: take-off, mission and return, and every leg.
@@ -84,6 +118,7 @@ def fly(
     if not (math.isfinite(payload) and payload >= 0):
         raise UserInputError(f"--payload: must be a finite number >= 0 kg, got {payload!r}")
     v = load_vehicle(vehicle)
+    air = parse_wind(wind, v.max_speed) if wind is not None else None
     if picture and not FsPath(picture).parent.exists():
         raise UserInputError(f"--picture: folder {FsPath(picture).parent} does not exist")
     if _is_mission_file(mission):
@@ -96,7 +131,15 @@ def fly(
     lg = read_log(log) if log else None
     if lg is not None:
         lg.require_battery()
-    report = fly_mission(m, v, payload)
+    wind_doc = None
+    if air is not None:
+        wind_doc = {"speed_mps": air[0], "from_deg": air[1], "source": "--wind"}
+    elif lg is not None and lg.wind is not None:  # the log's own estimate, like calibrate
+        east, north = lg.wind
+        wind_doc = {"speed_mps": math.hypot(east, north),
+                    "from_deg": math.degrees(math.atan2(-east, -north)) % 360.0, "source": "log"}
+    report = fly_mission(m, v, payload, wind=air[2] if air is not None else
+                         (lg.wind if wind_doc is not None else None))
     if lg is not None and (why := log_mismatch(m, lg, report)) is not None:
         raise UserInputError(why)
     measured = compare_with_log(report, lg) if lg is not None else None
@@ -105,6 +148,8 @@ def fly(
 
         plot_flight(picture, report, lg, measured)
     doc = report.as_json()
+    if wind_doc is not None:
+        doc["wind"] = wind_doc
     if measured is not None:
 
         def beside(pred: dict, got) -> dict | None:
@@ -144,7 +189,10 @@ def _print_tables(console, doc: dict, vehicle: str, payload: float, source: str)
     from rich.table import Table
 
     has_log = "measured" in doc
-    console.print(f"{source}: vehicle {vehicle}, payload {payload:g} kg")
+    wind = doc.get("wind")
+    console.print(f"{source}: vehicle {vehicle}, payload {payload:g} kg"
+                  + (f", wind {wind['speed_mps']:.1f} m/s from {wind['from_deg']:.0f}°"
+                     f"{' (the log’s estimate)' if wind['source'] == 'log' else ''}" if wind else ""))
     hours = f" ({int(doc['time_s'] // 3600)} h {int(doc['time_s'] % 3600 // 60):02d} min)" if doc["time_s"] >= 3600 else ""
     summary = (f"time {doc['time_s']:.1f} s{hours}, energy {doc['energy_kj']:.2f} kJ, "
                f"battery {doc['battery_pct']:.1f} %")

@@ -21,7 +21,7 @@ def plan(
         None, "--vehicle",
         help="Predict each method's whole flight (time, energy, battery share) flown by this "
         "vehicle: iris-plus, m100 or a profile YAML (default: the scenario's energy: {model: "
-        "flight, vehicle}).",
+        "flight, vehicle}, else iris-plus, the paper's airframe; none: no flight columns).",
     ),
     payload: float = typer.Option(
         None, "--payload", help="Payload carried by the vehicle [kg] (default: the scenario's, else 0)."
@@ -30,9 +30,10 @@ def plan(
 ) -> None:
     """Plan the coverage mission of SCENARIO and bypass its obstacles.
 
-    With a vehicle (--vehicle, or the scenario's energy model `flight`) the table adds each
-    method's predicted whole flight as that vehicle flies it (SPEC §13): time, energy and share
-    of the usable battery; a flight beyond the battery is warned about. A method without a
+    The table adds each method's predicted whole flight as a vehicle flies it (SPEC §13): time,
+    energy and share of the usable battery — the vehicle of --vehicle, else the scenario's
+    energy model `flight`, else `DEFAULT_VEHICLE` (iris-plus; `--vehicle none` leaves them
+    out); a flight beyond the battery is warned about. A method without a
     plan gets a `no plan: <reason>` row and the others are kept (exit 0); exit 2 only when no
     method has a plan.
 
@@ -94,19 +95,30 @@ def plan(
             console.print(f"written: {', '.join(files)}")
 
 
+#: the vehicle whose flight `eaoa plan` shows when neither --vehicle nor the scenario's energy
+#: model names one: the 3DR Iris+ the paper's field flights (EG-CPP, ref. [31]) were flown with
+DEFAULT_VEHICLE = "iris-plus"
+
+
 def _vehicle(sc, vehicle: str | None, payload: float | None):
-    """(profile, payload [kg]) that fly the plan, or None; `UserInputError` for a bad value."""
+    """(profile, payload [kg]) that fly the plan, or None (`--vehicle none`); `UserInputError`
+    for a bad value."""
     import math
 
     from eaoa.errors import UserInputError
     from eaoa.flight.fly import scenario_vehicle
+    from eaoa.flight.vehicle import load_vehicle
 
     if payload is not None and not (math.isfinite(payload) and payload >= 0):
         raise UserInputError(f"--payload: must be a finite number >= 0 kg, got {payload!r}")
-    chosen = scenario_vehicle(sc, vehicle, payload)
+    if vehicle == "none":
+        chosen = None
+    else:
+        chosen = scenario_vehicle(sc, vehicle, payload)
+        if chosen is None:
+            chosen = load_vehicle(DEFAULT_VEHICLE), 0.0 if payload is None else float(payload)
     if chosen is None and payload is not None:
-        raise UserInputError("--payload needs a vehicle: give --vehicle (or energy: {model: flight} "
-                             "in the scenario)")
+        raise UserInputError("--payload needs a vehicle: --vehicle none flies none")
     return chosen
 
 

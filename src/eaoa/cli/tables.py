@@ -23,8 +23,10 @@ def comparison_table(result: Comparison, flights: dict | None = None) -> Table:
         rep = next(iter(flights.values()))
         table.caption = (f"fly, batt: the whole flight (take-off to landing) flown by {rep.vehicle.name}, "
                          f"payload {rep.payload_kg:g} kg (SPEC §13 flight model)")
-    for col in cols:
-        table.add_column(col, justify="left" if col == "method" else "right")
+    widest = max((len(n) for n in result.methods), default=6)
+    for col in cols:  # a method's name is never cut (a narrow console wraps the headers)
+        table.add_column(col, justify="left" if col == "method" else "right",
+                         no_wrap=col == "method", min_width=widest if col == "method" else None)
     for name in result.methods:  # in the order asked
         if name in result.no_plan:
             table.add_row(name, "no plan", *([""] * (len(cols) - 2)), style="red")

@@ -420,11 +420,13 @@ def _kin_intervals(sol, names, x, lo, hi):
 
 def fit(cases: Sequence[FlightCase], v: Vehicle, *, kinematics: Sequence[str] | None = None,
         power: Sequence[str] | None = None, label: str | None = None,
-        bins: bool | None = None) -> Vehicle:
+        bins: bool | None = None, bootstrap: int = 0) -> Vehicle:
     """`v` with the chosen parameters fitted on `cases` (the others kept). `bins`: add each
     flight's steady level-flight power per speed bin to the energy fit (default: only when
     every flight carried the same payload — then they are what separates induced power from
-    profile power and drag; with several payloads the energies alone fit better)."""
+    profile power and drag; with several payloads the energies alone fit better). `bootstrap`:
+    the power parameters' intervals from that many refits on flights drawn with replacement
+    (`fit_power`; else from the Jacobian)."""
     if not cases:
         raise UserInputError("calibrate: no flights given")
     dk, dp = default_fit_params(cases, v)
@@ -457,11 +459,15 @@ def fit(cases: Sequence[FlightCase], v: Vehicle, *, kinematics: Sequence[str] | 
         def energy_rows(cs, veh):
             return _power_system(cs, veh, bins=bins)
 
+        rest = tuple(p for p in power if p != "wake_share")
         if "wake_share" in power:
-            v, pf = _fit_wake(cases, v, tuple(p for p in power if p != "wake_share"), energy_rows,
-                              label)
+            v, pf = _fit_wake(cases, v, rest, energy_rows, label)
+            if bootstrap:
+                boot = fit_power(cases, v, rest, energy_rows, pf.scales, bootstrap=bootstrap)
+                pf.identified = {**pf.identified, **boot.identified}
+                pf.intervals = {**pf.intervals, **boot.intervals}
         else:
-            pf = fit_power(cases, v, power, energy_rows)
+            pf = fit_power(cases, v, power, energy_rows, bootstrap=bootstrap)
         v = v.with_params(source=f"{label} (logged power and energies, bounded least squares "
                                  "with priors)", **pf.values)
         v = v.with_fit_info(pf.identified, pf.intervals)

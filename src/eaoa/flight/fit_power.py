@@ -18,7 +18,10 @@ logged motion lags the power, so they weigh less than the energies wherever the 
 (on the M100, energies and samples weighed alike give P0 ≈ 52 W and miss a held-out payload by
 7 %; the energies over two payloads say P0 ≈ 0). From the whitened system, ``(AᵀA)⁻¹`` gives
 each parameter's standard deviation; a parameter is *identified* when that is at most half its
-prior standard deviation; its interval is the 95 % one (±1.96 sd), clipped to the range.
+prior standard deviation; its interval is the 95 % one (±1.96 sd), clipped to the range —
+or, with ``bootstrap``, the 2.5–97.5 percentiles of refits on flights drawn with replacement
+(what `eaoa calibrate` writes: the samples of one flight are correlated, so (AᵀA)⁻¹ is
+optimistic).
 """
 
 from __future__ import annotations
@@ -34,6 +37,10 @@ from eaoa.flight.vehicle import Vehicle
 
 __all__ = ["PowerFit", "fit_power", "sample_rows", "theta_bounds"]
 
+
+
+#: fewer flights than this are too few to draw from: their intervals come from (AᵀA)⁻¹
+MIN_BOOTSTRAP = 10
 
 
 def theta_bounds(v: Vehicle, name: str) -> tuple[float, float]:
@@ -106,27 +113,33 @@ def _to_param(name: str, x):
 
 
 def fit_power(cases: Sequence, v: Vehicle, free: Sequence[str], energy_rows,
-              scales: Sequence[float] | None = None) -> PowerFit:
+              scales: Sequence[float] | None = None, bootstrap: int = 0,
+              seed: int = 0) -> PowerFit:
     """Fit the power parameters `free` of `v` on `cases` (see the module's text).
 
     `energy_rows(cases, v)` gives the energy rows (A, b), relative to the measured energies;
     `scales`: the groups' residual scales (default: from a first fit without priors), given
-    when fits of several `v` are to be compared by their cost."""
+    when fits of several `v` are to be compared by their cost. `bootstrap` > 0: the intervals
+    and identified flags come from that many refits on flights drawn with replacement (a
+    flight's samples are correlated, so the flights, not the samples, are the independent
+    draws; only with at least `MIN_BOOTSTRAP` flights); else from the whitened system's
+    (AᵀA)⁻¹."""
     th = theta(v)
     idx = [THETA.index(k) for k in free]
     fixed = [i for i in range(len(THETA)) if i not in idx]
-    # blocks of data rows: (A, b, how many independent rows the block stands for)
-    A_e, b_e = energy_rows(cases, v)
-    blocks = [(A_e, b_e, len(b_e))]
-    for c in cases:  # logged power samples: a flight's samples weigh like one row together
+    # per flight: its energy rows (A, b) and its logged power samples (a flight's samples
+    # weigh like one row together); None where it has too few
+    energy, samples = [], []
+    for c in cases:
+        A_e, b_e = energy_rows([c], v)
+        energy.append((A_e, b_e))
         F, P = sample_rows(c, v)
         if len(P) < 5:
+            samples.append(None)
             continue
         scale = float(np.mean(P))
         wgt = 1.0 / math.sqrt(len(P))
-        blocks.append((wgt * F / scale, wgt * P / scale, 1))
-    # energy rows in one block, every flight's samples in the other
-    groups = [blocks[:1], blocks[1:]]
+        samples.append((wgt * F / scale, wgt * P / scale))
     bounds = [theta_bounds(v, THETA[i]) for i in idx]
     lo = np.array([x[0] for x in bounds])
     hi = np.array([x[1] for x in bounds])
@@ -134,38 +147,50 @@ def fit_power(cases: Sequence, v: Vehicle, free: Sequence[str], energy_rows,
     x0 = np.clip(th_prior[idx], lo, hi)
     sd_prior = (hi - lo) / 4.0
 
-    def stack(gs):
-        A = np.vstack([a for g in gs for a, _, _ in g])
-        b = np.concatenate([bb for g in gs for _, bb, _ in g])
-        return A[:, idx], b - A[:, fixed] @ th[fixed]
+    def solve(pick: Sequence[int], scl):
+        e = [energy[i] for i in pick]
+        smp = [samples[i] for i in pick]
+        ge = None
+        if e:
+            A = np.vstack([a for a, _ in e])
+            b = np.concatenate([bb for _, bb in e])
+            ge = (A[:, idx], b - A[:, fixed] @ th[fixed], len(b))
+        gs = None
+        got = [x for x in smp if x is not None]
+        if got:
+            A = np.vstack([a for a, _ in got])
+            b = np.concatenate([bb for _, bb in got])
+            gs = (A[:, idx], b - A[:, fixed] @ th[fixed], len(got))
+        used = [g for g in (ge, gs) if g is not None]
+        if scl is None:  # each group's noise scale from a fit without priors (never below 0.5 %)
+            first = lsq_linear(np.vstack([g[0] for g in used]), np.concatenate([g[1] for g in used]),
+                               bounds=(lo, hi))
+            scl = [max(math.sqrt(float(np.sum((A @ first.x - b) ** 2)) / max(n, 1)), 0.005)
+                   for A, b, n in used]
+        Aw = np.vstack([*(A / s_g for (A, _, _), s_g in zip(used, scl, strict=True)),
+                        np.diag(1.0 / sd_prior)])
+        bw = np.concatenate([*(b / s_g for (_, b, _), s_g in zip(used, scl, strict=True)),
+                             x0 / sd_prior])
+        return lsq_linear(Aw, bw, bounds=(lo, hi)), Aw, list(scl)
 
-    # each group's noise scale from a fit without priors (never below 0.5 %): a group of
-    # noisy rows (the samples: wind, transients) weighs less than the energies
-    used = [g for g in groups if g]
-    if scales is None:
-        A_all, b_all = stack(used)
-        first = lsq_linear(A_all, b_all, bounds=(lo, hi))
-        scales = []
-        for g in used:
-            A_g, b_g = stack([g])
-            n_g = sum(n for _, _, n in g)
-            scales.append(max(math.sqrt(float(np.sum((A_g @ first.x - b_g) ** 2)) / max(n_g, 1)), 0.005))
-    Aw_parts, bw_parts = [], []
-    for g, s_g in zip(used, scales, strict=True):
-        A_g, b_g = stack([g])
-        Aw_parts.append(A_g / s_g)
-        bw_parts.append(b_g / s_g)
-    Aw = np.vstack([*Aw_parts, np.diag(1.0 / sd_prior)])
-    bw = np.concatenate([*bw_parts, x0 / sd_prior])
-    sol = lsq_linear(Aw, bw, bounds=(lo, hi))
-    cov = np.linalg.pinv(Aw.T @ Aw)
-    sd = np.sqrt(np.maximum(np.diag(cov), 0.0))
+    everyone = list(range(len(cases)))
+    sol, Aw, scales = solve(everyone, scales)
+    if bootstrap > 0 and len(cases) >= MIN_BOOTSTRAP:
+        rng = np.random.default_rng(seed)
+        draws = np.array([solve(rng.integers(0, len(cases), len(cases)), scales)[0].x
+                          for _ in range(bootstrap)])
+        sd = draws.std(axis=0)
+        lo_b, hi_b = np.percentile(draws, 2.5, axis=0), np.percentile(draws, 97.5, axis=0)
+    else:
+        cov = np.linalg.pinv(Aw.T @ Aw)
+        sd = np.sqrt(np.maximum(np.diag(cov), 0.0))
+        lo_b = np.maximum(sol.x - 1.96 * sd, lo)
+        hi_b = np.minimum(sol.x + 1.96 * sd, hi)
     values, identified, intervals = {}, {}, {}
     for k, i in enumerate(idx):
         name = THETA[i]
         values[name] = float(_to_param(name, sol.x[k]))
         identified[name] = bool(sd[k] <= 0.5 * sd_prior[k])
-        a = _to_param(name, max(sol.x[k] - 1.96 * sd[k], lo[k]))
-        z = _to_param(name, min(sol.x[k] + 1.96 * sd[k], hi[k]))
+        a, z = _to_param(name, lo_b[k]), _to_param(name, hi_b[k])
         intervals[name] = (float(min(a, z)), float(max(a, z)))
     return PowerFit(values, identified, intervals, float(sol.cost), tuple(scales))

@@ -116,12 +116,14 @@ def battery_warnings(energy_kj: float, vehicle: Vehicle, sorties: list[float] | 
     return []
 
 
-def fly_mission(mission: Mission, vehicle: Vehicle | str, payload_kg: float = 0.0) -> FlightReport:
-    """Predict the flight of `mission` by `vehicle` (profile or name/file) with `payload_kg`;
-    a flight beyond the usable battery (or into its reserve) is warned about."""
+def fly_mission(mission: Mission, vehicle: Vehicle | str, payload_kg: float = 0.0, *,
+                wind=None) -> FlightReport:
+    """Predict the flight of `mission` by `vehicle` (profile or name/file) with `payload_kg`
+    in `wind` ((east, north) [m/s] of the air mass; None: calm); a flight beyond the usable
+    battery (or into its reserve) is warned about."""
     v = load_vehicle(vehicle)
     route = build_route(mission, v)
-    tr = solve(route, v, payload_kg)
+    tr = solve(route, v, payload_kg, wind=wind)
     warnings = [*route.warnings, *battery_warnings(tr.energy_kj, v)]
     return FlightReport(v, float(payload_kg), tr, tuple(warnings))
 
