@@ -2,9 +2,12 @@
 write the tables of docs/flight-model.md: per flight, measured vs predicted time and energy of
 every energy model (linear, zeng, difranco, flight), fit residuals and held-out errors.
 
-    python tools/flight_models.py [--shared DIR] [--write-profiles] [--folds K] [--out FILE.md]
+    python tools/flight_models.py [--shared DIR] [--write-profiles] [--folds K]
+                                  [--grouped M100.json] [--out FILE.md]
 
-Without --write-profiles the shipped profiles are only evaluated. The flight window of each
+Without --write-profiles the shipped profiles are only evaluated. --grouped takes the output of
+``eaoa calibrate … --vehicle m100 --cv group --json`` and adds, per M100 flight, its held-out
+errors with its whole speed, payload and altitude held out (instead of recomputing them). The flight window of each
 data set follows its README: the Iris+ *mission* (first → last NAV_WAYPOINT reached, from the
 CMD events), the M100 *flight* (samples above 250 W). The older models have one speed: the
 Iris+ missions are charged at the length-weighted mean of their commanded leg speeds, the M100
@@ -71,14 +74,32 @@ def pct(a: float, b: float) -> str:
     return f"{100 * (a - b) / b:+.1f}"
 
 
-def table(cases, vehicle, fit_res, cv_res) -> list[str]:
+def grouped_errors(path: str | None) -> dict[str, dict[str, tuple[float, float]]]:
+    """flight → condition → (time, energy) held-out error [%] from a grouped-validation JSON."""
+    if not path:
+        return {}
+    import json
+
+    out: dict[str, dict[str, tuple[float, float]]] = {}
+    for g in json.loads(FsPath(path).read_text(encoding="utf-8"))["grouped_validation"]:
+        for f in g["flights"]:
+            out.setdefault(f["flight"], {})[g["condition"]] = (f["time_error_pct"], f["energy_error_pct"])
+    return out
+
+
+GROUPS = ("speed", "payload", "altitude")
+
+
+def table(cases, vehicle, fit_res, cv_res, grouped=None) -> list[str]:
+    grouped = grouped or {}
     lines = [
         "| flight | payload [kg] | window | measured t [s] / E [kJ] | linear E (err %) | zeng E (err %) "
         "| difranco E (err %) | τ [s] (err %) | flight t [s] (err %) | flight E [kJ] (err %) "
-        "| held-out t / E err % |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "|" + (" held out speed / payload / altitude: t err % | E err % |" if grouped
+               else " held-out t / E err % |"),
+        "|---|---|---|---|---|---|---|---|---|---|" + ("---|---|" if grouped else "---|"),
     ]
-    for case, r, c in zip(cases, fit_res, cv_res, strict=True):
+    for case, r, c in zip(cases, fit_res, cv_res or [None] * len(cases), strict=True):
         old = older_models(case, vehicle)
         tm, em = case.measured.time_s, case.measured.energy_kj
         cells = [case.name, f"{case.payload_kg:g}", case.window, f"{tm:.1f} / {em:.1f}"]
@@ -89,7 +110,12 @@ def table(cases, vehicle, fit_res, cv_res) -> list[str]:
         cells.append(f"{tau:.1f} ({pct(tau, tm)})")
         cells.append(f"{r.time_s:.1f} ({pct(r.time_s, tm)})")
         cells.append(f"{r.energy_kj:.1f} ({pct(r.energy_kj, em)})")
-        cells.append(f"{100 * c.time_err:+.1f} / {100 * c.energy_err:+.1f}")
+        if not grouped:
+            cells.append(f"{100 * c.time_err:+.1f} / {100 * c.energy_err:+.1f}")
+        else:
+            g = grouped.get(case.name, {})
+            for k in (0, 1):
+                cells.append(" / ".join(f"{g[n][k]:+.1f}" if n in g else "–" for n in GROUPS))
         lines.append("| " + " | ".join(cells) + " |")
     return lines
 
@@ -104,6 +130,8 @@ def summary_lines(name, cases, vehicle, fit_res, cv_res) -> list[str]:
     t = [100 * (r["linear"][0] - c.measured.time_s) / c.measured.time_s for r, c in zip(rows, cases, strict=True)]
     out.append(f"- {name}, τ (Eq. 11): time error median {np.median(t):+.1f} % (range {min(t):+.1f} … {max(t):+.1f} %)")
     for label, res in (("fit residuals", fit_res), ("held-out (cross-validation)", cv_res)):
+        if res is None:
+            continue
         s = summary(res)
         out.append(f"- {name}, `flight` {label}: |energy error| median {s['energy_median_pct']:.2f} %, "
                    f"90th pct {s['energy_p90_pct']:.2f} %, max {s['energy_max_pct']:.2f} %; |time error| "
@@ -117,6 +145,7 @@ def main() -> None:
     ap.add_argument("--shared", help="the flights folder (default ../shared/data/flights)")
     ap.add_argument("--write-profiles", action="store_true", help="refit and write the built-ins")
     ap.add_argument("--folds", type=int, default=8, help="folds of the M100 cross-validation (0: leave-one-out)")
+    ap.add_argument("--grouped", help="eaoa calibrate --cv group --json output of the M100 flights")
     ap.add_argument("--out", help="write the markdown here (default: stdout)")
     args = ap.parse_args()
     base = shared_dir(args.shared)
@@ -131,11 +160,13 @@ def main() -> None:
             (ROOT / "src" / "eaoa" / "flight" / "profiles" / f"{name}.yaml").write_text(
                 dump_vehicle(vehicle), encoding="utf-8")
         fit_res = residuals(cases, vehicle)
-        cv_res = cross_validate(cases, start, folds=folds)
+        grouped = grouped_errors(args.grouped) if name == "m100" else None
+        # with the grouped figures, k-fold (which keeps every condition in the fit) is left out
+        cv_res = None if grouped else cross_validate(cases, start, folds=folds)
         md.append(f"#### {name}\n")
         md.extend(summary_lines(name, cases, vehicle, fit_res, cv_res))
         md.append("")
-        md.extend(table(cases, vehicle, fit_res, cv_res))
+        md.extend(table(cases, vehicle, fit_res, cv_res, grouped))
         md.append("")
     text = "\n".join(md) + "\n"
     if args.out:

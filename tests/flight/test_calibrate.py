@@ -195,20 +195,3 @@ def test_m100_held_out_payload_energy(held):
     err = np.array([r.energy_err for r in residuals([c for c in cases if c.payload_kg == held], fitted)])
     assert np.median(np.abs(err)) <= 0.025, err
     assert abs(err.mean()) <= 0.015, err.mean()
-
-
-@needs_shared
-def test_m100_log_wind_matches_its_anemometer_in_hover():
-    """The wind fitted to a CMU flight's anemometer over its legs equals what the anemometer
-    reads while the drone hovers at altitude (where air speed = wind speed), within 1 m/s."""
-    from eaoa.flight.logs import read_log
-
-    for n in ("84", "86", "126"):
-        path = SHARED / "cmu-m100" / "logs" / f"{n}.csv"
-        log = read_log(path)
-        d = np.genfromtxt(path, delimiter=",", names=True)
-        vh = np.hypot(d["velocity_x"], d["velocity_y"])
-        z = d["position_z"] - d["position_z"][0]
-        still = (vh < 0.3) & (z > 0.8 * z.max())
-        assert still.sum() > 10
-        assert math.hypot(*log.wind) == pytest.approx(float(np.median(d["wind_speed"][still])), abs=1.0)

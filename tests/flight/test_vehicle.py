@@ -108,3 +108,16 @@ def test_builtin_power_parameters_have_ranges_priors_and_fit_info(name):
         assert lo <= getattr(v, k) <= hi and k in v.priors
         assert k in v.identified and k in v.intervals
     assert 0 < v.range_of("climb_efficiency")[0] and v.range_of("climb_efficiency")[1] < 1
+
+
+def test_profile_without_wake_share_loads_with_the_isolated_rotor(tmp_path):
+    """Profiles written before `wake_share` existed stay valid: β = 0, sourced as a default."""
+    path = _write(tmp_path, lambda d: d["parameters"].pop("wake_share"))
+    v = load_vehicle(path)
+    assert v.wake_share == 0.0 and "default" in v.sources["wake_share"]
+
+
+def test_wake_share_of_one_or_more_is_refused(tmp_path):
+    path = _write(tmp_path, lambda d: d["parameters"]["wake_share"].update(value=1.0))
+    with pytest.raises(UserInputError, match=r"wake_share = 1 1 is outside its physical range"):
+        load_vehicle(path)

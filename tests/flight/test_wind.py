@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from eaoa.flight.fly import fly_mission
-from eaoa.flight.logs import mean_wind, wind_from_air_speed
+from eaoa.flight.logs import mean_wind
 from eaoa.flight.mission import mission_from_path, read_mission
 from eaoa.flight.vehicle import load_vehicle
 
@@ -34,19 +34,6 @@ def test_an_ekf_that_does_not_estimate_wind_logs_none():
     assert mean_wind(np.zeros(50), np.zeros(50)) is None
     assert mean_wind([], []) is None
     assert mean_wind([1.0, 3.0], [-2.0, -2.0]) == pytest.approx((-2.0, 2.0))  # (east, north)
-
-
-def test_wind_from_an_anemometer_recovers_the_wind():
-    """A synthetic out-and-back flight at 8 m/s in a wind of (3, −2) m/s: the anemometer reads
-    |v_ground − W|; the fit finds W without any angle convention."""
-    t = np.arange(0.0, 120.0, 0.2)
-    x = np.where(t < 60, 8.0 * t, 8.0 * (120 - t))
-    y = np.where((t > 20) & (t < 40), 4.0 * (t - 20), np.where(t >= 40, 80.0, 0.0)) * (t < 60)
-    z = np.full_like(t, 50.0)
-    ve, vn = np.gradient(x, t), np.gradient(y, t)
-    air = np.hypot(ve - 3.0, vn + 2.0)
-    got = wind_from_air_speed(t, x, y, z, air)
-    assert got == pytest.approx((3.0, -2.0), abs=0.15)
 
 
 def test_head_and_tail_wind_cost_more_than_calm_at_speed(tmp_path):

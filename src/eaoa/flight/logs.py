@@ -58,8 +58,7 @@ class FlightLog:
     lon0: float = math.nan
     ground_speed: np.ndarray | None = None  #: the log's own horizontal speed at t_pos [m/s]
     #: the wind over the flight, (east, north) [m/s] of the air mass (where it blows to), from
-    #: the log's own estimate (ArduPilot EKF VWN/VWE, PX4 wind topic, the CMU anemometer); None
-    #: when the log has none
+    #: the log's own estimate (ArduPilot EKF VWN/VWE, PX4 wind topic); None when it has none
     wind: tuple[float, float] | None = None
 
     @property
@@ -151,36 +150,7 @@ def mean_wind(north, east) -> tuple[float, float] | None:
     return float(np.mean(ve[ok])), float(np.mean(vn[ok]))
 
 
-def wind_from_air_speed(t, x, y, z, air) -> tuple[float, float] | None:
-    """The constant wind (east, north) [m/s] that best explains an onboard anemometer's
-    horizontal air speed `air` [m/s] over the flight, |v_ground − W| ≈ air (least squares over
-    the samples above half the greatest height, ground velocity from the positions smoothed
-    over 1 s): no sensor angle convention needed, the legs' headings tell the direction."""
-    from scipy.optimize import least_squares
-
-    t, x, y, z, air = (np.asarray(a, float) for a in (t, x, y, z, air))
-    if len(t) < 20 or not np.all(np.isfinite(air)):
-        return None
-    dt = float(np.median(np.diff(t)))
-    n = max(round(1.0 / dt), 1)
-    k = np.ones(n) / n
-    ve = np.convolve(np.gradient(x, t), k, mode="same")
-    vn = np.convolve(np.gradient(y, t), k, mode="same")
-    a = np.convolve(air, k, mode="same")
-    up = z > 0.5 * float(np.max(z))
-    if up.sum() < 20:
-        return None
-    ve, vn, a = ve[up], vn[up], a[up]
-
-    def res(w):
-        return np.hypot(ve - w[0], vn - w[1]) - a
-
-    sol = least_squares(res, np.zeros(2), loss="soft_l1", f_scale=1.0)
-    return float(sol.x[0]), float(sol.x[1])
-
-
-def _local(source, layout, tp, p, tg, lat, lon, alt, events=(), speed=None, wind=None,
-           air=None) -> FlightLog:
+def _local(source, layout, tp, p, tg, lat, lon, alt, events=(), speed=None, wind=None) -> FlightLog:
     tp, p = np.asarray(tp, float), np.asarray(p, float)
     tg, lat, lon, alt = (np.asarray(a, float) for a in (tg, lat, lon, alt))
     _all_finite(source, (tp, p, tg, lat, lon, alt,
@@ -207,10 +177,6 @@ def _local(source, layout, tp, p, tg, lat, lon, alt, events=(), speed=None, wind
     else:
         x = y = z = np.zeros(0)
         lat0 = lon0 = math.nan
-    if air is not None and wind is None and len(tg):  # an anemometer's air speed at the fixes
-        air = np.asarray(air, float)
-        if len(air) == len(good):
-            wind = wind_from_air_speed(tg, x, y, z, air[good][order][once])
     return FlightLog(source, layout, tp, p, tg, x, y, z, tuple(events), lat0, lon0, spd, wind)
 
 
@@ -368,9 +334,11 @@ def _read_cmu(path: str) -> FlightLog:
     speed = None
     if {"velocity_x", "velocity_y"} <= set(names):
         speed = np.hypot(d["velocity_x"], d["velocity_y"])
-    air = d["wind_speed"] if "wind_speed" in names else None  # the onboard anemometer
+    # no wind: the onboard anemometer (wind_speed, wind_angle) reads the rotors' wash — fitted
+    # as offset + gain·|v_ground − W| it gives +1…4 m/s and 0.6…0.9, and W's direction changes
+    # with the model; flown in the wind it suggests, the M100 held-out p90 grows (docs/flight-model.md)
     return _local(path, "cmu", tp, p, d["time"], d["position_y"], d["position_x"], d["position_z"],
-                  speed=speed, air=air)
+                  speed=speed)
 
 
 def read_log(path: str | FsPath) -> FlightLog:

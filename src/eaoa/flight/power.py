@@ -82,17 +82,19 @@ def _climb_rise(v_hover2: np.ndarray, va2: np.ndarray, vz: np.ndarray, vi0: np.n
     x²·(Va² + (vz + x)²) = v_h⁴, by Newton's method from x = v_i(Va, 0) (above the root; the
     left side is increasing and convex there, so the steps fall monotonically onto it)."""
     up = vz > 0.0
+    out = np.zeros(np.shape(vz))
     if not np.any(up):
-        return np.zeros(np.shape(vz))
-    vz = np.where(up, vz, 0.0)
-    x = vi0
-    vh4 = v_hover2 * v_hover2
+        return out
+    vh2, va2u, vzu, vi = v_hover2[up], va2[up], vz[up], vi0[up]  # only the climbing samples
+    x = vi
+    vh4 = vh2 * vh2
     for _ in range(6):
-        s = va2 + (vz + x) ** 2
+        s = va2u + (vzu + x) ** 2
         g = x * x * s - vh4
-        dg = 2.0 * x * s + 2.0 * x * x * (vz + x)
+        dg = 2.0 * x * s + 2.0 * x * x * (vzu + x)
         x = np.maximum(x - g / np.maximum(dg, 1e-12), 0.0)
-    return np.where(up, vz + x - vi0, 0.0)
+    out[up] = vzu + x - vi
+    return out
 
 
 def _motion(v: Vehicle, payload_kg: float, speed_h, accel_h, speed_z, accel_z, air_h):

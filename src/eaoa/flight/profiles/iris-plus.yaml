@@ -95,7 +95,7 @@ parameters:
     unit: deg/s
     source: assumed (ArduCopter-class yaw rate); used only at stops, none in these missions
   induced_factor:
-    value: 2.01322
+    value: 2.01379
     unit: '1'
     source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
       with priors)'
@@ -106,9 +106,13 @@ parameters:
     identified: false
     interval:
     - 1.5
-    - 2.78709
+    - 2.78759
+  wake_share:
+    value: 0.0
+    unit: '1'
+    source: 'default: forward flight relieves all induced power (Glauert''s inflow)'
   profile_power:
-    value: 102.715
+    value: 102.684
     unit: W
     source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
       with priors)'
@@ -118,14 +122,14 @@ parameters:
     prior: 100.0
     identified: false
     interval:
-    - 58.2634
+    - 58.2357
     - 120.0
   tip_speed:
     value: 120.0
     unit: m/s
     source: 9.5 in props at ~9500 rpm hover
   drag_area:
-    value: 0.00674433
+    value: 0.00672753
     unit: m^2
     source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
       with priors)'
@@ -136,9 +140,9 @@ parameters:
     identified: false
     interval:
     - 0.005
-    - 0.0525076
+    - 0.0524899
   accel_factor:
-    value: 0.725367
+    value: 0.725319
     unit: '1'
     source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
       with priors)'
@@ -149,9 +153,9 @@ parameters:
     identified: false
     interval:
     - 0.3
-    - 2.04313
+    - 2.04306
   climb_efficiency:
-    value: 0.708099
+    value: 0.704325
     unit: '1'
     source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
       with priors)'
@@ -161,15 +165,20 @@ parameters:
     prior: 0.7
     identified: false
     interval:
-    - 0.301591
+    - 0.300785
     - 0.9
   descent_factor:
-    value: 0.2
+    value: 0.1999
     unit: '1'
-    source: 'assumed: a fifth of m·g·|vz| saved in descent'
+    source: 'fitted on 2 flight(s): 2017-10-18_energy14, 2017-10-18_normal29 (logged power and energies, bounded least squares
+      with priors)'
     range:
     - 0.0
     - 0.5
+    identified: false
+    interval:
+    - 0.0
+    - 0.444894
   avionics_power:
     value: 6.0
     unit: W
