@@ -30,48 +30,48 @@ parameters:
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
     identified: true
     interval:
-    - 2.07541
-    - 2.10561
+    - 2.07593
+    - 2.10509
   jerk:
     value: 15.22
     unit: m/s^3
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
     identified: true
     interval:
-    - 10.3682
-    - 20.0718
+    - 10.4101
+    - 20.0299
   accel_z:
     value: 3.87787
     unit: m/s^2
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
     identified: true
     interval:
-    - 3.82715
-    - 3.92858
+    - 3.79757
+    - 3.95817
   climb_speed:
     value: 3.15072
     unit: m/s
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
     identified: true
     interval:
-    - 3.1439
-    - 3.15755
+    - 3.14411
+    - 3.15733
   descent_speed:
     value: 2.62362
     unit: m/s
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
     identified: true
     interval:
-    - 2.61582
-    - 2.63142
+    - 2.61593
+    - 2.63131
   land_speed:
     value: 0.948664
     unit: m/s
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
     identified: true
     interval:
-    - 0.945286
-    - 0.952041
+    - 0.945193
+    - 0.952135
   land_slow_alt:
     value: 20.0
     unit: m
@@ -82,8 +82,8 @@ parameters:
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
     identified: true
     interval:
-    - 4.58406
-    - 4.67611
+    - 4.5847
+    - 4.67546
   rtl_alt:
     value: 20.0
     unit: m
@@ -101,19 +101,19 @@ parameters:
     unit: '1'
     source: 'unused: the M100 stops at waypoints'
   stop_settle:
-    value: 0.0696587
+    value: 0.1
     unit: s
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (speed series and times, least squares)'
     identified: true
     interval:
-    - 0.042463
-    - 0.0968544
+    - 0.072718
+    - 0.127282
   yaw_rate:
     value: 90.0
     unit: deg/s
     source: assumed DJI yaw rate; one route only, so its share of the stop time is not identifiable
   induced_factor:
-    value: 1.95284
+    value: 1.93923
     unit: '1'
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
       priors)'
@@ -123,18 +123,23 @@ parameters:
     prior: 1.8
     identified: true
     interval:
-    - 1.77369
-    - 2.13199
+    - 1.84326
+    - 1.96909
   wake_share:
-    value: 0.5
+    value: 0.475078
     unit: '1'
-    source: 'prior: half the induced power not relieved by forward flight'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
+      priors)'
     range:
     - 0.0
     - 0.9
     prior: 0.5
+    identified: false
+    interval:
+    - 0.193
+    - 0.753933
   profile_power:
-    value: 2.8806
+    value: 1.28198e-09
     unit: W
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
       priors)'
@@ -145,13 +150,13 @@ parameters:
     identified: true
     interval:
     - 0.0
-    - 45.7173
+    - 25.4592
   tip_speed:
     value: 140.0
     unit: m/s
     source: 13 in props
   drag_area:
-    value: 0.199775
+    value: 0.0854883
     unit: m^2
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
       priors)'
@@ -161,10 +166,10 @@ parameters:
     prior: 0.2
     identified: true
     interval:
-    - 0.148543
-    - 0.251008
+    - 0.037919
+    - 0.115871
   accel_factor:
-    value: 1.21563
+    value: 1.09779
     unit: '1'
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
       priors)'
@@ -172,12 +177,12 @@ parameters:
     - 0.3
     - 3.0
     prior: 1.0
-    identified: false
+    identified: true
     interval:
-    - 0.360947
-    - 2.07032
+    - 0.971357
+    - 1.21879
   climb_efficiency:
-    value: 0.95
+    value: 0.745693
     unit: '1'
     source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
       priors)'
@@ -187,16 +192,21 @@ parameters:
     prior: 0.7
     identified: true
     interval:
-    - 0.741111
-    - 0.95
+    - 0.628391
+    - 0.905569
   descent_factor:
-    value: 0.2
+    value: 0.152456
     unit: '1'
-    source: 'assumed: a fifth of m·g·|vz| saved in descent'
+    source: 'fitted on 56 flight(s): 8, 10, 12, 77, 84, 85, 86, 98 … (logged power and energies, bounded least squares with
+      priors)'
     range:
     - 0.0
     - 0.5
     prior: 0.2
+    identified: true
+    interval:
+    - 0.085974
+    - 0.220102
   avionics_power:
     value: 30.0
     unit: W
