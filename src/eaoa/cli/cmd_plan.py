@@ -44,7 +44,7 @@ def plan(
 
     quiet_logging()
     sc = scenario  # loaded by the argument's callback
-    chosen = _vehicle(sc, vehicle, payload)  # checked before planning: nothing written on error
+    chosen, defaulted = _vehicle(sc, vehicle, payload)  # checked before planning: nothing written on error
     with progress_bar(enabled=not (quiet or json_out)) as tick:
         result = compare(sc, method, progress=tick)
     if not json_out:  # with --json they are the document's "warnings"; after planning, so that
@@ -59,6 +59,8 @@ def plan(
         sorties = {name: _sorties(sc, o, rep) for name, o in result.outcomes.items()
                    if (rep := flights[name]) is not None}
         flights = {name: _with_sorties(rep, sorties.get(name)) for name, rep in flights.items()}
+        if defaulted:  # a flight nobody asked for: its caveats stay in the caption, not warnings
+            flights = {name: _quiet(rep) for name, rep in flights.items()}
     if out:
         from eaoa.export.outputs import write_outputs
 
@@ -100,9 +102,19 @@ def plan(
 DEFAULT_VEHICLE = "iris-plus"
 
 
+def _quiet(rep):
+    """`rep` without its 'predicted flight:' notes (the battery warning stays)."""
+    if rep is None:
+        return None
+    from dataclasses import replace
+
+    return replace(rep, warnings=tuple(w for w in rep.warnings if not w.startswith("predicted flight:")))
+
+
 def _vehicle(sc, vehicle: str | None, payload: float | None):
-    """(profile, payload [kg]) that fly the plan, or None (`--vehicle none`); `UserInputError`
-    for a bad value."""
+    """((profile, payload [kg]) that fly the plan, or None for `--vehicle none`; whether it is
+    `DEFAULT_VEHICLE`, named by neither the option nor the scenario); `UserInputError` for a
+    bad value."""
     import math
 
     from eaoa.errors import UserInputError
@@ -111,15 +123,17 @@ def _vehicle(sc, vehicle: str | None, payload: float | None):
 
     if payload is not None and not (math.isfinite(payload) and payload >= 0):
         raise UserInputError(f"--payload: must be a finite number >= 0 kg, got {payload!r}")
+    defaulted = False
     if vehicle == "none":
         chosen = None
     else:
         chosen = scenario_vehicle(sc, vehicle, payload)
         if chosen is None:
             chosen = load_vehicle(DEFAULT_VEHICLE), 0.0 if payload is None else float(payload)
+            defaulted = True
     if chosen is None and payload is not None:
         raise UserInputError("--payload needs a vehicle: --vehicle none flies none")
-    return chosen
+    return chosen, defaulted
 
 
 def _sorties(sc, outcome, rep):
