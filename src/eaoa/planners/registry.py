@@ -18,6 +18,7 @@ from eaoa.planners.basic_edge import BasicEdgePolicy
 from eaoa.planners.context import PlanContext
 from eaoa.planners.discard import plan_discard
 from eaoa.planners.eaoa import EaoaPolicy
+from eaoa.planners.eaoa_energy import EnergyChoicePlanner
 from eaoa.planners.egcpp import plan_egcpp
 from eaoa.planners.flyover import FlyoverPolicy
 from eaoa.planners.runs import cell_obstacle_mask
@@ -98,10 +99,11 @@ PLANNERS: dict[str, Planner] = {
     "egcpp": EgcppPlanner(),
     "flyover": WalkPlanner(FlyoverPolicy()),
 }
-#: Beyond SPEC §6: EAOA choosing, among the free windows, the one of least detour energy; the
-#: basic approach stepping to the cell's edge as the paper's Figure 1 and Table 1 draw it.
+#: Beyond SPEC §6: EAOA choosing, among every way past each run, the sequence of least energy
+#: under the scenario's model (SPEC §18); the basic approach stepping to the cell's edge as the
+#: paper's Figure 1 and Table 1 draw it.
 EXTRA_METHODS: dict[str, Planner] = {
-    "eaoa-energy": WalkPlanner(EaoaPolicy("eaoa-energy", "optimal", "energy")),
+    "eaoa-energy": EnergyChoicePlanner(),
     "basic-edge": WalkPlanner(BasicEdgePolicy()),
 }
 ALL_METHODS = tuple(PLANNERS)

@@ -23,6 +23,7 @@ __all__ = [
     "RunOutcome",
     "SearchStats",
     "Target",
+    "WayPast",
 ]
 
 
@@ -83,6 +84,28 @@ class ObstacleRef:
         return f"{self.kind} {self.name!r}" if self.name else self.kind
 
 
+@dataclass(frozen=True)
+class WayPast:
+    """One way past a blocked run that a choosing method (``eaoa-energy``, SPEC §18) priced.
+
+    ``label`` names where it goes (``"eaoa"``, ``"window-2"``, ``"flyover"``, ``"basic-left"``,
+    ``"edge-right"``, ``"route-2d"``, ``"leave"``…), ``shape`` how it is flown, ``price_kj`` its
+    energy under the scenario's model (the legs and turns it changes, from the vertex before it
+    to the one after) [kJ], ``unseen`` the run's cells it leaves unseen, ``taken`` whether it
+    was chosen.
+    """
+
+    label: str
+    shape: BypassShape
+    price_kj: float
+    unseen: int
+    taken: bool = False
+
+    def as_json(self) -> dict:
+        return {"label": self.label, "shape": str(self.shape), "price_kj": float(self.price_kj),
+                "unseen_cells": int(self.unseen), "taken": bool(self.taken)}
+
+
 @dataclass(frozen=True, eq=False)
 class RunOutcome:
     """What the planner did with one blocked run (SPEC §4–6).
@@ -96,6 +119,7 @@ class RunOutcome:
     target : the position on P the bypass flies to (None for ``route-2d``, ``ceiling``, ``none``)
     decision : the frontal-view decision behind the target (frontal methods), else None
     notes : what else the method or the walk has to say (e.g. a cheaper 2-D detour was flown)
+    choices : the ways past it a choosing method priced, the taken one marked (else empty)
     """
 
     cells: tuple[tuple[int, int], ...]
@@ -104,6 +128,7 @@ class RunOutcome:
     target: Target | None = None
     decision: Decision | None = None
     notes: tuple[str, ...] = ()
+    choices: tuple[WayPast, ...] = ()
 
     @property
     def label(self) -> str:

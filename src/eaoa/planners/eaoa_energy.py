@@ -1,0 +1,389 @@
+"""Method `eaoa-energy` (beyond the paper; SPEC §18): every way past each blocked run, priced by
+the scenario's energy model, chosen jointly.
+
+For each blocked run (the frontal test of `eaoa`) the candidates are the ways the other
+bypassing methods pass it, and more:
+
+- the free windows of the frontal frame Γ: `eaoa`'s (the paper's search), `eaoa-optimal`'s
+  (the nearest free window), the cheapest under the model (``window-energy``), and the
+  cheapest window of each of the `REGIONS` cheapest connected regions of free windows
+  (``window-1``…; a region is a set of free windows touching at half-cell steps: a gap to
+  the left, one to the right, the air above);
+- the climb over (`flyover`'s target), the 2-D sides of `basic` and the cell edges of
+  `basic-edge`, each flown as the walk flies a target (S held across the run: ``direct``,
+  ``held`` or ``boxed``, the first admissible, `eaoa.planners.detour`);
+- the level route round the footprints (``route-2d``);
+- leaving the run's cells uncovered (``leave``, the walk's `_skip`) — only where no way
+  that covers them is admissible (coverage comes first, so it could never be taken then).
+
+Every candidate is spliced and checked as the walk checks its bypasses (`PathChecker`, SPEC §8
+and §14; all of a run's candidate polylines in one query) and priced by the scenario's energy
+model over the legs and turns it changes — from the vertex before it to the one after, the
+turns where it joins the path included (`eaoa.planners.pricing`: the flight model of SPEC §13
+with the vehicle and payload for ``model: flight``). Its coverage is the number of the run's
+cells it leaves unseen (a ``leave``, or a bypass passing cells more than half a cell aside).
+
+The choice over the sequence of runs is a dynamic programme (`eaoa.planners.choose`): a run
+chained to the one before starts where that bypass left the UAV, and two runs that share a
+vertex share the turn there, so the price of a candidate depends on the candidate before it;
+the DP's state is that candidate, and its choice is exact over the candidate set — coverage
+first, then energy, ties to the earlier candidate (in the order above).
+
+The guarantee (SPEC §18, checked in the tests and the batch summary): at equal coverage, the
+whole-flight energy of `eaoa-energy` is at most that of `eaoa`, `eaoa-optimal`, `basic`,
+`basic-edge` and `flyover` (+0.1 %). Under a segment-wise model (``linear``, ``zeng``,
+``difranco``) and the flight model of a vehicle that stops at its waypoints the pieces' prices
+add up to the path's energy exactly, so the DP's optimum is the cheapest path over the
+candidates; for a vehicle that passes its waypoints (the Iris+) the prices are those of the
+pieces flown from rest to rest between their neighbours — close, not additive. The
+frontal methods' own ways are among the candidates of each run; `basic` and `basic-edge` see
+longer runs (the top view marks cells whose obstacle stands below the flight), which
+`eaoa-energy` flies straight or passes by the same sides.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+import shapely
+from scipy import ndimage
+
+from eaoa.avoidance.decide import decide
+from eaoa.avoidance.objective import Candidates, CostFn, energy_objective
+from eaoa.avoidance.optimal import free_windows
+from eaoa.avoidance.types import Decision
+from eaoa.errors import InfeasibleError
+from eaoa.frontal.heatmap import heatmap_from_scene
+from eaoa.planners.basic import basic_targets
+from eaoa.planners.choose import choose
+from eaoa.planners.context import PlanContext
+from eaoa.planners.detour import Bypass, _extent, _shapes, anchor_options, route_2d, splice
+from eaoa.planners.eaoa import _nfz_walls, frame_for
+from eaoa.planners.flyover import FlyoverPolicy
+from eaoa.planners.pricing import Piece, price_pieces
+from eaoa.planners.runs import blocked_runs, blocked_visits
+from eaoa.planners.types import BlockTest, PlanResult, Target, WayPast
+from eaoa.planners.walk import (
+    Proposal,
+    RunContext,
+    _anchor_vertices,
+    _cells,
+    _checked,
+    _outcome,
+    _Settled,
+    _skip_or_leave,
+    _Step,
+    _steps,
+    _unseen_cells,
+    corridor,
+)
+from eaoa.topview.plan import scenario_cell_size
+from eaoa.topview.types import CoveragePlan
+
+__all__ = ["REGIONS", "EnergyChoicePlanner", "EnergyChoicePolicy", "window_cost"]
+
+#: How many regions of free windows give their cheapest window as a candidate.
+REGIONS = 4
+
+
+def window_cost(ctx: PlanContext, h: float) -> CostFn:
+    """The detour A → S → A″ to a window at (Δs, Δz) from the drone, priced by the scenario's
+    model over A − h·u → A → S → A″ → A″ + h·u (as `model_detour_cost`), every window in one
+    vectorised call (`price_pieces`) [kJ]."""
+    sc = ctx.scenario
+    v, w = sc.uav.speed, sc.uav.rotation_rate
+    H = sc.uav.altitude
+
+    def cost(ds, dz):
+        ds, dz = np.broadcast_arrays(np.asarray(ds, dtype=float), np.asarray(dz, dtype=float))
+        flat_s, flat_z = ds.ravel(), dz.ravel()
+        pts = np.zeros((len(flat_s), 5, 3))
+        pts[:, :, 0] = np.array([-h, 0.0, h, 2 * h, 3 * h])
+        pts[:, :, 2] = H
+        pts[:, 2, 1] = flat_s
+        pts[:, 2, 2] = H + flat_z
+        pieces = [Piece(p, 1, 3) for p in pts]
+        return price_pieces(ctx.energy, pieces, v, w).reshape(ds.shape)
+
+    return cost
+
+
+def _region_targets(decision: Decision, cost: CostFn, count: int, H: float) -> list[Target]:
+    """The cheapest window of each of the ``count`` cheapest regions of free windows (ties:
+    the nearer window, then the module's rule of `eaoa.avoidance.objective`)."""
+    hm = decision.heatmap
+    if hm is None or not decision.blocked or count <= 0:
+        return []
+    rows, cols = free_windows(hm.sub == 0)
+    if len(rows) == 0:
+        return []
+    cands = Candidates(frame=hm.frame, m_cell=decision.drone_cell, sub_rows=rows, sub_cols=cols)
+    lat, alt = cands.centres()
+    ds, dz = lat - decision.drone[0], alt - decision.drone[1]
+    e = np.asarray(cost(ds, dz), dtype=float)
+    grid = np.zeros((hm.sub.shape[0] - 1, hm.sub.shape[1] - 1), dtype=bool)
+    grid[rows, cols] = True
+    labels, _ = ndimage.label(grid, structure=np.ones((3, 3), dtype=bool))
+    lab = labels[rows, cols]
+    order = np.lexsort((cols, rows, cands.distances(), e))
+    _, first = np.unique(lab[order], return_index=True)
+    best = order[first]
+    best = best[np.lexsort((best, e[best]))][:count]
+    return [Target(f"window-{n + 1}", float(ds[i]), float(H + dz[i])) for n, i in enumerate(best)]
+
+
+def _sides(ctx: RunContext) -> list[Target]:
+    """`basic`'s two sides (nearer first) and `basic-edge`'s two cell edges on those sides."""
+    sides = basic_targets(ctx)
+    if not sides:
+        return []
+    half = 0.5 * scenario_cell_size(ctx.scenario)[0]
+    edges = [Target(f"edge-{t.label.rsplit('-', 1)[-1]}", half if t.s > 0 else -half, ctx.altitude)
+             for t in sides]
+    return [*sides, *edges]
+
+
+@dataclass(frozen=True)
+class EnergyChoicePolicy:
+    """The targets of every way past a run (module doc), in order of preference."""
+
+    name: str = "eaoa-energy"
+    mode: BlockTest = BlockTest.FRONTAL
+    regions: int = REGIONS
+
+    def propose(self, ctx: RunContext) -> Proposal:
+        sc, run = ctx.scenario, ctx.run
+        c, H = sc.uav.clearance, sc.uav.altitude
+        frame = frame_for(ctx)
+        walls = _nfz_walls(ctx)
+
+        def render(fr):
+            idx = corridor(ctx.scene, run, 0.5 * fr.width, c)
+            obstacles = [ctx.scene.obstacles[i] for i in idx] + walls
+            return heatmap_from_scene(fr, obstacles, run.a, run.u, (0.0, run.t_end), c)
+
+        cost = window_cost(ctx.plan, run.cell_length)
+        heat = render(frame)
+        kw = dict(render=render, max_growth=max(sc.frame.max_growth, 0),
+                  max_altitude=sc.uav.max_altitude)
+        m = 0.5 * frame.width
+        paper = decide(heat, m, H, strategy="paper", **kw)
+        nearest = decide(heat, m, H, strategy="optimal", **kw)
+        cheapest = decide(heat, m, H, strategy="optimal", objective=energy_objective(cost), **kw)
+        targets: list[Target] = []
+        for label, d in (("eaoa", paper), ("eaoa-optimal", nearest), ("window-energy", cheapest)):
+            if d.blocked and d.found and d.offset is not None:
+                ds, dz = d.offset
+                targets.append(Target(label, float(ds), float(H + dz)))
+        targets += _region_targets(cheapest, cost, self.regions, H)
+        targets += FlyoverPolicy().propose(ctx).targets
+        return Proposal(tuple(targets), cheapest, fallback=lambda: _sides(ctx))
+
+
+@dataclass(frozen=True, eq=False)
+class _Way:
+    """One candidate way past a run: its label, bypass, the vertices around it, its parent
+    group (the end point of the run before it starts from; None: any), cells left unseen."""
+
+    label: str
+    bypass: Bypass
+    before: np.ndarray | None
+    after: np.ndarray | None
+    group: int | None
+    unseen: int
+
+    def core(self, H: float) -> np.ndarray:
+        """What it changes (K, 3): from the path vertex it leaves to the one it rejoins."""
+        run = self.bypass.run
+        return self.bypass.polyline(H, self.before if run.a_virtual else None,
+                                    self.after if run.a2_virtual else None)
+
+    def end(self, H: float) -> tuple:
+        """Where it leaves the UAV (the walk's end point: A″, else its last point)."""
+        return tuple(float(v) for v in np.round(self.core(H)[-1], 9))
+
+
+def _ways(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
+          group: int | None) -> list[_Way]:
+    """Every admissible way past one run from ``before`` (module doc), deduplicated."""
+    run, checker = st.run, ctx.checker
+    targets = list(st.proposal.all_targets())
+    extent = _extent(run, checker.scene, st.ctx.in_way)
+    options = anchor_options(run)
+    cands = []
+    for ti, t in enumerate(targets):
+        for shape, interior in _shapes(run, t, extent, checker.clearance):
+            for use_a, use_a2 in options:
+                bp = Bypass(run, shape, t, interior, use_a=use_a, use_a2=use_a2)
+                cands.append((ti, bp, bp.polyline(H, before, after)))
+    found: dict[int, Bypass] = {}
+    for (ti, bp, _), good in zip(cands, _checked(cands, checker), strict=True):
+        if good and ti not in found:
+            found[ti] = bp
+    ways = [(targets[ti].label, found[ti]) for ti in sorted(found)]
+    r2 = route_2d(run, checker, H, before, after, st.chained)
+    if r2 is not None:
+        ways.append(("route-2d", r2))
+    if not ways:
+        try:
+            ways.append(("leave", _skip_or_leave(run, checker, H, before, after, st.chained)))
+        except InfeasibleError:
+            return []
+    out: list[_Way] = []
+    seen: set = set()
+    half = 0.5 * coverage.grid.cell_width
+    idx = np.arange(run.first, run.last + 1)
+    centres = coverage.grid.centres(coverage.cells[idx, 0], coverage.cells[idx, 1]).reshape(-1, 2)
+    points = shapely.points(centres)
+    for label, bp in ways:
+        key = (bp.shape, bp.use_a, bp.use_a2, np.round(bp.points, 9).tobytes())
+        if key in seen:
+            continue
+        seen.add(key)
+        if bp.shape.covers:  # cells more than half a cell aside are unseen (as the walk counts)
+            xy = bp.polyline(H, before, after)[:, :2]
+            line = shapely.LineString(xy) if len(xy) > 1 else shapely.Point(xy[0])
+            unseen = int((shapely.distance(line, points) > half + 1e-9).sum())
+        else:
+            unseen = run.n
+        out.append(_Way(label, bp, before, after, group, unseen))
+    return out
+
+
+def _context_vertices(st: _Step, pts: np.ndarray, way: _Way):
+    """The fixed path vertices just before and after a way's core (None where there is none)."""
+    run = st.run
+    i0, i1 = st.span
+    c0 = pts[i0 - 1] if i0 >= 1 and (not run.a_virtual or way.before is not None) else None
+    c1 = None
+    if i1 + 1 < len(pts) and (not run.a2_virtual or way.after is not None):
+        c1 = pts[i1 + 1]
+    return c0, c1
+
+
+def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
+                policy: EnergyChoicePolicy | None = None) -> PlanResult:
+    """Plan `eaoa-energy` over phase 1's coverage path (module doc)."""
+    policy = policy or EnergyChoicePolicy()
+    sc = ctx.scenario
+    H = sc.uav.altitude
+    checker = ctx.checker
+    pts = coverage.path.points
+    blocked = blocked_visits(coverage, ctx.scene, H, checker.clearance, mode=policy.mode)
+    steps = _steps(ctx, coverage, policy, blocked_runs(coverage, blocked))
+    anchors = _anchor_vertices(steps, checker, pts)
+    n = len(steps)
+    dependent = [k > 0 and (st.after_prev or st.span[0] <= steps[k - 1].span[1])
+                 for k, st in enumerate(steps)]
+    stages: list[list[_Way]] = []
+    prices: list[np.ndarray] = []
+    unseen: list[np.ndarray] = []
+    tick = ctx.report(f"runs ({policy.name})")
+    for k, st in enumerate(steps):
+        if tick is not None:
+            tick(k, n)
+        before, after = anchors[k]
+        prev = stages[-1] if stages else []
+        if st.after_prev and before is not None and prev:
+            # a run chained to the one before: its ways start where that one's way ended
+            ends = list(dict.fromkeys(w.end(H) for w in prev))
+            ways = [w for g, e in enumerate(ends)
+                    for w in _ways(st, ctx, coverage, H, np.array(e), after, g)]
+            parent_group = np.array([ends.index(w.end(H)) for w in prev])
+        else:
+            ways = _ways(st, ctx, coverage, H, before, after, None)
+            parent_group = None
+        if not ways:
+            raise InfeasibleError(f"no admissible way past the blocked cells {_cells(coverage, st.run)}")
+        price = _price_stage(ctx, st, pts, ways, prev, dependent[k],
+                             k + 1 < n and dependent[k + 1], parent_group, H)
+        stages.append(ways)
+        prices.append(price)
+        unseen.append(np.array([w.unseen for w in ways]))
+    if tick is not None:
+        tick(n, n)
+    best = choose(unseen, prices)
+    chosen = [stages[k][j] for k, j in enumerate(best.picks)]
+    settled = [_Settled(w.bypass, w.before, w.after) for w in chosen]
+    warnings: list[str] = []
+    for st, w in zip(steps, chosen, strict=True):
+        if not w.bypass.shape.covers:
+            warnings.append(f"cells {_cells(coverage, st.run)} left uncovered: no admissible bypass"
+                            + ("; the way past leaves the area plus half a cell (a transit leg)"
+                               if w.bypass.transit else ""))
+    seen_not = _unseen_cells(coverage, steps, settled, H)
+    for k, cells in seen_not.items():
+        settled[k] = replace(settled[k], notes=(
+            f"cells {cells} not seen: the bypass passes them more than half a cell aside",))
+        warnings.append(f"cells {cells} left uncovered: the way past the obstacles passes them "
+                        "more than half a cell aside")
+    outcomes = []
+    for k, (st, done) in enumerate(zip(steps, settled, strict=True)):
+        j = best.picks[k]
+        parent = best.picks[k - 1] if k > 0 else 0
+        row = prices[k][parent]
+        ways = [(i, w) for i, w in enumerate(stages[k]) if np.isfinite(row[i])]
+        choices = tuple(WayPast(w.label, w.bypass.shape, float(row[i]), w.unseen, i == j)
+                        for i, w in ways)
+        note = f"way taken: {chosen[k].label} ({row[j]:.3f} kJ) of {len(choices)} priced"
+        outcome = _outcome(coverage, ctx.scene, st, done)
+        outcomes.append(replace(outcome, choices=choices, notes=(*outcome.notes, note)))
+    path = splice(coverage.path, coverage.cell_vertex, [d.bypass for d in settled], H).merged()
+    return PlanResult(
+        method=policy.name,
+        path=path,
+        uncovered_cells=tuple(c for k, o in enumerate(outcomes)
+                              for c in (o.cells if not o.covered else seen_not.get(k, ()))),
+        runs=tuple(outcomes),
+        warnings=tuple(warnings),
+        blocked_cells=int(blocked.sum()),
+    )
+
+
+def _price_stage(ctx: PlanContext, st: _Step, pts: np.ndarray, ways: list[_Way],
+                 prev: list[_Way], dependent: bool, next_dependent: bool,
+                 parent_group: np.ndarray | None, H: float) -> np.ndarray:
+    """The stage's price table (m_prev, m) [kJ]: each way's legs and turns; where the run
+    depends on the one before (chained, or sharing a vertex), the turn where it joins is priced
+    with the vertex before it on each parent's way, and a way made for one parent's end point
+    is ``inf`` after the others."""
+    sc = ctx.scenario
+    m_prev = max(len(prev), 1)
+    table = np.full((m_prev, len(ways)), np.inf)
+    pieces, cells = [], []
+    prev_cores = [w.core(H) for w in prev] if dependent else []
+    for j, w in enumerate(ways):
+        core = w.core(H)
+        c0, c1 = _context_vertices(st, pts, w)
+        parents = [None] if not dependent or not prev else range(len(prev))
+        for i in parents:
+            if i is not None and parent_group is not None and parent_group[i] != w.group:
+                continue
+            head = c0
+            if i is not None:
+                pc = prev_cores[i]
+                head = pc[-2] if len(pc) >= 2 else c0
+            ctx_pts = [*([] if head is None else [head]), *core, *([] if c1 is None else [c1])]
+            lo = 0 if head is None else 1
+            pieces.append(Piece(np.asarray(ctx_pts, dtype=float), lo, lo + len(core) - 1,
+                                turn_lo=head is not None,
+                                turn_hi=c1 is not None and not next_dependent))
+            cells.append((i, j))
+    values = price_pieces(ctx.energy, pieces, sc.uav.speed, sc.uav.rotation_rate)
+    for (i, j), v in zip(cells, values, strict=True):
+        if i is None:
+            table[:, j] = v
+        else:
+            table[i, j] = v
+    return table
+
+
+@dataclass(frozen=True)
+class EnergyChoicePlanner:
+    """The `eaoa-energy` method (module doc)."""
+
+    name: str = "eaoa-energy"
+
+    def plan(self, ctx: PlanContext, coverage: CoveragePlan) -> PlanResult:
+        return plan_energy(ctx, coverage)
