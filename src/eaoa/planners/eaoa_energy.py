@@ -50,7 +50,7 @@ import shapely
 from scipy import ndimage
 
 from eaoa.avoidance.decide import decide
-from eaoa.avoidance.objective import Candidates, CostFn, energy_objective
+from eaoa.avoidance.objective import Candidates, CostFn
 from eaoa.avoidance.optimal import free_windows
 from eaoa.avoidance.types import Decision
 from eaoa.errors import InfeasibleError
@@ -61,9 +61,9 @@ from eaoa.planners.context import PlanContext
 from eaoa.planners.detour import Bypass, _extent, _shapes, anchor_options, route_2d, splice
 from eaoa.planners.eaoa import _nfz_walls, frame_for
 from eaoa.planners.flyover import FlyoverPolicy
-from eaoa.planners.pricing import Piece, price_pieces
+from eaoa.planners.pricing import Piece, price_batch, price_pieces
 from eaoa.planners.runs import blocked_runs, blocked_visits
-from eaoa.planners.types import BlockTest, PlanResult, Target, WayPast
+from eaoa.planners.types import BlockTest, BypassShape, PlanResult, Target, WayPast
 from eaoa.planners.walk import (
     Proposal,
     RunContext,
@@ -103,8 +103,7 @@ def window_cost(ctx: PlanContext, h: float) -> CostFn:
         pts[:, :, 2] = H
         pts[:, 2, 1] = flat_s
         pts[:, 2, 2] = H + flat_z
-        pieces = [Piece(p, 1, 3) for p in pts]
-        return price_pieces(ctx.energy, pieces, v, w).reshape(ds.shape)
+        return price_batch(ctx.energy, pts, 1, 3, v, w).reshape(ds.shape)
 
     return cost
 
@@ -170,15 +169,14 @@ class EnergyChoicePolicy:
         m = 0.5 * frame.width
         paper = decide(heat, m, H, strategy="paper", **kw)
         nearest = decide(heat, m, H, strategy="optimal", **kw)
-        cheapest = decide(heat, m, H, strategy="optimal", objective=energy_objective(cost), **kw)
         targets: list[Target] = []
-        for label, d in (("eaoa", paper), ("eaoa-optimal", nearest), ("window-energy", cheapest)):
+        for label, d in (("eaoa", paper), ("eaoa-optimal", nearest)):
             if d.blocked and d.found and d.offset is not None:
                 ds, dz = d.offset
                 targets.append(Target(label, float(ds), float(H + dz)))
-        targets += _region_targets(cheapest, cost, self.regions, H)
+        targets += _region_targets(nearest, cost, self.regions, H)
         targets += FlyoverPolicy().propose(ctx).targets
-        return Proposal(tuple(targets), cheapest, fallback=lambda: _sides(ctx))
+        return Proposal(tuple(targets), nearest, fallback=lambda: _sides(ctx))
 
 
 @dataclass(frozen=True, eq=False)
@@ -204,51 +202,139 @@ class _Way:
         return tuple(float(v) for v in np.round(self.core(H)[-1], 9))
 
 
-def _ways(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
-          group: int | None) -> list[_Way]:
-    """Every admissible way past one run from ``before`` (module doc), deduplicated."""
+#: Ways checked per query when only the best of a run's ways matters (`_ways`, ``lazy``).
+_BATCH = 6
+
+
+def _unseen(run, coverage: CoveragePlan, bp: Bypass, H: float, before, after) -> int:
+    """The run's cells a way leaves unseen: all when it does not cover them, else those more
+    than half a cell from its top view (as the walk counts them)."""
+    if not bp.shape.covers:
+        return run.n
+    half = 0.5 * coverage.grid.cell_width
+    idx = np.arange(run.first, run.last + 1)
+    centres = coverage.grid.centres(coverage.cells[idx, 0], coverage.cells[idx, 1]).reshape(-1, 2)
+    xy = bp.polyline(H, before, after)[:, :2]
+    line = shapely.LineString(xy) if len(xy) > 1 else shapely.Point(xy[0])
+    return int((shapely.distance(line, shapely.points(centres)) > half + 1e-9).sum())
+
+
+def _options(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
+             group: int | None) -> list[_Way]:
+    """Every way the targets of a run can be flown (not yet checked), in the walk's order:
+    target by target (equal targets once), shape by shape, from both anchors or without them.
+    Their ``unseen`` counts the run's cells when the target is more than half a cell aside
+    (a target's S is held along the run, so that is exact for these shapes)."""
     run, checker = st.run, ctx.checker
-    targets = list(st.proposal.all_targets())
+    targets: dict[tuple, Target] = {}
+    for t in st.proposal.all_targets():
+        targets.setdefault((round(t.s, 9), round(t.z, 9)), t)
     extent = _extent(run, checker.scene, st.ctx.in_way)
     options = anchor_options(run)
-    cands = []
-    for ti, t in enumerate(targets):
-        for shape, interior in _shapes(run, t, extent, checker.clearance):
-            for use_a, use_a2 in options:
-                bp = Bypass(run, shape, t, interior, use_a=use_a, use_a2=use_a2)
-                cands.append((ti, bp, bp.polyline(H, before, after)))
-    found: dict[int, Bypass] = {}
-    for (ti, bp, _), good in zip(cands, _checked(cands, checker), strict=True):
-        if good and ti not in found:
-            found[ti] = bp
-    ways = [(targets[ti].label, found[ti]) for ti in sorted(found)]
-    r2 = route_2d(run, checker, H, before, after, st.chained)
-    if r2 is not None:
-        ways.append(("route-2d", r2))
-    if not ways:
+    half = 0.5 * coverage.grid.cell_width
+    return [_Way(t.label, Bypass(run, shape, t, interior, use_a=use_a, use_a2=use_a2), before,
+                 after, group, run.n if abs(t.s) > half + 1e-9 else 0)
+            for t in targets.values()
+            for shape, interior in _shapes(run, t, extent, checker.clearance)
+            for use_a, use_a2 in options]
+
+
+def _best_admissible(jobs: dict[int, tuple[list[_Way], np.ndarray]], checker,
+                     H: float) -> dict[int, tuple[int | None, int]]:
+    """For each run k of ``jobs`` ({k: (ways, order)}), the first admissible way in ``order``
+    and how many were checked: `_BATCH` ways per run per round, every run's in one query."""
+    out: dict[int, tuple[int | None, int]] = {}
+    pos = dict.fromkeys(jobs, 0)
+    while pos:
+        cands, owner = [], []
+        for k, p in pos.items():
+            ways, order = jobs[k]
+            for i in order[p: p + _BATCH]:
+                w = ways[i]
+                cands.append((k, w.bypass, w.bypass.polyline(H, w.before, w.after)))
+                owner.append((k, int(i)))
+        good = _checked(cands, checker)
+        hits: dict[int, int] = {}
+        for (k, i), g in zip(owner, good, strict=True):
+            if g and k not in hits:
+                hits[k] = i
+        for k in list(pos):
+            ways, order = jobs[k]
+            step = min(_BATCH, len(order) - pos[k])
+            if k in hits:
+                rank = int(np.flatnonzero(order == hits[k])[0])
+                out[k] = (hits[k], rank + 1)
+                del pos[k]
+            elif pos[k] + step >= len(order):
+                out[k] = (None, len(order))
+                del pos[k]
+            else:
+                pos[k] += step
+    return out
+
+
+def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
+            group: int | None, ways: list[_Way], lazy: bool) -> list[_Way]:
+    """The ways found, with the level route round the footprints (``route-2d``) when no target
+    fits or the best has to hold S over the obstacle or move at A (lazy), and leaving the
+    cells (``leave``) when nothing else does; deduplicated, their unseen cells counted."""
+    run, checker = st.run, ctx.checker
+    found = [(w.label, w.bypass) for w in ways]
+    if not found or (lazy and found[0][1].shape != BypassShape.DIRECT):
+        r2 = route_2d(run, checker, H, before, after, st.chained)
+        if r2 is not None:
+            found.append(("route-2d", r2))
+    if not found:
         try:
-            ways.append(("leave", _skip_or_leave(run, checker, H, before, after, st.chained)))
+            found.append(("leave", _skip_or_leave(run, checker, H, before, after, st.chained)))
         except InfeasibleError:
             return []
     out: list[_Way] = []
     seen: set = set()
-    half = 0.5 * coverage.grid.cell_width
-    idx = np.arange(run.first, run.last + 1)
-    centres = coverage.grid.centres(coverage.cells[idx, 0], coverage.cells[idx, 1]).reshape(-1, 2)
-    points = shapely.points(centres)
-    for label, bp in ways:
+    for label, bp in found:
         key = (bp.shape, bp.use_a, bp.use_a2, np.round(bp.points, 9).tobytes())
         if key in seen:
             continue
         seen.add(key)
-        if bp.shape.covers:  # cells more than half a cell aside are unseen (as the walk counts)
-            xy = bp.polyline(H, before, after)[:, :2]
-            line = shapely.LineString(xy) if len(xy) > 1 else shapely.Point(xy[0])
-            unseen = int((shapely.distance(line, points) > half + 1e-9).sum())
-        else:
-            unseen = run.n
-        out.append(_Way(label, bp, before, after, group, unseen))
+        out.append(_Way(label, bp, before, after, group,
+                        _unseen(run, coverage, bp, H, before, after)))
     return out
+
+
+def _ways(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
+          group: int | None) -> list[_Way]:
+    """Every target's first admissible way past a run from ``before`` (the walk's order),
+    then `_finish`."""
+    trials = _options(st, ctx, coverage, H, before, after, group)
+    found: dict[str, _Way] = {}
+    labels = list(dict.fromkeys(w.label for w in trials))
+    for first in (True, False):
+        pool = [w for w in trials if w.label not in found]
+        if first:
+            pool = [next(w for w in pool if w.label == lab) for lab in labels]
+        cands = [(0, w.bypass, w.bypass.polyline(H, w.before, w.after)) for w in pool]
+        for w, good in zip(pool, _checked(cands, ctx.checker), strict=True):
+            if good and w.label not in found:
+                found[w.label] = w
+    ways = [found[lab] for lab in labels if lab in found]
+    return _finish(st, ctx, coverage, H, before, after, group, ways, lazy=False)
+
+
+def _skipped(trials: list[_Way], price: np.ndarray, order: np.ndarray, hit: int | None,
+             checked: int) -> list[WayPast]:
+    """What a run's report says of the targets not taken: each one's cheapest way, found
+    inadmissible (checked before the one taken) or not checked (dearer than it)."""
+    rank = np.empty(len(order), dtype=int)
+    rank[order] = np.arange(len(order))
+    out: dict[str, WayPast] = {}
+    taken = None if hit is None else trials[hit].label
+    for i in order:
+        w = trials[i]
+        if w.label == taken or w.label in out:
+            continue
+        out[w.label] = WayPast(w.label, w.bypass.shape, float(price[i]), w.unseen,
+                               admissible=False if rank[i] < checked else None)
+    return list(out.values())
 
 
 def _context_vertices(st: _Step, pts: np.ndarray, way: _Way):
@@ -276,29 +362,52 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
     n = len(steps)
     dependent = [k > 0 and (st.after_prev or st.span[0] <= steps[k - 1].span[1])
                  for k, st in enumerate(steps)]
+    lazy = [not dependent[k] and not (k + 1 < n and dependent[k + 1]) for k in range(n)]
+    # runs on their own (most): only their best way matters to the DP, so every way is priced
+    # and they are checked in that order, every such run's next few in one query
+    jobs, trials, trial_prices = {}, {}, {}
+    for k, st in enumerate(steps):
+        if lazy[k]:
+            before, after = anchors[k]
+            trials[k] = _options(st, ctx, coverage, H, before, after, None)
+            trial_prices[k] = (_price_stage(ctx, st, pts, trials[k], [], False, False, None, H)[0]
+                               if trials[k] else np.zeros(0))
+            order = np.lexsort((np.arange(len(trials[k])), trial_prices[k],
+                                np.array([w.unseen for w in trials[k]], dtype=int)))
+            jobs[k] = (trials[k], order)
+    best_of = _best_admissible({k: j for k, j in jobs.items() if len(j[1])}, checker, H)
     stages: list[list[_Way]] = []
     prices: list[np.ndarray] = []
     unseen: list[np.ndarray] = []
+    reports: list[list[WayPast]] = []
     tick = ctx.report(f"runs ({policy.name})")
     for k, st in enumerate(steps):
         if tick is not None:
             tick(k, n)
         before, after = anchors[k]
         prev = stages[-1] if stages else []
-        if st.after_prev and before is not None and prev:
+        skipped: list[WayPast] = []
+        parent_group = None
+        if lazy[k]:
+            hit, checked = best_of.get(k, (None, 0))
+            found = [] if hit is None else [trials[k][hit]]
+            ways = _finish(st, ctx, coverage, H, before, after, None, found, lazy=True)
+            skipped = _skipped(trials[k], trial_prices[k], jobs[k][1], hit, checked)
+        elif st.after_prev and before is not None and prev:
             # a run chained to the one before: its ways start where that one's way ended
             ends = list(dict.fromkeys(w.end(H) for w in prev))
-            ways = [w for g, e in enumerate(ends)
-                    for w in _ways(st, ctx, coverage, H, np.array(e), after, g)]
+            ways = []
+            for g, e in enumerate(ends):
+                ways += _ways(st, ctx, coverage, H, np.array(e), after, g)
             parent_group = np.array([ends.index(w.end(H)) for w in prev])
         else:
             ways = _ways(st, ctx, coverage, H, before, after, None)
-            parent_group = None
         if not ways:
             raise InfeasibleError(f"no admissible way past the blocked cells {_cells(coverage, st.run)}")
         price = _price_stage(ctx, st, pts, ways, prev, dependent[k],
                              k + 1 < n and dependent[k + 1], parent_group, H)
         stages.append(ways)
+        reports.append(skipped)
         prices.append(price)
         unseen.append(np.array([w.unseen for w in ways]))
     if tick is not None:
@@ -324,8 +433,8 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
         parent = best.picks[k - 1] if k > 0 else 0
         row = prices[k][parent]
         ways = [(i, w) for i, w in enumerate(stages[k]) if np.isfinite(row[i])]
-        choices = tuple(WayPast(w.label, w.bypass.shape, float(row[i]), w.unseen, i == j)
-                        for i, w in ways)
+        choices = (*(WayPast(w.label, w.bypass.shape, float(row[i]), w.unseen, i == j)
+                     for i, w in ways), *reports[k])
         note = f"way taken: {chosen[k].label} ({row[j]:.3f} kJ) of {len(choices)} priced"
         outcome = _outcome(coverage, ctx.scene, st, done)
         outcomes.append(replace(outcome, choices=choices, notes=(*outcome.notes, note)))

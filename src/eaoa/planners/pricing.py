@@ -33,7 +33,7 @@ from eaoa.energy import SegmentModel
 from eaoa.energy.flight import FlightEnergyModel
 from eaoa.path import Path
 
-__all__ = ["Piece", "price_pieces"]
+__all__ = ["Piece", "price_batch", "price_pieces"]
 
 _TOL = 1e-9
 
@@ -70,6 +70,29 @@ def _merged(pieces: Sequence[Piece]):
     starts = np.concatenate([[0], np.flatnonzero(np.diff(owner)) + 1]) if len(owner) else np.zeros(0, int)
     local = np.arange(len(pts)) - np.repeat(starts, np.diff(np.append(starts, len(pts))))
     return pts, owner, local, lo_new, hi_new
+
+
+def price_batch(model, points: np.ndarray, lo: int, hi: int, speed: float,
+                rotation_rate: float) -> np.ndarray:
+    """`price_pieces` of P polylines of one vertex count, ``points`` (P, K, 3), all priced from
+    vertex ``lo`` to ``hi`` with the turns at both (e.g. every free window's detour of a frame)
+    [kJ]: a segment-wise model in array operations alone, no piece objects."""
+    points = np.asarray(points, dtype=float)
+    if len(points) == 0:
+        return np.zeros(0)
+    if isinstance(model, SegmentModel) and lo >= 1 and hi <= points.shape[1] - 2:
+        from eaoa.kinematics import vertex_turns
+
+        d = np.diff(points[:, lo - 1: hi + 2], axis=1)
+        length = np.linalg.norm(d, axis=-1)[:, 1:-1]
+        dd = d[:, 1:-1]
+        legs = model.leg_kj(length, np.hypot(dd[..., 0], dd[..., 1]), dd[..., 2], speed)
+        span = points[:, lo - 1: hi + 2]
+        ok = np.all(np.linalg.norm(np.diff(span, axis=1), axis=-1) > _TOL, axis=1)
+        if ok.all():
+            turns = vertex_turns(span).sum(axis=-1)
+            return legs.sum(axis=-1) + np.asarray(model.turn_kj(turns, rotation_rate), dtype=float)
+    return price_pieces(model, [Piece(p, lo, hi) for p in points], speed, rotation_rate)
 
 
 def price_pieces(model, pieces: Sequence[Piece], speed: float, rotation_rate: float) -> np.ndarray:

@@ -92,7 +92,8 @@ class WayPast:
     ``"edge-right"``, ``"route-2d"``, ``"leave"``…), ``shape`` how it is flown, ``price_kj`` its
     energy under the scenario's model (the legs and turns it changes, from the vertex before it
     to the one after) [kJ], ``unseen`` the run's cells it leaves unseen, ``taken`` whether it
-    was chosen.
+    was chosen, ``admissible`` whether it passed the checks of SPEC §8 (None: not checked — it
+    costs more than an admissible way of the same coverage, so it could not be taken).
     """
 
     label: str
@@ -100,10 +101,12 @@ class WayPast:
     price_kj: float
     unseen: int
     taken: bool = False
+    admissible: bool | None = True
 
     def as_json(self) -> dict:
         return {"label": self.label, "shape": str(self.shape), "price_kj": float(self.price_kj),
-                "unseen_cells": int(self.unseen), "taken": bool(self.taken)}
+                "unseen_cells": int(self.unseen), "taken": bool(self.taken),
+                "admissible": self.admissible}
 
 
 @dataclass(frozen=True, eq=False)
