@@ -63,7 +63,7 @@ from eaoa.planners.eaoa import _nfz_walls, frame_for
 from eaoa.planners.flyover import FlyoverPolicy
 from eaoa.planners.pricing import Piece, price_batch, price_pieces
 from eaoa.planners.runs import blocked_runs, blocked_visits
-from eaoa.planners.types import BlockTest, BypassShape, PlanResult, Target, WayPast
+from eaoa.planners.types import BlockTest, PlanResult, Target, WayPast
 from eaoa.planners.walk import (
     Proposal,
     RunContext,
@@ -274,13 +274,13 @@ def _best_admissible(jobs: dict[int, tuple[list[_Way], np.ndarray]], checker,
 
 
 def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
-            group: int | None, ways: list[_Way], lazy: bool) -> list[_Way]:
-    """The ways found, with the level route round the footprints (``route-2d``) when no target
-    fits or the best has to hold S over the obstacle or move at A (lazy), and leaving the
-    cells (``leave``) when nothing else does; deduplicated, their unseen cells counted."""
+            group: int | None, ways: list[_Way]) -> list[_Way]:
+    """The ways found, with the level route round the footprints (``route-2d``, a visibility
+    graph: the dearest to build) when no target fits, and leaving the cells (``leave``) when
+    nothing else does; deduplicated, their unseen cells counted."""
     run, checker = st.run, ctx.checker
     found = [(w.label, w.bypass) for w in ways]
-    if not found or (lazy and found[0][1].shape != BypassShape.DIRECT):
+    if not found:
         r2 = route_2d(run, checker, H, before, after, st.chained)
         if r2 is not None:
             found.append(("route-2d", r2))
@@ -317,7 +317,7 @@ def _ways(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before,
             if good and w.label not in found:
                 found[w.label] = w
     ways = [found[lab] for lab in labels if lab in found]
-    return _finish(st, ctx, coverage, H, before, after, group, ways, lazy=False)
+    return _finish(st, ctx, coverage, H, before, after, group, ways)
 
 
 def _skipped(trials: list[_Way], price: np.ndarray, order: np.ndarray, hit: int | None,
@@ -391,7 +391,7 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
         if lazy[k]:
             hit, checked = best_of.get(k, (None, 0))
             found = [] if hit is None else [trials[k][hit]]
-            ways = _finish(st, ctx, coverage, H, before, after, None, found, lazy=True)
+            ways = _finish(st, ctx, coverage, H, before, after, None, found)
             skipped = _skipped(trials[k], trial_prices[k], jobs[k][1], hit, checked)
         elif st.after_prev and before is not None and prev:
             # a run chained to the one before: its ways start where that one's way ended
