@@ -62,7 +62,25 @@ class Outcome:
         }
         if r.proven_optimal is not None:
             out["proven_optimal"] = bool(r.proven_optimal)
+        if r.runs:  # SPEC §18: per blocked run, the ways priced and the one taken
+            out["decisions"] = [_decision_json(run) for run in r.runs]
         return out
+
+
+def _decision_json(run) -> dict:
+    """One blocked run in `eaoa plan --json` ``decisions`` (SPEC §18): its cells, obstacles, the
+    shape flown, the way taken (the choosing method's label, else the target's, else the shape)
+    and the candidates a choosing method priced (``eaoa-energy``; empty for the others)."""
+    taken = next((c.label for c in run.choices if c.taken), None)
+    if taken is None:
+        taken = run.target.label if run.target is not None else str(run.shape)
+    return {
+        "cells": [list(c) for c in run.cells],
+        "obstacles": run.label,
+        "shape": str(run.shape),
+        "taken": taken,
+        "candidates": [c.as_json() for c in run.choices],
+    }
 
 
 @dataclass(frozen=True, eq=False)

@@ -53,6 +53,7 @@ from eaoa.avoidance.decide import decide
 from eaoa.avoidance.objective import Candidates, CostFn
 from eaoa.avoidance.optimal import free_windows
 from eaoa.avoidance.types import Decision
+from eaoa.energy.flight import FlightEnergyModel
 from eaoa.errors import InfeasibleError
 from eaoa.frontal.heatmap import heatmap_from_scene
 from eaoa.planners.basic import basic_targets
@@ -273,14 +274,54 @@ def _best_admissible(jobs: dict[int, tuple[list[_Way], np.ndarray]], checker,
     return out
 
 
+#: The targets each frontal method tries before its 2-D route (`eaoa`, `eaoa-optimal`: its
+#: window, then `basic`'s sides; `flyover`: the climb alone — its sides only when the obstacle
+#: is too tall, and then the climb is no target).
+_METHOD_TARGETS = (("eaoa", "basic-left", "basic-right"),
+                   ("eaoa-optimal", "basic-left", "basic-right"),
+                   ("flyover",))
+
+
+def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict, checker, H: float) -> set[int]:
+    """The runs (of those settled by their best way alone) where some frontal method may fly
+    the 2-D route — none of its targets has an admissible way — so the route must be a
+    candidate too (else that method could pass the run more cheaply than every candidate).
+    A method whose targets include the best way's is not shut out; for the others every way of
+    their targets is checked, all runs in one query (a method with no target at all is shut
+    out)."""
+    pending: dict[int, list[tuple[str, ...]]] = {}
+    cands, owner = [], []
+    for k, ways in trials.items():
+        hit = best_of.get(k, (None, 0))[0]
+        if hit is None:
+            continue  # no target fits: the route is tried anyway
+        best = ways[hit].label
+        open_ = [t for t in _METHOD_TARGETS if best not in t]
+        if not open_:
+            continue
+        pending[k] = open_
+        labels = set().union(*open_)
+        for w in ways:
+            if w.label in labels:
+                cands.append((k, w.bypass, w.bypass.polyline(H, w.before, w.after)))
+                owner.append((k, w.label))
+    ok: dict[int, set[str]] = {}
+    for (k, label), good in zip(owner, _checked(cands, checker), strict=True):
+        if good:
+            ok.setdefault(k, set()).add(label)
+    return {k for k, open_ in pending.items()
+            if any(not (set(t) & ok.get(k, set())) for t in open_)}
+
+
 def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
-            group: int | None, ways: list[_Way]) -> list[_Way]:
+            group: int | None, ways: list[_Way], route: bool = False) -> list[_Way]:
     """The ways found, with the level route round the footprints (``route-2d``, a visibility
-    graph: the dearest to build) when no target fits, and leaving the cells (``leave``) when
-    nothing else does; deduplicated, their unseen cells counted."""
+    graph: the dearest to build) when no target fits or ``route`` (a method whose targets all
+    fail flies it: `_methods_shut_out`), and leaving the cells (``leave``) when nothing else
+    does; deduplicated, their unseen cells counted."""
     run, checker = st.run, ctx.checker
     found = [(w.label, w.bypass) for w in ways]
-    if not found:
+    if not found or route:
         r2 = route_2d(run, checker, H, before, after, st.chained)
         if r2 is not None:
             found.append(("route-2d", r2))
@@ -376,6 +417,7 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
                                 np.array([w.unseen for w in trials[k]], dtype=int)))
             jobs[k] = (trials[k], order)
     best_of = _best_admissible({k: j for k, j in jobs.items() if len(j[1])}, checker, H)
+    needs_route = _methods_shut_out(trials, best_of, checker, H)
     stages: list[list[_Way]] = []
     prices: list[np.ndarray] = []
     unseen: list[np.ndarray] = []
@@ -391,7 +433,8 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
         if lazy[k]:
             hit, checked = best_of.get(k, (None, 0))
             found = [] if hit is None else [trials[k][hit]]
-            ways = _finish(st, ctx, coverage, H, before, after, None, found)
+            ways = _finish(st, ctx, coverage, H, before, after, None, found,
+                           route=k in needs_route)
             skipped = _skipped(trials[k], trial_prices[k], jobs[k][1], hit, checked)
         elif st.after_prev and before is not None and prev:
             # a run chained to the one before: its ways start where that one's way ended
@@ -488,11 +531,62 @@ def _price_stage(ctx: PlanContext, st: _Step, pts: np.ndarray, ways: list[_Way],
     return table
 
 
+def _needs_safeguard(ctx: PlanContext, coverage: CoveragePlan) -> bool:
+    """Whether the top-view methods (`basic`, `basic-edge`) may pass a stretch more cheaply than
+    any sequence of the DP's candidates: their runs are not the frontal ones — a top-view run
+    holds two or more frontal runs (one detour past both), or, under the flight model, any
+    top-view run differs from a frontal one (a bypass that drops waypoints the vehicle would
+    stop at can cost less than the straight track)."""
+    H, c = ctx.scenario.uav.altitude, ctx.checker.clearance
+    front = blocked_visits(coverage, ctx.scene, H, c, mode=BlockTest.FRONTAL)
+    top = blocked_visits(coverage, ctx.scene, H, c, mode=BlockTest.TOP_VIEW)
+    if not top.any():
+        return False
+    runs = blocked_runs(coverage, top)
+    if isinstance(ctx.energy, FlightEnergyModel):
+        return bool((top != front).any())
+    # frontal runs start where a front-blocked visit follows one that is not
+    starts = front & ~np.r_[False, front[:-1]]
+    return any(int(starts[r.first: r.last + 1].sum()) >= 2 for r in runs)
+
+
+def _energy_of(ctx: PlanContext, result: PlanResult) -> float:
+    sc = ctx.scenario
+    return float(ctx.energy.breakdown(result.path.merged(), sc.uav.speed,
+                                      sc.uav.rotation_rate).total_kj)
+
+
 @dataclass(frozen=True)
 class EnergyChoicePlanner:
-    """The `eaoa-energy` method (module doc)."""
+    """The `eaoa-energy` method (module doc).
+
+    The final safeguard: where the DP over the frontal runs cannot see what the top-view
+    methods do (`_needs_safeguard`), `basic` and `basic-edge` are planned too and the plan of
+    fewest cells unseen, then least energy of the whole coverage path under the scenario's
+    model, is kept (ties: the DP's); the warnings say when another method's way was flown.
+    """
 
     name: str = "eaoa-energy"
 
     def plan(self, ctx: PlanContext, coverage: CoveragePlan) -> PlanResult:
-        return plan_energy(ctx, coverage)
+        from eaoa.planners.basic import BasicPolicy
+        from eaoa.planners.basic_edge import BasicEdgePolicy
+        from eaoa.planners.walk import walk
+
+        best = plan_energy(ctx, coverage)
+        if not _needs_safeguard(ctx, coverage):
+            return best
+        key = (len(best.uncovered_cells), _energy_of(ctx, best))
+        for policy in (BasicPolicy(), BasicEdgePolicy()):
+            try:
+                other = walk(ctx, coverage, policy)
+            except InfeasibleError:
+                continue
+            k = (len(other.uncovered_cells), _energy_of(ctx, other))
+            if k < key:
+                key = k
+                best = replace(other, method=self.name, warnings=(
+                    *other.warnings,
+                    f"the way {policy.name} passes the obstacles flown: it costs less under "
+                    "the energy model than every sequence of ways over the frontal runs"))
+        return best

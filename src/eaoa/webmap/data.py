@@ -186,6 +186,11 @@ def _detours(method: str, result, comparison, project: _Projector, images) -> li
             if key in images:
                 entry["image_key"] = key
         items += [("Note", str(n)) for n in run.notes]
+        # SPEC §18: the ways a choosing method priced, the one taken first
+        for w in sorted(run.choices, key=lambda w: not w.taken):
+            state = {True: "", False: ", not admissible", None: ", not checked"}[w.admissible]
+            items.append(("Taken: " + w.label if w.taken else "Way: " + w.label,
+                          f"{w.shape}, {w.price_kj:.3f} kJ, {w.unseen} cell(s) unseen{state}"))
         entry["items"] = items
         entry["_xy"] = centres.mean(axis=0)
         out.append(entry)
