@@ -1,0 +1,203 @@
+"""Method `eaoa-energy` (SPEC §18): it chooses by energy, jointly, and it responds to the vehicle.
+
+- the DP of `eaoa.planners.choose` over a real scene's candidate tables equals brute force;
+- the pieces' prices (`eaoa.planners.pricing`) add up to the path's energy;
+- the guarantee: at equal coverage its whole flight costs at most each bypassing method's
+  (+0.1 %), under linear, zeng, difranco and the flight model (Iris+, M100 + payload), on
+  built-in scenes and hypothesis-generated ones;
+- a payload that makes going round dearer than climbing flips the decision;
+- `plan --json` lists each run's candidates and the one taken.
+"""
+
+from __future__ import annotations
+
+import itertools
+import sys
+from dataclasses import replace
+from functools import cache
+from pathlib import Path as FsPath
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from eaoa.energy import get_model
+from eaoa.errors import InfeasibleError, ScenarioError
+from eaoa.path import Path
+from eaoa.pipeline import compare
+from eaoa.planners import eaoa_energy
+from eaoa.planners.choose import choose
+from eaoa.planners.pricing import Piece, price_pieces
+from eaoa.scenario import load_scenario
+from eaoa.scenario.types import EnergySpec, FrameSpec
+from eaoa.scene.solids import Box
+
+sys.path.insert(0, str(FsPath(__file__).resolve().parent))
+from planner_scenes import H, field, plan, rect
+from test_random_scenarios import random_scenario, with_home
+
+#: the bypassing methods the guarantee is stated against (SPEC §18)
+RIVALS = ("eaoa", "eaoa-optimal", "basic", "basic-edge", "flyover")
+MODELS = {
+    "linear": EnergySpec("linear", {}),
+    "zeng": EnergySpec("zeng", {}),
+    "difranco": EnergySpec("difranco", {}),
+    "iris-plus": EnergySpec("flight", {"vehicle": "iris-plus"}),
+    "m100+1kg": EnergySpec("flight", {"vehicle": "m100", "payload": 1.0}),
+}
+
+
+def _assert_guarantee(sc, label: str) -> None:
+    """At equal coverage (cells unseen), eaoa-energy's whole flight ≤ each rival's + 0.1 %;
+    it never leaves more cells unseen than one of them."""
+    try:
+        res = compare(sc, [*RIVALS, "eaoa-energy"], with_coverage=False)
+    except (InfeasibleError, ScenarioError):
+        return
+    if "eaoa-energy" not in res.outcomes:
+        assert res.no_plan, label
+        return
+    mine = res.outcomes["eaoa-energy"]
+    u0 = len(mine.result.uncovered_cells)
+    e0 = mine.flight_figures["energy_kj"] if mine.flight_figures else mine.metrics.energy_kj
+    for m, o in res.outcomes.items():
+        u = len(o.result.uncovered_cells)
+        e = o.flight_figures["energy_kj"] if o.flight_figures else o.metrics.energy_kj
+        assert u0 <= u, f"{label}: eaoa-energy leaves {u0} cells unseen, {m} {u}"
+        if u0 == u:
+            assert e0 <= e * 1.001 + 1e-9, f"{label}: eaoa-energy {e0:.4f} kJ > {m} {e:.4f} kJ"
+
+
+@pytest.mark.parametrize(("scene", "model"), [
+    ("demo", "linear"), ("demo", "m100+1kg"), ("paper-1", "zeng"), ("paper-1", "difranco"),
+    ("paper-1", "iris-plus"),
+])
+def test_the_guarantee_on_built_in_scenes(scene, model):
+    sc = replace(load_scenario(scene), energy=MODELS[model])
+    _assert_guarantee(sc, f"{scene}/{model}")
+
+
+@settings(max_examples=4, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 2**32 - 1), st.sampled_from(sorted(MODELS)))
+def test_the_guarantee_on_generated_scenes(seed, model):
+    sc = replace(with_home(random_scenario(seed)), energy=MODELS[model])
+    _assert_guarantee(sc, f"seed {seed}/{model}")
+
+
+#: seeds × models where the guarantee once failed: the 2-D route flyover flies when its climb
+#: does not fit (seed 5), the M100 passing a low obstacle the way basic does (seed 1)
+@pytest.mark.parametrize(("seed", "model"), [(5, "linear"), (1, "m100+1kg")])
+def test_the_guarantee_where_it_once_failed(seed, model):
+    sc = replace(with_home(random_scenario(seed)), energy=MODELS[model])
+    _assert_guarantee(sc, f"seed {seed}/{model}")
+
+
+@cache
+def _paper1_tables():
+    """The DP's stages on paper-1 (a real scene): (unseen, price) per run."""
+    sc = load_scenario("paper-1")
+    ctx, cov = plan(sc)
+    seen = {}
+    real = eaoa_energy.choose
+
+    def spy(unseen, price):
+        seen["tables"] = (unseen, price)
+        return real(unseen, price)
+
+    eaoa_energy.choose = spy
+    try:
+        eaoa_energy.plan_energy(ctx, cov)
+    finally:
+        eaoa_energy.choose = real
+    return seen["tables"]
+
+
+def test_the_dp_is_the_brute_force_optimum_on_a_real_scene():
+    unseen, price = _paper1_tables()
+    assert len(unseen) >= 2
+    k = min(len(unseen), 6)
+    # the first k runs, at most 4 candidates each (the tables cut to fit)
+    cut_u, cut_p, prev = [], [], [0]
+    for s in range(k):
+        keep = list(range(min(4, len(unseen[s]))))
+        cut_u.append(np.asarray(unseen[s])[keep])
+        cut_p.append(np.asarray(price[s])[np.ix_(prev, keep)])
+        prev = keep
+    got = choose(cut_u, cut_p)
+    best = None
+    for picks in itertools.product(*(range(len(u)) for u in cut_u)):
+        e = sum(cut_p[s][0 if s == 0 else picks[s - 1], j] for s, j in enumerate(picks))
+        u = sum(int(cut_u[s][j]) for s, j in enumerate(picks))
+        if np.isfinite(e) and (best is None or (u, e) < best):
+            best = (u, e)
+    assert (got.unseen, got.price) == (best[0], pytest.approx(best[1], rel=1e-12))
+
+
+@pytest.mark.parametrize("model", sorted(MODELS))
+def test_a_piece_priced_with_its_neighbours_is_its_share_of_the_path(model):
+    """Changing one vertex changes the path's energy by exactly the change of the price of
+    the piece around it (the neighbours as context): the DP's sums are the path's energy."""
+    m = get_model(MODELS[model].model, MODELS[model].params)
+    rng = np.random.default_rng(3)
+    base = np.cumsum(rng.normal(size=(7, 3)) * [6, 6, 1], axis=0) + np.array([0.0, 0.0, 20.0])
+    alt = base.copy()
+    alt[3] += [3.0, -2.0, 1.5]
+
+    def whole(p):
+        return m.breakdown(Path.from_points(p), 8.0, 30.0).total_kj
+
+    got = price_pieces(m, [Piece(base[1:6], 1, 3), Piece(alt[1:6], 1, 3)], 8.0, 30.0)
+    if model != "iris-plus":  # a vehicle that passes its waypoints: not additive (module doc)
+        assert got[1] - got[0] == pytest.approx(whole(alt) - whole(base), rel=1e-9)
+    # the whole polyline as one piece is its energy
+    whole_piece = price_pieces(m, [Piece(base, 0, len(base) - 1, False, False)], 8.0, 30.0)
+    assert whole_piece[0] == pytest.approx(whole(base), rel=1e-9)
+
+
+def _pole_run(payload: float):
+    """A 1 m × 0.2 m post 4.6 m above the flight on the unit field, flown by the M100."""
+    post = Box(footprint_xy=rect(24.5, 54.9, 25.5, 55.1), base=0.0, top=H + 4.6, name="post")
+    sc = field([post], energy=EnergySpec("flight", {"vehicle": "m100", "payload": payload}))
+    sc = replace(sc, frame=FrameSpec(h_min=0.0, h_max=22.0, width=10.0))
+    ctx, cov = plan(sc)
+    (run,) = eaoa_energy.plan_energy(ctx, cov).runs
+    return run
+
+
+def test_a_heavy_payload_flips_round_to_over():
+    """The M100's hover power grows as m^1.5 and its climb as m: a heavier load makes the
+    level detour (more time at hover) dearer than the climb, and the choice follows."""
+    light, heavy = _pole_run(0.0), _pole_run(4.0)
+    assert light.altitude_m == pytest.approx(H) and abs(light.lateral_m) > 0.5  # round
+    assert heavy.altitude_m > H + 4.6 and abs(heavy.lateral_m) < 0.5  # over
+    for run in (light, heavy):
+        taken = [c for c in run.choices if c.taken]
+        assert len(taken) == 1 and taken[0].admissible
+        # the one taken is the cheapest admissible at that coverage
+        assert all(c.price_kj >= taken[0].price_kj - 1e-12 for c in run.choices
+                   if c.admissible and c.unseen <= taken[0].unseen)
+
+
+def test_plan_json_lists_the_candidates_and_the_one_taken(tmp_path, capsys):
+    from planner_scenes import plan_cli_json
+
+    doc = {"name": "post", "area": {"polygon": [[0, 0], [40, 0], [40, 100], [0, 100]]},
+           "uav": {"altitude": 10, "clearance": 0.5, "max_altitude": 30},
+           "grid": {"cell_width": 10, "cell_length": 10, "sweep_angle": 90},
+           "frame": {"h_min": 0, "h_max": 22, "width": 10},
+           "obstacles": [{"type": "box", "footprint": [[24.5, 54.9], [25.5, 54.9], [25.5, 55.1],
+                                                        [24.5, 55.1]], "top": 14.6}]}
+    out = plan_cli_json(tmp_path, capsys, doc, ["eaoa", "eaoa-energy"])
+    mine = out["methods"]["eaoa-energy"]
+    for key in ("length_m", "turn_deg", "time_s", "energy_kj", "coverage", "min_clearance_m",
+                "uncovered_cells"):  # SPEC §10's keys stay
+        assert key in mine
+    (run,) = mine["decisions"]
+    cands = run["candidates"]
+    assert len(cands) >= 3 and sum(c["taken"] for c in cands) == 1
+    taken = next(c for c in cands if c["taken"])
+    assert run["taken"] == taken["label"] and taken["admissible"] is True
+    assert {"label", "shape", "price_kj", "unseen_cells", "admissible"} <= set(taken)
+    assert out["methods"]["eaoa"]["decisions"][0]["candidates"] == []
