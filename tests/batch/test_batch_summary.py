@@ -133,3 +133,19 @@ def test_coverage_deficits_by_cause():
     summary = summarize(table, resamples=100)
     assert set(summary["coverage_deficit_causes"]) == set(DEFICIT_CAUSES)
     assert set(d["causes"]) <= set(DEFICIT_CAUSES)
+
+
+def test_the_energy_choice_guarantee_is_counted():
+    def row(scene, method, energy, unseen):
+        return {**_row(scene, method, energy, 1.0, 1.0), "uncovered_cells": unseen}
+
+    rows = [
+        row("a", "eaoa-energy", 10.0, 0), row("a", "eaoa", 10.005, 0), row("a", "basic", 9.0, 1),
+        row("b", "eaoa-energy", 10.02, 0), row("b", "flyover", 10.0, 0),  # dearer: fails
+        row("c", "eaoa-energy", 9.0, 1), row("c", "basic-edge", 12.0, 0),  # sees less: fails
+        row("d", "eaoa-energy", 5.0, 0), row("d", "discard", 1.0, 3),  # no rival
+    ]
+    got = summarize(table_of(rows), resamples=10)["energy_choice"]
+    assert got["scenes"] == 3 and got["failures"] == 2
+    assert got["examples"] == [{"scenario": "b", "against": "flyover"},
+                               {"scenario": "c", "against": "basic-edge"}]

@@ -228,4 +228,33 @@ def summarize(table: pa.Table, *, ref: str = "eaoa", resamples: int = 2000,
     }
     if ref in methods:
         out["paired"] = {m: paired(table, ref, m, resamples, seed) for m in methods if m != ref}
+    if "eaoa-energy" in methods:
+        out["energy_choice"] = energy_choice_failures(table)
     return out
+
+
+#: The methods eaoa-energy's guarantee is stated against (SPEC §18), and its margin.
+GUARANTEE_RIVALS = ("eaoa", "eaoa-optimal", "basic", "basic-edge", "flyover")
+GUARANTEE_MARGIN = 0.001
+
+
+def energy_choice_failures(table: pa.Table) -> dict[str, Any]:
+    """SPEC §18's guarantee over a result table: the scenes where ``eaoa-energy`` leaves more
+    cells unseen than a rival of `GUARANTEE_RIVALS`, or as many at more than its energy
+    (+ `GUARANTEE_MARGIN`; the rows' ``energy_kj``). ``scenes``: those both planned;
+    ``failures``: how many fail against some rival; ``examples``: up to five, with the rival."""
+    mine = _by_scene(table, "eaoa-energy")
+    methods = set(table["method"].to_pylist())
+    rivals = {m: _by_scene(table, m) for m in GUARANTEE_RIVALS if m in methods}
+    compared, failed = set(), {}
+    for scene, row in mine.items():
+        for m, theirs in rivals.items():
+            other = theirs.get(scene)
+            if other is None:
+                continue
+            compared.add(scene)
+            u, v = row["uncovered_cells"] or 0, other["uncovered_cells"] or 0
+            if u > v or (u == v and row["energy_kj"] > other["energy_kj"] * (1 + GUARANTEE_MARGIN)):
+                failed.setdefault(scene, m)
+    return {"scenes": len(compared), "failures": len(failed),
+            "examples": [{"scenario": k, "against": v} for k, v in sorted(failed.items())[:5]]}
