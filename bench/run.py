@@ -5,7 +5,8 @@ registered keys are measured and printed, so a new figure (``plan_2km_s``, ``pap
 ``scaling``…) is one more ``@measurement("key")`` function. All figures are medians of repeated
 calls (fewer with ``--quick``), timed with ``time.perf_counter`` after a warm-up.
 
-``plan_2km_dsm`` (SPEC §16) is the 2 km square with real DSM patches instead of the solids:
+``plan_2km_energy`` (SPEC §12, §18): the same square planned by ``eaoa-energy``, its time and
+ratio to ``plan_2km_s`` (target ≤ 3). ``plan_2km_dsm`` (SPEC §16) is the 2 km square with real DSM patches instead of the solids:
 its time, and its ratio to ``plan_2km_s`` (target ≤ 2); ``plan_2km_terrain`` the same square over
 rolling ground (terrain following) and the time to cut its path to follow the ground. Targets (SPEC §12): avoid ≤ 1 ms median and ≤ 2 × read_ms; heatmap ≤ 3 ms; the 2 km × 2 km
 square with 1 000 obstacles (``plan_2km_s``, method eaoa) ≤ 1.5 s, ``eaoa-energy`` ≤ 3 × that; both
@@ -210,6 +211,19 @@ def plan_2km_s(opts: Options) -> float:
     """`compare(scenario, ["eaoa"])` on the 2 km × 2 km square, 20 m cells, 1 000 obstacles:
     phase 1 + planning + metrics with coverage (scenario generation excluded)."""
     return _square_s(2000.0, 1000, _mission_repeats(opts))[1]
+
+
+@measurement("plan_2km_energy")
+def plan_2km_energy(opts: Options) -> dict[str, float]:
+    """SPEC §12/§18: `compare(scenario, ["eaoa-energy"])` on the 2 km square of `plan_2km_s`:
+    ``seconds`` (median) and ``ratio`` to `plan_2km_s` measured in the same run (target ≤ 3)."""
+    from scenarios import square_scenario
+
+    sc = square_scenario(2000.0, 1000, SEED)
+    _plan(sc, ["eaoa-energy"])
+    secs = median_s(lambda: _plan(sc, ["eaoa-energy"]), _mission_repeats(opts))
+    analytic = _square_s(2000.0, 1000, _mission_repeats(opts))[1]
+    return {"seconds": secs, "ratio": secs / analytic}
 
 
 @measurement("plan_2km_dsm")
