@@ -23,6 +23,7 @@ nav:
       - Commands: commands.md
       - The methods: methods.md
       - "Phase 1 by the energy model": phase1.md
+      - "Energy-aware choices: eaoa-energy": energy-choice.md
       - "Comparing methods: no plan, best, frame defaults": comparison.md
       - Reading the pictures: pictures.md
       - "Simulation outputs: animation, live MAVLink": sim-outputs.md

@@ -1,4 +1,6 @@
-"""Method `eaoa` / `eaoa-optimal` / `eaoa-energy`: the frontal-view bypass (paper §3.3–3.4).
+"""Methods `eaoa` / `eaoa-optimal`: the frontal-view bypass (paper §3.3–3.4); `EaoaPolicy` with the
+``energy`` objective (the window of least detour energy) is the policy `eaoa-energy` had before it
+chose among every way past a run (`eaoa.planners.eaoa_energy`).
 
 Before each blocked run the UAV at A builds the frame F on the plane P one cell ahead
 (Eq. 1–2, or the scenario's ``frame.width``), renders the heatmap of the obstacles between A and
