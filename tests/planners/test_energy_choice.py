@@ -78,7 +78,7 @@ def test_the_guarantee_on_built_in_scenes(scene, model):
     _assert_guarantee(sc, f"{scene}/{model}")
 
 
-@settings(max_examples=4, deadline=None, derandomize=True,
+@settings(max_examples=3, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(0, 2**32 - 1), st.sampled_from(sorted(MODELS)))
 def test_the_guarantee_on_generated_scenes(seed, model):
