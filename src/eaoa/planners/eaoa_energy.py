@@ -59,7 +59,15 @@ from eaoa.frontal.heatmap import heatmap_from_scene
 from eaoa.planners.basic import basic_targets
 from eaoa.planners.choose import choose
 from eaoa.planners.context import PlanContext
-from eaoa.planners.detour import Bypass, _extent, _shapes, anchor_options, route_2d, splice
+from eaoa.planners.detour import (
+    Bypass,
+    _extent,
+    _shapes,
+    anchor_options,
+    bypass_run,
+    route_2d,
+    splice,
+)
 from eaoa.planners.eaoa import _nfz_walls, frame_for
 from eaoa.planners.flyover import FlyoverPolicy
 from eaoa.planners.pricing import Piece, price_batch, price_pieces
@@ -321,6 +329,16 @@ def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befor
     does; deduplicated, their unseen cells counted."""
     run, checker = st.run, ctx.checker
     found = [(w.label, w.bypass) for w in ways]
+    if not found or any(_unseen(run, coverage, bp, H, before, after) for _, bp in found):
+        # the walk's own search (`bypass_run`), which also keeps a shape whose only failing
+        # legs are those to the phase-1 vertices beyond a virtual A/A″ when `mend` can route
+        # them: a method flies that and sees the run's cells
+        every = list(st.proposal.all_targets())
+        for labels in _METHOD_TARGETS:  # each frontal method's targets, in its order
+            mine = [t for t in every if t.label in labels]
+            bp = bypass_run(run, mine, checker, H, st.ctx.in_way, before, after, st.chained)
+            if bp is not None and bp.target is not None:
+                found.append((bp.target.label, bp))
     if not found or route:
         r2 = route_2d(run, checker, H, before, after, st.chained)
         if r2 is not None:
