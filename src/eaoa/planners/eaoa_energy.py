@@ -12,7 +12,10 @@ bypassing methods pass it, and more:
 - the climb over (`flyover`'s target), the 2-D sides of `basic` and the cell edges of
   `basic-edge`, each flown as the walk flies a target (S held across the run: ``direct``,
   ``held`` or ``boxed``, the first admissible, `eaoa.planners.detour`);
-- the level route round the footprints (``route-2d``);
+- the level route round the footprints (``route-2d``) where no target fits or a frontal
+  method's own targets all fail (`_methods_shut_out`: it would fly that route), and, where the
+  best way leaves cells unseen, each frontal method's own search (`bypass_run`: a shape whose
+  only failing legs `mend` can route counts there; its price is that of the unmended legs);
 - leaving the run's cells uncovered (``leave``, the walk's `_skip`) — only where no way
   that covers them is admissible (coverage comes first, so it could never be taken then).
 
@@ -31,7 +34,8 @@ first, then energy, ties to the earlier candidate (in the order above).
 
 The guarantee (SPEC §18, checked in the tests and the batch summary): at equal coverage, the
 whole-flight energy of `eaoa-energy` is at most that of `eaoa`, `eaoa-optimal`, `basic`,
-`basic-edge` and `flyover` (+0.1 %). Under a segment-wise model (``linear``, ``zeng``,
+`basic-edge` and `flyover` (+0.1 %), with a final safeguard where the top-view methods see
+other runs (`EnergyChoicePlanner`). Under a segment-wise model (``linear``, ``zeng``,
 ``difranco``) and the flight model of a vehicle that stops at its waypoints the pieces' prices
 add up to the path's energy exactly, so the DP's optimum is the cheapest path over the
 candidates; for a vehicle that passes its waypoints (the Iris+) the prices are those of the
