@@ -157,8 +157,8 @@ def test_a_piece_priced_with_its_neighbours_is_its_share_of_the_path(model):
 
 
 def _pole_run(payload: float):
-    """A 1 m × 0.2 m post 4.6 m above the flight on the unit field, flown by the M100."""
-    post = Box(footprint_xy=rect(24.5, 54.9, 25.5, 55.1), base=0.0, top=H + 4.6, name="post")
+    """A 1 m × 0.2 m post 5.5 m above the flight on the unit field, flown by the M100."""
+    post = Box(footprint_xy=rect(24.5, 54.9, 25.5, 55.1), base=0.0, top=H + 5.5, name="post")
     sc = field([post], energy=EnergySpec("flight", {"vehicle": "m100", "payload": payload}))
     sc = replace(sc, frame=FrameSpec(h_min=0.0, h_max=22.0, width=10.0))
     ctx, cov = plan(sc)
@@ -171,7 +171,7 @@ def test_a_heavy_payload_flips_round_to_over():
     level detour (more time at hover) dearer than the climb, and the choice follows."""
     light, heavy = _pole_run(0.0), _pole_run(4.0)
     assert light.altitude_m == pytest.approx(H) and abs(light.lateral_m) > 0.5  # round
-    assert heavy.altitude_m > H + 4.6 and abs(heavy.lateral_m) < 0.5  # over
+    assert heavy.altitude_m > H + 5.5 and abs(heavy.lateral_m) < 0.5  # over
     for run in (light, heavy):
         taken = [c for c in run.choices if c.taken]
         assert len(taken) == 1 and taken[0].admissible
@@ -188,7 +188,7 @@ def test_plan_json_lists_the_candidates_and_the_one_taken(tmp_path, capsys):
            "grid": {"cell_width": 10, "cell_length": 10, "sweep_angle": 90},
            "frame": {"h_min": 0, "h_max": 22, "width": 10},
            "obstacles": [{"type": "box", "footprint": [[24.5, 54.9], [25.5, 54.9], [25.5, 55.1],
-                                                        [24.5, 55.1]], "top": 14.6}]}
+                                                        [24.5, 55.1]], "top": 15.5}]}
     out = plan_cli_json(tmp_path, capsys, doc, ["eaoa", "eaoa-energy"])
     mine = out["methods"]["eaoa-energy"]
     for key in ("length_m", "turn_deg", "time_s", "energy_kj", "coverage", "min_clearance_m",
