@@ -13,10 +13,9 @@ from types import MappingProxyType
 from typing import Any
 
 from eaoa.energy import EnergyModel, get_model
-from eaoa.planners.detour import PathChecker
+from eaoa.rules import PathChecker, scenario_checker
 from eaoa.scenario.types import Scenario
 from eaoa.scene.index import Scene
-from eaoa.topview.plan import scenario_keep_in
 
 __all__ = ["METHOD_OPTIONS", "PlanContext", "Progress"]
 
@@ -61,9 +60,7 @@ class PlanContext:
     ) -> PlanContext:
         """The context of ``scenario``; ``options`` override the scenario's method options."""
         scene = Scene(scenario.obstacles)
-        uav = scenario.uav
-        checker = PathChecker(scene, scenario.no_fly_zones, uav.clearance, scenario.frame.h_min,
-                              uav.max_altitude, keep_in=scenario_keep_in(scenario))
+        checker = scenario_checker(scenario, scene)
         merged = {k: scenario.extra[k] for k in METHOD_OPTIONS if k in scenario.extra}
         merged.update(options or {})
         return cls(

@@ -46,13 +46,14 @@ from eaoa.errors import InfeasibleError
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.runs import Run
 from eaoa.planners.types import BypassShape, Target
+from eaoa.rules import PathChecker
 from eaoa.scene.index import Scene
 from eaoa.scene.solids import Box, Cylinder, Plate, Tree, circle_polygon
 from eaoa.topview.sweep import NoFlyRouter
 
 __all__ = [
     "Bypass",
-    "PathChecker",
+    "PathChecker",  # re-exported: it lives in eaoa.rules
     "Target",
     "anchor_options",
     "bypass_run",
@@ -70,10 +71,6 @@ MARGIN = 0.05
 #: Vertices of the circles of `level_route`'s second try round an end point just beyond the
 #: clearance (their bulge, 0.03 % of the radius, stays under a millimetre).
 _FINE = 128
-
-#: Tolerance of the clearance checks. [m]
-TOL = 1e-6
-
 
 @dataclass(frozen=True, eq=False)
 class Bypass:
@@ -102,68 +99,6 @@ class Bypass:
         a = [[*run.a, altitude]] if self.use_a else []
         a2 = [[*run.a2, altitude]] if self.use_a2 else []
         return np.vstack([*head, *a, np.reshape(self.points, (-1, 3)), *a2, *tail]).astype(float)
-
-
-class PathChecker:
-    """Checks polylines against SPEC §8: clearance from every solid, no-fly zones, altitude band,
-    and (with ``keep_in``) the fence of SPEC §14: a coverage segment never leaves the area plus
-    half a cell (`eaoa.topview.fence`). `unfenced` checks the whole flight's transit legs."""
-
-    def __init__(
-        self,
-        scene: Scene,
-        no_fly_zones: Sequence[Polygon],
-        clearance: float,
-        z_min: float,
-        z_max: float,
-        keep_in: Polygon | None = None,
-    ) -> None:
-        self.scene = scene
-        self.router = NoFlyRouter(no_fly_zones, keep_in=keep_in)
-        self.clearance = float(clearance)
-        self.z_min = float(z_min)
-        self.z_max = float(z_max)
-        self._free: PathChecker | None = None
-
-    @property
-    def fenced(self) -> bool:
-        return self.router.keep_in is not None
-
-    @property
-    def unfenced(self) -> PathChecker:
-        """The same checks without the fence (for the transit legs to and from home)."""
-        if not self.fenced:
-            return self
-        if self._free is None:
-            free = PathChecker.__new__(PathChecker)
-            free.scene, free.router = self.scene, self.router.unfenced
-            free.clearance, free.z_min, free.z_max = self.clearance, self.z_min, self.z_max
-            free._free = None
-            self._free = free
-        return self._free
-
-    def segments_ok(self, p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
-        """(K,) bool: each segment p0[i] → p1[i] (K, 3) keeps every rule."""
-        p0 = np.atleast_2d(p0)
-        p1 = np.atleast_2d(p1)
-        ok = np.ones(len(p0), dtype=bool)
-        if len(p0) == 0:
-            return ok
-        z = np.concatenate([p0[:, 2], p1[:, 2]])
-        band = (z >= self.z_min - TOL) & (z <= self.z_max + TOL)
-        ok &= band[: len(p0)] & band[len(p0):]
-        if len(self.scene):
-            d = self.scene.segment_clearance(p0, p1, max_distance=self.clearance)
-            ok &= d >= self.clearance - TOL
-        if self.router.active:
-            ok &= ~self.router.enters(p0[:, :2], p1[:, :2])
-        return ok
-
-    def polyline_ok(self, pts: np.ndarray) -> bool:
-        pts = np.asarray(pts, dtype=float)
-        if len(pts) < 2:
-            return True
-        return bool(self.segments_ok(pts[:-1], pts[1:]).all())
 
 
 def _extent(run: Run, scene: Scene, indices: Sequence[int]) -> tuple[float, float] | None:

@@ -33,9 +33,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from eaoa.energy import get_model
 from eaoa.errors import InfeasibleError, ScenarioError
+from eaoa.kinematics import completion_time, turn_angles
 from eaoa.path import Path, SegmentKind
-from eaoa.planners.detour import MARGIN, PathChecker, level_route
+from eaoa.planners.detour import MARGIN, level_route
+from eaoa.planners.walk import mend
+from eaoa.rules import PathChecker
+from eaoa.terrain.ground import flown
 
 __all__ = ["Flight", "check_home", "flight_figures", "plan_flight", "route_leg"]
 
@@ -111,8 +116,6 @@ def route_leg(checker: PathChecker, p, q, kind: SegmentKind, cost=None) -> Path:
     InfeasibleError
         No admissible way exists from p to q.
     """
-    from eaoa.planners.walk import mend
-
     checker = checker.unfenced  # a transit leg may leave the area (SPEC §14)
     p = np.asarray(p, dtype=float)
     q = np.asarray(q, dtype=float)
@@ -194,8 +197,6 @@ def _check_home(checker: PathChecker, home: np.ndarray, top: np.ndarray) -> None
 def _energy_cost(scenario, model=None):
     """Energy [kJ] of a polyline (M, 3) under ``model`` (default: the scenario's), turns
     included."""
-    from eaoa.energy import get_model
-
     if model is None:
         model = get_model(scenario.energy.model, scenario.energy.params)
     v, w = scenario.uav.speed, scenario.uav.rotation_rate
@@ -264,10 +265,6 @@ def flight_figures(flight: Flight, scenario, scene, model=None) -> dict:
     """The ``"flight"`` object of `eaoa plan --json` (SPEC §14): ``length_m`` [m], ``time_s``
     (Eq. 11) [s], ``energy_kj`` (the scenario's energy model) [kJ], ``min_clearance_m`` (None
     without obstacles) [m]."""
-    from eaoa.energy import get_model
-    from eaoa.metrics import completion_time, turn_angles
-    from eaoa.terrain.ground import flown
-
     uav = scenario.uav
     merged = flight.path.merged()
     air = flown(merged, getattr(scenario, "terrain", None)).merged()  # along the real ground
