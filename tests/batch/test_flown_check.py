@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import yaml
 
-import eaoa.flight.fly as fly
+import eaoa.flown.predict as fly
 from eaoa.batch.config import load_config
 from eaoa.batch.tasks import build_tasks, run_task
 from eaoa.check import check_flight, check_plan

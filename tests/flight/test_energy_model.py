@@ -60,7 +60,7 @@ def test_scenario_schema_refuses_a_numeric_vehicle(tmp_path):
 
 
 def test_scenario_flight_summary(tmp_path):
-    from eaoa.flight.fly import scenario_flight
+    from eaoa.flown.predict import scenario_flight
     from eaoa.pipeline import compare
     from eaoa.scenario.load import load_scenario
 

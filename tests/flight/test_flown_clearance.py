@@ -270,7 +270,7 @@ def test_litchi_stops_at_every_waypoint(planned):
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_fly_scenario_flies_the_clear_mission(planned, name):
     """What `eaoa fly SCENARIO` and `eaoa plan --vehicle` fly: the export's radii and stops."""
-    from eaoa.flight.fly import planned_flight
+    from eaoa.flown.predict import planned_flight
 
     sc, comparison = planned[name]
     for m, outcome in comparison.outcomes.items():

@@ -11,11 +11,12 @@ import numpy as np
 import pytest
 import yaml
 
-from eaoa.flight.fly import fly_mission, planned_flight
+from eaoa.flight.fly import fly_mission
 from eaoa.flight.merge import merge_straight_runs
 from eaoa.flight.mission import NAV_LAND, NAV_TAKEOFF, NAV_WAYPOINT, mission_from_flight
 from eaoa.flight.trajectory import build_route
 from eaoa.flight.vehicle import dump_vehicle, load_vehicle
+from eaoa.flown.predict import planned_flight
 
 from .flight_data import run
 

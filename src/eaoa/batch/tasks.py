@@ -289,11 +289,11 @@ def run_task(task: Task, doc: dict[str, Any] | str | None = None) -> dict[str, A
 
 
 def _flown_problems(sc: Any, flight: Any, path: Any, checker: Any = None) -> list[str]:
-    """SPEC §8 on the trajectory the vehicle flies (`eaoa.flight.fly.flown_trajectory`: the
+    """SPEC §8 on the trajectory the vehicle flies (`eaoa.flown.predict.flown_trajectory`: the
     exported mission's corner cuts inside the polyline, its stops and holds), each problem marked
     ``flown:``. Its clearance, no-fly zones and altitude band are checked; the fence stays the
     polyline's (a corner cut lies inside its corner)."""
-    from eaoa.flight.fly import flown_trajectory
+    from eaoa.flown.predict import flown_trajectory
 
     if flight is not None:
         flown = flown_trajectory(sc, flight=flight, checker=checker)

@@ -258,7 +258,7 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
         """SPEC §8 and §14 on a sortie's whole flight — its legs to and from home included — as
         planned and as flown (its mission's corner cuts, stops), by the independent checker."""
         from eaoa.check import check_flight
-        from eaoa.flight.fly import flown_trajectory
+        from eaoa.flown.predict import flown_trajectory
 
         problems = check_flight(sc, flight, home[:2])
         flown = flown_trajectory(sc, flight=flight, vehicle=vehicle)
@@ -268,7 +268,7 @@ def _export_sorties(sc, path, key, out, method, battery_kj, vehicle, options, qu
     payload = None
     try:
         if vehicle is not None:
-            from eaoa.flight.fly import scenario_vehicle
+            from eaoa.flown.predict import scenario_vehicle
 
             v, payload = scenario_vehicle(sc, vehicle, payload_kg)
             sorties, budget = vehicle_sorties(

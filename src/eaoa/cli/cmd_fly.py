@@ -64,8 +64,8 @@ def _scenario_mission(arg: str, method: str):
     home, transit, coverage, return, landing at home — the mission `eaoa export` writes); a
     scenario without a home flies its coverage path from (0, 0) with RTL, and says so."""
     from eaoa.cli.options import load_scenario_quietly
-    from eaoa.flight.fly import flight_mission
     from eaoa.flight.mission import mission_from_path
+    from eaoa.flown.predict import flight_mission
     from eaoa.pipeline import compare, resolve_methods
 
     names = resolve_methods([method])

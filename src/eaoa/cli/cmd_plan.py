@@ -53,7 +53,7 @@ def plan(
     flights = None
     sorties: dict = {}
     if chosen is not None:
-        from eaoa.flight.fly import planned_flight
+        from eaoa.flown.predict import planned_flight
 
         flights = {name: planned_flight(sc, o, *chosen) for name, o in result.outcomes.items()}
         sorties = {name: _sorties(sc, o, rep) for name, o in result.outcomes.items()
@@ -118,8 +118,8 @@ def _vehicle(sc, vehicle: str | None, payload: float | None):
     import math
 
     from eaoa.errors import UserInputError
-    from eaoa.flight.fly import scenario_vehicle
     from eaoa.flight.vehicle import load_vehicle
+    from eaoa.flown.predict import scenario_vehicle
 
     if payload is not None and not (math.isfinite(payload) and payload >= 0):
         raise UserInputError(f"--payload: must be a finite number >= 0 kg, got {payload!r}")

@@ -211,7 +211,7 @@ def mission_parts(
     flown=None,
 ) -> list[GeoMission]:
     """The mission split at the format's (or ``options.max_waypoints``') waypoint limit;
-    ``flown`` the flown mission (`eaoa.flight.flown.FlownMission`) of ``path`` when it has
+    ``flown`` the flown mission (`eaoa.flown.mission.FlownMission`) of ``path`` when it has
     been built (and priced) already, so that it is written as it is."""
     spec = _format(fmt)
     options = options or MissionOptions()

@@ -36,7 +36,7 @@ from pyproj import Geod
 from shapely.geometry import Polygon
 
 from eaoa.errors import ExportError
-from eaoa.flight.flown import FlownMission, FlyOptions
+from eaoa.flown.mission import FlownMission, FlyOptions
 from eaoa.geo import LocalProjection
 from eaoa.path import Path, SegmentKind
 from eaoa.scenario.types import Scenario
@@ -446,7 +446,7 @@ def cuts_corners(fmt: str | None) -> bool:
 
 def fly_options(options: MissionOptions, fmt: str | None = None) -> FlyOptions:
     """The flight-relevant part of ``options`` for a mission of format ``fmt``
-    (`eaoa.flight.flown.FlyOptions`): merging, holds, speeds, ground following, corner radii
+    (`eaoa.flown.mission.FlyOptions`): merging, holds, speeds, ground following, corner radii
     and stops where the format's vehicle cuts corners (`cuts_corners`), and the firmware for the
     MAVLink formats (ArduPilot stops below its WPNAV_RADIUS; the others fly as PX4 does)."""
     firmware = str(options.firmware) if fmt in MAVLINK_FORMATS else "px4"
@@ -460,7 +460,7 @@ def geo_mission(
     fmt: str | None = None, flown: FlownMission | None = None,
 ) -> GeoMission:
     """Everything the writers need, converted once: the flown mission
-    (`eaoa.flight.flown.flown_mission` of ``path`` under ``options``: straight runs merged unless
+    (`eaoa.flown.mission.flown_mission` of ``path`` under ``options``: straight runs merged unless
     ``options.merge`` is False, legs cut along a DTM, holds, speeds, and for a format ``fmt``
     whose vehicle cuts corners the acceptance radii and stops: `fly_options`) in geographic
     coordinates, with home and zones. ``flown`` is that mission when it has been built already
@@ -469,7 +469,7 @@ def geo_mission(
     flown mission does.
     """
     from eaoa.export.survey import photo_plan
-    from eaoa.flight.flown import flown_mission
+    from eaoa.flown.mission import flown_mission
     from eaoa.survey import DEFAULT_GIMBAL_PITCH_DEG, survey_span
 
     options = options or MissionOptions()

@@ -2,7 +2,7 @@
 
 An autopilot cuts a pass-through waypoint's corner inside its acceptance radius, so the flown
 path leaves the checked polyline exactly where a detour bends round an obstacle. The flown
-mission (`eaoa.flight.flown.flown_mission`, with ``corners``) gives every waypoint the largest
+mission (`eaoa.flown.mission.flown_mission`, with ``corners``) gives every waypoint the largest
 acceptance radius whose corner cut keeps SPEC §8 under the scenario's own checker
 (`eaoa.flight.clearance`), and a stop where even `MIN_CORNER_RADIUS_M` would not — and, for
 ArduPilot, whose copters take every pass-through waypoint with their own WPNAV_RADIUS and ignore
@@ -27,7 +27,7 @@ def waypoint_hold_radius(mission: GeoMission, i: int, firmware: str | None = Non
     """(p1 hold [s], p2 acceptance radius [m]) of waypoint ``i``'s NAV_WAYPOINT, as the flown
     mission has them: the mission's hold, at least `STOP_HOLD_S` where the vehicle must stop
     (``mission.stop``, for ArduPilot also where the safe radius is below its default corner
-    radius: `eaoa.flight.flown`). ``firmware`` is the mission's own, given to the flown mission."""
+    radius: `eaoa.flown.mission`). ``firmware`` is the mission's own, given to the flown mission."""
     hold = float(mission.hold_s[i])
     if bool(mission.stop[i]):
         hold = max(hold, STOP_HOLD_S)

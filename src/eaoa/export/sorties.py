@@ -269,7 +269,7 @@ def whole_flight_planner(scenario, ctx=None) -> Callable[[Path], Path]:
 
 @dataclass(frozen=True)
 class PricedSortie:
-    """A sortie with the mission it flies (`eaoa.flight.flown.FlownMission`, what its files
+    """A sortie with the mission it flies (`eaoa.flown.mission.FlownMission`, what its files
     hold) and that mission's predicted flight (`eaoa.flight.fly.FlightReport`)."""
 
     sortie: Sortie
@@ -281,7 +281,7 @@ def vehicle_sorties(scenario, coverage: Path, vehicle, payload_kg: float = 0.0, 
                     budget_kj: float | None = None, fly=None, ctx=None,
                     check=None) -> tuple[list[PricedSortie], float]:
     """The coverage path split into sorties each of which is a whole flight (`fly`, by default
-    `whole_flight_planner`) whose flown mission (`eaoa.flight.flown.flown_mission` under the
+    `whole_flight_planner`) whose flown mission (`eaoa.flown.mission.flown_mission` under the
     `FlyOptions` `options` — what the sortie's file holds) the vehicle (built-in name, file or
     profile) flies with `payload_kg` [kg] within the budget: `budget_kj`, else the usable battery
     energy less the reserve; `check` (whole flight -> problems) checks each sortie's flight
@@ -293,9 +293,9 @@ def vehicle_sorties(scenario, coverage: Path, vehicle, payload_kg: float = 0.0, 
     InfeasibleError
         A battery too small for one leg and back (`split_sorties`).
     """
-    from eaoa.flight.flown import FlyOptions, flown_mission
-    from eaoa.flight.fly import fly_flown
     from eaoa.flight.vehicle import load_vehicle
+    from eaoa.flown.mission import FlyOptions, flown_mission
+    from eaoa.flown.predict import fly_flown
     from eaoa.planners.context import PlanContext
 
     v = load_vehicle(vehicle)

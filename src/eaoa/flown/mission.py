@@ -33,6 +33,7 @@ from types import MappingProxyType
 
 import numpy as np
 
+from eaoa.errors import UserInputError
 from eaoa.flight.clearance import (
     DEFAULT_CORNER_RADIUS_M,
     MIN_CORNER_RADIUS_M,
@@ -49,6 +50,8 @@ from eaoa.flight.mission import (
     Mission,
 )
 from eaoa.path import Path
+from eaoa.rules import scenario_checker
+from eaoa.terrain.ground import follow_ground
 
 __all__ = ["OVER_HOME_M", "FlownMission", "FlyOptions", "flown_mission"]
 
@@ -160,15 +163,13 @@ def flown_mission(scenario, path: Path, options: FlyOptions | None = None, *, so
                   checker=None) -> FlownMission:
     """The mission flown for the planned `path` (local frame, z above the ground below [m]) of
     `scenario` under `options` (see the module doc). `checker` (a
-    `eaoa.planners.detour.PathChecker` of the scenario) saves building one for the radii.
+    `eaoa.rules.PathChecker` of the scenario) saves building one for the radii.
 
     Raises
     ------
     UserInputError
         An empty path, or a hold or speed that is not a positive finite number.
     """
-    from eaoa.errors import UserInputError
-
     options = options or FlyOptions()
     name = source or scenario.name
     if len(path) == 0:
@@ -180,8 +181,6 @@ def flown_mission(scenario, path: Path, options: FlyOptions | None = None, *, so
         path = merge_straight_runs(path)
     terrain = getattr(scenario, "terrain", None)
     if terrain is not None and options.follow_ground:
-        from eaoa.terrain.ground import follow_ground
-
         pts, kinds = follow_ground(path.points, path.kinds, terrain)
         path = Path(pts, kinds)
     xyz = np.asarray(path.points, dtype=float).reshape(-1, 3)
@@ -204,9 +203,7 @@ def flown_mission(scenario, path: Path, options: FlyOptions | None = None, *, so
     stop = np.zeros(n, dtype=bool)
     if options.corners and n:
         if checker is None:
-            from eaoa.planners.context import PlanContext
-
-            checker = PlanContext.build(scenario).checker
+            checker = scenario_checker(scenario)
         r = safe_corner_radii(xyz, checker.segments_ok)
         stop = r <= 0.0
         radius = np.where(stop, MIN_CORNER_RADIUS_M, r)
