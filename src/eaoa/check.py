@@ -1,6 +1,7 @@
 """An independent check of SPEC §8's invariants on any planned path.
 
-It uses none of the planner's machinery (no `Scene` index, no `PathChecker`, no no-fly router),
+It uses none of the planner's machinery (no `Scene` index, no `PathChecker`, no no-fly router,
+nothing of phase 1: the fence's half width comes from the scenario's cell, `eaoa.topview.cell`),
 only each obstacle solid's own exact functions and shapely, so that it can judge the planners:
 
 1. collision-free — every segment's distance to every obstacle solid by brute force over ALL
@@ -39,6 +40,8 @@ import shapely
 
 from eaoa.path import Path, SegmentKind
 from eaoa.scenario.types import Scenario
+from eaoa.topview.cell import scenario_fence_half_width
+from eaoa.topview.fence import fence_polygon
 
 __all__ = ["LEG_KINDS", "SAMPLE_STEP", "check_flight", "check_plan"]
 
@@ -165,9 +168,6 @@ LEG_KINDS = frozenset(int(k) for k in (SegmentKind.TAKEOFF, SegmentKind.TRANSIT,
 
 def _fence_problems(scenario: Scenario, pts: np.ndarray, kinds, tol: float) -> list[str]:
     """The segments (not legs) that leave the area plus half a cell (module doc, 4)."""
-    from eaoa.topview.fence import fence_polygon
-    from eaoa.topview.plan import scenario_fence_half_width
-
     half = scenario_fence_half_width(scenario)
     area = scenario.area
     region = fence_polygon(area, half, tol)

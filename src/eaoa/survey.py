@@ -9,7 +9,7 @@ w_px × h_px [px], the long side lying across the track:
 
 For a side overlap S and a front overlap F (fractions in [0, 1)) the sweep lines are
 s = (1 − S) · W apart and a photo is taken every d = (1 − F) · L metres along the track; the
-grid's cells become s × d (`eaoa.topview.plan.scenario_cell_size`). The camera is triggered by
+grid's cells become s × d (`eaoa.topview.cell.scenario_cell_size`). The camera is triggered by
 distance from the start of the first survey leg (`SegmentKind.SWEEP`) to the end of the last one
 only — never over take-off, transit or return (`survey_span`, `photo_positions`) — and the
 coverage of a method is that of the images at those positions (`image_footprints`,

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from eaoa.planners.basic import basic_targets
 from eaoa.planners.types import BlockTest, Target
 from eaoa.planners.walk import Proposal, RunContext
-from eaoa.topview.plan import scenario_cell_size
+from eaoa.topview.cell import scenario_cell_size
 
 __all__ = ["BasicEdgePolicy"]
 
