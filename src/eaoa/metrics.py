@@ -21,6 +21,7 @@ from eaoa.geometry import union
 from eaoa.kinematics import completion_time, merge_points, turn_angles
 from eaoa.path import Path
 from eaoa.survey import image_footprints, photo_positions, scenario_survey
+from eaoa.terrain.ground import flown
 from eaoa.topview.footprint import footprint_region
 from eaoa.topview.grid import cell_polygons
 from eaoa.topview.plan import plan_coverage
@@ -188,8 +189,6 @@ def evaluate(
     # over real ground (SPEC §16) the flight is the path along the ground: its climbs count
     air = merged
     if getattr(scenario, "terrain", None) is not None:
-        from eaoa.terrain.ground import flown
-
         air = flown(merged, scenario.terrain).merged()
     length = air.length_m
     turns = float(turn_angles(air.points).sum())

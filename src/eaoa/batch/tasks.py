@@ -25,6 +25,7 @@ from eaoa.batch.config import BatchConfig
 from eaoa.batch.generate import Field, GenerateOptions, generate_scene, load_field
 from eaoa.check import check_flight, check_plan
 from eaoa.errors import NO_PLAN, EaoaError, InfeasibleError, UserInputError
+from eaoa.flown.predict import flown_trajectory
 from eaoa.pipeline import Prepared, plan_one, prepare, resolve_methods
 from eaoa.planners.types import PlanResult
 from eaoa.scenario.builtin import builtin_names, builtin_path
@@ -293,8 +294,6 @@ def _flown_problems(sc: Any, flight: Any, path: Any, checker: Any = None) -> lis
     exported mission's corner cuts inside the polyline, its stops and holds), each problem marked
     ``flown:``. Its clearance, no-fly zones and altitude band are checked; the fence stays the
     polyline's (a corner cut lies inside its corner)."""
-    from eaoa.flown.predict import flown_trajectory
-
     if flight is not None:
         flown = flown_trajectory(sc, flight=flight, checker=checker)
         problems = check_plan(sc, flown, ground_ends=True, fence=False)

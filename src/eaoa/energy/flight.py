@@ -20,6 +20,7 @@ from eaoa.energy.base import KINDS, EnergyBreakdown
 from eaoa.errors import UserInputError
 from eaoa.flight.trajectory import path_route, solve
 from eaoa.flight.vehicle import Vehicle, load_vehicle
+from eaoa.path import SegmentKind
 
 __all__ = ["FlightEnergyModel"]
 
@@ -54,8 +55,6 @@ class FlightEnergyModel:
 
     def breakdown(self, path, speed: float, rotation_rate: float):
         """Energy of `path` at `speed` [m/s] [kJ], per segment kind (``turn`` = 0)."""
-        from eaoa.path import SegmentKind
-
         if not (math.isfinite(speed) and speed > 0):
             raise UserInputError(f"speed must be a finite number > 0 m/s, got {speed!r}")
         p = path.merged()

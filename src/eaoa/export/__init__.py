@@ -36,22 +36,27 @@ from typing import IO, Any
 
 from eaoa.errors import ExportError
 from eaoa.export.common import (
+    ALTITUDE_MODES,
     GeoMission,
     MissionOptions,
     atomic_write_many,
     cuts_corners,
+    dumps_json,
     geo_mission,
     mission_geodetic,
     split_mission,
 )
 from eaoa.export.csv import render_csv
-from eaoa.export.dji_wpml import render_dji_wpml
+from eaoa.export.dji_wpml import _check_height_mode, height_mode, render_dji_wpml, resolve_drone
 from eaoa.export.geojson import render_geojson
 from eaoa.export.kml import render_kml
 from eaoa.export.litchi import LITCHI_MAX_WAYPOINTS, render_litchi
+from eaoa.export.mavlink import check_firmware, mission_items
 from eaoa.export.qgc_plan import render_plan
+from eaoa.export.survey import photo_plan
 from eaoa.export.wpl import render_waypoints
 from eaoa.path import Path
+from eaoa.scenario.sanity import WAYPOINT_LIMITS
 from eaoa.scenario.types import Scenario
 
 __all__ = [
@@ -127,10 +132,6 @@ def validate_options(fmt: str, options: MissionOptions, scenario: Scenario | Non
     hold time and speeds; with the scenario also the side overlap its grid gives."""
     import math
 
-    from eaoa.export.common import ALTITUDE_MODES
-    from eaoa.export.dji_wpml import _check_height_mode, height_mode, resolve_drone
-    from eaoa.export.mavlink import check_firmware
-
     spec = _format(fmt)
     check_firmware(options.firmware)
     if spec.name == "dji-wpml" or options.drone is not None or options.payload is not None:
@@ -169,8 +170,6 @@ def validate_options(fmt: str, options: MissionOptions, scenario: Scenario | Non
         if v is not None and not (math.isfinite(float(v)) and float(v) > 0):
             raise ExportError(f"speed {v!r}: must be > 0 m/s")
     if scenario is not None and options.side_overlap is not None:
-        from eaoa.export.survey import photo_plan
-
         photo_plan(scenario, options.front_overlap or 0.0, options.side_overlap)
 
 
@@ -229,9 +228,6 @@ def _fit_autopilot(
     """Parts whose MAVLink items (home included) fit the firmware's mission storage
     (`eaoa.scenario.sanity.WAYPOINT_LIMITS`: ArduPilot 700, PX4 2000): a longer mission is split
     further, each part again from home and back (SPEC §14: split, not refused)."""
-    from eaoa.export.mavlink import check_firmware, mission_items
-    from eaoa.scenario.sanity import WAYPOINT_LIMITS
-
     cap = WAYPOINT_LIMITS[check_firmware(options.firmware)].max_items
     limit = options.max_waypoints or len(mission)
     while True:
@@ -347,8 +343,6 @@ def sortie_files(
     ``name-sorties.json`` with the vehicle and payload, each sortie's files, coverage vertices,
     energy [kJ] (and, priced by a vehicle, time [s] and battery share [%]) and resume point
     (lat, lon [deg], height above home [m]). Write them with `atomic_write_many` (all or none)."""
-    from eaoa.export.common import dumps_json, mission_geodetic
-
     spec = _format(fmt)
     target = FsPath(os.fspath(out_file))
     files: dict[FsPath, str | bytes] = {}

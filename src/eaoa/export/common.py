@@ -36,10 +36,12 @@ from pyproj import Geod
 from shapely.geometry import Polygon
 
 from eaoa.errors import ExportError
-from eaoa.flown.mission import FlownMission, FlyOptions
+from eaoa.export.survey import photo_plan
+from eaoa.flown.mission import FlownMission, FlyOptions, flown_mission
 from eaoa.geo import LocalProjection
 from eaoa.path import Path, SegmentKind
 from eaoa.scenario.types import Scenario
+from eaoa.survey import DEFAULT_GIMBAL_PITCH_DEG, survey_span
 
 __all__ = [
     "ALTITUDE_MODES",
@@ -468,10 +470,6 @@ def geo_mission(
     MAVLink writer holds at least `eaoa.flight.clearance.STOP_HOLD_S` at the stops, as the
     flown mission does.
     """
-    from eaoa.export.survey import photo_plan
-    from eaoa.flown.mission import flown_mission
-    from eaoa.survey import DEFAULT_GIMBAL_PITCH_DEG, survey_span
-
     options = options or MissionOptions()
     if len(path) == 0 and flown is None:
         raise ExportError(f"nothing to export: the path of scenario '{scenario.name}' is empty")

@@ -57,6 +57,9 @@ from lxml import etree
 from eaoa.errors import ExportError
 from eaoa.export.common import LATLON_DECIMALS, GeoMission, fixed
 from eaoa.export.mavlink import ends_over_home
+from eaoa.flight.clearance import MIN_CORNER_RADIUS_M
+from eaoa.flight.vehicle import load_vehicle
+from eaoa.geoid import undulation_m
 
 __all__ = [
     "DEFAULT_DRONE",
@@ -182,8 +185,6 @@ def height_mode(options: Any) -> str:
 def geoid_undulation_m(lon: np.ndarray, lat: np.ndarray) -> np.ndarray:
     """EGM96 geoid height above the WGS84 ellipsoid N [m] at each point (`eaoa.geoid`: the
     packaged NGA 15′ grid, bilinear)."""
-    from eaoa.geoid import undulation_m
-
     return np.asarray(undulation_m(lon, lat), dtype=float)
 
 
@@ -311,8 +312,6 @@ def waypoint_turns(mission: GeoMission, drone_name: str | None) -> Turns:
     ``useStraightLine`` 1, or ``TURN_COORDINATED`` on the M300/M350) with the damping distance
     = the safe corner radius (``mission.accept_m``: a cut that starts that far before the point,
     as the MAVLink acceptance radius) capped at `DAMPING_LEG_SHARE` of either leg."""
-    from eaoa.flight.clearance import MIN_CORNER_RADIUS_M
-
     n = len(mission)
     legs = np.linalg.norm(np.diff(np.column_stack([mission.xyz[:, :2], mission.alt_rel]),
                                   axis=0), axis=1)
@@ -364,8 +363,6 @@ STOP_PROFILE = "m100"
 
 def _stop_profile() -> tuple[float, float]:
     """(horizontal acceleration [m/s²], yaw rate [deg/s]) of `STOP_PROFILE`."""
-    from eaoa.flight.vehicle import load_vehicle
-
     v = load_vehicle(STOP_PROFILE)
     return float(v.accel), float(v.yaw_rate)
 

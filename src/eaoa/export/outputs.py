@@ -5,8 +5,11 @@ from __future__ import annotations
 from dataclasses import replace
 from pathlib import Path as FsPath
 
-from eaoa.export.pathio import write_path_csv
-from eaoa.pipeline import Comparison
+from eaoa.export.pathio import read_path_csv, write_path_csv
+from eaoa.pipeline import Comparison, compare, measure
+from eaoa.planners.context import PlanContext
+from eaoa.planners.types import PlanResult
+from eaoa.topview.plan import plan_coverage
 
 __all__ = ["path_name", "plot_plan", "with_path", "write_outputs", "write_pictures"]
 
@@ -70,10 +73,6 @@ def path_name(path_file, taken) -> str:
 
 def with_path(comparison: Comparison, path, name: str) -> Comparison:
     """``comparison`` with one more outcome: a given path [m] measured like a method's."""
-    from eaoa.pipeline import measure
-    from eaoa.planners.context import PlanContext
-    from eaoa.planners.types import PlanResult
-
     sc = comparison.scenario
     outcome = measure(PlanContext.build(sc), comparison.coverage, PlanResult(name, path))
     return replace(comparison, outcomes={**comparison.outcomes, name: outcome},
@@ -86,10 +85,6 @@ def plot_plan(out_dir, scenario, methods, *, path_file=None, what=None, progress
 
     Returns ``(comparison, written files)``; ``index.html`` is the last file.
     """
-    from eaoa.export.pathio import read_path_csv
-    from eaoa.pipeline import compare
-    from eaoa.topview.plan import plan_coverage
-
     given = read_path_csv(path_file) if path_file else None  # read before planning
     if methods:
         comparison = compare(scenario, methods, progress=progress)

@@ -29,8 +29,16 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from eaoa.energy import get_model
 from eaoa.errors import InfeasibleError, UserInputError
+from eaoa.flight.fly import predict_path
+from eaoa.flight.vehicle import load_vehicle
+from eaoa.flown.mission import FlyOptions, flown_mission
+from eaoa.flown.predict import fly_flown
 from eaoa.path import Path, SegmentKind
+from eaoa.planners.context import PlanContext
+from eaoa.planners.whole_flight import plan_flight
+from eaoa.terrain.ground import flown
 
 __all__ = [
     "EnergyFn",
@@ -214,9 +222,6 @@ def scenario_energy(scenario) -> EnergyFn:
     """The scenario's own energy model (SPEC §9 ``energy:``, `eaoa.energy.get_model`) as an
     `EnergyFn`: the energy [kJ] of flying a path at ``uav.speed`` turning at
     ``uav.rotation_rate``."""
-    from eaoa.energy import get_model
-    from eaoa.terrain.ground import flown
-
     model = get_model(scenario.energy.model, scenario.energy.params)
     speed, omega = float(scenario.uav.speed), float(scenario.uav.rotation_rate)
     terrain = getattr(scenario, "terrain", None)
@@ -233,14 +238,9 @@ def vehicle_energy(scenario, vehicle) -> tuple[EnergyFn, float]:
     the whole-flight energy [kJ] of the mission that flies a coverage part (take-off at home to
     the part's first height, the part at ``uav.speed``, return to launch — what the exported
     sortie missions fly), and the usable budget [kJ] = usable energy × (1 − reserve fraction)."""
-    from eaoa.flight.fly import predict_path
-    from eaoa.flight.vehicle import load_vehicle
-
     v = load_vehicle(vehicle)
     home = tuple(float(c) for c in scenario.home_xy)
     speed = float(scenario.uav.speed)
-
-    from eaoa.terrain.ground import flown
 
     terrain = getattr(scenario, "terrain", None)
 
@@ -255,9 +255,6 @@ def whole_flight_planner(scenario, ctx=None) -> Callable[[Path], Path]:
     """``part -> Path``: the whole flight (SPEC §14: take-off, transit, ``part``, return,
     landing, every leg checked and routed) of a coverage part, by the pipeline's own planner
     (`eaoa.planners.whole_flight.plan_flight`); ``ctx`` a `PlanContext` of the scenario."""
-    from eaoa.planners.context import PlanContext
-    from eaoa.planners.whole_flight import plan_flight
-
     ctx = ctx or PlanContext.build(scenario)
     cache: dict = {}
 
@@ -293,11 +290,6 @@ def vehicle_sorties(scenario, coverage: Path, vehicle, payload_kg: float = 0.0, 
     InfeasibleError
         A battery too small for one leg and back (`split_sorties`).
     """
-    from eaoa.flight.vehicle import load_vehicle
-    from eaoa.flown.mission import FlyOptions, flown_mission
-    from eaoa.flown.predict import fly_flown
-    from eaoa.planners.context import PlanContext
-
     v = load_vehicle(vehicle)
     budget = (float(v.usable_energy_kj) * (1.0 - float(v.reserve_fraction))
               if budget_kj is None else float(budget_kj))

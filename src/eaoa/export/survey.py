@@ -30,6 +30,7 @@ from dataclasses import dataclass
 from eaoa.errors import ExportError
 from eaoa.scenario.types import Scenario
 from eaoa.survey import CAMERAS, camera_of, image_ground, scenario_survey
+from eaoa.topview.plan import scenario_cell_size
 
 __all__ = ["PhotoPlan", "image_footprint", "photo_plan", "scenario_image_ground"]
 
@@ -103,8 +104,6 @@ def photo_plan(
     Raises `ExportError` for an overlap outside [0, 1) or a side overlap the grid's line spacing
     cannot give.
     """
-    from eaoa.topview.plan import scenario_cell_size
-
     survey = scenario_survey(scenario)
     if front_overlap is None:
         if survey is None:

@@ -21,6 +21,7 @@ from pathlib import Path as FsPath
 import numpy as np
 
 from eaoa.errors import UserInputError
+from eaoa.extras import require
 from eaoa.flight.mission import NAV_WAYPOINT, lonlat_to_local
 from eaoa.safeio import sniff
 
@@ -120,8 +121,6 @@ class FlightLog:
 
 def _need(module: str, what: str):
     """Import an optional reader library, or one line saying which extra brings it."""
-    from eaoa.extras import require
-
     return require(module, "flight", f"reading {what}", error=UserInputError)
 
 

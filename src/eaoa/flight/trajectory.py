@@ -375,8 +375,6 @@ class Trajectory:
     def samples(self, dt: float = 0.2) -> dict[str, np.ndarray]:
         """Time-parameterised samples every `dt` [s]: t [s], x, y, z [m], speed [m/s],
         power [W], leg index. Dwell periods appear at the vertex with speed 0."""
-        from eaoa.flight.power import power_w
-
         pts = self.route.points
         d = np.diff(pts, axis=0)
         out: dict[str, list[np.ndarray]] = {k: [] for k in ("t", "x", "y", "z", "speed", "power", "leg")}

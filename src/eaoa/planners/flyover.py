@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import shapely
 
+from eaoa.planners.basic import basic_targets
 from eaoa.planners.detour import MARGIN
 from eaoa.planners.types import BlockTest, Target
 from eaoa.planners.walk import Proposal, RunContext
@@ -33,8 +34,6 @@ class FlyoverPolicy:
         z = max(top + sc.uav.clearance + MARGIN, ctx.altitude)
         if z > sc.uav.max_altitude:
             # SPEC §5: then the 2-D detour of §6 `basic` (S on P beside the footprints)
-            from eaoa.planners.basic import basic_targets
-
             return Proposal((), notes=(f"the obstacles reach {top:.1f} m: too tall to fly over",),
                             fallback=lambda: basic_targets(ctx))
         return Proposal((Target("flyover", 0.0, z),))

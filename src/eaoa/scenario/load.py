@@ -48,6 +48,7 @@ from eaoa.errors import ScenarioError
 from eaoa.geo import LocalProjection
 from eaoa.scenario import sanity
 from eaoa.scenario import schema as S
+from eaoa.scenario.builtin import BUILTIN_DIR, builtin_names, builtin_path
 from eaoa.scenario.document import format_validation_error, read_document
 from eaoa.scenario.readers import (
     ORDER_GEOJSON,
@@ -75,6 +76,11 @@ from eaoa.scene.solids import (
     Plate,
     Tree,
 )
+from eaoa.survey import camera_of, survey_geometry
+from eaoa.terrain import _require, obstacles_from_source, osm_features
+from eaoa.terrain.ground import load_ground
+from eaoa.terrain.local import local_crs
+from eaoa.terrain.units import implausible_home
 
 Move = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
 
@@ -389,8 +395,6 @@ def _check_home_alt(ground: Any, home: Origin | None, declared: bool) -> None:
     (`eaoa.terrain.units.implausible_home`): the relief would be 3.28 times too steep or too
     flat. A unit the user declared (``terrain.units``) is trusted: only the warning of `_resolve`
     remains."""
-    from eaoa.terrain.units import implausible_home
-
     if home is None or declared:
         return
     problem = implausible_home(ground.datum, float(home.alt), ground.unit, _ALT_MISMATCH_M)
@@ -400,10 +404,6 @@ def _check_home_alt(ground: Any, home: Origin | None, declared: bool) -> None:
 
 def _terrain(ctx: _Ctx, spec: S.TerrainSpec, home_xy: tuple[float, float]) -> Any:
     """The real ground of ``terrain:`` (SPEC §16, `eaoa.terrain.ground`)."""
-    from eaoa.terrain import _require
-    from eaoa.terrain.ground import load_ground
-    from eaoa.terrain.local import local_crs
-
     suffix = Path(spec.dtm).suffix.lower()
     try:
         _require("lidar" if suffix in (".las", ".laz") else "dsm", "terrain")
@@ -422,8 +422,6 @@ def _terrain(ctx: _Ctx, spec: S.TerrainSpec, home_xy: tuple[float, float]) -> An
 
 def _source(spec: Any, ctx: _Ctx, key: str) -> list[Obstacle]:
     """The obstacles of a DSM, point cloud or OSM source (SPEC §16, `eaoa.terrain`)."""
-    from eaoa.terrain import obstacles_from_source, osm_features
-
     try:
         if spec.source == "osm":  # solids, and how many buildings each height rule gave
             found = osm_features(spec, ctx.resolve, ctx.proj, ctx.area, key)
@@ -572,8 +570,6 @@ def _cell_diagonal(spec: S.ScenarioSpec) -> float:
     if g.cell_width is not None and g.cell_length is not None:
         return math.hypot(g.cell_width, g.cell_length)
     if spec.survey is not None:  # the survey's cell (SPEC §17, `eaoa.survey`)
-        from eaoa.survey import camera_of, survey_geometry
-
         sv = survey_geometry(camera_of(spec.camera), spec.survey.side_overlap,
                              spec.survey.front_overlap, spec.uav.altitude)
         return math.hypot(sv.line_spacing_m, sv.trigger_m)
@@ -872,8 +868,6 @@ def load_scenario(source: str | os.PathLike) -> Scenario:
     ScenarioError
         One line ``"<file>: <key path>: <problem>"``.
     """
-    from eaoa.scenario.builtin import BUILTIN_DIR, builtin_names, builtin_path
-
     text = os.fspath(source)
     path = Path(text)
     looks_like_file = (

@@ -35,6 +35,7 @@ from pydantic import (
 from pydantic_core import PydanticCustomError
 
 from eaoa.scenario import types as T
+from eaoa.survey import CAMERA_ALIASES, CAMERAS
 
 __all__ = [
     "ENERGY_MODELS",
@@ -106,8 +107,6 @@ PLATE_THICKNESS = 0.2
 
 
 def _camera_names() -> list[str]:
-    from eaoa.survey import CAMERAS
-
     return list(CAMERAS)
 
 
@@ -252,8 +251,6 @@ class CameraSpec(_Strict):
 
     @model_validator(mode="after")
     def _survey_camera(self) -> CameraSpec:
-        from eaoa.survey import CAMERA_ALIASES, CAMERAS
-
         own = {"sensor_mm": self.sensor_mm, "focal_mm": self.focal_mm, "image_px": self.image_px}
         given = [k for k, v in own.items() if v is not None]
         if self.model is not None:

@@ -44,6 +44,7 @@ from shapely.geometry import Polygon
 from shapely.geometry.polygon import orient
 
 from eaoa.errors import ScenarioError, UserInputError
+from eaoa.extras import require
 from eaoa.scene import convex as cx
 
 __all__ = [
@@ -598,8 +599,6 @@ class Mesh:
     @cached_property
     def _triangles(self) -> np.ndarray:
         """(F, 3, 3) triangles in the local frame [m]."""
-        from eaoa.extras import require
-
         trimesh = require("trimesh", "mesh", f"mesh obstacle {self.file!r}", error=MeshSupportError)
         try:
             m = trimesh.load(self.file, force="mesh")

@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from eaoa.errors import ScenarioError
+from eaoa.extras import require_extra
 from eaoa.terrain.local import SurfaceModel, local_crs
 from eaoa.terrain.raster import HeightGrid, RasterBlock, RasterPrisms
 
@@ -39,8 +40,6 @@ _READERS = {"dsm": ("rasterio",), "lidar": ("laspy", "lazrs"), "osm": ("osmium",
 def _require(source: str, key: str) -> None:
     """The readers of ``source`` import, or a `ScenarioError` at ``key`` naming the extra
     (`eaoa.extras.require`)."""
-    from eaoa.extras import require_extra
-
     require_extra("terrain", f"{key}.source: {source!r}", modules=_READERS.get(source, ()),
                   error=ScenarioError)
 

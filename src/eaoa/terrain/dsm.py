@@ -38,6 +38,8 @@ from eaoa.errors import ScenarioError
 from eaoa.extras import require
 from eaoa.terrain.dtm import GROUND_WINDOW_M, fill_nearest, ground_from_surface
 from eaoa.terrain.local import LocalGrid, SurfaceModel, grown_bounds, parse_crs
+from eaoa.terrain.locate import refuse_if_elsewhere
+from eaoa.terrain.units import raster_unit
 
 __all__ = ["load_dsm", "read_raster"]
 
@@ -74,8 +76,6 @@ def _footprint(src: Any, src_crs: CRS, dst_crs: CRS, area: Polygon, key: str,
     transformation, so a curved image of a straight edge is followed); a file whose extent is
     no coordinates of its CRS, or lies wholly away from the area, is refused in one line
     (`eaoa.terrain.locate`)."""
-    from eaoa.terrain.locate import refuse_if_elsewhere
-
     b = src.bounds
     ring = shapely.segmentize(shapely.box(b.left, b.bottom, b.right, b.top), max(
         abs(b.right - b.left), abs(b.top - b.bottom)) / 64)
@@ -129,8 +129,6 @@ def read_raster(
                          error=ScenarioError).Resampling
     reproject = require("rasterio.warp", "terrain", "warping a GeoTIFF",
                         error=ScenarioError).reproject
-
-    from eaoa.terrain.units import raster_unit
 
     # GDAL keeps a GeoTIFF's vertical CRS (its unit) only when asked
     with rasterio.Env(GTIFF_REPORT_COMPD_CS=True), _open(path, where) as src:

@@ -44,6 +44,8 @@ import numpy as np
 from scipy import ndimage
 
 from eaoa.errors import ScenarioError
+from eaoa.path import Path as PlannedPath
+from eaoa.terrain.dtm import fill_nearest
 from eaoa.terrain.local import LocalGrid, grown_bounds
 
 __all__ = ["Ground", "check_over_ground", "load_ground", "shear_sigma"]
@@ -206,8 +208,6 @@ def load_ground(
         unit = f"units: {units}" if units else "in the unit of the cloud's CRS"
     else:
         from eaoa.terrain.dsm import _area_cells, read_raster
-        from eaoa.terrain.dtm import fill_nearest
-
         dtm, inside, grid, unit = read_raster(
             path, dst_crs, grown_bounds(area.bounds, home_xy), margin=margin, resolution=resolution,
             resampling="bilinear", crs=crs, where=where, area=reach, units=units,
@@ -336,9 +336,7 @@ def flown(path: Any, terrain: Ground | None) -> Any:
     over real ground are those of this path."""
     if terrain is None or len(path) < 2:
         return path
-    from eaoa.path import Path
-
     pts, kinds = follow_ground(path.points, path.kinds, terrain)
     pts = pts.copy()
     pts[:, 2] += terrain.height(pts[:, 0], pts[:, 1])
-    return Path(pts, kinds)
+    return PlannedPath(pts, kinds)

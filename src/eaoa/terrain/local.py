@@ -17,6 +17,7 @@ import numpy as np
 from pyproj import CRS
 
 from eaoa.errors import ScenarioError
+from eaoa.extras import require
 from eaoa.geo import LocalProjection
 from eaoa.terrain.raster import HeightGrid, RasterPrisms
 
@@ -88,8 +89,6 @@ class LocalGrid:
 
     def rasterio_transform(self) -> Any:
         """The affine transform of the grid stored north-up (row 0 = the northern row)."""
-        from eaoa.extras import require
-
         from_origin = require("rasterio.transform", "terrain", "a raster's transform").from_origin
 
         return from_origin(self.x0, self.y0 + self.ny * self.res, self.res, self.res)

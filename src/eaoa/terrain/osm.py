@@ -46,6 +46,7 @@ from eaoa.errors import ScenarioError
 from eaoa.extras import require
 from eaoa.geo import LocalProjection
 from eaoa.scene.solids import Box, Cylinder, Obstacle, Tree
+from eaoa.terrain.locate import NEAR_M, describe_offset
 
 __all__ = [
     "DEFAULT_HEIGHT_M", "HEIGHT_RULES", "KINDS", "ROOF_ALLOWANCE_M", "BuildingHeights",
@@ -301,8 +302,6 @@ def _elsewhere(path: Path, seen: _Extent, proj: LocalProjection, area: Polygon) 
     when its extent (its header's box, else that of the features read) lies farther than
     `eaoa.terrain.locate.NEAR_M` from the area; else "" (the right place, nothing there)."""
     import osmium
-
-    from eaoa.terrain.locate import NEAR_M, describe_offset
 
     try:
         reader = osmium.io.Reader(str(path), osmium.osm.osm_entity_bits.NOTHING)

@@ -30,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from eaoa import __version__
 from eaoa.errors import UserInputError
 from eaoa.viz.best import BEST_RULE, best_cells
 from eaoa.viz.decisions import decision_summary
@@ -362,8 +363,6 @@ def write_report(
     if rest:
         parts.append('<h2 id="more">More figures</h2>')
         parts += [_figure(k, images[k], k) for k in rest]
-
-    from eaoa import __version__
 
     parts.append(f"<footer>eaoa {_e(__version__)} — EAOA, Future Internet 12(2):29, 2020.</footer>")
     parts.append("</main></body></html>\n")

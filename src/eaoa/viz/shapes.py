@@ -12,6 +12,8 @@ from collections.abc import Iterable
 import numpy as np
 from shapely.geometry import MultiPolygon, Polygon, box
 
+from eaoa.viz.canvas import new_figure
+
 __all__ = ["footprint_of", "plot_line", "plot_points", "plot_polygon", "polygon_path", "polygons"]
 
 
@@ -47,8 +49,6 @@ def footprint_of(ob) -> Polygon | MultiPolygon | None:
 
 def _ax(ax):
     if ax is None:
-        from eaoa.viz.canvas import new_figure
-
         ax = new_figure((6.0, 6.0)).add_subplot()
     return ax
 

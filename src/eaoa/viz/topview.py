@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from eaoa.path import SegmentKind
+from eaoa.terrain.draw import draw_ground_contours, draw_surface
 from eaoa.viz.canvas import mpl, new_figure, root_figure
 from eaoa.viz.shapes import footprint_of, plot_polygon, polygons
 from eaoa.viz.styles import (
@@ -229,8 +230,6 @@ def plot_top_view(scenario, grid=None, results=None, ax=None, *, title: str | No
         handles += [Patch(facecolor=KEPT_FILL, edgecolor=CELL_EDGE, label="kept cell"),
                     Patch(facecolor="white", edgecolor=CELL_EDGE, label="cell not kept")]
     # raster sources and a terrain: DTM (SPEC §16): the real surface and the real ground
-    from eaoa.terrain.draw import draw_ground_contours, draw_surface
-
     if draw_surface(scenario.obstacles, ax):
         handles.append(Patch(facecolor="#c8843a", label="surface height (hillshade)"))
     if draw_ground_contours(getattr(scenario, "terrain", None), scenario.area.bounds, ax):

@@ -19,6 +19,9 @@ from typing import Any
 import numpy as np
 
 from eaoa.errors import UserInputError
+from eaoa.terrain.draw import raster_owners
+from eaoa.terrain.ground import densify, flown
+from eaoa.terrain.raster import RasterBlock
 from eaoa.viz.canvas import mpl, new_figure, root_figure
 from eaoa.viz.shapes import footprint_of, polygons
 from eaoa.viz.styles import AREA_EDGE, KIND_STYLES, NFZ_COLOR, TRUNK_COLOR, obstacle_style
@@ -282,8 +285,6 @@ def _draw_terrain(scenario, ax) -> tuple[list, float]:
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    from eaoa.terrain.ground import densify
-
     t = scenario.terrain
     x0, y0, x1, y1 = scenario.area.bounds
     X, Y = np.meshgrid(np.linspace(x0, x1, 41), np.linspace(y0, y1, 41))
@@ -361,8 +362,6 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
     if terrain is None:
         handles: list[Any] = _draw_ground(scenario, ax)
     else:
-        from eaoa.terrain.ground import flown
-
         handles, z_floor = _draw_terrain(scenario, ax)
         path = flown(path, terrain)
     ax.computed_zorder = False  # the draw order is Z_GROUND ... Z_START (see there)
@@ -372,9 +371,6 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
     # one collection of every obstacle face, sorted by depth; over real ground the faces are lifted
     target = FaceBatch()
     kinds_seen: list[str] = []
-    from eaoa.terrain.draw import raster_owners
-    from eaoa.terrain.raster import RasterBlock
-
     owners = raster_owners(scenario.obstacles)
     raster_handles, heights = draw_raster_tops(owners, target)
     for ob in scenario.obstacles:

@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from eaoa.geo import LocalProjection
 from eaoa.path import SegmentKind
 from eaoa.viz.decisions import decision_summary
 from eaoa.viz.shapes import footprint_of
@@ -55,8 +56,6 @@ class _Projector:
         origin = scenario.projection_origin
         self.geographic = origin is not None
         if self.geographic:
-            from eaoa.geo import LocalProjection
-
             self._proj = LocalProjection(float(origin.lat), float(origin.lon))
 
     def __call__(self, xy) -> list[list[float]]:

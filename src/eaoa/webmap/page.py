@@ -23,6 +23,7 @@ from importlib import resources
 from pathlib import Path as FsPath
 from typing import Any
 
+from eaoa import __version__
 from eaoa.viz.best import BEST_RULE, best_cells
 from eaoa.viz.report import image_data_uri
 from eaoa.webmap.data import METRIC_COLUMNS, map_data
@@ -239,8 +240,6 @@ def write_map_page(
                  "so there is no basemap and the readout is in metres.")
     warnings = [(m, f"no plan: {why}") for m, why in comparison.no_plan.items()]
     warnings += [(m["name"], w) for m in methods for w in m["warnings"]]
-
-    from eaoa import __version__
 
     parts = [
         "<!DOCTYPE html>",

@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from eaoa.errors import ScenarioError
+from eaoa.scenario.schema import suggest
 
 __all__ = ["BUILTIN_DIR", "builtin_descriptions", "builtin_names", "builtin_path"]
 
@@ -25,8 +26,6 @@ def builtin_path(name: str) -> Path:
     """The file of built-in scenario ``name``; ScenarioError naming the choices if unknown."""
     names = builtin_names()
     if name not in names:
-        from eaoa.scenario.schema import suggest
-
         raise ScenarioError(
             f"{name}: not a built-in scenario{suggest(name, names)}; valid: "
             + (", ".join(names) or "(none)")
