@@ -1,0 +1,132 @@
+"""What every obstacle solid shares (SPEC §3): the `Obstacle` protocol and the helpers of the
+solid families (`eaoa.scene.box`, `eaoa.scene.tree`, `eaoa.scene.plate`, `eaoa.scene.mesh`):
+polygonised circles and ellipses, point arrays, the track frame of silhouettes, the parameter
+checks. The contract itself is told in `eaoa.scene.solids`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+import shapely
+from shapely.geometry import Polygon
+
+from eaoa.errors import ScenarioError
+
+__all__ = [
+    "CHUNK",
+    "QUAD_SEGS",
+    "Obstacle",
+    "as_points",
+    "check_finite",
+    "check_param",
+    "circle_polygon",
+    "ellipse_polygon",
+    "pair_min",
+    "track_frame",
+    "union_of",
+]
+
+
+_CIRCLE_VERTICES = 64  #: vertices of a polygonised footprint circle
+_ELLIPSE_VERTICES = 128  #: vertices of a polygonised silhouette ellipse (area error 0.02 %)
+QUAD_SEGS = 16  #: segments per quarter circle of shapely buffers
+CHUNK = 200_000  #: (point, part) pairs evaluated at once
+
+
+@runtime_checkable
+class Obstacle(Protocol):
+    """What every obstacle solid offers (see the module docstring)."""
+
+    kind: str
+    name: str
+
+
+# --------------------------------------------------------------------------- helpers
+
+
+def circle_polygon(cx_: float, cy_: float, r: float, n: int = _CIRCLE_VERTICES) -> Polygon:
+    """Regular n-gon circumscribed about the circle of centre (cx_, cy_) and radius r [m].
+
+    Circumscribed, so it contains the disk; its area exceeds πr² by (n/π)·tan(π/n) − 1
+    (0.08 % for n = 64).
+    """
+    return ellipse_polygon(cx_, cy_, r, r, n)
+
+
+def ellipse_polygon(cx_: float, cy_: float, a: float, b: float, n: int = _ELLIPSE_VERTICES) -> Polygon:
+    """n-gon circumscribed about the axis-aligned ellipse of semi-axes a (x) and b (y) [m].
+
+    It is the affine image of the regular n-gon circumscribed about the unit circle, so it
+    contains the ellipse; area error (n/π)·tan(π/n) − 1 (0.02 % for n = 128).
+    """
+    if a <= 0 or b <= 0:
+        return Polygon()
+    th = np.arange(n) * (2.0 * np.pi / n)
+    k = 1.0 / np.cos(np.pi / n)
+    return Polygon(np.column_stack([cx_ + a * k * np.cos(th), cy_ + b * k * np.sin(th)]))
+
+
+def as_points(points: Any) -> np.ndarray:
+    """``points`` as a float (N, 3) array (one point may be given flat); ValueError otherwise."""
+    p = np.asarray(points, dtype=float)
+    if p.ndim == 1:
+        p = p.reshape(1, -1)
+    if p.ndim != 2 or p.shape[1] != 3:
+        raise ValueError(f"points must have shape (N, 3), got {np.shape(points)}")
+    return p
+
+
+def _unit(direction_xy: Any) -> np.ndarray:
+    d = np.asarray(direction_xy, dtype=float).reshape(2)
+    n = float(np.hypot(d[0], d[1]))
+    if not np.isfinite(n) or n == 0.0:
+        raise ValueError(f"direction_xy must be a non-zero 2-vector, got {direction_xy!r}")
+    return d / n
+
+
+def track_frame(direction_xy: Any, origin_xy: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(d, r, o): the unit track direction, its right normal and the origin, each (2,) — the
+    frame every silhouette is drawn in (t along d, s along r, from o) [m]."""
+    d = _unit(direction_xy)
+    r = np.array([d[1], -d[0]])
+    o = np.asarray(origin_xy, dtype=float).reshape(2)
+    return d, r, o
+
+
+def union_of(geoms: list[Any], inflate: float) -> Any:
+    """The union of the non-empty ``geoms`` (an empty polygon when none), buffered by
+    ``inflate`` [m] when positive."""
+    geoms = [g for g in geoms if g is not None and not g.is_empty]
+    if not geoms:
+        return Polygon()
+    g = shapely.union_all(geoms) if len(geoms) > 1 else geoms[0]
+    if inflate > 0:
+        g = g.buffer(inflate, quad_segs=QUAD_SEGS)
+    return g
+
+
+def check_param(cond: bool, kind: str, message: str) -> None:
+    """`ScenarioError` ``<kind>: <message>`` unless ``cond``: a solid's parameters checked."""
+    if not cond:
+        raise ScenarioError(f"{kind}: {message}")
+
+
+def check_finite(kind: str, **values: float) -> None:
+    """`ScenarioError` naming the first of ``values`` that is not a finite number."""
+    for key, v in values.items():
+        check_param(math.isfinite(v), kind, f"{key} must be a finite number, got {v!r}")
+
+
+def pair_min(n_points: int, n_parts: int, fn: Any) -> np.ndarray:
+    """min over parts of ``fn(point_idx, part_idx)`` for every point, in chunks."""
+    out = np.empty(n_points)
+    step = max(1, CHUNK // max(n_parts, 1))
+    for s in range(0, n_points, step):
+        e = min(n_points, s + step)
+        pi = np.repeat(np.arange(s, e), n_parts)
+        ki = np.tile(np.arange(n_parts), e - s)
+        out[s:e] = fn(pi, ki).reshape(e - s, n_parts).min(axis=1)
+    return out
