@@ -12,8 +12,9 @@ import pytest
 import yaml
 
 from eaoa.cli.main import main
-from eaoa.scenario import load as L
+from eaoa.scenario import polygons
 from eaoa.scenario.load import load_scenario
+from eaoa.scenario.polygons import SIMPLIFY_ABOVE, simplified
 
 LON0, LAT0 = 10.4613, 43.7160
 
@@ -44,7 +45,7 @@ def test_a_traced_boundary_is_simplified_far_below_the_cell_and_says_so(tmp_path
     n = 50_000
     sc = load_scenario(_scenario(tmp_path, n))
     kept = len(sc.area.exterior.coords) - 1
-    assert kept < L.SIMPLIFY_ABOVE  # few enough to plan in seconds, not a minute
+    assert kept < SIMPLIFY_ABOVE  # few enough to plan in seconds, not a minute
     note = [w for w in sc.warnings if "simplified" in w]
     assert len(note) == 1 and f"{n:,} vertices simplified to {kept:,}" in note[0], sc.warnings
     assert sc.area.is_valid
@@ -58,7 +59,7 @@ def test_the_simplified_polygon_is_within_the_tolerance_of_the_traced_one():
     traced = Polygon(xy)
     warned: list[str] = []
     ctx = type("Ctx", (), {"warn": lambda self, msg: warned.append(msg)})()
-    simple = L._simplified(ctx, "area", traced, 0.08)
+    simple = simplified(ctx, "area", traced, 0.08)
     assert len(simple.exterior.coords) < 2_000 and len(warned) == 1
     assert simple.is_valid and traced.hausdorff_distance(simple) <= 0.08 + 1e-9
     assert abs(simple.area - traced.area) <= 0.08 * traced.length
@@ -71,7 +72,7 @@ def test_a_small_polygon_is_left_as_it_is(tmp_path):
 
 
 def test_a_polygon_over_the_limit_is_one_line_exit_2(tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(L, "MAX_POLYGON_VERTICES", 5_000)  # the real limit is 1 M: same path
+    monkeypatch.setattr(polygons, "MAX_POLYGON_VERTICES", 5_000)  # the real limit is 1 M: same path
     p = _scenario(tmp_path, 6_000)
     with pytest.raises(SystemExit) as ex:
         main(["plan", str(p), "--out", str(tmp_path / "out"), "-m", "basic"])
