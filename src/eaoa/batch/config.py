@@ -30,7 +30,7 @@ from pydantic import Field, ValidationError, field_validator, model_validator
 from eaoa.batch.generate import PLACES, GenerateOptions, ObstacleMix
 from eaoa.errors import UserInputError
 from eaoa.scenario.document import format_validation_error, read_document
-from eaoa.scenario.schema import _Strict, suggest
+from eaoa.scenario.fields import Strict, suggest
 
 __all__ = ["CONFIG_DIR", "DEFAULT_NODE_BUDGET", "BatchConfig", "builtin_configs", "load_config"]
 
@@ -51,7 +51,7 @@ def _range(v: list[float]) -> list[float]:
     return v
 
 
-class ObstacleMixSpec(_Strict):
+class ObstacleMixSpec(Strict):
     count: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2, default_factory=lambda: [0, 15])]
     kinds: Weights | None = None
     heights: Weights | None = None
@@ -85,7 +85,7 @@ class ObstacleMixSpec(_Strict):
                            places=dict(self.places) if self.places is not None else d.places)
 
 
-class GenerateSpec(_Strict):
+class GenerateSpec(Strict):
     fields: Annotated[list[str], Field(min_length=1)]
     n: PosInt
     seed: Annotated[int, Field(ge=0)] = 0
@@ -118,12 +118,12 @@ class GenerateSpec(_Strict):
         return GenerateOptions(**kw)
 
 
-class BootstrapSpec(_Strict):
+class BootstrapSpec(Strict):
     resamples: Annotated[int, Field(ge=100)] = 2000
     seed: Annotated[int, Field(ge=0)] = 0
 
 
-class BatchConfig(_Strict):
+class BatchConfig(Strict):
     name: str | None = None
     scenarios: list[str] = Field(default_factory=list)
     generate: GenerateSpec | None = None
