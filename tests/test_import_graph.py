@@ -140,8 +140,8 @@ def test_kinematics_sits_below_energy_and_metrics():
 #: is the package's own ``__init__`` alone.
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("eaoa.errors",),
-    ("eaoa.safeio", "eaoa.extras", "eaoa.geo", "eaoa.geoid", "eaoa.geometry", "eaoa.path",
-     "eaoa.data"),
+    ("eaoa.safeio", "eaoa.atomic", "eaoa.extras", "eaoa.geo", "eaoa.geoid", "eaoa.geometry",
+     "eaoa.path", "eaoa.data"),
     ("eaoa", "eaoa.kinematics", "eaoa.survey"),
     ("eaoa.scene", "eaoa.frontal"),  # obstacle solids and their index; phase 2's frontal view
     ("eaoa.terrain",),  # SPEC §16: sources, ground, raster solids
@@ -156,7 +156,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("eaoa.viz",),
     ("eaoa.webmap",),
     ("eaoa.export",),
-    ("eaoa.paper", "eaoa.batch", "eaoa.online"),  # applications (online: being added)
+    ("eaoa.paper", "eaoa.batch", "eaoa.online"),  # the applications
     ("eaoa.cli",),
 )
 

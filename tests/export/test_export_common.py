@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 from pymavlink import mavwp
 from pyproj import Geod
 
-import eaoa.export.common as common
+import eaoa.atomic as atomic
 from eaoa.errors import ExportError, UserInputError
 from eaoa.export import (
     EXPORT_FORMATS,
@@ -181,7 +181,7 @@ def test_failed_replace_leaves_old_file_and_no_temp(tmp_path, path, scenario, mo
     def boom(src, dst):
         raise OSError("disk full")
 
-    monkeypatch.setattr(common.os, "replace", boom)
+    monkeypatch.setattr(atomic.os, "replace", boom)
     with pytest.raises(OSError, match="disk full"):
         export_mission(path, scenario, "waypoints", out)
     assert out.read_text() == "old content\n"

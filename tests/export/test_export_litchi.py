@@ -104,9 +104,9 @@ def test_99_waypoint_limit_gives_several_files(tmp_path):
 
 
 def test_split_is_all_or_none(tmp_path, monkeypatch):
-    import eaoa.export.common as common
+    import eaoa.atomic as atomic
 
-    real, calls = common.os.replace, []
+    real, calls = atomic.os.replace, []
 
     def fail_on_second(src, dst):
         calls.append(dst)
@@ -114,7 +114,7 @@ def test_split_is_all_or_none(tmp_path, monkeypatch):
             raise OSError("disk full")
         return real(src, dst)
 
-    monkeypatch.setattr(common.os, "replace", fail_on_second)
+    monkeypatch.setattr(atomic.os, "replace", fail_on_second)
     with pytest.raises(OSError, match="disk full"):
         export_mission(_long_path(250), make_scenario(), "litchi", tmp_path / "field.csv")
     assert list(tmp_path.iterdir()) == []  # the first file placed is taken back, no temp left

@@ -60,6 +60,7 @@ from eaoa.export.mavlink import (
     MissionItem,
     check_firmware,
 )
+from eaoa.extras import require
 from eaoa.geo import LocalProjection
 
 __all__ = [
@@ -111,8 +112,6 @@ def check_url(url: str) -> str:
     `MavlinkURLError` naming the form (pymavlink would take any other string for a file); and
     pymavlink importable, else `eaoa.extras.MissingExtraError` naming the ``flight`` extra. A
     command calls it before it flies, so that nothing runs for a stream that cannot start."""
-    from eaoa.extras import require
-
     text = str(url).strip()
     m = _URL.match(text)
     if m is None or not 0 < int(m.group(3)) < 65536:

@@ -21,7 +21,8 @@ from pathlib import Path as FsPath
 
 import numpy as np
 
-from eaoa.export.common import atomic_write
+from eaoa.atomic import atomic_write
+from eaoa.terrain.draw import draw_ground_contours, draw_surface
 from eaoa.viz.canvas import mpl
 from eaoa.viz.shapes import footprint_of, plot_polygon
 from eaoa.viz.topview import (
@@ -249,8 +250,6 @@ def _background(scenario, xy, planned_xy, unknown, rxy, moving_xy, figsize, dpi,
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
     draw_area(scenario.area, ax)
-    from eaoa.terrain.draw import draw_ground_contours, draw_surface
-
     draw_surface(scenario.obstacles, ax)
     draw_ground_contours(getattr(scenario, "terrain", None), scenario.area.bounds, ax)
     handles: list = [Line2D([], [], color=TRAIL_COLOR, lw=2.0, label="flown")]
