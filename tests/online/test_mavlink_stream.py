@@ -220,7 +220,7 @@ def test_a_planned_flight_streams_with_its_exported_mission():
     items: each waypoint is reached where its item puts it, in item order, the battery drains."""
     from eaoa.export.common import MissionOptions, geo_mission
     from eaoa.export.mavlink import mission_items
-    from eaoa.flight.fly import planned_flight, planned_mission
+    from eaoa.flown.predict import planned_flight, planned_mission
     from eaoa.online.mavlink import track_from_trajectory
     from eaoa.pipeline import compare
     from eaoa.scenario.load import load_scenario
