@@ -180,6 +180,10 @@ REMAINING: dict[tuple[str, str], str] = {
     ("eaoa.paper.sensitivity", "eaoa.paper.reproduce"): "paper/ is being changed elsewhere",
     ("eaoa.paper.sensitivity", "eaoa.pipeline"): "paper/ is being changed elsewhere",
 }
+#: Packages whose function-level imports all remain for now, → why (the layers hold for them).
+REMAINING_PACKAGES: dict[str, str] = {
+    "eaoa.online": "being written elsewhere: its imports move up once it settles",
+}
 
 
 def _within(module: str, prefixes) -> bool:
@@ -213,7 +217,7 @@ def lazy_violations(records) -> list[str]:
     return [f"{m}:{line} imports {t} inside a function: import it at the top of the module"
             for m, t, line, lazy in records
             if lazy and not _within(t, LAZY_TARGETS) and not _within(m, LAZY_IMPORTERS)
-            and (m, t) not in REMAINING]
+            and (m, t) not in REMAINING and not _within(m, REMAINING_PACKAGES)]
 
 
 def test_every_module_sits_in_a_layer():
@@ -229,6 +233,7 @@ def test_function_level_imports_only_for_heavy_parts_and_the_cli():
     assert lazy_violations(records) == []
     lazy = {(m, t) for m, t, _line, is_lazy in records if is_lazy}
     assert [k for k in REMAINING if k not in lazy] == []  # a fixed one leaves the list
+    assert [p for p in REMAINING_PACKAGES if not any(_within(m, (p,)) for m, _t in lazy)] == []
 
 
 def test_the_layer_checks_find_what_breaks_them():
