@@ -62,9 +62,9 @@ def test_a_popup_right_behind_a_known_obstacle_is_avoided(tmp_path):
 
 def _blind_clearance(run) -> float:
     """The least clearance of the plan made on the map, flown open-loop in the true world."""
-    from eaoa.flight.fly import CHECK_VEHICLE
     from eaoa.flight.trajectory import solve
     from eaoa.flight.vehicle import load_vehicle
+    from eaoa.flown.predict import CHECK_VEHICLE
     from eaoa.online.run import _route_of
 
     v = load_vehicle(CHECK_VEHICLE)

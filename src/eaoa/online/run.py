@@ -103,9 +103,9 @@ class SimRun:
 def _route_of(scenario, method: str, vehicle):
     """The mission route (world coordinates, from home on the ground, no take-off delay) of
     ``scenario`` planned by ``method``, and the comparison it came from."""
-    from eaoa.flight.fly import flight_mission
     from eaoa.flight.mission import mission_from_path
     from eaoa.flight.trajectory import build_route
+    from eaoa.flown.predict import flight_mission
     from eaoa.pipeline import compare
 
     cmp = compare(scenario, [method], with_coverage=False, partial=False)
@@ -183,8 +183,8 @@ def simulate(scenario, world, *, method: str = "eaoa", camera: CameraSpec | None
              baselines: bool = True, strict: bool = False) -> SimRun:
     """Fly ``scenario``'s mission (planned by ``method`` on the map) closed-loop in ``world``."""
     from eaoa.avoidance.objective import model_detour_cost
-    from eaoa.flight.fly import CHECK_VEHICLE, scenario_vehicle
     from eaoa.flight.vehicle import load_vehicle
+    from eaoa.flown.predict import CHECK_VEHICLE, scenario_vehicle
     from eaoa.planners.context import PlanContext
 
     cam = camera or CameraSpec()
