@@ -60,7 +60,8 @@ from eaoa.avoidance.types import Decision
 from eaoa.energy.flight import FlightEnergyModel
 from eaoa.errors import InfeasibleError
 from eaoa.frontal.heatmap import heatmap_from_scene
-from eaoa.planners.basic import basic_targets
+from eaoa.planners.basic import BasicPolicy, basic_targets
+from eaoa.planners.basic_edge import BasicEdgePolicy
 from eaoa.planners.choose import choose
 from eaoa.planners.context import PlanContext
 from eaoa.planners.detour import (
@@ -90,8 +91,9 @@ from eaoa.planners.walk import (
     _steps,
     _unseen_cells,
     corridor,
+    walk,
 )
-from eaoa.topview.plan import scenario_cell_size
+from eaoa.topview.cell import scenario_cell_size
 from eaoa.topview.types import CoveragePlan
 
 __all__ = ["REGIONS", "EnergyChoicePlanner", "EnergyChoicePolicy", "window_cost"]
@@ -591,10 +593,6 @@ class EnergyChoicePlanner:
     name: str = "eaoa-energy"
 
     def plan(self, ctx: PlanContext, coverage: CoveragePlan) -> PlanResult:
-        from eaoa.planners.basic import BasicPolicy
-        from eaoa.planners.basic_edge import BasicEdgePolicy
-        from eaoa.planners.walk import walk
-
         best = plan_energy(ctx, coverage)
         if not _needs_safeguard(ctx, coverage):
             return best

@@ -31,6 +31,9 @@ import numpy as np
 
 from eaoa.energy import SegmentModel
 from eaoa.energy.flight import FlightEnergyModel
+from eaoa.flight.power import power_w
+from eaoa.flight.trajectory import Route, solve
+from eaoa.kinematics import vertex_turns
 from eaoa.path import Path
 
 __all__ = ["Piece", "price_batch", "price_pieces"]
@@ -81,8 +84,6 @@ def price_batch(model, points: np.ndarray, lo: int, hi: int, speed: float,
     if len(points) == 0:
         return np.zeros(0)
     if isinstance(model, SegmentModel) and lo >= 1 and hi <= points.shape[1] - 2:
-        from eaoa.kinematics import vertex_turns
-
         d = np.diff(points[:, lo - 1: hi + 2], axis=1)
         length = np.linalg.norm(d, axis=-1)[:, 1:-1]
         dd = d[:, 1:-1]
@@ -146,8 +147,6 @@ def _segment_prices(model: SegmentModel, pieces, speed, rotation_rate) -> np.nda
 
 
 def _flight_prices(model: FlightEnergyModel, pieces, speed) -> np.ndarray:
-    from eaoa.flight.trajectory import Route, solve
-
     pts, owner, local, lo, hi = _merged(pieces)
     n = len(pieces)
     out = np.zeros(n)
@@ -174,8 +173,6 @@ def _flight_prices(model: FlightEnergyModel, pieces, speed) -> np.ndarray:
     route = Route(rpts, stop, np.zeros(m), np.full(m, v.corner_radius),
                   np.full(legs, min(speed, v.max_speed)), np.full(legs, v.climb_speed),
                   np.full(legs, v.descent_speed), np.ones(legs, dtype=int), np.ones(m, dtype=bool))
-    from eaoa.flight.power import power_w
-
     tr = solve(route, v, model.payload)
     # the dwell at a leg's end (settling, yawing to the next leg at a stop) belongs to its end
     # vertex, priced as a turn is: motion per leg, dwell per vertex
