@@ -24,6 +24,9 @@ import numpy as np
 from pydantic import ValidationError
 
 from eaoa.errors import ScenarioError, UserInputError
+from eaoa.scenario.context import Fail, LoadContext
+from eaoa.scenario.obstacles import OBSTACLE_ADAPTER
+from eaoa.scenario.obstacles import solids as build_solids
 from eaoa.scene.solids import Box
 
 __all__ = ["MovingObstacle", "World", "build_world", "read_obstacle_file", "shifted"]
@@ -155,7 +158,6 @@ def _track(path: Path, where: str, v: Any) -> np.ndarray:
 def read_obstacle_file(path: str | Path, *, moving: bool) -> list[Any]:
     """The obstacles of an ``--unknown`` (``moving`` False: solids) or ``--moving`` file
     (`MovingObstacle` each); `ScenarioError` naming the file and the key on any fault."""
-    from eaoa.scenario import load as L
     from eaoa.scenario.document import format_validation_error, read_document
 
     p = Path(path)
@@ -166,7 +168,7 @@ def read_obstacle_file(path: str | Path, *, moving: bool) -> list[Any]:
     items = doc.get("obstacles")
     if not isinstance(items, list):
         raise _fail(p, "obstacles", "must be a list of obstacles")
-    ctx = L._Ctx(p)
+    ctx = LoadContext(p)
     out: list[Any] = []
     for k, raw in enumerate(items):
         key = f"obstacles[{k}]"
@@ -187,12 +189,12 @@ def read_obstacle_file(path: str | Path, *, moving: bool) -> list[Any]:
             if vel is not None and not _number_pair(vel):
                 raise _fail(p, f"{key}.velocity", f"must be [vx, vy] in m/s, got {vel!r}")
         try:
-            spec = L._OBSTACLE_ADAPTER.validate_python(item)
+            spec = OBSTACLE_ADAPTER.validate_python(item)
         except ValidationError as e:
             raise ScenarioError(f"{p}: {format_validation_error(e, ['obstacles', k])}") from None
         try:
-            solids = L._solids(spec, ctx, key)
-        except L._Fail as f:
+            solids = build_solids(spec, ctx, key)
+        except Fail as f:
             raise _fail(p, f.key, f.msg) from None
         for s in solids:
             if not moving:

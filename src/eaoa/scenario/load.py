@@ -58,7 +58,6 @@ from eaoa.scenario.checks import (
 from eaoa.scenario.context import Fail, LoadContext
 from eaoa.scenario.document import format_validation_error, read_document
 from eaoa.scenario.obstacles import (
-    _OBSTACLE_ADAPTER,
     OBSTACLE_BUILDERS,
     geojson_obstacles,
     solids,
@@ -98,11 +97,6 @@ __all__ = [
     "parse_scenario",
 ]
 
-
-# The loader's former internals under their old names, which `eaoa.online.world` reads (it
-# validates and builds pop-up obstacles as the loader does); new code imports the public ones.
-_Ctx, _Fail, _solids = LoadContext, Fail, solids
-__all__ += ["_OBSTACLE_ADAPTER", "_Ctx", "_Fail", "_solids"]
 
 
 def _anchor(ctx: LoadContext, a: Any) -> tuple[float, float] | None:

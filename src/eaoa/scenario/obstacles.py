@@ -130,7 +130,7 @@ OBSTACLE_BUILDERS: dict[type, Callable[[Any, LoadContext, str], list[Obstacle]]]
 }
 
 
-_OBSTACLE_ADAPTER = TypeAdapter(S.ObstacleSpec)
+OBSTACLE_ADAPTER = TypeAdapter(S.ObstacleSpec)
 
 
 def geojson_obstacles(ctx: LoadContext, spec: S.ObstacleFileSpec) -> list[tuple[str, Obstacle]]:
@@ -201,7 +201,7 @@ def geojson_obstacles(ctx: LoadContext, spec: S.ObstacleFileSpec) -> list[tuple[
             x, y = proj.to_local(f.coordinates[0], f.coordinates[1])
             props["x"], props["y"] = float(x), float(y)
         try:
-            ob = _OBSTACLE_ADAPTER.validate_python(props)
+            ob = OBSTACLE_ADAPTER.validate_python(props)
         except ValidationError as e:
             raise Fail(
                 "obstacles.file", f"{path}: {format_validation_error(e, ['features', f.index])}"
