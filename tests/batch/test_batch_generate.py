@@ -61,9 +61,9 @@ def test_every_scene_is_a_valid_scenario_on_a_scaled_copy_of_its_field(name, see
 
 def test_home_inside_an_obstacle_loses_only_that_obstacle():
     fld = FIELDS["paper-2"]
-    seeds = [s for s in range(400) if _home_crowded(fld, s)]
-    assert seeds, "some seeds draw an obstacle over home"
-    doc = generate_scene(fld, seeds[0])
+    seed = next((s for s in range(400) if _home_crowded(fld, s)), None)
+    assert seed is not None, "some seeds draw an obstacle over home"
+    doc = generate_scene(fld, seed)
     assert _load(doc).obstacles  # the others stay
     plan = compare(_load(doc), ["eaoa"]).outcomes["eaoa"]
     assert plan.flight is not None  # the whole flight takes off at home

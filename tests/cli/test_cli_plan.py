@@ -105,7 +105,7 @@ def test_bad_arguments_one_line_exit_2(tmp_path, args):
 
 ALL_BLOCKED = ("area: {polygon: [[0,0],[30,0],[30,30],[0,30]]}\n"
                "obstacles: [{type: box, footprint: [[-5,-5],[35,-5],[35,35],[-5,35]], base: 0,"
-               " top: 8}]\n")
+               " top: 8}]\nextra: {egcpp_node_budget: 3000}\n")
 
 
 @pytest.mark.parametrize("methods", [["discard"], ["egcpp"], ["discard", "egcpp"]])
@@ -166,7 +166,7 @@ def test_one_method_without_a_plan_keeps_the_others(tmp_path):
 
 WALL = ("area: {polygon: [[0,0],[100,0],[100,100],[0,100]]}\n"
         "obstacles: [{type: box, footprint: [[-5,45],[105,45],[105,58],[-5,58]], base: 0,"
-        " top: 8}]\n")
+        " top: 8}]\nextra: {egcpp_node_budget: 3000}\n")
 
 
 def test_a_warning_names_its_method_once(tmp_path):
