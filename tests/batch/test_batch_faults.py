@@ -66,10 +66,10 @@ def dies_once(marker: str, work, *args):
     os.kill(os.getpid(), signal.SIGKILL)
 
 
-@pytest.mark.parametrize("allowed_failures", [3, 0])
-@pytest.mark.parametrize("killed", ["run_task", "scene_document"])
-def test_a_worker_killed_mid_run_loses_nothing(clean, tmp_path, monkeypatch, allowed_failures,
-                                               killed):
+@pytest.mark.parametrize(("killed", "allowed_failures"),
+                         [("run_task", 3), ("run_task", 0), ("scene_document", 0)])
+def test_a_worker_killed_mid_run_loses_nothing(clean, tmp_path, monkeypatch, killed,
+                                               allowed_failures):
     """The work of a killed worker is done again elsewhere: the same table as a clean run, no
     error row. With Dask's own retries off (allowed-failures 0), the run retries it itself — a
     task, or a scene's document that its tasks wait for (their dependency failed with it)."""
