@@ -36,6 +36,7 @@ frame:
   h_min: 0.0
   h_max: 15.0
 extra:
+  egcpp_node_budget: 20000
   generator:
     field: paper-2
     seed: 1853427351
