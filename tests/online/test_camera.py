@@ -8,24 +8,13 @@ import math
 import numpy as np
 import pytest
 
-from eaoa.online.camera import ray_coefficients, render_depth, sensor
+from eaoa.online.camera import _rays_world, render_depth, sensor
 from eaoa.online.types import CameraSpec
 from eaoa.scene.solids import Box, Cylinder, Mesh, Palm, Plate, Tree
 from eaoa.terrain.raster import HeightGrid, RasterPrisms
 
 CAM = CameraSpec(80, 60, 87.0, 20.0, 10.0)
 POSE = (np.array([0.0, 0.3, 5.0]), math.radians(8.0))
-
-
-def _rays(cam, yaw):
-    a, b = ray_coefficients(cam)
-    fw = np.array([math.cos(yaw), math.sin(yaw)])
-    rt = np.array([math.sin(yaw), -math.cos(yaw)])
-    d = np.empty((cam.height, cam.width, 3))
-    d[..., 0] = fw[0] + a[None, :] * rt[0]
-    d[..., 1] = fw[1] + a[None, :] * rt[1]
-    d[..., 2] = b[:, None]
-    return d.reshape(-1, 3)
 
 
 def _mesh(tmp_path):
@@ -58,7 +47,7 @@ def test_every_ray_depth_agrees_with_the_solids_own_distance(kind, tmp_path):
     solids = SOLIDS[kind](tmp_path)
     o, yaw = POSE
     depth = render_depth(CAM, o, yaw, [(s, (0.0, 0.0)) for s in solids])
-    dirs = _rays(CAM, yaw)
+    dirs = _rays_world(CAM, yaw)
     lam = depth.reshape(-1)
     hit = np.isfinite(lam)
     assert hit.sum() > 20, "the solid is in view"

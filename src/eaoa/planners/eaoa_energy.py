@@ -71,7 +71,6 @@ from eaoa.planners.detour import (
     anchor_options,
     bypass_run,
     route_2d,
-    splice,
 )
 from eaoa.planners.eaoa import _nfz_walls, frame_for
 from eaoa.planners.flyover import FlyoverPolicy
@@ -92,6 +91,7 @@ from eaoa.planners.walk import (
     _unseen_cells,
     corridor,
     walk,
+    walk_result,
 )
 from eaoa.topview.cell import scenario_cell_size
 from eaoa.topview.types import CoveragePlan
@@ -505,16 +505,7 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
         note = f"way taken: {chosen[k].label} ({row[j]:.3f} kJ) of {len(choices)} priced"
         outcome = _outcome(coverage, ctx.scene, st, done)
         outcomes.append(replace(outcome, choices=choices, notes=(*outcome.notes, note)))
-    path = splice(coverage.path, coverage.cell_vertex, [d.bypass for d in settled], H).merged()
-    return PlanResult(
-        method=policy.name,
-        path=path,
-        uncovered_cells=tuple(c for k, o in enumerate(outcomes)
-                              for c in (o.cells if not o.covered else seen_not.get(k, ()))),
-        runs=tuple(outcomes),
-        warnings=tuple(warnings),
-        blocked_cells=int(blocked.sum()),
-    )
+    return walk_result(policy.name, coverage, settled, outcomes, seen_not, warnings, blocked, H)
 
 
 def _price_stage(ctx: PlanContext, st: _Step, pts: np.ndarray, ways: list[_Way],

@@ -199,13 +199,22 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
                         "more than half a cell aside")
     outcomes = tuple(_outcome(coverage, ctx.scene, st, done)
                      for st, done in zip(steps, settled, strict=True))
+    return walk_result(policy.name, coverage, settled, outcomes, unseen, warnings, blocked, H)
+
+
+def walk_result(method: str, coverage: CoveragePlan, settled: Sequence[_Settled],
+                outcomes: Sequence[RunOutcome], unseen: dict[int, list[tuple[int, int]]],
+                warnings: Sequence[str], blocked: np.ndarray, H: float) -> PlanResult:
+    """The plan of a walk: the bypasses spliced into phase 1's path; uncovered, every cell of a
+    run passed without covering it and those a covering bypass passes too far aside
+    (``unseen`` by run index)."""
     path = splice(coverage.path, coverage.cell_vertex, [d.bypass for d in settled], H).merged()
     return PlanResult(
-        method=policy.name,
+        method=method,
         path=path,
         uncovered_cells=tuple(c for k, o in enumerate(outcomes)
                               for c in (o.cells if not o.covered else unseen.get(k, ()))),
-        runs=outcomes,
+        runs=tuple(outcomes),
         warnings=tuple(warnings),
         blocked_cells=int(blocked.sum()),
     )

@@ -38,7 +38,7 @@ from scipy import ndimage
 from shapely.geometry import Polygon
 
 from eaoa.errors import ScenarioError
-from eaoa.scene.solids import track_frame
+from eaoa.scene.solids import as_points, track_frame
 
 __all__ = [
     "HeightGrid",
@@ -373,7 +373,7 @@ class RasterBlock:
         disc (up to 24 per point, from the same tree) are measured exactly; a point with more
         is measured against every cell of the block.
         """
-        p = _as_points(points)
+        p = as_points(points)
         lo, hi = self._cells
         k_all = len(lo)
         if k_all <= 24 or len(p) * k_all <= 20_000:
@@ -406,7 +406,7 @@ class RasterBlock:
 
     def segment_distance(self, p0: Any, p1: Any) -> np.ndarray:
         """Exact least distance from each segment p0[i] → p1[i] (N, 3) to the block [m]."""
-        a, b = _as_points(p0), _as_points(p1)
+        a, b = as_points(p0), as_points(p1)
         if a.shape != b.shape:
             raise ValueError(f"p0 and p1 differ in shape: {a.shape} vs {b.shape}")
         return self.owner.pair_distance(np.full(len(a), self.index), a, b)
@@ -470,15 +470,6 @@ def _brute_point_distance(p: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.n
         e = np.maximum(np.maximum(lo[None] - q, q - hi[None]), 0.0)
         out[s : s + step] = np.sqrt(np.einsum("pki,pki->pk", e, e).min(axis=1))
     return out
-
-
-def _as_points(points: Any) -> np.ndarray:
-    p = np.asarray(points, dtype=float)
-    if p.ndim == 1:
-        p = p.reshape(1, -1)
-    if p.ndim != 2 or p.shape[1] != 3:
-        raise ValueError(f"points must have shape (N, 3), got {np.shape(points)}")
-    return p
 
 
 def _slab_s_range(
