@@ -23,19 +23,37 @@ _EGCPP_RUNS: dict[str, object] = {}
 
 
 @pytest.fixture(autouse=True, scope="session")
-def _egcpp_once_per_input():
+def _egcpp_once_per_input(tmp_path_factory):
     """`egcpp` is an anytime search that spends its whole node budget (~20 s on the paper's
-    scenarios) and is deterministic: within one test process, a second call with the same
-    inputs (the paper's scenarios are planned by `reproduce`, its docs samples, the flight
-    rows…) gets a copy of the first call's result. Calls with a progress callback are never
-    cached; `tests/planners/test_egcpp.py` calls the search itself, uncached."""
+    scenarios) and is deterministic: a second call with the same inputs (the paper's scenarios
+    are planned by `reproduce`, its docs samples, the flight rows…) gets a copy of the first
+    call's result — within one test process, and across the processes of one ``-n`` run through
+    files in their common temporary folder (the first process to need an input computes it
+    while the others wait on its lock). Calls with a progress callback are never cached;
+    `tests/planners/test_egcpp.py` calls the search itself, uncached."""
     import copy
+    import fcntl
     import hashlib
     import pickle
 
     from eaoa.planners import registry
 
     search = registry.plan_egcpp
+    base = tmp_path_factory.getbasetemp()
+    shared = (base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base) / "egcpp-cache"
+    shared.mkdir(exist_ok=True)
+
+    def computed(key, args, kwargs):
+        path = shared / f"{key}.pickle"
+        with open(shared / f"{key}.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            if path.exists():
+                return pickle.loads(path.read_bytes())
+            result = search(*args, **kwargs)
+            part = path.with_suffix(".part")
+            part.write_bytes(pickle.dumps(result))
+            part.replace(path)
+            return result
 
     def once(*args, **kwargs):
         if kwargs.get("progress") is not None:
@@ -45,7 +63,7 @@ def _egcpp_once_per_input():
         except Exception:  # an input that does not pickle: no cache
             return search(*args, **kwargs)
         if key not in _EGCPP_RUNS:
-            _EGCPP_RUNS[key] = search(*args, **kwargs)
+            _EGCPP_RUNS[key] = computed(key, args, kwargs)
         return copy.deepcopy(_EGCPP_RUNS[key])
 
     registry.plan_egcpp = once
