@@ -358,14 +358,18 @@ def golden_min(
     x2 = a + _GOLD * (b - a)
     f1 = f(x1)
     f2 = f(x2)
+    fa, fb = f_start, f_end
     if length is not None:
         length = np.asarray(length, dtype=float)
     for it in range(iters):
-        if length is not None and it % 2 == 0 and _settled(
-            b - a, f1, f2, best, length, tol, cutoff, accept, lower
+        if length is not None and _settled(
+            b - a, f1, f2, best, length, tol, cutoff, accept, lower,
+            _chord_bound(a, x1, x2, b, fa, f1, f2, fb),
         ):
             break
         left = f1 < f2  # minimum in [a, x2]
+        fb = np.where(left, f2, fb)
+        fa = np.where(left, fa, f1)
         b = np.where(left, x2, b)
         a = np.where(left, a, x1)
         keep_x = np.where(left, x1, x2)
@@ -383,13 +387,37 @@ def golden_min(
     return best_t, best
 
 
-def _settled(w, f1, f2, best, length, tol, cutoff, accept, lower=None) -> bool:
-    """Every function of `golden_min` settled (see its ``length``, ``cutoff``, ``accept``)."""
+def _chord_bound(a, x1, x2, b, fa, f1, f2, fb) -> np.ndarray:
+    """A lower bound of min f over the golden bracket [a, b] (a < x1 < x2 < b, f evaluated at
+    the four) for a convex f: left of x1, f lies above the chord x1–x2 extended; right of x2,
+    likewise; on [x1, x2] above the chords a–x1 and x2–b extended (each line's least value on
+    [x1, x2] is at an end). Less a margin for the rounding of the values (1e-9 m + 1e-9 of
+    them; a chord's slope times a gap at most 1.7 of its own span)."""
+    s12 = (f2 - f1) / (x2 - x1)
+    lb_left = f1 - np.maximum(s12, 0.0) * (x1 - a)
+    lb_right = f2 + np.minimum(s12, 0.0) * (b - x2)
+    w12 = x2 - x1
+    lb_mid = np.maximum(
+        np.minimum(f1, f1 + (f1 - fa) / (x1 - a) * w12),
+        np.minimum(f2, f2 - (fb - f2) / (b - x2) * w12),
+    )
+    lb = np.minimum(np.minimum(lb_left, lb_right), lb_mid)
+    big = np.maximum(np.maximum(np.abs(fa), np.abs(fb)), np.maximum(np.abs(f1), np.abs(f2)))
+    return lb - (1e-9 + 1e-9 * big)
+
+
+def _settled(w, f1, f2, best, length, tol, cutoff, accept, lower=None, chord=None) -> bool:
+    """Every function of `golden_min` settled (see its ``length``, ``cutoff``, ``accept``).
+    ``chord``: a further lower bound of each minimum (`_chord_bound`)."""
     wl = w * length
     lb = np.minimum(f1, f2) - wl
     if lower is not None:
         lb = np.maximum(lb, lower)
+    if chord is not None:
+        lb = np.maximum(lb, chord)
     done = (wl <= tol) | (np.minimum(best, np.minimum(f1, f2)) <= 0.0) | (wl * wl <= 2.0 * tol * lb)
+    if chord is not None:
+        done |= np.minimum(best, np.minimum(f1, f2)) - lb <= tol
     if cutoff is not None:
         done |= lb > cutoff
     if accept is not None:
