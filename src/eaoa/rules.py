@@ -75,8 +75,7 @@ class PathChecker:
         band = (z >= self.z_min - TOL) & (z <= self.z_max + TOL)
         ok &= band[: len(p0)] & band[len(p0):]
         if len(self.scene):
-            d = self.scene.segment_clearance(p0, p1, max_distance=self.clearance)
-            ok &= d >= self.clearance - TOL
+            ok &= self.scene.segments_clear(p0, p1, self.clearance, TOL)
         if self.router.active:
             ok &= ~self.router.enters(p0[:, :2], p1[:, :2])
         return ok

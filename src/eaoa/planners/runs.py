@@ -107,8 +107,7 @@ def blocked_visits(
     p0, p1 = centres - half, centres + half
     if mode == BlockTest.FRONTAL:
         z = np.full((k, 1), float(altitude))
-        d = scene.segment_clearance(np.hstack([p0, z]), np.hstack([p1, z]), max_distance=clearance)
-        return d < clearance
+        return ~scene.segments_clear(np.hstack([p0, z]), np.hstack([p1, z]), clearance)
     else:
         lines = shapely.linestrings(np.stack([p0, p1], axis=1))
         feet = _footprints(scene, clearance)

@@ -138,6 +138,20 @@ class Scene:
         -------
         (N,) float, 0 where a segment touches or enters an obstacle.
         """
+        return self._clearance(p0, p1, max_distance)
+
+    def segments_clear(self, p0: Any, p1: Any, clearance: float, tol: float = 0.0) -> np.ndarray:
+        """(N,) bool: whether each segment p0[i] → p1[i] (N, 3) keeps ``clearance`` − ``tol``
+        [m] from every obstacle — ``segment_clearance(p0, p1, clearance) >= clearance - tol``,
+        answered without the exact distance of a segment that is certainly too near: its
+        search stops at the first point found nearer than that (golden ``accept``)."""
+        bar = float(clearance) - float(tol)
+        d = self._clearance(p0, p1, float(clearance), accept=float(np.nextafter(bar, -np.inf)))
+        return d >= bar
+
+    def _clearance(self, p0: Any, p1: Any, max_distance: float | None,
+                   accept: float | None = None) -> np.ndarray:
+        """`segment_clearance`; with ``accept``, a value ≤ accept may be any such value."""
         a = _points(p0)
         b = _points(p1)
         if a.shape != b.shape:
@@ -163,7 +177,8 @@ class Scene:
         si, oj = si[keep], oj[keep]
         if len(si):
             cut = None if max_distance is None else float(_slack(np.array([max_distance]))[0])
-            np.minimum.at(out, si, self._pair_distance(si, oj, a, b, mode="min", cutoff=cut))
+            np.minimum.at(out, si, self._pair_distance(si, oj, a, b, mode="min", cutoff=cut,
+                                                       accept=accept))
         if max_distance is not None:
             out[out > max_distance] = np.inf
         return out
