@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import shapely
 
 from eaoa.planners.detour import MARGIN
@@ -37,6 +38,26 @@ def _lateral_range(ctx: RunContext, idx: set[int], grow: float) -> tuple[float, 
     return float(s.min()), float(s.max())
 
 
+def _met(scene, run, offsets, H: float, grow: float, known: set[int]) -> set[int]:
+    """The obstacles not in ``known`` that the sideways lines at ``offsets`` (along the run's
+    span, at altitude H) meet: within ``grow`` of the line in 3-D and with the footprint
+    inflated by ``grow`` crossing it in the top view. The top-view test (cheap, on cached
+    footprints) goes first; the 3-D distance is searched for the few left, in one query."""
+    pairs = []
+    for k, s in enumerate(offsets):
+        side = shapely.LineString([run.point(0, s), run.point(run.t_end, s)])
+        for i in scene.tree.query(side, predicate="dwithin", distance=grow):
+            i = int(i)
+            if i not in known and scene.obstacles[i].footprint(inflate=grow).intersects(side):
+                pairs.append((k, i))
+    if not pairs:
+        return set()
+    seg, obs = np.array(pairs).T
+    ends = [[(*run.point(t, s), H) for s in offsets] for t in (0.0, run.t_end)]
+    hit = scene.pairs_within(ends[0], ends[1], seg, obs, grow)
+    return {int(i) for i in obs[hit]}
+
+
 def basic_targets(ctx: RunContext) -> list[Target]:
     """The two sides of the obstacles in the way, nearer first (ties: left first)."""
     sc, run, scene = ctx.scenario, ctx.run, ctx.scene
@@ -51,12 +72,8 @@ def basic_targets(ctx: RunContext) -> list[Target]:
     lo = hi = 0.0
     for _ in range(_MAX_ROUNDS):
         lo, hi = _lateral_range(ctx, idx, grow)
-        sides = [shapely.LineString([run.point(0, s), run.point(run.t_end, s)]) for s in (lo, hi)]
-        near = set()
-        for side in sides:
-            reach = scene.near([*side.coords[0], H], [*side.coords[1], H], grow)
-            near |= {i for i in reach if scene.obstacles[i].footprint(inflate=grow).intersects(side)}
-        if near <= idx:
+        near = _met(scene, run, (lo, hi), H, grow, idx)
+        if not near:
             break
         idx |= near
     left, right = Target("basic-left", lo, H), Target("basic-right", hi, H)
