@@ -89,6 +89,17 @@ def test_path_clearance_is_the_least_over_its_segments():
         min(o.distance(pts[:1])[0] for o in OBS))
 
 
+@pytest.mark.parametrize("lift", [0.0, 70.0])
+def test_path_clearance_near_and_beyond_its_first_reach(lift):
+    """A path among the obstacles (least clearance within the first reach) and one 70 m higher, far above
+    them (beyond it: the whole search) — both the least over brute force."""
+    rng = np.random.default_rng(11)
+    pts = np.column_stack([rng.uniform(-5, 75, (40, 2)), rng.uniform(2, 20, 40) + lift])
+    ref = brute_segments(OBS, pts[:-1], pts[1:]).min()
+    assert (ref > 10.0) == (lift > 0)
+    assert SCENE.path_clearance(pts) == pytest.approx(ref, abs=1e-9)
+
+
 def test_empty_scene():
     s = Scene([])
     assert np.all(np.isinf(s.segment_clearance(np.zeros((3, 3)), np.ones((3, 3)))))

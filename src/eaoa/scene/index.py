@@ -196,6 +196,12 @@ class Scene:
             return float("inf")
         if len(p) == 1:
             return float(self.point_clearance(p)[0])
+        # a path's least clearance is nearly always small (it passes obstacles at about the
+        # UAV's clearance): searched first within a short reach, where only the obstacles near
+        # the path count and the values are exact; the whole search only when none is in reach
+        near = float(np.min(self.segment_clearance(p[:-1], p[1:], max_distance=_PATH_REACH)))
+        if near <= _PATH_REACH:
+            return near
         return float(np.min(self.segment_clearance(p[:-1], p[1:])))
 
     def near(self, p0: Sequence[float], p1: Sequence[float], radius: float) -> list[int]:
@@ -355,6 +361,10 @@ class Scene:
                 )
                 np.minimum.at(res, k[sl], d)
         return res
+
+
+#: The reach [m] within which `Scene.path_clearance` looks first.
+_PATH_REACH = 10.0
 
 
 def _own_geometry(o: Any) -> bool:
