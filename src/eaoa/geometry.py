@@ -42,6 +42,9 @@ def checked_union(geoms: Sequence[Any] | Any, grid: float = GRID) -> Any:
 
 def _holds(u: Any, geoms: np.ndarray) -> bool:
     """Every vertex of ``geoms`` within `CHECK_TOL` of ``u`` (a dropped input fails)."""
-    pts = shapely.points(shapely.get_coordinates(geoms))
+    xy = shapely.get_coordinates(geoms)
     shapely.prepare(u)
-    return bool(np.all(shapely.dwithin(u, pts, CHECK_TOL)))
+    on = shapely.intersects_xy(u, xy[:, 0], xy[:, 1])  # the usual case: every vertex kept as is
+    if on.all():
+        return True
+    return bool(np.all(shapely.dwithin(u, shapely.points(xy[~on]), CHECK_TOL)))
