@@ -1,6 +1,6 @@
 """Where EAOA sees less than `basic` or `flyover` (issue: the wide run's 25–26 pp deficits): three
 scenes of the wide run (tests/data/batch/README.md), the cause `summary.json` gives each, and the
-measurement behind it. Two causes are defects of the walk, kept as strict xfails until fixed."""
+measurement behind it. Where the cause was a defect of the walk, the test shows it fixed."""
 
 from __future__ import annotations
 
@@ -58,21 +58,31 @@ def test_flyover_sees_more_by_its_wider_footprint_only(planned):
     assert deficit_causes(_row(eaoa), _row(fly)) == ["higher_footprint"]
 
 
-def test_the_summary_names_a_cheaper_2d_step_that_leaves_cells_unseen(planned):
-    _, cmp = planned["gen-0085-paper-1"]
-    causes = deficit_causes(_row(cmp.outcomes["eaoa"]), _row(cmp.outcomes["flyover"]))
-    assert "cheaper_2d_unseen" in causes and "higher_footprint" in causes
+def test_the_summary_names_a_cheaper_2d_step_that_leaves_cells_unseen():
+    """The cause as the summary reads it from a row's runs (the notes the walk writes)."""
+    seen = {"cells": [[4, 0]], "shape": "direct", "lateral_m": 0.0, "altitude_m": 10.0,
+            "notes": []}
+    aside = {**seen, "lateral_m": 9.97,
+             "notes": [CHEAPER_2D_NOTE, "cells [(4, 0)] not seen: the bypass passes them more "
+                       "than half a cell aside"]}
+    mine = {"coverage": 0.9, "runs": json.dumps([aside])}
+    theirs = {"coverage": 0.95, "runs": json.dumps([seen])}
+    assert deficit_causes(mine, theirs) == ["cheaper_2d_unseen"]
 
 
-@pytest.mark.xfail(strict=True, reason="planners/walk.py `_cheaper_fallbacks` prices the 2-D "
-                   "step aside by energy alone, not by the cells it leaves unseen")
 def test_a_cheaper_2d_step_never_costs_coverage(planned):
-    """gen-0085: EAOA's window over a box (climb) is replaced by a 9.97 m step aside because it
-    is cheaper, and the box's cell (4, 0) is then passed unseen (coverage first, SPEC §18)."""
+    """gen-0085: EAOA's window over a box (a climb) was replaced by a 9.97 m step aside because
+    that was cheaper, and the box's cell (4, 0) was then passed unseen. The step aside is now
+    taken only when it leaves no more of the run's cells unseen (coverage first, SPEC §18):
+    the climb is kept and the cell seen."""
     _, cmp = planned["gen-0085-paper-1"]
-    for run in cmp.outcomes["eaoa"].result.runs:
+    eaoa = cmp.outcomes["eaoa"]
+    for run in eaoa.result.runs:
         notes = " ".join(run.notes)
         assert not (CHEAPER_2D_NOTE in notes and " not seen: " in notes), run.cells
+    assert (4, 0) not in eaoa.result.uncovered_cells
+    (run,) = [r for r in eaoa.result.runs if (4, 0) in r.cells]
+    assert CHEAPER_2D_NOTE not in " ".join(run.notes)
 
 
 def test_a_blocked_transition_beyond_the_run_does_not_force_the_2d_route(planned):

@@ -9,11 +9,10 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import minimize_scalar
+from test_scene_index import OBS
 
 from eaoa.scene import Scene
 from eaoa.scene.convex import golden_iterations, golden_min
-
-from test_scene_index import OBS
 
 SAMPLES = 2001
 

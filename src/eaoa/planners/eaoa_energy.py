@@ -50,7 +50,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-import shapely
 from scipy import ndimage
 
 from eaoa.avoidance.decide import decide
@@ -90,6 +89,7 @@ from eaoa.planners.walk import (
     _steps,
     _unseen_cells,
     corridor,
+    passed_aside,
     walk,
     walk_result,
 )
@@ -223,15 +223,10 @@ _BATCH = 6
 
 def _unseen(run, coverage: CoveragePlan, bp: Bypass, H: float, before, after) -> int:
     """The run's cells a way leaves unseen: all when it does not cover them, else those more
-    than half a cell from its top view (as the walk counts them)."""
+    than half a cell from its top view (as the walk counts them: `passed_aside`)."""
     if not bp.shape.covers:
         return run.n
-    half = 0.5 * coverage.grid.cell_width
-    idx = np.arange(run.first, run.last + 1)
-    centres = coverage.grid.centres(coverage.cells[idx, 0], coverage.cells[idx, 1]).reshape(-1, 2)
-    xy = bp.polyline(H, before, after)[:, :2]
-    line = shapely.LineString(xy) if len(xy) > 1 else shapely.Point(xy[0])
-    return int((shapely.distance(line, shapely.points(centres)) > half + 1e-9).sum())
+    return int(passed_aside(coverage, run, bp, H, before, after).sum())
 
 
 def _options(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,

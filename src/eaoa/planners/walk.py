@@ -188,7 +188,7 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
         last_point = _end_point(bp, before, H)
     if tick is not None:
         tick(len(steps), len(steps))
-    for k, bp in _cheaper_fallbacks(steps, settled, checker, _bypass_cost(ctx), pts).items():
+    for k, bp in _cheaper_fallbacks(steps, settled, checker, _bypass_cost(ctx), coverage).items():
         settled[k] = replace(settled[k], bypass=bp, notes=(CHEAPER_2D_NOTE,))
     unseen = _unseen_cells(coverage, steps, settled, H)
     for k, cells in unseen.items():
@@ -226,21 +226,25 @@ def _unseen_cells(coverage: CoveragePlan, steps: list[_Step], settled: list[_Set
     silent): those whose centre is more than half a cell width from the bypass's top view — a
     detour round the end of a long wall, far beside the cells, leaves them unseen. {k: cells}"""
     out: dict[int, list[tuple[int, int]]] = {}
-    half = 0.5 * coverage.grid.cell_width
     for k, (st, done) in enumerate(zip(steps, settled, strict=True)):
-        bp = done.bypass
-        if not bp.shape.covers:
+        if not done.bypass.shape.covers:
             continue
-        xy = bp.polyline(H, done.before, done.after)[:, :2]
-        line = shapely.LineString(xy) if len(xy) > 1 else shapely.Point(xy[0])
-        run = st.run
-        idx = np.arange(run.first, run.last + 1)
-        rows, cols = coverage.cells[idx, 0], coverage.cells[idx, 1]
-        centres = coverage.grid.centres(rows, cols).reshape(-1, 2)
-        far = shapely.distance(line, shapely.points(centres)) > half + 1e-9
+        far = passed_aside(coverage, st.run, done.bypass, H, done.before, done.after)
         if far.any():
-            out[k] = [(int(r), int(c)) for r, c in zip(rows[far], cols[far], strict=True)]
+            idx = np.arange(st.run.first, st.run.last + 1)[far]
+            out[k] = [(int(r), int(c)) for r, c in coverage.cells[idx]]
     return out
+
+
+def passed_aside(coverage: CoveragePlan, run: Run, bp: Bypass, H: float, before, after) -> np.ndarray:
+    """(run.n,) bool: the run's cells whose centre is more than half a cell width from the top
+    view of ``bp`` flown from ``before`` to ``after`` (a covering bypass does not see them)."""
+    half = 0.5 * coverage.grid.cell_width
+    xy = bp.polyline(H, before, after)[:, :2]
+    line = shapely.LineString(xy) if len(xy) > 1 else shapely.Point(xy[0])
+    idx = np.arange(run.first, run.last + 1)
+    centres = coverage.grid.centres(coverage.cells[idx, 0], coverage.cells[idx, 1]).reshape(-1, 2)
+    return shapely.distance(line, shapely.points(centres)) > half + 1e-9
 
 
 def _steps(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy,
@@ -330,7 +334,7 @@ _CLIMB_WORTH_PRICING = 1.0
 
 
 def _cheaper_fallbacks(steps: list[_Step], settled: list[_Settled], checker: PathChecker,
-                       energy, pts) -> dict[int, Bypass]:
+                       energy, coverage: CoveragePlan) -> dict[int, Bypass]:
     """Runs whose EAOA bypass is better flown as the 2-D detour behind it: {k: Bypass}.
 
     The frontal decision's window is the nearest free one on the frame, not the cheapest way
@@ -339,9 +343,11 @@ def _cheaper_fallbacks(steps: list[_Step], settled: list[_Settled], checker: Pat
     Di Franco model a metre of climb costs about four of cruise); when the straight legs would
     graze the obstacle so that S is held over its depth, stepping aside can cost less too.
     Energy-aware, the planner then flies the cheapest of its bypass and the 2-D detours behind
-    it (both sides; the run's notes say so; the decision is kept for the reports). Runs chained
-    to a neighbour keep their bypass; the 2-D alternatives are checked in one query.
+    it (both sides; the run's notes say so; the decision is kept for the reports) — unless it
+    passes more of the run's cells unseen (coverage first, SPEC §18). Runs chained to a
+    neighbour keep their bypass; the 2-D alternatives are checked in one query.
     """
+    pts = coverage.path.points
     cands = []
     for k, (st, done) in enumerate(zip(steps, settled, strict=True)):
         proposal, bp = st.proposal, done.bypass
@@ -357,12 +363,16 @@ def _cheaper_fallbacks(steps: list[_Step], settled: list[_Settled], checker: Pat
             cands.append((k, alt, poly))
     out: dict[int, Bypass] = {}
     best: dict[int, float] = {}
+    unseen: dict[int, int] = {}  #: cells the run's own bypass passes unseen
     for (k, alt, _), good in zip(cands, _checked(cands, checker), strict=True):
         if not good:
             continue
-        done, H, span = settled[k], steps[k].ctx.altitude, steps[k].span
+        done, H, span, run = settled[k], steps[k].ctx.altitude, steps[k].span, steps[k].run
         if k not in best:
             best[k] = energy(_flown(done.bypass, pts, span, done, H))
+            unseen[k] = passed_aside(coverage, run, done.bypass, H, done.before, done.after).sum()
+        if passed_aside(coverage, run, alt, H, done.before, done.after).sum() > unseen[k]:
+            continue
         e = energy(_flown(alt, pts, span, done, H))
         if e < best[k]:
             best[k], out[k] = e, alt

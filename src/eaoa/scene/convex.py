@@ -361,7 +361,7 @@ def golden_min(
     fa, fb = f_start, f_end
     if length is not None:
         length = np.asarray(length, dtype=float)
-    for it in range(iters):
+    for _ in range(iters):
         if length is not None and _settled(
             b - a, f1, f2, best, length, tol, cutoff, accept, lower,
             _chord_bound(a, x1, x2, b, fa, f1, f2, fb),
