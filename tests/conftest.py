@@ -29,14 +29,16 @@ def _egcpp_once_per_input(tmp_path_factory):
     are planned by `reproduce`, its docs samples, the flight rows…) gets a copy of the first
     call's result — within one test process, and across the processes of one ``-n`` run through
     files in their common temporary folder (the first process to need an input computes it
-    while the others wait on its lock). Calls with a progress callback are never cached;
-    `tests/planners/test_egcpp.py` calls the search itself, uncached."""
+    while the others wait on its lock). A progress callback (the CLI's bar) is not part of the
+    input: it is told the search is done. `tests/planners/test_egcpp.py` calls the search
+    itself, uncached."""
     import copy
     import fcntl
     import hashlib
     import pickle
 
     from eaoa.planners import registry
+    from eaoa.planners.egcpp import DEFAULT_NODE_BUDGET
 
     search = registry.plan_egcpp
     base = tmp_path_factory.getbasetemp()
@@ -56,14 +58,16 @@ def _egcpp_once_per_input(tmp_path_factory):
             return result
 
     def once(*args, **kwargs):
-        if kwargs.get("progress") is not None:
-            return search(*args, **kwargs)
+        progress = kwargs.pop("progress", None)
         try:
             key = hashlib.sha256(pickle.dumps((args, sorted(kwargs.items())))).hexdigest()
         except Exception:  # an input that does not pickle: no cache
-            return search(*args, **kwargs)
+            return search(*args, progress=progress, **kwargs)
         if key not in _EGCPP_RUNS:
             _EGCPP_RUNS[key] = computed(key, args, kwargs)
+        if progress is not None:  # the search is done: its bar full
+            budget = kwargs.get("node_budget") or DEFAULT_NODE_BUDGET
+            progress(budget, budget)
         return copy.deepcopy(_EGCPP_RUNS[key])
 
     registry.plan_egcpp = once

@@ -234,14 +234,16 @@ def test_over_real_ground_the_flight_follows_the_ground(capsys):
     its climbs are in the route and priced."""
     from eaoa.pipeline import compare
     from eaoa.scenario.load import load_scenario
-    from eaoa.terrain.ground import flown
+    from eaoa.terrain.ground import flown, follow_ground
 
     sc = load_scenario("autzen-slope")
     outcome = compare(sc, ["eaoa"], with_coverage=False).outcomes["eaoa"]
     rep = planned_flight(sc, outcome, "m100")
-    air = flown(merge_straight_runs(outcome.flight.airborne), sc.terrain)  # the waypoints flown
+    merged = merge_straight_runs(outcome.flight.airborne)
+    air = flown(merged, sc.terrain)  # the waypoints flown
     route = rep.trajectory.route.points + np.array([*outcome.flight.home[:2], 0.0])
     assert route[:, 2].max() == pytest.approx(air.points[:, 2].max())
-    assert route[:, 2].max() > outcome.flight.path.points[:, 2].max() + 1.0  # climbs the slope
+    planned, _ = follow_ground(merged.points, merged.kinds, sc.terrain)  # the plan's own heights
+    assert np.max(air.points[:, 2] - planned[:, 2]) > 1.0  # climbs the slope above them
     flat = fly_mission(mission_from_flight(outcome.flight.path.merged().points, speed=sc.uav.speed), "m100")
     assert rep.energy_kj > flat.energy_kj
