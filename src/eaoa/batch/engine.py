@@ -266,6 +266,31 @@ def _run_locked(tasks: list[Task], out: Path, workers, scheduler, fresh, progres
 
 
 def _run(todo: list[Task], out: Path, done: dict, workers, scheduler, progress, total) -> None:
+    with _forked_workers():
+        _run_on(todo, out, done, workers, scheduler, progress, total)
+
+
+@contextmanager
+def _forked_workers() -> Iterator[None]:
+    """The LocalCluster's worker processes forked from a server that has imported eaoa's tasks
+    once (multiprocessing's ``forkserver``, where the platform has it), instead of fresh
+    interpreters that each import numpy, scipy, shapely and eaoa again — seconds per worker,
+    and again for every worker that replaces one that died."""
+    import multiprocessing
+
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        yield
+        return
+    import dask
+    from distributed.utils import get_mp_context
+
+    with dask.config.set({"distributed.worker.multiprocessing-method": "forkserver"}):
+        get_mp_context().set_forkserver_preload(["distributed", "eaoa.batch.tasks"])
+        yield
+
+
+def _run_on(todo: list[Task], out: Path, done: dict, workers, scheduler, progress,
+            total) -> None:
     from distributed import KilledWorker, as_completed
 
     client, cluster = _client(scheduler, workers)
