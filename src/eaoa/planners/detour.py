@@ -175,37 +175,51 @@ def bypass_run(
     to the 2-D route round its obstacles, passing its cells unseen (the wide run's gen-0010:
     over the box at 14.1 m fits; the transition beyond the run crosses a palm's crown).
     """
-    targets = list(targets)
     extent = _extent(run, checker.scene, obstacles_in_way)
     options = anchor_options(run)
-    for target in targets:
-        for shape, interior in _shapes(run, target, extent, checker.clearance):
-            for use_a, use_a2 in options:
-                bp = Bypass(run, shape, target, interior, use_a=use_a, use_a2=use_a2)
-                if checker.polyline_ok(bp.polyline(altitude, before, after)):
-                    return bp
+    cands = [(bp, bp.polyline(altitude, before, after))
+             for target in targets
+             for shape, interior in _shapes(run, target, extent, checker.clearance)
+             for bp in (Bypass(run, shape, target, interior, use_a=a, use_a2=a2)
+                        for a, a2 in options)]
+    if not cands:
+        return None
+    # the first candidate alone (it usually fits), the others in one query
+    oks = [checker.segments_ok(cands[0][1][:-1], cands[0][1][1:])]
+    if oks[0].all():
+        return cands[0][0]
+    oks += segments_ok_each(checker, [poly for _, poly in cands[1:]])
+    for (bp, _), ok in zip(cands, oks, strict=True):
+        if ok.all():
+            return bp
     if before is None and after is None:
         return None
     mendable: dict[tuple[float, ...], bool] = {}
-    for target in targets:
-        for shape, interior in _shapes(run, target, extent, checker.clearance):
-            for use_a, use_a2 in options:
-                bp = Bypass(run, shape, target, interior, use_a=use_a, use_a2=use_a2)
-                poly = bp.polyline(altitude, before, after)
-                ok = checker.segments_ok(poly[:-1], poly[1:])
-                legs = np.zeros(len(ok), dtype=bool)  # the legs to `before` and `after`
-                legs[0] |= before is not None
-                legs[-1] |= after is not None
-                if not ok[~legs].all():
-                    continue
-                bad = np.flatnonzero(~ok)
-                for i in bad:
-                    key = (*poly[i], *poly[i + 1])
-                    if key not in mendable:
-                        mendable[key] = _leg_mendable(checker, poly[i], poly[i + 1])
-                if all(mendable[(*poly[i], *poly[i + 1])] for i in bad):
-                    return bp
+    for (bp, poly), ok in zip(cands, oks, strict=True):
+        legs = np.zeros(len(ok), dtype=bool)  # the legs to `before` and `after`
+        legs[0] |= before is not None
+        legs[-1] |= after is not None
+        if not ok[~legs].all():
+            continue
+        bad = np.flatnonzero(~ok)
+        for i in bad:
+            key = (*poly[i], *poly[i + 1])
+            if key not in mendable:
+                mendable[key] = _leg_mendable(checker, poly[i], poly[i + 1])
+        if all(mendable[(*poly[i], *poly[i + 1])] for i in bad):
+            return bp
     return None
+
+
+def segments_ok_each(checker: PathChecker, polys: Sequence[np.ndarray]) -> list[np.ndarray]:
+    """`PathChecker.segments_ok` of each polyline (N_k, 3), all in one query over their
+    distinct segments (candidates share their legs to A and from A″)."""
+    if not polys:
+        return []
+    seg = np.vstack([np.hstack([p[:-1], p[1:]]) for p in polys])
+    uniq, inv = np.unique(seg, axis=0, return_inverse=True)
+    ok = checker.segments_ok(uniq[:, :3], uniq[:, 3:])[inv.reshape(-1)]
+    return np.split(ok, np.cumsum([len(p) - 1 for p in polys])[:-1])
 
 
 def _leg_mendable(checker: PathChecker, p: np.ndarray, q: np.ndarray) -> bool:

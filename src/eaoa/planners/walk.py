@@ -43,6 +43,7 @@ from eaoa.planners.detour import (
     level_route,
     route_2d,
     run_vertices,
+    segments_ok_each,
     splice,
 )
 from eaoa.planners.runs import Run, blocked_runs, blocked_visits
@@ -321,12 +322,7 @@ def _flown(bp: Bypass, pts: np.ndarray, span: tuple[int, int], done: _Settled, H
 
 def _checked(cands: list[tuple[int, Bypass, np.ndarray]], checker: PathChecker) -> list[bool]:
     """Whether each candidate's polyline keeps every rule: one clearance query for all."""
-    if not cands:
-        return []
-    p0 = np.vstack([poly[:-1] for _, _, poly in cands])
-    p1 = np.vstack([poly[1:] for _, _, poly in cands])
-    ok = np.split(checker.segments_ok(p0, p1), np.cumsum([len(p) - 1 for _, _, p in cands])[:-1])
-    return [bool(good.all()) for good in ok]
+    return [bool(ok.all()) for ok in segments_ok_each(checker, [poly for _, _, poly in cands])]
 
 
 #: A ``direct`` EAOA bypass is priced against the 2-D way only when it climbs more than this. [m]
