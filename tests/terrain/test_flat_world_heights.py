@@ -188,12 +188,17 @@ def _dsm_cells(path, origin, ground) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _clearance(points: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> float:
+    """Least distance from the path (densified to 0.1 m) to the cells' boxes [lo, hi], over
+    every cell whose corner lies within 6 m (in x and in y) of a stretch of 64 points."""
     p = densify(points, 0.1, vertical=True)
+    order = np.argsort(lo[:, 0])
+    lo, hi = lo[order], hi[order]
     best = np.inf
     for s in range(0, len(p), 64):
         q = p[s:s + 64, None, :]
-        near = (np.abs(lo[None, :, 0] - q[..., 0]) < 6) & (np.abs(lo[None, :, 1] - q[..., 1]) < 6)
-        idx = np.nonzero(near.any(axis=0))[0]
+        i0, i1 = np.searchsorted(lo[:, 0], [q[:, 0, 0].min() - 6, q[:, 0, 0].max() + 6])
+        y = lo[i0:i1, 1]
+        idx = i0 + np.flatnonzero((y > q[:, 0, 1].min() - 6) & (y < q[:, 0, 1].max() + 6))
         if len(idx) == 0:
             continue
         d = np.sqrt(((q - np.clip(q, lo[None, idx], hi[None, idx])) ** 2).sum(axis=2))
