@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
-SCALING_FIELDS = ("cells", "obstacles", "seconds")
+SCALING_FIELDS = ("cells", "obstacles", "seconds", "ratio")  #: a scaling row's fields, in order
 
 
 def flatten(doc: Any, prefix: str = "") -> dict[str, float]:
@@ -33,8 +33,8 @@ def flatten(doc: Any, prefix: str = "") -> dict[str, float]:
             out.update(flatten(v, f"{prefix}{k}."))
     elif isinstance(doc, list):
         for i, v in enumerate(doc):
-            if isinstance(v, list) and len(v) == len(SCALING_FIELDS):
-                v = dict(zip(SCALING_FIELDS, v, strict=True))
+            if isinstance(v, list) and 3 <= len(v) <= len(SCALING_FIELDS):
+                v = dict(zip(SCALING_FIELDS, v, strict=False))
             out.update(flatten(v, f"{prefix}{i}."))
     elif isinstance(doc, int | float) and not isinstance(doc, bool):
         out[prefix.rstrip(".")] = float(doc)

@@ -184,19 +184,19 @@ def _mission_repeats(opts: Options) -> int:
     return 3 if opts.repeats < 100 else 7
 
 
-_SQUARE_S: dict[tuple[float, int, int], float] = {}  #: (side, obstacles, repeats) -> seconds
+_SQUARE_S: dict[tuple, float] = {}  #: (side, obstacles, repeats, method) -> seconds
 
 
-def _square_s(side: float, count: int, repeats: int) -> tuple[int, float]:
-    """(kept cells, median seconds) of `compare(square, ["eaoa"])`, measured once per run."""
+def _square_s(side: float, count: int, repeats: int, method: str = "eaoa") -> tuple[int, float]:
+    """(kept cells, median seconds) of `compare(square, [method])`, measured once per run."""
     from scenarios import square_scenario
 
     sc = square_scenario(side, count, SEED)
-    res = _plan(sc, ["eaoa"])
-    assert res.outcomes["eaoa"].result.blocked_cells > 0, "the obstacles must be met"
-    key = (side, count, repeats)
+    res = _plan(sc, [method])
+    assert res.outcomes[method].result.blocked_cells > 0, "the obstacles must be met"
+    key = (side, count, repeats, method)
     if key not in _SQUARE_S:
-        _SQUARE_S[key] = median_s(lambda: _plan(sc, ["eaoa"]), repeats)
+        _SQUARE_S[key] = median_s(lambda: _plan(sc, [method]), repeats)
     return int(res.coverage.grid.kept.sum()), _SQUARE_S[key]
 
 
@@ -217,11 +217,7 @@ def plan_2km_s(opts: Options) -> float:
 def plan_2km_energy(opts: Options) -> dict[str, float]:
     """SPEC §12/§18: `compare(scenario, ["eaoa-energy"])` on the 2 km square of `plan_2km_s`:
     ``seconds`` (median) and ``ratio`` to `plan_2km_s` measured in the same run (target ≤ 3)."""
-    from scenarios import square_scenario
-
-    sc = square_scenario(2000.0, 1000, SEED)
-    _plan(sc, ["eaoa-energy"])
-    secs = median_s(lambda: _plan(sc, ["eaoa-energy"]), _mission_repeats(opts))
+    secs = _square_s(2000.0, 1000, _mission_repeats(opts), "eaoa-energy")[1]
     analytic = _square_s(2000.0, 1000, _mission_repeats(opts))[1]
     return {"seconds": secs, "ratio": secs / analytic}
 
@@ -301,6 +297,17 @@ def scaling(opts: Options) -> list[list[float]]:
     for side, count in SCALING:
         cells, secs = _square_s(side, count, _mission_repeats(opts))
         out.append([cells, count, secs])
+    return out
+
+
+@measurement("scaling_energy")
+def scaling_energy(opts: Options) -> list[list[float]]:
+    """`scaling` for `eaoa-energy` (issue #23): [kept cells, obstacles, seconds, ratio to
+    `eaoa` on the same square in the same run]; the 2 km row is `plan_2km_energy`'s."""
+    out = []
+    for side, count in SCALING:
+        cells, secs = _square_s(side, count, _mission_repeats(opts), "eaoa-energy")
+        out.append([cells, count, secs, secs / _square_s(side, count, _mission_repeats(opts))[1]])
     return out
 
 
@@ -495,6 +502,9 @@ def _table(doc: dict[str, Any]) -> str:
         if key == "scaling":
             lines.append("scaling           cells  obstacles  seconds")
             lines += [f"                  {c:>5}  {o:>9}  {t:7.3f}" for c, o, t in value]
+        elif key == "scaling_energy":
+            lines.append("scaling_energy    cells  obstacles  seconds  × eaoa")
+            lines += [f"                  {c:>5}  {o:>9}  {t:7.3f}  {r:6.2f}" for c, o, t, r in value]
         elif value is None:
             lines.append(f"{key:<17} (not measured: its data is missing)")
         elif isinstance(value, dict):
