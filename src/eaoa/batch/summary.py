@@ -53,8 +53,9 @@ DEFICIT_CAUSES: dict[str, str] = {
     "cheaper_2d_unseen": (
         "EAOA's frontal window was a climb and the walk flew the 2-D step aside instead, being "
         "cheaper ('2-D detour flown: cheaper …'), passing the run's cells more than half a cell "
-        "aside: energy put before coverage (planners/walk.py `_cheaper_fallbacks` does not weigh "
-        "the cells the step leaves unseen; gen-085-paper-1)"),
+        "aside: energy put before coverage (gen-085-paper-1, before planners/walk.py "
+        "`_cheaper_fallbacks` weighed the cells a step leaves unseen; a run on newer code should "
+        "show it only where the bypass it replaced left as many unseen)"),
     "route_2d_unseen": (
         "no 3-D bypass of the run passed the checks and the walk flew the 2-D route round the "
         "obstacles, far beside the run's cells. Where every shape failed only on its legs to the "
