@@ -17,8 +17,9 @@ from shapely.geometry import Polygon
 
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.eaoa import EaoaPolicy
+from eaoa.planners.mend import mend
 from eaoa.planners.types import BlockTest, BypassShape, ObstacleRef, Target
-from eaoa.planners.walk import CHEAPER_2D_NOTE, Proposal, RunContext, mend, walk
+from eaoa.planners.walk import CHEAPER_2D_NOTE, Proposal, RunContext, walk
 from eaoa.scene.solids import Box
 
 SHED = Box(rect(33, 43, 37, 47), 0.0, 20.0, name="shed")  #: on column 0, row 4

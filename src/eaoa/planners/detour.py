@@ -24,7 +24,7 @@ simply starts or ends at the bypass). When a run ending at a virtual A″ is fol
 run starting at a virtual A (``chained``), the second run checks the leg between them from the
 first one's actual last point, and `splice` writes one segment kind for it.
 
-Level routes (`level_route`, used by ``route-2d`` and by `eaoa.planners.walk.mend`) go round the
+Level routes (`level_route`, used by ``route-2d`` and by `eaoa.planners.mend.mend`) go round the
 top view of each obstacle's part within the flight level ± clearance (`level_footprint`: a
 tree's trunk only when the crown is above, a signboard's board only when its posts are below),
 inflated by clearance + `MARGIN` with coarse outlines that contain the exact ones; an outline
@@ -225,7 +225,7 @@ def segments_ok_each(checker: PathChecker, polys: Sequence[np.ndarray]) -> list[
 def _leg_mendable(checker: PathChecker, p: np.ndarray, q: np.ndarray) -> bool:
     """Whether the leg p → q (3,) has a level route round the obstacles and no-fly zones at the
     altitude of p or of q (a vertical move at the other end) that keeps every rule: the first
-    replacement `eaoa.planners.walk.mend` tries."""
+    replacement `eaoa.planners.mend.mend` tries."""
     reach = float(np.linalg.norm(q - p)) + 10 * checker.clearance + 10.0
     for z in dict.fromkeys((float(p[2]), float(q[2]))):
         route = level_route(checker, p, q, z, reach)

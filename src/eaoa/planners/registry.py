@@ -21,9 +21,10 @@ from eaoa.planners.eaoa import EaoaPolicy
 from eaoa.planners.eaoa_energy import EnergyChoicePlanner
 from eaoa.planners.egcpp import plan_egcpp
 from eaoa.planners.flyover import FlyoverPolicy
+from eaoa.planners.mend import mend
 from eaoa.planners.runs import cell_obstacle_mask
 from eaoa.planners.types import PlanResult
-from eaoa.planners.walk import TargetPolicy, mend, walk
+from eaoa.planners.walk import TargetPolicy, walk
 from eaoa.topview.costs import edge_costs
 from eaoa.topview.types import CoveragePlan
 

@@ -10,9 +10,8 @@ Runs are walked in path order and each one's "vertex before" is where the previo
 really left the UAV (its last S when it skipped a virtual A″). Leaving a run uncovered
 (`_skip`) tries every level of the altitude band from the ceiling down, with or without the
 virtual A/A″, and at the path's start (end) starts (ends) the mission after (before) the run;
-only when none of these is admissible does it raise `InfeasibleError`. `mend` first drops inner
-vertices that break the rules themselves, then re-routes level segments at their altitude and
-climbing/descending ones as a vertical move plus a level route.
+only when none of these is admissible does it raise `InfeasibleError`. After the walk,
+`eaoa.planners.mend.mend` re-routes whatever else breaks the rules.
 
 The result holds one `RunOutcome` per run (`eaoa.planners.types`): its cells, the obstacles
 within clearance of the straight track A → A″ (all those in the corridor when none is), the
@@ -21,10 +20,8 @@ shape flown, the target, the policy's decision and notes.
 
 from __future__ import annotations
 
-import logging
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
-from itertools import pairwise
 from typing import Protocol
 
 import numpy as np
@@ -32,7 +29,7 @@ import shapely
 
 from eaoa.avoidance.types import Decision
 from eaoa.errors import InfeasibleError
-from eaoa.path import Path, SegmentKind
+from eaoa.path import Path
 from eaoa.planners.context import PlanContext
 from eaoa.planners.detour import (
     MARGIN,
@@ -46,6 +43,7 @@ from eaoa.planners.detour import (
     segments_ok_each,
     splice,
 )
+from eaoa.planners.mend import climb_points, scene_near
 from eaoa.planners.runs import Run, blocked_runs, blocked_visits
 from eaoa.planners.types import (
     BlockTest,
@@ -59,9 +57,7 @@ from eaoa.scenario.types import Scenario
 from eaoa.scene.index import Scene
 from eaoa.topview.types import CoveragePlan
 
-__all__ = ["Proposal", "RunContext", "TargetPolicy", "corridor", "mend", "walk"]
-
-log = logging.getLogger(__name__)
+__all__ = ["Proposal", "RunContext", "TargetPolicy", "corridor", "walk"]
 
 #: The note of a run whose 2-D detour was flown instead of the held 3-D bypass.
 CHEAPER_2D_NOTE = "2-D detour flown: cheaper than holding S over the obstacle"
@@ -522,8 +518,8 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool
     for z in [*sorted(z for z in route_levels if z >= H), *band]:
         for use_a, p in starts:
             for use_a2, q in stops:
-                for up in _climb_points(checker, p, z):  # straight up, or a step aside first
-                    for down in _climb_points(checker, q, z):
+                for up in climb_points(checker, p, z):  # straight up, or a step aside first
+                    for down in climb_points(checker, q, z):
                         route = level_route(checker, up[-1], down[-1], z, reach)
                         if route is None:
                             continue
@@ -554,7 +550,7 @@ def _skip(run: Run, checker: PathChecker, H: float, before, after, chained: bool
         # the straight way to above A″ crosses a no-fly zone: a level route round it to there
         for z in [*sorted(z for z in route_levels if z >= H), *band]:
             for use_a, p in starts:
-                for up in _climb_points(checker, p, z):
+                for up in climb_points(checker, p, z):
                     route = level_route(checker, up[-1], np.array([*run.a2, z]), z, reach)
                     if route is None:
                         continue
@@ -583,166 +579,3 @@ def _closed_because(checker: PathChecker, near: Sequence[int]) -> str:
                 f"({checker.z_max:g} m) less the clearance")
     return (f"obstacles and no-fly zones close the way round them, and no level route over them "
             f"under uav.max_altitude ({checker.z_max:g} m) passes the no-fly zones")
-
-
-def scene_near(checker: PathChecker, p: np.ndarray, q: np.ndarray, reach: float) -> list[int]:
-    """Obstacles within ``reach`` of the segment p → q (none in an empty scene)."""
-    return checker.scene.near(p, q, reach) if len(checker.scene) else []
-
-
-def mend(path: Path, checker: PathChecker) -> tuple[Path, int]:
-    """Re-route every segment that breaks the rules (SPEC §8) round the inflated footprints.
-
-    Inner vertices that break the rules themselves are dropped first. A level segment is
-    replaced by a level route at its altitude (`level_route`); a climbing or descending one by
-    a vertical move at one end and a level route at the other end's altitude (both orders are
-    tried); failing those, by a climb over the obstacles near it (`_climb_over`). The routes stay
-    inside the checker's fence (SPEC §14, the area plus half a cell) except the whole flight's
-    legs; a segment with no way inside it is routed outside and becomes a ``TRANSIT`` leg. Raises
-    `InfeasibleError` when none exists. Returns the path (the same object when nothing broke
-    the rules) and how many segments were re-routed.
-    """
-    c = checker.clearance
-    pts, kinds = path.points, path.kinds
-    if len(pts) < 2:
-        return path, 0
-    ok = _segments_ok(checker, pts, kinds)
-    if ok.all():
-        return path, 0
-    pts, kinds = _drop_bad_vertices(pts, kinds, checker.unfenced)
-    ok = _segments_ok(checker, pts, kinds)
-    if ok.all():  # dropping the bad vertices was enough
-        return Path(pts, kinds), 0
-    bad = np.flatnonzero(~ok)
-    out_pts = [pts[: bad[0] + 1]]
-    out_kinds = [kinds[: bad[0]]]
-    mended = 0
-    for n, i in enumerate(bad):
-        p, q = pts[i], pts[i + 1]
-        k = int(kinds[i])
-        reach = float(np.linalg.norm(q - p)) + 10 * c + 10.0
-        leg = k in _LEG_KINDS
-        mid = _mend_segment(checker.unfenced if leg else checker, p, q, reach)
-        if mid is None and not leg and checker.fenced:
-            # no way inside the fence (SPEC §14): round it, flown as a transit leg
-            mid = _mend_segment(checker.unfenced, p, q, reach)
-            if mid is not None:
-                k = int(SegmentKind.TRANSIT)
-                log.warning("segment %d re-routed outside the area plus half a cell", i)
-        if mid is None:
-            raise InfeasibleError(
-                f"segment {i} of the path, ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f}) → "
-                f"({q[0]:.1f}, {q[1]:.1f}, {q[2]:.1f}), cannot be re-routed round the obstacles "
-                "and no-fly zones"
-            )
-        mended += 1
-        out_pts.append(mid)
-        out_pts.append(q[None])
-        out_kinds.append(np.full(len(mid) + 1, k if k != SegmentKind.SWEEP else SegmentKind.DETOUR))
-        nxt = bad[n + 1] if n + 1 < len(bad) else len(pts) - 1
-        out_pts.append(pts[i + 2: nxt + 1])
-        out_kinds.append(kinds[i + 1: nxt])
-    out = Path(np.vstack(out_pts), np.concatenate(out_kinds).astype(np.int8)).merged()
-    return out, mended
-
-
-#: The whole flight's legs (SPEC §14), the only segments that may leave the fence.
-_LEG_KINDS = frozenset(int(k) for k in (SegmentKind.TAKEOFF, SegmentKind.TRANSIT,
-                                         SegmentKind.RETURN, SegmentKind.LANDING))
-
-
-def _segments_ok(checker: PathChecker, pts: np.ndarray, kinds: np.ndarray) -> np.ndarray:
-    """`PathChecker.segments_ok` of a path's segments, the transit legs without the fence."""
-    ok = checker.segments_ok(pts[:-1], pts[1:])
-    leg = np.isin(kinds, list(_LEG_KINDS)) if checker.fenced else np.zeros(len(ok), dtype=bool)
-    if leg.any():
-        ok[leg] = checker.unfenced.segments_ok(pts[:-1][leg], pts[1:][leg])
-    return ok
-
-
-def _drop_bad_vertices(pts: np.ndarray, kinds: np.ndarray, checker: PathChecker):
-    """The path without its inner vertices that break the rules themselves (a transition vertex
-    of phase 1's no-fly-zone routing, or a visit moved out of a zone, within clearance of an
-    obstacle): no re-routing of the segments next to such a vertex can help. The segment that
-    replaces two is a detour if either was, else keeps the first one's kind."""
-    vertex_ok = checker.segments_ok(pts, pts)
-    vertex_ok[0] = vertex_ok[-1] = True
-    if vertex_ok.all():
-        return pts, kinds
-    keep = np.flatnonzero(vertex_ok)
-    new_kinds = []
-    for a, b in pairwise(keep):
-        ks = kinds[a:b]
-        new_kinds.append(SegmentKind.DETOUR if (ks == SegmentKind.DETOUR).any() else ks[0])
-    return pts[keep], np.asarray(new_kinds, dtype=np.int8)
-
-
-def _mend_segment(checker: PathChecker, p: np.ndarray, q: np.ndarray, reach: float):
-    """Interior vertices (M, 3) of an admissible replacement of p → q, or None."""
-    options = [p[2]] if abs(p[2] - q[2]) <= 1e-9 else [p[2], q[2]]
-    for z in options:
-        route = level_route(checker, p, q, z, reach)
-        if route is None:
-            continue
-        poly = np.vstack([p, route, q])  # vertical moves at the ends when z differs
-        if checker.polyline_ok(poly):
-            return np.vstack([route[0:1] if abs(p[2] - z) > 1e-9 else np.zeros((0, 3)),
-                              route[1:-1],
-                              route[-1:] if abs(q[2] - z) > 1e-9 else np.zeros((0, 3))])
-    return _climb_over(checker, p, q)
-
-
-def _climb_over(checker: PathChecker, p: np.ndarray, q: np.ndarray):
-    """p → p↑ → q↑ → q over the obstacles near the segment (their top + clearance + `MARGIN`),
-    when that stays under the ceiling and keeps every rule; failing that, a level route at that
-    level, or at the ceiling, round the no-fly zones and what still stands that high (a
-    transition that crosses a zone's corner inside a tree's crown climbs over the crown and
-    goes round the zone up there), stepping aside first when p's own column is not clear;
-    interior (M, 3) or None."""
-    scene = checker.scene
-    if len(scene) == 0:
-        return None
-    near = scene.near(p, q, checker.clearance + MARGIN)
-    if not near:
-        return None
-    top = max(float(scene.obstacles[i].bounds()[5]) for i in near)
-    z = max(top + checker.clearance + MARGIN, p[2], q[2])
-    if z <= checker.z_max:
-        mid = np.array([[p[0], p[1], z], [q[0], q[1], z]])
-        if checker.polyline_ok(np.vstack([p, mid, q])):
-            return mid
-    reach = float(np.linalg.norm(q - p)) + 10 * checker.clearance + 10.0
-    for level in sorted({min(z, checker.z_max), checker.z_max}):
-        if level < max(p[2], q[2]) - 1e-9:
-            continue
-        for a in _climb_points(checker, p, level):
-            route = level_route(checker, a[-1], q, level, reach)
-            if route is None:
-                continue
-            mid = np.vstack([a, route[1:]])  # ends above q: a vertical move there
-            if checker.polyline_ok(np.vstack([p, mid, q])):
-                return mid
-    return None
-
-
-#: Where `_climb_points` looks for a clear column beside p: directions and distances
-#: (× (clearance + 1 m)).
-_CLIMB_DIRECTIONS = 12
-_CLIMB_STEPS = (1.0, 2.0, 4.0)
-
-
-def _climb_points(checker: PathChecker, p: np.ndarray, z: float, tries: int = 3) -> list:
-    """How to climb from p to the level ``z``: straight up ((p↑) alone), else, when p's column
-    meets an obstacle (a path vertex under a tree's crown bulge), a level step aside to the
-    nearest clear column first ((p′, p′↑)); up to ``tries`` ways, all checked at once."""
-    up = np.array([[p[0], p[1], z]])
-    if checker.polyline_ok(np.vstack([p, up])):
-        return [up]
-    ang = np.linspace(0.0, 2 * np.pi, _CLIMB_DIRECTIONS, endpoint=False)
-    d = np.outer(_CLIMB_STEPS, np.ones_like(ang)).ravel() * (checker.clearance + 1.0)
-    a = np.tile(ang, len(_CLIMB_STEPS))
-    side = np.column_stack([p[0] + d * np.cos(a), p[1] + d * np.sin(a), np.full(len(a), p[2])])
-    top = side.copy()
-    top[:, 2] = z
-    ok = checker.segments_ok(np.repeat(p[None], len(side), 0), side) & checker.segments_ok(side, top)
-    return [np.vstack([side[k], top[k]]) for k in np.flatnonzero(ok)[:tries]]

@@ -14,7 +14,7 @@ The transit and return legs pass the checks of every other segment (`PathChecker
 from every solid, outside the no-fly zones, within the altitude band) and are routed with the
 planner's own machinery (`route_leg`): the straight leg when admissible, else the cheapest in
 the scenario's energy model of: straight over the obstacles in the way (their top + clearance
-+ 2·`MARGIN`, or the ceiling), `eaoa.planners.walk.mend` (a level route round the inflated
++ 2·`MARGIN`, or the ceiling), `eaoa.planners.mend.mend` (a level route round the inflated
 footprints at the leg's altitude, or a climb over the obstacles next to the leg), and level
 routes above the obstacles or at the ceiling reached by vertical moves at both ends. The take-off and landing columns are
 checked against the obstacle solids and the no-fly zones; they are the only legs below
@@ -38,7 +38,7 @@ from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.kinematics import completion_time, turn_angles
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.detour import MARGIN, level_route
-from eaoa.planners.walk import mend
+from eaoa.planners.mend import mend
 from eaoa.rules import PathChecker
 from eaoa.terrain.ground import flown
 
@@ -106,7 +106,7 @@ def route_leg(checker: PathChecker, p, q, kind: SegmentKind, cost=None) -> Path:
     The straight leg when it is admissible; else the cheapest under ``cost`` (a function of an
     (M, 3) polyline, e.g. its energy [kJ]; default its length [m]) of: straight over the
     obstacles in the way at the first level above them that is clear (vertical moves at both
-    ends), `eaoa.planners.walk.mend` of the straight leg (a level route at the leg's altitude,
+    ends), `eaoa.planners.mend.mend` of the straight leg (a level route at the leg's altitude,
     or a climb over the obstacles next to it) and level routes above the obstacles in the way or
     at the ceiling — the level routes only when at most `LEVEL_ROUTE_MAX_OBSTACLES` stand near
     the leg (a long wall is climbed over rather than flown round when that costs less).
