@@ -87,6 +87,33 @@ def test_a_worker_killed_mid_run_loses_nothing(clean, tmp_path, monkeypatch, kil
     assert report.summary["results_digest"] == digest
 
 
+def test_a_small_window_of_tasks_in_flight_gives_the_clean_table(clean, tmp_path, monkeypatch):
+    """The run submits `IN_FLIGHT` tasks at a time and the next as each ends (a client that
+    falls behind never holds every future at once): with a window of 2 the table is the clean
+    run's, and no more than 2 tasks were ever waiting for their row."""
+    from distributed import Client
+
+    cfg, digest, _ = clean
+    monkeypatch.setattr(engine, "IN_FLIGHT", 2)
+    submitted, rows, most = [0], [0], [0]
+    real_submit = Client.submit
+
+    def counting(self, fn, *args, **kwargs):
+        if fn is engine.run_task:
+            submitted[0] += 1
+            most[0] = max(most[0], submitted[0] - rows[0])
+        return real_submit(self, fn, *args, **kwargs)
+
+    def seen(done, total):
+        rows[0] = done
+
+    monkeypatch.setattr(Client, "submit", counting)
+    run = engine.run_batch(B.load_config(cfg), tmp_path / "out", workers=2, progress=seen)
+    assert submitted[0] == N_SCENES * len(METHODS)
+    assert most[0] <= 2 + 1  # the next is submitted just before its predecessor's row is told
+    assert engine.results_digest(run.table) == digest
+
+
 # --------------------------------------------------------------------------- the run killed
 
 

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import hashlib
 import io
+import itertools
 import json
 import logging
 import os
@@ -289,20 +290,39 @@ def _forked_workers() -> Iterator[None]:
         yield
 
 
+#: Tasks submitted to the scheduler at a time: the run keeps this many in flight and submits
+#: the next as each ends, so a client that falls behind (a loaded machine) never holds tens of
+#: thousands of futures and their scene documents at once.
+IN_FLIGHT = 256
+
+
 def _run_on(todo: list[Task], out: Path, done: dict, workers, scheduler, progress,
             total) -> None:
     from distributed import KilledWorker, as_completed
 
     client, cluster = _client(scheduler, workers)
-    by_key = {f"eaoa-task-{t.key}": t for t in todo}
+    by_key: dict[str, Task] = {}
     finished = total - len(todo)
     try:
-        # each scene's document once (generation runs phase 1), on the workers; its tasks wait
-        docs = {}
+        # each scene's document once (generation runs phase 1), on the workers; its tasks wait;
+        # a scene's document is let go when the last of its tasks has its row
+        docs: dict[str, Any] = {}
+        left = {}
         for t in todo:
-            if t.scene.name not in docs:
-                docs[t.scene.name] = client.submit(scene_document, t.scene, key=f"eaoa-scene-{t.key}")
-        futures = [client.submit(run_task, t, docs[t.scene.name], key=k) for k, t in by_key.items()]
+            left[t.scene.name] = left.get(t.scene.name, 0) + 1
+        waiting = iter(todo)
+
+        def submit(task: Task, key: str, *, scene_key: str | None = None):
+            if task.scene.name not in docs or scene_key is not None:
+                docs[task.scene.name] = client.submit(
+                    scene_document, task.scene, key=f"eaoa-scene-{scene_key or task.key}")
+            by_key[key] = task
+            return client.submit(run_task, task, docs[task.scene.name], key=key)
+
+        def next_ones(n: int) -> list:
+            return [submit(t, f"eaoa-task-{t.key}") for t in itertools.islice(waiting, n)]
+
+        queue = as_completed(next_ones(IN_FLIGHT))
         tries = {t.key: 0 for t in todo}
         path = out / PROGRESS
         try:
@@ -310,23 +330,18 @@ def _run_on(todo: list[Task], out: Path, done: dict, workers, scheduler, progres
         except OSError as err:
             raise StorageError(f"{path}: cannot write it ({err.strerror or err})") from None
         with fh:
-            queue = as_completed(futures)
             for fut in queue:
-                task = by_key[fut.key]
+                task = by_key.pop(fut.key)
                 try:
                     row = fut.result()
                 except KilledWorker as err:  # its worker died (Dask gave up): again, elsewhere
                     if tries[task.key] < WORKER_RETRIES:
                         tries[task.key] += 1
                         retry = f"{task.key}-retry{tries[task.key]}"
-                        if docs[task.scene.name].status == "error":
-                            # the scene's document died with a worker (its tasks fail with it):
-                            # that too is made again, once for all the scene's tasks
-                            docs[task.scene.name] = client.submit(
-                                scene_document, task.scene, key=f"eaoa-scene-{retry}")
-                        by_key[f"eaoa-task-{retry}"] = task
-                        queue.add(client.submit(run_task, task, docs[task.scene.name],
-                                                key=f"eaoa-task-{retry}"))
+                        # the scene's document may have died with a worker (its tasks fail
+                        # with it): that too is made again, once for all the scene's tasks
+                        again = retry if docs[task.scene.name].status == "error" else None
+                        queue.add(submit(task, f"eaoa-task-{retry}", scene_key=again))
                         continue
                     row = _lost(task, f"its worker died {tries[task.key] + 1} time(s) running it "
                                 f"(out of memory, or a crash in a library?): {err}")
@@ -343,6 +358,11 @@ def _run_on(todo: list[Task], out: Path, done: dict, workers, scheduler, progres
                         "resume") from None
                 done[task.key] = row
                 finished += 1
+                left[task.scene.name] -= 1
+                if not left[task.scene.name]:
+                    docs.pop(task.scene.name, None)
+                for new in next_ones(1):
+                    queue.add(new)
                 if progress is not None:
                     progress(finished, total)
     finally:
