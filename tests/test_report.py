@@ -102,7 +102,7 @@ def test_table_one_row_per_method_with_values(plan):
     rows = table.xpath(".//tbody/tr")
     assert [r[0].text_content() for r in rows] == list(metrics)
     by_method = {r[0].text_content(): [td.text_content() for td in r[1:]] for r in rows}
-    assert by_method["eaoa"] == ["486.514", "1107.0", "97.714", "75.782", "99.50", "0.52", "0"]
+    assert by_method["eaoa"] == ["486.514", "1107.0", "97.714", "75.782", "99.50", "0.520", "0"]
     # the best energy and time are bold (eaoa's), the worst coverage (discard's) is not
     eaoa_row = next(r for r in rows if r[0].text_content() == "eaoa")
     assert eaoa_row[4].get("class") == "best" and eaoa_row[3].get("class") == "best"

@@ -28,7 +28,9 @@ from eaoa.topview.plan import plan_coverage
 
 __all__ = [
     "CELL_COVERED_FRACTION",
+    "METRIC_COLUMNS",
     "CoverageReport",
+    "MetricColumn",
     "Metrics",
     "completion_time",
     "coverage_rate",
@@ -36,6 +38,7 @@ __all__ = [
     "evaluate",
     "footprint_region",
     "merge_points",
+    "shown_metrics",
     "survey_region",
     "turn_angles",
 ]
@@ -162,6 +165,48 @@ class Metrics:
     energy_model: str = "linear"
     min_altitude_m: float = float("nan")
     max_altitude_m: float = float("nan")
+
+
+@dataclass(frozen=True)
+class MetricColumn:
+    """One column of every comparison table (console, report, map page)."""
+
+    key: str  #: the `Metrics` attribute or the summary key it shows
+    title: str  #: the report's and map page's heading, with its unit
+    short: str  #: the console's heading
+    fmt: str  #: its format at full precision (console, report)
+    brief: str  #: its format on the map page
+    best: str | None  #: the rule of `eaoa.viz.best.best_cells` (None: no best)
+
+
+#: The comparison tables' columns, in order: costs won at the highest coverage ("min"), the
+#: coverage itself ("max", shown in %), the uncovered cells ("least"); the clearance has no best.
+METRIC_COLUMNS: tuple[MetricColumn, ...] = (
+    MetricColumn("length_m", "Length [m]", "T [m]", "{:.3f}", "{:.1f}", "min"),
+    MetricColumn("turn_deg", "Turns [deg]", "ΣΦ [°]", "{:.1f}", "{:.0f}", "min"),
+    MetricColumn("time_s", "Time [s]", "τ [s]", "{:.3f}", "{:.1f}", "min"),
+    MetricColumn("energy_kj", "Energy [kJ]", "E [kJ]", "{:.3f}", "{:.2f}", "min"),
+    MetricColumn("coverage", "Coverage [%]", "cover", "{:.2f}", "{:.1f}", "max"),
+    MetricColumn("min_clearance_m", "Least clearance [m]", "clear [m]", "{:.3f}", "{:.2f}", None),
+    MetricColumn("uncovered_cells", "Uncovered cells", "uncov", "{:.0f}", "{:.0f}", "least"),
+)
+
+
+def shown_metrics(summary: Mapping[str, object]) -> dict[str, float | None]:
+    """The values of `METRIC_COLUMNS` in a method's summary as the tables show them: finite
+    numbers or None, the coverage in % (a summary holds it as a ratio), a collection of cells
+    by its count."""
+    row: dict[str, float | None] = {}
+    for col in METRIC_COLUMNS:
+        got = summary.get(col.key)
+        try:
+            v = float(len(got) if isinstance(got, list | tuple | set) else got)  # type: ignore[arg-type]
+        except (TypeError, ValueError):
+            v = float("nan")
+        row[col.key] = v if np.isfinite(v) else None
+    if row["coverage"] is not None and row["coverage"] <= 1.0 + 1e-9:
+        row["coverage"] *= 100.0
+    return row
 
 
 def evaluate(

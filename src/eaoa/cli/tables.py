@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from rich.table import Table
 
+from eaoa.metrics import METRIC_COLUMNS, shown_metrics
 from eaoa.pipeline import Comparison
 
 
@@ -17,7 +18,7 @@ def comparison_table(result: Comparison, flights: dict | None = None) -> Table:
     of the vehicle: its time [s], energy [kJ] and share of the usable battery. A method without
     a plan gets a ``no plan`` row (its reason is printed under the table, on one line)."""
     table = Table(title=f"{result.scenario.name}: methods compared")
-    cols = ["method", "T [m]", "ΣΦ [°]", "τ [s]", "E [kJ]", "cover", "clear [m]", "uncov"]
+    cols = ["method", *(c.short for c in METRIC_COLUMNS)]
     if flights:
         cols += ["fly [s]", "fly [kJ]", "batt"]
         rep = next(iter(flights.values()))
@@ -31,13 +32,9 @@ def comparison_table(result: Comparison, flights: dict | None = None) -> Table:
         if name in result.no_plan:
             table.add_row(name, "no plan", *([""] * (len(cols) - 2)), style="red")
             continue
-        s = result.outcomes[name].summary()
-        cov = None if s["coverage"] is None else 100.0 * s["coverage"]
-        row = [
-            name, _f(s["length_m"], ".3f"), _f(s["turn_deg"], ".1f"), _f(s["time_s"], ".3f"),
-            _f(s["energy_kj"], ".3f"), _f(cov, ".2f") + ("%" if cov is not None else ""),
-            _f(s["min_clearance_m"], ".3f"), str(s["uncovered_cells"]),
-        ]
+        shown = shown_metrics(result.outcomes[name].summary())
+        row = [name, *("—" if shown[c.key] is None else c.fmt.format(shown[c.key])
+                       + ("%" if c.key == "coverage" else "") for c in METRIC_COLUMNS)]
         if flights:
             f = flights.get(name)
             row += [_f(f and f.time_s, ".1f"), _f(f and f.energy_kj, ".2f"),

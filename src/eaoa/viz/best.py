@@ -12,10 +12,13 @@ itself (``"max"``) and the uncovered cells (``"least"``) are won over every meth
 
 from __future__ import annotations
 
+import html
 import math
 from collections.abc import Mapping, Sequence
 
-__all__ = ["BEST_RULE", "COVERAGE_TOLERANCE_PP", "best_cells"]
+from eaoa.metrics import METRIC_COLUMNS
+
+__all__ = ["BEST_RULE", "COVERAGE_TOLERANCE_PP", "best_cells", "metric_cells"]
 
 #: Coverages within this of the highest count as the highest [percentage points]: below the
 #: tables' own precision of 0.1 % (a cell's share of a field of 1000 cells), so that ties in
@@ -70,3 +73,25 @@ def best_cells(
             if vals[k] == best:
                 out[k].add(key)
     return out
+
+
+def metric_cells(rows: Sequence[Mapping[str, float | None]], *,
+                 brief: bool = False) -> tuple[str, list[str]]:
+    """The HTML of a comparison table over `eaoa.metrics.METRIC_COLUMNS`: its heading cells
+    and, per row (`eaoa.metrics.shown_metrics` of a method), its value cells — the best of each
+    column (`best_cells`) of class ``best``, a missing value a muted dash. ``brief``: the map
+    page's shorter formats."""
+    head = "".join(f"<th>{html.escape(c.title)}</th>" for c in METRIC_COLUMNS)
+    best = best_cells(rows, {c.key: c.best for c in METRIC_COLUMNS})
+    out = []
+    for row, won in zip(rows, best, strict=True):
+        cells = []
+        for c in METRIC_COLUMNS:
+            v = row.get(c.key)
+            if v is None:
+                cells.append('<td class="muted">—</td>')
+                continue
+            cls = ' class="best"' if c.key in won else ""
+            cells.append(f"<td{cls}>{html.escape((c.brief if brief else c.fmt).format(v))}</td>")
+        out.append("".join(cells))
+    return head, out

@@ -32,7 +32,8 @@ import numpy as np
 
 from eaoa import __version__
 from eaoa.errors import UserInputError
-from eaoa.viz.best import BEST_RULE, best_cells
+from eaoa.metrics import shown_metrics
+from eaoa.viz.best import BEST_RULE, metric_cells
 from eaoa.viz.decisions import decision_summary
 
 __all__ = [
@@ -53,18 +54,6 @@ FIGURE_KEYS: dict[str, str] = {
     "sweep": "Gain in completion time over speed and rotation rate",
     "decisions": "All avoidance decisions (frontal heatmaps)",
 }
-
-#: The comparison table: metrics key -> (column title, format, best rule of
-#: `eaoa.viz.best.best_cells`: "min" a cost, won at the highest coverage; "least"/"max" over all).
-_COLUMNS: tuple[tuple[str, str, str, str | None], ...] = (
-    ("length_m", "Length [m]", "{:.3f}", "min"),
-    ("turn_deg", "Turns [deg]", "{:.1f}", "min"),
-    ("time_s", "Time [s]", "{:.3f}", "min"),
-    ("energy_kj", "Energy [kJ]", "{:.3f}", "min"),
-    ("coverage", "Coverage [%]", "{:.2f}", "max"),
-    ("min_clearance_m", "Least clearance [m]", "{:.2f}", None),
-    ("uncovered_cells", "Uncovered cells", "{:.0f}", "least"),
-)
 
 _CSS = """
 body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,Helvetica,Arial,sans-serif;margin:0;
@@ -95,15 +84,6 @@ def decision_image_key(method: str, index: int) -> str:
 
 def _e(x: Any) -> str:
     return html.escape(str(x), quote=True)
-
-
-def _num(v: Any) -> float:
-    if isinstance(v, list | tuple | set):
-        return float(len(v))
-    try:
-        return float(v)
-    except (TypeError, ValueError):
-        return float("nan")
 
 
 def image_data_uri(key: str, path) -> str:
@@ -190,26 +170,8 @@ def _scenario_summary(scenario, coverage) -> list[tuple[str, Any]]:
 
 
 def _table(methods: list[str], metrics: Mapping[str, Mapping[str, Any]]) -> str:
-    vals = {
-        key: np.array([_num(metrics.get(m, {}).get(key)) for m in methods]) for key, *_ in _COLUMNS
-    }
-    if "coverage" in vals:
-        cov = vals["coverage"]
-        vals["coverage"] = np.where(cov <= 1.0 + 1e-9, cov * 100.0, cov)  # a ratio, shown in %
-    head = "".join(f"<th>{_e(title)}</th>" for _, title, _, _ in _COLUMNS)
-    best = best_cells([{key: vals[key][i] for key in vals} for i in range(len(methods))],
-                      {key: rule for key, _, _, rule in _COLUMNS})
-    body = []
-    for i, m in enumerate(methods):
-        cells = []
-        for key, _, fmt, _ in _COLUMNS:
-            v = vals[key][i]
-            if not np.isfinite(v):
-                cells.append('<td class="muted">—</td>')
-                continue
-            cls = ' class="best"' if key in best[i] else ""
-            cells.append(f"<td{cls}>{_e(fmt.format(v))}</td>")
-        body.append(f"<tr><td>{_e(m)}</td>{''.join(cells)}</tr>")
+    head, cells = metric_cells([shown_metrics(metrics.get(m, {})) for m in methods])
+    body = [f"<tr><td>{_e(m)}</td>{c}</tr>" for m, c in zip(methods, cells, strict=True)]
     return (
         f'<table id="comparison"><thead><tr><th>Method</th>{head}</tr></thead>'
         f"<tbody>{''.join(body)}</tbody></table>"

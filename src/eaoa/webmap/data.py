@@ -20,12 +20,13 @@ from typing import Any
 import numpy as np
 
 from eaoa.geo import LocalProjection
+from eaoa.metrics import shown_metrics
 from eaoa.path import SegmentKind
 from eaoa.viz.decisions import decision_summary
 from eaoa.viz.shapes import footprint_of
 from eaoa.viz.styles import method_style, obstacle_style
 
-__all__ = ["METRIC_COLUMNS", "map_data", "method_line"]
+__all__ = ["map_data", "method_line"]
 
 def method_line(method: str, index: int) -> tuple[str, str]:
     """(colour, SVG dash pattern) of a method's path: the pictures' style (`eaoa.viz.styles`),
@@ -34,19 +35,6 @@ def method_line(method: str, index: int) -> tuple[str, str]:
     ls = style.get("linestyle", "-")
     dash = "" if isinstance(ls, str) else " ".join(f"{2.0 * v:g}" for v in ls[1])
     return str(style["color"]), dash
-
-
-#: The comparison table: metrics key -> (column title, format, best rule of
-#: `eaoa.viz.best.best_cells`: "min" a cost, won at the highest coverage; "least"/"max" over all).
-METRIC_COLUMNS: tuple[tuple[str, str, str, str | None], ...] = (
-    ("length_m", "Length [m]", "{:.1f}", "min"),
-    ("turn_deg", "Turns [deg]", "{:.0f}", "min"),
-    ("time_s", "Time [s]", "{:.1f}", "min"),
-    ("energy_kj", "Energy [kJ]", "{:.2f}", "min"),
-    ("coverage", "Coverage [%]", "{:.1f}", "max"),
-    ("min_clearance_m", "Least clearance [m]", "{:.2f}", None),
-    ("uncovered_cells", "Uncovered cells", "{:.0f}", "least"),
-)
 
 
 class _Projector:
@@ -105,16 +93,6 @@ def _height_range(ob) -> tuple[float | None, float | None]:
         return float(b[2]), float(b[5])
     except (NotImplementedError, AttributeError, TypeError, ValueError, ImportError, OSError):
         return None, None
-
-
-def _num(v: Any) -> float | None:
-    if isinstance(v, list | tuple | set):
-        return float(len(v))
-    try:
-        f = float(v)
-    except (TypeError, ValueError):
-        return None
-    return f if np.isfinite(f) else None
 
 
 def _detour_pieces(path) -> list[tuple[int, int]]:
@@ -217,13 +195,6 @@ def _pieces(path, detours: list[dict], project: _Projector) -> list[dict]:
     return out
 
 
-def _metrics_row(summary: Mapping[str, Any]) -> dict[str, float | None]:
-    row = {key: _num(summary.get(key)) for key, *_ in METRIC_COLUMNS}
-    if row["coverage"] is not None and row["coverage"] <= 1.0 + 1e-9:
-        row["coverage"] *= 100.0  # a ratio, shown in %
-    return row
-
-
 def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
     """The JSON document the map page draws, for a `eaoa.pipeline.Comparison`.
 
@@ -287,7 +258,7 @@ def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
                 else None,
                 "pieces": pieces,
                 "detours": detours,
-                "metrics": _metrics_row(outcome.summary()),
+                "metrics": shown_metrics(outcome.summary()),
                 "warnings": [str(w) for w in result.warnings],
             }
         )

@@ -24,9 +24,9 @@ from pathlib import Path as FsPath
 from typing import Any
 
 from eaoa import __version__
-from eaoa.viz.best import BEST_RULE, best_cells
+from eaoa.viz.best import BEST_RULE, metric_cells
 from eaoa.viz.report import image_data_uri
-from eaoa.webmap.data import METRIC_COLUMNS, map_data
+from eaoa.webmap.data import map_data
 
 __all__ = ["FIGURE_CAPTIONS", "LEAFLET_VERSION", "write_map_page"]
 
@@ -101,22 +101,12 @@ def _kv(items) -> str:
 
 def _table(methods: list[dict]) -> str:
     """The comparison table; the best value of each column in bold."""
-    head = "".join(f"<th>{_e(title)}</th>" for _, title, _, _ in METRIC_COLUMNS)
-    best = best_cells([m["metrics"] for m in methods],
-                      {key: rule for key, _, _, rule in METRIC_COLUMNS})
+    head, cells = metric_cells([m["metrics"] for m in methods], brief=True)
     body = []
-    for k, m in enumerate(methods):
-        cells = []
-        for key, _, fmt, _ in METRIC_COLUMNS:
-            v = m["metrics"][key]
-            if v is None:
-                cells.append('<td class="muted">—</td>')
-            else:
-                cls = ' class="best"' if key in best[k] else ""
-                cells.append(f"<td{cls}>{_e(fmt.format(v))}</td>")
+    for k, (m, row) in enumerate(zip(methods, cells, strict=True)):
         swatch = f'<span class="swatch" style="background:{_e(m["colour"])}"></span>'
         body.append(
-            f'<tr data-method="{k}"><td>{swatch}{_e(m["name"])}</td>{"".join(cells)}</tr>'
+            f'<tr data-method="{k}"><td>{swatch}{_e(m["name"])}</td>{row}</tr>'
         )
     return (
         f'<div class="table-wrap"><table id="comparison"><thead><tr><th>Method</th>{head}</tr>'
