@@ -29,7 +29,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
 from eaoa.online.camera import render_depth, sensor
-from eaoa.online.loop import LoopOptions, Onboard, pooled_points
+from eaoa.online.onboard import LoopOptions, Onboard
+from eaoa.online.perception import pooled_points
 from eaoa.online.types import CameraSpec, DepthFrame, Pose
 from eaoa.scene.solids import Box, Cylinder, Plate, Tree
 

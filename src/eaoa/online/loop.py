@@ -4,8 +4,7 @@ The vehicle flies the mission planned on the map along the flight model's trajec
 `eaoa.flight.trajectory`). At every camera frame (``rate_hz``) it renders the true world from its
 pose (`eaoa.online.camera`), and onboard, from that frame alone:
 
-1. **points** — the depth image is min-pooled 4 × 4 (the nearest return of each block: a thin
-   pole is never lost between samples) and back-projected: t (ahead), s (right), z [m];
+1. **points** — the depth image min-pooled and back-projected (`eaoa.online.perception`);
 2. **block test** — a point within ``clearance`` + pad of the remaining planned path (the pad
    covers the pooled pixel's footprint) blocks it at the path distance of its projection;
    moving obstacles (see 5.) block where the path and their predicted positions meet;
@@ -47,43 +46,21 @@ import time
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from scipy import ndimage
 
-from eaoa.avoidance.decide import decide
 from eaoa.flight.trajectory import Route, _ramp_dist, solve
-from eaoa.frontal.frame import make_frame
-from eaoa.frontal.types import Frame, Heatmap
-from eaoa.online.camera import ray_coefficients, render_depth, sensor
+from eaoa.online.camera import render_depth, sensor
+from eaoa.online.onboard import HOLD_SPAN_M, MARGIN_M, TIME_SLACK_S, Onboard
+from eaoa.online.perception import Points, path_at, pooled_points, segments_clear_of_points
 from eaoa.online.types import CameraSpec, DepthFrame, Pose, Replan
 
-__all__ = ["Flown", "LoopOptions", "Onboard", "fly_closed_loop", "stopping_distance"]
+__all__ = ["Flown", "fly_closed_loop", "stopping_distance"]
 
 log = logging.getLogger(__name__)
 
-POOL = 4  #: min-pooling block of the depth image [px]
+
 DECIDE_BUFFER_M = 3.0  #: decide when the block is within d_stop + clearance + this [m]
-HOLD_SPAN_M = 4.0  #: what lies this far beyond the block is in the decision's heatmap [m]
 DEPTH_GUESS_M = 2.0  #: the unseen depth of a blocking obstacle assumed by the detour [m]
-MARGIN_M = 0.1  #: kept beyond the clearance by every check [m]
-MAX_MOVER_M = 4.0  #: groups of points wider (x or y) than this are not tracked as movers [m]
-MOVING_MPS = 0.6  #: a track faster than this is a moving obstacle [m/s]
-VOXEL_M = 0.5  #: voxel of the grouping of points [m]
-MIN_PLANE_M = 3.0  #: the decision's plane P is never nearer than this [m]
-TIME_SLACK_S = 0.5  #: a mover is avoided where it may be this long before/after the vehicle [s]
 SAMPLE_DT = 0.05  #: step of the flown samples [s]
-MIN_POINTS = 2  #: pooled points needed to call a block (a lone noisy return is not one)
-
-
-@dataclass(frozen=True)
-class LoopOptions:
-    """How the onboard loop flies: ``policy`` "eaoa" (the method's decision), "sidestep" or
-    "hover"; the method's ``strategy`` and ``objective``."""
-
-    policy: str = "eaoa"
-    strategy: str = "paper"
-    objective: str = "nearest"
-    hover_limit_s: float = 20.0
-    max_time_s: float = 3600.0
 
 
 def stopping_distance(v: float, vehicle, rate_hz: float) -> float:
@@ -195,412 +172,6 @@ def _drop_short(route: Route, tol: float = 0.05) -> Route:
                    hold=route.hold[keep], radius=route.radius[keep], speed=route.speed[leg_keep],
                    climb=route.climb[leg_keep], descent=route.descent[leg_keep],
                    phase=route.phase[leg_keep], waypoint=route.waypoint[keep])
-
-
-# --------------------------------------------------------------------------- perception
-
-
-@dataclass(frozen=True, eq=False)
-class Points:
-    """The pooled returns of one frame: world xyz (N, 3), t ahead, s right, pad [m] each."""
-
-    xyz: np.ndarray
-    t: np.ndarray
-    s: np.ndarray
-    pad: np.ndarray
-    origin: np.ndarray
-    fw: np.ndarray
-    rt: np.ndarray
-    pooled: np.ndarray  #: (h, w) the min-pooled depth image [m]
-    ap: np.ndarray  #: (w,) lateral slope of each pooled column
-    bp: np.ndarray  #: (h,) vertical slope of each pooled row
-
-
-@dataclass
-class _Track:
-    c: np.ndarray  # (3,) centroid [m]
-    v: np.ndarray  # (2,) horizontal velocity [m/s]
-    t: float
-    hits: int
-    radius: float
-    pts: np.ndarray  # (K, 3) the last points of the group, world
-
-
-def pooled_points(frame: DepthFrame) -> Points:
-    """Back-projection of the 4 × 4 min-pooled depth image (see the module docstring)."""
-    cam = frame.camera
-    d = frame.depth
-    h, w = (cam.height // POOL) * POOL, (cam.width // POOL) * POOL
-    d = d[:h, :w]
-    cols = d[:, 0::POOL].copy()  # element-wise minima of strided views (a reduce over a
-    for k in range(1, POOL):  # 4-long axis is many times slower)
-        np.minimum(cols, d[:, k::POOL], out=cols)
-    pooled = cols[0::POOL].copy()
-    for k in range(1, POOL):
-        np.minimum(pooled, cols[k::POOL], out=pooled)
-    a, b = ray_coefficients(cam)
-    ap = a[:w].reshape(-1, POOL).mean(axis=1)
-    bp = b[:h].reshape(-1, POOL).mean(axis=1)
-    i, j = np.nonzero(np.isfinite(pooled))
-    lam = pooled[i, j].astype(np.float64)
-    yaw = frame.pose.yaw
-    fw = np.array([math.cos(yaw), math.sin(yaw)])
-    rt = np.array([math.sin(yaw), -math.cos(yaw)])
-    s = lam * ap[j]
-    up = lam * bp[i]
-    o = np.asarray(frame.pose.position, dtype=float)
-    xyz = np.column_stack([o[0] + lam * fw[0] + s * rt[0], o[1] + lam * fw[1] + s * rt[1],
-                           o[2] + up])
-    pad = (0.5 * POOL * math.sqrt(2.0)) * lam / cam.focal_px
-    return Points(xyz, lam, s, pad, o, fw, rt, pooled, ap, bp)
-
-
-def coarse_points(pts: Points) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The pooled image min-pooled once more 2 × 2 (8 × 8 pixels a point) and back-projected:
-    (xyz (M, 3), surface label (M,) of `_groups`, edge (M,): on the view's left or right
-    border) — what the tracker groups (a quarter of the points, the same surfaces)."""
-    p = pts.pooled
-    h, w = (p.shape[0] // 2) * 2, (p.shape[1] // 2) * 2
-    p = p[:h, :w]
-    c = np.minimum(np.minimum(p[0::2, 0::2], p[0::2, 1::2]), np.minimum(p[1::2, 0::2], p[1::2, 1::2]))
-    ap = 0.5 * (pts.ap[0:w:2] + pts.ap[1:w:2])
-    bp = 0.5 * (pts.bp[0:h:2] + pts.bp[1:h:2])
-    i, j = np.nonzero(np.isfinite(c))
-    lam = c[i, j].astype(np.float64)
-    s = lam * ap[j]
-    o, fw, rt = pts.origin, pts.fw, pts.rt
-    xyz = np.column_stack([o[0] + lam * fw[0] + s * rt[0], o[1] + lam * fw[1] + s * rt[1],
-                           o[2] + lam * bp[i]])
-    edge = (j == 0) | (j == c.shape[1] - 1)  # cut by the side of the view: its centroid drifts
-    return xyz, _groups(c)[i, j], edge
-
-
-def _groups(pooled: np.ndarray) -> np.ndarray:
-    """Connected surfaces of the pooled depth image: neighbouring returns whose depths differ
-    by less than 0.3 m + 5 % are one surface. The graph is labelled as an image of twice the
-    resolution whose odd pixels are its edges (`scipy.ndimage.label`, 4-connected)."""
-    valid = np.isfinite(pooled)
-    h, w = pooled.shape
-    with np.errstate(invalid="ignore"):
-        near = np.fmin(pooled[:, 1:], pooled[:, :-1])
-        dh = (np.abs(pooled[:, 1:] - pooled[:, :-1]) < 0.3 + 0.05 * near) & valid[:, 1:] & valid[:, :-1]
-        near = np.fmin(pooled[1:], pooled[:-1])
-        dv = (np.abs(pooled[1:] - pooled[:-1]) < 0.3 + 0.05 * near) & valid[1:] & valid[:-1]
-    g = np.zeros((2 * h - 1, 2 * w - 1), dtype=bool)
-    g[::2, ::2] = valid
-    g[::2, 1::2] = dh
-    g[1::2, ::2] = dv
-    lab, _ = ndimage.label(g)
-    return lab[::2, ::2] - 1
-
-
-def _point_path(xyz: np.ndarray, path: np.ndarray):
-    """(distance to the polyline, arclength of the nearest point on it) per point."""
-    if len(path) < 2 or len(xyz) == 0:
-        return np.full(len(xyz), np.inf), np.zeros(len(xyz))
-    a, b = path[:-1], path[1:]
-    ab = b - a
-    L = np.linalg.norm(ab, axis=1)
-    cum = np.concatenate([[0.0], np.cumsum(L)])[:-1]
-    ap = xyz[:, None, :] - a[None]
-    u = np.clip(np.einsum("nsj,sj->ns", ap, ab) / np.maximum(L * L, 1e-12), 0.0, 1.0)
-    q = a[None] + u[..., None] * ab[None]
-    dist = np.linalg.norm(xyz[:, None, :] - q, axis=2)
-    k = dist.argmin(axis=1)
-    n = np.arange(len(xyz))
-    return dist[n, k], cum[k] + u[n, k] * L[k]
-
-
-def _segment_points_clear(p0: np.ndarray, p1: np.ndarray, pts: np.ndarray, need: np.ndarray) -> bool:
-    """Whether every segment p0[i] → p1[i] keeps ``need`` (per point) from every point."""
-    if len(pts) == 0:
-        return True
-    for a, b in zip(p0, p1, strict=True):
-        ab = b - a
-        L2 = float(ab @ ab)
-        u = np.clip(((pts - a) @ ab) / max(L2, 1e-12), 0.0, 1.0)
-        d = np.linalg.norm(pts - (a + u[:, None] * ab), axis=1)
-        if np.any(d < need):
-            return False
-    return True
-
-
-def _path_at(path: np.ndarray, s: float) -> tuple[np.ndarray, int]:
-    """The point at arclength s of a polyline and the index of the vertex after it."""
-    L = np.linalg.norm(np.diff(path, axis=0), axis=1)
-    cum = np.concatenate([[0.0], np.cumsum(L)])
-    if s >= cum[-1]:
-        return path[-1].copy(), len(path) - 1
-    k = int(np.searchsorted(cum, s, side="right") - 1)
-    w = (s - cum[k]) / max(L[k], 1e-12)
-    return path[k] + w * (path[k + 1] - path[k]), k + 1
-
-
-# --------------------------------------------------------------------------- the onboard brain
-
-
-class Onboard:
-    """What runs on the vehicle: perception, tracking and the decision (frames only)."""
-
-    def __init__(self, scenario, checker, vehicle, camera: CameraSpec, options: LoopOptions,
-                 energy_cost=None):
-        self.sc = scenario
-        self.checker = checker
-        self.vehicle = vehicle
-        self.cam = camera
-        self.opt = options
-        self.c = float(scenario.uav.clearance)
-        self.tracks: list[_Track] = []
-        self.energy_cost = energy_cost
-        self.decision_ms: list[float] = []
-
-    # -- moving obstacles --------------------------------------------------------------------
-
-    def track(self, pts: Points, t: float) -> list[_Track]:
-        """Update the constant-velocity tracks with this frame's small groups; the movers."""
-        groups = []
-        xyz, owner, edge = coarse_points(pts)
-        if len(xyz):
-            order = np.argsort(owner, kind="stable")
-            so = owner[order]
-            starts = np.flatnonzero(np.r_[True, so[1:] != so[:-1]])
-            size = np.diff(np.r_[starts, len(so)])
-            xy = xyz[order, :2]
-            ext = (np.maximum.reduceat(xy, starts, axis=0) - np.minimum.reduceat(xy, starts, axis=0)).max(axis=1)
-            cut = np.maximum.reduceat(edge[order].astype(np.int8), starts) > 0
-            # partly out of view (cut): its centroid would drift, it is not tracked
-            scene = self.checker.scene
-            for g in np.flatnonzero((size >= 2) & ~cut & (ext <= MAX_MOVER_M)):
-                p = xyz[order[starts[g]:starts[g] + size[g]]]
-                if len(scene):  # a surface of a mapped solid does not move
-                    lam = np.linalg.norm(p - pts.origin, axis=1)
-                    band = 0.3 + 3.0 * self.cam.noise * lam**2 + 2 * POOL * lam / self.cam.focal_px
-                    if np.median(scene.point_clearance(p) - band) < 0:
-                        continue
-                groups.append(p)
-        new: list[_Track] = []
-        used = set()
-        for p in groups:
-            c = p.mean(axis=0)
-            rad = float(np.max(np.linalg.norm(p[:, :2] - c[:2], axis=1))) + VOXEL_M
-            best, bd = None, np.inf
-            for k, tr in enumerate(self.tracks):
-                if k in used:
-                    continue
-                dt = t - tr.t
-                pred = tr.c[:2] + tr.v * dt
-                dd = float(np.hypot(*(c[:2] - pred)))
-                if dd < bd and dd < 1.0 + 3.0 * dt * max(1.0, float(np.hypot(*tr.v))):
-                    best, bd = k, dd
-            if best is None:
-                new.append(_Track(c, np.zeros(2), t, 1, rad, p))
-                continue
-            used.add(best)
-            tr = self.tracks[best]
-            dt = max(t - tr.t, 1e-3)
-            pred = tr.c[:2] + tr.v * dt
-        # α-β filter (α 0.5, β 0.3 / dt)
-            r = c[:2] - pred
-            cxy = pred + 0.5 * r
-            v = tr.v + (0.3 / dt) * r
-            new.append(_Track(np.array([cxy[0], cxy[1], c[2]]), v, t, tr.hits + 1, rad, p))
-        # keep unmatched tracks for a second
-        for k, tr in enumerate(self.tracks):
-            if k not in used and t - tr.t < 1.0:
-                new.append(tr)
-        self.tracks = new
-        return [tr for tr in new if tr.hits >= 5 and float(np.hypot(*tr.v)) > MOVING_MPS
-                and tr.t == t]
-
-    # -- the block test ----------------------------------------------------------------------
-
-    def blocked(self, pts: Points, path: np.ndarray, movers, t: float, speed: float):
-        """(path distance of the first block or None, its forward t, index mask of the
-        blocking points, mover conflict) on the remaining path."""
-        if len(pts.xyz) == 0 or len(path) < 2:
-            return None
-        need = self.c + pts.pad + MARGIN_M
-        # only the points in the path's box grown by the largest reach can be near it
-        lo = path.min(axis=0) - float(need.max())
-        hi = path.max(axis=0) + float(need.max())
-        cand = np.flatnonzero(np.all((pts.xyz >= lo) & (pts.xyz <= hi), axis=1))
-        dist = np.full(len(pts.xyz), np.inf)
-        arc = np.zeros(len(pts.xyz))
-        if len(cand):
-            dist[cand], arc[cand] = _point_path(pts.xyz[cand], path)
-        hit = dist < need
-        scene = self.checker.scene
-        if hit.any() and len(scene):
-            # points the map explains (within the noise of a mapped solid's surface): the plan
-            # already keeps its clearance from them
-            k = np.flatnonzero(hit)
-            lam = pts.t[k]
-            band = 3.0 * self.cam.noise * lam**2 + pts.pad[k] + 0.05
-            hit[k[scene.point_clearance(pts.xyz[k]) < band]] = False
-        d_block, t_block = None, None
-        if int(hit.sum()) >= MIN_POINTS:
-            k = np.flatnonzero(hit)
-            order = k[np.argsort(arc[k])]
-            j = order[MIN_POINTS - 1]
-            d_block, t_block = float(arc[j]), float(pts.t[j])
-        # movers: the path sampled in time at the current/cruise speed
-        v = max(speed, 1.0)
-        for m in movers:
-            s, pos, bad = self._conflicts(path, m, v)
-            if bad.any():
-                i0 = int(np.argmax(bad))
-                if d_block is None or s[i0] < d_block:
-                    d_block = float(s[i0])
-                    t_block = float(max((pos[i0, :2] - pts.origin[:2]) @ pts.fw, 0.5))
-        if d_block is None:
-            return None
-        return d_block, t_block
-
-    # -- the decision ------------------------------------------------------------------------
-
-    def _occupancy(self, frame: Frame, pts: Points, t_block: float, z0: float, extra) -> Heatmap:
-        sub_w = frame.width / (2 * frame.cols)
-        sub_h = frame.height / (2 * frame.rows)
-        reach = self.c + MARGIN_M + 2 * POOL * t_block / self.cam.focal_px  # coarse movers' pixels
-        mi, mj = math.ceil(reach / sub_h) + 1, math.ceil(reach / sub_w) + 1
-        R, C = 2 * frame.rows + 2 * mi, 2 * frame.cols + 2 * mj
-        grid = np.zeros((R, C), dtype=bool)
-        sel = (pts.t <= t_block + HOLD_SPAN_M) & (pts.t > 0)
-        s = np.concatenate([pts.s[sel], extra[:, 0]]) if len(extra) else pts.s[sel]
-        z = np.concatenate([pts.xyz[sel, 2], extra[:, 1]]) if len(extra) else pts.xyz[sel, 2]
-        col = np.floor((s + frame.width / 2.0) / sub_w).astype(np.int64) + mj
-        row = np.floor((frame.h_max - z) / sub_h).astype(np.int64) + mi
-        ok = (col >= 0) & (col < C) & (row >= 0) & (row < R)
-        grid[row[ok], col[ok]] = True
-        di = np.arange(-mi - 1, mi + 2)
-        dj = np.arange(-mj - 1, mj + 2)
-        gi = np.maximum(np.abs(di) - 1, 0)[:, None] * sub_h
-        gj = np.maximum(np.abs(dj) - 1, 0)[None, :] * sub_w
-        struct = np.hypot(gi, gj) < reach
-        grown = ndimage.binary_dilation(grid, structure=struct)
-        sub = grown[mi:mi + 2 * frame.rows, mj:mj + 2 * frame.cols].astype(np.float64)
-        # what the camera does not see on P is occupied (never fly on blind)
-        half_v = t_block * math.tan(math.radians(self.cam.vfov_deg) / 2.0)
-        half_h = t_block * math.tan(math.radians(self.cam.hfov_deg) / 2.0)
-        zc = frame.h_max - (np.arange(2 * frame.rows) + 0.5) * sub_h
-        sc = (np.arange(2 * frame.cols) + 0.5) * sub_w - frame.width / 2.0
-        unseen_r = (zc + sub_h / 2 > z0 + half_v) | (zc - sub_h / 2 < z0 - half_v)
-        unseen_c = (sc + sub_w / 2 > half_h) | (sc - sub_w / 2 < -half_h)
-        sub[unseen_r, :] = 1.0
-        sub[:, unseen_c] = 1.0
-        values = sub.reshape(frame.rows, 2, frame.cols, 2).mean(axis=(1, 3))
-        return Heatmap(frame=frame, values=values, sub=sub)
-
-    def targets(self, pts: Points, t_block: float, z0: float, movers, t: float, speed: float):
-        """Targets (s, z) in order of preference, and the decision (or None). The plane P lies
-        at the block, but never nearer than `MIN_PLANE_M` (a frame a metre away is narrower
-        than the room to move in)."""
-        sc = self.sc
-        t_block = max(t_block, MIN_PLANE_M)
-        b = 2.0 * t_block * math.tan(math.radians(self.cam.hfov_deg) / 2.0)
-        try:
-            frame = make_frame(b, sc.frame.h_min, sc.frame.h_max, sc.uav.width, sc.uav.height)
-        except Exception:
-            return [], None
-        extra = self._mover_points(pts, movers, t_block, speed)
-
-        def render(fr):
-            return self._occupancy(fr, pts, t_block, z0, extra)
-
-        heat = render(frame)
-        out: list[tuple[float, float]] = []
-        decision = None
-        zc = min(max(z0, frame.h_min), frame.h_max)
-        if self.opt.policy == "eaoa":
-            objective = None
-            if self.opt.objective == "energy" and self.energy_cost is not None:
-                from eaoa.avoidance.objective import energy_objective
-
-                objective = energy_objective(self.energy_cost)
-            decision = decide(heat, 0.5 * frame.width, zc, strategy=self.opt.strategy,
-                              objective=objective, render=render,
-                              max_growth=max(sc.frame.max_growth, 0),
-                              max_altitude=sc.uav.max_altitude)
-            if decision.found and decision.offset is not None:
-                ds, dz = decision.offset
-                out.append((float(ds), float(zc + dz)))
-        if self.opt.policy in ("eaoa", "sidestep"):
-            out.extend(self._sidesteps(heat, zc))
-        return out, decision
-
-    def _sidesteps(self, heat: Heatmap, z: float) -> list[tuple[float, float]]:
-        """The nearest free lateral windows at altitude z, right and left (2-D sidestep)."""
-        fr = heat.frame
-        sub = heat.sub
-        sh = fr.height / (2 * fr.rows)
-        sw = fr.width / (2 * fr.cols)
-        r = int(np.clip(math.floor((fr.h_max - z) / sh - 1.0), 0, 2 * fr.rows - 2))
-        band = sub[r:r + 2].max(axis=0)
-        free = (band[:-1] == 0) & (band[1:] == 0)  # a 2-sub-cell wide window starting at j
-        centre = (np.arange(len(free)) + 1.0) * sw - fr.width / 2.0
-        ok = np.flatnonzero(free)
-        if len(ok) == 0:
-            return []
-        zz = fr.h_max - (r + 1.0) * sh
-        right = ok[centre[ok] >= 0]
-        left = ok[centre[ok] < 0]
-        cands = []
-        if len(right):
-            cands.append((float(centre[right[0]]), zz))
-        if len(left):
-            cands.append((float(centre[left[-1]]), zz))
-        cands.sort(key=lambda c: abs(c[0]))
-        return cands
-
-    def _mover_points(self, pts: Points, movers, t_block: float, speed: float) -> np.ndarray:
-        """(K, 2) (s, z) of the movers where they will be while the vehicle passes: each one's
-        points, and its disc of the radius `movers_clear` keeps (so that a free window of the
-        heatmap is one the prediction check accepts), every 0.1 m."""
-        if not movers:
-            return np.empty((0, 2))
-        v = max(speed, 1.0)
-        out = []
-        for m in movers:
-            t_pass = t_block / v
-            z0, z1 = float(m.pts[:, 2].min()), float(m.pts[:, 2].max())
-            big = m.radius + 0.3 + 2 * MARGIN_M - self.c  # the heatmap grows it by c itself
-            zs = np.linspace(z0, z1, max(int((z1 - z0) / 0.1) + 1, 2))
-            for tt in np.linspace(max(t_pass - 1.5, 0.0), t_pass + 1.5, 7):
-                q = m.pts[:, :2] + m.v[None] * tt
-                s = (q - pts.origin[:2]) @ pts.rt
-                out.append(np.column_stack([s, m.pts[:, 2]]))
-                sc = float((m.c[:2] + m.v * tt - pts.origin[:2]) @ pts.rt)
-                ss = np.linspace(sc - big, sc + big, max(int(2 * big / 0.1) + 1, 2))
-                g = np.stack(np.meshgrid(ss, zs), axis=-1).reshape(-1, 2)
-                out.append(g)
-        return np.vstack(out)
-
-    def _conflicts(self, path: np.ndarray, m: _Track, v: float, reach: float | None = None):
-        """(arclength, position, conflict) of the path sampled every ~0.3 m, flown at v: a
-        conflict where the mover's predicted position, at any time within ± `TIME_SLACK_S` of
-        the vehicle's (it slows in corners), comes within clearance + margins."""
-        L = np.linalg.norm(np.diff(path, axis=0), axis=1)
-        total = float(min(L.sum(), self.cam.range_m if reach is None else reach))
-        s = np.linspace(0.0, total, max(int(total / 0.3), 2))
-        cum = np.concatenate([[0.0], np.cumsum(L)])
-        k = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(L) - 1)
-        w = ((s - cum[k]) / np.maximum(L[k], 1e-12))[:, None]
-        pos = path[k] + w * (path[k + 1] - path[k])
-        tt = s / v
-        bad = np.zeros(len(s), dtype=bool)
-        dz = np.abs(pos[:, 2] - m.c[2])
-        for slack in np.linspace(-TIME_SLACK_S, TIME_SLACK_S, 5):
-            pred = m.c[:2][None] + m.v[None] * np.maximum(tt + slack, 0.0)[:, None]
-            gap = np.hypot(*(pos[:, :2] - pred).T) - m.radius
-            bad |= (gap < self.c + 2 * MARGIN_M + 0.3) & (dz < m.radius + self.c + 1.0)
-        return s, pos, bad
-
-    def movers_clear(self, route_pts: np.ndarray, movers, speed: float) -> bool:
-        """Whether the new path, flown at ``speed``, keeps clear of every mover's prediction."""
-        v = max(speed, 1.0)
-        return not any(self._conflicts(route_pts, m, v, reach=3 * self.cam.range_m)[2].any()
-                       for m in movers)
-
 
 # --------------------------------------------------------------------------- the closed loop
 
@@ -827,7 +398,7 @@ def _brake_route(p, v, heading, ph, vehicle, cruise, path: np.ndarray | None = N
     if path is not None and len(path) >= 2 and d > 0:
         L = np.linalg.norm(np.diff(path, axis=0), axis=1)
         cum = np.concatenate([[0.0], np.cumsum(L)])
-        q, k = _path_at(path, d)
+        q, k = path_at(path, d)
         along = [path[i] for i in range(1, k) if cum[i] < d]
         ahead = np.vstack([p, *along, q]) if d < cum[-1] else path
     else:
@@ -878,14 +449,14 @@ def _detour(onboard: Onboard, plan: Route, j: int, p, v, heading, t_block, s_t, 
     if s_join >= total:
         join, k = remaining[-1].copy(), len(remaining) - 1
     else:
-        join, k = _path_at(remaining, s_join)
+        join, k = path_at(remaining, s_join)
     j_old = min(j + k - 1, len(plan.points) - 1)  # the plan's vertex after the join
     straight = at(d_straight, 0.0, p[2]) if d_straight > 0 and t_in > d_straight + 0.3 else None
     head = [x for x in (p, straight, entry, exit_) if x is not None]
     new_pts = np.vstack([*head, join])
     # every new leg: the frame's points, the onboard map, the moving obstacles
     need = c + pts.pad + MARGIN_M
-    if not _segment_points_clear(new_pts[:-1], new_pts[1:], pts.xyz, need):
+    if not segments_clear_of_points(new_pts[:-1], new_pts[1:], pts.xyz, need):
         return None
     if not bool(onboard.checker.segments_ok(new_pts[:-1], new_pts[1:]).all()):
         return None

@@ -14,7 +14,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from eaoa.errors import InfeasibleError, UserInputError
-from eaoa.online.loop import Flown, LoopOptions, Onboard, fly_closed_loop, stopping_distance
+from eaoa.online.loop import Flown, fly_closed_loop, stopping_distance
+from eaoa.online.onboard import LoopOptions, Onboard
 from eaoa.online.types import CameraSpec, FlightFigures, SimResult
 
 __all__ = ["BASELINES", "ONLINE_METHODS", "SimRun", "method_options", "parse_camera",
