@@ -260,6 +260,7 @@ def test_the_flight_physics_sit_below_the_energy_models_and_know_no_plan():
 def test_the_independent_checker_uses_none_of_the_planning_machinery():
     uses = import_graph()["eaoa.check"]
     planning = ("eaoa.planners", "eaoa.rules", "eaoa.scene.index", "eaoa.topview.plan",
-                "eaoa.topview.sweep", "eaoa.pipeline", "eaoa.metrics")
+                "eaoa.topview.sweep", "eaoa.topview.ordered", "eaoa.topview.assemble", "eaoa.topview.router",
+                "eaoa.pipeline", "eaoa.metrics")
     assert [t for t in uses if _within(t, planning)] == []
     assert "eaoa.topview.fence" in uses  # the fence is the scenario's, as phase 1's

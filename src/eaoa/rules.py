@@ -1,6 +1,6 @@
 """The rules of SPEC §8 that every new segment of a plan keeps, as the planners check them
 (`PathChecker`): clearance from every solid (through the `eaoa.scene.index.Scene` index), no
-no-fly zone entered (`eaoa.topview.sweep.NoFlyRouter`), the altitude band, and the fence of
+no-fly zone entered (`eaoa.topview.router.NoFlyRouter`), the altitude band, and the fence of
 SPEC §14.
 
 It sits below the planners: phase 2 (`eaoa.planners.detour`, `eaoa.planners.walk`), the whole
@@ -18,7 +18,7 @@ from shapely.geometry import Polygon
 
 from eaoa.scene.index import Scene
 from eaoa.topview.plan import scenario_keep_in
-from eaoa.topview.sweep import NoFlyRouter
+from eaoa.topview.router import NoFlyRouter
 
 __all__ = ["TOL", "PathChecker", "scenario_checker"]
 

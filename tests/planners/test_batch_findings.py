@@ -20,7 +20,7 @@ from eaoa.pipeline import compare
 from eaoa.planners.detour import level_footprint
 from eaoa.scenario.load import load_scenario, parse_scenario
 from eaoa.topview.plan import plan_coverage
-from eaoa.topview.sweep import NFZ_MARGIN
+from eaoa.topview.router import NFZ_MARGIN
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "batch"
 CORNER_CASES = ["gen-0260-paper-2", "gen-1041-liechtenstein-farm", "gen-1098-demo"]

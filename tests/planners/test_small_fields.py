@@ -141,7 +141,7 @@ def test_eaoa_covers_at_least_discard_with_two_tiny_zones_and_no_obstacle():
     visited at the nearest free point, reached by a last 0.25 m leg off the route round the
     zone's corner; that leg's heading turned the camera footprint, and EAOA (phase 1's path)
     saw 0.997186 where discard, which drops the cell, saw 0.997215. Phase 1 now visits such a
-    cell at the route's vertex (`eaoa.topview.sweep._snap_visits`)."""
+    cell at the route's vertex (`eaoa.topview.assemble._snap_visits`)."""
     sc = Scenario(name="two-tiny-zones", area=_square(0, 0, 68, 56),
                   no_fly_zones=(_square(2, 2, 2, 2), _square(10, 4, 2, 2)),
                   uav=UAV(altitude=10.0, max_altitude=30.0),

@@ -15,7 +15,8 @@ from shapely.geometry import Polygon, box
 from eaoa.energy import get_model
 from eaoa.scenario.types import UAV, GridSpec, Scenario
 from eaoa.topview import order as order_mod
-from eaoa.topview.costs import edge_costs
+from eaoa.topview.assemble import visit_grid
+from eaoa.topview.costs import edge_costs, flight_cost
 from eaoa.topview.grid import build_grid
 from eaoa.topview.order import (
     OrderProblem,
@@ -24,15 +25,10 @@ from eaoa.topview.order import (
     order_cost,
     solve_order,
 )
+from eaoa.topview.ordered import order_problem, ordered_candidate
 from eaoa.topview.plan import plan_coverage
-from eaoa.topview.sweep import (
-    NoFlyRouter,
-    _visit_grid,
-    flight_cost,
-    order_problem,
-    ordered_candidate,
-    sweep_candidates,
-)
+from eaoa.topview.router import NoFlyRouter
+from eaoa.topview.sweep import sweep_candidates
 
 
 @st.composite
@@ -98,7 +94,7 @@ def test_link_costs_are_the_models_energy_of_the_links():
     pieces = column_pieces(grid.kept)
     router = NoFlyRouter(())
     costs = edge_costs(get_model("zeng"), 7.0, 40.0)
-    prob = order_problem(grid, pieces, _visit_grid(grid, router), router, (50.0, -10.0), costs)
+    prob = order_problem(grid, pieces, visit_grid(grid, router), router, (50.0, -10.0), costs)
     # piece 0 flown +u (north along x = 25) then piece 1 flown −u (south along x = 15):
     # the link joins (25, 35) to (15, 35): 10 m west, a right angle in and a right angle out
     assert prob.link[0, 3] == pytest.approx(10 * costs.per_m + 180 * costs.per_deg)

@@ -17,7 +17,8 @@ from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.metrics import turn_angles
 from eaoa.path import SegmentKind
 from eaoa.topview.grid import build_grid
-from eaoa.topview.sweep import NFZ_MARGIN, NoFlyRouter, plan_boustrophedon, sweep_candidates
+from eaoa.topview.router import NFZ_MARGIN, NoFlyRouter
+from eaoa.topview.sweep import plan_boustrophedon, sweep_candidates
 
 H = 10.5
 

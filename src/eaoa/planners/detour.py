@@ -49,7 +49,7 @@ from eaoa.planners.types import BypassShape, Target
 from eaoa.rules import PathChecker
 from eaoa.scene.index import Scene
 from eaoa.scene.solids import Box, Cylinder, Plate, Tree, circle_polygon
-from eaoa.topview.sweep import NoFlyRouter
+from eaoa.topview.router import NoFlyRouter
 
 __all__ = [
     "Bypass",

@@ -15,7 +15,7 @@ routes are chosen by the model that prices the flight, not by the paper's λ, γ
   the scenario's speed, by differences that cancel the start and the stop: λ = (E(2ℓ) −
   E(ℓ))/ℓ of straight level legs, γ = (E(ℓ ∠90° ℓ) − E(2ℓ))/90 of a leg with one right-angle
   corner, ℓ = `PROBE_M`. The whole flight is still priced by the model itself wherever a
-  candidate is ranked (`eaoa.topview.sweep.flight_cost`); only the searches' edge weights use
+  candidate is ranked (`flight_cost`); only the searches' edge weights use
   the pair.
 """
 
@@ -26,9 +26,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from eaoa.path import Path
+from eaoa.errors import InfeasibleError
+from eaoa.path import Path, SegmentKind
+from eaoa.topview.router import NoFlyRouter
 
-__all__ = ["PROBE_M", "EdgeCosts", "edge_costs"]
+__all__ = ["PROBE_M", "EdgeCosts", "edge_costs", "flight_cost"]
 
 #: The length of the probe legs that measure a non-additive model's λ, γ. [m]
 PROBE_M = 100.0
@@ -68,3 +70,29 @@ def edge_costs(model, speed: float, rotation_rate: float) -> EdgeCosts:
     if not (math.isfinite(lam) and lam > 0):
         lam = math.ulp(1.0)  # a model that charges nothing for distance: still prefer short
     return EdgeCosts(lam, gamma if math.isfinite(gamma) else 0.0)
+
+
+def flight_cost(path: Path, home, altitude: float, router: NoFlyRouter, model, speed: float,
+                rotation_rate: float) -> float:
+    """Energy [kJ] under ``model`` of the flight home → take-off to ``altitude`` → ``path`` →
+    home → landing, the transit legs routed round the no-fly zones (SPEC §14); the path's own
+    energy when ``home`` is None."""
+    if home is None or len(path) == 0:
+        return float(model.breakdown(path, speed, rotation_rate).total_kj)
+    h = np.asarray(home, dtype=float)[:2]
+    z = float(altitude)
+    first, last = path.points[0], path.points[-1]
+    try:
+        to_first = router.route(h, first[:2])
+        to_home = router.route(last[:2], h)
+    except InfeasibleError:
+        return math.inf
+    pts = np.vstack([
+        [[*h, 0.0]], np.column_stack([to_first, np.full(len(to_first), z)]), path.points,
+        np.column_stack([to_home, np.full(len(to_home), z)]), [[*h, 0.0]],
+    ])
+    kinds = np.concatenate([
+        [int(SegmentKind.TAKEOFF)], np.full(len(to_first), int(SegmentKind.TRANSIT)), path.kinds,
+        np.full(len(to_home), int(SegmentKind.RETURN)), [int(SegmentKind.LANDING)],
+    ])
+    return float(model.breakdown(Path(pts, kinds), speed, rotation_rate).total_kj)

@@ -1,6 +1,6 @@
 """The ground the downward camera sees along a path (SPEC §7's coverage): one convex hull per
 straight segment, merged. Phase 1 measures with it what a change to its path sees
-(`eaoa.topview.sweep`); `eaoa.metrics` reports the coverage rate with it."""
+(`eaoa.topview.sweep`, `eaoa.topview.assemble`); `eaoa.metrics` reports the coverage rate with it."""
 
 from __future__ import annotations
 

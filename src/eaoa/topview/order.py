@@ -21,7 +21,7 @@ piece once, in one of its two directions):
 `solve_order` is exact (Held–Karp dynamic programming over subsets) up to `EXACT_MAX_PIECES`
 pieces, and OR-tools' routing solver (optional extra ``route``; a deterministic local search
 to its local optimum, no time limit) above, None without it. The order found is only a
-candidate: `eaoa.topview.sweep` builds its path and keeps it only when the whole flight's
+candidate: `eaoa.topview.ordered` builds its path and keeps it only when the whole flight's
 energy under the model itself is less than every boustrophedon's.
 """
 

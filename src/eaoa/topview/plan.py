@@ -10,17 +10,12 @@ from eaoa.energy import EnergyModel, get_model
 from eaoa.errors import ScenarioError
 from eaoa.geometry import union
 from eaoa.topview.cell import scenario_cell_size, scenario_fence_half_width
-from eaoa.topview.costs import edge_costs
+from eaoa.topview.costs import edge_costs, flight_cost
 from eaoa.topview.fence import keep_in
 from eaoa.topview.grid import build_grid, free_region, sweep_angle_longest_side
-from eaoa.topview.sweep import (
-    NFZ_MARGIN,
-    NoFlyRouter,
-    boustrophedon_estimate,
-    flight_cost,
-    merge_moved_visits,
-    plan_boustrophedon,
-)
+from eaoa.topview.ordered import boustrophedon_estimate
+from eaoa.topview.router import NFZ_MARGIN, NoFlyRouter
+from eaoa.topview.sweep import merge_moved_visits, plan_boustrophedon
 from eaoa.topview.types import CoveragePlan
 
 __all__ = [
@@ -109,7 +104,7 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
         (also what a scenario's null means: the paper's choice);
         ``"auto"`` (beyond the paper) = the angle of least whole-flight energy, by a bounded
         search: every `AUTO_STEP`-th whole degree (and the longest side) is estimated
-        (`eaoa.topview.sweep.boustrophedon_estimate`: its grid's four boustrophedons, straight
+        (`eaoa.topview.ordered.boustrophedon_estimate`: its grid's four boustrophedons, straight
         links priced by the model's edge costs), then the whole degrees round the
         `AUTO_REFINE` best; the longest side and the `AUTO_FINALISTS` best estimated are
         planned in full (every start corner, and the column pieces in their optimised order,
@@ -126,7 +121,7 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
     start corner ``grid.start`` overrides the least-energy choice of the start. With a home
     (``scenario.home``: ``origin`` or a ``.waypoints`` home row) the energy compared is that of
     the whole flight, take-off, transit and return legs included (SPEC §14,
-    `eaoa.topview.sweep.flight_cost`).
+    `eaoa.topview.costs.flight_cost`).
     """
     width, length = scenario_cell_size(scenario)
     angle = _resolve(sweep_angle if sweep_angle is not None else scenario.grid.sweep_angle)
