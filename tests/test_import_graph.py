@@ -141,7 +141,7 @@ def test_kinematics_sits_below_energy_and_metrics():
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("eaoa.errors",),
     ("eaoa.safeio", "eaoa.atomic", "eaoa.extras", "eaoa.geo", "eaoa.geoid", "eaoa.geometry",
-     "eaoa.path", "eaoa.data"),
+     "eaoa.path", "eaoa.data", "eaoa.methods"),
     ("eaoa", "eaoa.kinematics", "eaoa.survey"),
     ("eaoa.scene", "eaoa.frontal"),  # obstacle solids and their index; phase 2's frontal view
     ("eaoa.terrain",),  # SPEC §16: sources, ground, raster solids

@@ -13,6 +13,7 @@ from types import MappingProxyType
 from typing import Any
 
 from eaoa.errors import InfeasibleError
+from eaoa.methods import known_methods
 from eaoa.metrics import Metrics, evaluate
 from eaoa.planners.context import PlanContext, Progress
 from eaoa.planners.registry import ALL_METHODS, get_planner, run_method
@@ -129,8 +130,9 @@ class Comparison:
 
 def resolve_methods(methods: Sequence[str] | None) -> list[str]:
     """Method names from the command line: none → ["eaoa"], "all" → every SPEC §6 method."""
-    if not methods:
-        return ["eaoa"]
+    fast = known_methods(methods)
+    if fast is not None:
+        return fast
     out: list[str] = []
     for m in methods:
         names = list(ALL_METHODS) if m == "all" else [m]

@@ -19,6 +19,8 @@ from typing import Annotated, Any
 
 import typer
 
+from eaoa.methods import EXTRA_METHOD_NAMES, METHOD_HELP, SPEC_METHOD_NAMES
+
 __all__ = [
     "DEFAULT_SCENARIO",
     "METHOD_HELP",
@@ -35,12 +37,6 @@ __all__ = [
 ]
 
 DEFAULT_SCENARIO = "paper-1"
-
-#: Help of the repeatable --method option (eaoa.planners.registry lists the same names; it is
-#: not imported here so that `eaoa --help` stays fast; a test holds the two together).
-METHOD_HELP = ("Method (repeatable): eaoa, eaoa-optimal, basic, discard, egcpp, flyover, "
-               "eaoa-energy, basic-edge, or 'all'.")
-
 
 def _bad(err: Exception) -> typer.BadParameter:
     return typer.BadParameter(" ".join(str(err).split()))
@@ -103,8 +99,13 @@ def _methods(value: list[str] | None) -> list[str] | None:
     """The methods named (``all`` expanded, duplicates dropped); None when none is given."""
     if not value:
         return None
+    from eaoa.methods import known_methods
+
+    fast = known_methods(value)  # the built-in names need no planner loaded
+    if fast is not None:
+        return fast
     from eaoa.errors import UserInputError
-    from eaoa.pipeline import resolve_methods
+    from eaoa.pipeline import resolve_methods  # a method registered beyond them
 
     try:
         return resolve_methods(value)
@@ -127,8 +128,7 @@ Methods = Annotated[list[str] | None, typer.Option(
 #: --method M, exactly one method.
 Method = Annotated[str, typer.Option(
     "--method", "-m", callback=_one_method,
-    help="The one method: eaoa, eaoa-optimal, basic, discard, egcpp, flyover, eaoa-energy, "
-    "basic-edge.",
+    help="The one method: " + ", ".join((*SPEC_METHOD_NAMES, *EXTRA_METHOD_NAMES)) + ".",
 )]
 
 # --------------------------------------------------------------------------- output

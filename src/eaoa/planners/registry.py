@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from eaoa.errors import UserInputError
+from eaoa.methods import EXTRA_METHOD_NAMES, SPEC_METHOD_NAMES
 from eaoa.path import SegmentKind
 from eaoa.planners.base import Planner
 from eaoa.planners.basic import BasicPolicy
@@ -108,6 +109,8 @@ EXTRA_METHODS: dict[str, Planner] = {
     "basic-edge": WalkPlanner(BasicEdgePolicy()),
 }
 ALL_METHODS = tuple(PLANNERS)
+if ALL_METHODS != SPEC_METHOD_NAMES or not set(EXTRA_METHOD_NAMES) <= set(EXTRA_METHODS):
+    raise ImportError("eaoa.planners.registry: its methods differ from eaoa.methods' names")
 
 
 def get_planner(name: str) -> Planner:
