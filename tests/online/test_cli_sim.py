@@ -8,6 +8,7 @@ import socket
 import threading
 import time
 
+import lxml.html
 import numpy as np
 import pytest
 
@@ -55,6 +56,20 @@ def test_json_has_the_method_the_baselines_and_the_offline_figures(capsys, tmp_p
     assert (out / "top-view.png").stat().st_size > 0
     assert (out / "flight.gif").read_bytes()[:6] == b"GIF89a"
     assert sorted(p.name for p in (out / "frames").iterdir())[0] == "replan-00.png"
+    # the map page: the mission planned on the map, and every flight as flown with its replans
+    page = lxml.html.fromstring((out / "index.html").read_bytes())
+    data = json.loads(page.xpath('//script[@id="eaoa-map-data"]')[0].text)
+    flown = {f["name"]: f for f in data["flown"]}
+    assert set(flown) == {"eaoa", "stop-and-hover", "sidestep-2d", "offline"}
+    assert len(flown["eaoa"]["events"]) == doc["replans"] >= 1
+    track = np.asarray(flown["eaoa"]["track"])  # [lat, lng] = local [y, x] without an origin
+    assert data["crs"] == "local-metres" and 2 <= len(track) < len(rows)
+    # simplified to within 5 cm of the samples, never beyond them
+    from shapely import LineString, Point
+
+    line = LineString(track[:, ::-1])
+    assert max(line.distance(Point(p)) for p in rows[::10, 1:3]) <= 0.05 + 1e-9
+    assert [m["name"] for m in data["methods"]] == ["eaoa"]  # the plan the flights started from
 
 
 @pytest.mark.parametrize(("extra", "says"), [

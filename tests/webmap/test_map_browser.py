@@ -257,3 +257,27 @@ def test_eaoa_plot_writes_the_map_page(browser, tmp_path):
         assert v.errors == [] and v.outside == []
     finally:
         v.close()
+
+
+def test_a_flown_track_is_drawn_with_its_events_and_its_own_layer(browser, geo_plan, tmp_path):
+    """`eaoa sim`'s page: each flight as flown, a dotted line with a marker per replan, under
+    its own "Flown:" layer that turns it off."""
+    from eaoa.webmap import FlownTrack, write_map_page
+
+    pts = np.asarray(geo_plan.outcomes["eaoa"].result.path.points, dtype=float)
+    flown = pts + np.array([1.0, 1.0, 0.0])  # beside the plan, as a flight drifts
+    track = FlownTrack("eaoa", flown, (("detour", tuple(flown[3]), "a pop-up ahead"),
+                                       ("hover", tuple(flown[5]), "nothing safe in time")))
+    page_file = write_map_page(geo_plan, tmp_path, flown=[track])
+    v = Visit(browser, page_file)
+    try:
+        page = v.page
+        assert page.locator("path.eaoa-flown-0").count() == 1
+        assert page.locator("path.eaoa-event-detour").count() == 1
+        assert page.locator("path.eaoa-event-hover").count() == 1
+        _checkbox(page, "Flown: eaoa").uncheck()
+        assert page.locator("path.eaoa-flown-0").count() == 0
+        assert page.locator("path.eaoa-path-0").count() == 1  # the plan stays
+        assert v.errors == [] and v.outside == []
+    finally:
+        v.close()

@@ -1,7 +1,8 @@
 """What ``eaoa sim --out DIR`` writes (SPEC §19): ``flown.csv`` (t, x, y, z from lift-off to
 touch-down every 0.05 s), ``frames/replan-NN.png`` (the depth frame of every replan),
 ``top-view.png`` (the flights and the replans over the scenario) and ``flight.gif`` (the flight
-over the top view, `eaoa.viz.animation`). Everything is made in a temporary folder beside DIR
+over the top view, `eaoa.viz.animation`) and ``index.html`` (the map page, `eaoa.webmap`: the
+mission planned on the map, every flight as flown with its replans, the top view). Everything is made in a temporary folder beside DIR
 first, then moved in: a failure leaves nothing half-written. `stream_flight` plays the flown
 track as a MAVLink 2 vehicle (`eaoa.online.mavlink`, ``--mavlink``)."""
 
@@ -41,6 +42,14 @@ def write_outputs(run, out: Path) -> list[Path]:
         if run.online.frames:
             (tmp / "frames").mkdir()
             plot_replan_frames(run, tmp / "frames")
+        if run.plan is not None:
+            from eaoa.webmap import FlownTrack, write_map_page
+
+            tracks = [FlownTrack(f.method, f.samples[:, 1:4],
+                                 tuple((e.kind, e.position, e.note) for e in f.events))
+                      for f in run.flights()]
+            write_map_page(run.plan, tmp, images={"top_view": tmp / "top-view.png"},
+                           title=f"EAOA sim — {run.scenario.name}", flown=tracks)
         out.mkdir(parents=True, exist_ok=True)
         written = []
         for f in sorted(tmp.rglob("*")):

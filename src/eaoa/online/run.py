@@ -87,6 +87,11 @@ class SimRun:
     scenario: object
     mission_waypoints: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     battery_kj: float | None = None  #: the vehicle's battery capacity [kJ]
+    plan: object = None  #: the `eaoa.pipeline.Comparison` of the mission planned on the map
+
+    def flights(self) -> list[SimResult]:
+        """Every flight of the run: the method's, the baselines', the offline plan's."""
+        return [self.online, *self.baselines.values(), *([self.offline] if self.offline else [])]
 
     def as_json(self) -> dict:
         doc = self.online.figures.as_json()
@@ -224,4 +229,4 @@ def simulate(scenario, world, *, method: str = "eaoa", camera: CameraSpec | None
     warnings += notes + list(online.warnings)
     return SimRun(method, online, base, offline, tuple(dict.fromkeys(warnings)), world, scenario,
                   route.points[np.asarray(route.waypoint, dtype=bool)],
-                  float(v.battery_capacity) * 3.6)
+                  float(v.battery_capacity) * 3.6, cmp)

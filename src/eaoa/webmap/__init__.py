@@ -5,7 +5,7 @@ draws (area, no-fly zones, obstacles, home, each method's path and detours, the 
 Leaflet (``vendor/leaflet``, BSD-2-Clause) is inlined into the page, never fetched.
 """
 
-from eaoa.webmap.data import map_data
+from eaoa.webmap.data import FlownTrack, map_data
 from eaoa.webmap.page import write_map_page
 
-__all__ = ["map_data", "write_map_page"]
+__all__ = ["FlownTrack", "map_data", "write_map_page"]

@@ -14,10 +14,12 @@ matched to the detour nearest its midpoint, so clicking the piece or the marker 
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import shapely
 
 from eaoa.geo import LocalProjection
 from eaoa.metrics import shown_metrics
@@ -26,7 +28,21 @@ from eaoa.viz.decisions import decision_summary
 from eaoa.viz.shapes import footprint_of
 from eaoa.viz.styles import method_style, obstacle_style
 
-__all__ = ["map_data", "method_line"]
+__all__ = ["FlownTrack", "map_data", "method_line"]
+
+
+@dataclass(frozen=True, eq=False)
+class FlownTrack:
+    """A flight as flown (`eaoa sim`): its ``name``, the samples ``xyz`` (N, 3) [m] and its
+    onboard events (kind, (x, y, z), note) — drawn on the map page beside the planned paths."""
+
+    name: str
+    xyz: np.ndarray
+    events: tuple[tuple[str, tuple[float, float, float], str], ...] = ()
+
+
+#: Flown tracks are drawn simplified to within this of the samples (the page stays small). [m]
+FLOWN_TOLERANCE_M = 0.05
 
 def method_line(method: str, index: int) -> tuple[str, str]:
     """(colour, SVG dash pattern) of a method's path: the pictures' style (`eaoa.viz.styles`),
@@ -195,7 +211,8 @@ def _pieces(path, detours: list[dict], project: _Projector) -> list[dict]:
     return out
 
 
-def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
+def map_data(comparison, images: Mapping[str, Any] | None = None,
+             flown: Sequence[FlownTrack] = ()) -> dict:
     """The JSON document the map page draws, for a `eaoa.pipeline.Comparison`.
 
     Keys: ``crs`` ("geographic" or "local-metres"), ``origin`` ({lat, lon} or None), ``bounds``
@@ -203,8 +220,9 @@ def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
     the page fits them in view), ``area``, ``zones`` and ``obstacles`` (each
     with ``rings``), ``home``, and ``methods`` (name, colour, dash, the 2-D ``path``, its detour
     ``pieces``, ``detours`` with their numbers and the ``image_key`` of their heatmap in ``images``, and
-    ``metrics``). ``images`` maps ``"decision:<method>:<i>"`` (0-based) to PNG files; only its
-    keys are used here.
+    ``metrics``), ``flown`` (name, colour, the 2-D ``track`` simplified to `FLOWN_TOLERANCE_M`,
+    its ``events`` with kind, where and note). ``images`` maps ``"decision:<method>:<i>"``
+    (0-based) to PNG files; only its keys are used here.
     """
     sc = comparison.scenario
     images = dict(images or {})
@@ -214,6 +232,7 @@ def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
     seen = [np.array([[x0, y0], [x1, y1], [x0, y1], [x1, y0]]), np.atleast_2d(sc.home_xy)]
     seen += [np.asarray(o.result.path.points, dtype=float)[:, :2]
              for o in comparison.outcomes.values() if len(o.result.path.points)]
+    seen += [np.asarray(f.xyz, dtype=float)[:, :2] for f in flown if len(f.xyz)]
     xy = np.vstack(seen)
     corners = project([[xy[:, 0].min(), xy[:, 1].min()], [xy[:, 0].max(), xy[:, 1].max()],
                        [xy[:, 0].min(), xy[:, 1].max()], [xy[:, 0].max(), xy[:, 1].min()]])
@@ -273,4 +292,20 @@ def map_data(comparison, images: Mapping[str, Any] | None = None) -> dict:
         "obstacles": obstacles,
         "home": project([sc.home_xy])[0],
         "methods": methods,
+        "flown": [_flown(f, len(methods) + k, project) for k, f in enumerate(flown)],
+    }
+
+
+def _flown(track: FlownTrack, index: int, project) -> dict:
+    xy = np.asarray(track.xyz, dtype=float)[:, :2]
+    if len(xy) > 1:
+        line = shapely.simplify(shapely.linestrings(xy), FLOWN_TOLERANCE_M, preserve_topology=False)
+        xy = shapely.get_coordinates(line)
+    colour, _ = method_line(track.name, index)
+    return {
+        "name": track.name,
+        "colour": colour,
+        "track": project(xy) if len(xy) else [],
+        "events": [{"kind": str(kind), "at": project([p[:2]])[0], "note": str(note)}
+                   for kind, p, note in track.events],
     }

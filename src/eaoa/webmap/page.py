@@ -168,6 +168,7 @@ def write_map_page(
     images: Mapping[str, Any] | None = None,
     title: str | None = None,
     filename: str = "index.html",
+    flown=(),
 ) -> FsPath:
     """Write ``out_dir/index.html``: the map page of a `eaoa.pipeline.Comparison`.
 
@@ -180,13 +181,14 @@ def write_map_page(
         detour is clicked and in its section), the other pictures below the map.
     title : page title; default "EAOA plan — <scenario>".
     filename : the page's file name in ``out_dir``.
+    flown : `eaoa.webmap.data.FlownTrack` flights drawn beside the planned paths (``eaoa sim``).
 
     Returns
     -------
     pathlib.Path of the page.
     """
     images = dict(images or {})
-    data = map_data(comparison, images)
+    data = map_data(comparison, images, flown)
     uris = {key: image_data_uri(key, path) for key, path in images.items()}  # checked before writing
     page_title = title or f"EAOA plan — {comparison.scenario.name}"
     methods = data["methods"]

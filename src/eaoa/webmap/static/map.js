@@ -179,6 +179,25 @@
     overlays[swatch + "Path: " + label.innerHTML] = group;
   });
 
+  // ------------------------------------------------------------------ flights as flown (sim)
+  (data.flown || []).forEach(function (f, i) {
+    var group = L.layerGroup();
+    if (f.track.length > 1) {
+      L.polyline(f.track, { color: f.colour, weight: 2, opacity: 0.9, dashArray: "1 5",
+        lineCap: "round", className: "eaoa-flown eaoa-flown-" + i })
+        .bindTooltip(f.name + " (flown)").addTo(group);
+    }
+    f.events.forEach(function (e) {
+      L.circleMarker(e.at, { radius: 5, color: f.colour, weight: 2, fillOpacity: 0.2,
+        className: "eaoa-event eaoa-event-" + e.kind })
+        .bindTooltip(f.name + ": " + e.kind + " \u2014 " + e.note).addTo(group);
+    });
+    var swatch = '<span class="swatch" style="background:' + f.colour + '"></span>';
+    var label = document.createElement("span");
+    label.textContent = f.name;
+    overlays[swatch + "Flown: " + label.innerHTML] = group;
+  });
+
   [area, zones, obstacles, home].forEach(function (l) { l.addTo(map); });
   Object.keys(overlays).forEach(function (k) { overlays[k].addTo(map); });
   L.control.layers(geo ? baseControl : null, overlays, { collapsed: false, position: "topright" })
