@@ -71,8 +71,9 @@ from eaoa.planners.detour import (
     bypass_run,
     route_2d,
 )
-from eaoa.planners.eaoa import _nfz_walls, frame_for
+from eaoa.planners.eaoa import EaoaPolicy, _nfz_walls, frame_for
 from eaoa.planners.flyover import FlyoverPolicy
+from eaoa.planners.mend import mend
 from eaoa.planners.pricing import Piece, price_batch, price_pieces
 from eaoa.planners.runs import blocked_runs, blocked_visits
 from eaoa.planners.types import BlockTest, PlanResult, Target, WayPast
@@ -561,9 +562,20 @@ def _needs_safeguard(ctx: PlanContext, coverage: CoveragePlan) -> bool:
 
 
 def _energy_of(ctx: PlanContext, result: PlanResult) -> float:
+    """The energy [kJ] of ``result``'s path as it is flown: mended as every method's plan is
+    (`eaoa.planners.registry.run_method`: a segment that breaks SPEC §8 re-routed in 2-D)."""
     sc = ctx.scenario
-    return float(ctx.energy.breakdown(result.path.merged(), sc.uav.speed,
+    path, _ = mend(result.path, ctx.checker)
+    return float(ctx.energy.breakdown(path.merged(), sc.uav.speed,
                                       sc.uav.rotation_rate).total_kj)
+
+
+#: The rivals of the safeguard: the top-view methods where their runs are not the frontal ones;
+#: every bypassing method when the DP's own plan needed mending (its pieces were priced before
+#: the 2-D re-routing that mend adds, so its price is not the flight's).
+_TOP_VIEW_RIVALS = (BasicPolicy(), BasicEdgePolicy())
+_ALL_RIVALS = (EaoaPolicy("eaoa", "paper"), EaoaPolicy("eaoa-optimal", "optimal"),
+               BasicPolicy(), BasicEdgePolicy(), FlyoverPolicy())
 
 
 @dataclass(frozen=True)
@@ -571,28 +583,32 @@ class EnergyChoicePlanner:
     """The `eaoa-energy` method (module doc).
 
     The final safeguard: where the DP over the frontal runs cannot see what the top-view
-    methods do (`_needs_safeguard`), `basic` and `basic-edge` are planned too and the plan of
-    fewest cells unseen, then least energy of the whole coverage path under the scenario's
-    model, is kept (ties: the DP's); the warnings say when another method's way was flown.
+    methods do (`_needs_safeguard`), `basic` and `basic-edge` are planned too; where the DP's
+    plan breaks SPEC §8 somewhere its checks did not look (mend re-routes it, at a cost the DP
+    did not price), every bypassing method is. The plan of fewest cells unseen, then least
+    energy of the whole coverage path as flown (mended) under the scenario's model, is kept
+    (ties: the DP's); the warnings say when another method's way was flown.
     """
 
     name: str = "eaoa-energy"
 
     def plan(self, ctx: PlanContext, coverage: CoveragePlan) -> PlanResult:
         best = plan_energy(ctx, coverage)
-        if not _needs_safeguard(ctx, coverage):
+        mended = mend(best.path, ctx.checker)[0] is not best.path
+        if not mended and not _needs_safeguard(ctx, coverage):
             return best
         key = (len(best.uncovered_cells), _energy_of(ctx, best))
-        for policy in (BasicPolicy(), BasicEdgePolicy()):
+        for policy in _ALL_RIVALS if mended else _TOP_VIEW_RIVALS:
             try:
                 other = walk(ctx, coverage, policy)
+                k = (len(other.uncovered_cells), _energy_of(ctx, other))
             except InfeasibleError:
                 continue
-            k = (len(other.uncovered_cells), _energy_of(ctx, other))
             if k < key:
                 key = k
                 best = replace(other, method=self.name, warnings=(
                     *other.warnings,
-                    f"the way {policy.name} passes the obstacles flown: it costs less under "
-                    "the energy model than every sequence of ways over the frontal runs"))
+                    f"the way {policy.name} passes the obstacles flown: as flown it costs less "
+                    "under the energy model than the sequence of ways chosen over the frontal "
+                    "runs"))
         return best
