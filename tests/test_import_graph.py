@@ -156,7 +156,8 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("eaoa.viz",),
     ("eaoa.webmap",),
     ("eaoa.export",),
-    ("eaoa.paper", "eaoa.batch", "eaoa.online"),  # the applications
+    ("eaoa.paper", "eaoa.online"),  # the applications: the paper's experiments, eaoa sim
+    ("eaoa.batch",),  # ... and batches of plans or of sim flights
     ("eaoa.cli",),
 )
 

@@ -16,7 +16,15 @@ parameters:                         # optional grid: dotted scenario keys -> val
 # or a list of explicit combinations:  parameters: [{uav.speed: 4, uav.rotation_rate: 10}, ...]
 egcpp_node_budget: 20000            # per egcpp search (default 20 000 nodes, ~0.1 s)
 bootstrap: {resamples: 2000, seed: 0}
+sim:                                # optional: fly each scene closed-loop instead (SPEC §19)
+  noise: [0.0, 0.002, 0.005]        # depth noise σ (of σ·d²) levels: a task per level
+  unknown: [1, 3]                   # pop-ups drawn on each scene's path (count range)
+  moving: [0, 1]                    # movers crossing it (count range)
+  camera: 320x240,87,20,15          # WxH,HFOV,RANGE,HZ as eaoa sim --camera (default 640x480)
+  map_error: 0.0                    # σ of the map's obstacle positions [m]
 ```
+With ``sim:`` the methods are of the `eaoa` family (a frontal decision to fly online) and every
+task is a flight (`eaoa.batch.simtasks`).
 """
 
 from __future__ import annotations
@@ -29,6 +37,7 @@ from pydantic import Field, ValidationError, field_validator, model_validator
 
 from eaoa.batch.generate import PLACES, GenerateOptions, ObstacleMix
 from eaoa.errors import UserInputError
+from eaoa.online.run import parse_camera
 from eaoa.scenario.document import format_validation_error, read_document
 from eaoa.scenario.fields import Strict, suggest
 
@@ -123,6 +132,33 @@ class BootstrapSpec(Strict):
     seed: Annotated[int, Field(ge=0)] = 0
 
 
+Count = Annotated[list[Annotated[int, Field(ge=0, le=50)]], Field(min_length=2, max_length=2)]
+
+
+class SimSpec(Strict):
+    noise: Annotated[list[Annotated[float, Field(ge=0, lt=1)]],
+                     Field(min_length=1, default_factory=lambda: [0.0])]
+    unknown: Annotated[Count, Field(default_factory=lambda: [1, 2])]
+    moving: Annotated[Count, Field(default_factory=lambda: [0, 0])]
+    camera: str | None = None
+    map_error: Annotated[float, Field(ge=0, le=100)] = 0.0
+
+    @field_validator("unknown", "moving")
+    @classmethod
+    def _counts(cls, v):
+        return _range(v)
+
+    @field_validator("camera")
+    @classmethod
+    def _camera(cls, v):
+        if v is not None:
+            try:
+                parse_camera(v)
+            except UserInputError as err:
+                raise ValueError(str(err).removeprefix("--camera: ")) from None
+        return v
+
+
 class BatchConfig(Strict):
     name: str | None = None
     scenarios: list[str] = Field(default_factory=list)
@@ -132,6 +168,7 @@ class BatchConfig(Strict):
     parameters: dict[str, list[Any]] | list[dict[str, Any]] | None = None
     egcpp_node_budget: PosInt = DEFAULT_NODE_BUDGET
     bootstrap: BootstrapSpec = BootstrapSpec()
+    sim: SimSpec | None = None
     #: the folder relative names resolve against (the config file's); not a key of the file
     base_dir: str = Field(default=".", exclude=True)
 

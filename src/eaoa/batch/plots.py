@@ -18,6 +18,8 @@ def plot_gains(table: pa.Table, path: str | os.PathLike, ref: str = "eaoa") -> b
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
+    if "noise" in table.column_names and table["noise"].null_count < table.num_rows:
+        return False  # a sim batch: its figures are per noise level (summary.json)
     methods = [m for m in dict.fromkeys(table["method"].to_pylist()) if m != ref]
     planned = [not e for m, e in zip(table["method"].to_pylist(), table["error"].to_pylist(),
                                      strict=True) if m == ref]

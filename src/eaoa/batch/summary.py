@@ -32,7 +32,7 @@ from eaoa.errors import NO_PLAN
 from eaoa.planners.walk import CHEAPER_2D_NOTE
 
 __all__ = ["DEFICIT_CAUSES", "DEFICIT_PP", "LOSS_MARGIN", "bootstrap_ci", "deficit_causes",
-           "paired", "paired_gains", "summarize"]
+           "paired", "paired_gains", "sim_summary", "summarize"]
 
 LOSS_MARGIN = 0.01  #: EAOA "loses" to B on a scene when E_eaoa > (1 + margin)·E_B
 COVER_MARGIN = 1e-4  #: a loss "covers more" when coverage_eaoa > coverage_B + margin
@@ -227,11 +227,51 @@ def summarize(table: pa.Table, *, ref: str = "eaoa", resamples: int = 2000,
         "paired": {},
         "coverage_deficit_causes": DEFICIT_CAUSES,
     }
+    if _is_sim(table):  # flights at noise levels, not plans: the noise study instead
+        out["sim"] = sim_summary(table)
+        return out
     if ref in methods:
         out["paired"] = {m: paired(table, ref, m, resamples, seed) for m in methods if m != ref}
     if "eaoa-energy" in methods:
         out["energy_choice"] = energy_choice_failures(table)
     return out
+
+
+def _is_sim(table: pa.Table) -> bool:
+    return "noise" in table.column_names and table["noise"].null_count < table.num_rows
+
+
+def _quantile(values: list[float], q: float) -> float | None:
+    return float(np.quantile(values, q)) if values else None
+
+
+def sim_summary(table: pa.Table) -> dict[str, Any]:
+    """The noise study of a ``sim:`` batch (SPEC §19): per method and noise level, over the
+    flights that ran — ``flights``, ``collision_rate`` (the share with at least one
+    collision), ``collisions`` (their sum), ``replans_mean``, ``completed_rate`` (back home),
+    ``extra_energy_pct`` and ``coverage_gap_pp`` against the offline plan (median, p90)."""
+    out: dict[str, dict[str, Any]] = {}
+    for r in table.to_pylist():
+        if r["noise"] is None or r["error"]:
+            continue
+        cell = out.setdefault(r["method"], {}).setdefault(f"{r['noise']:g}", [])
+        cell.append(r)
+    doc: dict[str, Any] = {}
+    for method, levels in out.items():
+        doc[method] = {}
+        for noise, rows in sorted(levels.items(), key=lambda kv: float(kv[0])):
+            extra = [r["extra_energy_pct"] for r in rows if r["extra_energy_pct"] is not None]
+            gap = [r["coverage_gap_pp"] for r in rows if r["coverage_gap_pp"] is not None]
+            doc[method][noise] = {
+                "flights": len(rows),
+                "collision_rate": sum(1 for r in rows if r["collisions"]) / len(rows),
+                "collisions": int(sum(r["collisions"] for r in rows)),
+                "replans_mean": float(np.mean([r["replans"] for r in rows])),
+                "completed_rate": sum(1 for r in rows if r["completed"]) / len(rows),
+                "extra_energy_pct": {"median": _quantile(extra, 0.5), "p90": _quantile(extra, 0.9)},
+                "coverage_gap_pp": {"median": _quantile(gap, 0.5), "p90": _quantile(gap, 0.9)},
+            }
+    return doc
 
 
 #: The methods eaoa-energy's guarantee is stated against (SPEC §18), and its margin.

@@ -23,9 +23,11 @@ import numpy as np
 
 from eaoa.batch.config import BatchConfig
 from eaoa.batch.generate import Field, GenerateOptions, generate_scene, load_field
+from eaoa.batch.simtasks import SIM_COLUMNS, sim_row
 from eaoa.check import check_flight, check_plan
 from eaoa.errors import NO_PLAN, EaoaError, InfeasibleError, UserInputError
 from eaoa.flown.predict import flown_trajectory
+from eaoa.online.run import ONLINE_METHODS
 from eaoa.pipeline import Prepared, plan_one, prepare, resolve_methods
 from eaoa.planners.types import PlanResult
 from eaoa.scenario.builtin import builtin_names, builtin_path
@@ -43,7 +45,7 @@ COLUMNS: dict[str, str] = {
     "coverage": "float64", "cells_covered_ratio": "float64", "min_clearance_m": "float64",
     "uncovered_cells": "int64", "waypoints": "int64", "proven_optimal": "bool_",
     "check_ok": "bool_", "flight": "bool_", "check_problems": "string", "runs": "string", "warnings": "string",
-    "error": "string", "seconds": "float64",
+    "error": "string", "seconds": "float64", **SIM_COLUMNS,
 }
 
 
@@ -210,15 +212,38 @@ def scenes(cfg: BatchConfig) -> list[Scene]:
 
 
 def build_tasks(cfg: BatchConfig) -> list[Task]:
-    """Every (scene, method) of the batch, in the order of the result table."""
-    methods = resolve_methods(cfg.methods)
+    """Every (scene, method) of the batch — with ``sim:``, every (scene, method, noise level) —
+    in the order of the result table."""
+    methods = _sim_methods(cfg.methods) if cfg.sim is not None else resolve_methods(cfg.methods)
     tasks = []
     for sc in scenes(cfg):
         for method in methods:
-            opts = (("egcpp_node_budget", int(cfg.egcpp_node_budget)),) if method == "egcpp" else ()
-            key = hashlib.sha256(_canonical([sc.identity, method, opts]).encode()).hexdigest()[:20]
-            tasks.append(Task(key, sc, method, opts))
+            if cfg.sim is not None:
+                spec = cfg.sim.model_dump()
+                variants = [(("sim", _canonical({**spec, "noise": float(s)})),)
+                            for s in cfg.sim.noise]
+            elif method == "egcpp":
+                variants = [(("egcpp_node_budget", int(cfg.egcpp_node_budget)),)]
+            else:
+                variants = [()]
+            for opts in variants:
+                key = hashlib.sha256(_canonical([sc.identity, method, opts]).encode()).hexdigest()[:20]
+                tasks.append(Task(key, sc, method, opts))
     return tasks
+
+
+def _sim_methods(names: list[str]) -> list[str]:
+    """The methods of a ``sim:`` batch: the `eaoa` family (``all``: all of it)."""
+    online = list(ONLINE_METHODS)
+    out: list[str] = []
+    for name in names:
+        for m in online if name == "all" else resolve_methods([name]):
+            if m not in online:
+                raise UserInputError(f"methods: {m!r} has no frontal decision to fly online "
+                                     f"(sim:); choose among {', '.join(online)} or 'all'")
+            if m not in out:
+                out.append(m)
+    return out
 
 
 def scene_document(scene: Scene) -> dict[str, Any] | str:
@@ -265,7 +290,14 @@ def run_task(task: Task, doc: dict[str, Any] | str | None = None) -> dict[str, A
         sc = prepared.context.scenario
         row.update(energy_model=sc.energy.model, obstacles=len(sc.obstacles),
                    no_fly_zones=len(sc.no_fly_zones))
-        outcome = plan_one(prepared.with_options(dict(task.options)), task.method)
+        options = dict(task.options)
+        if "sim" in options:  # a flight, not a plan (eaoa.batch.simtasks)
+            flown = sim_row(sc, prepared.coverage, task.method, int(sc_.seed or 0),
+                            json.loads(options["sim"]))
+            row.update(flown, warnings=_canonical(flown["warnings"]))
+            row["seconds"] = time.perf_counter() - start
+            return row
+        outcome = plan_one(prepared.with_options(options), task.method)
         s = outcome.summary()
         for key in ("length_m", "turn_deg", "time_s", "energy_kj", "coverage",
                     "cells_covered_ratio", "min_clearance_m", "uncovered_cells", "waypoints"):

@@ -59,6 +59,9 @@ def _print(console, report) -> None:
     from rich.table import Table
 
     s = report.summary
+    if "sim" in s:
+        _print_sim(console, report)
+        return
     console.print(f"{s['scenes']} scenes, {s['rows']} plans: {s['violations']} SPEC 8 violation(s), "
                   f"{s['errors']} error(s), {s['no_plan']} without a plan (the scene admits none "
                   "by that method)")
@@ -81,6 +84,36 @@ def _print(console, report) -> None:
                           "-" if share is None else f"{100 * share:.1f}%",
                           "-" if more is None else f"{100 * more:.0f}%")
         console.print(table)
+    _written(console, report)
+
+
+
+def _written(console, report) -> None:
     console.print("written: " + ", ".join(str(f) for f in report.files[:4])
                   + (f" and {len(report.files) - 4} failure file(s)" if len(report.files) > 4 else ""))
 
+
+def _print_sim(console, report) -> None:
+    """The noise study of a ``sim:`` batch: a row per method and noise level."""
+    from rich.table import Table
+
+    s = report.summary
+    console.print(f"{s['scenes']} scenes, {s['rows']} flights closed-loop: {s['errors']} error(s)")
+    table = Table(title="closed-loop flights per depth noise (against the offline plan)")
+    for col in ("method", "noise σ", "flights", "collided", "collisions", "replans",
+                "completed", "extra energy [%] median / p90", "coverage gap [pp] median"):
+        table.add_column(col, justify="left" if col == "method" else "right")
+
+    def num(v, fmt: str) -> str:
+        return "-" if v is None else format(v, fmt)
+
+    for method, levels in s["sim"].items():
+        for noise, c in levels.items():
+            e, g = c["extra_energy_pct"], c["coverage_gap_pp"]
+            table.add_row(method, noise, str(c["flights"]), f"{100 * c['collision_rate']:.1f}%",
+                          str(c["collisions"]), f"{c['replans_mean']:.2f}",
+                          f"{100 * c['completed_rate']:.0f}%",
+                          f"{num(e['median'], '.1f')} / {num(e['p90'], '.1f')}",
+                          num(g["median"], ".2f"))
+    console.print(table)
+    _written(console, report)

@@ -26,8 +26,13 @@ BASELINES = {"stop-and-hover": "hover", "sidestep-2d": "sidestep"}
 
 
 def _online_methods() -> dict[str, tuple[str, str]]:
-    """The methods with a frontal decision (the `eaoa` family): name → (strategy, objective)."""
+    """The methods with a frontal decision (the `eaoa` family): name → (strategy, objective).
+
+    ``eaoa-energy`` flies online as the window of least energy on each frame (``optimal``,
+    ``energy``): its offline choice over every way past each run, jointly over the runs, needs
+    the whole map, which the onboard loop does not have."""
     from eaoa.planners.eaoa import EaoaPolicy
+    from eaoa.planners.eaoa_energy import EnergyChoicePlanner
     from eaoa.planners.registry import EXTRA_METHODS, PLANNERS
 
     out = {}
@@ -35,6 +40,8 @@ def _online_methods() -> dict[str, tuple[str, str]]:
         pol = getattr(planner, "policy", None)
         if isinstance(pol, EaoaPolicy):
             out[name] = (pol.strategy, pol.objective)
+        elif isinstance(planner, EnergyChoicePlanner):
+            out[name] = ("optimal", "energy")
     return out
 
 
