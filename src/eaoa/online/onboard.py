@@ -33,7 +33,7 @@ from eaoa.frontal.types import Frame, Heatmap
 from eaoa.online.perception import POOL, Points, Track, coarse_points, point_path
 from eaoa.online.types import CameraSpec
 
-__all__ = ["HOLD_SPAN_M", "MARGIN_M", "TIME_SLACK_S", "LoopOptions", "Onboard"]
+__all__ = ["HOLD_SPAN_M", "MARGIN_M", "TIME_SLACK_S", "LoopOptions", "Onboard", "grow"]
 
 HOLD_SPAN_M = 4.0  #: what lies this far beyond the block is in the decision's heatmap [m]
 MARGIN_M = 0.1  #: kept beyond the clearance by every check [m]
@@ -43,6 +43,24 @@ VOXEL_M = 0.5  #: voxel of the grouping of points [m]
 MIN_PLANE_M = 3.0  #: the decision's plane P is never nearer than this [m]
 TIME_SLACK_S = 0.5  #: a mover is avoided where it may be this long before/after the vehicle [s]
 MIN_POINTS = 2  #: pooled points needed to call a block (a lone noisy return is not one)
+
+
+def grow(grid: np.ndarray, sub_h: float, sub_w: float, reach: float) -> np.ndarray:
+    """``grid`` (sub-cells sub_h × sub_w [m] on the plane P) grown by ``reach`` [m]: a sub-cell
+    is occupied when some occupied one lies within one sub-cell (each axis) plus ``reach`` of it
+    — the dilation by the structuring element {(i, j): hypot((|i| − 1)⁺·sub_h, (|j| − 1)⁺·sub_w)
+    < reach}, done as the 3 × 3 box (shifts) then the disc, the disc by the Euclidean distance
+    transform with the sub-cells' sampling (`scipy.ndimage.distance_transform_edt`): the same
+    cells as `scipy.ndimage.binary_dilation` by that element, in a third of its time."""
+    box = grid.copy()
+    box[1:] |= grid[:-1]
+    box[:-1] |= grid[1:]
+    out = box.copy()
+    out[:, 1:] |= box[:, :-1]
+    out[:, :-1] |= box[:, 1:]
+    if not out.any():
+        return out
+    return ndimage.distance_transform_edt(~out, sampling=(sub_h, sub_w)) < reach
 
 
 @dataclass(frozen=True)
@@ -190,12 +208,7 @@ class Onboard:
         row = np.floor((frame.h_max - z) / sub_h).astype(np.int64) + mi
         ok = (col >= 0) & (col < C) & (row >= 0) & (row < R)
         grid[row[ok], col[ok]] = True
-        di = np.arange(-mi - 1, mi + 2)
-        dj = np.arange(-mj - 1, mj + 2)
-        gi = np.maximum(np.abs(di) - 1, 0)[:, None] * sub_h
-        gj = np.maximum(np.abs(dj) - 1, 0)[None, :] * sub_w
-        struct = np.hypot(gi, gj) < reach
-        grown = ndimage.binary_dilation(grid, structure=struct)
+        grown = grow(grid, sub_h, sub_w, reach)
         sub = grown[mi:mi + 2 * frame.rows, mj:mj + 2 * frame.cols].astype(np.float64)
         # what the camera does not see on P is occupied (never fly on blind)
         half_v = t_block * math.tan(math.radians(self.cam.vfov_deg) / 2.0)
