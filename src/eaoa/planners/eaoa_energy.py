@@ -59,6 +59,7 @@ from eaoa.avoidance.types import Decision
 from eaoa.energy.flight import FlightEnergyModel
 from eaoa.errors import InfeasibleError
 from eaoa.frontal.heatmap import heatmap_from_scene
+from eaoa.path import Path
 from eaoa.planners.basic import BasicPolicy, basic_targets
 from eaoa.planners.basic_edge import BasicEdgePolicy
 from eaoa.planners.choose import choose
@@ -70,6 +71,7 @@ from eaoa.planners.detour import (
     anchor_options,
     bypass_run,
     route_2d,
+    segments_ok_each,
 )
 from eaoa.planners.eaoa import EaoaPolicy, _nfz_walls, frame_for
 from eaoa.planners.flyover import FlyoverPolicy
@@ -516,8 +518,9 @@ def _price_stage(ctx: PlanContext, st: _Step, pts: np.ndarray, ways: list[_Way],
     table = np.full((m_prev, len(ways)), np.inf)
     pieces, cells = [], []
     prev_cores = [w.core(H) for w in prev] if dependent else []
+    cores = _as_flown([w.core(H) for w in ways], ctx.checker)
     for j, w in enumerate(ways):
-        core = w.core(H)
+        core = cores[j]
         c0, c1 = _context_vertices(st, pts, w)
         parents = [None] if not dependent or not prev else range(len(prev))
         for i in parents:
@@ -540,6 +543,21 @@ def _price_stage(ctx: PlanContext, st: _Step, pts: np.ndarray, ways: list[_Way],
         else:
             table[i, j] = v
     return table
+
+
+def _as_flown(cores: list[np.ndarray], checker) -> list[np.ndarray]:
+    """The ways' cores as the plan will fly them: a core with a leg that breaks SPEC §8 (a leg
+    to a phase-1 vertex that `bypass_run` keeps because `mend` can route it) priced with that
+    leg mended, as `eaoa.planners.registry.run_method` mends the plan — not straight through
+    the obstacle, which would price it below what is flown."""
+    out = list(cores)
+    for j, ok in enumerate(segments_ok_each(checker, cores)):
+        if not ok.all():
+            try:
+                out[j] = mend(Path.from_points(cores[j]), checker)[0].points
+            except InfeasibleError:
+                pass  # priced as drawn: the plan's own mend will say it
+    return out
 
 
 def _needs_safeguard(ctx: PlanContext, coverage: CoveragePlan) -> bool:
