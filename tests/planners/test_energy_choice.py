@@ -104,6 +104,22 @@ def test_the_guarantee_holds_on_the_plan_as_mended(name):
     _assert_guarantee(load_scenario(data / f"{name}.yaml"), name)
 
 
+def test_a_way_is_priced_as_it_is_flown():
+    """gen-0108-demo: the DP's chosen way has a leg to a phase-1 vertex through an obstacle
+    (kept because mend routes it). Priced straight, the DP took it at 52.2 kJ and the plan
+    flew 66.8 kJ once mended; priced with the leg mended, the DP's own plan costs less as
+    flown than flyover's (56.0 kJ), the cheapest rival."""
+    from eaoa.pipeline import prepare
+    from eaoa.planners.eaoa_energy import _energy_of, plan_energy
+    from eaoa.planners.registry import get_planner
+
+    data = FsPath(__file__).resolve().parents[1] / "data" / "batch"
+    p = prepare(load_scenario(data / "gen-0108-demo.yaml"))
+    ctx, cov = p.context, p.coverage
+    mine = _energy_of(ctx, plan_energy(ctx, cov))
+    assert mine < _energy_of(ctx, get_planner("flyover").plan(ctx, cov))
+
+
 @cache
 def _paper1_tables():
     """The DP's stages on paper-1 (a real scene): (unseen, price) per run."""
