@@ -433,7 +433,9 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
         if lazy[k]:
             before, after = anchors[k]
             trials[k] = _options(st, ctx, coverage, H, before, after, None)
-            trial_prices[k] = (_price_stage(ctx, st, pts, trials[k], [], False, False, None, H)[0]
+            # ranked as drawn (mending every trial's legs would cost more than the search)
+            trial_prices[k] = (_price_stage(ctx, st, pts, trials[k], [], False, False, None, H,
+                                            as_flown=False)[0]
                                if trials[k] else np.zeros(0))
             order = np.lexsort((np.arange(len(trials[k])), trial_prices[k],
                                 np.array([w.unseen for w in trials[k]], dtype=int)))
@@ -508,17 +510,20 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
 
 def _price_stage(ctx: PlanContext, st: _Step, pts: np.ndarray, ways: list[_Way],
                  prev: list[_Way], dependent: bool, next_dependent: bool,
-                 parent_group: np.ndarray | None, H: float) -> np.ndarray:
+                 parent_group: np.ndarray | None, H: float, *, as_flown: bool = True) -> np.ndarray:
     """The stage's price table (m_prev, m) [kJ]: each way's legs and turns; where the run
     depends on the one before (chained, or sharing a vertex), the turn where it joins is priced
     with the vertex before it on each parent's way, and a way made for one parent's end point
-    is ``inf`` after the others."""
+    is ``inf`` after the others. ``as_flown``: each way's legs that break SPEC §8 priced
+    mended (`_as_flown`), else as drawn."""
     sc = ctx.scenario
     m_prev = max(len(prev), 1)
     table = np.full((m_prev, len(ways)), np.inf)
     pieces, cells = [], []
     prev_cores = [w.core(H) for w in prev] if dependent else []
-    cores = _as_flown([w.core(H) for w in ways], ctx.checker)
+    cores = [w.core(H) for w in ways]
+    if as_flown:
+        cores = _as_flown(cores, ctx.checker)
     for j, w in enumerate(ways):
         core = cores[j]
         c0, c1 = _context_vertices(st, pts, w)
