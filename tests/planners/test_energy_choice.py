@@ -97,8 +97,10 @@ def test_the_guarantee_where_it_once_failed(seed, model):
 #: scenes of the wide batch run (tests/data/batch/README.md) where eaoa-energy once cost more
 #: than a rival at equal coverage: its own plan broke SPEC §8 on a leg its checks did not look
 #: at, and mend's 2-D re-routing (which the DP never priced) made it dearer than flyover
-#: (gen-0108-demo: 66.8 kJ against flyover's 56.0) or basic (gen-0007-paper-1, +5.3 %)
-@pytest.mark.parametrize("name", ["gen-0108-demo", "gen-0007-paper-1"])
+#: (gen-0108-demo: 66.8 kJ against flyover's 56.0) or basic (gen-0007-paper-1, +5.3 %); and
+#: where basic's detour round an obstacle below the flight, which no frontal method sees,
+#: cut a corner of the sweep (gen-0373-paper-1, +0.22 %)
+@pytest.mark.parametrize("name", ["gen-0108-demo", "gen-0007-paper-1", "gen-0373-paper-1"])
 def test_the_guarantee_holds_on_the_plan_as_mended(name):
     data = FsPath(__file__).resolve().parents[1] / "data" / "batch"
     _assert_guarantee(load_scenario(data / f"{name}.yaml"), name)

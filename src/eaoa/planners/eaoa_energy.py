@@ -56,7 +56,6 @@ from eaoa.avoidance.decide import decide
 from eaoa.avoidance.objective import Candidates, CostFn
 from eaoa.avoidance.optimal import free_windows
 from eaoa.avoidance.types import Decision
-from eaoa.energy.flight import FlightEnergyModel
 from eaoa.errors import InfeasibleError
 from eaoa.frontal.heatmap import heatmap_from_scene
 from eaoa.path import Path
@@ -567,21 +566,16 @@ def _as_flown(cores: list[np.ndarray], checker) -> list[np.ndarray]:
 
 def _needs_safeguard(ctx: PlanContext, coverage: CoveragePlan) -> bool:
     """Whether the top-view methods (`basic`, `basic-edge`) may pass a stretch more cheaply than
-    any sequence of the DP's candidates: their runs are not the frontal ones — a top-view run
-    holds two or more frontal runs (one detour past both), or, under the flight model, any
-    top-view run differs from a frontal one (a bypass that drops waypoints the vehicle would
-    stop at can cost less than the straight track)."""
+    any sequence of the DP's candidates: their runs are not the frontal ones. A top-view run
+    that holds two or more frontal runs (one detour past both), a bypass that drops waypoints
+    the vehicle would stop at (the flight model), or a detour round an obstacle below the
+    flight that cuts a corner of the sweep (the wide run: 0.2–1.3 % cheaper than the straight
+    track on 6 of 644 generated scenes) can each cost less — so wherever a top-view run is not
+    a frontal one."""
     H, c = ctx.scenario.uav.altitude, ctx.checker.clearance
     front = blocked_visits(coverage, ctx.scene, H, c, mode=BlockTest.FRONTAL)
     top = blocked_visits(coverage, ctx.scene, H, c, mode=BlockTest.TOP_VIEW)
-    if not top.any():
-        return False
-    runs = blocked_runs(coverage, top)
-    if isinstance(ctx.energy, FlightEnergyModel):
-        return bool((top != front).any())
-    # frontal runs start where a front-blocked visit follows one that is not
-    starts = front & ~np.r_[False, front[:-1]]
-    return any(int(starts[r.first: r.last + 1].sum()) >= 2 for r in runs)
+    return bool((top != front).any())
 
 
 def _energy_of(ctx: PlanContext, result: PlanResult) -> float:
