@@ -59,8 +59,7 @@ from eaoa.avoidance.types import Decision
 from eaoa.errors import InfeasibleError
 from eaoa.frontal.heatmap import heatmap_from_scene
 from eaoa.path import Path
-from eaoa.planners.basic import BasicPolicy, basic_targets
-from eaoa.planners.basic_edge import BasicEdgePolicy
+from eaoa.planners.basic import basic_targets
 from eaoa.planners.choose import choose
 from eaoa.planners.context import PlanContext
 from eaoa.planners.detour import (
@@ -72,9 +71,10 @@ from eaoa.planners.detour import (
     route_2d,
     segments_ok_each,
 )
-from eaoa.planners.eaoa import EaoaPolicy, _nfz_walls, frame_for
+from eaoa.planners.eaoa import _nfz_walls, frame_for
 from eaoa.planners.flyover import FlyoverPolicy
 from eaoa.planners.mend import mend
+from eaoa.planners.policies import BYPASSING
 from eaoa.planners.pricing import Piece, price_batch, price_pieces
 from eaoa.planners.runs import blocked_runs, blocked_visits
 from eaoa.planners.types import BlockTest, PlanResult, Target, WayPast
@@ -590,9 +590,8 @@ def _energy_of(ctx: PlanContext, result: PlanResult) -> float:
 #: The rivals of the safeguard: the top-view methods where their runs are not the frontal ones;
 #: every bypassing method when the DP's own plan needed mending (its pieces were priced before
 #: the 2-D re-routing that mend adds, so its price is not the flight's).
-_TOP_VIEW_RIVALS = (BasicPolicy(), BasicEdgePolicy())
-_ALL_RIVALS = (EaoaPolicy("eaoa", "paper"), EaoaPolicy("eaoa-optimal", "optimal"),
-               BasicPolicy(), BasicEdgePolicy(), FlyoverPolicy())
+_TOP_VIEW_RIVALS = (BYPASSING["basic"], BYPASSING["basic-edge"])
+_ALL_RIVALS = tuple(BYPASSING.values())
 
 
 @dataclass(frozen=True)

@@ -14,15 +14,12 @@ from eaoa.errors import UserInputError
 from eaoa.methods import EXTRA_METHOD_NAMES, SPEC_METHOD_NAMES
 from eaoa.path import SegmentKind
 from eaoa.planners.base import Planner
-from eaoa.planners.basic import BasicPolicy
-from eaoa.planners.basic_edge import BasicEdgePolicy
 from eaoa.planners.context import PlanContext
 from eaoa.planners.discard import plan_discard
-from eaoa.planners.eaoa import EaoaPolicy
 from eaoa.planners.eaoa_energy import EnergyChoicePlanner
 from eaoa.planners.egcpp import plan_egcpp
-from eaoa.planners.flyover import FlyoverPolicy
 from eaoa.planners.mend import mend
+from eaoa.planners.policies import BYPASSING
 from eaoa.planners.runs import cell_obstacle_mask
 from eaoa.planners.types import PlanResult
 from eaoa.planners.walk import TargetPolicy, walk
@@ -94,19 +91,19 @@ class EgcppPlanner:
 
 #: The methods of SPEC §6, in the order `--method all` runs and prints them.
 PLANNERS: dict[str, Planner] = {
-    "eaoa": WalkPlanner(EaoaPolicy("eaoa", "paper")),
-    "eaoa-optimal": WalkPlanner(EaoaPolicy("eaoa-optimal", "optimal")),
-    "basic": WalkPlanner(BasicPolicy()),
+    "eaoa": WalkPlanner(BYPASSING["eaoa"]),
+    "eaoa-optimal": WalkPlanner(BYPASSING["eaoa-optimal"]),
+    "basic": WalkPlanner(BYPASSING["basic"]),
     "discard": DiscardPlanner(),
     "egcpp": EgcppPlanner(),
-    "flyover": WalkPlanner(FlyoverPolicy()),
+    "flyover": WalkPlanner(BYPASSING["flyover"]),
 }
 #: Beyond SPEC §6: EAOA choosing, among every way past each run, the sequence of least energy
 #: under the scenario's model (SPEC §18); the basic approach stepping to the cell's edge as the
 #: paper's Figure 1 and Table 1 draw it.
 EXTRA_METHODS: dict[str, Planner] = {
     "eaoa-energy": EnergyChoicePlanner(),
-    "basic-edge": WalkPlanner(BasicEdgePolicy()),
+    "basic-edge": WalkPlanner(BYPASSING["basic-edge"]),
 }
 ALL_METHODS = tuple(PLANNERS)
 if ALL_METHODS != SPEC_METHOD_NAMES or not set(EXTRA_METHOD_NAMES) <= set(EXTRA_METHODS):
