@@ -100,9 +100,12 @@ def _print_sim(console, report) -> None:
     s = report.summary
     console.print(f"{s['scenes']} scenes, {s['rows']} flights closed-loop: {s['errors']} error(s)")
     table = Table(title="closed-loop flights per depth noise (against the offline plan)")
+    widest = max((len(m) for m in s["sim"]), default=6)
     for col in ("method", "noise σ", "flights", "collided", "collisions", "replans",
                 "completed", "extra energy [%] median / p90", "coverage gap [pp] median"):
-        table.add_column(col, justify="left" if col == "method" else "right")
+        # a method's name is never cut (a narrow console wraps the headers)
+        table.add_column(col, justify="left" if col == "method" else "right",
+                         no_wrap=col == "method", min_width=widest if col == "method" else None)
 
     def num(v, fmt: str) -> str:
         return "-" if v is None else format(v, fmt)
