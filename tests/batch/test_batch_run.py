@@ -218,6 +218,9 @@ def test_the_shipped_configs_load():
     assert {"figure-19", "figure-23"} <= set(builtin_configs())
     tasks = build_tasks(load_config("figure-23"))
     assert len(tasks) == 24 and {t.method for t in tasks} == {"eaoa", "egcpp"}
+    noise = build_tasks(load_config("noise-study"))  # 6 scenes × the eaoa family × 3 levels
+    assert len(noise) == 6 * 3 * 3 and {t.method for t in noise} == {
+        "eaoa", "eaoa-optimal", "eaoa-energy"}
 
 
 def test_each_row_says_what_was_done_with_each_blocked_run(two_workers):
