@@ -22,12 +22,9 @@ an obstacle's true solid), ``replans`` (detours and hovers), ``completed`` (back
 from __future__ import annotations
 
 import math
-import tempfile
-from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from eaoa.online.run import parse_camera, simulate
 from eaoa.online.world import build_world
@@ -93,14 +90,8 @@ def sim_row(scenario, coverage, method: str, scene_seed: int, sim: dict[str, Any
     pops, movers = draw_obstacles(coverage.path.points, scenario.uav.altitude,
                                   float(grid.cell_width), scene_seed,
                                   tuple(sim["unknown"]), tuple(sim["moving"]))
-    with tempfile.TemporaryDirectory(prefix="eaoa-sim-") as tmp:
-        files = {}
-        for name, items in (("unknown", pops), ("moving", movers)):
-            if items:
-                files[name] = Path(tmp) / f"{name}.yaml"
-                files[name].write_text(yaml.safe_dump({"obstacles": items}), encoding="utf-8")
-        world = build_world(scenario, map_error=float(sim["map_error"]), seed=int(scene_seed),
-                            **files)
+    world = build_world(scenario, map_error=float(sim["map_error"]), seed=int(scene_seed),
+                        unknown=pops, moving=movers)
     run = simulate(scenario, world, method=method,
                    camera=parse_camera(sim.get("camera"), float(sim["noise"])),
                    seed=int(scene_seed), baselines=False)

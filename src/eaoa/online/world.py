@@ -29,7 +29,7 @@ from eaoa.scenario.obstacles import OBSTACLE_ADAPTER
 from eaoa.scenario.obstacles import solids as build_solids
 from eaoa.scene.solids import Box
 
-__all__ = ["MovingObstacle", "World", "build_world", "read_obstacle_file", "shifted"]
+__all__ = ["MovingObstacle", "World", "build_world", "obstacles_of", "read_obstacle_file", "shifted"]
 
 
 # --------------------------------------------------------------------------- moving solids
@@ -158,7 +158,7 @@ def _track(path: Path, where: str, v: Any) -> np.ndarray:
 def read_obstacle_file(path: str | Path, *, moving: bool) -> list[Any]:
     """The obstacles of an ``--unknown`` (``moving`` False: solids) or ``--moving`` file
     (`MovingObstacle` each); `ScenarioError` naming the file and the key on any fault."""
-    from eaoa.scenario.document import format_validation_error, read_document
+    from eaoa.scenario.document import read_document
 
     p = Path(path)
     doc = read_document(p)
@@ -168,6 +168,15 @@ def read_obstacle_file(path: str | Path, *, moving: bool) -> list[Any]:
     items = doc.get("obstacles")
     if not isinstance(items, list):
         raise _fail(p, "obstacles", "must be a list of obstacles")
+    return obstacles_of(items, p, moving=moving)
+
+
+def obstacles_of(items: list, where: Path, *, moving: bool) -> list[Any]:
+    """The obstacles of a list of specs, as an ``--unknown`` or ``--moving`` file holds them
+    (`read_obstacle_file`); errors name ``where`` (relative mesh files resolve against it)."""
+    from eaoa.scenario.document import format_validation_error
+
+    p = Path(where)
     ctx = LoadContext(p)
     out: list[Any] = []
     for k, raw in enumerate(items):
@@ -206,15 +215,24 @@ def read_obstacle_file(path: str | Path, *, moving: bool) -> list[Any]:
     return out
 
 
-def build_world(scenario, *, map_error: float = 0.0, unknown: str | Path | None = None,
-                moving: str | Path | None = None, seed: int = 0) -> World:
-    """The true world of ``scenario`` (see the module docstring)."""
+def build_world(scenario, *, map_error: float = 0.0, unknown: str | Path | list | None = None,
+                moving: str | Path | list | None = None, seed: int = 0) -> World:
+    """The true world of ``scenario`` (see the module docstring). ``unknown`` and ``moving``:
+    a file (`read_obstacle_file`) or its list of obstacle specs (`obstacles_of`)."""
     if not (math.isfinite(map_error) and map_error >= 0):
         raise UserInputError(f"--map-error: must be a finite number >= 0 m, got {map_error!r}")
     rng = np.random.default_rng(np.random.SeedSequence([int(seed), 19, 1]))
     known = list(scenario.obstacles)
     off = rng.normal(0.0, 1.0, size=(len(known), 2)) * float(map_error)
     static = [shifted(s, float(dx), float(dy)) for s, (dx, dy) in zip(known, off, strict=True)]
-    pop = read_obstacle_file(unknown, moving=False) if unknown else []
-    mov = read_obstacle_file(moving, moving=True) if moving else []
+    pop = _given(unknown, "unknown", moving=False)
+    mov = _given(moving, "moving", moving=True)
     return World(tuple(static + pop), tuple(mov), off, len(pop))
+
+
+def _given(source: str | Path | list | None, name: str, *, moving: bool) -> list[Any]:
+    if not source:
+        return []
+    if isinstance(source, list):
+        return obstacles_of(source, Path(f"<{name}>"), moving=moving)
+    return read_obstacle_file(source, moving=moving)
