@@ -31,6 +31,7 @@ import json
 import logging
 import os
 import time
+from collections import Counter
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -307,9 +308,7 @@ def _run_on(todo: list[Task], out: Path, done: dict, workers, scheduler, progres
         # each scene's document once (generation runs phase 1), on the workers; its tasks wait;
         # a scene's document is let go when the last of its tasks has its row
         docs: dict[str, Any] = {}
-        left = {}
-        for t in todo:
-            left[t.scene.name] = left.get(t.scene.name, 0) + 1
+        left = Counter(t.scene.name for t in todo)
         waiting = iter(todo)
 
         def submit(task: Task, key: str, *, scene_key: str | None = None):

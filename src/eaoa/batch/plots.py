@@ -7,7 +7,7 @@ import os
 import numpy as np
 import pyarrow as pa
 
-from eaoa.batch.summary import paired_gains
+from eaoa.batch.summary import is_sim_table, paired_gains
 
 __all__ = ["plot_gains"]
 
@@ -18,7 +18,7 @@ def plot_gains(table: pa.Table, path: str | os.PathLike, ref: str = "eaoa") -> b
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    if "noise" in table.column_names and table["noise"].null_count < table.num_rows:
+    if is_sim_table(table):
         return False  # a sim batch: its figures are per noise level (summary.json)
     methods = [m for m in dict.fromkeys(table["method"].to_pylist()) if m != ref]
     planned = [not e for m, e in zip(table["method"].to_pylist(), table["error"].to_pylist(),

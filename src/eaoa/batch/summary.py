@@ -32,7 +32,7 @@ from eaoa.errors import NO_PLAN
 from eaoa.planners.walk import CHEAPER_2D_NOTE
 
 __all__ = ["DEFICIT_CAUSES", "DEFICIT_PP", "LOSS_MARGIN", "bootstrap_ci", "deficit_causes",
-           "paired", "paired_gains", "sim_summary", "summarize"]
+           "is_sim_table", "paired", "paired_gains", "sim_summary", "summarize"]
 
 LOSS_MARGIN = 0.01  #: EAOA "loses" to B on a scene when E_eaoa > (1 + margin)·E_B
 COVER_MARGIN = 1e-4  #: a loss "covers more" when coverage_eaoa > coverage_B + margin
@@ -227,7 +227,7 @@ def summarize(table: pa.Table, *, ref: str = "eaoa", resamples: int = 2000,
         "paired": {},
         "coverage_deficit_causes": DEFICIT_CAUSES,
     }
-    if _is_sim(table):  # flights at noise levels, not plans: the noise study instead
+    if is_sim_table(table):  # flights at noise levels, not plans: the noise study instead
         out["sim"] = sim_summary(table)
         return out
     if ref in methods:
@@ -237,7 +237,8 @@ def summarize(table: pa.Table, *, ref: str = "eaoa", resamples: int = 2000,
     return out
 
 
-def _is_sim(table: pa.Table) -> bool:
+def is_sim_table(table: pa.Table) -> bool:
+    """Whether the rows are the flights of a ``sim:`` batch (their ``noise`` is set)."""
     return "noise" in table.column_names and table["noise"].null_count < table.num_rows
 
 

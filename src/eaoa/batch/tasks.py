@@ -215,13 +215,14 @@ def build_tasks(cfg: BatchConfig) -> list[Task]:
     """Every (scene, method) of the batch — with ``sim:``, every (scene, method, noise level) —
     in the order of the result table."""
     methods = _sim_methods(cfg.methods) if cfg.sim is not None else resolve_methods(cfg.methods)
+    if cfg.sim is not None:  # a task per noise level, the level in the task's sim options
+        spec = cfg.sim.model_dump()
+        levels = [(("sim", _canonical({**spec, "noise": float(s)})),) for s in cfg.sim.noise]
     tasks = []
     for sc in scenes(cfg):
         for method in methods:
             if cfg.sim is not None:
-                spec = cfg.sim.model_dump()
-                variants = [(("sim", _canonical({**spec, "noise": float(s)})),)
-                            for s in cfg.sim.noise]
+                variants = levels
             elif method == "egcpp":
                 variants = [(("egcpp_node_budget", int(cfg.egcpp_node_budget)),)]
             else:

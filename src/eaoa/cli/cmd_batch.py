@@ -87,7 +87,6 @@ def _print(console, report) -> None:
     _written(console, report)
 
 
-
 def _written(console, report) -> None:
     console.print("written: " + ", ".join(str(f) for f in report.files[:4])
                   + (f" and {len(report.files) - 4} failure file(s)" if len(report.files) > 4 else ""))
