@@ -581,8 +581,11 @@ def _needs_safeguard(ctx: PlanContext, coverage: CoveragePlan) -> bool:
 def _energy_of(ctx: PlanContext, result: PlanResult) -> float:
     """The energy [kJ] of ``result``'s path as it is flown: mended as every method's plan is
     (`eaoa.planners.registry.run_method`: a segment that breaks SPEC §8 re-routed in 2-D)."""
+    return _path_energy(ctx, mend(result.path, ctx.checker)[0])
+
+
+def _path_energy(ctx: PlanContext, path: Path) -> float:
     sc = ctx.scenario
-    path, _ = mend(result.path, ctx.checker)
     return float(ctx.energy.breakdown(path.merged(), sc.uav.speed,
                                       sc.uav.rotation_rate).total_kj)
 
@@ -610,10 +613,11 @@ class EnergyChoicePlanner:
 
     def plan(self, ctx: PlanContext, coverage: CoveragePlan) -> PlanResult:
         best = plan_energy(ctx, coverage)
-        mended = mend(best.path, ctx.checker)[0] is not best.path
+        flown = mend(best.path, ctx.checker)[0]
+        mended = flown is not best.path
         if not mended and not _needs_safeguard(ctx, coverage):
             return best
-        key = (len(best.uncovered_cells), _energy_of(ctx, best))
+        key = (len(best.uncovered_cells), _path_energy(ctx, flown))
         for policy in _ALL_RIVALS if mended else _TOP_VIEW_RIVALS:
             try:
                 other = walk(ctx, coverage, policy)
