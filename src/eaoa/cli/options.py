@@ -19,7 +19,7 @@ from typing import Annotated, Any
 
 import typer
 
-from eaoa.methods import EXTRA_METHOD_NAMES, METHOD_HELP, SPEC_METHOD_NAMES
+from eaoa.methods import EXTRA_METHOD_NAMES, METHOD_HELP, SPEC_METHOD_NAMES, known_methods
 
 __all__ = [
     "DEFAULT_SCENARIO",
@@ -99,8 +99,6 @@ def _methods(value: list[str] | None) -> list[str] | None:
     """The methods named (``all`` expanded, duplicates dropped); None when none is given."""
     if not value:
         return None
-    from eaoa.methods import known_methods
-
     fast = known_methods(value)  # the built-in names need no planner loaded
     if fast is not None:
         return fast
