@@ -41,9 +41,6 @@ class FlownTrack:
     events: tuple[tuple[str, tuple[float, float, float], str], ...] = ()
 
 
-#: Flown tracks are drawn simplified to within this of the samples (the page stays small). [m]
-FLOWN_TOLERANCE_M = 0.05
-
 def method_line(method: str, index: int) -> tuple[str, str]:
     """(colour, SVG dash pattern) of a method's path: the pictures' style (`eaoa.viz.styles`),
     matplotlib's dashes (in line widths) scaled for a 3 px line."""
@@ -220,7 +217,7 @@ def map_data(comparison, images: Mapping[str, Any] | None = None,
     the page fits them in view), ``area``, ``zones`` and ``obstacles`` (each
     with ``rings``), ``home``, and ``methods`` (name, colour, dash, the 2-D ``path``, its detour
     ``pieces``, ``detours`` with their numbers and the ``image_key`` of their heatmap in ``images``, and
-    ``metrics``), ``flown`` (name, colour, the 2-D ``track`` simplified to `FLOWN_TOLERANCE_M`,
+    ``metrics``), ``flown`` (name, colour, the 2-D ``track`` simplified to `DRAW_TOLERANCE_M`,
     its ``events`` with kind, where and note). ``images`` maps ``"decision:<method>:<i>"``
     (0-based) to PNG files; only its keys are used here.
     """
@@ -298,9 +295,8 @@ def map_data(comparison, images: Mapping[str, Any] | None = None,
 
 def _flown(track: FlownTrack, index: int, project) -> dict:
     xy = np.asarray(track.xyz, dtype=float)[:, :2]
-    if len(xy) > 1:
-        line = shapely.simplify(shapely.linestrings(xy), FLOWN_TOLERANCE_M, preserve_topology=False)
-        xy = shapely.get_coordinates(line)
+    if len(xy) > 1:  # drawn as the footprints are, within the same tolerance
+        xy = shapely.get_coordinates(_simplified(shapely.linestrings(xy)))
     colour, _ = method_line(track.name, index)
     return {
         "name": track.name,
