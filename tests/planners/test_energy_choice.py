@@ -99,8 +99,12 @@ def test_the_guarantee_where_it_once_failed(seed, model):
 #: at, and mend's 2-D re-routing (which the DP never priced) made it dearer than flyover
 #: (gen-0108-demo: 66.8 kJ against flyover's 56.0) or basic (gen-0007-paper-1, +5.3 %); and
 #: where basic's detour round an obstacle below the flight, which no frontal method sees,
-#: cut a corner of the sweep (gen-0373-paper-1, +0.22 %)
-@pytest.mark.parametrize("name", ["gen-0108-demo", "gen-0007-paper-1", "gen-0373-paper-1"])
+#: cut a corner of the sweep (gen-0373-paper-1, +0.22 %); where a frontal method flew a way
+#: the DP never offered: flyover's side of a crown too tall to climb, its leg mended
+#: (gen-0142-ahn-suburb, +1.3 %), eaoa's 2-D route on a run sharing a vertex with the next
+#: (gen-0442-ahn-suburb, +0.4 %)
+@pytest.mark.parametrize("name", ["gen-0108-demo", "gen-0007-paper-1", "gen-0373-paper-1",
+                                  "gen-0142-ahn-suburb", "gen-0442-ahn-suburb"])
 def test_the_guarantee_holds_on_the_plan_as_mended(name):
     data = FsPath(__file__).resolve().parents[1] / "data" / "batch"
     _assert_guarantee(load_scenario(data / f"{name}.yaml"), name)

@@ -12,10 +12,11 @@ bypassing methods pass it, and more:
 - the climb over (`flyover`'s target), the 2-D sides of `basic` and the cell edges of
   `basic-edge`, each flown as the walk flies a target (S held across the run: ``direct``,
   ``held`` or ``boxed``, the first admissible, `eaoa.planners.detour`);
-- the level route round the footprints (``route-2d``) where no target fits or a frontal
-  method's own targets all fail (`_methods_shut_out`: it would fly that route), and, where the
-  best way leaves cells unseen, each frontal method's own search (`bypass_run`: a shape whose
-  only failing legs `mend` can route counts there; its price is that of the unmended legs);
+- where no target fits, the best way leaves cells unseen, or none of a frontal method's own
+  targets at the run (`_method_targets`: `flyover`'s are `basic`'s sides under a crown too
+  tall to climb) has an admissible way, that method's own search (`bypass_run`: a shape whose
+  only failing legs `mend` can route counts there, priced mended: `_as_flown`) and, where no
+  target fits or a method is shut out so, the level route round the footprints (``route-2d``);
 - leaving the run's cells uncovered (``leave``, the walk's `_skip`) — only where no way
   that covers them is admissible (coverage comes first, so it could never be taken then).
 
@@ -47,6 +48,7 @@ longer runs (the top view marks cells whose obstacle stands below the flight), w
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -285,29 +287,35 @@ def _best_admissible(jobs: dict[int, tuple[list[_Way], np.ndarray]], checker,
     return out
 
 
-#: The targets each frontal method tries before its 2-D route (`eaoa`, `eaoa-optimal`: its
-#: window, then `basic`'s sides; `flyover`: the climb alone — its sides only when the obstacle
-#: is too tall, and then the climb is no target).
-_METHOD_TARGETS = (("eaoa", "basic-left", "basic-right"),
-                   ("eaoa-optimal", "basic-left", "basic-right"),
-                   ("flyover",))
+def _method_targets(st: _Step) -> tuple[tuple[str, ...], ...]:
+    """The targets each frontal method tries before its 2-D route at this run, by label:
+    `eaoa` and `eaoa-optimal` their window, then `basic`'s sides (the sides alone when the
+    search finds none); `flyover` the climb alone — `basic`'s sides when the obstacles are too
+    tall to fly over, no target at all when none stands on the track."""
+    fly = FlyoverPolicy().propose(st.ctx)
+    flyover = ("flyover",) if fly.targets else (
+        ("basic-left", "basic-right") if fly.fallback is not None else ())
+    return (("eaoa", "basic-left", "basic-right"),
+            ("eaoa-optimal", "basic-left", "basic-right"),
+            flyover)
 
 
-def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict, checker, H: float) -> set[int]:
-    """The runs (of those settled by their best way alone) where some frontal method may fly
-    the 2-D route — none of its targets has an admissible way — so the route must be a
-    candidate too (else that method could pass the run more cheaply than every candidate).
-    A method whose targets include the best way's is not shut out; for the others every way of
-    their targets is checked, all runs in one query (a method with no target at all is shut
-    out)."""
+def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict, methods: dict[int, tuple],
+                      checker, H: float) -> dict[int, list[tuple[str, ...]]]:
+    """For the runs settled by their best way alone, the frontal methods (their targets) none
+    of whose targets has an admissible way: such a method flies `bypass_run`'s mendable shape
+    or the 2-D route, so both must be candidates too (else it could pass the run more cheaply
+    than every candidate). A method whose targets include the best way's is not shut out; for
+    the others every way of their targets is checked, all runs in one query (a method with no
+    target at all is shut out)."""
     pending: dict[int, list[tuple[str, ...]]] = {}
     cands, owner = [], []
     for k, ways in trials.items():
         hit = best_of.get(k, (None, 0))[0]
         if hit is None:
-            continue  # no target fits: the route is tried anyway
+            continue  # no target fits: every method's search and the route are tried anyway
         best = ways[hit].label
-        open_ = [t for t in _METHOD_TARGETS if best not in t]
+        open_ = [t for t in methods[k] if best not in t]
         if not open_:
             continue
         pending[k] = open_
@@ -320,29 +328,33 @@ def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict, checker, H: 
     for (k, label), good in zip(owner, _checked(cands, checker), strict=True):
         if good:
             ok.setdefault(k, set()).add(label)
-    return {k for k, open_ in pending.items()
-            if any(not (set(t) & ok.get(k, set())) for t in open_)}
+    out = {k: [t for t in open_ if not set(t) & ok.get(k, set())] for k, open_ in pending.items()}
+    return {k: shut for k, shut in out.items() if shut}
 
 
 def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
-            group: int | None, ways: list[_Way], route: bool = False) -> list[_Way]:
-    """The ways found, with the level route round the footprints (``route-2d``, a visibility
-    graph: the dearest to build) when no target fits or ``route`` (a method whose targets all
-    fail flies it: `_methods_shut_out`), and leaving the cells (``leave``) when nothing else
-    does; deduplicated, their unseen cells counted."""
+            group: int | None, ways: list[_Way],
+            shut: Sequence[tuple[str, ...]] = ()) -> list[_Way]:
+    """The ways found, with each frontal method's own search (`bypass_run`) where no target
+    fits, a way found leaves cells unseen or the method is ``shut`` out (none of its targets
+    has an admissible way: `_methods_shut_out`); the level route round the footprints
+    (``route-2d``, a visibility graph: the dearest to build) where no target fits or a method
+    is shut out; and leaving the cells (``leave``) when nothing else does; deduplicated, their
+    unseen cells counted."""
     run, checker = st.run, ctx.checker
     found = [(w.label, w.bypass) for w in ways]
-    if not found or any(_unseen(run, coverage, bp, H, before, after) for _, bp in found):
-        # the walk's own search (`bypass_run`), which also keeps a shape whose only failing
-        # legs are those to the phase-1 vertices beyond a virtual A/A″ when `mend` can route
-        # them: a method flies that and sees the run's cells
-        every = list(st.proposal.all_targets())
-        for labels in _METHOD_TARGETS:  # each frontal method's targets, in its order
-            mine = [t for t in every if t.label in labels]
-            bp = bypass_run(run, mine, checker, H, st.ctx.in_way, before, after, st.chained)
-            if bp is not None and bp.target is not None:
-                found.append((bp.target.label, bp))
-    if not found or route:
+    search = _method_targets(st) if not found or any(
+        _unseen(run, coverage, bp, H, before, after) for _, bp in found) else tuple(shut)
+    every = list(st.proposal.all_targets())
+    for labels in search:  # each such frontal method's targets, in its order
+        # the walk's own search, which also keeps a shape whose only failing legs are those
+        # to the phase-1 vertices beyond a virtual A/A″ when `mend` can route them: the method
+        # flies that (mended: priced so, `_as_flown`) and sees the run's cells
+        mine = [t for t in every if t.label in labels]
+        bp = bypass_run(run, mine, checker, H, st.ctx.in_way, before, after, st.chained)
+        if bp is not None and bp.target is not None:
+            found.append((bp.target.label, bp))
+    if not found or shut:
         r2 = route_2d(run, checker, H, before, after, st.chained)
         if r2 is not None:
             found.append(("route-2d", r2))
@@ -379,7 +391,8 @@ def _ways(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before,
             if good and w.label not in found:
                 found[w.label] = w
     ways = [found[lab] for lab in labels if lab in found]
-    return _finish(st, ctx, coverage, H, before, after, group, ways)
+    shut = [t for t in _method_targets(st) if not set(t) & found.keys()]
+    return _finish(st, ctx, coverage, H, before, after, group, ways, shut if ways else ())
 
 
 def _skipped(trials: list[_Way], price: np.ndarray, order: np.ndarray, hit: int | None,
@@ -440,7 +453,8 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
                                 np.array([w.unseen for w in trials[k]], dtype=int)))
             jobs[k] = (trials[k], order)
     best_of = _best_admissible({k: j for k, j in jobs.items() if len(j[1])}, checker, H)
-    needs_route = _methods_shut_out(trials, best_of, checker, H)
+    shut_out = _methods_shut_out(trials, best_of, {k: _method_targets(steps[k]) for k in trials},
+                                 checker, H)
     stages: list[list[_Way]] = []
     prices: list[np.ndarray] = []
     unseen: list[np.ndarray] = []
@@ -457,7 +471,7 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
             hit, checked = best_of.get(k, (None, 0))
             found = [] if hit is None else [trials[k][hit]]
             ways = _finish(st, ctx, coverage, H, before, after, None, found,
-                           route=k in needs_route)
+                           shut_out.get(k, ()))
             skipped = _skipped(trials[k], trial_prices[k], jobs[k][1], hit, checked)
         elif st.after_prev and before is not None and prev:
             # a run chained to the one before: its ways start where that one's way ended
