@@ -21,7 +21,6 @@ from eaoa.geometry import union
 from eaoa.kinematics import completion_time, merge_points, turn_angles
 from eaoa.path import Path
 from eaoa.survey import image_footprints, photo_positions, scenario_survey
-from eaoa.terrain.ground import flown
 from eaoa.topview.footprint import footprint_region
 from eaoa.topview.grid import cell_polygons
 from eaoa.topview.plan import plan_coverage
@@ -232,9 +231,9 @@ def evaluate(
     uav = scenario.uav
     merged = path.merged()
     # over real ground (SPEC §16) the flight is the path along the ground: its climbs count
-    air = merged
-    if getattr(scenario, "terrain", None) is not None:
-        air = flown(merged, scenario.terrain).merged()
+    air = scenario.ground.flown(merged)
+    if air is not merged:
+        air = air.merged()
     length = air.length_m
     turns = float(turn_angles(air.points).sum())
     tau = completion_time(length, turns, uav.speed, uav.rotation_rate)

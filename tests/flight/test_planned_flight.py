@@ -234,13 +234,13 @@ def test_over_real_ground_the_flight_follows_the_ground(capsys):
     its climbs are in the route and priced."""
     from eaoa.pipeline import compare
     from eaoa.scenario.load import load_scenario
-    from eaoa.terrain.ground import flown, follow_ground
+    from eaoa.terrain.ground import follow_ground
 
     sc = load_scenario("autzen-slope")
     outcome = compare(sc, ["eaoa"], with_coverage=False).outcomes["eaoa"]
     rep = planned_flight(sc, outcome, "m100")
     merged = merge_straight_runs(outcome.flight.airborne)
-    air = flown(merged, sc.terrain)  # the waypoints flown
+    air = sc.ground.flown(merged)  # the waypoints flown
     route = rep.trajectory.route.points + np.array([*outcome.flight.home[:2], 0.0])
     assert route[:, 2].max() == pytest.approx(air.points[:, 2].max())
     planned, _ = follow_ground(merged.points, merged.kinds, sc.terrain)  # the plan's own heights

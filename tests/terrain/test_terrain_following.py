@@ -422,12 +422,11 @@ def test_metrics_over_real_ground_fly_along_it(slope):
     the lifted path's, climbs priced (the frame's path would miss the embankment)."""
     from eaoa.energy import get_model
     from eaoa.metrics import evaluate
-    from eaoa.terrain.ground import flown
 
     sc, comp = slope[:2]
     path = comp.outcomes["eaoa"].result.path
     m = evaluate(path, sc, with_coverage=False)
-    air = flown(path.merged(), sc.terrain)
+    air = sc.ground.flown(path.merged())
     assert m.length_m == pytest.approx(air.merged().length_m)
     assert m.length_m > path.merged().length_m
     model = get_model(sc.energy.model, sc.energy.params)
@@ -446,7 +445,6 @@ def test_the_3d_view_draws_the_flight_over_the_real_ground(slope):
     (its heights = the ground + the planned height), and the ground reaches below home."""
     from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
-    from eaoa.terrain.ground import flown
     from eaoa.viz.view3d import plot_3d
 
     sc, comp = slope[:2]
@@ -456,7 +454,7 @@ def test_the_3d_view_draws_the_flight_over_the_real_ground(slope):
     lines = [c for c in ax.collections if isinstance(c, Line3DCollection)]
     assert len(lines) == 1
     drawn = np.concatenate([np.asarray(s) for s in lines[0]._segments3d])
-    air = flown(result.path, sc.terrain).points
+    air = sc.ground.flown(result.path).points
     assert np.allclose(np.unique(drawn[:, 2].round(6)), np.unique(air[:, 2].round(6)))
     assert ax.get_zlim()[0] < -3.0  # the embankment's foot lies below home
     import matplotlib.pyplot as plt

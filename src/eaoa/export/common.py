@@ -417,9 +417,7 @@ def mission_geodetic(
     proj = _projection(scenario)
     pts = np.asarray(path.points, dtype=float).reshape(-1, 3)
     lon, lat = proj.to_lonlat(pts[:, 0], pts[:, 1])
-    alt_rel = pts[:, 2].copy()
-    if scenario.terrain is not None:
-        alt_rel = alt_rel + scenario.terrain.height(pts[:, 0], pts[:, 1])
+    alt_rel = pts[:, 2] + scenario.ground.height(pts[:, 0], pts[:, 1])
     alt_amsl = float(scenario.home.alt) + alt_rel
     return np.atleast_1d(lon), np.atleast_1d(lat), alt_rel, alt_amsl
 

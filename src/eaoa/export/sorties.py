@@ -38,7 +38,6 @@ from eaoa.flown.predict import fly_flown
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.context import PlanContext
 from eaoa.planners.whole_flight import plan_flight
-from eaoa.terrain.ground import flown
 
 __all__ = [
     "EnergyFn",
@@ -224,10 +223,10 @@ def scenario_energy(scenario) -> EnergyFn:
     ``uav.rotation_rate``."""
     model = get_model(scenario.energy.model, scenario.energy.params)
     speed, omega = float(scenario.uav.speed), float(scenario.uav.rotation_rate)
-    terrain = getattr(scenario, "terrain", None)
+    ground = scenario.ground
 
     def energy(path: Path) -> float:  # over real ground: along the ground (SPEC §16)
-        return float(model.breakdown(flown(path, terrain), speed, omega).total_kj)
+        return float(model.breakdown(ground.flown(path), speed, omega).total_kj)
 
     return energy
 
@@ -242,10 +241,10 @@ def vehicle_energy(scenario, vehicle) -> tuple[EnergyFn, float]:
     home = tuple(float(c) for c in scenario.home_xy)
     speed = float(scenario.uav.speed)
 
-    terrain = getattr(scenario, "terrain", None)
+    ground = scenario.ground
 
     def energy(part: Path) -> float:  # over real ground: along the ground (SPEC §16)
-        pts = flown(part, terrain).points
+        pts = ground.flown(part).points
         return float(predict_path(pts, vehicle=v, home_xy=home, speed=speed).energy_kj)
 
     return energy, float(v.usable_energy_kj) * (1.0 - float(v.reserve_fraction))

@@ -51,7 +51,6 @@ from eaoa.flight.mission import (
 )
 from eaoa.path import Path
 from eaoa.rules import scenario_checker
-from eaoa.terrain.ground import follow_ground
 
 __all__ = ["OVER_HOME_M", "FlownMission", "FlyOptions", "flown_mission"]
 
@@ -179,15 +178,12 @@ def flown_mission(scenario, path: Path, options: FlyOptions | None = None, *, so
         raise UserInputError(f"hold {options.hover_s!r}: must be a time >= 0 s")
     if options.merge:
         path = merge_straight_runs(path)
-    terrain = getattr(scenario, "terrain", None)
-    if terrain is not None and options.follow_ground:
-        pts, kinds = follow_ground(path.points, path.kinds, terrain)
-        path = Path(pts, kinds)
+    ground = scenario.ground
+    if options.follow_ground:
+        path = Path(*ground.follow(path.points, path.kinds))
     xyz = np.asarray(path.points, dtype=float).reshape(-1, 3)
     kinds = np.asarray(path.kinds, dtype=np.int8)
-    alt_rel = xyz[:, 2].copy()
-    if terrain is not None:
-        alt_rel = alt_rel + terrain.height(xyz[:, 0], xyz[:, 1])
+    alt_rel = xyz[:, 2] + ground.height(xyz[:, 0], xyz[:, 1])
     cruise = float(scenario.uav.speed)
     seg = np.full(len(kinds), cruise)
     for kind, v in options.speeds.items():

@@ -232,8 +232,8 @@ def track_from_scenario(scenario, t_s, xyz, waypoint_t_s, **kwargs) -> StreamTra
         raise UserInputError(f"scenario '{scenario.name}' has no origin: add origin: "
                              "{lat, lon, alt} to stream it as MAVLink")
     xyz = np.asarray(xyz, dtype=float)
-    if scenario.terrain is not None and "ground_m" not in kwargs and xyz.ndim == 2:
-        kwargs["ground_m"] = scenario.terrain.height(xyz[:, 0], xyz[:, 1])
+    if not scenario.ground.flat and "ground_m" not in kwargs and xyz.ndim == 2:
+        kwargs["ground_m"] = scenario.ground.height(xyz[:, 0], xyz[:, 1])
     return StreamTrack(t_s=t_s, xyz=xyz, origin_lat=float(origin.lat),
                        origin_lon=float(origin.lon), home_alt_m=float(home.alt),
                        home_xy=tuple(float(v) for v in scenario.home_xy),

@@ -40,7 +40,6 @@ from eaoa.path import Path, SegmentKind
 from eaoa.planners.detour import MARGIN, level_route
 from eaoa.planners.mend import mend
 from eaoa.rules import PathChecker
-from eaoa.terrain.ground import flown
 
 __all__ = ["Flight", "check_home", "flight_figures", "plan_flight", "route_leg"]
 
@@ -267,7 +266,7 @@ def flight_figures(flight: Flight, scenario, scene, model=None) -> dict:
     without obstacles) [m]."""
     uav = scenario.uav
     merged = flight.path.merged()
-    air = flown(merged, getattr(scenario, "terrain", None)).merged()  # along the real ground
+    air = scenario.ground.flown(merged).merged()  # along the real ground
     length = air.length_m
     turns = float(turn_angles(air.points).sum())
     if model is None:

@@ -12,6 +12,7 @@ from typing import Any
 from shapely.geometry import Polygon
 
 from eaoa.scene.solids import Obstacle
+from eaoa.terrain.ground import FLAT_GROUND, FlatGround, Ground
 
 __all__ = ["UAV", "Camera", "EnergySpec", "FrameSpec", "GridSpec", "Origin", "Scenario", "Survey"]
 
@@ -108,11 +109,18 @@ class Scenario:
     #: what the loader found worth a word but not a refusal (SPEC §14), one line each
     warnings: tuple[str, ...] = ()
     #: the real ground (`eaoa.terrain.ground.Ground`, SPEC §16 ``terrain:``): z is then the
-    #: height above the ground below (x, y); None = flat ground at home (SPEC §1)
-    terrain: Any = None
+    #: height above the ground below (x, y); None = flat ground at home (SPEC §1). Ask
+    #: `ground` instead, which is flat ground too.
+    terrain: Ground | None = None
     #: the survey (SPEC §17, `eaoa.survey`): cells, lines, trigger and coverage from the
     #: camera's images; None = the paper's footprint model (SPEC §2)
     survey: Survey | None = None
     #: per OSM source, how many buildings each height rule gave
     #: (`eaoa.terrain.osm.BuildingHeights`; ``plan`` prints them, ``plan --json`` lists them)
     building_heights: tuple[Any, ...] = ()
+
+    @property
+    def ground(self) -> Ground | FlatGround:
+        """The ground the heights stand on: ``terrain``, else the flat ground at home
+        (`eaoa.terrain.ground.FLAT_GROUND`, a null object with the same methods)."""
+        return FLAT_GROUND if self.terrain is None else self.terrain

@@ -48,7 +48,8 @@ from eaoa.path import Path as PlannedPath
 from eaoa.terrain.dtm import fill_nearest
 from eaoa.terrain.local import LocalGrid, grown_bounds
 
-__all__ = ["Ground", "check_over_ground", "load_ground", "shear_sigma"]
+__all__ = ["FLAT_GROUND", "FlatGround", "Ground", "check_over_ground", "follow_ground", "load_ground",
+           "shear_sigma"]
 
 log = logging.getLogger(__name__)
 
@@ -124,6 +125,9 @@ class Ground:
         low = ndimage.minimum_filter(g, size=3, mode="nearest")[1::2, 1::2]
         return low - self.max_slope * grid.res * math.sqrt(2.0) / 4.0
 
+    #: False: a real ground (`FlatGround` is the flat one)
+    flat = False
+
     def lift(self, points: Any, step: float | None = None) -> np.ndarray:
         """The polyline ``points`` (N, 3) of the frame as absolute points [m above the home's
         ground], with vertices added every ``step`` metres of horizontal travel (default: the
@@ -133,6 +137,54 @@ class Ground:
         out = dense.copy()
         out[:, 2] += self.height(dense[:, 0], dense[:, 1])
         return out
+
+    def follow(self, points: Any, kinds: Any) -> tuple[np.ndarray, np.ndarray]:
+        """`follow_ground` over this ground: the vertices (in the frame) and kinds of a path
+        whose straight legs at the absolute heights follow the ground."""
+        return follow_ground(points, kinds, self)
+
+    def flown(self, path: Any) -> Any:
+        """The `eaoa.path.Path` a vehicle flies for ``path`` (in the frame): its absolute points
+        [m above the home's ground] along the ground (`follow`), kinds kept. Length, time and
+        energy (climbs included) of a plan over real ground are those of this path."""
+        if len(path) < 2:
+            return path
+        pts, kinds = self.follow(path.points, path.kinds)
+        pts = pts.copy()
+        pts[:, 2] += self.height(pts[:, 0], pts[:, 1])
+        return PlannedPath(pts, kinds)
+
+
+@dataclass(frozen=True)
+class FlatGround:
+    """The flat ground at home (SPEC §1): `Ground`'s null object, so that callers say
+    ``scenario.ground.height(x, y)`` or ``scenario.ground.flown(path)`` without asking first
+    whether the scenario has a ``terrain:``. Its height is 0 everywhere, a path is flown as
+    planned and the frame's clearance is the real one."""
+
+    max_slope: float = 0.0
+    clearance_factor: float = 1.0
+    flat = True
+
+    def height(self, x: Any, y: Any) -> np.ndarray:
+        """0 [m] at every (x, y)."""
+        return np.zeros(np.broadcast_shapes(np.shape(x), np.shape(y)))
+
+    def lift(self, points: Any, step: float | None = None) -> np.ndarray:
+        """The polyline ``points`` (N, 3) itself (a copy): the frame is the absolute one."""
+        return np.array(points, dtype=float).reshape(-1, 3)
+
+    def follow(self, points: Any, kinds: Any) -> tuple[np.ndarray, np.ndarray]:
+        """The path's own vertices and kinds (copies): straight legs already follow it."""
+        return np.array(points, dtype=float).reshape(-1, 3), np.array(kinds)
+
+    def flown(self, path: Any) -> Any:
+        """``path`` itself: on flat ground the vehicle flies the plan as drawn."""
+        return path
+
+
+#: The flat ground (`Scenario.ground` without a ``terrain:``).
+FLAT_GROUND = FlatGround()
 
 
 def _slope_bound(dtm: np.ndarray, res: float) -> float:
@@ -327,16 +379,3 @@ def follow_ground(
     kept = np.unique(np.concatenate([kept, start]))
     kept_kinds = kinds[np.searchsorted(start, kept[:-1], side="right") - 1]
     return dense[kept], kept_kinds
-
-
-def flown(path: Any, terrain: Ground | None) -> Any:
-    """The `eaoa.path.Path` a vehicle flies for ``path`` (in the frame) over ``terrain``: its
-    absolute points [m above the home's ground] along the ground (`follow_ground`), kinds kept;
-    ``path`` itself on flat ground (None). Length, time and energy (climbs included) of a plan
-    over real ground are those of this path."""
-    if terrain is None or len(path) < 2:
-        return path
-    pts, kinds = follow_ground(path.points, path.kinds, terrain)
-    pts = pts.copy()
-    pts[:, 2] += terrain.height(pts[:, 0], pts[:, 1])
-    return PlannedPath(pts, kinds)

@@ -20,7 +20,7 @@ import numpy as np
 
 from eaoa.errors import UserInputError
 from eaoa.terrain.draw import raster_owners
-from eaoa.terrain.ground import densify, flown
+from eaoa.terrain.ground import densify
 from eaoa.terrain.raster import RasterBlock
 from eaoa.viz.canvas import mpl, new_figure, root_figure
 from eaoa.viz.shapes import footprint_of, polygons
@@ -285,7 +285,7 @@ def _draw_terrain(scenario, ax) -> tuple[list, float]:
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    t = scenario.terrain
+    t = scenario.ground
     x0, y0, x1, y1 = scenario.area.bounds
     X, Y = np.meshgrid(np.linspace(x0, x1, 41), np.linspace(y0, y1, 41))
     Z = t.height(X, Y)
@@ -357,13 +357,13 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
         if not hasattr(ax, "get_zlim"):
             raise UserInputError("plot_3d: ax must be a 3-D axes (projection='3d')")
 
-    terrain = getattr(scenario, "terrain", None)
+    ground = scenario.ground
     z_floor = 0.0
-    if terrain is None:
+    if ground.flat:
         handles: list[Any] = _draw_ground(scenario, ax)
     else:
         handles, z_floor = _draw_terrain(scenario, ax)
-        path = flown(path, terrain)
+        path = ground.flown(path)
     ax.computed_zorder = False  # the draw order is Z_GROUND ... Z_START (see there)
     ext = [np.asarray(scenario.area.bounds)[[0, 1, 0, 2, 3, 2]] * np.array([1, 1, 0, 1, 1, 0])]
     many = len(scenario.obstacles) > MANY_OBSTACLES
@@ -387,9 +387,9 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
             ext.append(e)
         if ob.kind not in kinds_seen:
             kinds_seen.append(ob.kind)
-    if terrain is not None:
-        _lift_faces(target, terrain.height)
-        rise = float(terrain.height(*np.asarray(scenario.area.bounds).reshape(2, 2).T).max())
+    if not ground.flat:
+        _lift_faces(target, ground.height)
+        rise = float(ground.height(*np.asarray(scenario.area.bounds).reshape(2, 2).T).max())
         ext = [e + np.array([0, 0, 0, 0, 0, max(rise, 0.0)]) for e in ext]
     target.flush(ax, edges=not many)
     for kind in kinds_seen:
@@ -422,5 +422,5 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
               fontsize=9, frameon=False)
     if heights is not None:
         cb = fig.colorbar(heights, ax=ax, shrink=0.5, pad=0.08)
-        cb.set_label("cell top [m]" + (" above the ground below" if terrain is not None else ""))
+        cb.set_label("cell top [m]" + (" above the ground below" if not ground.flat else ""))
     return fig
