@@ -89,7 +89,9 @@ class Comparison:
     """Every method's outcome on one scenario, over one phase-1 plan.
 
     ``outcomes`` holds the methods that planned; ``no_plan`` the others, each with the reason
-    it has none (SPEC §14: one method without a plan never costs the others theirs).
+    it has none (SPEC §14: one method without a plan never costs the others theirs);
+    ``context`` the planning context they were planned in, for whatever measures or plans
+    more on the same scene (a given path, a flight online) instead of building it again.
     """
 
     scenario: Scenario
@@ -97,6 +99,7 @@ class Comparison:
     outcomes: dict[str, Outcome]
     no_plan: Mapping[str, str] = field(default_factory=dict)  #: method -> reason (one line)
     order: tuple[str, ...] = ()  #: the methods in the order asked (empty: outcomes, no_plan)
+    context: PlanContext | None = None
 
     @property
     def methods(self) -> list[str]:
@@ -237,7 +240,8 @@ def compare(
         progress("methods", len(names), len(names))
     if not outcomes:
         raise InfeasibleError("; ".join(f"{m}: {why}" for m, why in no_plan.items()))
-    return Comparison(scenario, prepared.coverage, outcomes, no_plan, tuple(names))
+    return Comparison(scenario, prepared.coverage, outcomes, no_plan, tuple(names),
+                      prepared.context)
 
 
 def no_plan_reason(method: str, err: Exception) -> str:

@@ -72,9 +72,10 @@ def path_name(path_file, taken) -> str:
 
 
 def with_path(comparison: Comparison, path, name: str) -> Comparison:
-    """``comparison`` with one more outcome: a given path [m] measured like a method's."""
-    sc = comparison.scenario
-    outcome = measure(PlanContext.build(sc), comparison.coverage, PlanResult(name, path))
+    """``comparison`` with one more outcome: a given path [m] measured like a method's (in the
+    comparison's own context)."""
+    ctx = comparison.context or PlanContext.build(comparison.scenario)
+    outcome = measure(ctx, comparison.coverage, PlanResult(name, path))
     return replace(comparison, outcomes={**comparison.outcomes, name: outcome},
                    order=(*comparison.methods, name))
 
@@ -89,7 +90,9 @@ def plot_plan(out_dir, scenario, methods, *, path_file=None, what=None, progress
     if methods:
         comparison = compare(scenario, methods, progress=progress)
     else:
-        comparison = Comparison(scenario, plan_coverage(scenario), {})
+        ctx = PlanContext.build(scenario)  # phase 1 alone: no method to plan
+        comparison = Comparison(scenario, plan_coverage(scenario, model=ctx.energy), {},
+                                context=ctx)
     if given is not None:
         comparison = with_path(comparison, given, path_name(path_file, comparison.outcomes))
     return comparison, write_pictures(out_dir, comparison, what=what)

@@ -198,7 +198,6 @@ def simulate(scenario, world, *, method: str = "eaoa", camera: CameraSpec | None
     from eaoa.avoidance.objective import model_detour_cost
     from eaoa.flight.vehicle import load_vehicle
     from eaoa.flown.predict import CHECK_VEHICLE, scenario_vehicle
-    from eaoa.planners.context import PlanContext
 
     cam = camera or CameraSpec()
     opt = method_options(method)
@@ -216,7 +215,7 @@ def simulate(scenario, world, *, method: str = "eaoa", camera: CameraSpec | None
         warnings.append(msg)
     route, cmp = _route_of(scenario, method, v)
     grid = cmp.coverage.grid
-    ctx = PlanContext.build(scenario)
+    ctx = cmp.context
     cost = model_detour_cost(ctx.energy, grid.cell_length, scenario.uav.speed,
                              scenario.uav.rotation_rate)
     ss = np.random.SeedSequence([int(seed), 19, 2])
