@@ -317,7 +317,7 @@ def pictures_1km_s(opts: Options) -> float:
     square with 200 obstacles, method eaoa (planning excluded; issue #13: ≤ 5 s)."""
     import tempfile
 
-    from eaoa.export.outputs import write_pictures
+    from eaoa.app.outputs import write_pictures
     from scenarios import square_scenario
 
     comparison = _plan(square_scenario(1000.0, 200, SEED), ["eaoa"])

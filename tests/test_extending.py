@@ -41,6 +41,7 @@ def test_export_format_recipe(module_dir, monkeypatch, tmp_path):
                       for la, lo, al in zip(mission.lat, mission.lon, mission.alt_amsl)]
             return "\\n".join(lines) + "\\n"
     ''')
+    import eaoa.app.export_job  # noqa: F401 - loaded before the registry grows, as in a session
     import eaoa.export as export
 
     # the registry line of the recipe: ExportFormat("toy", ".toy", "Toy text", render_toy)

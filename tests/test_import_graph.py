@@ -156,6 +156,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("eaoa.viz",),
     ("eaoa.webmap",),
     ("eaoa.export",),
+    ("eaoa.app",),  # what plan --out, plot and export write: a plan to its files
     ("eaoa.paper", "eaoa.online"),  # the applications: the paper's experiments, eaoa sim
     ("eaoa.batch",),  # ... and batches of plans or of sim flights
     ("eaoa.cli",),
@@ -246,7 +247,7 @@ def test_the_layer_checks_find_what_breaks_them():
     assert layer_violations([("eaoa.planners.walk", "eaoa.rules", 1, False)]) == []
     assert lazy_violations([("eaoa.metrics", "eaoa.energy", 9, True)])
     assert not lazy_violations([("eaoa.metrics", "eaoa.energy", 9, False)])
-    assert not lazy_violations([("eaoa.export.outputs", "eaoa.viz.figures", 9, True)])
+    assert not lazy_violations([("eaoa.app.outputs", "eaoa.viz.figures", 9, True)])
     assert not lazy_violations([("eaoa.cli.cmd_plan", "eaoa.pipeline", 9, True)])
 
 

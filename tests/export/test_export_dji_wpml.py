@@ -205,7 +205,7 @@ def test_the_sample_drone_is_m3m(sample):
     [
         ({"drone": "phantom4"}, "--drone 'phantom4' is unknown: choose one of m300, m350"),
         ({"drone": "m3e", "payload": "h20"}, "does not fit the Mavic 3E: choose m3e"),
-        ({"payload": "zenmuse"}, "--payload 'zenmuse' is unknown: choose one of h20"),
+        ({"payload": "zenmuse"}, "--camera 'zenmuse' is unknown: choose one of h20"),
         ({"height_mode": "agl"}, "choose one of relativeToStartPoint, EGM96"),
     ],
 )
@@ -482,3 +482,33 @@ def test_enums_written_are_the_references(tmp_path):
     assert tpl.findtext(".//wpml:templateType", namespaces=NS) == "waypoint"
     assert tpl.findtext(".//wpml:heightMode", namespaces=NS) in re.findall(r"`(\w+)`",
                                                                            height_row)
+
+
+def test_cli_camera_names_the_payload_and_payload_is_its_former_name(tmp_path, capsys):
+    """``--camera`` picks the DJI payload enum; ``--payload`` (its former name, kilograms
+    everywhere else) still works with a warning, and both at once are refused, nothing written."""
+    from eaoa.cli.main import main
+
+    def run(*extra):
+        out = tmp_path / f"m{len(list(tmp_path.iterdir()))}.kmz"
+        with pytest.raises(SystemExit) as ex:
+            main(["export", "paper-2", "-f", "dji-wpml", "--drone", "m350", *extra,
+                  "-o", str(out), "-q"])
+        return ex.value.code, capsys.readouterr().err, out
+
+    def payload_enum(kmz):
+        mc = _docs(kmz)["wpmz/template.kml"].find(".//wpml:missionConfig", namespaces=NS)
+        return mc.findtext("wpml:payloadInfo/wpml:payloadEnumValue", namespaces=NS)
+
+    code, err, out = run("--camera", "h30t")
+    assert code == 0, err
+    assert payload_enum(out) == str(PAYLOADS["h30t"]) != str(PAYLOADS[DRONES["m350"].payloads[0]])
+    assert "warning" not in err
+    code, err, former = run("--payload", "h30t")
+    assert code == 0, err
+    assert payload_enum(former) == str(PAYLOADS["h30t"])
+    assert "--payload is now --camera" in err
+    n = len(list(tmp_path.iterdir()))
+    code, err, both = run("--payload", "h30t", "--camera", "h20")
+    assert code == 2 and "former name of --camera" in err and err.count("\n") == 1, err
+    assert not both.exists() and len(list(tmp_path.iterdir())) == n

@@ -11,8 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from eaoa.errors import InfeasibleError, UserInputError
-from eaoa.export.sorties import split_sorties, vertical_then_level
 from eaoa.path import Path, SegmentKind
+from eaoa.planners.sorties import split_sorties, vertical_then_level
 
 HOME = np.array([0.0, 0.0, 0.0])
 
@@ -62,7 +62,7 @@ def test_split_into_sorties_within_the_budget():
 
 def _brute_force_greedy(cov: Path, budget: float) -> list[tuple[int, int]]:
     """The same greedy rule by trying every stop vertex."""
-    from eaoa.export.sorties import _sortie_path
+    from eaoa.planners.sorties import _sortie_path
 
     out, s, n = [], 0, len(cov)
     while s < n - 1:
@@ -85,7 +85,7 @@ def test_matches_a_brute_force_greedy(cols, rows, x0, share):
     cov = boustrophedon(cols, rows, x0)
     whole = simple_energy(split_sorties(cov, HOME, simple_energy, 1e9)[0].path)
     n = len(cov)
-    from eaoa.export.sorties import _sortie_path
+    from eaoa.planners.sorties import _sortie_path
 
     # the smallest budget that lets every single leg be flown from home
     floor = max(simple_energy(_sortie_path(cov, s, s + 1, HOME, vertical_then_level))
@@ -141,8 +141,8 @@ def test_cli_sorties_fit_the_battery_and_resume_where_the_last_stopped(paper2_so
     from qgc_rules import plan_errors
 
     from eaoa.export.merge import merge_straight_runs
-    from eaoa.export.sorties import _sortie_path, scenario_energy
     from eaoa.pipeline import compare
+    from eaoa.planners.sorties import _sortie_path, scenario_energy
     from eaoa.scenario.load import load_scenario
 
     out, stdout = paper2_sorties
@@ -154,7 +154,7 @@ def test_cli_sorties_fit_the_battery_and_resume_where_the_last_stopped(paper2_so
     outcome = compare(sc, ["eaoa"]).outcomes["eaoa"]
     flight = getattr(outcome, "flight", None)  # the whole flight's coverage part, when planned
     path = flight.coverage if flight is not None else outcome.result.path
-    from eaoa.export.sorties import whole_flight_planner as _whole_flight_planner
+    from eaoa.planners.sorties import whole_flight_planner as _whole_flight_planner
 
     fly = _whole_flight_planner(sc) if flight is not None else None  # each sortie its flight
     energy = scenario_energy(sc)
@@ -282,14 +282,14 @@ def test_cli_a_sortie_whose_return_leg_hits_an_obstacle_is_refused(tmp_path, mon
     """Each sortie's whole flight — the legs between the sorties and home too — is checked again
     by the independent checker, as planned and as flown: a return leg bent through an obstacle
     (a planner fault) refuses the export with one line, and nothing is written."""
-    import eaoa.cli.cmd_export as cmd_export
+    import eaoa.app.export_job as export_job
     from eaoa.cli.main import main
     from eaoa.scenario.load import load_scenario
 
     sc = load_scenario("paper-2")
     box = np.asarray(sc.obstacles[0].bounds(), dtype=float)  # (xmin, ymin, zmin, xmax, ymax, zmax)
     inside = (box[:3] + box[3:]) / 2
-    real = cmd_export._whole_flight_planner
+    real = export_job.whole_flight_planner
 
     def bent(scenario):
         fly = real(scenario)
@@ -302,7 +302,7 @@ def test_cli_a_sortie_whose_return_leg_hits_an_obstacle_is_refused(tmp_path, mon
 
         return flight
 
-    monkeypatch.setattr(cmd_export, "_whole_flight_planner", bent)
+    monkeypatch.setattr(export_job, "whole_flight_planner", bent)
     out = tmp_path / "m.plan"
     with pytest.raises(SystemExit) as ex:
         main(["export", "paper-2", "-f", "plan", "--battery-kj", "60", "--out", str(out)])

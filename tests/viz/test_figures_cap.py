@@ -10,7 +10,7 @@ import lxml.html
 import pytest
 from PIL import Image
 
-from eaoa.export.outputs import write_pictures
+from eaoa.app.outputs import write_pictures
 from eaoa.viz import figures
 
 

@@ -62,7 +62,7 @@ def plan(
         if defaulted:  # a flight nobody asked for: its caveats stay in the caption, not warnings
             flights = {name: _quiet(rep) for name, rep in flights.items()}
     if out:
-        from eaoa.export.outputs import write_outputs
+        from eaoa.app.outputs import write_outputs
 
         write_outputs(out, result, pictures=not no_pictures)
     if json_out:
@@ -138,14 +138,14 @@ def _vehicle(sc, vehicle: str | None, payload: float | None):
 
 def _sorties(sc, outcome, rep):
     """The sorties ``eaoa export --vehicle`` flies a flight beyond the battery's usable energy
-    less reserve in (`eaoa.export.sorties.vehicle_sorties`, the default export's missions), or
+    less reserve in (`eaoa.flown.sorties.vehicle_sorties`, the default export's missions), or
     None when it fits one battery (or no whole flight is planned); `_with_sorties` names them
     in the battery warning."""
     v = rep.vehicle
     if outcome.flight is None or rep.energy_kj <= v.usable_energy_kj * (1.0 - v.reserve_fraction):
         return None
     from eaoa.errors import InfeasibleError
-    from eaoa.export.sorties import vehicle_sorties
+    from eaoa.flown.sorties import vehicle_sorties
 
     try:
         sorties, _ = vehicle_sorties(sc, outcome.flight.coverage, v, rep.payload_kg)

@@ -43,8 +43,8 @@ def plot(
 
     Example: eaoa plot paper-1 --method all --out pics/ --what top,decisions
     """
+    from eaoa.app.outputs import plot_plan
     from eaoa.cli.common import err_console, progress_bar, quiet_logging
-    from eaoa.export.outputs import plot_plan
 
     quiet_logging()
     methods = method or ([] if path_file else ["eaoa"])

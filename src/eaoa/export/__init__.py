@@ -69,6 +69,7 @@ __all__ = [
     "mission_files",
     "mission_geodetic",
     "render_mission",
+    "resolve_format",
     "sortie_files",
     "validate_options",
 ]
@@ -124,6 +125,27 @@ def format_for_suffix(filename: str | os.PathLike[str]) -> str | None:
     if suffix == ".csv":
         return "csv"  # the plain CSV; Litchi's is chosen with --format litchi
     return next((f.name for f in EXPORT_FORMATS.values() if f.suffix == suffix), None)
+
+
+def resolve_format(fmt: str | None, out: str) -> ExportFormat:
+    """The export format (`EXPORT_FORMATS`, looked up at each call: a format registered later
+    counts): ``fmt`` when given, else the one the suffix of ``out`` names (``-``: none).
+
+    Raises `ExportError` (a `UserInputError`) for an unknown format or a suffix that names none.
+    """
+    if fmt is not None:
+        key = str(fmt).strip().lower().lstrip(".")
+        if key not in EXPORT_FORMATS:
+            raise ExportError(f"--format {fmt!r} is unknown: choose one of "
+                              f"{', '.join(EXPORT_FORMATS)}")
+        return EXPORT_FORMATS[key]
+    found = format_for_suffix(out) if out != "-" else None
+    if found is None:
+        raise ExportError(
+            f"--format is missing and the suffix of --out '{out}' names no format: "
+            f"give --format {'|'.join(EXPORT_FORMATS)}"
+        )
+    return EXPORT_FORMATS[found]
 
 
 def validate_options(fmt: str, options: MissionOptions, scenario: Scenario | None = None) -> None:
@@ -336,8 +358,8 @@ def sortie_files(
     vehicle: str | None = None,
     payload_kg: float | None = None,
 ) -> dict[FsPath, str | bytes]:
-    """The files of a mission flown in sorties (`eaoa.export.sorties.split_sorties`, or
-    `eaoa.export.sorties.vehicle_sorties`' priced sorties, whose flown missions are written as
+    """The files of a mission flown in sorties (`eaoa.planners.sorties.split_sorties`, or
+    `eaoa.flown.sorties.vehicle_sorties`' priced sorties, whose flown missions are written as
     they were priced): one mission per sortie, ``name-sortie-1.ext``, ``name-sortie-2.ext``, ...
     (each split further at the format's waypoint limit: ``name-sortie-1-1.ext``, ...), and
     ``name-sorties.json`` with the vehicle and payload, each sortie's files, coverage vertices,

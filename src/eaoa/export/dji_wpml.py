@@ -144,10 +144,10 @@ def resolve_drone(drone: str | None, payload: str | None) -> tuple[DjiDrone, str
         return d, d.payloads[0]
     pkey = payload.strip().lower()
     if pkey not in PAYLOADS:
-        raise ExportError(f"--payload {payload!r} is unknown: choose one of {', '.join(PAYLOADS)}")
+        raise ExportError(f"--camera {payload!r} is unknown: choose one of {', '.join(PAYLOADS)}")
     if pkey not in d.payloads:
         raise ExportError(
-            f"--payload {payload!r} does not fit the {d.label}: choose {', '.join(d.payloads)}"
+            f"--camera {payload!r} does not fit the {d.label}: choose {', '.join(d.payloads)}"
         )
     return d, pkey
 

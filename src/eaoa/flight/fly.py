@@ -83,7 +83,7 @@ def battery_warnings(energy_kj: float, vehicle: Vehicle, sorties: list[float] | 
     """The warning (one line, or none) for a flight of `energy_kj` [kJ] by `vehicle`: more than
     the usable battery energy (it cannot be flown on one battery), or into the reserve.
     `sorties`, the energies [kJ] of the sorties ``eaoa export --vehicle`` splits it into
-    (`eaoa.export.sorties.vehicle_sorties`), names them; else their least number is estimated."""
+    (`eaoa.flown.sorties.vehicle_sorties`), names them; else their least number is estimated."""
     usable = vehicle.usable_energy_kj
     budget = usable * (1.0 - vehicle.reserve_fraction)
     share = 100.0 * energy_kj / usable
