@@ -201,7 +201,8 @@ class EnergyChoicePolicy:
 @dataclass(frozen=True, eq=False)
 class _Way:
     """One candidate way past a run: its label, bypass, the vertices around it, its parent
-    group (the end point of the run before it starts from; None: any), cells left unseen."""
+    group (the end point of the run before it starts from; None: any), cells left unseen, and
+    whether it was found admissible (its polyline, which holds its core, checked: SPEC §8)."""
 
     label: str
     bypass: Bypass
@@ -209,6 +210,7 @@ class _Way:
     after: np.ndarray | None
     group: int | None
     unseen: int
+    admissible: bool = False
 
     def core(self, H: float) -> np.ndarray:
         """What it changes (K, 3): from the path vertex it leaves to the one it rejoins."""
@@ -343,6 +345,7 @@ def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befor
     unseen cells counted."""
     run, checker = st.run, ctx.checker
     found = [(w.label, w.bypass) for w in ways]
+    checked = {id(w.bypass) for w in ways}  # `_checked` found these admissible
     search = _method_targets(st) if not found or any(
         _unseen(run, coverage, bp, H, before, after) for _, bp in found) else tuple(shut)
     every = list(st.proposal.all_targets())
@@ -371,7 +374,7 @@ def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befor
             continue
         seen.add(key)
         out.append(_Way(label, bp, before, after, group,
-                        _unseen(run, coverage, bp, H, before, after)))
+                        _unseen(run, coverage, bp, H, before, after), id(bp) in checked))
     return out
 
 
@@ -536,7 +539,7 @@ def _price_stage(ctx: PlanContext, st: _Step, pts: np.ndarray, ways: list[_Way],
     prev_cores = [w.core(H) for w in prev] if dependent else []
     cores = [w.core(H) for w in ways]
     if as_flown:
-        cores = _as_flown(cores, ctx.checker)
+        cores = _as_flown(cores, ctx.checker, [w.admissible for w in ways])
     for j, w in enumerate(ways):
         core = cores[j]
         c0, c1 = _context_vertices(st, pts, w)
@@ -563,13 +566,15 @@ def _price_stage(ctx: PlanContext, st: _Step, pts: np.ndarray, ways: list[_Way],
     return table
 
 
-def _as_flown(cores: list[np.ndarray], checker) -> list[np.ndarray]:
+def _as_flown(cores: list[np.ndarray], checker, admissible) -> list[np.ndarray]:
     """The ways' cores as the plan will fly them: a core with a leg that breaks SPEC §8 (a leg
     to a phase-1 vertex that `bypass_run` keeps because `mend` can route it) priced with that
     leg mended, as `eaoa.planners.registry.run_method` mends the plan — not straight through
-    the obstacle, which would price it below what is flown."""
+    the obstacle, which would price it below what is flown. The cores of ways found
+    ``admissible`` are flown as drawn (not checked again)."""
     out = list(cores)
-    for j, ok in enumerate(segments_ok_each(checker, cores)):
+    todo = [j for j, ok in enumerate(admissible) if not ok]
+    for j, ok in zip(todo, segments_ok_each(checker, [cores[j] for j in todo]), strict=True):
         if not ok.all():
             try:
                 out[j] = mend(Path.from_points(cores[j]), checker)[0].points
