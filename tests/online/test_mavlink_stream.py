@@ -218,6 +218,7 @@ def test_bad_url_is_one_clear_error(url):
 def test_a_planned_flight_streams_with_its_exported_mission():
     """The demo's plan flown by the flight model (SPEC §13), its mission the ``.plan`` export's
     items: each waypoint is reached where its item puts it, in item order, the battery drains."""
+    from eaoa.export import EXPORT_FORMATS
     from eaoa.export.common import MissionOptions, geo_mission
     from eaoa.export.mavlink import mission_items
     from eaoa.flown.predict import planned_flight, planned_mission
@@ -228,8 +229,8 @@ def test_a_planned_flight_streams_with_its_exported_mission():
     sc = load_scenario("demo")
     out = compare(sc, ["eaoa"]).outcomes["eaoa"]
     flown = planned_mission(sc, out.flight)
-    items = mission_items(geo_mission(out.flight.airborne, sc, MissionOptions(), fmt="plan",
-                                      flown=flown))
+    items = mission_items(geo_mission(out.flight.airborne, sc, MissionOptions(),
+                                      fmt=EXPORT_FORMATS["plan"], flown=flown))
     traj = planned_flight(sc, out, vehicle="iris-plus").trajectory
     track = track_from_trajectory(sc, traj, items=items)
     tel = telemetry(track, rate_hz=2.0)

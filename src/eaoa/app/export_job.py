@@ -195,7 +195,7 @@ class ExportJob:
             if req.vehicle is not None:
                 v, payload = scenario_vehicle(sc, req.vehicle, req.payload_kg)
                 priced, budget = vehicle_sorties(sc, coverage, v, payload,
-                                                 fly_options(req.options, key),
+                                                 fly_options(req.options, self.format),
                                                  budget_kj=req.battery_kj, check=check)
                 sorties: list = priced
                 shown = [p.sortie for p in priced]

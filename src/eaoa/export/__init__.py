@@ -28,26 +28,27 @@ or none.
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from collections.abc import Mapping
 from pathlib import Path as FsPath
 from types import MappingProxyType
 from typing import IO, Any
 
 from eaoa.errors import ExportError
+from eaoa.export import dji_wpml, litchi, mavlink
 from eaoa.export.common import (
     ALTITUDE_MODES,
+    ExportFormat,
     GeoMission,
     MissionOptions,
     atomic_write_many,
-    cuts_corners,
     dumps_json,
     geo_mission,
     mission_geodetic,
+    refuse_terrain,
     split_mission,
 )
 from eaoa.export.csv import render_csv
-from eaoa.export.dji_wpml import _check_height_mode, height_mode, render_dji_wpml, resolve_drone
+from eaoa.export.dji_wpml import _check_height_mode, render_dji_wpml, resolve_drone
 from eaoa.export.geojson import render_geojson
 from eaoa.export.kml import render_kml
 from eaoa.export.litchi import LITCHI_MAX_WAYPOINTS, render_litchi
@@ -63,7 +64,6 @@ __all__ = [
     "EXPORT_FORMATS",
     "ExportFormat",
     "MissionOptions",
-    "cuts_corners",
     "export_mission",
     "format_for_suffix",
     "mission_files",
@@ -75,34 +75,24 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True)
-class ExportFormat:
-    """One export format: its name, usual file suffix, renderer and waypoint limit."""
-
-    name: str
-    suffix: str
-    description: str
-    render: Callable[..., str | bytes]  #: ``render(GeoMission, *, method, metrics)``
-    max_waypoints: int | None = None  #: the target app's limit of waypoints in one mission
-
-    @property
-    def binary(self) -> bool:
-        return self.suffix == ".kmz"
-
-
 EXPORT_FORMATS: Mapping[str, ExportFormat] = MappingProxyType(
     {
         f.name: f
         for f in (
-            ExportFormat("dji-wpml", ".kmz", "DJI WPML 1.0.6 KMZ", render_dji_wpml, 65536),
-            ExportFormat(
-                "litchi", ".csv", "Litchi mission CSV", render_litchi, LITCHI_MAX_WAYPOINTS
-            ),
-            ExportFormat("plan", ".plan", "QGroundControl Plan (JSON)", render_plan),
-            ExportFormat("waypoints", ".waypoints", "QGC WPL 110 mission", render_waypoints),
-            ExportFormat("kml", ".kml", "KML 2.2 (Google Earth)", render_kml),
-            ExportFormat("geojson", ".geojson", "GeoJSON (RFC 7946)", render_geojson),
-            ExportFormat("csv", ".csv", "CSV x,y,z,lon,lat,alt", render_csv),
+            ExportFormat("dji-wpml", ".kmz", "DJI WPML 1.0.6 KMZ", render_dji_wpml, 65536,
+                         corners=True, check=dji_wpml.check_options),
+            ExportFormat("litchi", ".csv", "Litchi mission CSV", render_litchi,
+                         LITCHI_MAX_WAYPOINTS, check=litchi.check_options),
+            ExportFormat("plan", ".plan", "QGroundControl Plan (JSON)", render_plan,
+                         corners=True, firmware=True, check=mavlink.check_options),
+            ExportFormat("waypoints", ".waypoints", "QGC WPL 110 mission", render_waypoints,
+                         corners=True, firmware=True, check=mavlink.check_options),
+            ExportFormat("kml", ".kml", "KML 2.2 (Google Earth)", render_kml,
+                         check=refuse_terrain("kml")),
+            ExportFormat("geojson", ".geojson", "GeoJSON (RFC 7946)", render_geojson,
+                         check=refuse_terrain("geojson")),
+            ExportFormat("csv", ".csv", "CSV x,y,z,lon,lat,alt", render_csv,
+                         check=refuse_terrain("csv")),
         )
     }
 )
@@ -155,25 +145,15 @@ def validate_options(fmt: str, options: MissionOptions, scenario: Scenario | Non
     import math
 
     spec = _format(fmt)
-    check_firmware(options.firmware)
-    if spec.name == "dji-wpml" or options.drone is not None or options.payload is not None:
+    check_firmware(options.firmware)  # the options every format reads, named or not
+    if options.drone is not None or options.payload is not None:
         resolve_drone(options.drone, options.payload)
     _check_height_mode(options.height_mode)
     if options.altitude is not None and options.altitude not in ALTITUDE_MODES:
         raise ExportError(f"--altitude {options.altitude!r}: choose one of "
                           f"{', '.join(ALTITUDE_MODES)}")
-    if spec.name == "dji-wpml":
-        height_mode(options)
-    elif options.altitude == "terrain" and spec.name in ("plan", "waypoints") and (
-            options.firmware != "ardupilot"):
-        raise ExportError("--altitude terrain (MAV_FRAME_GLOBAL_TERRAIN_ALT) is for --firmware "
-                          "ardupilot: PX4 missions do not accept the terrain frame")
-    elif options.altitude == "amsl" and spec.name == "litchi":
-        raise ExportError("Litchi has no altitude above mean sea level: use --altitude relative "
-                          "(above take-off) or terrain (above ground)")
-    elif options.altitude == "terrain" and spec.name in ("kml", "geojson", "csv"):
-        raise ExportError(f"--altitude terrain: a {spec.name} file carries heights above home or "
-                          "sea level (the DTM's ground included); use relative or amsl")
+    if spec.check is not None:  # the format's own (`ExportFormat.check`)
+        spec.check(options)
     if options.max_waypoints is not None and int(options.max_waypoints) < 2:
         raise ExportError(
             f"--max-waypoints {options.max_waypoints} cannot be met: a mission needs at least 2 "
@@ -236,10 +216,12 @@ def mission_parts(
     been built (and priced) already, so that it is written as it is."""
     spec = _format(fmt)
     options = options or MissionOptions()
+    if spec.check is not None:  # what the format cannot carry (`validate_options` says so too)
+        spec.check(options)
     # autopilots cut corners: radii and stops that keep the flown path clear (SPEC §13)
-    mission: GeoMission = geo_mission(path, scenario, options, fmt=spec.name, flown=flown)
+    mission: GeoMission = geo_mission(path, scenario, options, fmt=spec, flown=flown)
     parts = split_mission(mission, _limit(spec, options))
-    if spec.name in ("plan", "waypoints"):
+    if spec.firmware:
         parts = _fit_autopilot(mission, parts, options)
     return parts
 

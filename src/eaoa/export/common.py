@@ -24,7 +24,7 @@ from __future__ import annotations
 import json
 import logging
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -46,18 +46,19 @@ __all__ = [
     "ALT_DECIMALS",
     "LATLON_DECIMALS",
     "XYZ_DECIMALS",
+    "ExportFormat",
     "GeoMission",
     "JsonNumber",
     "MissionOptions",
     "atomic_write",
     "atomic_write_many",
-    "cuts_corners",
     "dumps_json",
     "fixed",
     "fly_options",
     "geo_mission",
     "headings_deg",
     "mission_geodetic",
+    "refuse_terrain",
     "split_mission",
 ]
 
@@ -429,38 +430,73 @@ def follows_terrain(options: MissionOptions) -> bool:
         str(options.height_mode).strip().lower() == "realtimefollowsurface")
 
 
-#: the formats whose vehicles cut corners: MAVLink autopilots (acceptance radii, stops as holds)
-#: and DJI WPML (turns damped by the same radii, stops where none is safe)
-CORNER_FORMATS = ("plan", "waypoints", "dji-wpml")
-MAVLINK_FORMATS = ("plan", "waypoints")  #: the formats ``--firmware`` is for
-
-
-def cuts_corners(fmt: str | None) -> bool:
-    """Whether the vehicle flying a mission of format ``fmt`` cuts its corners (`CORNER_FORMATS`:
-    the largest safe corner radius and the stops are part of its flown mission); Litchi missions
-    stop at every waypoint, the others are not flown."""
-    return fmt in CORNER_FORMATS
-
-
-def fly_options(options: MissionOptions, fmt: str | None = None) -> FlyOptions:
+def fly_options(options: MissionOptions, fmt: ExportFormat | None = None) -> FlyOptions:
     """The flight-relevant part of ``options`` for a mission of format ``fmt``
     (`eaoa.flown.mission.FlyOptions`): merging, holds, speeds, ground following, corner radii
-    and stops where the format's vehicle cuts corners (`cuts_corners`), and the firmware for the
-    MAVLink formats (ArduPilot stops below its WPNAV_RADIUS; the others fly as PX4 does)."""
-    firmware = str(options.firmware) if fmt in MAVLINK_FORMATS else "px4"
+    and stops where the format's vehicle cuts corners (`ExportFormat.corners`), and the
+    firmware for the MAVLink formats (`ExportFormat.firmware`: ArduPilot stops below its
+    WPNAV_RADIUS; the others fly as PX4 does)."""
+    firmware = str(options.firmware) if fmt is not None and fmt.firmware else "px4"
     return FlyOptions(merge=bool(options.merge), firmware=firmware,
                       hover_s=float(options.hover_s), speeds=dict(options.speeds),
-                      corners=cuts_corners(fmt), follow_ground=not follows_terrain(options))
+                      corners=fmt is not None and fmt.corners,
+                      follow_ground=not follows_terrain(options))
+
+
+@dataclass(frozen=True)
+class ExportFormat:
+    """One export format: its name, usual file suffix, renderer, waypoint limit and what it can
+    carry.
+
+    Attributes
+    ----------
+    render : ``render(GeoMission, *, method, metrics)`` -> the file's text (bytes for a KMZ)
+    max_waypoints : the target app's limit of waypoints in one mission (None: none)
+    corners : whether the vehicle that flies it cuts corners (MAVLink autopilots: acceptance
+        radii, stops as holds; DJI: turns damped by the same radii, stops where none is safe),
+        so that the largest safe corner radius and the stops are part of its flown mission;
+        Litchi missions stop at every waypoint, the other formats are not flown
+    firmware : whether ``--firmware`` is for it (a MAVLink mission, fitted to the autopilot's
+        mission storage)
+    check : its own rules of `MissionOptions` (`ExportError`), e.g. the height references it
+        can carry; None: no more than every format's
+    """
+
+    name: str
+    suffix: str
+    description: str
+    render: Callable[..., str | bytes]
+    max_waypoints: int | None = None
+    corners: bool = False
+    firmware: bool = False
+    check: Callable[[MissionOptions], None] | None = None
+
+    @property
+    def binary(self) -> bool:
+        return self.suffix == ".kmz"
+
+
+def refuse_terrain(name: str) -> Callable[[MissionOptions], None]:
+    """The rule of a format that holds heights above home or sea level only (``kml``,
+    ``geojson``, ``csv``): ``--altitude terrain`` is refused."""
+
+    def check(options: MissionOptions) -> None:
+        if options.altitude == "terrain":
+            raise ExportError(f"--altitude terrain: a {name} file carries heights above home or "
+                              "sea level (the DTM's ground included); use relative or amsl")
+
+    return check
 
 
 def geo_mission(
     path: Path, scenario: Scenario, options: MissionOptions | None = None, *,
-    fmt: str | None = None, flown: FlownMission | None = None,
+    fmt: ExportFormat | None = None, flown: FlownMission | None = None,
 ) -> GeoMission:
     """Everything the writers need, converted once: the flown mission
     (`eaoa.flown.mission.flown_mission` of ``path`` under ``options``: straight runs merged unless
     ``options.merge`` is False, legs cut along a DTM, holds, speeds, and for a format ``fmt``
-    whose vehicle cuts corners the acceptance radii and stops: `fly_options`) in geographic
+    whose vehicle cuts corners (`ExportFormat.corners`) the acceptance radii and stops:
+    `fly_options`) in geographic
     coordinates, with home and zones. ``flown`` is that mission when it has been built already
     (it is then written as it is). ``hold_s`` is the mission's own hold (``--hover``); the
     MAVLink writer holds at least `eaoa.flight.clearance.STOP_HOLD_S` at the stops, as the

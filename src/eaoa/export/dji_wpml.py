@@ -252,6 +252,14 @@ def _heights(mission: GeoMission, mode: str) -> tuple[np.ndarray, np.ndarray]:
     return amsl, amsl + geoid_undulation_m(mission.lon, mission.lat)
 
 
+def check_options(options: Any) -> None:
+    """DJI WPML's rules of `eaoa.export.common.MissionOptions` (`ExportError`): a drone and
+    payload of DJI's enum tables that fit each other, a height mode that agrees with
+    ``altitude`` and that the drone can fly."""
+    resolve_drone(options.drone, options.payload)
+    height_mode(options)
+
+
 def template_height_mode(mode: str) -> str:
     """The template's ``heightMode`` for the wayline's mode: DJI applies
     ``realTimeFollowSurface`` to mapping templates only, so a ``waypoint`` template carries

@@ -62,15 +62,21 @@ ALTITUDE_ABOVE_TAKEOFF = 0
 ALTITUDE_ABOVE_GROUND = 1
 
 
+def check_options(options) -> None:
+    """Litchi's rule of `eaoa.export.common.MissionOptions` (`ExportError`): heights above
+    take-off or above the ground, never above sea level."""
+    if options.altitude == "amsl":
+        raise ExportError("Litchi has no altitude above mean sea level: use --altitude relative "
+                          "(above take-off) or terrain (above ground)")
+
+
 def render_litchi(mission: GeoMission, **_: Any) -> str:
     """The CSV text of one Litchi mission (at most `LITCHI_MAX_WAYPOINTS` rows expected)."""
     pitch = mission.options.gimbal_pitch_deg
     gimbal = ("0", "0.0") if pitch is None else (str(GIMBAL_INTERPOLATE), fixed(pitch, 1))
     span = mission.trigger_span()
     dist = "-1.0" if span is None else fixed(mission.photo.trigger_distance_m, 2)
-    if mission.options.altitude == "amsl":
-        raise ExportError("Litchi has no altitude above mean sea level: use --altitude relative "
-                          "(above take-off) or terrain (above ground)")
+    check_options(mission.options)
     above_ground = mission.options.altitude == "terrain"
     alt = mission.alt_agl if above_ground else mission.alt_rel
     mode = str(ALTITUDE_ABOVE_GROUND if above_ground else ALTITUDE_ABOVE_TAKEOFF)

@@ -130,17 +130,24 @@ def _gimbal(firmware: str, pitch: float) -> MissionItem:
     return _do(MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, pitch, 0.0, math.nan, math.nan)
 
 
+def check_options(options) -> None:
+    """The MAVLink formats' rules of `eaoa.export.common.MissionOptions` (`ExportError`): a
+    known firmware, and the terrain frame for ArduPilot only."""
+    check_firmware(options.firmware)
+    if options.altitude == "terrain" and str(options.firmware).strip().lower() != "ardupilot":
+        raise ExportError(
+            "--altitude terrain (MAV_FRAME_GLOBAL_TERRAIN_ALT) is for --firmware ardupilot: "
+            "PX4 missions do not accept the terrain frame; use --altitude relative or amsl"
+        )
+
+
 def altitude_frame(mission: GeoMission) -> tuple[int, np.ndarray]:
     """(MAV_FRAME, altitude per waypoint [m]) of the mission's ``options.altitude``."""
     mode = mission.options.altitude or "relative"
     if mode == "amsl":
         return MAV_FRAME_GLOBAL, mission.alt_amsl
     if mode == "terrain":
-        if mission.options.firmware != "ardupilot":
-            raise ExportError(
-                "--altitude terrain (MAV_FRAME_GLOBAL_TERRAIN_ALT) is for --firmware ardupilot: "
-                "PX4 missions do not accept the terrain frame; use --altitude relative or amsl"
-            )
+        check_options(mission.options)
         return MAV_FRAME_GLOBAL_TERRAIN_ALT, mission.alt_agl
     return MAV_FRAME_GLOBAL_RELATIVE_ALT, mission.alt_rel
 
