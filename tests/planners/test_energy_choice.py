@@ -102,9 +102,11 @@ def test_the_guarantee_where_it_once_failed(seed, model):
 #: cut a corner of the sweep (gen-0373-paper-1, +0.22 %); where a frontal method flew a way
 #: the DP never offered: flyover's side of a crown too tall to climb, its leg mended
 #: (gen-0142-ahn-suburb, +1.3 %), eaoa's 2-D route on a run sharing a vertex with the next
-#: (gen-0442-ahn-suburb, +0.4 %)
+#: (gen-0442-ahn-suburb, +0.4 %); and basic-edge's edge on a chained run, its leg mended, never
+#: searched: one cell unseen that basic-edge sees (gen-0747-liechtenstein-farm)
 @pytest.mark.parametrize("name", ["gen-0108-demo", "gen-0007-paper-1", "gen-0373-paper-1",
-                                  "gen-0142-ahn-suburb", "gen-0442-ahn-suburb"])
+                                  "gen-0142-ahn-suburb", "gen-0442-ahn-suburb",
+                                  "gen-0747-liechtenstein-farm"])
 def test_the_guarantee_holds_on_the_plan_as_mended(name):
     data = FsPath(__file__).resolve().parents[1] / "data" / "batch"
     _assert_guarantee(load_scenario(data / f"{name}.yaml"), name)

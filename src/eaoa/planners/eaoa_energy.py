@@ -12,9 +12,9 @@ bypassing methods pass it, and more:
 - the climb over (`flyover`'s target), the 2-D sides of `basic` and the cell edges of
   `basic-edge`, each flown as the walk flies a target (S held across the run: ``direct``,
   ``held`` or ``boxed``, the first admissible, `eaoa.planners.detour`);
-- where no target fits, the best way leaves cells unseen, or none of a frontal method's own
+- where no target fits, the best way leaves cells unseen, or none of a bypassing method's own
   targets at the run (`_method_targets`: `flyover`'s are `basic`'s sides under a crown too
-  tall to climb) has an admissible way, that method's own search (`bypass_run`: a shape whose
+  tall to climb, `basic-edge`'s the cell's edges) has an admissible way, that method's search (`bypass_run`: a shape whose
   only failing legs `mend` can route counts there, priced mended: `_as_flown`) and, where no
   target fits or a method is shut out so, the level route round the footprints (``route-2d``);
 - leaving the run's cells uncovered (``leave``, the walk's `_skip`) — only where no way
@@ -290,16 +290,27 @@ def _best_admissible(jobs: dict[int, tuple[list[_Way], np.ndarray]], checker,
 
 
 def _method_targets(st: _Step) -> tuple[tuple[str, ...], ...]:
-    """The targets each frontal method tries before its 2-D route at this run, by label:
-    `eaoa` and `eaoa-optimal` their window, then `basic`'s sides (the sides alone when the
-    search finds none); `flyover` the climb alone — `basic`'s sides when the obstacles are too
-    tall to fly over, no target at all when none stands on the track."""
+    """The targets each bypassing method tries before its 2-D route at this run, by label, in
+    its order: `eaoa` and `eaoa-optimal` their window, then `basic`'s sides (the sides alone
+    when the search finds none); `flyover` the climb alone — `basic`'s sides when the
+    obstacles are too tall to fly over, no target at all when none stands on the track;
+    `basic` its sides; `basic-edge` the cell's edges, then the sides (on a run its top view
+    sees as the frontal test does; elsewhere the safeguard plans it)."""
     fly = FlyoverPolicy().propose(st.ctx)
-    flyover = ("flyover",) if fly.targets else (
-        ("basic-left", "basic-right") if fly.fallback is not None else ())
-    return (("eaoa", "basic-left", "basic-right"),
-            ("eaoa-optimal", "basic-left", "basic-right"),
-            flyover)
+    sides = ("basic-left", "basic-right")
+    flyover = ("flyover",) if fly.targets else (sides if fly.fallback is not None else ())
+    return (("eaoa", *sides), ("eaoa-optimal", *sides), flyover, sides,
+            ("edge-left", "edge-right", *sides))
+
+
+def _in_order(targets: list[Target], labels: tuple[str, ...]) -> list[Target]:
+    """Those of ``targets`` that ``labels`` names, in a method's order: by the first place of
+    their kind in ``labels`` (a side, an edge or a window; sides and edges nearer first)."""
+    def kind(label: str) -> str:
+        return label.rsplit("-", 1)[0] if label.startswith(("basic-", "edge-")) else label
+
+    kinds = [kind(lab) for lab in labels]
+    return sorted((t for t in targets if t.label in labels), key=lambda t: kinds.index(kind(t.label)))
 
 
 def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict, methods: dict[int, tuple],
@@ -349,11 +360,11 @@ def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befor
     search = _method_targets(st) if not found or any(
         _unseen(run, coverage, bp, H, before, after) for _, bp in found) else tuple(shut)
     every = list(st.proposal.all_targets())
-    for labels in search:  # each such frontal method's targets, in its order
+    for labels in search:  # each such method's targets, in its order
         # the walk's own search, which also keeps a shape whose only failing legs are those
         # to the phase-1 vertices beyond a virtual A/A″ when `mend` can route them: the method
         # flies that (mended: priced so, `_as_flown`) and sees the run's cells
-        mine = [t for t in every if t.label in labels]
+        mine = _in_order(every, labels)
         bp = bypass_run(run, mine, checker, H, st.ctx.in_way, before, after, st.chained)
         if bp is not None and bp.target is not None:
             found.append((bp.target.label, bp))
