@@ -348,18 +348,19 @@ def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict, methods: dic
 def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
             group: int | None, ways: list[_Way],
             shut: Sequence[tuple[str, ...]] = ()) -> list[_Way]:
-    """The ways found, with each frontal method's own search (`bypass_run`) where no target
-    fits, a way found leaves cells unseen or the method is ``shut`` out (none of its targets
-    has an admissible way: `_methods_shut_out`); the level route round the footprints
-    (``route-2d``, a visibility graph: the dearest to build) where no target fits or a method
-    is shut out; and leaving the cells (``leave``) when nothing else does; deduplicated, their
-    unseen cells counted."""
+    """The ways found, with each method's own search (`bypass_run`) where no target fits, a
+    way found leaves cells unseen or the method is ``shut`` out (none of its targets has an
+    admissible way: `_methods_shut_out`); the level route round the footprints (``route-2d``,
+    a visibility graph: the dearest to build) where nothing is found or a shut-out method's
+    search finds nothing either (it flies the route then); and leaving the cells (``leave``)
+    when nothing else does; deduplicated, their unseen cells counted."""
     run, checker = st.run, ctx.checker
     found = [(w.label, w.bypass) for w in ways]
     checked = {id(w.bypass) for w in ways}  # `_checked` found these admissible
     search = _method_targets(st) if not found or any(
         _unseen(run, coverage, bp, H, before, after) for _, bp in found) else tuple(shut)
     every = list(st.proposal.all_targets())
+    routed = False  # a shut-out method that flies the route
     for labels in search:  # each such method's targets, in its order
         # the walk's own search, which also keeps a shape whose only failing legs are those
         # to the phase-1 vertices beyond a virtual A/A″ when `mend` can route them: the method
@@ -368,7 +369,9 @@ def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befor
         bp = bypass_run(run, mine, checker, H, st.ctx.in_way, before, after, st.chained)
         if bp is not None and bp.target is not None:
             found.append((bp.target.label, bp))
-    if not found or shut:
+        elif labels in shut:
+            routed = True
+    if not found or routed:
         r2 = route_2d(run, checker, H, before, after, st.chained)
         if r2 is not None:
             found.append(("route-2d", r2))
