@@ -488,4 +488,5 @@ def test_the_top_view_draws_the_ground_as_contours(slope):
     assert isinstance(cs, ContourSet) and len(cs.levels) >= 4
     assert min(cs.levels) <= -4.0 <= 0.0 <= max(cs.levels)  # down the embankment from home
     assert draw_ground_contours(None, sc.area.bounds, ax) is None
+    assert draw_ground_contours(load_scenario("demo").ground, sc.area.bounds, ax) is None
     plt.close(fig)

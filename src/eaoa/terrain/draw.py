@@ -59,11 +59,11 @@ def draw_surface(obstacles: Sequence[Any], ax, *, zorder: float = 2.5, cmap: str
 
 
 def draw_ground_contours(terrain: Any, bounds: Sequence[float], ax, *, zorder: float = 2.6):
-    """Contour lines of the real ground (``terrain:``, `eaoa.terrain.ground.Ground`) over
-    ``bounds`` (xmin, ymin, xmax, ymax) [m], heights above the ground at home, labelled; an
-    interval of 1, 2 or 5 × 10^k m giving about ten lines. Returns the contour set, or None
-    (no terrain, or flat ground)."""
-    if terrain is None:
+    """Contour lines of the ground ``terrain`` (a scenario's ``ground``: `eaoa.terrain.ground.
+    Ground`, or the flat one) over ``bounds`` (xmin, ymin, xmax, ymax) [m], heights above the
+    ground at home, labelled; an interval of 1, 2 or 5 × 10^k m giving about ten lines. Returns
+    the contour set, or None (flat ground, or None)."""
+    if terrain is None or terrain.flat:
         return None
     x0, y0, x1, y1 = bounds
     n = int(min(400, max(50, max(x1 - x0, y1 - y0) / terrain.grid.res)))

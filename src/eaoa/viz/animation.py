@@ -251,7 +251,7 @@ def _background(scenario, xy, planned_xy, unknown, rxy, moving_xy, figsize, dpi,
     ax = fig.add_subplot()
     draw_area(scenario.area, ax)
     draw_surface(scenario.obstacles, ax)
-    draw_ground_contours(getattr(scenario, "terrain", None), scenario.area.bounds, ax)
+    draw_ground_contours(scenario.ground, scenario.area.bounds, ax)
     handles: list = [Line2D([], [], color=TRAIL_COLOR, lw=2.0, label="flown")]
     draw_no_fly_zones(scenario.no_fly_zones, ax)
     draw_obstacles(scenario.obstacles, ax)

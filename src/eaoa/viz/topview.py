@@ -232,7 +232,7 @@ def plot_top_view(scenario, grid=None, results=None, ax=None, *, title: str | No
     # raster sources and a terrain: DTM (SPEC §16): the real surface and the real ground
     if draw_surface(scenario.obstacles, ax):
         handles.append(Patch(facecolor="#c8843a", label="surface height (hillshade)"))
-    if draw_ground_contours(getattr(scenario, "terrain", None), scenario.area.bounds, ax):
+    if draw_ground_contours(scenario.ground, scenario.area.bounds, ax):
         handles.append(Line2D([], [], color="#7a6a4f", lw=0.8, label="ground contours [m]"))
     if draw_no_fly_zones(scenario.no_fly_zones, ax) is not None:
         handles.append(Patch(facecolor=NFZ_FILL, edgecolor=NFZ_COLOR, hatch="///",
