@@ -14,9 +14,10 @@ bypassing methods pass it, and more:
   ``held`` or ``boxed``, the first admissible, `eaoa.planners.detour`);
 - where no target fits, the best way leaves cells unseen, or none of a bypassing method's own
   targets at the run (`_method_targets`: `flyover`'s are `basic`'s sides under a crown too
-  tall to climb, `basic-edge`'s the cell's edges) has an admissible way, that method's search (`bypass_run`: a shape whose
-  only failing legs `mend` can route counts there, priced mended: `_as_flown`) and, where no
-  target fits or a method is shut out so, the level route round the footprints (``route-2d``);
+  tall to climb, `basic-edge`'s the cell's edges) has an admissible way, that method's search
+  (`bypass_run`: a shape whose only failing legs `mend` can route counts there, priced
+  mended: `_as_flown`) and, where nothing is found or a shut-out method's search finds
+  nothing either, the level route round the footprints (``route-2d``);
 - leaving the run's cells uncovered (``leave``, the walk's `_skip`) — only where no way
   that covers them is admissible (coverage comes first, so it could never be taken then).
 
@@ -313,10 +314,11 @@ def _in_order(targets: list[Target], labels: tuple[str, ...]) -> list[Target]:
     return sorted((t for t in targets if t.label in labels), key=lambda t: kinds.index(kind(t.label)))
 
 
-def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict, methods: dict[int, tuple],
-                      checker, H: float) -> dict[int, list[tuple[str, ...]]]:
-    """For the runs settled by their best way alone, the frontal methods (their targets) none
-    of whose targets has an admissible way: such a method flies `bypass_run`'s mendable shape
+def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict,
+                      methods: Sequence[tuple[tuple[str, ...], ...]], checker,
+                      H: float) -> dict[int, list[tuple[str, ...]]]:
+    """For the runs settled by their best way alone, the methods (their targets, ``methods``:
+    each run's `_method_targets`) none of whose targets has an admissible way: such a method flies `bypass_run`'s mendable shape
     or the 2-D route, so both must be candidates too (else it could pass the run more cheaply
     than every candidate). A method whose targets include the best way's is not shut out; for
     the others every way of their targets is checked, all runs in one query (a method with no
@@ -346,18 +348,19 @@ def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict, methods: dic
 
 
 def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
-            group: int | None, ways: list[_Way],
+            group: int | None, ways: list[_Way], methods: tuple[tuple[str, ...], ...],
             shut: Sequence[tuple[str, ...]] = ()) -> list[_Way]:
     """The ways found, with each method's own search (`bypass_run`) where no target fits, a
     way found leaves cells unseen or the method is ``shut`` out (none of its targets has an
     admissible way: `_methods_shut_out`); the level route round the footprints (``route-2d``,
     a visibility graph: the dearest to build) where nothing is found or a shut-out method's
     search finds nothing either (it flies the route then); and leaving the cells (``leave``)
-    when nothing else does; deduplicated, their unseen cells counted."""
+    when nothing else does; deduplicated, their unseen cells counted. ``methods``: the run's
+    `_method_targets`."""
     run, checker = st.run, ctx.checker
     found = [(w.label, w.bypass) for w in ways]
     checked = {id(w.bypass) for w in ways}  # `_checked` found these admissible
-    search = _method_targets(st) if not found or any(
+    search = methods if not found or any(
         _unseen(run, coverage, bp, H, before, after) for _, bp in found) else tuple(shut)
     every = list(st.proposal.all_targets())
     routed = False  # a shut-out method that flies the route
@@ -393,7 +396,7 @@ def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befor
 
 
 def _ways(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before, after,
-          group: int | None) -> list[_Way]:
+          group: int | None, methods: tuple[tuple[str, ...], ...]) -> list[_Way]:
     """Every target's first admissible way past a run from ``before`` (the walk's order),
     then `_finish`."""
     trials = _options(st, ctx, coverage, H, before, after, group)
@@ -408,8 +411,9 @@ def _ways(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before,
             if good and w.label not in found:
                 found[w.label] = w
     ways = [found[lab] for lab in labels if lab in found]
-    shut = [t for t in _method_targets(st) if not set(t) & found.keys()]
-    return _finish(st, ctx, coverage, H, before, after, group, ways, shut if ways else ())
+    shut = [t for t in methods if not set(t) & found.keys()]
+    return _finish(st, ctx, coverage, H, before, after, group, ways, methods,
+                   shut if ways else ())
 
 
 def _skipped(trials: list[_Way], price: np.ndarray, order: np.ndarray, hit: int | None,
@@ -470,8 +474,8 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
                                 np.array([w.unseen for w in trials[k]], dtype=int)))
             jobs[k] = (trials[k], order)
     best_of = _best_admissible({k: j for k, j in jobs.items() if len(j[1])}, checker, H)
-    shut_out = _methods_shut_out(trials, best_of, {k: _method_targets(steps[k]) for k in trials},
-                                 checker, H)
+    methods = [_method_targets(st) for st in steps]  # each run's, once
+    shut_out = _methods_shut_out(trials, best_of, methods, checker, H)
     stages: list[list[_Way]] = []
     prices: list[np.ndarray] = []
     unseen: list[np.ndarray] = []
@@ -487,7 +491,7 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
         if lazy[k]:
             hit, checked = best_of.get(k, (None, 0))
             found = [] if hit is None else [trials[k][hit]]
-            ways = _finish(st, ctx, coverage, H, before, after, None, found,
+            ways = _finish(st, ctx, coverage, H, before, after, None, found, methods[k],
                            shut_out.get(k, ()))
             skipped = _skipped(trials[k], trial_prices[k], jobs[k][1], hit, checked)
         elif st.after_prev and before is not None and prev:
@@ -495,10 +499,10 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
             ends = list(dict.fromkeys(w.end(H) for w in prev))
             ways = []
             for g, e in enumerate(ends):
-                ways += _ways(st, ctx, coverage, H, np.array(e), after, g)
+                ways += _ways(st, ctx, coverage, H, np.array(e), after, g, methods[k])
             parent_group = np.array([ends.index(w.end(H)) for w in prev])
         else:
-            ways = _ways(st, ctx, coverage, H, before, after, None)
+            ways = _ways(st, ctx, coverage, H, before, after, None, methods[k])
         if not ways:
             raise InfeasibleError(f"no admissible way past the blocked cells {_cells(coverage, st.run)}")
         price = _price_stage(ctx, st, pts, ways, prev, dependent[k],
