@@ -291,8 +291,8 @@ def test_cli_a_sortie_whose_return_leg_hits_an_obstacle_is_refused(tmp_path, mon
     inside = (box[:3] + box[3:]) / 2
     real = export_job.whole_flight_planner
 
-    def bent(scenario):
-        fly = real(scenario)
+    def bent(scenario, ctx=None):
+        fly = real(scenario, ctx)
 
         def flight(part):
             p = fly(part)  # ... return, then the landing's two points above and on home

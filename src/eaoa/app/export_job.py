@@ -34,6 +34,7 @@ from eaoa.flown.predict import flown_trajectory, scenario_vehicle
 from eaoa.flown.sorties import vehicle_sorties
 from eaoa.path import Path
 from eaoa.pipeline import Outcome, compare
+from eaoa.planners.context import PlanContext
 from eaoa.planners.sorties import scenario_energy, split_sorties, whole_flight_planner
 from eaoa.scenario.sanity import missing_home_reason
 from eaoa.scenario.types import Scenario
@@ -141,20 +142,23 @@ class ExportJob:
         if (reason := missing_home_reason(scenario)) is not None:
             raise ExportError(reason)
         validate_options(key, req.options, scenario)
-        outcome = compare(scenario, [req.method], progress=progress).outcomes[req.method]
+        comparison = compare(scenario, [req.method], progress=progress)
+        outcome = comparison.outcomes[req.method]
         if req.sorties:
-            written, lines = self._sorties(scenario, outcome)
+            written, lines = self._sorties(scenario, outcome, comparison.context, quiet)
         else:
-            written, lines = self._mission(scenario, outcome, stream)
+            written, lines = self._mission(scenario, outcome, stream, quiet)
         return ExportReport(
-            scenario, req.method, self.format, tuple(written), () if quiet else tuple(lines),
+            scenario, req.method, self.format, tuple(written), tuple(lines),
             tuple(f"{req.method}: {w}" for w in outcome.result.warnings),
             to_stdout=req.out == "-")
 
-    def _mission(self, sc: Scenario, outcome: Outcome, stream) -> tuple[list, list[str]]:
+    def _mission(self, sc: Scenario, outcome: Outcome, stream,
+                 quiet: bool) -> tuple[list, list[str]]:
         """One mission: the whole flight (SPEC §14: from above home through transit, coverage
         and return to above home; take-off and landing are the formats' own items) when the
-        pipeline plans one, else the coverage path."""
+        pipeline plans one, else the coverage path. The files written, and (unless ``quiet``)
+        the line that says so."""
         req, spec = self.request, self.format
         name, options = req.method, req.options
         metrics = _metrics(outcome)
@@ -167,6 +171,8 @@ class ExportJob:
         else:
             written = export_mission(path, sc, spec.name, req.out, method=name, metrics=metrics,
                                      options=options)
+        if quiet:
+            return written, []
         parts = mission_parts(path, sc, spec.name, options=options)
         n_wp = sum(len(p) for p in parts) - (len(parts) - 1)
         target = "stdout" if req.out == "-" else ", ".join(str(w) for w in written)
@@ -179,12 +185,14 @@ class ExportJob:
                 f"({spec.description})")
         return written, [line]
 
-    def _sorties(self, sc: Scenario, outcome: Outcome) -> tuple[list, list[str]]:
+    def _sorties(self, sc: Scenario, outcome: Outcome, ctx: PlanContext,
+                 quiet: bool) -> tuple[list, list[str]]:
         """The mission split into sorties (SPEC §14), all files or none. With a vehicle each
         sortie is a whole flight (take-off, transit, its part, return, landing) whose flown
         mission — the one its file holds — the vehicle's flight model prices within its usable
         battery less reserve (`vehicle_sorties`); else the scenario's energy model prices
-        home → climb → part → level → home (or the whole flight, when the pipeline plans one)."""
+        home → climb → part → level → home (or the whole flight, when the pipeline plans one).
+        ``ctx`` is the plan's context (its checker and model fly the sorties' legs)."""
         req, key = self.request, self.format.name
         flight = outcome.flight
         coverage = flight.coverage if flight is not None else outcome.result.path
@@ -196,14 +204,14 @@ class ExportJob:
                 v, payload = scenario_vehicle(sc, req.vehicle, req.payload_kg)
                 priced, budget = vehicle_sorties(sc, coverage, v, payload,
                                                  fly_options(req.options, self.format),
-                                                 budget_kj=req.battery_kj, check=check)
+                                                 budget_kj=req.battery_kj, ctx=ctx, check=check)
                 sorties: list = priced
                 shown = [p.sortie for p in priced]
             else:
                 budget = float(req.battery_kj)
                 if flight is not None:  # each sortie the whole flight of its part, checked
                     sorties = split_sorties(coverage, home, scenario_energy(sc), budget,
-                                            fly=whole_flight_planner(sc), check=check)
+                                            fly=whole_flight_planner(sc, ctx), check=check)
                 else:
                     sorties = split_sorties(coverage, home, scenario_energy(sc), budget,
                                             check=lambda p: check_plan(sc, p))
@@ -214,6 +222,8 @@ class ExportJob:
                              options=req.options, vehicle=req.vehicle, payload_kg=payload)
         atomic_write_many(files)
         names = list(files)
+        if quiet:
+            return names, []
         model = (f"vehicle {req.vehicle}, payload {payload:g} kg" if req.vehicle is not None
                  else "the scenario's energy model")
         plural = "sorties" if len(shown) > 1 else "sortie"
