@@ -231,9 +231,7 @@ def evaluate(
     uav = scenario.uav
     merged = path.merged()
     # over real ground (SPEC §16) the flight is the path along the ground: its climbs count
-    air = scenario.ground.flown(merged)
-    if air is not merged:
-        air = air.merged()
+    air = scenario.ground.flown(merged).merged()
     length = air.length_m
     turns = float(turn_angles(air.points).sum())
     tau = completion_time(length, turns, uav.speed, uav.rotation_rate)
