@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from eaoa.errors import UserInputError
 from eaoa.flight.mission import (
@@ -122,3 +124,79 @@ def test_malformed_wpl_line_is_named(tmp_path):
     p.write_text(WPL_COMMA.replace("\t43,71571\t10,46164\t", "\tnorth\t10,46164\t"))
     with pytest.raises(UserInputError, match="'north' is not a number"):
         read_mission(p)
+
+
+_FIELD = st.one_of(
+    st.integers(-10_000, 10_000).map(str),
+    st.floats(-1e6, 1e6, allow_nan=False).map(repr),
+    st.floats(-90, 90, allow_nan=False).map(lambda v: f"{v:.8f}"),
+    st.floats(-90, 90, allow_nan=False).map(lambda v: f"{v:.5f}".replace(".", ",")),
+    st.sampled_from(["nan", "inf", "-inf", "1e400", "", " 3", "3 ", '"3"', "NA", "null", "0x10",
+                     "1_0", "north"]),
+)
+
+
+_PLAIN = st.one_of(st.floats(-1e6, 1e6, allow_nan=False).map(repr),
+                   st.floats(-90, 90, allow_nan=False).map(lambda v: f"{v:.5f}".replace(".", ",")))
+_ROW = st.one_of(
+    st.tuples(st.lists(st.integers(0, 500).map(str), min_size=4, max_size=4),
+              st.lists(_PLAIN, min_size=8, max_size=8)).map(lambda t: t[0] + t[1]),
+    st.lists(_FIELD, min_size=11, max_size=13),
+)
+
+
+@settings(max_examples=300, deadline=None)
+@given(rows=st.lists(_ROW, min_size=1, max_size=6),
+       sep=st.sampled_from(["\t", " ", "\t\t", "  \t"]), end=st.sampled_from(["\n", "\r\n"]),
+       blank=st.booleans(), arrow=st.booleans())
+def test_fast_wpl_parse_is_the_line_by_line_one(rows, sep, end, blank, arrow):
+    """The one-pass parsers (pyarrow's tab reader, numpy's whitespace parse when pyarrow is
+    missing or refuses) read any body either exactly as the line-by-line reader does, or not
+    at all (the line-by-line reader then names the bad line)."""
+    from eaoa.flight import mission as m
+
+    lines = [sep.join(r) for r in rows]
+    if blank:
+        lines.insert(1, "")
+    body = end.join(lines) + end
+    with pytest.MonkeyPatch.context() as mp:
+        if not arrow:
+            mp.setattr(m, "_tab_table", lambda data: None)
+        fast = m._wpl_table_fast(body)
+    try:
+        slow = m._wpl_rows_slow([ln for ln in body.splitlines() if ln.strip()], "m")
+    except UserInputError:
+        slow = None
+    if fast is not None:
+        assert slow is not None
+        np.testing.assert_array_equal(fast, slow)
+    well_formed = sep == "\t" and all(
+        len(r) == 12 and all(_plain_number(v) for v in r) and all(_plain_number(v, int_only=True)
+                                                                  for v in r[:4])
+        for r in rows)
+    if well_formed:
+        assert fast is not None, "a well-formed tab-separated body takes the one-pass path"
+
+
+@pytest.mark.parametrize("sep", ["\t", " "])
+@pytest.mark.parametrize("arrow", [True, False])
+def test_wpl_items_misaligned_across_lines_are_refused(tmp_path, sep, arrow, monkeypatch):
+    """24 numbers on two lines are not two items when one line has 11 and the other 13."""
+    from eaoa.flight import mission as m
+
+    if not arrow:
+        monkeypatch.setattr(m, "_tab_table", lambda data: None)
+    p = tmp_path / "m.waypoints"
+    p.write_text("QGC WPL 110\n" + sep.join(["0"] * 11) + "\n" + sep.join(["1"] * 13) + "\n")
+    with pytest.raises(UserInputError, match=r"m.waypoints:2: a WPL item has 12 tab-separated "
+                                             r"fields, got 11"):
+        read_mission(p)
+
+
+def _plain_number(v: str, int_only: bool = False) -> bool:
+    try:
+        f = float(v.replace(",", "."))
+    except ValueError:
+        return False
+    return v == v.strip() and not v.startswith('"') and "_" not in v and (
+        not int_only or (math.isfinite(f) and f % 1 == 0))

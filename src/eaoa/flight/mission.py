@@ -126,39 +126,76 @@ def _num(text: str, where: str) -> float:
 
 
 def _wpl_rows_slow(lines: list[str], where: str) -> np.ndarray:
-    """Line by line, naming the first malformed line."""
+    """Line by line, naming the first malformed line. Fields are separated by tabs or any
+    other whitespace (a run of it is one separator), as `_wpl_table_fast` reads them."""
     rows = []
     for n, ln in enumerate(lines, start=2):
-        f = ln.split("\t") if "\t" in ln else ln.split()
+        f = ln.split()
         if len(f) < 12:
             raise UserInputError(f"{where}:{n}: a WPL item has 12 tab-separated fields, got {len(f)}")
         w = f"{where}:{n}"
-        try:
-            ints = [int(f[k]) for k in range(4)]
-        except ValueError:
-            raise UserInputError(f"{w}: index, current, frame and command must be integers") from None
-        rows.append([*ints, *(_num(v, w) for v in f[4:12])])
+        vals = [_num(v, w) for v in f[:12]]
+        if not all(math.isfinite(v) and v % 1 == 0 for v in vals[:4]):
+            raise UserInputError(f"{w}: index, current, frame and command must be integers")
+        rows.append(vals)
     return np.asarray(rows, dtype=float).reshape(-1, 12)
+
+
+def _tab_table(data: str) -> np.ndarray | None:
+    """The (n, 12) float table of tab-separated lines in one multi-column C parse (pyarrow's
+    CSV reader, ~5× numpy's whitespace parse), or None: pyarrow missing, or a line it does not
+    read as 12 plain numbers (no quoting, no null spellings, no empty field)."""
+    try:
+        import pyarrow as pa
+        import pyarrow.csv as pcsv
+    except ImportError:
+        return None
+    names = [f"c{i}" for i in range(12)]
+    try:
+        tb = pcsv.read_csv(
+            pa.py_buffer(data.encode()),
+            read_options=pcsv.ReadOptions(column_names=names, use_threads=False),
+            parse_options=pcsv.ParseOptions(delimiter="\t", quote_char=False),
+            convert_options=pcsv.ConvertOptions(
+                column_types=dict.fromkeys(names, pa.float64()), null_values=[],
+                strings_can_be_null=False),
+        )
+    except (pa.ArrowInvalid, ValueError):
+        return None
+    if tb.num_columns != 12 or any(c.null_count for c in tb.columns):
+        return None
+    return np.column_stack([c.to_numpy() for c in tb.columns]) if tb.num_rows else None
+
+
+def _wpl_table_fast(body: str) -> np.ndarray | None:
+    """The (n, 12) item table of a well-formed WPL body (Mission Planner's comma decimals
+    read as points), or None for the line-by-line path that names the first bad line: tab-
+    separated bodies through `_tab_table`, any other whitespace through numpy's parser."""
+    import warnings
+
+    data = body.replace(",", ".")
+    lines = body.splitlines()
+    n_lines = len(lines) - lines.count("")
+    table = _tab_table(data)
+    if table is None or len(table) != n_lines:
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                flat = np.fromstring(data, sep=" ")
+        except ValueError:  # a token that is not a number
+            return None
+        if flat.size != 12 * n_lines or any(len(ln.split()) != 12 for ln in lines if ln):
+            return None  # (a line of 11 numbers beside one of 13 is not 2 items)
+        table = flat.reshape(-1, 12)
+    with np.errstate(invalid="ignore"):
+        return table if np.all(table[:, :4] % 1 == 0) else None
 
 
 def _parse_wpl(text: str, where: str) -> tuple[np.ndarray, np.ndarray | None]:
     head, _, body = text.lstrip().partition("\n")
     if not head.startswith("QGC WPL"):
         raise UserInputError(f"{where}: not a QGC WPL mission (first line must be 'QGC WPL 110')")
-    table = None
-    if body.strip():
-        import warnings as _w
-
-        try:
-            with _w.catch_warnings():
-                _w.simplefilter("ignore")
-                flat = np.fromstring(body.replace(",", "."), sep=" ")  # fast path: one C parse
-        except ValueError:  # a token that is not a number: the slow path names the line
-            flat = np.zeros(1)
-        lines = body.splitlines()
-        n_lines = len(lines) - lines.count("")
-        if flat.size == 12 * n_lines and np.all(flat.reshape(-1, 12)[:, :4] % 1 == 0):
-            table = flat.reshape(-1, 12)
+    table = _wpl_table_fast(body) if body.strip() else None
     if table is None:
         table = _wpl_rows_slow([ln for ln in body.splitlines() if ln.strip()], where)
     bad = first_non_finite(table)
