@@ -22,7 +22,8 @@ __all__ = ["EXTRAS", "MissingExtraError", "missing_extra_message", "require", "r
 #: holds the two together).
 EXTRAS: dict[str, tuple[str, ...]] = {
     "batch": ("dask", "distributed", "pyarrow"),
-    "flight": ("pymavlink", "pyulog", "gpxpy"),
+    # (pyarrow: WPL missions read in one pass, `eaoa.flight.mission`; numpy's parser without it)
+    "flight": ("pymavlink", "pyulog", "gpxpy", "pyarrow"),
     "terrain": ("rasterio", "laspy", "lazrs", "osmium"),
     "mesh": ("trimesh",),
     "route": ("ortools",),  # phase 1's optimised order of many pieces (eaoa.topview.order)
