@@ -235,3 +235,35 @@ def test_plan_json_lists_the_candidates_and_the_one_taken(tmp_path, capsys):
     assert run["taken"] == taken["label"] and taken["admissible"] is True
     assert {"label", "shape", "price_kj", "unseen_cells", "admissible"} <= set(taken)
     assert out["methods"]["eaoa"]["decisions"][0]["candidates"] == []
+
+
+def test_the_safeguard_reuses_the_walks_of_the_same_job(monkeypatch):
+    """gen-0142-ahn-suburb needs the safeguard (its top-view runs are not the frontal ones):
+    planned beside `basic` and `basic-edge` in one `compare`, each is walked once, and
+    eaoa-energy's plan is the one it makes alone; a context with other options walks anew."""
+    from eaoa.pipeline import prepare
+    from eaoa.planners import walk as walk_module
+    from eaoa.planners.registry import run_method
+
+    sc = load_scenario(FsPath(__file__).resolve().parents[1] / "data" / "batch"
+                       / "gen-0142-ahn-suburb.yaml")
+    alone = compare(sc, ["eaoa-energy"], with_coverage=False).outcomes["eaoa-energy"]
+    walked: list[str] = []
+    real = walk_module.walk
+
+    def counted(ctx, coverage, policy):
+        walked.append(policy.name)
+        return real(ctx, coverage, policy)
+
+    monkeypatch.setattr(walk_module, "walk", counted)
+    res = compare(sc, ["basic", "basic-edge", "eaoa-energy"], with_coverage=False)
+    assert sorted(n for n in walked if n.startswith("basic")) == ["basic", "basic-edge"]
+    np.testing.assert_array_equal(res.outcomes["eaoa-energy"].result.path.points,
+                                  alone.result.path.points)
+    p = prepare(sc)
+    run_method(p.context, p.coverage, "basic")
+    walked.clear()
+    other = p.with_options({"egcpp_node_budget": 1000})
+    run_method(other.context, other.coverage, "basic")
+    run_method(p.context, p.coverage, "basic")
+    assert walked == ["basic"]

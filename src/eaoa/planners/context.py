@@ -49,6 +49,9 @@ class PlanContext:
     checker: PathChecker
     options: Mapping[str, Any] = field(default_factory=dict)
     progress: Progress | None = None
+    #: what one stage computed for another of the same job (`memo`); a context built anew or
+    #: `replace`d (other options) starts empty
+    _memo: dict = field(default_factory=dict, init=False, repr=False)
 
     @classmethod
     def build(
@@ -71,6 +74,19 @@ class PlanContext:
             options=MappingProxyType(merged),
             progress=progress,
         )
+
+    def memo(self, key: str, owners: tuple, compute: Callable[[], Any]) -> Any:
+        """``compute()``, once per context for ``key`` over the objects ``owners`` (looked up
+        by identity and held, so a new object at a reused ``id`` is not mistaken for one of
+        them): e.g. a method's walk, which `eaoa-energy`'s safeguard needs as the method
+        itself does."""
+        slot = (key, *map(id, owners))
+        hit = self._memo.get(slot)
+        if hit is not None and all(a is b for a, b in zip(hit[0], owners, strict=True)):
+            return hit[1]
+        value = compute()
+        self._memo[slot] = (owners, value)
+        return value
 
     def option(self, key: str, default: Any = None) -> Any:
         """A method option (`METHOD_OPTIONS`), or ``default`` when not set."""

@@ -95,8 +95,8 @@ from eaoa.planners.walk import (
     _unseen_cells,
     corridor,
     passed_aside,
-    walk,
     walk_result,
+    walked,
 )
 from eaoa.topview.cell import scenario_cell_size
 from eaoa.topview.types import CoveragePlan
@@ -657,7 +657,7 @@ class EnergyChoicePlanner:
         key = (len(best.uncovered_cells), _path_energy(ctx, flown))
         for policy in _ALL_RIVALS if mended else _TOP_VIEW_RIVALS:
             try:
-                other = walk(ctx, coverage, policy)
+                other = walked(ctx, coverage, policy)
                 k = (len(other.uncovered_cells), _energy_of(ctx, other))
             except InfeasibleError:
                 continue

@@ -22,7 +22,7 @@ from eaoa.planners.mend import mend
 from eaoa.planners.policies import BYPASSING
 from eaoa.planners.runs import cell_obstacle_mask
 from eaoa.planners.types import PlanResult
-from eaoa.planners.walk import TargetPolicy, walk
+from eaoa.planners.walk import TargetPolicy, walked
 from eaoa.topview.costs import edge_costs
 from eaoa.topview.types import CoveragePlan
 
@@ -40,7 +40,7 @@ class WalkPlanner:
         return self.policy.name
 
     def plan(self, ctx: PlanContext, coverage: CoveragePlan) -> PlanResult:
-        return walk(ctx, coverage, self.policy)
+        return walked(ctx, coverage, self.policy)
 
 
 def _grid_inputs(ctx: PlanContext, coverage: CoveragePlan):

@@ -57,7 +57,7 @@ from eaoa.scenario.types import Scenario
 from eaoa.scene.index import Scene
 from eaoa.topview.types import CoveragePlan
 
-__all__ = ["Proposal", "RunContext", "TargetPolicy", "corridor", "walk"]
+__all__ = ["Proposal", "RunContext", "TargetPolicy", "corridor", "walk", "walked"]
 
 #: The note of a run whose 2-D detour was flown instead of the held 3-D bypass.
 CHEAPER_2D_NOTE = "2-D detour flown: cheaper than holding S over the obstacle"
@@ -144,6 +144,12 @@ def corridor(scene: Scene, run: Run, half_width: float, clearance: float) -> tup
     return tuple(
         scene.in_corridor(run.a, run.u, -clearance, run.t_end + clearance, half_width + clearance)
     )
+
+
+def walked(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> PlanResult:
+    """`walk`, once per context, phase-1 plan and policy: `compare` plans ``basic`` and
+    ``basic-edge`` once where ``eaoa-energy``'s safeguard needs them too."""
+    return ctx.memo("walk", (policy, coverage), lambda: walk(ctx, coverage, policy))
 
 
 def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> PlanResult:
