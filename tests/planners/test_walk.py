@@ -141,3 +141,18 @@ def test_mend_reroutes_a_segment_through_an_obstacle():
     assert (mended.kinds == SegmentKind.DETOUR).all()
     clear = Path.from_points([[25, 30, H], [25, 60, H]])
     assert mend(clear, ctx.checker) == (clear, 0)
+
+
+def test_a_proposals_fallback_is_computed_on_first_need_and_once():
+    calls = []
+
+    def later():
+        calls.append(1)
+        return [Target("late", 1.0, H)]
+
+    p = Proposal((Target("first", 0.5, H),), fallback=later)
+    assert next(p.all_targets()).label == "first"
+    assert calls == []  # not needed yet
+    assert [t.label for t in p.all_targets()] == ["first", "late"]
+    assert [t.label for t in p.all_targets()] == ["first", "late"]
+    assert calls == [1]

@@ -59,7 +59,13 @@ def _met(scene, run, offsets, H: float, grow: float, known: set[int]) -> set[int
 
 
 def basic_targets(ctx: RunContext) -> list[Target]:
-    """The two sides of the obstacles in the way, nearer first (ties: left first)."""
+    """The two sides of the obstacles in the way, nearer first (ties: left first); once per
+    run and job (`basic`, `basic-edge` and `eaoa-energy` all need them)."""
+    key = ("basic_targets", ctx.run.key, ctx.in_way, ctx.altitude)
+    return list(ctx.plan.memo(key, (), lambda: tuple(_sides_of(ctx))))
+
+
+def _sides_of(ctx: RunContext) -> list[Target]:
     sc, run, scene = ctx.scenario, ctx.run, ctx.scene
     c = sc.uav.clearance
     grow = c + 0.5 * sc.uav.width + MARGIN

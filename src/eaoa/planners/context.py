@@ -7,7 +7,7 @@ nothing below reaches for a module-level cache or re-reads the scenario's free-f
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Hashable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
@@ -75,11 +75,12 @@ class PlanContext:
             progress=progress,
         )
 
-    def memo(self, key: str, owners: tuple, compute: Callable[[], Any]) -> Any:
-        """``compute()``, once per context for ``key`` over the objects ``owners`` (looked up
-        by identity and held, so a new object at a reused ``id`` is not mistaken for one of
-        them): e.g. a method's walk, which `eaoa-energy`'s safeguard needs as the method
-        itself does."""
+    def memo(self, key: Hashable, owners: tuple, compute: Callable[[], Any]) -> Any:
+        """``compute()``, once per context for ``key`` (a value: e.g. a run's `Run.key`) over
+        the objects ``owners`` (looked up by identity and held, so a new object at a reused
+        ``id`` is not mistaken for one of them): a method's walk, which `eaoa-energy`'s
+        safeguard needs as the method itself does; a run's corridor and `basic`'s sides, the
+        same for every method that meets the run."""
         slot = (key, *map(id, owners))
         hit = self._memo.get(slot)
         if hit is not None and all(a is b for a, b in zip(hit[0], owners, strict=True)):

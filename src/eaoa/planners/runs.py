@@ -53,6 +53,13 @@ class Run:
         return self.last - self.first + 1
 
     @property
+    def key(self) -> tuple:
+        """The run as a value (its visits and track frame): equal for the same run met by two
+        methods' walks, e.g. as a memo key (`eaoa.planners.context.PlanContext.memo`)."""
+        return (self.line, self.first, self.last, self.u.tobytes(), self.a.tobytes(),
+                self.a2.tobytes(), self.a_virtual, self.a2_virtual, self.cell_length)
+
+    @property
     def r(self) -> np.ndarray:
         return np.array([self.u[1], -self.u[0]])
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Protocol
 
 import numpy as np
@@ -95,10 +96,14 @@ class Proposal:
     fallback: Callable[[], Sequence[Target]] | None = None
 
     def all_targets(self) -> Iterator[Target]:
-        """``targets``, then the fallback's, computed on first need."""
+        """``targets``, then the fallback's, computed on first need (once)."""
         yield from self.targets
         if self.fallback is not None:
-            yield from self.fallback()
+            yield from self._later
+
+    @cached_property
+    def _later(self) -> tuple[Target, ...]:
+        return tuple(self.fallback()) if self.fallback is not None else ()
 
 
 class TargetPolicy(Protocol):
@@ -257,7 +262,8 @@ def _steps(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy,
     half_width = 0.5 * coverage.grid.cell_width
     n = len(coverage.path.points)
     spans = [run_vertices(run, coverage.cell_vertex, n) for run in runs]
-    corridors = [corridor(ctx.scene, run, half_width, c) for run in runs]
+    corridors = [ctx.memo(("corridor", run.key, half_width, c), (),
+                          lambda run=run: corridor(ctx.scene, run, half_width, c)) for run in runs]
     blockers = _blockers(ctx.scene, runs, corridors, H, c)
     joined = _joined(runs, spans, ctx.checker, coverage.path.points)
     out = []
