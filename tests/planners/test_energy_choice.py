@@ -106,10 +106,30 @@ def test_the_guarantee_where_it_once_failed(seed, model):
 #: searched: one cell unseen that basic-edge sees (gen-0747-liechtenstein-farm)
 @pytest.mark.parametrize("name", ["gen-0108-demo", "gen-0007-paper-1", "gen-0373-paper-1",
                                   "gen-0142-ahn-suburb", "gen-0442-ahn-suburb",
-                                  "gen-0747-liechtenstein-farm"])
+                                  "gen-0747-liechtenstein-farm", "gen-0207-liechtenstein-farm"])
 def test_the_guarantee_holds_on_the_plan_as_mended(name):
     data = FsPath(__file__).resolve().parents[1] / "data" / "batch"
     _assert_guarantee(load_scenario(data / f"{name}.yaml"), name)
+
+
+def test_the_route_is_a_candidate_where_one_method_flies_it():
+    """gen-0207-liechtenstein-farm: at run (5, 1) no target has an admissible way; `eaoa`'s
+    search finds a shape that `mend` routes, `basic`'s finds none and it flies the level 2-D
+    route. The DP built the route only when no method's search found anything, so its own plan
+    cost 125.2 kJ against basic's 114.8 (and the safeguard flew basic's); with the route among
+    the candidates it costs less than basic's, without the safeguard."""
+    from eaoa.pipeline import prepare
+    from eaoa.planners.eaoa_energy import _energy_of, plan_energy
+    from eaoa.planners.registry import get_planner
+
+    data = FsPath(__file__).resolve().parents[1] / "data" / "batch"
+    p = prepare(load_scenario(data / "gen-0207-liechtenstein-farm.yaml"))
+    ctx, cov = p.context, p.coverage
+    mine = plan_energy(ctx, cov)
+    basic = get_planner("basic").plan(ctx, cov)
+    assert len(mine.uncovered_cells) <= len(basic.uncovered_cells)
+    assert _energy_of(ctx, mine) <= _energy_of(ctx, basic)
+    assert any(c.taken and c.label == "route-2d" for o in mine.runs for c in o.choices)
 
 
 def test_a_way_is_priced_as_it_is_flown():

@@ -16,8 +16,9 @@ bypassing methods pass it, and more:
   targets at the run (`_method_targets`: `flyover`'s are `basic`'s sides under a crown too
   tall to climb, `basic-edge`'s the cell's edges) has an admissible way, that method's search
   (`bypass_run`: a shape whose only failing legs `mend` can route counts there, priced
-  mended: `_as_flown`) and, where nothing is found or a shut-out method's search finds
-  nothing either, the level route round the footprints (``route-2d``);
+  mended: `_as_flown`) and, where a shut-out method's search finds nothing (it flies the
+  route then; where no target fits, every method is shut out), the level route round the
+  footprints (``route-2d``);
 - leaving the run's cells uncovered (``leave``, the walk's `_skip`) — only where no way
   that covers them is admissible (coverage comes first, so it could never be taken then).
 
@@ -328,7 +329,7 @@ def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict,
     for k, ways in trials.items():
         hit = best_of.get(k, (None, 0))[0]
         if hit is None:
-            continue  # no target fits: every method's search and the route are tried anyway
+            continue  # no target fits: `_finish` shuts every method out
         best = ways[hit].label
         open_ = [t for t in methods[k] if best not in t]
         if not open_:
@@ -352,12 +353,16 @@ def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befor
             shut: Sequence[tuple[str, ...]] = ()) -> list[_Way]:
     """The ways found, with each method's own search (`bypass_run`) where no target fits, a
     way found leaves cells unseen or the method is ``shut`` out (none of its targets has an
-    admissible way: `_methods_shut_out`); the level route round the footprints (``route-2d``,
-    a visibility graph: the dearest to build) where nothing is found or a shut-out method's
-    search finds nothing either (it flies the route then); and leaving the cells (``leave``)
+    admissible way: `_methods_shut_out`; every method where no target fits); the level route
+    round the footprints (``route-2d``, a visibility graph: the dearest to build) where
+    nothing is found or a shut-out method's search finds nothing (it flies the route then:
+    gen-0207-liechtenstein-farm, where `eaoa`'s search found a shape and `basic`'s did not,
+    had no route among its candidates before); and leaving the cells (``leave``)
     when nothing else does; deduplicated, their unseen cells counted. ``methods``: the run's
     `_method_targets`."""
     run, checker = st.run, ctx.checker
+    if not ways:  # no target fits: every method is shut out (each flies its search or the route)
+        shut = methods
     found = [(w.label, w.bypass) for w in ways]
     checked = {id(w.bypass) for w in ways}  # `_checked` found these admissible
     search = methods if not found or any(
@@ -412,8 +417,7 @@ def _ways(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, before,
                 found[w.label] = w
     ways = [found[lab] for lab in labels if lab in found]
     shut = [t for t in methods if not set(t) & found.keys()]
-    return _finish(st, ctx, coverage, H, before, after, group, ways, methods,
-                   shut if ways else ())
+    return _finish(st, ctx, coverage, H, before, after, group, ways, methods, shut)
 
 
 def _skipped(trials: list[_Way], price: np.ndarray, order: np.ndarray, hit: int | None,
