@@ -103,10 +103,14 @@ def test_the_guarantee_where_it_once_failed(seed, model):
 #: the DP never offered: flyover's side of a crown too tall to climb, its leg mended
 #: (gen-0142-ahn-suburb, +1.3 %), eaoa's 2-D route on a run sharing a vertex with the next
 #: (gen-0442-ahn-suburb, +0.4 %); and basic-edge's edge on a chained run, its leg mended, never
-#: searched: one cell unseen that basic-edge sees (gen-0747-liechtenstein-farm)
+#: searched: one cell unseen that basic-edge sees (gen-0747-liechtenstein-farm); the route,
+#: flown by one method where another found a shape, never offered (gen-0207-liechtenstein-farm);
+#: a way more than half a cell aside counted as leaving the cells unseen where its legs see
+#: them as the walk counts them (gen-1458-demo +2.2 % against eaoa, gen-1783-paper-1 +0.44 %)
 @pytest.mark.parametrize("name", ["gen-0108-demo", "gen-0007-paper-1", "gen-0373-paper-1",
                                   "gen-0142-ahn-suburb", "gen-0442-ahn-suburb",
-                                  "gen-0747-liechtenstein-farm", "gen-0207-liechtenstein-farm"])
+                                  "gen-0747-liechtenstein-farm", "gen-0207-liechtenstein-farm",
+                                  "gen-1458-demo", "gen-1783-paper-1"])
 def test_the_guarantee_holds_on_the_plan_as_mended(name):
     data = FsPath(__file__).resolve().parents[1] / "data" / "batch"
     _assert_guarantee(load_scenario(data / f"{name}.yaml"), name)

@@ -241,8 +241,10 @@ def _options(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befo
              group: int | None) -> list[_Way]:
     """Every way the targets of a run can be flown (not yet checked), in the walk's order:
     target by target (equal targets once), shape by shape, from both anchors or without them.
-    Their ``unseen`` counts the run's cells when the target is more than half a cell aside
-    (a target's S is held along the run, so that is exact for these shapes)."""
+    Their ``unseen`` is the walk's count (`_unseen`): none within half a cell of the track (S
+    is held across the run's cells); farther aside, the legs to and from S may still pass a
+    cell's centre within half a cell (gen-1458-demo: `eaoa`'s window 8.8 m aside of 7.9 sees
+    both cells, as the walk counts them), so those are measured."""
     run, checker = st.run, ctx.checker
     targets: dict[tuple, Target] = {}
     for t in st.proposal.all_targets():
@@ -250,11 +252,15 @@ def _options(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befo
     extent = _extent(run, checker.scene, st.ctx.in_way)
     options = anchor_options(run)
     half = 0.5 * coverage.grid.cell_width
-    return [_Way(t.label, Bypass(run, shape, t, interior, use_a=use_a, use_a2=use_a2), before,
-                 after, group, run.n if abs(t.s) > half + 1e-9 else 0)
-            for t in targets.values()
-            for shape, interior in _shapes(run, t, extent, checker.clearance)
-            for use_a, use_a2 in options]
+    out = []
+    for t in targets.values():
+        for shape, interior in _shapes(run, t, extent, checker.clearance):
+            for use_a, use_a2 in options:
+                bp = Bypass(run, shape, t, interior, use_a=use_a, use_a2=use_a2)
+                far = abs(t.s) > half + 1e-9
+                out.append(_Way(t.label, bp, before, after, group,
+                                _unseen(run, coverage, bp, H, before, after) if far else 0))
+    return out
 
 
 def _best_admissible(jobs: dict[int, tuple[list[_Way], np.ndarray]], checker,
