@@ -194,6 +194,27 @@ def test_bad_options_are_refused_before_anything(tmp_path, options, message):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        (MissionOptions(hover_s=float("nan")), "--hover nan: must be a time >= 0 s"),
+        (MissionOptions(speeds={int(SegmentKind.TRANSIT): 0.0}),
+         "speed of transit legs 0.0: must be > 0 m/s"),
+        (MissionOptions(altitude="agl"), "--altitude 'agl': choose one of relative, amsl, terrain"),
+    ],
+)
+def test_a_value_no_format_writes_is_one_line_before_planning_and_in_the_writer(
+        tmp_path, options, message):
+    """`MissionOptions.check_values`: the same line before planning (`validate_options`) and
+    from the writer a library caller reaches directly (`export_mission` → `geo_mission`)."""
+    with pytest.raises(ExportError, match=message) as before:
+        validate_options("plan", options)
+    with pytest.raises(ExportError, match=message) as writer:
+        export_mission(make_path(), make_scenario(), "plan", tmp_path / "m.plan", options=options)
+    assert str(before.value) == str(writer.value)
+    assert list(tmp_path.iterdir()) == []
+
+
 # ------------------------------------------------------------------ MAVSDK's own importer
 
 

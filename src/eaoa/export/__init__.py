@@ -36,7 +36,6 @@ from typing import IO, Any
 from eaoa.errors import ExportError
 from eaoa.export import dji_wpml, litchi, mavlink
 from eaoa.export.common import (
-    ALTITUDE_MODES,
     ExportFormat,
     GeoMission,
     MissionOptions,
@@ -98,12 +97,12 @@ EXPORT_FORMATS: Mapping[str, ExportFormat] = MappingProxyType(
 )
 
 
-def _format(fmt: str) -> ExportFormat:
+def _format(fmt: str, unknown: str = "unknown export format {fmt!r}") -> ExportFormat:
+    """The registered format ``fmt`` names (case, spaces and a leading dot ignored); an
+    `ExportError` beginning with ``unknown`` (``{fmt!r}`` filled in) and the choices."""
     key = str(fmt).strip().lower().lstrip(".")
     if key not in EXPORT_FORMATS:
-        raise ExportError(
-            f"unknown export format {fmt!r}: choose one of {', '.join(EXPORT_FORMATS)}"
-        )
+        raise ExportError(f"{unknown.format(fmt=fmt)}: choose one of {', '.join(EXPORT_FORMATS)}")
     return EXPORT_FORMATS[key]
 
 
@@ -124,11 +123,7 @@ def resolve_format(fmt: str | None, out: str) -> ExportFormat:
     Raises `ExportError` (a `UserInputError`) for an unknown format or a suffix that names none.
     """
     if fmt is not None:
-        key = str(fmt).strip().lower().lstrip(".")
-        if key not in EXPORT_FORMATS:
-            raise ExportError(f"--format {fmt!r} is unknown: choose one of "
-                              f"{', '.join(EXPORT_FORMATS)}")
-        return EXPORT_FORMATS[key]
+        return _format(fmt, "--format {fmt!r} is unknown")
     found = format_for_suffix(out) if out != "-" else None
     if found is None:
         raise ExportError(
@@ -142,16 +137,12 @@ def validate_options(fmt: str, options: MissionOptions, scenario: Scenario | Non
     """Check what can be checked before planning (`ExportError` naming the choices): the
     format, the firmware, the DJI drone, payload and height mode, the waypoint limit, overlaps,
     hold time and speeds; with the scenario also the side overlap its grid gives."""
-    import math
-
     spec = _format(fmt)
     check_firmware(options.firmware)  # the options every format reads, named or not
     if options.drone is not None or options.payload is not None:
         resolve_drone(options.drone, options.payload)
     _check_height_mode(options.height_mode)
-    if options.altitude is not None and options.altitude not in ALTITUDE_MODES:
-        raise ExportError(f"--altitude {options.altitude!r}: choose one of "
-                          f"{', '.join(ALTITUDE_MODES)}")
+    options.check_values()
     if spec.check is not None:  # the format's own (`ExportFormat.check`)
         spec.check(options)
     if options.max_waypoints is not None and int(options.max_waypoints) < 2:
@@ -166,11 +157,6 @@ def validate_options(fmt: str, options: MissionOptions, scenario: Scenario | Non
     ):
         if v is not None and not (0.0 <= float(v) < 1.0):
             raise ExportError(f"{name} {v!r}: must be a fraction in [0, 1), e.g. 0.75")
-    if not (math.isfinite(float(options.hover_s)) and float(options.hover_s) >= 0):
-        raise ExportError(f"--hover {options.hover_s!r}: must be a time >= 0 s")
-    for v in options.speeds.values():
-        if v is not None and not (math.isfinite(float(v)) and float(v) > 0):
-            raise ExportError(f"speed {v!r}: must be > 0 m/s")
     if scenario is not None and options.side_overlap is not None:
         photo_plan(scenario, options.front_overlap or 0.0, options.side_overlap)
 

@@ -189,6 +189,20 @@ class MissionOptions:
     max_waypoints: int | None = None
     altitude: str | None = None
 
+    def check_values(self) -> None:
+        """`ExportError` (one line, the option named) for a value no format can write: an
+        unknown altitude mode, a negative or non-finite hold, a speed not > 0. Checked before
+        planning (`eaoa.export.validate_options`) and by `geo_mission` for library callers."""
+        if self.altitude is not None and self.altitude not in ALTITUDE_MODES:
+            raise ExportError(f"--altitude {self.altitude!r}: choose one of "
+                              f"{', '.join(ALTITUDE_MODES)}")
+        if not (math.isfinite(float(self.hover_s)) and float(self.hover_s) >= 0):
+            raise ExportError(f"--hover {self.hover_s!r}: must be a time >= 0 s")
+        for kind, v in self.speeds.items():
+            if v is not None and not (math.isfinite(float(v)) and float(v) > 0):
+                raise ExportError(f"speed of {SegmentKind(kind).name.lower()} legs {v!r}: "
+                                  "must be > 0 m/s")
+
 
 @dataclass(frozen=True, eq=False)
 class GeoMission:
@@ -506,14 +520,7 @@ def geo_mission(
     if len(path) == 0 and flown is None:
         raise ExportError(f"nothing to export: the path of scenario '{scenario.name}' is empty")
     proj = _projection(scenario)
-    if options.altitude is not None and options.altitude not in ALTITUDE_MODES:
-        raise ExportError(f"--altitude {options.altitude!r}: choose one of "
-                          f"{', '.join(ALTITUDE_MODES)}")
-    if not (math.isfinite(float(options.hover_s)) and float(options.hover_s) >= 0):
-        raise ExportError(f"--hover {options.hover_s!r}: must be a time >= 0 s")
-    for kind, v in options.speeds.items():
-        if v is not None and not (math.isfinite(float(v)) and float(v) > 0):
-            raise ExportError(f"speed of {SegmentKind(kind).name.lower()} legs: must be > 0 m/s")
+    options.check_values()
     if flown is None:
         flown = flown_mission(scenario, path, fly_options(options, fmt))
     photo = None
