@@ -291,3 +291,29 @@ def test_the_safeguard_reuses_the_walks_of_the_same_job(monkeypatch):
     run_method(other.context, other.coverage, "basic")
     run_method(p.context, p.coverage, "basic")
     assert walked == ["basic"]
+
+
+@pytest.mark.parametrize("name", ["gen-1458-demo", "gen-1783-paper-1", "gen-0142-ahn-suburb"])
+def test_the_dp_counts_the_cells_a_way_leaves_unseen_as_the_walk_does(name):
+    """Every way the DP ranks (`_options`) leaves unseen exactly the run's cells the walk would
+    count unseen were that way flown (`passed_aside`, as `walk_result` reports them): a way
+    more than half a cell aside whose legs still pass the cells' centres sees them."""
+    from eaoa.pipeline import prepare
+    from eaoa.planners.runs import blocked_runs, blocked_visits
+    from eaoa.planners.walk import _anchor_vertices, _steps, passed_aside
+
+    p = prepare(load_scenario(FsPath(__file__).resolve().parents[1] / "data" / "batch"
+                              / f"{name}.yaml"))
+    ctx, cov = p.context, p.coverage
+    policy = eaoa_energy.EnergyChoicePolicy()
+    H = ctx.scenario.uav.altitude
+    blocked = blocked_visits(cov, ctx.scene, H, ctx.checker.clearance, mode=policy.mode)
+    steps = _steps(ctx, cov, policy, blocked_runs(cov, blocked))
+    anchors = _anchor_vertices(steps, ctx.checker, cov.path.points)
+    far = 0
+    for step, (before, after) in zip(steps, anchors, strict=True):
+        for w in eaoa_energy._options(step, ctx, cov, H, before, after, None):
+            walk_count = int(passed_aside(cov, step.run, w.bypass, H, before, after).sum())
+            assert w.unseen == walk_count, (w.label, w.bypass.shape)
+            far += abs(w.bypass.target.s) > 0.5 * cov.grid.cell_width
+    assert far > 0, "the scene has ways more than half a cell aside"
