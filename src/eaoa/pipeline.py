@@ -18,7 +18,13 @@ from eaoa.metrics import Metrics, evaluate
 from eaoa.planners.context import PlanContext, Progress
 from eaoa.planners.registry import ALL_METHODS, get_planner, run_method
 from eaoa.planners.types import PlanResult
-from eaoa.planners.whole_flight import Flight, check_home, flight_figures, plan_flight
+from eaoa.planners.whole_flight import (
+    Flight,
+    FlightFigures,
+    check_home,
+    flight_figures,
+    plan_flight,
+)
 from eaoa.scenario.sanity import waypoint_warnings
 from eaoa.scenario.types import Scenario
 from eaoa.survey import photo_positions, scenario_survey
@@ -38,7 +44,7 @@ class Outcome:
     min_clearance_m: float | None  #: least distance to any obstacle; None without obstacles [m]
     #: the whole flight home → coverage → home (SPEC §14); None when the scenario has no home
     flight: Flight | None = None
-    flight_figures: dict | None = None  #: `flight_figures` of ``flight`` (None without one)
+    flight_figures: FlightFigures | None = None  #: of ``flight`` (None without one)
 
     def summary(self) -> dict:
         """The per-method object of `eaoa plan --json` (SPEC §10), plus a few extra keys."""
@@ -52,7 +58,7 @@ class Outcome:
             "coverage": m.coverage,
             "min_clearance_m": self.min_clearance_m,
             "uncovered_cells": len(r.uncovered_cells),
-            "flight": None if self.flight_figures is None else dict(self.flight_figures),
+            "flight": None if self.flight_figures is None else self.flight_figures.as_json(),
             # beyond SPEC §10
             "uncovered": [list(c) for c in r.uncovered_cells],
             "cells_covered_ratio": m.cells_covered_ratio,

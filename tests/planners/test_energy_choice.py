@@ -60,10 +60,10 @@ def _assert_guarantee(sc, label: str) -> None:
         return
     mine = res.outcomes["eaoa-energy"]
     u0 = len(mine.result.uncovered_cells)
-    e0 = mine.flight_figures["energy_kj"] if mine.flight_figures else mine.metrics.energy_kj
+    e0 = mine.flight_figures.energy_kj if mine.flight_figures else mine.metrics.energy_kj
     for m, o in res.outcomes.items():
         u = len(o.result.uncovered_cells)
-        e = o.flight_figures["energy_kj"] if o.flight_figures else o.metrics.energy_kj
+        e = o.flight_figures.energy_kj if o.flight_figures else o.metrics.energy_kj
         assert u0 <= u, f"{label}: eaoa-energy leaves {u0} cells unseen, {m} {u}"
         if u0 == u:
             assert e0 <= e * 1.001 + 1e-9, f"{label}: eaoa-energy {e0:.4f} kJ > {m} {e:.4f} kJ"

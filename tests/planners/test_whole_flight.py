@@ -182,7 +182,7 @@ def test_silo_plan_out_writes_the_flight_and_json_figures(tmp_path, capsys):
 def _flight_energy(doc: dict, tmp_path: FsPath, start: str | None) -> float:
     sc = load_scenario(_write(tmp_path, {**doc, "grid": {
         **doc["grid"], **({"start": start} if start else {})}}, f"c-{start}.yaml"))
-    return compare(sc, ["eaoa"]).outcomes["eaoa"].flight_figures["energy_kj"]
+    return compare(sc, ["eaoa"]).outcomes["eaoa"].flight_figures.energy_kj
 
 
 def test_start_corner_chosen_with_the_transit_legs(tmp_path):

@@ -319,7 +319,7 @@ def test_dji_and_litchi_altitude_modes(slope, tmp_path):
     hr = np.array([float(e.text) for e in wl.findall(".//wpml:executeHeight", namespaces=ns)])
     assert len(hr) > len(h) and hr.min() < 15.0 - 3.0  # down the embankment: below 15 m
     # the wayline's distance is the flight's along the ground, as the plan's figures say
-    flight_m = comp.outcomes["eaoa"].flight_figures["length_m"]
+    flight_m = comp.outcomes["eaoa"].flight_figures.length_m
     assert float(wl.findtext(".//wpml:distance", namespaces=ns)) == pytest.approx(flight_m,
                                                                                   rel=5e-3)
     # Litchi: altitudemode 1 (above ground) or 0 (above take-off, over the DTM)

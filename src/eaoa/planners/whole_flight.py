@@ -41,7 +41,7 @@ from eaoa.planners.detour import MARGIN, level_route
 from eaoa.planners.mend import mend
 from eaoa.rules import PathChecker
 
-__all__ = ["Flight", "check_home", "flight_figures", "plan_flight", "route_leg"]
+__all__ = ["Flight", "FlightFigures", "check_home", "flight_figures", "plan_flight", "route_leg"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -260,10 +260,26 @@ def plan_flight(scenario, coverage_path: Path, checker: PathChecker,
     return Flight(Path(pts, kinds), home, start, end)
 
 
-def flight_figures(flight: Flight, scenario, scene, model=None) -> dict:
-    """The ``"flight"`` object of `eaoa plan --json` (SPEC §14): ``length_m`` [m], ``time_s``
-    (Eq. 11) [s], ``energy_kj`` (the scenario's energy model) [kJ], ``min_clearance_m`` (None
-    without obstacles) [m]."""
+@dataclass(frozen=True)
+class FlightFigures:
+    """The whole flight's figures (SPEC §14; the ``"flight"`` object of `eaoa plan --json`):
+    ``length_m`` [m], ``time_s`` (Eq. 11) [s], ``energy_kj`` (the scenario's energy model)
+    [kJ], ``min_clearance_m`` (None without obstacles) [m]."""
+
+    length_m: float
+    time_s: float
+    energy_kj: float
+    min_clearance_m: float | None
+
+    def as_json(self) -> dict:
+        """The ``"flight"`` object of `eaoa plan --json`."""
+        return {"length_m": self.length_m, "time_s": self.time_s, "energy_kj": self.energy_kj,
+                "min_clearance_m": self.min_clearance_m}
+
+
+def flight_figures(flight: Flight, scenario, scene, model=None) -> FlightFigures:
+    """The figures of the whole flight ``flight`` (`FlightFigures`), flown along the real
+    ground and priced by the scenario's energy model (``model``, when the caller has it)."""
     uav = scenario.uav
     merged = flight.path.merged()
     air = scenario.ground.flown(merged).merged()  # along the real ground
@@ -273,9 +289,9 @@ def flight_figures(flight: Flight, scenario, scene, model=None) -> dict:
         model = get_model(scenario.energy.model, scenario.energy.params)
     energy = model.breakdown(air, uav.speed, uav.rotation_rate).total_kj
     clearance = scene.path_clearance(merged.points) if len(scene) else None
-    return {
-        "length_m": float(length),
-        "time_s": float(completion_time(length, turns, uav.speed, uav.rotation_rate)),
-        "energy_kj": float(energy),
-        "min_clearance_m": None if clearance is None else float(clearance),
-    }
+    return FlightFigures(
+        length_m=float(length),
+        time_s=float(completion_time(length, turns, uav.speed, uav.rotation_rate)),
+        energy_kj=float(energy),
+        min_clearance_m=None if clearance is None else float(clearance),
+    )
