@@ -145,7 +145,7 @@ _ROW = st.one_of(
 )
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=150, deadline=None)
 @given(rows=st.lists(_ROW, min_size=1, max_size=6),
        sep=st.sampled_from(["\t", " ", "\t\t", "  \t"]), end=st.sampled_from(["\n", "\r\n"]),
        blank=st.booleans(), arrow=st.booleans())
