@@ -418,7 +418,7 @@ _FLY_CPU: dict[str, float] = {}
 
 @measurement("fly_10k_ms")
 def fly_10k_ms(opts: Options) -> dict[str, float]:
-    """`eaoa fly` on a 10 000-waypoint mission (SPEC §13 target ≤ 50 ms): reading the WPL file,
+    """`eaoa fly` on a 10 000-waypoint mission (SPEC §12 target ≤ 25 ms): reading the WPL file,
     the route, the jerk-limited trajectory, the energy integral and the JSON document, per
     built-in vehicle (pass-through iris-plus, stop-at-waypoints m100). The file is written once.
     Wall time; `fly_10k_cpu_ms` is the same calls' CPU time (comparable on a shared machine)."""
