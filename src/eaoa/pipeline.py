@@ -46,18 +46,26 @@ class Outcome:
     flight: Flight | None = None
     flight_figures: FlightFigures | None = None  #: of ``flight`` (None without one)
 
-    def summary(self) -> dict:
-        """The per-method object of `eaoa plan --json` (SPEC §10), plus a few extra keys."""
+    def metric_values(self) -> dict[str, float | int | None]:
+        """The value of each of `METRIC_COLUMNS` (its key → the metric; coverage as a ratio,
+        the uncovered cells by their count): what the tables show (`shown_metrics`)."""
         m = self.metrics
-        r = self.result
-        out = {
+        return {
             "length_m": m.length_m,
             "turn_deg": m.turn_deg,
             "time_s": m.time_s,
             "energy_kj": m.energy_kj,
             "coverage": m.coverage,
             "min_clearance_m": self.min_clearance_m,
-            "uncovered_cells": len(r.uncovered_cells),
+            "uncovered_cells": len(self.result.uncovered_cells),
+        }
+
+    def summary(self) -> dict:
+        """The per-method object of `eaoa plan --json` (SPEC §10), plus a few extra keys."""
+        m = self.metrics
+        r = self.result
+        out = {
+            **self.metric_values(),
             "flight": None if self.flight_figures is None else self.flight_figures.as_json(),
             # beyond SPEC §10
             "uncovered": [list(c) for c in r.uncovered_cells],

@@ -53,6 +53,11 @@ def test_every_table_column_is_a_key_of_a_methods_summary():
     shown = shown_metrics(summary)
     assert all(v is not None for v in shown.values())
     assert shown["coverage"] == pytest.approx(100.0 * summary["coverage"])
+    # the tables read the typed values (`Outcome.metric_values`): one key per column, the
+    # same figures as the JSON
+    values = outcome.metric_values()
+    assert list(values) == [c.key for c in METRIC_COLUMNS]
+    assert shown_metrics(values) == shown
 
 
 def test_metric_cells_bold_the_best_at_the_highest_coverage_and_dash_what_is_missing():

@@ -32,7 +32,7 @@ def comparison_table(result: Comparison, flights: dict | None = None) -> Table:
         if name in result.no_plan:
             table.add_row(name, "no plan", *([""] * (len(cols) - 2)), style="red")
             continue
-        shown = shown_metrics(result.outcomes[name].summary())
+        shown = shown_metrics(result.outcomes[name].metric_values())
         row = [name, *("—" if shown[c.key] is None else c.fmt.format(shown[c.key])
                        + ("%" if c.key == "coverage" else "") for c in METRIC_COLUMNS)]
         if flights:

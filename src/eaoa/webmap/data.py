@@ -274,7 +274,7 @@ def map_data(comparison, images: Mapping[str, Any] | None = None,
                 else None,
                 "pieces": pieces,
                 "detours": detours,
-                "metrics": shown_metrics(outcome.summary()),
+                "metrics": shown_metrics(outcome.metric_values()),
                 "warnings": [str(w) for w in result.warnings],
             }
         )
