@@ -144,7 +144,7 @@ def flight_model_report(comparison: Comparison, baseline: str,
     from eaoa.flight.vehicle import load_vehicle
 
     speed = float(comparison.scenario.uav.speed)
-    linear = {m: o.summary() for m, o in comparison.outcomes.items()}
+    linear = {m: o.metric_values() for m, o in comparison.outcomes.items()}
     winners = {"scenario_model": {"energy": _winner(linear, "energy_kj"),
                                   "time": _winner(linear, "time_s")}}
     per_vehicle = {}
@@ -168,8 +168,8 @@ def flight_model_report(comparison: Comparison, baseline: str,
     }
 
 
-def _row(summary: dict) -> dict:
-    return {k: summary[k] for k in ("length_m", "turn_deg", "time_s", "energy_kj", "coverage",
+def _row(values: dict) -> dict:
+    return {k: values[k] for k in ("length_m", "turn_deg", "time_s", "energy_kj", "coverage",
                                     "uncovered_cells")}
 
 
@@ -204,7 +204,7 @@ def scenario_report(
     spec = PAPER[key]
     sc = load_scenario(spec.builtin)
     comparison = compare(sc, spec.methods, progress=progress, partial=False)
-    ours = {m: _row(o.summary()) for m, o in comparison.outcomes.items()}
+    ours = {m: _row(o.metric_values()) for m, o in comparison.outcomes.items()}
     paper = {m: row.as_json() for m, row in spec.rows.items()}
     decisions = {"paper": list(spec.decisions), "ours": decisions_of(comparison)}
     if spec.decisions_note:
