@@ -17,7 +17,15 @@ from eaoa.planners.types import BlockTest, Target
 from eaoa.planners.walk import Proposal, RunContext
 from eaoa.topview.cell import scenario_cell_size
 
-__all__ = ["BasicEdgePolicy"]
+__all__ = ["BasicEdgePolicy", "edge_targets"]
+
+
+def edge_targets(ctx: RunContext, sides: list[Target]) -> list[Target]:
+    """The cell's edge (± cell width / 2, at the run's altitude) on each of `basic`'s
+    ``sides``, in their order: ``edge-left`` / ``edge-right``."""
+    half = 0.5 * scenario_cell_size(ctx.scenario)[0]
+    return [Target(f"edge-{t.label.rsplit('-', 1)[-1]}", half if t.s > 0 else -half,
+                   ctx.altitude) for t in sides]
 
 
 @dataclass(frozen=True)
@@ -27,10 +35,4 @@ class BasicEdgePolicy:
 
     def propose(self, ctx: RunContext) -> Proposal:
         sides = basic_targets(ctx)
-        if not sides:
-            return Proposal(())
-        half = 0.5 * scenario_cell_size(ctx.scenario)[0]
-        H = ctx.altitude
-        edges = [Target(f"edge-{t.label.rsplit('-', 1)[-1]}", half if t.s > 0 else -half, H)
-                 for t in sides]
-        return Proposal((*edges, *sides))
+        return Proposal((*edge_targets(ctx, sides), *sides))

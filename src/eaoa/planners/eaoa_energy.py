@@ -64,6 +64,7 @@ from eaoa.errors import InfeasibleError
 from eaoa.frontal.heatmap import heatmap_from_scene
 from eaoa.path import Path
 from eaoa.planners.basic import basic_targets
+from eaoa.planners.basic_edge import edge_targets
 from eaoa.planners.choose import choose
 from eaoa.planners.context import PlanContext
 from eaoa.planners.detour import (
@@ -99,7 +100,6 @@ from eaoa.planners.walk import (
     walk_result,
     walked,
 )
-from eaoa.topview.cell import scenario_cell_size
 from eaoa.topview.types import CoveragePlan
 
 __all__ = ["REGIONS", "EnergyChoicePlanner", "EnergyChoicePolicy", "window_cost"]
@@ -156,12 +156,7 @@ def _region_targets(decision: Decision, cost: CostFn, count: int, H: float) -> l
 def _sides(ctx: RunContext) -> list[Target]:
     """`basic`'s two sides (nearer first) and `basic-edge`'s two cell edges on those sides."""
     sides = basic_targets(ctx)
-    if not sides:
-        return []
-    half = 0.5 * scenario_cell_size(ctx.scenario)[0]
-    edges = [Target(f"edge-{t.label.rsplit('-', 1)[-1]}", half if t.s > 0 else -half, ctx.altitude)
-             for t in sides]
-    return [*sides, *edges]
+    return [*sides, *edge_targets(ctx, sides)]
 
 
 @dataclass(frozen=True)
