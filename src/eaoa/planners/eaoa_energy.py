@@ -249,10 +249,10 @@ def _options(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befo
     half = 0.5 * coverage.grid.cell_width
     out = []
     for t in targets.values():
+        far = abs(t.s) > half + 1e-9
         for shape, interior in _shapes(run, t, extent, checker.clearance):
             for use_a, use_a2 in options:
                 bp = Bypass(run, shape, t, interior, use_a=use_a, use_a2=use_a2)
-                far = abs(t.s) > half + 1e-9
                 out.append(_Way(t.label, bp, before, after, group,
                                 _unseen(run, coverage, bp, H, before, after) if far else 0))
     return out
@@ -320,9 +320,9 @@ def _methods_shut_out(trials: dict[int, list[_Way]], best_of: dict,
                       methods: Sequence[tuple[tuple[str, ...], ...]], checker,
                       H: float) -> dict[int, list[tuple[str, ...]]]:
     """For the runs settled by their best way alone, the methods (their targets, ``methods``:
-    each run's `_method_targets`) none of whose targets has an admissible way: such a method flies `bypass_run`'s mendable shape
-    or the 2-D route, so both must be candidates too (else it could pass the run more cheaply
-    than every candidate). A method whose targets include the best way's is not shut out; for
+    each run's `_method_targets`) none of whose targets has an admissible way: such a method
+    flies `bypass_run`'s mendable shape or the 2-D route, so both must be candidates too (else
+    it could pass the run more cheaply than every candidate). A method whose targets include the best way's is not shut out; for
     the others every way of their targets is checked, all runs in one query (a method with no
     target at all is shut out)."""
     pending: dict[int, list[tuple[str, ...]]] = {}
@@ -359,15 +359,14 @@ def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befor
     nothing is found or a shut-out method's search finds nothing (it flies the route then:
     gen-0207-liechtenstein-farm, where `eaoa`'s search found a shape and `basic`'s did not,
     had no route among its candidates before); and leaving the cells (``leave``)
-    when nothing else does; deduplicated, their unseen cells counted. ``methods``: the run's
-    `_method_targets`."""
+    when nothing else does; deduplicated, their unseen cells counted (``ways``' own counts kept:
+    `_options` counts them as the walk does). ``methods``: the run's `_method_targets`."""
     run, checker = st.run, ctx.checker
     if not ways:  # no target fits: every method is shut out (each flies its search or the route)
         shut = methods
     found = [(w.label, w.bypass) for w in ways]
-    checked = {id(w.bypass) for w in ways}  # `_checked` found these admissible
-    search = methods if not found or any(
-        _unseen(run, coverage, bp, H, before, after) for _, bp in found) else tuple(shut)
+    given = {id(w.bypass): w for w in ways}  # `_checked` found these admissible
+    search = methods if not ways or any(w.unseen for w in ways) else tuple(shut)
     every = list(st.proposal.all_targets())
     routed = False  # a shut-out method that flies the route
     for labels in search:  # each such method's targets, in its order
@@ -396,8 +395,9 @@ def _finish(st: _Step, ctx: PlanContext, coverage: CoveragePlan, H: float, befor
         if key in seen:
             continue
         seen.add(key)
-        out.append(_Way(label, bp, before, after, group,
-                        _unseen(run, coverage, bp, H, before, after), id(bp) in checked))
+        w = given.get(id(bp))
+        unseen = w.unseen if w is not None else _unseen(run, coverage, bp, H, before, after)
+        out.append(_Way(label, bp, before, after, group, unseen, w is not None))
     return out
 
 
