@@ -98,8 +98,7 @@ class Proposal:
     def all_targets(self) -> Iterator[Target]:
         """``targets``, then the fallback's, computed on first need (once)."""
         yield from self.targets
-        if self.fallback is not None:
-            yield from self._later
+        yield from self._later
 
     @cached_property
     def _later(self) -> tuple[Target, ...]:
