@@ -5,7 +5,7 @@ collision is counted against the true world with each solid's own distance (`sce
 from __future__ import annotations
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from .scenes import fly, independent_clearance
@@ -106,6 +106,9 @@ def test_an_obstacle_the_map_has_in_the_wrong_place_is_avoided(tmp_path):
 @settings(max_examples=2, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(x=st.floats(14.0, 30.0), y=st.floats(1.0, 3.0), r=st.floats(0.2, 1.0),
        box=st.booleans(), top=st.floats(6.0, 10.0))
+# braked to a hover past a cell centre, then a detour: it rejoined the plan at that centre,
+# behind it and inside the box, hovered 20 s and gave the mission up
+@example(x=15.25, y=3.0, r=0.875, box=True, top=8.0)
 def test_generated_popups_on_the_path_are_avoided(tmp_path, x, y, r, box, top):
     if box:
         ob = {"type": "box", "x": x, "y": y, "length": 2 * r, "width": 3 * r, "yaw": 20.0,

@@ -68,7 +68,19 @@ def stopping_distance(v: float, vehicle, rate_hz: float) -> float:
     distance flown during one frame of latency [m]."""
     if v <= 1e-6:
         return 0.0
-    return float(_ramp_dist(v, 0.0, vehicle.accel, vehicle.jerk)) + v / rate_hz
+    return _braking(v, vehicle) + v / rate_hz
+
+
+def _braking(v: float, vehicle) -> float:
+    """The S-curve's distance from speed v [m/s] to rest [m] (0 at rest)."""
+    return float(_ramp_dist(v, 0.0, vehicle.accel, vehicle.jerk)) if v > 1e-3 else 0.0
+
+
+def _passed(path: np.ndarray, d: float) -> int:
+    """How many vertices of ``path`` after its first lie less than ``d`` [m] along it: those
+    that a brake over d along the path flies through."""
+    cum = np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))
+    return int(np.searchsorted(cum, d, side="left"))
 
 
 # --------------------------------------------------------------------------- flying a route
@@ -264,8 +276,8 @@ def fly_closed_loop(route: Route, world, onboard: Onboard, vehicle, payload: flo
                     seg_new.tau0 = float(seg_new.tau[k])
                 seg, t_flown = seg_new, t
                 if kind == "brake":
-                    if mode == "plan":
-                        j_saved = j
+                    if mode == "plan":  # the vertices the brake flies through are passed
+                        j_saved = j + _passed(_remaining(plan, j, p), _braking(v, vehicle))
                     mode, hover_since = "brake", t
                 else:
                     plan, mode = new_route, "plan"
@@ -347,7 +359,7 @@ def _decide_frame(onboard, plan, j, frame, p, v, t, hovering, cruise, brake_only
     if brake_only:
         return None
     path = _remaining(plan, j, p)
-    found = onboard.blocked(pts, path, movers, t, v if not hovering else cruise)
+    found = onboard.blocked(pts, path, movers, t, max(v, cruise), v0=v)
     d_stop = stopping_distance(v, vehicle, cam.rate_hz)
 
     def ms() -> float:
@@ -394,13 +406,12 @@ def _lead_in(p: np.ndarray, v: float, heading: np.ndarray, vehicle) -> np.ndarra
 def _brake_route(p, v, heading, ph, vehicle, cruise, path: np.ndarray | None = None) -> Route:
     """From p at speed v to a stop along the remaining planned ``path`` (checked free up to the
     block; an autopilot brakes along its path), else straight on."""
-    d = float(_ramp_dist(v, 0.0, vehicle.accel, vehicle.jerk)) if v > 1e-3 else 0.0
+    d = _braking(v, vehicle)
     if path is not None and len(path) >= 2 and d > 0:
-        L = np.linalg.norm(np.diff(path, axis=0), axis=1)
-        cum = np.concatenate([[0.0], np.cumsum(L)])
-        q, k = path_at(path, d)
-        along = [path[i] for i in range(1, k) if cum[i] < d]
-        ahead = np.vstack([p, *along, q]) if d < cum[-1] else path
+        q, _ = path_at(path, d)
+        along = path[1:1 + _passed(path, d)]
+        length = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
+        ahead = np.vstack([p, along, q]) if d < length else path
     else:
         ahead = np.vstack([p, [p[0] + heading[0] * d, p[1] + heading[1] * d, p[2]]])
     back = _lead_in(p, v, heading, vehicle)
@@ -424,7 +435,7 @@ def _detour(onboard: Onboard, plan: Route, j: int, p, v, heading, t_block, s_t, 
     the vehicle could still stop), to S before the block, S held past it, back onto the plan."""
     vehicle, c, uw = onboard.vehicle, onboard.c, onboard.sc.uav.width
     rt = np.array([heading[1], -heading[0]])
-    d_straight = float(_ramp_dist(v, 0.0, vehicle.accel, vehicle.jerk)) if v > 1e-3 else 0.0
+    d_straight = _braking(v, vehicle)
     t_in = max(t_block - c - MARGIN_M - 0.5 * uw, 0.3)
     # the far side of what blocks: the points within the corridor of the straight track
     near_track = (np.abs(pts.s) < c + uw) & (pts.t >= t_block - 0.5) & (pts.t <= t_block + HOLD_SPAN_M)
@@ -461,7 +472,7 @@ def _detour(onboard: Onboard, plan: Route, j: int, p, v, heading, t_block, s_t, 
     if not bool(onboard.checker.segments_ok(new_pts[:-1], new_pts[1:]).all()):
         return None
     nxt = plan.points[j_old:j_old + 1]
-    if not onboard.movers_clear(np.vstack([new_pts, nxt]), movers, max(v, cruise)):
+    if not onboard.movers_clear(np.vstack([new_pts, nxt]), movers, max(v, cruise), v0=v):
         return None
     back = _lead_in(p, v, heading, vehicle)
     hp = [x for x in (back, *head) if x is not None]

@@ -28,6 +28,7 @@ import numpy as np
 from scipy import ndimage
 
 from eaoa.avoidance.decide import decide
+from eaoa.flight.trajectory import _ramp_dist, _ramp_time
 from eaoa.frontal.frame import make_frame
 from eaoa.frontal.types import Frame, Heatmap
 from eaoa.online.perception import POOL, Points, Track, coarse_points, point_path
@@ -150,9 +151,11 @@ class Onboard:
 
     # -- the block test ----------------------------------------------------------------------
 
-    def blocked(self, pts: Points, path: np.ndarray, movers, t: float, speed: float):
-        """(path distance of the first block or None, its forward t, index mask of the
-        blocking points, mover conflict) on the remaining path."""
+    def blocked(self, pts: Points, path: np.ndarray, movers, t: float, speed: float,
+                v0: float | None = None):
+        """(path distance of the first block, its forward t) on the remaining path, or None;
+        the path flown at ``speed`` from the vehicle's speed ``v0`` (default ``speed``) for
+        the movers."""
         if len(pts.xyz) == 0 or len(path) < 2:
             return None
         need = self.c + pts.pad + MARGIN_M
@@ -179,10 +182,10 @@ class Onboard:
             order = k[np.argsort(arc[k])]
             j = order[MIN_POINTS - 1]
             d_block, t_block = float(arc[j]), float(pts.t[j])
-        # movers: the path sampled in time at the current/cruise speed
+        # movers: the path sampled in time, flown from v0 to the speed
         v = max(speed, 1.0)
         for m in movers:
-            s, pos, bad = self._conflicts(path, m, v)
+            s, pos, bad = self._conflicts(path, m, v, v0=v0)
             if bad.any():
                 i0 = int(np.argmax(bad))
                 if d_block is None or s[i0] < d_block:
@@ -306,10 +309,12 @@ class Onboard:
                 out.append(g)
         return np.vstack(out)
 
-    def _conflicts(self, path: np.ndarray, m: Track, v: float, reach: float | None = None):
-        """(arclength, position, conflict) of the path sampled every ~0.3 m, flown at v: a
-        conflict where the mover's predicted position, at any time within ± `TIME_SLACK_S` of
-        the vehicle's (it slows in corners), comes within clearance + margins."""
+    def _conflicts(self, path: np.ndarray, m: Track, v: float, reach: float | None = None,
+                   v0: float | None = None):
+        """(arclength, position, conflict) of the path sampled every ~0.3 m, flown at v from
+        speed v0 (default v; `arrival`): a conflict where the mover's predicted position, at
+        any time within ± `TIME_SLACK_S` of the vehicle's (it slows in corners), comes within
+        clearance + margins."""
         L = np.linalg.norm(np.diff(path, axis=0), axis=1)
         total = float(min(L.sum(), self.cam.range_m if reach is None else reach))
         s = np.linspace(0.0, total, max(int(total / 0.3), 2))
@@ -317,7 +322,7 @@ class Onboard:
         k = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(L) - 1)
         w = ((s - cum[k]) / np.maximum(L[k], 1e-12))[:, None]
         pos = path[k] + w * (path[k + 1] - path[k])
-        tt = s / v
+        tt = arrival(s, v if v0 is None else v0, v, self.vehicle)
         bad = np.zeros(len(s), dtype=bool)
         dz = np.abs(pos[:, 2] - m.c[2])
         for slack in np.linspace(-TIME_SLACK_S, TIME_SLACK_S, 5):
@@ -326,8 +331,25 @@ class Onboard:
             bad |= (gap < self.c + 2 * MARGIN_M + 0.3) & (dz < m.radius + self.c + 1.0)
         return s, pos, bad
 
-    def movers_clear(self, route_pts: np.ndarray, movers, speed: float) -> bool:
-        """Whether the new path, flown at ``speed``, keeps clear of every mover's prediction."""
+    def movers_clear(self, route_pts: np.ndarray, movers, speed: float,
+                     v0: float | None = None) -> bool:
+        """Whether the new path, flown at ``speed`` from speed ``v0`` (default ``speed``),
+        keeps clear of every mover's prediction."""
         v = max(speed, 1.0)
-        return not any(self._conflicts(route_pts, m, v, reach=3 * self.cam.range_m)[2].any()
+        return not any(self._conflicts(route_pts, m, v, reach=3 * self.cam.range_m, v0=v0)[2].any()
                        for m in movers)
+
+
+def arrival(s: np.ndarray, v0: float, v: float, vehicle) -> np.ndarray:
+    """Time [s] to fly the arclengths ``s`` [m] from speed ``v0`` settling at ``v`` [m/s]: the
+    S-curve speed change of SPEC §13 (its duration and distance exact), at its mean
+    acceleration within it, then at v. From rest this is later than s / v by about half the
+    ramp's duration: a mover crossing the path is met then, not before."""
+    v0 = min(max(float(v0), 0.0), v)
+    if v - v0 < 1e-6:
+        return s / v
+    ramp_t = float(_ramp_time(v - v0, vehicle.accel, vehicle.jerk))
+    ramp_d = float(_ramp_dist(v0, v, vehicle.accel, vehicle.jerk))
+    a = (v - v0) / ramp_t
+    inside = (np.sqrt(v0 * v0 + 2.0 * a * np.minimum(s, ramp_d)) - v0) / a
+    return np.where(s <= ramp_d, inside, ramp_t + (s - ramp_d) / v)
