@@ -118,11 +118,11 @@ def _ahn_patches() -> list[np.ndarray]:
 def dsm_square_scenario(side_m: float, n_obstacles: int, seed: int = 0):
     """`square_scenario`'s square with its ``n_obstacles`` solids replaced by as many real
     surface patches (`_ahn_patches`, drawn with the same seed) centred at the same points, as one
-    raster of PATCH_RES cells turned into prisms (`eaoa.terrain.raster`). Returns
+    raster of PATCH_RES cells turned into prisms (`eaoa.scene.raster`). Returns
     (scenario, number of raster blocks, number of obstacle cells)."""
     import dataclasses
 
-    from eaoa.terrain.raster import HeightGrid, RasterPrisms
+    from eaoa.scene.raster import HeightGrid, RasterPrisms
 
     doc = square_document(side_m, n_obstacles, seed)
     centres = []

@@ -144,7 +144,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
      "eaoa.path", "eaoa.data", "eaoa.methods"),
     ("eaoa", "eaoa.kinematics", "eaoa.survey"),
     ("eaoa.scene", "eaoa.frontal"),  # obstacle solids and their index; phase 2's frontal view
-    ("eaoa.terrain",),  # SPEC §16: sources, ground, raster solids
+    ("eaoa.terrain",),  # SPEC §16: sources and ground
     ("eaoa.flight",),  # physics: vehicle, power, missions, trajectory, logs, calibration
     ("eaoa.energy",),  # the energy models (``flight`` prices a path with eaoa.flight)
     ("eaoa.scenario",),  # the scenario read and checked

@@ -116,7 +116,7 @@ def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool
     lo_s, hi_s = np.minimum(p0, p1), np.maximum(p0, p1)
     near = c + 1.0  # measured exactly below this gap [m]
     for ob in scenario.obstacles:
-        name = f"{ob.kind} {getattr(ob, 'name', '')!r}"
+        name = f"{ob.kind} {ob.name!r}"
         sel = np.flatnonzero(_box_gap(lo_s, hi_s, ob.bounds()) < near)
         if not len(sel):
             continue
@@ -132,7 +132,7 @@ def check_plan(scenario: Scenario, path, *, tol: float = 1e-6, ground_ends: bool
     if scenario.obstacles:
         samples, idx = _samples(p0, p1)
         for ob in scenario.obstacles:
-            name = f"{ob.kind} {getattr(ob, 'name', '')!r}"
+            name = f"{ob.kind} {ob.name!r}"
             sel = np.flatnonzero(_box_gap(samples, samples, ob.bounds()) < near)
             if not len(sel):
                 continue

@@ -10,8 +10,8 @@ import pytest
 
 from eaoa.online.camera import _rays_world, render_depth, sensor
 from eaoa.online.types import CameraSpec
+from eaoa.scene.raster import HeightGrid, RasterPrisms
 from eaoa.scene.solids import Box, Cylinder, Mesh, Palm, Plate, Tree
-from eaoa.terrain.raster import HeightGrid, RasterPrisms
 
 CAM = CameraSpec(80, 60, 87.0, 20.0, 10.0)
 POSE = (np.array([0.0, 0.3, 5.0]), math.radians(8.0))

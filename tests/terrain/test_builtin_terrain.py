@@ -13,7 +13,7 @@ from terrain_helpers import write_scenario
 from eaoa.cli.main import main
 from eaoa.pipeline import compare
 from eaoa.scenario.load import load_scenario
-from eaoa.terrain.raster import RasterBlock
+from eaoa.scene.raster import RasterBlock
 
 REAL = ["ahn-suburb", "liechtenstein-farm", "autzen-stadium"]
 STEP = 0.05  #: sampling step along the path [m]

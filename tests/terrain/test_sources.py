@@ -10,8 +10,8 @@ from terrain_helpers import write_scenario
 
 from eaoa.errors import ScenarioError
 from eaoa.scenario.load import load_scenario
+from eaoa.scene.raster import RasterBlock
 from eaoa.terrain.osm import DEFAULT_HEIGHT_M, building_height, parse_height
-from eaoa.terrain.raster import RasterBlock
 
 
 def _blocks(scenario):

@@ -92,7 +92,7 @@ def test_3d_path_over_buildings_is_drawn_over_them():
 def test_3d_raster_drawn_as_cell_tops_coloured_by_height():
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    from eaoa.terrain.raster import HeightGrid, RasterPrisms
+    from eaoa.scene.raster import HeightGrid, RasterPrisms
     from eaoa.viz.view3d import plot_3d
 
     top = np.zeros((20, 30))
@@ -115,7 +115,7 @@ def test_3d_raster_drawn_as_cell_tops_coloured_by_height():
 
 
 def test_raster_tops_coarsened_past_the_cap():
-    from eaoa.terrain.raster import HeightGrid, RasterPrisms
+    from eaoa.scene.raster import HeightGrid, RasterPrisms
     from eaoa.viz.view3d import raster_tops
 
     top = np.full((40, 40), 6.0)

@@ -26,11 +26,12 @@ from __future__ import annotations
 
 import math
 from functools import lru_cache
-from typing import Any
 
 import numpy as np
 
 from eaoa.online.types import CameraSpec, DepthFrame, Pose
+from eaoa.scene.common import BatchedSolid, ConvexUnion, Obstacle, conforms
+from eaoa.scene.mesh import Mesh
 
 __all__ = ["ray_coefficients", "render", "render_depth", "sensor", "solid_primitives"]
 
@@ -86,21 +87,23 @@ class Primitives:
         return self._embree
 
 
-def solid_primitives(solid: Any) -> Primitives:
-    """The ray-castable parts of a solid of `eaoa.scene.solids` or a raster block (cached on
-    the solid: solids are immutable)."""
+def solid_primitives(solid: Obstacle) -> Primitives:
+    """The ray-castable parts of a solid: a `ConvexUnion`'s parts, a `BatchedSolid`'s boxes (a
+    raster block), a mesh's triangles (cached on the solid: solids are immutable)."""
     cache = solid.__dict__.get("_ray_primitives") if hasattr(solid, "__dict__") else None
     if cache is not None:
         return cache
-    if getattr(solid, "own_geometry", False):  # a raster block: its cells are boxes
-        s = solid.owner.cells(solid.index)
-        prim = Primitives([], [], [], boxes=np.hstack([solid.owner.lo[s], solid.owner.hi[s]]))
-    elif getattr(solid, "kind", "") == "mesh":
-        prim = Primitives([], [], [], triangles=np.asarray(solid._triangles, dtype=float))
-    else:
+    if conforms(solid, ConvexUnion):
         pr, cy, sp = solid.parts()
         prim = Primitives([(np.asarray(xy, dtype=float), float(z0), float(z1)) for xy, z0, z1 in pr],
                           cy, sp)
+    elif conforms(solid, BatchedSolid):  # a raster block: its cells are boxes
+        s = solid.owner.cells(solid.index)
+        prim = Primitives([], [], [], boxes=np.hstack([solid.owner.lo[s], solid.owner.hi[s]]))
+    else:
+        if not isinstance(solid, Mesh):
+            raise TypeError(f"{solid.kind} {solid.name!r}: the depth camera cannot see this solid")
+        prim = Primitives([], [], [], triangles=np.asarray(solid._triangles, dtype=float))
     try:
         object.__setattr__(solid, "_ray_primitives", prim)
     except (AttributeError, TypeError):  # pragma: no cover - slotted objects

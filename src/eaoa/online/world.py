@@ -27,6 +27,7 @@ from eaoa.errors import ScenarioError, UserInputError
 from eaoa.scenario.context import Fail, LoadContext
 from eaoa.scenario.obstacles import OBSTACLE_ADAPTER
 from eaoa.scenario.obstacles import solids as build_solids
+from eaoa.scene.common import BatchedSolid, conforms
 from eaoa.scene.solids import Box
 
 __all__ = ["MovingObstacle", "World", "build_world", "obstacles_of", "read_obstacle_file", "shifted"]
@@ -45,7 +46,7 @@ def reference_xy(solid: Any) -> tuple[float, float]:
 
 def shifted(solid: Any, dx: float, dy: float) -> Any:
     """The same solid moved horizontally by (dx, dy) [m] (raster blocks are returned as they are)."""
-    if (dx == 0.0 and dy == 0.0) or getattr(solid, "own_geometry", False):
+    if (dx == 0.0 and dy == 0.0) or conforms(solid, BatchedSolid):
         return solid
     if isinstance(solid, Box):
         fp = tuple((float(x) + dx, float(y) + dy) for x, y in solid.footprint_xy)

@@ -47,6 +47,7 @@ from eaoa.path import Path, SegmentKind
 from eaoa.planners.runs import Run
 from eaoa.planners.types import BypassShape, Target
 from eaoa.rules import PathChecker
+from eaoa.scene.common import BandFootprint, conforms
 from eaoa.scene.index import Scene
 from eaoa.scene.solids import Box, Cylinder, Plate, Tree, circle_polygon
 from eaoa.topview.router import NoFlyRouter
@@ -286,7 +287,7 @@ def level_footprint(ob, altitude: float, c: float, grow: float | None = None, n:
         return disk(ob.x, ob.y, ob.radius)
     if isinstance(ob, Box):
         return offset(ob._polygon)
-    if hasattr(ob, "band_footprint"):  # raster blocks: only the cells that reach the band
+    if conforms(ob, BandFootprint):  # raster blocks: only the cells that reach the band
         return ob.band_footprint(lo, hi, inflate=grow)
     return ob.footprint(inflate=grow)
 

@@ -55,6 +55,7 @@ from eaoa.planners.types import (
     Target,
 )
 from eaoa.scenario.types import Scenario
+from eaoa.scene.common import label
 from eaoa.scene.index import Scene
 from eaoa.topview.types import CoveragePlan
 
@@ -461,8 +462,7 @@ def _blockers(
 
 def _outcome(coverage: CoveragePlan, scene: Scene, st: _Step, done: _Settled) -> RunOutcome:
     obstacles = tuple(
-        ObstacleRef(int(i), str(getattr(scene.obstacles[i], "kind", "")),
-                    getattr(scene.obstacles[i], "name", "") or "")
+        ObstacleRef(int(i), scene.obstacles[i].kind, scene.obstacles[i].name)
         for i in st.blockers
     )
     return RunOutcome(
@@ -582,8 +582,7 @@ def _closed_because(checker: PathChecker, near: Sequence[int]) -> str:
             if float(checker.scene.obstacles[i].bounds()[5]) + checker.clearance > checker.z_max]
     if tall:
         obs = [checker.scene.obstacles[i] for i in tall[:3]]
-        names = ", ".join(f"{ob.kind} {ob.name!r}" if getattr(ob, "name", "") else ob.kind
-                          for ob in obs)
+        names = ", ".join(label(ob) for ob in obs)
         more = f" and {len(tall) - 3} more" if len(tall) > 3 else ""
         return (f"obstacles and no-fly zones close the way round them and {names}{more} "
                 f"stand{'s' if len(tall) == 1 else ''} above uav.max_altitude "

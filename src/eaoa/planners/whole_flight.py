@@ -40,6 +40,7 @@ from eaoa.path import Path, SegmentKind
 from eaoa.planners.detour import MARGIN, level_route
 from eaoa.planners.mend import mend
 from eaoa.rules import PathChecker
+from eaoa.scene.common import label
 
 __all__ = ["Flight", "FlightFigures", "check_home", "flight_figures", "plan_flight", "route_leg"]
 
@@ -181,11 +182,7 @@ def _check_home(checker: PathChecker, home: np.ndarray, top: np.ndarray) -> None
         d = scene.segment_clearance(home[None], top[None])[0]
         if d < checker.clearance - 1e-6:
             idx = scene.near(home, top, checker.clearance)
-            names = ", ".join(
-                (f"{scene.obstacles[i].kind} '{scene.obstacles[i].name}'"
-                 if getattr(scene.obstacles[i], "name", "") else scene.obstacles[i].kind)
-                for i in idx
-            ) or "an obstacle"
+            names = ", ".join(label(scene.obstacles[i]) for i in idx) or "an obstacle"
             raise ScenarioError(
                 f"origin: home {xy} is {max(d, 0.0):.2f} m from {names} between the ground and "
                 f"{top[2]:g} m (uav.clearance {checker.clearance:g} m): no vertical take-off "

@@ -64,7 +64,7 @@ def _bounds(key: str, o: Obstacle) -> tuple[float, ...]:
     """(xmin, ymin, zmin, xmax, ymax, zmax) [m] of a solid, NaN when it cannot tell (a mesh
     without the optional trimesh); a mesh file that holds nothing is refused here."""
     try:
-        return tuple(o.bounds()) if hasattr(o, "bounds") else (math.nan,) * 6
+        return tuple(o.bounds())
     except MeshSupportError:
         return (math.nan,) * 6
     except ScenarioError as e:
@@ -113,9 +113,7 @@ def warn_outside(
     # a bounding box that meets the grown area only at its corners: the footprint decides
     edge = np.flatnonzero(known & inside & ~shapely.within(boxes, near))
     for k in edge:
-        fp = getattr(obstacles[k][1], "footprint", None)
-        if fp is not None:
-            inside[k] = near.intersects(fp())
+        inside[k] = near.intersects(obstacles[k][1].footprint())
     out = np.flatnonzero(~inside)
     where = f"lies wholly outside the area, more than one cell ({cell:.1f} m) from it"
     if len(out) > _MAX_OUTSIDE_LISTED:  # one line, not one per solid of a large source

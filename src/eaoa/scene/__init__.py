@@ -2,7 +2,10 @@
 
 from eaoa.scene.index import Scene
 from eaoa.scene.solids import (
+    BandFootprint,
+    BatchedSolid,
     Box,
+    ConvexUnion,
     Cylinder,
     Mesh,
     MeshSupportError,
@@ -15,7 +18,10 @@ from eaoa.scene.solids import (
 )
 
 __all__ = [
+    "BandFootprint",
+    "BatchedSolid",
     "Box",
+    "ConvexUnion",
     "Cylinder",
     "Mesh",
     "MeshSupportError",

@@ -18,12 +18,18 @@ from eaoa.errors import ScenarioError
 __all__ = [
     "CHUNK",
     "QUAD_SEGS",
+    "BandFootprint",
+    "BatchedSolid",
+    "ConvexUnion",
     "Obstacle",
+    "PairOwner",
     "as_points",
     "check_finite",
     "check_param",
     "circle_polygon",
+    "conforms",
     "ellipse_polygon",
+    "label",
     "pair_min",
     "track_frame",
     "union_of",
@@ -38,13 +44,138 @@ CHUNK = 200_000  #: (point, part) pairs evaluated at once
 
 @runtime_checkable
 class Obstacle(Protocol):
-    """What every obstacle solid offers (see the module docstring)."""
+    """What every obstacle solid offers: the contract with phase 2 and the invariant checkers
+    (SPEC §3). Every length is in metres, in the local frame (x east, y north, z up); for a
+    direction d the along-track coordinate is t = (p − o)·d and the lateral one s = (p − o)·r
+    with r = (d_y, −d_x), to the right of the direction of travel.
+
+    Callers use these members without probing; the extra protocols below say what some solids
+    offer besides (`ConvexUnion`, `BatchedSolid`, `BandFootprint`).
+    """
+
+    @property
+    def kind(self) -> str:
+        """The family (``box``, ``tree``, ``dsm`` ...): the pictures' style and the messages."""
+        ...
+
+    @property
+    def name(self) -> str:
+        """The solid's name in messages ('' when it has none)."""
+        ...
+
+    def bounds(self) -> tuple[float, float, float, float, float, float]:
+        """(xmin, ymin, zmin, xmax, ymax, zmax) of the solid."""
+        ...
+
+    def footprint(self, inflate: float = 0.0) -> Any:
+        """The top view (a shapely Polygon or MultiPolygon), buffered by ``inflate``."""
+        ...
+
+    def distance(self, points: Any) -> np.ndarray:
+        """(N,) Euclidean distance from ``points`` (N, 3) to the solid, 0 inside."""
+        ...
+
+    def contains(self, points: Any) -> np.ndarray:
+        """(N,) whether each of ``points`` (N, 3) lies in the closed solid."""
+        ...
+
+    def segment_distance(self, p0: Any, p1: Any) -> np.ndarray:
+        """(N,) the least distance to the solid along each segment p0[k] → p1[k] (N, 3)."""
+        ...
+
+    def along_extent(self, direction_xy: Any, origin_xy: Any) -> tuple[float, float]:
+        """(t_min, t_max): the solid's extent along the horizontal ``direction_xy`` from
+        ``origin_xy``."""
+        ...
+
+    def silhouette(
+        self, direction_xy: Any, origin_xy: Any, inflate: float = 0.0, span: Any = None
+    ) -> Any:
+        """The solid projected along ``direction_xy`` onto the plane through ``origin_xy``
+        perpendicular to it: a shapely geometry in the (s, z) plane, of the part whose t lies
+        in ``span`` = (t0, t1) when given, buffered by ``inflate``."""
+        ...
+
+
+@runtime_checkable
+class ConvexUnion(Obstacle, Protocol):
+    """A solid that is a union of convex parts (the analytic solids): `eaoa.scene.Scene` packs
+    the parts of all of them into one set of arrays, the pictures draw them, the depth camera
+    casts rays at them."""
+
+    def parts(self) -> tuple[list, list, list]:
+        """Prisms ``[(xy (K, 2) CCW, z0, z1)]``, cylinders ``[(x, y, r, z0, z1)]`` and
+        spheroids ``[(x, y, z, a, c)]`` whose union is the solid."""
+        ...
+
+
+@runtime_checkable
+class PairOwner(Protocol):
+    """The source of many solids answered in one batch (`eaoa.scene.raster.RasterPrisms`)."""
 
     kind: str
     name: str
+    lo: np.ndarray  #: (K, 3) lower corners of the boxes
+    hi: np.ndarray  #: (K, 3) upper corners of the boxes
+
+    def pair_distance(self, blocks: np.ndarray, a: np.ndarray, b: np.ndarray,
+                      cutoff: Any = None) -> np.ndarray:
+        """(K,) the least distance from segment a[k] → b[k] (K, 3) to solid ``blocks[k]``."""
+        ...
+
+    def cells(self, block: int) -> slice:
+        """The rows of ``lo`` / ``hi`` that are the boxes of solid ``block``."""
+        ...
+
+
+@runtime_checkable
+class BatchedSolid(Obstacle, Protocol):
+    """One of the solids of a `PairOwner` (a raster block): `eaoa.scene.Scene` hands every
+    (segment, solid) pair of one owner to ``owner.pair_distance`` at once. It is a union of the
+    owner's axis-aligned boxes ``owner.lo[owner.cells(index)]`` … ``owner.hi[…]``; it stands
+    where its source put it (it is never moved)."""
+
+    @property
+    def owner(self) -> PairOwner:
+        ...
+
+    @property
+    def index(self) -> int:
+        ...
+
+
+@runtime_checkable
+class BandFootprint(Obstacle, Protocol):
+    """A solid whose top view within a height band is smaller than its footprint (a raster
+    block: only the cells that reach the band)."""
+
+    def band_footprint(self, z_lo: float, z_hi: float, inflate: float = 0.0) -> Any:
+        """The top view of the part of the solid between ``z_lo`` and ``z_hi``, buffered."""
+        ...
+
+
+#: isinstance against the protocols above, decided once per (class, protocol).
+_CONFORMS: dict[tuple[type, type], bool] = {}
+
+
+def conforms(ob: Any, protocol: type) -> bool:
+    """``isinstance(ob, protocol)`` for the runtime protocols of this module, decided once per
+    class of solid: a solid's members are those of its class (every instance of a class conforms
+    alike), and a structural check costs ~50 µs, too much for one per obstacle of a large scene.
+    """
+    key = (type(ob), protocol)
+    hit = _CONFORMS.get(key)
+    if hit is None:
+        hit = _CONFORMS[key] = isinstance(ob, protocol)
+    return hit
 
 
 # --------------------------------------------------------------------------- helpers
+
+
+def label(ob: Obstacle) -> str:
+    """How messages name a solid: ``kind 'name'``, or its kind alone when it has no name."""
+    return f"{ob.kind} {ob.name!r}" if ob.name else ob.kind
 
 
 def circle_polygon(cx_: float, cy_: float, r: float, n: int = _CIRCLE_VERTICES) -> Polygon:

@@ -3,10 +3,10 @@
 `Scene` packs the convex parts of every analytic obstacle into one set of arrays (so a query
 over thousands of (segment, part) pairs is one vectorised golden-section search per part kind)
 and keeps a ``shapely.STRtree`` over the obstacles' top-view bounding boxes to find the candidate
-pairs. Meshes are queried one by one through their own methods. Obstacles that carry their own
-geometry (``own_geometry = True``, e.g. the raster blocks of `eaoa.terrain.raster`) are queried
-through their owner's ``pair_distance(blocks, a, b, cutoff)``: all pairs of one owner in one
-vectorised call.
+pairs (the solids that are a `ConvexUnion`). A `BatchedSolid` (the raster blocks of
+`eaoa.scene.raster`) is queried through its owner's ``pair_distance(blocks, a, b, cutoff)``: all
+pairs of one owner in one vectorised call. Any other `Obstacle` (a mesh) answers one by one
+through its own methods.
 
 Exactness: the 2-D distance between a segment's and an obstacle's bounding boxes, and the 3-D
 distance between their axis-aligned boxes, are lower bounds of the true distance, so pruning by
@@ -25,8 +25,8 @@ import shapely
 from shapely import STRtree
 
 from eaoa.scene import convex as cx
-from eaoa.scene.solids import Mesh, Obstacle
-from eaoa.scene.solids import as_points as _points
+from eaoa.scene.common import BatchedSolid, ConvexUnion, Obstacle, conforms
+from eaoa.scene.common import as_points as _points
 
 __all__ = ["Scene"]
 
@@ -59,7 +59,9 @@ class Scene:
             self._bounds[:, 0], self._bounds[:, 1], self._bounds[:, 3], self._bounds[:, 4]
         )
         self._tree = STRtree(self._boxes)
-        self._mesh = np.array([_own_geometry(o) for o in self._obstacles], dtype=bool)
+        # the obstacles that answer for themselves (not packed into the convex parts)
+        self._mesh = np.array([not conforms(o, ConvexUnion) for o in self._obstacles],
+                              dtype=bool)
         # obstacles whose owner answers for all of them at once (raster blocks): owner number
         # per obstacle (-1: none) and the obstacle's index in its owner
         self._owners: list[Any] = []
@@ -67,9 +69,9 @@ class Scene:
         self._owned_index = np.zeros(m, dtype=np.intp)
         seen: dict[int, int] = {}
         for j in np.nonzero(self._mesh)[0]:
-            owner = getattr(self._obstacles[j], "owner", None)
-            if owner is None or not hasattr(owner, "pair_distance"):
+            if not conforms(self._obstacles[j], BatchedSolid):
                 continue
+            owner = self._obstacles[j].owner
             if id(owner) not in seen:
                 seen[id(owner)] = len(self._owners)
                 self._owners.append(owner)
@@ -365,12 +367,6 @@ class Scene:
 
 #: The reach [m] within which `Scene.path_clearance` looks first.
 _PATH_REACH = 10.0
-
-
-def _own_geometry(o: Any) -> bool:
-    """Whether an obstacle answers distance queries itself (a mesh, a raster block) instead of
-    through the scene's convex parts."""
-    return isinstance(o, Mesh) or bool(getattr(o, "own_geometry", False))
 
 
 def _slack(radius: np.ndarray) -> np.ndarray:

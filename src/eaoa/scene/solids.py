@@ -1,7 +1,8 @@
 """Obstacle solids (SPEC §3). Every obstacle is an exact solid in the local frame [m].
 
 Constructors (fields) are the contract with the scenario loader; the geometry methods are the
-contract with phase 2 and the invariant checkers:
+contract with phase 2 and the invariant checkers (`eaoa.scene.common.Obstacle`, which the raster
+blocks of `eaoa.scene.raster` and a user's own solids fulfil too):
 
 - ``bounds() -> (xmin, ymin, zmin, xmax, ymax, zmax)``
 - ``footprint(inflate=0.0) -> shapely Polygon`` (top view, optionally buffered) [m]
@@ -37,13 +38,25 @@ gathers them.
 """
 
 from eaoa.scene.box import Box, Cylinder
-from eaoa.scene.common import Obstacle, as_points, circle_polygon, ellipse_polygon, track_frame
+from eaoa.scene.common import (
+    BandFootprint,
+    BatchedSolid,
+    ConvexUnion,
+    Obstacle,
+    as_points,
+    circle_polygon,
+    ellipse_polygon,
+    track_frame,
+)
 from eaoa.scene.mesh import Mesh, MeshSupportError
 from eaoa.scene.plate import Plate
 from eaoa.scene.tree import Palm, Tree
 
 __all__ = [
+    "BandFootprint",
+    "BatchedSolid",
     "Box",
+    "ConvexUnion",
     "Cylinder",
     "Mesh",
     "MeshSupportError",

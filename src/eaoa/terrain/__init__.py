@@ -4,9 +4,10 @@
 - `eaoa.terrain.lidar` — a LAS/LAZ point cloud (laspy + lazrs), gridded to a surface;
 - `eaoa.terrain.osm` — buildings, trees and power lines from an ``.osm.pbf`` (pyosmium);
 - `eaoa.terrain.dtm` — the bare ground, given or derived;
-- `eaoa.terrain.raster` — raster obstacles as exact prisms per cell, in blocks indexed by
-  `eaoa.scene.Scene`;
 - `eaoa.terrain.local` — the local grid and the surface model the sources share.
+
+The rasters' obstacles are solids like any other: exact prisms per cell, in blocks
+(`eaoa.scene.raster`, re-exported here).
 
 `obstacles_from_source` turns one ``obstacles:`` entry with ``source:`` into obstacles.
 """
@@ -19,8 +20,8 @@ from typing import Any
 
 from eaoa.errors import ScenarioError
 from eaoa.extras import require_extra
+from eaoa.scene.raster import HeightGrid, RasterBlock, RasterPrisms
 from eaoa.terrain.local import SurfaceModel, local_crs
-from eaoa.terrain.raster import HeightGrid, RasterBlock, RasterPrisms
 
 __all__ = [
     "HeightGrid",

@@ -1,7 +1,7 @@
 """The real surface under a top view: a hillshade of the raster obstacles' heights (SPEC §16).
 
 `draw_surface` finds the raster sources among a scenario's obstacles (the owners of its
-`eaoa.terrain.raster.RasterBlock`s) and draws each one's obstacle heights [m] as height colours
+`eaoa.scene.raster.RasterBlock`s) and draws each one's obstacle heights [m] as height colours
 lit by a hillshade (matplotlib's ``LightSource``: sun at azimuth 315°, altitude 45°; colours from
 0 m to the 98th percentile of the heights), the ground between them left clear, under the
 obstacles' outlines and the paths. `draw_ground_contours` draws the real ground of a
@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from eaoa.terrain.raster import RasterBlock
+from eaoa.scene.raster import RasterBlock
 
 __all__ = ["draw_ground_contours", "draw_surface", "raster_owners"]
 

@@ -10,7 +10,7 @@
 - Ground: ``dtm:`` if given (warped the same way), else a morphological opening of the DSM
   (`eaoa.terrain.dtm`). Cells standing more than ``min_height`` (default 2 m) above the ground
   are obstacles: vertical prisms from the ground to the surface, exact for clearance
-  (`eaoa.terrain.raster`). Without ``terrain:`` the heights are above the ground at home
+  (`eaoa.scene.raster`). Without ``terrain:`` the heights are above the ground at home
   (`eaoa.terrain.local.SurfaceModel.height_grid`): the grid is grown to hold home, and a DSM
   (or ``dtm:``) that does not cover home is refused, asking for ``terrain:``.
 - Heights in feet: ``units: ft`` (or ``us-ft``), or a file whose vertical CRS or band unit says so

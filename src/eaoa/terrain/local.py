@@ -19,7 +19,7 @@ from pyproj import CRS
 from eaoa.errors import ScenarioError
 from eaoa.extras import require
 from eaoa.geo import LocalProjection
-from eaoa.terrain.raster import HeightGrid, RasterPrisms
+from eaoa.scene.raster import HeightGrid, RasterPrisms
 
 __all__ = ["LocalGrid", "SurfaceModel", "grown_bounds", "local_crs", "parse_crs"]
 

@@ -150,8 +150,7 @@ def _scenario_summary(scenario, coverage) -> list[tuple[str, Any]]:
         items.append(("Cells", f"{kept} kept of {grid.n_rows * grid.n_cols}"))
     kinds: dict[str, int] = {}
     for ob in scenario.obstacles:
-        k = str(getattr(ob, "kind", "?"))
-        kinds[k] = kinds.get(k, 0) + 1
+        kinds[ob.kind] = kinds.get(ob.kind, 0) + 1
     per = ", ".join(f"{n} {k}" for k, n in kinds.items())
     items.append(("Obstacles", f"{len(scenario.obstacles)}" + (f" ({per})" if per else "")))
     items.append(("No-fly zones", len(scenario.no_fly_zones)))

@@ -10,11 +10,13 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 import numpy as np
-from shapely.geometry import MultiPolygon, Polygon, box
+from shapely.geometry import MultiPolygon, Polygon
 
+from eaoa.scene.common import Obstacle
+from eaoa.scene.mesh import MeshSupportError
 from eaoa.viz.canvas import new_figure
 
-__all__ = ["footprint_of", "plot_line", "plot_points", "plot_polygon", "polygon_path", "polygons"]
+__all__ = ["footprint_of", "height_range", "plot_line", "plot_points", "plot_polygon", "polygon_path", "polygons"]
 
 
 def polygons(geom) -> list[Polygon]:
@@ -30,21 +32,23 @@ def polygons(geom) -> list[Polygon]:
     return []
 
 
-def footprint_of(ob) -> Polygon | MultiPolygon | None:
-    """Top view of an obstacle solid [m]: its own ``footprint()``, else the rectangle of its
-    ``bounds()``; None when it has neither (it is then left out of the picture)."""
-    for getter in (getattr(ob, "footprint", None), getattr(ob, "bounds", None)):
-        if not callable(getter):
-            continue
-        try:
-            geom = getter()
-        except (NotImplementedError, AttributeError, TypeError, ValueError, ImportError, OSError):
-            continue
-        if getter.__name__ == "bounds":
-            geom = box(geom[0], geom[1], geom[3], geom[4])
-        if geom is not None and not geom.is_empty:
-            return geom
-    return None
+def footprint_of(ob: Obstacle) -> Polygon | MultiPolygon | None:
+    """Top view of an obstacle solid [m]; None when it is empty or cannot be read here (a mesh
+    without the optional trimesh): it is then left out of the picture."""
+    try:
+        geom = ob.footprint()
+    except MeshSupportError:
+        return None
+    return None if geom is None or geom.is_empty else geom
+
+
+def height_range(ob: Obstacle) -> tuple[float, float] | None:
+    """(base, top) of an obstacle solid [m]; None when it cannot be read here (as above)."""
+    try:
+        b = ob.bounds()
+    except MeshSupportError:
+        return None
+    return float(b[2]), float(b[5])
 
 
 def _ax(ax):

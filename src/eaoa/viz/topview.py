@@ -115,7 +115,7 @@ def draw_obstacles(obstacles: Sequence, ax) -> dict[str, Any]:
     for ob in obstacles:
         fp = footprint_of(ob)
         if fp is not None:
-            by_kind.setdefault(str(getattr(ob, "kind", "mesh")), []).append(fp)
+            by_kind.setdefault(ob.kind, []).append(fp)
     out = {}
     for kind, fps in by_kind.items():
         st = obstacle_style(kind)

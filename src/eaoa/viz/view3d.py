@@ -19,11 +19,12 @@ from typing import Any
 import numpy as np
 
 from eaoa.errors import UserInputError
+from eaoa.scene.common import ConvexUnion, Obstacle, conforms
+from eaoa.scene.raster import RasterBlock
 from eaoa.terrain.draw import raster_owners
 from eaoa.terrain.ground import densify
-from eaoa.terrain.raster import RasterBlock
 from eaoa.viz.canvas import mpl, new_figure, root_figure
-from eaoa.viz.shapes import footprint_of, polygons
+from eaoa.viz.shapes import footprint_of, height_range, polygons
 from eaoa.viz.styles import AREA_EDGE, KIND_STYLES, NFZ_COLOR, TRUNK_COLOR, obstacle_style
 from eaoa.viz.topview import segments
 
@@ -159,27 +160,25 @@ def draw_spheroid(cx, cy, cz, a, c, ax, *, color: str, facets: int = FACETS[0],
     return _faces3d(ax, _quads(X, Y, cz + c * np.cos(v)), color, None, alpha, shade=True)
 
 
-def draw_solid(ob, ax, *, facets: int = FACETS[0]) -> list:
-    """Draw one obstacle solid from its parts; returns the collections (empty: not drawable).
+def draw_solid(ob: Obstacle, ax, *, facets: int = FACETS[0]) -> list:
+    """Draw one obstacle solid from its parts (a `ConvexUnion`), else as its footprint raised
+    from its base to its top; returns the collections (empty: not drawable).
 
     Cylinders standing under a spheroid (a tree's trunk) take the trunk colour.
     """
-    st = obstacle_style(str(getattr(ob, "kind", "mesh")))
-    parts = getattr(ob, "parts", None)
-    if callable(parts):
-        prisms, cylinders, spheroids = parts()
+    st = obstacle_style(ob.kind)
+    if conforms(ob, ConvexUnion):
+        prisms, cylinders, spheroids = ob.parts()
         out = [draw_prism(xy, z0, z1, ax, color=st["color"], edge=st["edge"], alpha=0.85)
                for xy, z0, z1 in prisms]
         trunk = TRUNK_COLOR if spheroids else st["color"]
         out += [draw_cylinder(*c, ax, color=trunk, facets=facets, alpha=0.9) for c in cylinders]
         out += [draw_spheroid(*s, ax, color=st["color"], facets=facets) for s in spheroids]
         return out
-    fp = footprint_of(ob)
-    bounds = getattr(ob, "bounds", None)
-    if fp is None or not callable(bounds):
+    fp, zs = footprint_of(ob), height_range(ob)
+    if fp is None or zs is None:
         return []
-    b = bounds()
-    return [draw_prism(np.asarray(p.exterior.coords), b[2], b[5], ax, color=st["color"],
+    return [draw_prism(np.asarray(p.exterior.coords), zs[0], zs[1], ax, color=st["color"],
                        edge=st["edge"], alpha=0.5) for p in polygons(fp)]
 
 
@@ -192,7 +191,7 @@ RASTER_CMAP = "YlOrBr"
 
 
 def raster_tops(owner, max_cells: int = MAX_RASTER_TOPS):
-    """The tops of a raster source's obstacle cells (`eaoa.terrain.raster.RasterPrisms`):
+    """The tops of a raster source's obstacle cells (`eaoa.scene.raster.RasterPrisms`):
     (quads (M, 4, 3) [m], top heights (M,) [m], k) — one quad per cell at its top, or per block
     of k × k cells at its highest top when there are more than ``max_cells``."""
     g = owner.grid
@@ -241,15 +240,13 @@ def draw_raster_tops(owners, ax) -> tuple[list, Any]:
     return handles, ScalarMappable(norm=norm, cmap=cmap)
 
 
-def _extent(ob) -> np.ndarray | None:
+def _extent(ob: Obstacle) -> np.ndarray | None:
     """(xmin, ymin, 0, xmax, ymax, top) of an obstacle for the axes limits [m]."""
-    fp = footprint_of(ob)
-    if fp is None:
+    fp, zs = footprint_of(ob), height_range(ob)
+    if fp is None or zs is None:
         return None
-    bounds = getattr(ob, "bounds", None)
-    top = float(bounds()[5]) if callable(bounds) else float(getattr(ob, "top", 0.0))
     x0, y0, x1, y1 = fp.bounds
-    return np.array([x0, y0, 0.0, x1, y1, top])
+    return np.array([x0, y0, 0.0, x1, y1, zs[1]])
 
 
 def _draw_ground(scenario, ax) -> list:
@@ -380,7 +377,7 @@ def plot_3d(scenario, result, ax=None, *, title: str | None = None, elev: float 
                 ext.append(e)
             continue
         if not draw_solid(ob, target, facets=facets):
-            log.warning("obstacle %r cannot be drawn in 3-D", getattr(ob, "name", ""))
+            log.warning("obstacle %r cannot be drawn in 3-D", ob.name)
             continue
         e = _extent(ob)
         if e is not None:

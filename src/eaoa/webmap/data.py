@@ -25,7 +25,7 @@ from eaoa.geo import LocalProjection
 from eaoa.metrics import shown_metrics
 from eaoa.path import SegmentKind
 from eaoa.viz.decisions import decision_summary
-from eaoa.viz.shapes import footprint_of
+from eaoa.viz.shapes import footprint_of, height_range
 from eaoa.viz.styles import method_style, obstacle_style
 
 __all__ = ["FlownTrack", "map_data", "method_line"]
@@ -97,15 +97,6 @@ DRAW_TOLERANCE_M = 0.02
 
 def _simplified(geom):
     return None if geom is None else geom.simplify(DRAW_TOLERANCE_M, preserve_topology=True)
-
-
-def _height_range(ob) -> tuple[float | None, float | None]:
-    """(base, top) of an obstacle [m above take-off ground], None where unknown."""
-    try:
-        b = ob.bounds()
-        return float(b[2]), float(b[5])
-    except (NotImplementedError, AttributeError, TypeError, ValueError, ImportError, OSError):
-        return None, None
 
 
 def _detour_pieces(path) -> list[tuple[int, int]]:
@@ -237,13 +228,14 @@ def map_data(comparison, images: Mapping[str, Any] | None = None,
     lng = [c[1] for c in corners]
     obstacles = []
     for ob in sc.obstacles:
-        base, top = _height_range(ob)
+        base, top = height_range(ob) or (None, None)  # [m above take-off ground]
+        style = obstacle_style(ob.kind)
         obstacles.append(
             {
-                "kind": str(getattr(ob, "kind", "?")),
-                "colour": obstacle_style(str(getattr(ob, "kind", ""))).get("color"),
-                "edge": obstacle_style(str(getattr(ob, "kind", ""))).get("edge"),
-                "name": str(getattr(ob, "name", "") or ""),
+                "kind": ob.kind,
+                "colour": style.get("color"),
+                "edge": style.get("edge"),
+                "name": ob.name,
                 "base_m": None if base is None else round(base, 2),
                 "top_m": None if top is None else round(top, 2),
                 "rings": _rings(_simplified(footprint_of(ob)), project),

@@ -1,4 +1,4 @@
-"""Raster prisms (eaoa.terrain.raster): exact distances against brute-force oracles."""
+"""Raster prisms (eaoa.scene.raster): exact distances against brute-force oracles."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from eaoa.frontal.frame import make_frame
 from eaoa.frontal.heatmap import heatmap_from_scene
 from eaoa.scene import Box, Scene
-from eaoa.terrain.raster import (
+from eaoa.scene.raster import (
     HeightGrid,
     RasterPrisms,
     point_box_distance,

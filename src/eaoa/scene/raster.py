@@ -10,9 +10,9 @@ under it, both in the local z [m]; a cell is an obstacle when ``top`` is finite 
 `RasterPrisms` turns the obstacle cells into *blocks*: the 8-connected components of the
 obstacle mask (scipy.ndimage.label), each cut into tiles of at most ``block_cells`` × ``block_cells``
 cells so that a block's bounding box stays tight. Every block is an obstacle object
-(`RasterBlock`) with the geometry contract of `eaoa.scene.solids` (bounds, footprint, distance,
-contains, segment_distance, along_extent, silhouette), so the rest of the planner treats it like
-any solid; the `eaoa.scene.Scene` index puts the blocks' bounding boxes in its STRtree and hands
+(`RasterBlock`) with the whole `eaoa.scene.common.Obstacle` contract, so the rest of the planner
+treats it like any solid; it is also a `BatchedSolid` (its owner answers for all its blocks at
+once) and a `BandFootprint` (its top view within a height band is only the cells reaching it). The `eaoa.scene.Scene` index puts the blocks' bounding boxes in its STRtree and hands
 all (segment, block) pairs of one query to `RasterPrisms.pair_distance` in one vectorised batch.
 
 Exactness: the distance from a segment p(t) = a + t·(b − a), t ∈ [0, 1], to a box is the square
@@ -38,7 +38,7 @@ from scipy import ndimage
 from shapely.geometry import Polygon
 
 from eaoa.errors import ScenarioError
-from eaoa.scene.solids import as_points, track_frame
+from eaoa.scene.common import CHUNK, QUAD_SEGS, as_points, track_frame
 
 __all__ = [
     "HeightGrid",
@@ -47,10 +47,6 @@ __all__ = [
     "point_box_distance",
     "segment_box_distance",
 ]
-
-_QUAD_SEGS = 16  #: segments per quarter circle of buffers (as in eaoa.scene.solids)
-_CHUNK = 200_000  #: (segment, cell) pairs evaluated at once
-
 
 # --------------------------------------------------------------------------- exact box distances
 
@@ -256,9 +252,9 @@ class RasterPrisms:
             np.asarray(cutoff, dtype=float), (n,)
         )
         cnt = self.start[blocks + 1] - self.start[blocks]
-        # chunks of pairs holding about _CHUNK cells each
+        # chunks of pairs holding about CHUNK cells each
         csum = np.cumsum(cnt)
-        cuts = np.searchsorted(csum, np.arange(_CHUNK, int(csum[-1]), _CHUNK), "right")
+        cuts = np.searchsorted(csum, np.arange(CHUNK, int(csum[-1]), CHUNK), "right")
         bounds = np.unique(np.concatenate([[0], cuts, [n]]))
         for s0, s1 in zip(bounds[:-1].tolist(), bounds[1:].tolist(), strict=True):
             sl = slice(s0, s1)
@@ -294,15 +290,12 @@ class RasterPrisms:
 
 @dataclass(frozen=True, eq=False)
 class RasterBlock:
-    """One block of raster prisms, an obstacle with the contract of `eaoa.scene.solids`.
-
-    ``own_geometry`` tells `eaoa.scene.Scene` that the block is not a union of the scene's convex
-    parts: its distances come from ``owner.pair_distance`` (all blocks of one owner in one batch).
-    """
+    """One block of raster prisms: an `Obstacle`, a `BatchedSolid` (`eaoa.scene.Scene` hands
+    its pairs to ``owner.pair_distance``, all blocks of one owner in one batch) and a
+    `BandFootprint`."""
 
     owner: RasterPrisms = field(repr=False)
     index: int
-    own_geometry: bool = field(default=True, init=False, repr=False)
 
     @property
     def kind(self) -> str:
@@ -336,13 +329,13 @@ class RasterBlock:
             squares = shapely.box(lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1])
             g = shapely.coverage_union_all(squares) if len(squares) > 1 else squares[0]
             if key > 0:
-                g = g.buffer(key, quad_segs=_QUAD_SEGS)
+                g = g.buffer(key, quad_segs=QUAD_SEGS)
             cache[key] = g
         return cache[key]
 
     def band_footprint(self, z_lo: float, z_hi: float, inflate: float = 0.0) -> Any:
-        """Union of the squares of the block's cells whose prism meets the height band
-        [``z_lo``, ``z_hi``] [m], grown by ``inflate`` [m] (empty when none does): what a level
+        """Union of the squares of the block's cells whose prism meets the height band from
+        ``z_lo`` to ``z_hi`` [m], grown by ``inflate`` [m] (empty when none does): what a level
         flight in that band must stay out of — low cells below it are flown over."""
         lo, hi = self._cells
         meet = (lo[:, 2] <= z_hi) & (hi[:, 2] >= z_lo)
@@ -356,7 +349,7 @@ class RasterBlock:
             squares = shapely.box(lo[meet, 0], lo[meet, 1], hi[meet, 0], hi[meet, 1])
             g = shapely.coverage_union_all(squares) if len(squares) > 1 else squares[0]
             if inflate > 0:
-                g = g.buffer(float(inflate), quad_segs=_QUAD_SEGS)
+                g = g.buffer(float(inflate), quad_segs=QUAD_SEGS)
             if len(cache) > 64:
                 cache.clear()
             cache[key] = g
@@ -457,14 +450,14 @@ class RasterBlock:
             return Polygon()
         geom = _skyline(smin[ok], smax[ok], lo[ok, 2], hi[ok, 2])
         if inflate > 0:
-            geom = geom.buffer(inflate, quad_segs=_QUAD_SEGS)
+            geom = geom.buffer(inflate, quad_segs=QUAD_SEGS)
         return geom
 
 
 def _brute_point_distance(p: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Distance from each point (N, 3) to the nearest of the boxes (K, 3), every box tried."""
     out = np.empty(len(p))
-    step = max(1, _CHUNK // max(1, len(lo)))
+    step = max(1, CHUNK // max(1, len(lo)))
     for s in range(0, len(p), step):
         q = p[s : s + step, None, :]
         e = np.maximum(np.maximum(lo[None] - q, q - hi[None]), 0.0)
