@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from eaoa.energy import EnergyModel, get_model
+from eaoa.energy import EnergyModel
 from eaoa.geometry import union
 from eaoa.kinematics import completion_time, merge_points, turn_angles
 from eaoa.path import Path
@@ -236,7 +236,7 @@ def evaluate(
     turns = float(turn_angles(air.points).sum())
     tau = completion_time(length, turns, uav.speed, uav.rotation_rate)
     if model is None:
-        model = get_model(scenario.energy.model, scenario.energy.params)
+        model = scenario.energy_model
     energy = model.breakdown(air, uav.speed, uav.rotation_rate)
     cov = ratio = None
     if with_coverage and len(merged) > 0:

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
-from eaoa.energy import EnergyModel, get_model
+from eaoa.energy import EnergyModel
 from eaoa.rules import PathChecker, scenario_checker
 from eaoa.scenario.types import Scenario
 from eaoa.scene.index import Scene
@@ -69,7 +69,7 @@ class PlanContext:
         return cls(
             scenario=scenario,
             scene=scene,
-            energy=get_model(scenario.energy.model, scenario.energy.params),
+            energy=scenario.energy_model,
             checker=checker,
             options=MappingProxyType(merged),
             progress=progress,

@@ -32,7 +32,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from eaoa.energy import get_model
 from eaoa.errors import InfeasibleError, UserInputError
 from eaoa.flight.fly import predict_path
 from eaoa.flight.vehicle import load_vehicle
@@ -220,7 +219,7 @@ def scenario_energy(scenario) -> EnergyFn:
     """The scenario's own energy model (SPEC §9 ``energy:``, `eaoa.energy.get_model`) as an
     `EnergyFn`: the energy [kJ] of flying a path at ``uav.speed`` turning at
     ``uav.rotation_rate``."""
-    model = get_model(scenario.energy.model, scenario.energy.params)
+    model = scenario.energy_model
     speed, omega = float(scenario.uav.speed), float(scenario.uav.rotation_rate)
     ground = scenario.ground
 

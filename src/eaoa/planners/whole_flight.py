@@ -33,7 +33,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from eaoa.energy import get_model
 from eaoa.errors import InfeasibleError, ScenarioError
 from eaoa.kinematics import completion_time, turn_angles
 from eaoa.path import Path, SegmentKind
@@ -194,7 +193,7 @@ def _energy_cost(scenario, model=None):
     """Energy [kJ] of a polyline (M, 3) under ``model`` (default: the scenario's), turns
     included."""
     if model is None:
-        model = get_model(scenario.energy.model, scenario.energy.params)
+        model = scenario.energy_model
     v, w = scenario.uav.speed, scenario.uav.rotation_rate
 
     def cost(pts: np.ndarray) -> float:
@@ -283,7 +282,7 @@ def flight_figures(flight: Flight, scenario, scene, model=None) -> FlightFigures
     length = air.length_m
     turns = float(turn_angles(air.points).sum())
     if model is None:
-        model = get_model(scenario.energy.model, scenario.energy.params)
+        model = scenario.energy_model
     energy = model.breakdown(air, uav.speed, uav.rotation_rate).total_kj
     clearance = scene.path_clearance(merged.points) if len(scene) else None
     return FlightFigures(

@@ -7,10 +7,12 @@ file into this value.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 from shapely.geometry import Polygon
 
+from eaoa.energy import EnergyModel, get_model
 from eaoa.scene.solids import Obstacle
 from eaoa.terrain.ground import FLAT_GROUND, FlatGround, Ground
 
@@ -118,6 +120,11 @@ class Scenario:
     #: per OSM source, how many buildings each height rule gave
     #: (`eaoa.terrain.osm.BuildingHeights`; ``plan`` prints them, ``plan --json`` lists them)
     building_heights: tuple[Any, ...] = ()
+
+    @cached_property
+    def energy_model(self) -> EnergyModel:
+        """The energy model of ``energy`` (SPEC §9, `eaoa.energy.get_model`), built once."""
+        return get_model(self.energy.model, self.energy.params)
 
     @property
     def ground(self) -> Ground | FlatGround:

@@ -6,7 +6,7 @@ import math
 
 import shapely
 
-from eaoa.energy import EnergyModel, get_model
+from eaoa.energy import EnergyModel
 from eaoa.errors import ScenarioError
 from eaoa.geometry import union
 from eaoa.topview.cell import scenario_cell_size, scenario_fence_half_width
@@ -126,7 +126,7 @@ def plan_coverage(scenario, *, sweep_angle=None, model: EnergyModel | None = Non
     width, length = scenario_cell_size(scenario)
     angle = _resolve(sweep_angle if sweep_angle is not None else scenario.grid.sweep_angle)
     if model is None:
-        model = get_model(scenario.energy.model, scenario.energy.params)
+        model = scenario.energy_model
     uav = scenario.uav
     nfz = tuple(scenario.no_fly_zones)
     home = scenario.home_xy if scenario.home is not None else None
