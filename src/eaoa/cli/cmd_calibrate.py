@@ -61,13 +61,14 @@ def calibrate(
         if len(cases) < 2:
             raise UserInputError("--folds: cross-validation needs at least 2 logs")
         cv = cross_validate(cases, base, folds=None if folds == 1 else folds)
-    groups = skipped = None
+    groups = skipped = floor = None
     if cv_mode == "group":
-        from eaoa.flight.validate import all_held_out, group_summary, group_validate
+        from eaoa.flight.validate import all_held_out, group_summary, group_validate, repeat_floor
 
         if len(cases) < 2:
             raise UserInputError("--cv group: needs at least 2 logs")
         groups, skipped = group_validate(cases, base)
+        floor = repeat_floor(cases)
     text = dump_vehicle(fitted)
     tmp = outp.with_name(outp.name + ".tmp")
     tmp.write_text(text, encoding="utf-8")
@@ -107,6 +108,7 @@ def calibrate(
             doc["grouped_not_held_out"] = skipped
             if groups:
                 doc["grouped_summary"] = summary(all_held_out(groups))
+            doc["repeat_floor"] = {"flights": len(floor), **(summary(floor) if floor else {})}
         print_json(doc)
         return
     from rich.table import Table
@@ -179,6 +181,8 @@ def calibrate(
             console.print(line("grouped validation", all_held_out(groups)))
         if skipped:
             console.print(f"not held out (one value over these flights): {', '.join(skipped)}")
+        console.print(line(f"repeat floor, {len(floor)} flights predicted by their repeats", floor)
+                      if floor else "repeat floor: no flight has a repeat (same conditions and route)")
     console.print(f"written: {outp}")
 
 

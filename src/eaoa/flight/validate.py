@@ -6,10 +6,16 @@ every flight of one day, one commanded speed, one payload or one altitude — fi
 and predicts the held-out ones, so a held-out error says how the model does on a condition it
 never saw. A condition that takes a single value over the flights cannot be held out and is
 reported as such.
+
+`repeat_floor` measures what no model of the mission can beat: the error of a model that knew
+the true mean time and energy of each configuration (the same conditions over the same route),
+estimated from the flights' *repeats*. Where repeats differ among themselves, a held-out error
+below this floor is not to be expected.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -20,7 +26,12 @@ from eaoa.flight.calibrate import CaseResult, FlightCase, fit, predict_case
 from eaoa.flight.mission import DO_CHANGE_SPEED, NAV_WAYPOINT
 from eaoa.flight.vehicle import Vehicle
 
-__all__ = ["CONDITIONS", "GroupResult", "all_held_out", "conditions", "group_summary", "group_validate"]
+__all__ = ["CONDITIONS", "GroupResult", "all_held_out", "conditions", "group_summary", "group_validate",
+           "repeat_floor"]
+
+#: Two routes are the same when their horizontal lengths differ by at most this fraction (the
+#: missions of one route rebuilt from each flight's log differ by a few metres).
+SAME_ROUTE = 0.05
 
 #: the conditions a grouped validation holds out, in this order
 CONDITIONS: tuple[str, ...] = ("day", "speed", "payload", "altitude")
@@ -96,3 +107,34 @@ def group_summary(group: GroupResult) -> dict[str, float]:
 def all_held_out(groups: Sequence[GroupResult]) -> list[CaseResult]:
     """Every held-out prediction of the groups (a flight appears once per condition)."""
     return [r for g in groups for r in g.results]
+
+
+def _route_m(case: FlightCase) -> float:
+    """Horizontal length [m] of the mission's positioned items, in flight order."""
+    t = case.mission.table
+    xy = t[np.isfinite(t[:, 4]) & np.isfinite(t[:, 5])][:, 4:6]
+    return float(np.linalg.norm(np.diff(xy, axis=0), axis=1).sum()) if len(xy) > 1 else 0.0
+
+
+def repeat_floor(cases: Sequence[FlightCase]) -> list[CaseResult]:
+    """Each flight that has repeats (same `conditions`, route length within `SAME_ROUTE`)
+    "predicted" as a model that knew its configuration's true mean would be: the mean m of its
+    n − 1 repeats' measured time and energy, moved towards the flight's own value x by
+    √((n − 1)/n), i.e. x + (m − x)·√((n − 1)/n). (m is itself off the true mean by σ/√(n − 1),
+    so x − m spreads by σ·√(n/(n − 1)), where a perfect model's error spreads by σ.) Flights
+    without a repeat are left out (empty: none has)."""
+    conds = [tuple(conditions(c).values()) for c in cases]
+    length = np.array([_route_m(c) for c in cases])
+    out = []
+    for i, case in enumerate(cases):
+        rep = [j for j in range(len(cases)) if j != i and conds[j] == conds[i]
+               and abs(length[j] - length[i]) <= SAME_ROUTE * max(length[i], 1e-9)]
+        if not rep:
+            continue
+        shrink = math.sqrt(len(rep) / (len(rep) + 1))
+        t, e = case.measured.time_s, case.measured.energy_kj
+        out.append(CaseResult(
+            case.name, case.window, case.payload_kg,
+            t + (float(np.mean([cases[j].measured.time_s for j in rep])) - t) * shrink, t,
+            e + (float(np.mean([cases[j].measured.energy_kj for j in rep])) - e) * shrink, e))
+    return out
