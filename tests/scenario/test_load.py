@@ -13,6 +13,7 @@ import yaml
 from scenario_testdata import AREA_WPL, DATA_DIR, OBST_WPL, SQUARE
 
 from eaoa import energy
+from eaoa.errors import ScenarioError
 from eaoa.geo import LocalProjection
 from eaoa.scenario import load_scenario, parse_scenario
 from eaoa.scenario import types as T
@@ -397,12 +398,18 @@ def _point(o):
     return Point(sum(p[0] for p in o.footprint_xy) / 4, sum(p[1] for p in o.footprint_xy) / 4)
 
 
-def test_energy_parameter_names_match_the_energy_registry():
-    from eaoa.scenario.schema import ENERGY_PARAMS
-
-    assert set(ENERGY_PARAMS) == set(energy.MODELS)
+def test_every_energy_parameter_of_every_model_is_taken_and_no_other(write):
+    """The schema reads the parameters from the energy registry: each model's every default is
+    accepted under ``energy.params`` and reaches the model; a name it does not have is refused."""
     for name, cls in energy.MODELS.items():
-        assert set(ENERGY_PARAMS[name]) == set(cls.DEFAULTS), name
+        params = dict(cls.DEFAULTS)
+        sc = load_scenario(write({"area": {"polygon": SQUARE},
+                                  "energy": {"model": name, "params": params}}))
+        assert sc.energy == T.EnergySpec(name, params)
+        assert sc.energy_model == cls.from_params(params)
+        with pytest.raises(ScenarioError, match="nope"):
+            load_scenario(write({"area": {"polygon": SQUARE},
+                                 "energy": {"model": name, "params": {"nope": 1.0}}}))
 
 
 def test_every_obstacle_kind_has_a_builder_and_a_tag():

@@ -32,6 +32,7 @@ from pydantic import (
     model_validator,
 )
 
+from eaoa.energy import MODELS as ENERGY_MODEL_CLASSES
 from eaoa.scenario import types as T
 from eaoa.scenario.fields import (
     Finite,
@@ -106,24 +107,17 @@ __all__ = [
     "suggest",
 ]
 
-#: Parameter names each energy model accepts under ``energy:`` (SPEC §7), as `eaoa.energy` names
-#: them. ``linear``: Eq. 12's λ [kJ/m] and γ [kJ/deg]; ``zeng``: the rotary-wing model's constants
-#: (W [N], ρ [kg/m³], R [m], A [m²], Ω [rad/s], U_tip [m/s], s, d0, k, δ); ``difranco``: the
-#: measured model's rotation energy [J/deg] and climb/descent power [W] and speed [m/s].
+#: Parameter names each energy model accepts under ``energy:`` (SPEC §7): its adjustable
+#: defaults (`eaoa.energy.MODELS`). ``linear``: Eq. 12's λ [kJ/m] and γ [kJ/deg]; ``zeng``: the
+#: rotary-wing model's constants (W [N], ρ [kg/m³], R [m], A [m²], Ω [rad/s], U_tip [m/s], s,
+#: d0, k, δ); ``difranco``: the measured model's rotation energy [J/deg] and climb/descent power
+#: [W] and speed [m/s]; ``flight`` (SPEC §13): vehicle NAME|FILE and payload [kg].
 ENERGY_PARAMS: dict[str, tuple[str, ...]] = {
-    "linear": ("lambda", "gamma"),
-    "zeng": ("W", "rho", "R", "A", "Omega", "U_tip", "s", "d0", "k", "delta"),
-    "difranco": (
-        "rotation_j_per_deg",
-        "climb_power",
-        "climb_speed",
-        "descent_power",
-        "descent_speed",
-    ),
-    "flight": ("vehicle", "payload"),  # SPEC §13: vehicle NAME|FILE (text), payload [kg]
-}
+    name: tuple(cls.DEFAULTS) for name, cls in ENERGY_MODEL_CLASSES.items()}
 #: parameters given as text, not numbers (the flight model's vehicle name or profile file)
-ENERGY_TEXT_PARAMS: dict[str, tuple[str, ...]] = {"flight": ("vehicle",)}
+ENERGY_TEXT_PARAMS: dict[str, tuple[str, ...]] = {
+    name: keys for name, cls in ENERGY_MODEL_CLASSES.items()
+    if (keys := tuple(k for k, v in cls.DEFAULTS.items() if isinstance(v, str)))}
 ENERGY_MODELS: tuple[str, ...] = tuple(ENERGY_PARAMS)
 
 #: Fixed start corners accepted by ``grid.start`` (None = chosen for least energy).
