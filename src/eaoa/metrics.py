@@ -228,16 +228,11 @@ def evaluate(
     with_coverage : False to skip the coverage computation (coverage fields None)
     model : the energy model (a `PlanContext`'s); default the scenario's ``energy`` block
     """
-    uav = scenario.uav
     merged = path.merged()
-    # over real ground (SPEC §16) the flight is the path along the ground: its climbs count
-    air = scenario.ground.flown(merged).merged()
-    length = air.length_m
-    turns = float(turn_angles(air.points).sum())
-    tau = completion_time(length, turns, uav.speed, uav.rotation_rate)
     if model is None:
         model = scenario.energy_model
-    energy = model.breakdown(air, uav.speed, uav.rotation_rate)
+    # over real ground (SPEC §16) the flight is the path along the ground: its climbs count
+    air = scenario.air_figures(merged, model)
     cov = ratio = None
     if with_coverage and len(merged) > 0:
         if coverage_plan is None:
@@ -249,11 +244,11 @@ def evaluate(
         cov, ratio = rep.rate, rep.cells_covered_ratio
     z = merged.points[:, 2] if len(merged) else np.array([np.nan])
     return Metrics(
-        length_m=length,
-        turn_deg=turns,
-        time_s=tau,
-        energy_kj=energy.total_kj,
-        energy_by_kind=dict(energy.by_kind),
+        length_m=air.length_m,
+        turn_deg=air.turn_deg,
+        time_s=air.time_s,
+        energy_kj=air.energy.total_kj,
+        energy_by_kind=dict(air.energy.by_kind),
         waypoints=len(merged),
         coverage=cov,
         cells_covered_ratio=ratio,

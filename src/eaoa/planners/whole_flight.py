@@ -34,7 +34,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from eaoa.errors import InfeasibleError, ScenarioError
-from eaoa.kinematics import completion_time, turn_angles
 from eaoa.path import Path, SegmentKind
 from eaoa.planners.detour import MARGIN, level_route
 from eaoa.planners.mend import mend
@@ -276,18 +275,12 @@ class FlightFigures:
 def flight_figures(flight: Flight, scenario, scene, model=None) -> FlightFigures:
     """The figures of the whole flight ``flight`` (`FlightFigures`), flown along the real
     ground and priced by the scenario's energy model (``model``, when the caller has it)."""
-    uav = scenario.uav
     merged = flight.path.merged()
-    air = scenario.ground.flown(merged).merged()  # along the real ground
-    length = air.length_m
-    turns = float(turn_angles(air.points).sum())
-    if model is None:
-        model = scenario.energy_model
-    energy = model.breakdown(air, uav.speed, uav.rotation_rate).total_kj
+    air = scenario.air_figures(merged, model)  # along the real ground
     clearance = scene.path_clearance(merged.points) if len(scene) else None
     return FlightFigures(
-        length_m=float(length),
-        time_s=float(completion_time(length, turns, uav.speed, uav.rotation_rate)),
-        energy_kj=float(energy),
+        length_m=air.length_m,
+        time_s=float(air.time_s),
+        energy_kj=float(air.energy.total_kj),
         min_clearance_m=None if clearance is None else float(clearance),
     )

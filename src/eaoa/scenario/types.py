@@ -12,11 +12,13 @@ from typing import Any
 
 from shapely.geometry import Polygon
 
-from eaoa.energy import EnergyModel, get_model
+from eaoa.energy import EnergyBreakdown, EnergyModel, get_model
+from eaoa.kinematics import completion_time, turn_angles
 from eaoa.scene.solids import Obstacle
 from eaoa.terrain.ground import FLAT_GROUND, FlatGround, Ground
 
-__all__ = ["UAV", "Camera", "EnergySpec", "FrameSpec", "GridSpec", "Origin", "Scenario", "Survey"]
+__all__ = ["UAV", "AirFigures", "Camera", "EnergySpec", "FrameSpec", "GridSpec", "Origin", "Scenario",
+           "Survey"]
 
 
 @dataclass(frozen=True)
@@ -84,6 +86,16 @@ class Origin:
     alt: float = 0.0  #: home altitude above mean sea level [m]
 
 
+@dataclass(frozen=True)
+class AirFigures:
+    """A path as the vehicle flies it over the scenario's ground (`Scenario.air_figures`)."""
+
+    length_m: float  #: T [m], along the ground over real terrain (its climbs count)
+    turn_deg: float  #: ΣΦ [deg] (Eq. 9–10)
+    time_s: float  #: τ = T/v + ΣΦ/ω [s] (Eq. 11)
+    energy: EnergyBreakdown  #: under the energy model [kJ]
+
+
 @dataclass(frozen=True, eq=False)
 class Scenario:
     """A validated scenario in the local frame (x east, y north, z up) [m].
@@ -125,6 +137,20 @@ class Scenario:
     def energy_model(self) -> EnergyModel:
         """The energy model of ``energy`` (SPEC §9, `eaoa.energy.get_model`), built once."""
         return get_model(self.energy.model, self.energy.params)
+
+    def air_figures(self, path: Any, model: EnergyModel | None = None) -> AirFigures:
+        """The length, turns, completion time (Eq. 9–11) and energy of ``path`` (a
+        `eaoa.path.Path`) flown along the ground (SPEC §16: over a DTM its climbs count) at
+        ``uav.speed`` turning at ``uav.rotation_rate``, priced by ``model`` (default
+        `energy_model`)."""
+        air = self.ground.flown(path.merged()).merged()
+        length = air.length_m
+        turns = float(turn_angles(air.points).sum())
+        u = self.uav
+        return AirFigures(
+            length_m=float(length), turn_deg=turns,
+            time_s=completion_time(length, turns, u.speed, u.rotation_rate),
+            energy=(model or self.energy_model).breakdown(air, u.speed, u.rotation_rate))
 
     @property
     def ground(self) -> Ground | FlatGround:
