@@ -140,66 +140,23 @@ def decide(
     UserInputError
         Unknown strategy, objective or search; negative ``max_growth``.
     """
-    if strategy not in STRATEGIES:
-        raise UserInputError(
-            f"unknown strategy {strategy!r}; valid choices: {', '.join(STRATEGIES)}"
-        )
-    pick = resolve_objective(objective)
-    if (
-        isinstance(max_growth, bool)
-        or not isinstance(max_growth, int | np.integer)
-        or max_growth < 0
-    ):
-        raise UserInputError(f"max_growth must be a non-negative integer, got {max_growth!r}")
+    pick = _check_args(strategy, objective, max_growth)
     check_heatmap(heatmap)
     frame = heatmap.frame
     lat, alt = _check_drone(frame, drone_lateral, drone_altitude)
     obj_name = getattr(pick, "__name__", "custom")
-
     m = frame.cell_of(lat, alt)
     if heatmap.values[m] == 0:
-        return Decision(
-            blocked=False,
-            found=True,
-            frame=frame,
-            drone=(lat, alt),
-            drone_cell=m,
-            solution_cell=m,
-            position=(lat, alt),
-            heatmap=heatmap,
-            strategy=strategy,
-            objective=obj_name,
-        )
-
+        return Decision(blocked=False, found=True, frame=frame, drone=(lat, alt), drone_cell=m,
+                        solution_cell=m, position=(lat, alt), heatmap=heatmap,
+                        strategy=strategy, objective=obj_name)
     growth = 0
     notes: list[str] = []
     while True:
         cands = STRATEGIES[strategy](heatmap, m, search)
         if len(cands):
-            i = pick(cands, (lat, alt))
-            sr, sc = int(cands.sub_rows[i]), int(cands.sub_cols[i])
-            block = heatmap.sub[sr : sr + 2, sc : sc + 2]
-            if block.shape != (2, 2) or np.any(block != 0):  # never emit an occupied position
-                raise RuntimeError(f"avoidance chose a non-free window at sub-cell {(sr, sc)}")
-            lat_s, alt_s = cands.centres()
-            return Decision(
-                blocked=True,
-                found=True,
-                frame=frame,
-                drone=(lat, alt),
-                drone_cell=m,
-                solution_cell=solution_cell_of((sr, sc), m),
-                solution_sub=(sr, sc),
-                position=(float(lat_s[i]), float(alt_s[i])),
-                heatmap=heatmap,
-                s_prime=cands.s_prime,
-                s_n=cands.s_n,
-                b_m=cands.b_m,
-                growth=growth,
-                strategy=strategy,
-                objective=obj_name,
-                notes=tuple(dict.fromkeys((*notes, *cands.notes))),
-            )
+            return _found(heatmap, cands, pick(cands, (lat, alt)), m, (lat, alt), growth,
+                          strategy, obj_name, notes)
         notes.extend(cands.notes)
         if growth >= max_growth:
             notes.append(f"no free window after {growth} frame growth(s)")
@@ -218,13 +175,8 @@ def decide(
         frame = heatmap.frame
         m = frame.cell_of(lat, alt)
         growth += 1
-        log.debug(
-            "frame grown (%d): %d x %d cells, h_max %.3f m",
-            growth,
-            frame.rows,
-            frame.cols,
-            frame.h_max,
-        )
+        log.debug("frame grown (%d): %d x %d cells, h_max %.3f m", growth, frame.rows,
+                  frame.cols, frame.h_max)
 
     notes = list(dict.fromkeys(notes))  # growth steps repeat the same remarks
     log.info("avoidance: no free position (%s)", "; ".join(notes))
@@ -242,4 +194,50 @@ def decide(
         strategy=strategy,
         objective=obj_name,
         notes=tuple(notes),
+    )
+
+
+def _check_args(strategy: str, objective, max_growth) -> Callable:
+    """The objective's picker, once the strategy and ``max_growth`` are known good."""
+    if strategy not in STRATEGIES:
+        raise UserInputError(
+            f"unknown strategy {strategy!r}; valid choices: {', '.join(STRATEGIES)}"
+        )
+    pick = resolve_objective(objective)
+    if (
+        isinstance(max_growth, bool)
+        or not isinstance(max_growth, int | np.integer)
+        or max_growth < 0
+    ):
+        raise UserInputError(f"max_growth must be a non-negative integer, got {max_growth!r}")
+    return pick
+
+
+def _found(heatmap: Heatmap, cands: Candidates, i: int, m: tuple[int, int],
+           drone: tuple[float, float], growth: int, strategy: str, obj_name: str,
+           notes: list[str]) -> Decision:
+    """The decision for candidate ``i`` (its 2 × 2 window checked free: never an occupied
+    position)."""
+    sr, sc = int(cands.sub_rows[i]), int(cands.sub_cols[i])
+    block = heatmap.sub[sr : sr + 2, sc : sc + 2]
+    if block.shape != (2, 2) or np.any(block != 0):
+        raise RuntimeError(f"avoidance chose a non-free window at sub-cell {(sr, sc)}")
+    lat_s, alt_s = cands.centres()
+    return Decision(
+        blocked=True,
+        found=True,
+        frame=heatmap.frame,
+        drone=drone,
+        drone_cell=m,
+        solution_cell=solution_cell_of((sr, sc), m),
+        solution_sub=(sr, sc),
+        position=(float(lat_s[i]), float(alt_s[i])),
+        heatmap=heatmap,
+        s_prime=cands.s_prime,
+        s_n=cands.s_n,
+        b_m=cands.b_m,
+        growth=growth,
+        strategy=strategy,
+        objective=obj_name,
+        notes=tuple(dict.fromkeys((*notes, *cands.notes))),
     )

@@ -99,34 +99,68 @@ def plan_discard(
     if not lam > 0 or gamma < 0:
         raise UserInputError(f"discard: need lambda > 0 and gamma >= 0, got {lam}, {gamma}")
     cells = np.asarray(coverage.cells, dtype=int).reshape(-1, 2)
-    lines = np.asarray(coverage.line, dtype=int).reshape(-1)
-    vertex = np.asarray(coverage.cell_vertex, dtype=int).reshape(-1)
-    phase1 = coverage.path
-    warnings: list[str] = []
-
     graph = build_grid_graph(grid, ~blocked, forbidden=blocked, no_fly=no_fly, keep_in=keep_in)
-    keep = ~blocked[cells[:, 0], cells[:, 1]] if len(cells) else np.zeros(0, dtype=bool)
-    if keep.any():
-        # visits outside the largest connected part of the free grid cannot be reached
-        _, labels = connected_components(graph.csr(), directed=False)
-        comp = labels[graph.node_of[cells[keep, 0], cells[keep, 1]]]
-        counts = np.bincount(comp)
-        main = int(np.argmax(counts))  # ties: the lowest label, i.e. the first cell in row-major
-        unreachable = np.flatnonzero(keep)[comp != main]
-        if unreachable.size:
-            keep[unreachable] = False
-            msg = (
-                f"{unreachable.size} cell(s) cut off by obstacles or no-fly zones"
-                " left uncovered"
-            )
-            warnings.append(msg)  # the CLI and the page name the method in front
-            log.warning("discard: %s", msg)
+    keep, warnings = _reachable(graph, cells, blocked)
     kept_idx = np.flatnonzero(keep)
     removed = sorted({(int(r), int(c)) for r, c in cells[~keep]})
     if kept_idx.size == 0:
         raise InfeasibleError("discard: every cell of the coverage path is blocked")
+    links = _links(coverage, kept_idx)
+    link_bad = _bad_links(grid, links, blocked, no_fly, keep_in)
+    state_graph = energy_state_graph(graph, grid, lam, gamma) if link_bad.any() else None
+    vertex = np.asarray(coverage.cell_vertex, dtype=int).reshape(-1)
+    phase1 = coverage.path
+    z = float(altitude)
+    pts: list[np.ndarray] = [np.append(phase1.points[vertex[kept_idx[0]], :2], z)]
+    kinds: list[int] = []
+    one_cell = len(cells) == 1 and kept_idx.size == 1
+    if one_cell and vertex[0] > 0:  # a one-cell field is flown across its cell (phase 1)
+        pts = [np.append(p, z) for p in phase1.points[: vertex[0] + 1, :2]]
+        kinds = phase1.kinds[: vertex[0]].tolist()
+    for (a, b, cand, link_kinds), is_bad in zip(links, link_bad, strict=True):
+        if is_bad:
+            xy = _route(grid, graph, state_graph, cells[a], cells[b], cand, lam, gamma)
+            link_kinds = [int(SegmentKind.DETOUR)] * len(xy)
+        else:
+            xy = cand[1:]
+        pts.extend(np.column_stack([xy, np.full(len(xy), z)]))
+        kinds.extend(link_kinds)
+    if one_cell:
+        pts.extend(np.append(p, z) for p in phase1.points[vertex[0] + 1:, :2])
+        kinds.extend(phase1.kinds[vertex[0]:].tolist())
+    path = Path(np.array(pts).reshape(-1, 3), np.array(kinds, dtype=np.int8)).merged()
+    return PlanResult(
+        method="discard",
+        path=path,
+        uncovered_cells=tuple(removed),
+        warnings=tuple(warnings),
+    )
 
-    # phase 1's own links between consecutive remaining visits, minus the dropped centres
+
+def _reachable(graph, cells: np.ndarray, blocked: np.ndarray) -> tuple[np.ndarray, list[str]]:
+    """Which visits are kept: not blocked, and in the largest connected part of the free grid
+    (the others cannot be reached); the warning when some are cut off."""
+    keep = ~blocked[cells[:, 0], cells[:, 1]] if len(cells) else np.zeros(0, dtype=bool)
+    if not keep.any():
+        return keep, []
+    _, labels = connected_components(graph.csr(), directed=False)
+    comp = labels[graph.node_of[cells[keep, 0], cells[keep, 1]]]
+    main = int(np.argmax(np.bincount(comp)))  # ties: the lowest label, the first cell row-major
+    unreachable = np.flatnonzero(keep)[comp != main]
+    if not unreachable.size:
+        return keep, []
+    keep[unreachable] = False
+    msg = f"{unreachable.size} cell(s) cut off by obstacles or no-fly zones left uncovered"
+    log.warning("discard: %s", msg)
+    return keep, [msg]  # the CLI and the page name the method in front
+
+
+def _links(coverage: CoveragePlan, kept_idx: np.ndarray) -> list[tuple]:
+    """Phase 1's own link between each two consecutive kept visits a, b, without the centres
+    of the dropped visits: (a, b, xy (K, 2), segment kinds)."""
+    lines = np.asarray(coverage.line, dtype=int).reshape(-1)
+    vertex = np.asarray(coverage.cell_vertex, dtype=int).reshape(-1)
+    phase1 = coverage.path
     links = []
     for a, b in itertools.pairwise(kept_idx):
         dropped = set(vertex[a + 1 : b].tolist())
@@ -137,7 +171,12 @@ def plan_discard(
             kind = SegmentKind.SWEEP if lines[a] == lines[b] else SegmentKind.TRANSITION
             link_kinds = [int(kind)] * (len(idx) - 1)
         links.append((a, b, phase1.points[idx, :2], link_kinds))
-    # one vectorised test of every link segment
+    return links
+
+
+def _bad_links(grid, links: list[tuple], blocked: np.ndarray, no_fly, keep_in) -> np.ndarray:
+    """Which links cross a blocked cell's rectangle, or, shortened past a dropped visit, enter
+    a no-fly zone or leave the fence: one vectorised test of every link segment."""
     seg_link = np.concatenate(
         [np.full(len(p) - 1, i) for i, (_, _, p, _) in enumerate(links)] or [[]]
     )
@@ -153,41 +192,21 @@ def plan_discard(
             bad[test] |= segments_leave(seg_a[test], seg_b[test], keep_in)
     link_bad = np.zeros(len(links), dtype=bool)
     link_bad[seg_link[bad].astype(int)] = True
+    return link_bad
 
-    state_graph = energy_state_graph(graph, grid, lam, gamma) if link_bad.any() else None
+
+def _route(grid, graph, state_graph, cell_a, cell_b, cand: np.ndarray, lam: float,
+           gamma: float) -> np.ndarray:
+    """The least-energy route's cell centres (K, 2) after ``cell_a`` up to ``cell_b``, its
+    collinear points removed: searched in a neighbourhood first (a local detour), over the
+    whole grid when the target is farther."""
+    s = int(graph.node_of[tuple(cell_a)])
+    t = int(graph.node_of[tuple(cell_b)])
     step = max(grid.cell_length, grid.cell_width)
-    z = float(altitude)
-    pts: list[np.ndarray] = [np.append(phase1.points[vertex[kept_idx[0]], :2], z)]
-    kinds: list[int] = []
-    one_cell = len(cells) == 1 and kept_idx.size == 1
-    if one_cell and vertex[0] > 0:  # a one-cell field is flown across its cell (phase 1)
-        pts = [np.append(p, z) for p in phase1.points[: vertex[0] + 1, :2]]
-        kinds = phase1.kinds[: vertex[0]].tolist()
-    for (a, b, cand, link_kinds), is_bad in zip(links, link_bad, strict=True):
-        if not is_bad:
-            pts.extend(np.column_stack([cand[1:], np.full(len(cand) - 1, z)]))
-            kinds.extend(link_kinds)
-            continue
-        s = int(graph.node_of[tuple(cells[a])])
-        t = int(graph.node_of[tuple(cells[b])])
-        # search a neighbourhood first (a local detour), the whole grid if the target is farther
-        gap = float(np.linalg.norm(cand[-1] - cand[0]))
-        limit = lam * (2.0 * gap + 6.0 * step) + gamma * 720.0
-        energy, last_dir, pred = min_energy_routes(state_graph, graph.n_nodes, s, limit=limit)
-        if not np.isfinite(energy[t]):
-            energy, last_dir, pred = min_energy_routes(state_graph, graph.n_nodes, s)
-        route = graph.cells[route_cells(pred, graph.n_nodes, s, t, int(last_dir[t]))]
-        route = simplify_collinear(route)
-        xy = grid.centres(route[1:, 0], route[1:, 1])
-        pts.extend(np.column_stack([xy, np.full(len(xy), z)]))
-        kinds.extend([int(SegmentKind.DETOUR)] * len(xy))
-    if one_cell:
-        pts.extend(np.append(p, z) for p in phase1.points[vertex[0] + 1:, :2])
-        kinds.extend(phase1.kinds[vertex[0]:].tolist())
-    path = Path(np.array(pts).reshape(-1, 3), np.array(kinds, dtype=np.int8)).merged()
-    return PlanResult(
-        method="discard",
-        path=path,
-        uncovered_cells=tuple(removed),
-        warnings=tuple(warnings),
-    )
+    gap = float(np.linalg.norm(cand[-1] - cand[0]))
+    limit = lam * (2.0 * gap + 6.0 * step) + gamma * 720.0
+    energy, last_dir, pred = min_energy_routes(state_graph, graph.n_nodes, s, limit=limit)
+    if not np.isfinite(energy[t]):
+        energy, last_dir, pred = min_energy_routes(state_graph, graph.n_nodes, s)
+    route = simplify_collinear(graph.cells[route_cells(pred, graph.n_nodes, s, t, int(last_dir[t]))])
+    return grid.centres(route[1:, 0], route[1:, 1])

@@ -355,52 +355,8 @@ def plan_egcpp(
     free = _check(grid, free, altitude, lam, gamma, node_budget)
     budget = DEFAULT_NODE_BUDGET if node_budget is None else int(node_budget)
     blocked = grid.kept & ~free if blocked is None else np.asarray(blocked, dtype=bool)
-    warnings: list[str] = []
-
-    passable = free.copy()
-    if no_fly is not None and passable.any():
-        zone = shapely.union_all(no_fly_geometries(no_fly))
-        rr, cc = np.nonzero(passable)
-        xy = grid.centres(rr, cc)
-        inside = shapely.contains_xy(zone, xy[:, 0], xy[:, 1])
-        if inside.any():
-            passable[rr[inside], cc[inside]] = False
-            msg = f"{int(inside.sum())} free cell(s) centred in a no-fly zone left uncovered"
-            warnings.append(msg)  # the CLI and the page name the method in front
-            log.warning("egcpp: %s", msg)
-    graph = build_grid_graph(grid, passable, forbidden=blocked, no_fly=no_fly,
-                             keep_in=keep_in)
-    if graph.n_nodes == 0:
-        raise InfeasibleError("egcpp: no free cell to cover")
-    n_comp, labels = connected_components(graph.csr(), directed=False)
-    if n_comp > 1:
-        main = int(np.argmax(np.bincount(labels)))
-        cut = labels != main
-        passable[graph.cells[cut, 0], graph.cells[cut, 1]] = False
-        msg = (
-            f"{int(cut.sum())} free cell(s) cut off from the main free region left uncovered"
-        )
-        warnings.append(msg)  # the CLI and the page name the method in front
-        log.warning("egcpp: %s", msg)
-        graph = build_grid_graph(grid, passable, forbidden=blocked, no_fly=no_fly,
-                             keep_in=keep_in)
-
-    if start_cells is None:
-        starts = _corner_nodes(grid, graph)
-        if phase1_start is not None:
-            s = _node(graph, phase1_start, "phase1_start")
-            if s >= 0 and s not in starts:
-                starts.append(s)
-    else:
-        starts = []
-        for cell in start_cells:
-            s = _node(graph, cell, "start cell")
-            if s < 0:
-                raise UserInputError(f"egcpp: start cell {tuple(cell)} is not a covered free cell")
-            if s not in starts:
-                starts.append(s)
-        if not starts:
-            raise UserInputError("egcpp: start_cells is empty")
+    passable, graph, warnings = _passable(grid, free, blocked, no_fly, keep_in)
+    starts = _starts(grid, graph, start_cells, phase1_start)
     goal = None if goal_cell is None else _node(graph, goal_cell, "goal cell")
     if goal is not None and goal < 0:
         raise UserInputError(f"egcpp: goal cell {tuple(goal_cell)} is not a covered free cell")
@@ -438,6 +394,58 @@ def plan_egcpp(
             cost_kj=float(search.best),
         ),
     )
+
+
+def _passable(grid: Grid, free: np.ndarray, blocked: np.ndarray, no_fly, keep_in):
+    """(passable cells, their move graph, warnings): the free cells less those centred in a
+    no-fly zone and those cut off from the largest free region (each said once)."""
+    warnings: list[str] = []
+    passable = free.copy()
+    if no_fly is not None and passable.any():
+        zone = shapely.union_all(no_fly_geometries(no_fly))
+        rr, cc = np.nonzero(passable)
+        xy = grid.centres(rr, cc)
+        inside = shapely.contains_xy(zone, xy[:, 0], xy[:, 1])
+        if inside.any():
+            passable[rr[inside], cc[inside]] = False
+            warnings.append(f"{int(inside.sum())} free cell(s) centred in a no-fly zone left "
+                            "uncovered")
+            log.warning("egcpp: %s", warnings[-1])  # the CLI and the page name the method
+    graph = build_grid_graph(grid, passable, forbidden=blocked, no_fly=no_fly, keep_in=keep_in)
+    if graph.n_nodes == 0:
+        raise InfeasibleError("egcpp: no free cell to cover")
+    n_comp, labels = connected_components(graph.csr(), directed=False)
+    if n_comp > 1:
+        cut = labels != int(np.argmax(np.bincount(labels)))
+        passable[graph.cells[cut, 0], graph.cells[cut, 1]] = False
+        warnings.append(f"{int(cut.sum())} free cell(s) cut off from the main free region left "
+                        "uncovered")
+        log.warning("egcpp: %s", warnings[-1])
+        graph = build_grid_graph(grid, passable, forbidden=blocked, no_fly=no_fly,
+                                 keep_in=keep_in)
+    return passable, graph, warnings
+
+
+def _starts(grid: Grid, graph, start_cells, phase1_start) -> list[int]:
+    """The search's start nodes: the given cells (each a covered free cell), else the free
+    cells nearest the grid's corners and phase 1's start."""
+    if start_cells is None:
+        starts = _corner_nodes(grid, graph)
+        if phase1_start is not None:
+            s = _node(graph, phase1_start, "phase1_start")
+            if s >= 0 and s not in starts:
+                starts.append(s)
+        return starts
+    starts = []
+    for cell in start_cells:
+        s = _node(graph, cell, "start cell")
+        if s < 0:
+            raise UserInputError(f"egcpp: start cell {tuple(cell)} is not a covered free cell")
+        if s not in starts:
+            starts.append(s)
+    if not starts:
+        raise UserInputError("egcpp: start_cells is empty")
+    return starts
 
 
 def _emit(space: EgcppSearchSpace, start: int, moves: list[tuple], altitude: float) -> Path:

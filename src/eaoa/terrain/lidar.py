@@ -145,59 +145,8 @@ def load_lidar(
     (`SurfaceModel.ground_at`) where ground returns lie within `_GROUND_REACH_M` of it.
     """
     key = f"{where}.file"
-    laspy = require("laspy", "terrain", f"{key}: a LAS/LAZ cloud", error=ScenarioError)
-    if not path.is_file():
-        raise ScenarioError(f"{key}: {path}: no such file")
-    try:
-        _check_header(path, key)
-        las = laspy.read(path)
-    except ScenarioError:
-        raise
-    except Exception as e:  # laspy.errors.LaspyException, lazrs errors, OSError
-        msg = str(e).splitlines()[0] if str(e) else type(e).__name__
-        raise ScenarioError(f"{key}: {path}: not a LAS/LAZ file laspy can read ({msg})") from None
-    x = np.asarray(las.x, dtype=float)
-    y = np.asarray(las.y, dtype=float)
-    z = np.asarray(las.z, dtype=float)
-    cls = np.asarray(las.classification, dtype=np.int64)
-    if len(x) == 0:
-        raise ScenarioError(f"{key}: {path} holds no points")
-    if crs is not None and crs.strip().lower() == "local":
-        x = x - float(offset[0])
-        y = y - float(offset[1])
-        if units is not None:
-            z = z * VERTICAL_UNITS[units]
-    else:
-        if crs is not None:
-            src_crs = parse_crs(crs, f"{where}.crs")
-        else:
-            try:
-                src_crs = las.header.parse_crs()
-            except Exception:  # a malformed CRS record
-                src_crs = None
-            if src_crs is None:
-                raise ScenarioError(
-                    f"{key}: {path} has no coordinate reference system; give crs: (e.g. "
-                    "EPSG:2992), or crs: local with offset: [x, y] for local metres"
-                )
-        if dst_crs is None:
-            raise ScenarioError(
-                f"{key}: {path} is georeferenced, but the scenario has no geographic reference: "
-                "give origin: {lat, lon, alt} or a geographic area file"
-            )
-        h, v = _unit_factors(src_crs)
-        if len(src_crs.sub_crs_list or []) > 1:  # a compound CRS: x, y through the horizontal
-            src_crs = src_crs.sub_crs_list[0]
-        t = Transformer.from_crs(src_crs, dst_crs, always_xy=True)
-        sx, sy = x, y
-        with np.errstate(invalid="ignore", over="ignore"):
-            x, y = (np.asarray(c, dtype=float) for c in t.transform(x, y))
-        refuse_if_elsewhere(x, y, area.buffer(margin), key=key, path=path, crs=src_crs,
-                            given=crs is not None, src_x=sx, src_y=sy)
-        keep = np.isfinite(x) & np.isfinite(y)  # points outside the CRS's domain: dropped
-        x, y, z, cls = x[keep], y[keep], z[keep], cls[keep]
-        z = z * (v if units is None else VERTICAL_UNITS[units])
-        del h
+    las = _read(path, key)
+    x, y, z, cls = _local_points(las, path, key, where, dst_crs, area, margin, crs, offset, units)
     grid = LocalGrid.over(grown_bounds(area.bounds, home), float(resolution), margin)
     i, j, ok = grid.index(x, y)
     near = shapely.contains_xy(area.buffer(grid.res), x, y)
@@ -219,19 +168,7 @@ def load_lidar(
             f"{key}: {path}: no points of {what} in the area (classes present: {present})"
         )
     shape = (grid.ny, grid.nx)
-    # coverage: cells of the area with any return
-    hit = np.zeros(shape, dtype=bool)
-    hit[i[ok], j[ok]] = True
-    xc, yc = grid.centres()
-    gx, gy = np.meshgrid(xc, yc)
-    over = shapely.contains_xy(area, gx, gy)
-    if over.any():
-        reach = max(1, int(np.ceil(3.0 / grid.res)))  # a return within ~3 m counts
-        seen = ndimage.binary_dilation(hit, iterations=reach)
-        frac = float(np.count_nonzero(seen & over)) / float(np.count_nonzero(over))
-        if frac < 0.9:
-            log.warning("%s: %s: the cloud has returns within 3 m of only %.0f %% of the area's cells; "
-                        "no obstacle is known elsewhere", key, path, 100 * frac)
+    _warn_sparse(grid, area, i[ok], j[ok], key, path)
     # surface: highest selected return per cell, single gaps closed
     s = sel & ok
     surf = np.full(shape, -np.inf)
@@ -254,3 +191,82 @@ def load_lidar(
     reach = max(1, int(np.ceil(_GROUND_REACH_M / grid.res)))
     measured = ndimage.binary_dilation(np.isfinite(raw), iterations=reach)
     return SurfaceModel(grid=grid, dsm=dsm, dtm=ground, source=path.name, measured=measured)
+
+
+def _read(path: Path, key: str):
+    """The LAS/LAZ file read by laspy (`ScenarioError` naming ``key`` when it cannot be)."""
+    laspy = require("laspy", "terrain", f"{key}: a LAS/LAZ cloud", error=ScenarioError)
+    if not path.is_file():
+        raise ScenarioError(f"{key}: {path}: no such file")
+    try:
+        _check_header(path, key)
+        return laspy.read(path)
+    except ScenarioError:
+        raise
+    except Exception as e:  # laspy.errors.LaspyException, lazrs errors, OSError
+        msg = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise ScenarioError(f"{key}: {path}: not a LAS/LAZ file laspy can read ({msg})") from None
+
+
+def _local_points(las, path: Path, key: str, where: str, dst_crs, area: Polygon, margin: float,
+                  crs: str | None, offset: Sequence[float], units: str | None):
+    """The cloud's points (x, y, z, class) in the local frame [m]: ``crs: local`` shifted by
+    ``offset``, else transformed from the file's (or the given) CRS, the z unit converted; a
+    cloud far from the area is refused, points outside the CRS's domain dropped."""
+    x = np.asarray(las.x, dtype=float)
+    y = np.asarray(las.y, dtype=float)
+    z = np.asarray(las.z, dtype=float)
+    cls = np.asarray(las.classification, dtype=np.int64)
+    if len(x) == 0:
+        raise ScenarioError(f"{key}: {path} holds no points")
+    if crs is not None and crs.strip().lower() == "local":
+        x = x - float(offset[0])
+        y = y - float(offset[1])
+        return x, y, (z if units is None else z * VERTICAL_UNITS[units]), cls
+    if crs is not None:
+        src_crs = parse_crs(crs, f"{where}.crs")
+    else:
+        try:
+            src_crs = las.header.parse_crs()
+        except Exception:  # a malformed CRS record
+            src_crs = None
+        if src_crs is None:
+            raise ScenarioError(
+                f"{key}: {path} has no coordinate reference system; give crs: (e.g. "
+                "EPSG:2992), or crs: local with offset: [x, y] for local metres"
+            )
+    if dst_crs is None:
+        raise ScenarioError(
+            f"{key}: {path} is georeferenced, but the scenario has no geographic reference: "
+            "give origin: {lat, lon, alt} or a geographic area file"
+        )
+    _, v = _unit_factors(src_crs)
+    if len(src_crs.sub_crs_list or []) > 1:  # a compound CRS: x, y through the horizontal
+        src_crs = src_crs.sub_crs_list[0]
+    t = Transformer.from_crs(src_crs, dst_crs, always_xy=True)
+    sx, sy = x, y
+    with np.errstate(invalid="ignore", over="ignore"):
+        x, y = (np.asarray(c, dtype=float) for c in t.transform(x, y))
+    refuse_if_elsewhere(x, y, area.buffer(margin), key=key, path=path, crs=src_crs,
+                        given=crs is not None, src_x=sx, src_y=sy)
+    keep = np.isfinite(x) & np.isfinite(y)  # points outside the CRS's domain: dropped
+    z = z[keep] * (v if units is None else VERTICAL_UNITS[units])
+    return x[keep], y[keep], z, cls[keep]
+
+
+def _warn_sparse(grid: LocalGrid, area: Polygon, i: np.ndarray, j: np.ndarray, key: str,
+                 path: Path) -> None:
+    """A warning when the returns (cells i, j) come within ~3 m of under 90 % of the area's
+    cells: no obstacle is known where the cloud has none."""
+    hit = np.zeros((grid.ny, grid.nx), dtype=bool)
+    hit[i, j] = True
+    xc, yc = grid.centres()
+    gx, gy = np.meshgrid(xc, yc)
+    over = shapely.contains_xy(area, gx, gy)
+    if over.any():
+        reach = max(1, int(np.ceil(3.0 / grid.res)))  # a return within ~3 m counts
+        seen = ndimage.binary_dilation(hit, iterations=reach)
+        frac = float(np.count_nonzero(seen & over)) / float(np.count_nonzero(over))
+        if frac < 0.9:
+            log.warning("%s: %s: the cloud has returns within 3 m of only %.0f %% of the area's cells; "
+                        "no obstacle is known elsewhere", key, path, 100 * frac)

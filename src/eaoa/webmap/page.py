@@ -161,6 +161,47 @@ def _figure(fid: str, uri: str, caption: str) -> str:
     )
 
 
+def _detour_sections(methods: list[dict], uris: Mapping[str, str]) -> list[str]:
+    """One section per detour of each method (its numbers, and its frontal heatmap where there
+    is a picture), with a note where only the first decisions have pictures."""
+    out = []
+    for m in methods:
+        sections = []
+        for d in m["detours"]:
+            key = d.pop("image_key")
+            d["image"] = None
+            fig = ""
+            if key in uris:
+                d["image"] = f"heatmap-{_anchor(d['id'])}"
+                fig = _figure(d["image"], uris[key], f"{d['title']}: frontal heatmap")
+            kind = "decision" if d["decision"] else "detour"  # a frontal decision, or a bypass only
+            sections.append(
+                f'<section class="{kind}" id="{_e("detour-" + _anchor(d["id"]))}">'
+                f"<h3>{_e(d['title'])}</h3>{_kv(d['items'])}{fig}</section>"
+            )
+        n_dec = sum(1 for d in m["detours"] if d["decision"])
+        drawn = sum(1 for d in m["detours"] if d["image"])
+        if 0 < drawn < n_dec:
+            out.append(
+                f'<p class="muted">{_e(m["name"])}: heatmap pictures of the first {drawn} of '
+                f"{n_dec} decisions (a cap that keeps large fields fast to draw); every decision "
+                "is listed below and on the map.</p>"
+            )
+        out += sections
+    return out
+
+
+def _figure_keys(images: Mapping[str, Any], uris: Mapping[str, str], methods: list[dict]) -> list[str]:
+    """The pictures below the map, in order: the captioned figures, the others, then every
+    heatmap no detour on the map shows (after `_detour_sections` has placed them)."""
+    heatmaps = {k for k in images if k.startswith("decision:")}
+    figures = [k for k in FIGURE_CAPTIONS if k in uris]
+    figures += sorted(k for k in uris if k not in FIGURE_CAPTIONS and k not in heatmaps)
+    figures += sorted(heatmaps - {f"decision:{m['name']}:{d['index']}" for m in methods
+                                  for d in m["detours"] if d["image"]})
+    return figures
+
+
 def write_map_page(
     comparison,
     out_dir,
@@ -193,36 +234,8 @@ def write_map_page(
     page_title = title or f"EAOA plan — {comparison.scenario.name}"
     methods = data["methods"]
 
-    detour_sections = []
-    for m in methods:
-        sections = []
-        for d in m["detours"]:
-            key = d.pop("image_key")
-            d["image"] = None
-            fig = ""
-            if key in uris:
-                d["image"] = f"heatmap-{_anchor(d['id'])}"
-                fig = _figure(d["image"], uris[key], f"{d['title']}: frontal heatmap")
-            kind = "decision" if d["decision"] else "detour"  # a frontal decision, or a bypass only
-            sections.append(
-                f'<section class="{kind}" id="{_e("detour-" + _anchor(d["id"]))}">'
-                f"<h3>{_e(d['title'])}</h3>{_kv(d['items'])}{fig}</section>"
-            )
-        n_dec = sum(1 for d in m["detours"] if d["decision"])
-        drawn = sum(1 for d in m["detours"] if d["image"])
-        if 0 < drawn < n_dec:
-            detour_sections.append(
-                f'<p class="muted">{_e(m["name"])}: heatmap pictures of the first {drawn} of '
-                f"{n_dec} decisions (a cap that keeps large fields fast to draw); every decision "
-                "is listed below and on the map.</p>"
-            )
-        detour_sections += sections
-    heatmaps = {k for k in images if k.startswith("decision:")}
-    figures = [k for k in FIGURE_CAPTIONS if k in uris]
-    figures += sorted(k for k in uris if k not in FIGURE_CAPTIONS and k not in heatmaps)
-    unshown = sorted(heatmaps - {f"decision:{m['name']}:{d['index']}" for m in methods
-                                 for d in m["detours"] if d["image"]})
-    figures += unshown  # a heatmap without a detour on the map is still in the page
+    detour_sections = _detour_sections(methods, uris)
+    figures = _figure_keys(images, uris, methods)
 
     if data["crs"] == "geographic":
         frame = ("Map: WGS84 lat/lon through the scenario's projection (azimuthal equidistant "
