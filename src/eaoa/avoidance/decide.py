@@ -155,8 +155,8 @@ def decide(
     while True:
         cands = STRATEGIES[strategy](heatmap, m, search)
         if len(cands):
-            return _found(heatmap, cands, pick(cands, (lat, alt)), m, (lat, alt), growth,
-                          strategy, obj_name, notes)
+            return _blocked(heatmap, cands, pick(cands, (lat, alt)), m, (lat, alt), growth,
+                            strategy, obj_name, notes)
         notes.extend(cands.notes)
         if growth >= max_growth:
             notes.append(f"no free window after {growth} frame growth(s)")
@@ -178,23 +178,8 @@ def decide(
         log.debug("frame grown (%d): %d x %d cells, h_max %.3f m", growth, frame.rows,
                   frame.cols, frame.h_max)
 
-    notes = list(dict.fromkeys(notes))  # growth steps repeat the same remarks
-    log.info("avoidance: no free position (%s)", "; ".join(notes))
-    return Decision(
-        blocked=True,
-        found=False,
-        frame=frame,
-        drone=(lat, alt),
-        drone_cell=m,
-        heatmap=heatmap,
-        s_prime=cands.s_prime,
-        s_n=cands.s_n,
-        b_m=cands.b_m,
-        growth=growth,
-        strategy=strategy,
-        objective=obj_name,
-        notes=tuple(notes),
-    )
+    log.info("avoidance: no free position (%s)", "; ".join(dict.fromkeys(notes)))
+    return _blocked(heatmap, cands, None, m, (lat, alt), growth, strategy, obj_name, notes)
 
 
 def _check_args(strategy: str, objective, max_growth) -> Callable:
@@ -213,25 +198,28 @@ def _check_args(strategy: str, objective, max_growth) -> Callable:
     return pick
 
 
-def _found(heatmap: Heatmap, cands: Candidates, i: int, m: tuple[int, int],
-           drone: tuple[float, float], growth: int, strategy: str, obj_name: str,
-           notes: list[str]) -> Decision:
-    """The decision for candidate ``i`` (its 2 × 2 window checked free: never an occupied
-    position)."""
-    sr, sc = int(cands.sub_rows[i]), int(cands.sub_cols[i])
-    block = heatmap.sub[sr : sr + 2, sc : sc + 2]
-    if block.shape != (2, 2) or np.any(block != 0):
-        raise RuntimeError(f"avoidance chose a non-free window at sub-cell {(sr, sc)}")
-    lat_s, alt_s = cands.centres()
+def _blocked(heatmap: Heatmap, cands: Candidates, i: int | None, m: tuple[int, int],
+             drone: tuple[float, float], growth: int, strategy: str, obj_name: str,
+             notes: list[str]) -> Decision:
+    """The decision where the drone's cell is blocked: candidate ``i``'s window (checked free:
+    never an occupied position), or no window found (``i`` None; ``cands`` the last frame's).
+    The notes keep their first occurrences (growth steps repeat the same remarks)."""
+    found: dict = {}
+    if i is not None:
+        sr, sc = int(cands.sub_rows[i]), int(cands.sub_cols[i])
+        block = heatmap.sub[sr : sr + 2, sc : sc + 2]
+        if block.shape != (2, 2) or np.any(block != 0):
+            raise RuntimeError(f"avoidance chose a non-free window at sub-cell {(sr, sc)}")
+        lat_s, alt_s = cands.centres()
+        found = {"solution_cell": solution_cell_of((sr, sc), m), "solution_sub": (sr, sc),
+                 "position": (float(lat_s[i]), float(alt_s[i]))}
+        notes = [*notes, *cands.notes]
     return Decision(
         blocked=True,
-        found=True,
+        found=i is not None,
         frame=heatmap.frame,
         drone=drone,
         drone_cell=m,
-        solution_cell=solution_cell_of((sr, sc), m),
-        solution_sub=(sr, sc),
-        position=(float(lat_s[i]), float(alt_s[i])),
         heatmap=heatmap,
         s_prime=cands.s_prime,
         s_n=cands.s_n,
@@ -239,5 +227,6 @@ def _found(heatmap: Heatmap, cands: Candidates, i: int, m: tuple[int, int],
         growth=growth,
         strategy=strategy,
         objective=obj_name,
-        notes=tuple(dict.fromkeys((*notes, *cands.notes))),
+        notes=tuple(dict.fromkeys(notes)),
+        **found,
     )
