@@ -89,6 +89,16 @@ def test_path_clearance_is_the_least_over_its_segments():
         min(o.distance(pts[:1])[0] for o in OBS))
 
 
+@settings(max_examples=40, deadline=None)
+@given(path=st.lists(pt, min_size=2, max_size=12))
+def test_path_clearance_equals_brute_force(path):
+    """Only the least over the segments is searched for exactly (a pair whose lower bound
+    exceeds any segment's end-point distance is skipped): still the brute-force least."""
+    pts = np.array(path)
+    ref = brute_segments(OBS, pts[:-1], pts[1:]).min()
+    assert SCENE.path_clearance(pts) == pytest.approx(ref, abs=1e-7)
+
+
 @pytest.mark.parametrize("lift", [0.0, 70.0])
 def test_path_clearance_near_and_beyond_its_first_reach(lift):
     """A path among the obstacles (least clearance within the first reach) and one 70 m higher, far above

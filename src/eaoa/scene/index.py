@@ -17,6 +17,7 @@ the answer), so the result is the exact least distance to any obstacle.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Sequence
 from typing import Any
 
@@ -200,11 +201,26 @@ class Scene:
             return float(self.point_clearance(p)[0])
         # a path's least clearance is nearly always small (it passes obstacles at about the
         # UAV's clearance): searched first within a short reach, where only the obstacles near
-        # the path count and the values are exact; the whole search only when none is in reach
-        near = float(np.min(self.segment_clearance(p[:-1], p[1:], max_distance=_PATH_REACH)))
+        # the path count; the whole search only when none is in reach
+        near = self._least(p[:-1], p[1:], _PATH_REACH)
         if near <= _PATH_REACH:
             return near
         return float(np.min(self.segment_clearance(p[:-1], p[1:])))
+
+    def _least(self, a: np.ndarray, b: np.ndarray, reach: float) -> float:
+        """The least distance from the segments a[k] → b[k] to any obstacle, exact when it is
+        ≤ ``reach`` [m] (else some value > reach). Only the least over *all* segments is
+        wanted, so a (segment, part) pair whose lower bound exceeds the path's least end-point
+        distance is never searched along (`_pair_distance`'s ``shared`` bound)."""
+        lo, hi = np.minimum(a, b), np.maximum(a, b)
+        r = float(_slack(np.array([reach]))[0])
+        qb = shapely.box(lo[:, 0] - r, lo[:, 1] - r, hi[:, 0] + r, hi[:, 1] + r)
+        si, oj = self._tree.query(qb, predicate="intersects")
+        keep = cx.aabb_distance(lo[si], hi[si], self._bounds[oj]) <= r
+        if not keep.any():
+            return math.inf
+        d = self._pair_distance(si[keep], oj[keep], a, b, mode="min", cutoff=r, shared=True)
+        return float(d.min())
 
     def near(self, p0: Sequence[float], p1: Sequence[float], radius: float) -> list[int]:
         """Indices (ascending) of the obstacles within ``radius`` [m] of the segment p0 → p1."""
@@ -287,6 +303,7 @@ class Scene:
         mode: str = "exact",
         cutoff: float | None = None,
         accept: float | None = None,
+        shared: bool = False,
     ) -> np.ndarray:
         """Distance of segment si[k] to obstacle oj[k] for every pair k [m].
 
@@ -297,7 +314,9 @@ class Scene:
 
         ``cutoff``: only values ≤ cutoff need be exact (a pair certainly farther reports some
         value > cutoff). ``accept``: a pair may report any value ≤ accept once one is found
-        (for "within accept" tests). Meshes ignore both and are always exact.
+        (for "within accept" tests). Meshes ignore both and are always exact. ``shared``
+        (with ``"min"``): only the least value over *all* pairs is exact (every segment is
+        bounded by the least upper bound of any).
         """
         res = np.full(len(si), np.inf)
         if len(si) == 0:
@@ -341,6 +360,8 @@ class Scene:
                 work[w] = (g, k, part, s, da, db)
             if mode == "bound":
                 return res
+            if shared:
+                seg_ub[:] = seg_ub.min()
         degenerate = np.all(a == b, axis=1)
         for g, k, part, s, *ends in work:
             if mode == "min":
