@@ -177,7 +177,8 @@ def _check_home(checker: PathChecker, home: np.ndarray, top: np.ndarray) -> None
         raise ScenarioError(f"origin: home {xy} lies inside a no-fly zone: move the origin")
     scene = checker.scene
     if len(scene):
-        d = scene.segment_clearance(home[None], top[None])[0]
+        # exact up to the clearance, all the test needs (a farther column reports inf)
+        d = scene.segment_clearance(home[None], top[None], max_distance=checker.clearance)[0]
         if d < checker.clearance - 1e-6:
             idx = scene.near(home, top, checker.clearance)
             names = ", ".join(label(scene.obstacles[i]) for i in idx) or "an obstacle"
