@@ -213,7 +213,7 @@ def plan_one(prepared: Prepared, name: str, *, with_coverage: bool = True) -> Ou
     # (ScenarioError, one line: the origin has to move)
     flight = plan_flight(scenario, result.path, ctx.checker, prepared.legs, model=ctx.energy)
     return replace(outcome, flight=flight, flight_figures=flight_figures(
-        flight, scenario, ctx.scene, ctx.energy))
+        flight, scenario, ctx.scene, ctx.energy, coverage_clearance=outcome.min_clearance_m))
 
 
 def compare(

@@ -337,3 +337,20 @@ def test_homes_anywhere_round_random_fields_fly_safely(seed, bearing, reach, wal
         np.testing.assert_array_equal(flight.coverage.points, result.path.merged().points)
         assert_flight_legs_ok(sc, flight, label=f"{sc.name}/{method} home {sc.home_xy}",
                               checked=checked)
+
+
+@pytest.mark.parametrize("name", ["demo", "paper-1", "gen-0016-ahn-suburb"])
+def test_the_flights_least_clearance_is_the_brute_force_least(name):
+    """The whole flight's least clearance reuses the coverage path's and measures only the
+    legs to and from home: it is still the least over every segment of the flight, each
+    obstacle's own distance (brute force)."""
+    from eaoa.pipeline import compare
+    from eaoa.scenario import load_scenario
+
+    src = name if "gen-" not in name else str(FsPath(__file__).parents[1] / "data" / "batch" / f"{name}.yaml")
+    sc = load_scenario(src)
+    for method, out in compare(sc, ["eaoa", "basic"], with_coverage=False).outcomes.items():
+        pts = out.flight.path.merged().points
+        ref = min(float(np.min(ob.segment_distance(pts[:-1], pts[1:]))) for ob in sc.obstacles)
+        assert out.flight_figures.min_clearance_m == pytest.approx(ref, abs=1e-7), method
+        assert out.flight_figures.min_clearance_m <= out.min_clearance_m

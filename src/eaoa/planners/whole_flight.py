@@ -273,12 +273,22 @@ class FlightFigures:
                 "min_clearance_m": self.min_clearance_m}
 
 
-def flight_figures(flight: Flight, scenario, scene, model=None) -> FlightFigures:
+def flight_figures(flight: Flight, scenario, scene, model=None, *,
+                   coverage_clearance: float | None = None) -> FlightFigures:
     """The figures of the whole flight ``flight`` (`FlightFigures`), flown along the real
-    ground and priced by the scenario's energy model (``model``, when the caller has it)."""
+    ground and priced by the scenario's energy model (``model``, when the caller has it).
+    ``coverage_clearance``: the coverage path's least clearance when the caller has measured
+    it; only the legs to and from home are then measured."""
     merged = flight.path.merged()
     air = scenario.air_figures(merged, model)  # along the real ground
-    clearance = scene.path_clearance(merged.points) if len(scene) else None
+    clearance = None
+    if len(scene) and coverage_clearance is None:
+        clearance = scene.path_clearance(merged.points)
+    elif len(scene):
+        pts = flight.path.points
+        clearance = min(coverage_clearance,
+                        scene.path_clearance(pts[: flight.coverage_start + 1]),
+                        scene.path_clearance(pts[flight.coverage_end:]))
     return FlightFigures(
         length_m=air.length_m,
         time_s=float(air.time_s),
