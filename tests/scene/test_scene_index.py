@@ -99,6 +99,18 @@ def test_path_clearance_equals_brute_force(path):
     assert SCENE.path_clearance(pts) == pytest.approx(ref, abs=1e-7)
 
 
+@settings(max_examples=40, deadline=None)
+@given(path=st.lists(pt, min_size=2, max_size=8), upto=st.floats(0.05, 25.0))
+def test_path_clearance_below_a_bound_is_exact_below_it(path, upto):
+    pts = np.array(path)
+    ref = brute_segments(OBS, pts[:-1], pts[1:]).min()
+    got = SCENE.path_clearance(pts, upto=upto)
+    if ref < upto - 1e-7:
+        assert got == pytest.approx(ref, abs=1e-7)
+    else:
+        assert got >= upto - 1e-7
+
+
 @pytest.mark.parametrize("lift", [0.0, 70.0])
 def test_path_clearance_near_and_beyond_its_first_reach(lift):
     """A path among the obstacles (least clearance within the first reach) and one 70 m higher, far above

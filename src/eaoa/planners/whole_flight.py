@@ -285,10 +285,10 @@ def flight_figures(flight: Flight, scenario, scene, model=None, *,
     if len(scene) and coverage_clearance is None:
         clearance = scene.path_clearance(merged.points)
     elif len(scene):
-        pts = flight.path.points
-        clearance = min(coverage_clearance,
-                        scene.path_clearance(pts[: flight.coverage_start + 1]),
-                        scene.path_clearance(pts[flight.coverage_end:]))
+        pts = flight.path.points  # the legs only need measuring below the coverage path's
+        c = float(coverage_clearance)
+        clearance = min(c, scene.path_clearance(pts[: flight.coverage_start + 1], upto=c),
+                        scene.path_clearance(pts[flight.coverage_end:], upto=c))
     return FlightFigures(
         length_m=air.length_m,
         time_s=float(air.time_s),

@@ -191,9 +191,10 @@ class Scene:
         p = _points(points)
         return self.segment_clearance(p, p)
 
-    def path_clearance(self, points: Any) -> float:
+    def path_clearance(self, points: Any, upto: float | None = None) -> float:
         """Least clearance [m] of the polyline through ``points`` (N, 3) (``inf`` if no obstacle or
-        no point)."""
+        no point). With ``upto`` [m] only a clearance below it is wanted: the value is exact
+        when it is below ``upto``, else some value ≥ it (the search stops there)."""
         p = _points(points)
         if len(p) == 0:
             return float("inf")
@@ -202,8 +203,9 @@ class Scene:
         # a path's least clearance is nearly always small (it passes obstacles at about the
         # UAV's clearance): searched first within a short reach, where only the obstacles near
         # the path count; the whole search only when none is in reach
-        near = self._least(p[:-1], p[1:], _PATH_REACH)
-        if near <= _PATH_REACH:
+        reach = _PATH_REACH if upto is None else min(_PATH_REACH, float(upto))
+        near = self._least(p[:-1], p[1:], reach)
+        if near <= reach or (upto is not None and upto <= _PATH_REACH):
             return near
         return float(np.min(self.segment_clearance(p[:-1], p[1:])))
 
