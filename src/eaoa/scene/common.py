@@ -1,7 +1,8 @@
-"""What every obstacle solid shares (SPEC §3): the `Obstacle` protocol and the helpers of the
-solid families (`eaoa.scene.box`, `eaoa.scene.tree`, `eaoa.scene.plate`, `eaoa.scene.mesh`):
-polygonised circles and ellipses, point arrays, the track frame of silhouettes, the parameter
-checks. The contract itself is told in `eaoa.scene.solids`.
+"""What every obstacle solid shares (SPEC §3): the contract, `Obstacle`, with the protocols of
+what some solids offer besides (`ConvexUnion`, `BatchedSolid`, `BandFootprint`), and the
+helpers of the solid families (`eaoa.scene.box`, `eaoa.scene.tree`, `eaoa.scene.plate`,
+`eaoa.scene.mesh`, `eaoa.scene.raster`): polygonised circles and ellipses, point arrays, the
+track frame of silhouettes, the parameter checks. `eaoa.scene.solids` gathers the families.
 """
 
 from __future__ import annotations
