@@ -277,7 +277,8 @@ def fly_closed_loop(route: Route, world, onboard: Onboard, vehicle, payload: flo
                 seg, t_flown = seg_new, t
                 if kind == "brake":
                     if mode == "plan":  # the vertices the brake flies through are passed
-                        j_saved = j + _passed(_remaining(plan, j, p), _braking(v, vehicle))
+                        j_saved = min(j + _passed(_remaining(plan, j, p), _braking(v, vehicle)),
+                                      len(plan.points) - 1)
                     mode, hover_since = "brake", t
                 else:
                     plan, mode = new_route, "plan"
