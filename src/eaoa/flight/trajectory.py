@@ -492,7 +492,7 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
         u_in, u_out = d[:-1] / L[:-1, None], d[1:] / L[1:, None]
         cosd = np.clip(np.einsum("ij,ij->i", u_in, u_out), -1.0, 1.0)
         half = 0.5 * np.arccos(cosd)
-        with np.errstate(divide="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore"):  # 0 / tan(0) where not used
             radius = np.where(half > 1e-6, route.radius[1:-1] / np.tan(half), np.inf)
         if v.corner_law == "wpnav3":  # ArduCopter 3.x fast waypoints (see `solve`)
             keep = np.maximum(v.corner_keep + (1.0 - v.corner_keep) * cosd, 0.0)
