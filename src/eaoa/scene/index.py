@@ -17,7 +17,6 @@ the answer), so the result is the exact least distance to any obstacle.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable, Sequence
 from typing import Any
 
@@ -153,8 +152,10 @@ class Scene:
         return d >= bar
 
     def _clearance(self, p0: Any, p1: Any, max_distance: float | None,
-                   accept: float | None = None) -> np.ndarray:
-        """`segment_clearance`; with ``accept``, a value ≤ accept may be any such value."""
+                   accept: float | None = None, shared: bool = False) -> np.ndarray:
+        """`segment_clearance`; with ``accept``, a value ≤ accept may be any such value; with
+        ``shared`` (and ``max_distance``) only the least over all segments is exact
+        (`_pair_distance`)."""
         a = _points(p0)
         b = _points(p1)
         if a.shape != b.shape:
@@ -181,7 +182,7 @@ class Scene:
         if len(si):
             cut = None if max_distance is None else float(_slack(np.array([max_distance]))[0])
             np.minimum.at(out, si, self._pair_distance(si, oj, a, b, mode="min", cutoff=cut,
-                                                       accept=accept))
+                                                       accept=accept, shared=shared))
         if max_distance is not None:
             out[out > max_distance] = np.inf
         return out
@@ -202,27 +203,14 @@ class Scene:
             return float(self.point_clearance(p)[0])
         # a path's least clearance is nearly always small (it passes obstacles at about the
         # UAV's clearance): searched first within a short reach, where only the obstacles near
-        # the path count; the whole search only when none is in reach
+        # the path count, and only for the least over the segments (a pair whose lower bound
+        # exceeds the path's least end-point distance is never searched along); the whole
+        # search only when none is in reach
         reach = _PATH_REACH if upto is None else min(_PATH_REACH, float(upto))
-        near = self._least(p[:-1], p[1:], reach)
+        near = float(np.min(self._clearance(p[:-1], p[1:], reach, shared=True)))
         if near <= reach or (upto is not None and upto <= _PATH_REACH):
             return near
         return float(np.min(self.segment_clearance(p[:-1], p[1:])))
-
-    def _least(self, a: np.ndarray, b: np.ndarray, reach: float) -> float:
-        """The least distance from the segments a[k] → b[k] to any obstacle, exact when it is
-        ≤ ``reach`` [m] (else some value > reach). Only the least over *all* segments is
-        wanted, so a (segment, part) pair whose lower bound exceeds the path's least end-point
-        distance is never searched along (`_pair_distance`'s ``shared`` bound)."""
-        lo, hi = np.minimum(a, b), np.maximum(a, b)
-        r = float(_slack(np.array([reach]))[0])
-        qb = shapely.box(lo[:, 0] - r, lo[:, 1] - r, hi[:, 0] + r, hi[:, 1] + r)
-        si, oj = self._tree.query(qb, predicate="intersects")
-        keep = cx.aabb_distance(lo[si], hi[si], self._bounds[oj]) <= r
-        if not keep.any():
-            return math.inf
-        d = self._pair_distance(si[keep], oj[keep], a, b, mode="min", cutoff=r, shared=True)
-        return float(d.min())
 
     def near(self, p0: Sequence[float], p1: Sequence[float], radius: float) -> list[int]:
         """Indices (ascending) of the obstacles within ``radius`` [m] of the segment p0 → p1."""
