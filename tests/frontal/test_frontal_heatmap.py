@@ -232,3 +232,35 @@ def test_heatmap_image_round_trip(tmp_path):
     back = heatmap_from_file(tmp_path / "h.png", PAPER)
     np.testing.assert_allclose(back.sub, hm.sub, atol=0.5 / 255 + 1e-12)
     np.testing.assert_array_equal(back.sub == 0, img == 0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(xs=st.lists(st.tuples(st.floats(-6, 6), st.floats(-1, 8), st.integers(0, 3)),
+                   min_size=1, max_size=6),
+       c=st.one_of(st.just(0.0), st.floats(0.01, 1.0)), heading=st.floats(0, 2 * math.pi))
+def test_scene_heatmap_is_the_union_of_each_solids_inflated_silhouette(xs, c, heading):
+    """One union of the plain pieces buffered once (the Minkowski sum distributes over the
+    union) against the per-solid oracle: every solid's own inflated silhouette, merged.
+    (Clearances are real ones: GEOS buffers a lone rectangle by a subnormal distance to
+    nothing, which would fail the oracle, not the heatmap.)"""
+    from eaoa.scene import Box, Cylinder, Palm, Tree
+
+    def solid(x, y, k):
+        if k == 0:
+            return Tree(x, y, 8.0, 0.2, 2.0, 4.0)
+        if k == 1:
+            return Palm(x, y, 9.0, 0.25, 2.5, 1.0)
+        if k == 2:
+            return Cylinder(x, y, 0.3, 0.0, 7.0)
+        return Box(((x, y), (x + 2, y), (x + 2, y + 1.5), (x, y + 1.5)), 0.0, 6.0)
+
+    obstacles = [solid(*x) for x in xs]
+    d = (math.cos(heading), math.sin(heading))
+    args = ((0.0, 0.0), d, (0.0, 6.0), c)
+    got = heatmap_from_scene(PAPER, obstacles, *args)
+    want = render_silhouettes(PAPER, [ob.silhouette(d, (0.0, 0.0), c, (0.0, 6.0))
+                                      for ob in obstacles])
+    # Both buffers approximate the same arcs by chords (16 a quarter): they differ by far less
+    # than a hundredth of a sub-cell.
+    np.testing.assert_allclose(got.sub, want.sub, atol=0.01)
+    assert got.sub.sum() == pytest.approx(want.sub.sum(), rel=1e-3, abs=1e-6)

@@ -9,9 +9,10 @@ from dataclasses import dataclass
 
 import numpy as np
 import pytest
+import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from shapely.geometry import Point
+from shapely.geometry import Point, Polygon
 
 from eaoa.scene import Box, Cylinder, Mesh, Palm, Plate, Scene, Tree
 from eaoa.scene.common import (
@@ -19,6 +20,7 @@ from eaoa.scene.common import (
     BatchedSolid,
     ConvexUnion,
     Obstacle,
+    SilhouettePieces,
     as_points,
     conforms,
     label,
@@ -26,7 +28,7 @@ from eaoa.scene.common import (
 )
 from eaoa.scene.raster import HeightGrid, RasterBlock, RasterPrisms
 
-PROTOCOLS = (Obstacle, ConvexUnion, BatchedSolid, BandFootprint)
+PROTOCOLS = (Obstacle, ConvexUnion, SilhouettePieces, BatchedSolid, BandFootprint)
 
 
 def _raster_block() -> RasterBlock:
@@ -36,13 +38,13 @@ def _raster_block() -> RasterBlock:
 
 
 SOLIDS = {
-    "box": (Box(((0, 0), (2, 0), (2, 1), (0, 1)), 0.0, 3.0), {Obstacle, ConvexUnion}),
-    "cylinder": (Cylinder(0.0, 0.0, 0.3, 0.0, 4.0), {Obstacle, ConvexUnion}),
-    "tree": (Tree(0.0, 0.0, 9.0, 0.2, 2.0, 5.0), {Obstacle, ConvexUnion}),
-    "palm": (Palm(0.0, 0.0, 8.0, 0.2, 2.0, 1.0), {Obstacle, ConvexUnion}),
-    "plate": (Plate(0.0, 0.0, 3.0, 0.1, 20.0, 1.0, 2.0, (-0.5, 0.5), 0.05), {Obstacle, ConvexUnion}),
+    "box": (Box(((0, 0), (2, 0), (2, 1), (0, 1)), 0.0, 3.0), {Obstacle, ConvexUnion, SilhouettePieces}),
+    "cylinder": (Cylinder(0.0, 0.0, 0.3, 0.0, 4.0), {Obstacle, ConvexUnion, SilhouettePieces}),
+    "tree": (Tree(0.0, 0.0, 9.0, 0.2, 2.0, 5.0), {Obstacle, ConvexUnion, SilhouettePieces}),
+    "palm": (Palm(0.0, 0.0, 8.0, 0.2, 2.0, 1.0), {Obstacle, ConvexUnion, SilhouettePieces}),
+    "plate": (Plate(0.0, 0.0, 3.0, 0.1, 20.0, 1.0, 2.0, (-0.5, 0.5), 0.05), {Obstacle, ConvexUnion, SilhouettePieces}),
     # a mesh conforms by its class: the file is not read here
-    "mesh": (Mesh("never-read.stl"), {Obstacle}),
+    "mesh": (Mesh("never-read.stl"), {Obstacle, SilhouettePieces}),
     "raster block": (_raster_block(), {Obstacle, BatchedSolid, BandFootprint}),
 }
 
@@ -77,6 +79,32 @@ def test_every_family_takes_the_protocols_arguments(name):
             strip = [(p.name, p.default) for p in want.parameters.values()]
             have = [(p.name, p.default) for p in got.parameters.values()]
             assert have == strip, f"{name}.{key}{got} differs from {proto.__name__}.{key}{want}"
+
+
+SHAPES = {k: v[0] for k, v in SOLIDS.items() if k != "mesh"}  # (a mesh needs its file)
+unit = st.floats(-1, 1, allow_nan=False).filter(lambda x: abs(x) > 0.05)
+
+
+def _same(a, b, tol=1e-9) -> bool:
+    return a.symmetric_difference(b).area <= tol * max(a.area, b.area, 1.0)
+
+
+@pytest.mark.parametrize("name", SHAPES)
+@settings(max_examples=40, deadline=None)
+@given(dx=unit, dy=unit, ox=st.floats(-3, 3), oy=st.floats(-3, 3),
+       t0=st.floats(-4, 4), width=st.floats(0, 6), c=st.floats(0, 1.5))
+def test_silhouette_contract_the_heatmap_relies_on(name, dx, dy, ox, oy, t0, width, c):
+    """silhouette(c, span) is silhouette(0, span widened by c) buffered by c; where a solid
+    offers pieces, their union is its plain silhouette."""
+    solid = SHAPES[name]
+    d, o, span = (dx, dy), (ox, oy), (t0, t0 + width)
+    wide = (t0 - c, t0 + width + c)
+    plain = solid.silhouette(d, o, 0.0, wide)
+    inflated = solid.silhouette(d, o, c, span)
+    assert _same(inflated, plain.buffer(c, quad_segs=16) if c > 0 else plain)
+    if conforms(solid, SilhouettePieces):
+        pieces = solid.silhouette_pieces(d, o, wide)
+        assert _same(shapely.union_all(pieces) if pieces else Polygon(), plain)
 
 
 def test_label_names_a_solid_by_kind_and_name():

@@ -8,7 +8,11 @@ union of the silhouettes (v = 0: the cell is in Γʷ, Eq. 4; v > 0: in Γᶜ, Eq
 Method: exact area, computed analytically and vectorised in numpy. The silhouettes are merged
 with `eaoa.geometry.checked_union` (so overlaps count once, and no silhouette is lost); the
 area of the union inside every sub-cell then follows from Green's theorem over the union's
-oriented boundary (see `_coverage`), in time linear in the number of (edge piece, row) pairs. Per-cell
+oriented boundary (see `_coverage`), in time linear in the number of (edge piece, row) pairs.
+From the scene, the solids' plain silhouettes (their pieces, `SilhouettePieces`) over the span
+widened by the clearance c are merged in one union, which is then buffered once by c: the
+Minkowski sum distributes over the union, (∪ Sᵢ) ⊕ B(c) = ∪ (Sᵢ ⊕ B(c)), so this is the union
+of the inflated silhouettes at one union and one buffer instead of one each per solid. Per-cell
 ``shapely.intersection`` gives the same numbers (the tests use it as the oracle) but costs
 about 12 ms for 10 obstacles against under 1 ms here. A cell's value is the mean of its 2×2
 sub-cells, which is exactly its covered fraction (the four sub-cells tile it with equal areas).
@@ -29,6 +33,7 @@ from shapely.geometry.base import BaseGeometry
 from eaoa.errors import FrameError
 from eaoa.frontal.types import Frame, Heatmap
 from eaoa.geometry import checked_union
+from eaoa.scene.common import QUAD_SEGS, SilhouettePieces, conforms
 
 __all__ = ["heatmap_from_scene", "heatmap_to_image", "render_silhouettes"]
 
@@ -151,6 +156,11 @@ def render_silhouettes(
         ``sub`` (2·rows, 2·cols): exact covered fraction of each sub-cell; ``values`` (rows, cols):
         exact covered fraction of each cell (Eq. 3).
     """
+    return _render(frame, polygons, lateral0, 0.0)
+
+
+def _render(frame: Frame, polygons: Iterable[BaseGeometry], lateral0: float, inflate: float) -> Heatmap:
+    """`render_silhouettes` of the union of ``polygons`` buffered by ``inflate`` [m]."""
     shift = frame.width / 2.0 - float(lateral0)
     geoms = [g for g in polygons if g is not None and not g.is_empty]
     bad = [g.geom_type for g in geoms if not _polygonal_parts(g)]
@@ -159,7 +169,10 @@ def render_silhouettes(
     sub = np.zeros((2 * frame.rows, 2 * frame.cols))
     if geoms:
         moved = shapely.transform(np.asarray(geoms, dtype=object), lambda xy: xy + np.array([shift, 0.0]))
-        sub = _coverage(frame, checked_union(moved, grid=FRAME_GRID))
+        union = checked_union(moved, grid=FRAME_GRID)
+        if inflate > 0:
+            union = union.buffer(inflate, quad_segs=QUAD_SEGS)
+        sub = _coverage(frame, union)
     values = sub.reshape(frame.rows, 2, frame.cols, 2).mean(axis=(1, 3))
     return Heatmap(frame=frame, values=values, sub=sub)
 
@@ -180,8 +193,8 @@ def heatmap_from_scene(
     frame : Frame
         The frame F on P.
     obstacles : iterable of obstacle solids
-        Objects with ``along_extent(direction_xy, origin_xy) -> (t_min, t_max)`` and
-        ``silhouette(direction_xy, origin_xy, inflate=, span=)`` (see `eaoa.scene.solids`).
+        `eaoa.scene.Obstacle`: ``along_extent`` and ``silhouette`` are used (or
+        ``silhouette_pieces``, `eaoa.scene.SilhouettePieces`, where the solid has it).
     origin_xy : (x, y)
         The point of P on the track line (lateral zero) [m].
     direction_xy : (dx, dy)
@@ -209,13 +222,17 @@ def heatmap_from_scene(
     c = float(clearance)
     if not math.isfinite(c) or c < 0.0:
         raise FrameError(f"clearance must be a non-negative number [m], got {clearance!r}")
-    silhouettes = []
+    wide = (t0 - c, t1 + c)  # the span every solid's plain silhouette is taken over
+    pieces: list[BaseGeometry] = []
     for ob in obstacles:
         lo, hi = ob.along_extent(d, o)
         if hi + c < t0 or lo - c > t1:
             continue
-        silhouettes.append(ob.silhouette(d, o, inflate=c, span=(t0, t1)))
-    return render_silhouettes(frame, silhouettes, lateral0)
+        if conforms(ob, SilhouettePieces):
+            pieces.extend(ob.silhouette_pieces(d, o, wide))
+        else:
+            pieces.append(ob.silhouette(d, o, inflate=0.0, span=wide))
+    return _render(frame, pieces, lateral0, c)
 
 
 def heatmap_to_image(heatmap: Heatmap, sub: bool = False) -> np.ndarray:

@@ -24,6 +24,7 @@ __all__ = [
     "ConvexUnion",
     "Obstacle",
     "PairOwner",
+    "SilhouettePieces",
     "as_points",
     "check_finite",
     "check_param",
@@ -94,7 +95,9 @@ class Obstacle(Protocol):
     ) -> Any:
         """The solid projected along ``direction_xy`` onto the plane through ``origin_xy``
         perpendicular to it: a shapely geometry in the (s, z) plane, of the part whose t lies
-        in ``span`` = (t0, t1) when given, buffered by ``inflate``."""
+        in ``span`` = (t0, t1) when given, buffered by ``inflate``. The span is widened by
+        ``inflate`` on both sides, so ``silhouette(d, o, c, (t0, t1))`` is
+        ``silhouette(d, o, 0, (t0 − c, t1 + c))`` buffered by c (the heatmap relies on it)."""
         ...
 
 
@@ -107,6 +110,17 @@ class ConvexUnion(Obstacle, Protocol):
     def parts(self) -> tuple[list, list, list]:
         """Prisms ``[(xy (K, 2) CCW, z0, z1)]``, cylinders ``[(x, y, r, z0, z1)]`` and
         spheroids ``[(x, y, z, a, c)]`` whose union is the solid."""
+        ...
+
+
+@runtime_checkable
+class SilhouettePieces(Obstacle, Protocol):
+    """A solid whose silhouette is the union of simple polygons (the analytic solids' parts, a
+    mesh's triangles): the heatmap merges the pieces of every solid in view in one union rather
+    than one union per solid."""
+
+    def silhouette_pieces(self, direction_xy: Any, origin_xy: Any, span: Any = None) -> list:
+        """Polygons whose union is ``silhouette(direction_xy, origin_xy, 0, span)``."""
         ...
 
 

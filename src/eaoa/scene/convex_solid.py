@@ -193,13 +193,23 @@ class ConvexSolid:
         when nothing is in the span), coordinates (s, z) [m]. Round outlines are circumscribed
         polygons (they contain the exact outline; area error < 0.1 %).
         """
+        if span is not None:
+            span = (float(span[0]) - inflate, float(span[1]) + inflate)
+        return union_of(self.silhouette_pieces(direction_xy, origin_xy, span), inflate)
+
+    def silhouette_pieces(
+        self, direction_xy: Any, origin_xy: Any, span: tuple[float, float] | None = None
+    ) -> list[Any]:
+        """The polygons, one per part in ``span``, whose union is ``silhouette(direction_xy,
+        origin_xy, 0, span)`` (not merged: the heatmap merges the pieces of every solid in view
+        at once). Empty when nothing is in the span."""
         d, r, o = track_frame(direction_xy, origin_xy)
         if span is None:
             t0, t1 = -np.inf, np.inf
         else:
-            t0, t1 = float(span[0]) - inflate, float(span[1]) + inflate
+            t0, t1 = float(span[0]), float(span[1])
             if t1 < t0:
-                return Polygon()
+                return []
         parts = self._parts
         geoms: list[Any] = []
         if parts.count("prism"):
@@ -222,7 +232,7 @@ class ConvexSolid:
                 else:  # spheroid: the cross-section ellipse scaled by k
                     if k > 0:
                         geoms.append(ellipse_polygon(sc, row[2], rad * k, row[4] * k))
-        return union_of(geoms, inflate)
+        return geoms
 
 
 def _prism_slab_interval(xy, d, r, o, t0, t1):
@@ -230,8 +240,8 @@ def _prism_slab_interval(xy, d, r, o, t0, t1):
     rel = xy - o
     t = rel @ d  # (P, K)
     s = rel @ r
-    tn = np.roll(t, -1, axis=1)
-    sn = np.roll(s, -1, axis=1)
+    tn = np.concatenate([t[:, 1:], t[:, :1]], axis=1)  # the next corner (np.roll, cheaper)
+    sn = np.concatenate([s[:, 1:], s[:, :1]], axis=1)
     cand_s = [np.where((t >= t0) & (t <= t1), s, np.nan)]
     for tb in (t0, t1):
         if not np.isfinite(tb):
@@ -243,9 +253,9 @@ def _prism_slab_interval(xy, d, r, o, t0, t1):
         cand_s.append(np.where(cross, s + u * (sn - s), np.nan))
     allc = np.concatenate(cand_s, axis=1)
     ok = np.any(~np.isnan(allc), axis=1)
-    with np.errstate(invalid="ignore"):
-        smin = np.nanmin(np.where(ok[:, None], allc, 0.0), axis=1)
-        smax = np.nanmax(np.where(ok[:, None], allc, 0.0), axis=1)
+    allc = np.where(ok[:, None], allc, 0.0)
+    smin = np.fmin.reduce(allc, axis=1)  # nanmin, without its copies
+    smax = np.fmax.reduce(allc, axis=1)
     return smin, smax, ok
 
 

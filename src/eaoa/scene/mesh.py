@@ -137,6 +137,12 @@ class Mesh:
         """Union of the triangles projected on the (s, z) plane (see ``Box.silhouette``), then
         buffered by ``inflate`` [m]. With ``span`` a triangle is kept whole when its along-track
         extent meets [t0 − inflate, t1 + inflate] (conservative)."""
+        if span is not None:
+            span = (span[0] - inflate, span[1] + inflate)
+        return union_of(self.silhouette_pieces(direction_xy, origin_xy, span), inflate)
+
+    def silhouette_pieces(self, direction_xy: Any, origin_xy: Any, span: Any = None) -> list:
+        """The projected triangles (not merged) whose along-track extent meets ``span``."""
         d, r, o = track_frame(direction_xy, origin_xy)
         tri = self._triangles
         rel = tri[..., :2] - o
@@ -144,9 +150,9 @@ class Mesh:
         s = rel @ r
         keep = np.ones(len(tri), dtype=bool)
         if span is not None:
-            keep = (t.max(axis=1) >= span[0] - inflate) & (t.min(axis=1) <= span[1] + inflate)
+            keep = (t.max(axis=1) >= span[0]) & (t.min(axis=1) <= span[1])
         sz = np.stack([s, tri[..., 2]], axis=-1)[keep]
-        return union_of(_projected_triangles(sz), inflate)
+        return _projected_triangles(sz)
 
 
 def _projected_triangles(xy: np.ndarray) -> list[Polygon]:
