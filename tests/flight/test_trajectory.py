@@ -249,3 +249,34 @@ def test_vectorised_reach_matches_the_scalar_one(u, dist, a, j):
     n = len(u)
     got = _reach_v(np.array(u), np.full(n, dist), np.full(n, a), np.full(n, j))
     assert got == pytest.approx([_reach(x, dist, a, j) for x in u], rel=1e-9, abs=1e-9)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.lists(st.sampled_from([0.0, -0.0, 1.0, 2.5, np.inf]), min_size=3, max_size=3),
+                min_size=1, max_size=40))
+def test_kinds_of_legs_are_exact(rows):
+    """`_kinds` (legs alike share their power samples): every row maps to a representative
+    equal to it bit for bit, and no two representatives are alike."""
+    from eaoa.flight.trajectory import _kinds
+
+    key = np.array(rows, dtype=float)
+    rep, inv = _kinds(key)
+    assert key[rep][inv].tobytes() == key.tobytes()
+    assert len({key[r].tobytes() for r in rep}) == len(rep)
+
+
+@pytest.mark.parametrize("vehicle", [IRIS, M100], ids=["pass", "stop"])
+def test_each_leg_of_a_survey_gets_its_own_energy(vehicle):
+    """A lawnmower with legs of a few kinds, and one climbing leg: each leg's energy is the
+    integral of its own fine samples (a wrong kind would give it another leg's)."""
+    pts = [[0.0, 0.0, 10.0]]
+    for i in range(6):
+        x = 60.0 if i % 2 == 0 else 0.0
+        pts += [[x, pts[-1][1], 10.0], [x, pts[-1][1] + 8.0 + 4.0 * (i % 3), 10.0]]
+    pts += [[0.0, 0.0, 16.0]]
+    tr = solve(build_route(mission_from_path(np.array(pts), speed=6.0), vehicle), vehicle, 0.2)
+    s = tr.samples(0.005)
+    for leg in range(len(tr.length)):
+        m = s["leg"] == leg
+        want = float(np.trapezoid(s["power"][m], s["t"][m]))
+        assert tr.energy_j[leg] == pytest.approx(want, rel=3e-3, abs=1.0), leg

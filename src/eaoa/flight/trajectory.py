@@ -232,6 +232,23 @@ def _ramp_dist(u, w, a, j):
     return 0.5 * (u + w) * _ramp_time(w - u, a, j)
 
 
+def _peak_bisect(u, w, a, j, L, lo, hi, iters: int = 40):
+    """The largest vp in [lo, hi] with ``_ramp_dist(u, vp) + _ramp_dist(vp, w) <= L``, by
+    bisection (``iters`` halvings; returns the feasible end). The same arithmetic as
+    `_ramp_dist`, with its per-leg constants a²/j and a/j taken once."""
+    c, aj = a * a / j, a / j
+    for _ in range(iters):
+        mid = 0.5 * (lo + hi)
+        d1 = np.abs(mid - u)
+        d2 = np.abs(w - mid)
+        t1 = np.where(d1 >= c, d1 / a + aj, 2.0 * np.sqrt(d1 / j))
+        t2 = np.where(d2 >= c, d2 / a + aj, 2.0 * np.sqrt(d2 / j))
+        ok = 0.5 * (u + mid) * t1 + 0.5 * (mid + w) * t2 <= L
+        lo = np.where(ok, mid, lo)
+        hi = np.where(ok, hi, mid)
+    return lo
+
+
 def _reach(u: float, dist: float, a: float, j: float) -> float:
     """Highest speed reachable from u within `dist` [m] (closed form of _ramp_dist = dist)."""
     if dist <= 0:
@@ -290,6 +307,15 @@ def _limit_passes(cap: np.ndarray, L: np.ndarray, a: np.ndarray, j: np.ndarray) 
         if r < capl[i]:
             capl[i] = r
     return np.asarray(capl)
+
+
+def _kinds(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(rep, inv) of the rows of ``key`` (n, k): the index of one row of every distinct kind
+    (bit for bit), and each row's kind, so that ``key[rep][inv] == key``."""
+    key = np.ascontiguousarray(key)
+    rows = key.view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
+    _, rep, inv = np.unique(rows, return_index=True, return_inverse=True)
+    return rep, inv.ravel()
 
 
 def _ramp_nodes(u, w, a, j):
@@ -511,14 +537,8 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     vp = hi.copy()
     short = np.flatnonzero(~fits)  # only the legs too short for vmax are searched
     if len(short):
-        us, ws, as_, js, Ls = u[short], w[short], amax[short], jmax[short], L[short]
-        lo_s, hi_s = lo[short], hi[short]
-        for _ in range(40):
-            mid = 0.5 * (lo_s + hi_s)
-            ok = _ramp_dist(us, mid, as_, js) + _ramp_dist(mid, ws, as_, js) <= Ls
-            lo_s = np.where(ok, mid, lo_s)
-            hi_s = np.where(ok, hi_s, mid)
-        vp[short] = lo_s
+        vp[short] = _peak_bisect(u[short], w[short], amax[short], jmax[short], L[short],
+                                 lo[short], hi[short])
     t1 = _ramp_time(vp - u, amax, jmax)
     t3 = _ramp_time(vp - w, amax, jmax)
     rest = np.maximum(L - _ramp_dist(u, vp, amax, jmax) - _ramp_dist(vp, w, amax, jmax), 0.0)
@@ -538,24 +558,31 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
         stop_extra[1:-1] += np.where(route.stop[1:-1], 0.0, 2.0 * back / v.accel)
     dwell = (route.hold + stop_extra)[1:]
     t_pre = float(route.hold[0])
-    # energy: quadrature of P over the ramps, cruise at vp, hover over the dwell
-    wa, sa, aa = _ramp_nodes(u, vp, amax, jmax)
-    wd, sd, ad = _ramp_nodes(vp, w, amax, jmax)
-    wts = np.hstack([wa, t2[:, None], wd, dwell[:, None]])
-    spd = np.hstack([sa, vp[:, None], sd, np.zeros((len(L), 1))])
-    acc = np.hstack([aa, np.zeros((len(L), 1)), ad, np.zeros((len(L), 1))])
-    args = (spd * fh[:, None], acc * fh[:, None], spd * fz[:, None], acc * fz[:, None])
-    air = None
+    # energy: quadrature of P over the ramps, cruise at vp, hover over the dwell. The samples
+    # depend on a leg's speeds, limits and slope only (and its heading in a wind): legs alike
+    # share them, so P is evaluated once per kind of leg (a survey has a handful of kinds).
+    kind = [u, vp, w, amax, jmax, fh, fz]
     if wind != (0.0, 0.0):  # air speed along each leg's heading (vertical legs: the wind's)
         with np.errstate(invalid="ignore", divide="ignore"):
-            ue = np.where(Lh > 1e-9, d[:, 0] / Lh, 0.0)[:, None]
-            un = np.where(Lh > 1e-9, d[:, 1] / Lh, 0.0)[:, None]
-        air = air_speed(args[0], ue, un, wind)
-    p = power_w(v, payload_kg, *args, air_h=air)  # clipped at the avionics draw
+            kind += [np.where(Lh > 1e-9, d[:, 0] / Lh, 0.0), np.where(Lh > 1e-9, d[:, 1] / Lh, 0.0)]
+    rep, inv = _kinds(np.column_stack(kind))
+    uk, vk, wk, ak, jk, fhk, fzk = (c[rep] for c in kind[:7])
+    wa, sa, aa = _ramp_nodes(uk, vk, ak, jk)
+    wd, sd, ad = _ramp_nodes(vk, wk, ak, jk)
+    none = np.zeros((len(rep), 1))
+    spd = np.hstack([sa, vk[:, None], sd, none])
+    acc = np.hstack([aa, none, ad, none])
+    args = (spd * fhk[:, None], acc * fhk[:, None], spd * fzk[:, None], acc * fzk[:, None])
+    air = None
+    if len(kind) > 7:
+        air = air_speed(args[0], kind[7][rep][:, None], kind[8][rep][:, None], wind)
+    p = power_w(v, payload_kg, *args, air_h=air)[inv]  # clipped at the avionics draw
+    wts = np.hstack([wa[inv], t2[:, None], wd[inv], dwell[:, None]])
     energy = (p * wts).sum(axis=1)
     leg_feats = None
     if features:  # per-leg integrated features, for calibration
-        leg_feats = np.einsum("lk,lkf->lf", wts, power_features(v, payload_kg, *args, air_h=air))
+        feats = power_features(v, payload_kg, *args, air_h=air)[inv]
+        leg_feats = np.einsum("lk,lkf->lf", wts, feats)
     if t_pre > 0:  # on the ground, motors at hover power, before lift-off
         energy[0] += t_pre * float(power_w(v, payload_kg, 0.0, 0.0, 0.0))
         if leg_feats is not None:
