@@ -7,6 +7,7 @@ track frame of silhouettes, the parameter checks. `eaoa.scene.solids` gathers th
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any, Protocol, runtime_checkable
 
@@ -210,9 +211,20 @@ def ellipse_polygon(cx_: float, cy_: float, a: float, b: float, n: int = _ELLIPS
     """
     if a <= 0 or b <= 0:
         return Polygon()
+    k, cos, sin = _unit_polygon(n)
+    xy = np.empty((n, 2))
+    xy[:, 0] = cx_ + a * k * cos
+    xy[:, 1] = cy_ + b * k * sin
+    return shapely.polygons(xy)
+
+
+@functools.lru_cache(maxsize=8)
+def _unit_polygon(n: int) -> tuple[float, np.ndarray, np.ndarray]:
+    """(1/cos(π/n), cos θ, sin θ) of the regular n-gon's vertex angles θ = 2πi/n (read-only)."""
     th = np.arange(n) * (2.0 * np.pi / n)
-    k = 1.0 / np.cos(np.pi / n)
-    return Polygon(np.column_stack([cx_ + a * k * np.cos(th), cy_ + b * k * np.sin(th)]))
+    cos, sin = np.cos(th), np.sin(th)
+    cos.flags.writeable = sin.flags.writeable = False
+    return float(1.0 / np.cos(np.pi / n)), cos, sin
 
 
 def as_points(points: Any) -> np.ndarray:
