@@ -178,17 +178,20 @@ def bypass_run(
     """
     extent = _extent(run, checker.scene, obstacles_in_way)
     options = anchor_options(run)
-    cands = [(bp, bp.polyline(altitude, before, after))
-             for target in targets
-             for shape, interior in _shapes(run, target, extent, checker.clearance)
-             for bp in (Bypass(run, shape, target, interior, use_a=a, use_a2=a2)
-                        for a, a2 in options)]
-    if not cands:
+    lazy = ((bp, bp.polyline(altitude, before, after))
+            for target in targets
+            for shape, interior in _shapes(run, target, extent, checker.clearance)
+            for bp in (Bypass(run, shape, target, interior, use_a=a, use_a2=a2)
+                       for a, a2 in options))
+    first = next(lazy, None)
+    if first is None:
         return None
-    # the first candidate alone (it usually fits), the others in one query
-    oks = [checker.segments_ok(cands[0][1][:-1], cands[0][1][1:])]
+    # the first candidate alone (it usually fits, and the others are not even built), the
+    # others in one query
+    oks = [checker.segments_ok(first[1][:-1], first[1][1:])]
     if oks[0].all():
-        return cands[0][0]
+        return first[0]
+    cands = [first, *lazy]
     oks += segments_ok_each(checker, [poly for _, poly in cands[1:]])
     for (bp, _), ok in zip(cands, oks, strict=True):
         if ok.all():
