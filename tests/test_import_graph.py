@@ -143,7 +143,8 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("eaoa.safeio", "eaoa.atomic", "eaoa.extras", "eaoa.geo", "eaoa.geoid", "eaoa.geometry",
      "eaoa.path", "eaoa.data", "eaoa.methods"),
     ("eaoa", "eaoa.kinematics", "eaoa.survey"),
-    ("eaoa.scene", "eaoa.frontal"),  # obstacle solids and their index; phase 2's frontal view
+    ("eaoa.scene",),  # obstacle solids and their index
+    ("eaoa.frontal",),  # phase 2's frontal view, rendered from the scene's solids
     ("eaoa.terrain",),  # SPEC §16: sources and ground
     ("eaoa.flight",),  # physics: vehicle, power, missions, trajectory, logs, calibration
     ("eaoa.energy",),  # the energy models (``flight`` prices a path with eaoa.flight)
@@ -241,7 +242,7 @@ def test_function_level_imports_only_for_heavy_parts_and_the_cli():
 def test_the_layer_checks_find_what_breaks_them():
     up = [("eaoa.energy.flight", "eaoa.planners.context", 3, True)]
     assert layer_violations(up) == ["eaoa.energy.flight:3 imports eaoa.planners.context, above it "
-                                    "(eaoa.planners in layer 10, eaoa.energy in 6)"]
+                                    "(eaoa.planners in layer 11, eaoa.energy in 7)"]
     beside = [("eaoa.metrics", "eaoa.flown.predict", 1, False)]
     assert layer_violations(beside)[0].startswith("eaoa.metrics:1 imports eaoa.flown.predict, beside")
     assert layer_violations([("eaoa.planners.walk", "eaoa.rules", 1, False)]) == []
