@@ -223,14 +223,16 @@ def heatmap_from_scene(
     if not math.isfinite(c) or c < 0.0:
         raise FrameError(f"clearance must be a non-negative number [m], got {clearance!r}")
     wide = (t0 - c, t1 + c)  # the span every solid's plain silhouette is taken over
-    pieces: list[BaseGeometry] = []
+    seen = []
     for ob in obstacles:
         lo, hi = ob.along_extent(d, o)
-        if hi + c < t0 or lo - c > t1:
-            continue
-        if conforms(ob, SilhouettePieces):
+        if not (hi + c < t0 or lo - c > t1):
+            seen.append(ob)
+    pieces: list[BaseGeometry] = []
+    for ob in seen:
+        if len(seen) > 1 and conforms(ob, SilhouettePieces):
             pieces.extend(ob.silhouette_pieces(d, o, wide))
-        else:
+        else:  # (a lone solid merges its own parts, as its silhouette does)
             pieces.append(ob.silhouette(d, o, inflate=0.0, span=wide))
     return _render(frame, pieces, lateral0, c)
 
