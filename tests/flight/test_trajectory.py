@@ -280,3 +280,18 @@ def test_each_leg_of_a_survey_gets_its_own_energy(vehicle):
         m = s["leg"] == leg
         want = float(np.trapezoid(s["power"][m], s["t"][m]))
         assert tr.energy_j[leg] == pytest.approx(want, rel=3e-3, abs=1.0), leg
+
+
+@pytest.mark.parametrize("vehicle", [IRIS, M100], ids=["pass", "stop"])
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.floats(-60, 60), st.floats(-60, 60), st.floats(5, 40)),
+                min_size=3, max_size=12))
+def test_no_leg_asks_more_than_its_s_curve_can_give(vehicle, xyz):
+    """Every leg's entry and exit speeds are within what the S-curve reaches over its length
+    from the other end, forwards (accelerating) and backwards (braking): the corner passes'
+    invariant, against the scalar closed form."""
+    tr = solve(build_route(mission_from_path(np.array(xyz), speed=8.0), vehicle), vehicle)
+    for k in range(len(tr.length)):
+        u, w, L, a, j = tr.v_in[k], tr.v_out[k], tr.length[k], tr.accel[k], tr.jerk[k]
+        assert w <= _reach(u, L, a, j) * (1 + 1e-9) + 1e-9, k
+        assert u <= _reach(w, L, a, j) * (1 + 1e-9) + 1e-9, k

@@ -289,11 +289,13 @@ def _limit_passes(cap: np.ndarray, L: np.ndarray, a: np.ndarray, j: np.ndarray) 
     passes, as vectorised relaxation sweeps (a sequential sweep when chains run long)."""
     cap = cap.copy()
     for _ in range(30):
-        fwd = np.minimum(cap[1:], _reach_v(cap[:-1], L, a, j))
-        bwd = np.minimum(cap[:-1], _reach_v(cap[1:], L, a, j))
         new = cap.copy()
-        new[1:] = np.minimum(new[1:], fwd)
-        new[:-1] = np.minimum(new[:-1], bwd)
+        # a zero cap (a stop) cannot fall: only the legs into (out of) a moving vertex are
+        # reached over, forwards (backwards)
+        i = _moving(cap[1:])
+        new[1:][i] = np.minimum(new[1:][i], _reach_v(cap[:-1][i], L[i], a[i], j[i]))
+        k = _moving(cap[:-1])
+        new[:-1][k] = np.minimum(new[:-1][k], _reach_v(cap[1:][k], L[k], a[k], j[k]))
         if np.array_equal(new, cap):
             return cap
         cap = new
@@ -316,6 +318,13 @@ def _kinds(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     rows = key.view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
     _, rep, inv = np.unique(rows, return_index=True, return_inverse=True)
     return rep, inv.ravel()
+
+
+def _moving(cap: np.ndarray) -> slice | np.ndarray:
+    """The indices to reach over where ``cap`` > 0; all of them (a slice, no gather) when
+    most are (min(0, reach) is 0 anyway, so the zeros may come along)."""
+    idx = np.flatnonzero(cap > 0.0)
+    return slice(None) if 2 * len(idx) > len(cap) else idx
 
 
 def _ramp_nodes(u, w, a, j):
