@@ -183,3 +183,50 @@ def test_the_scene_measures_a_contract_only_solid_exactly(a, b):
     reach = 3.0
     capped = float(scene.segment_clearance(p0, p1, max_distance=reach)[0])
     assert capped == (pytest.approx(want, abs=1e-6) if want <= reach else np.inf)
+
+
+class OwnParts:
+    """A `ConvexUnion` written outside the package: the contract and ``parts()``, delegated
+    to a built-in solid, and nothing private of the package's classes."""
+
+    def __init__(self, inner):
+        self._inner = inner
+        self.kind, self.name = inner.kind, "own"
+
+    def parts(self):
+        return self._inner.parts()
+
+    def bounds(self):
+        return self._inner.bounds()
+
+    def footprint(self, inflate=0.0):
+        return self._inner.footprint(inflate)
+
+    def distance(self, points):
+        return self._inner.distance(points)
+
+    def contains(self, points):
+        return self._inner.contains(points)
+
+    def segment_distance(self, p0, p1):
+        return self._inner.segment_distance(p0, p1)
+
+    def along_extent(self, direction_xy, origin_xy):
+        return self._inner.along_extent(direction_xy, origin_xy)
+
+    def silhouette(self, direction_xy, origin_xy, inflate=0.0, span=None):
+        return self._inner.silhouette(direction_xy, origin_xy, inflate, span)
+
+
+@settings(max_examples=60, deadline=None)
+@given(o=st.tuples(coord, coord), ang=st.floats(0, 2 * np.pi), t0=st.floats(-10, 10),
+       w=st.floats(0, 20), hw=st.floats(0.1, 6))
+def test_the_corridor_of_an_outside_convex_union_is_the_built_in_ones(o, ang, t0, w, hw):
+    """The corridor reads a packed solid's top view from its parts alone: a solid written
+    against `ConvexUnion` is found exactly where the built-in solid it copies is."""
+    built_in = [SOLIDS[k][0] for k in ("tree", "plate", "box", "cylinder")]
+    outside = [OwnParts(s) for s in built_in]
+    assert all(conforms(s, ConvexUnion) for s in outside)
+    d = (float(np.cos(ang)), float(np.sin(ang)))
+    want = Scene(built_in).in_corridor(o, d, t0, t0 + w, hw)
+    assert Scene(outside).in_corridor(o, d, t0, t0 + w, hw) == want

@@ -98,6 +98,9 @@ class Scene:
             self._csr[g] = (order, start)
             self._part_aabb[g] = self._parts.aabb(g)
         self._footprints: list[Any] | None = None
+        self._prism_footprints = shapely.polygons(self._parts.prism_xy) if self._parts.count(
+            "prism") else np.empty(0, dtype=object)
+        self._top_views: dict[int, tuple[list[Any], list[tuple[float, float, float]]]] = {}
 
     # ------------------------------------------------------------------ values
 
@@ -270,17 +273,31 @@ class Scene:
         cand = np.sort(self._tree.query(strip, predicate="intersects"))
         hit = []
         for j in cand:
-            obs = self._obstacles[j]
-            if self._mesh[j]:
-                ok = obs.footprint().intersects(strip)
+            if self._mesh[j]:  # a solid that answers for itself
+                ok = self._obstacles[j].footprint().intersects(strip)
             else:
-                polys, circles = obs._footprint_shapes()
+                polys, circles = self._top_view(int(j))
                 ok = any(p.intersects(strip) for p in polys) or any(
                     strip.distance(shapely.Point(x, y)) <= rad for x, y, rad in circles
                 )
             if ok:
                 hit.append(int(j))
         return hit
+
+    def _top_view(self, j: int) -> tuple[list[Any], list[tuple[float, float, float]]]:
+        """The exact top view of packed solid ``j``, from its parts (cached): the prisms'
+        footprints, and one circle (x, y, r) per centre of its round parts, the widest there."""
+        view = self._top_views.get(j)
+        if view is None:
+            order, start = self._csr["prism"]
+            polys = list(self._prism_footprints[order[start[j]:start[j + 1]]])
+            widest: dict[tuple[float, float], float] = {}
+            for g, rows, radius in (("cyl", self._parts.cyl, 2), ("sph", self._parts.sph, 3)):
+                order, start = self._csr[g]
+                for x, y, r in rows[order[start[j]:start[j + 1]]][:, [0, 1, radius]].tolist():
+                    widest[(x, y)] = max(widest.get((x, y), 0.0), r)
+            view = self._top_views[j] = (polys, [(x, y, r) for (x, y), r in widest.items()])
+        return view
 
     # ------------------------------------------------------------------ internals
 
