@@ -220,30 +220,27 @@ def build_route(mission: Mission, v: Vehicle) -> Route:
 # S-curve pieces
 
 
-def _ramp_time(dv, a, j):
-    """Duration [s] of a symmetric S-curve speed change of |dv| under accel a and jerk j."""
+def _ramp_time(dv, a, j, consts=None):
+    """Duration [s] of a symmetric S-curve speed change of |dv| under accel a and jerk j.
+    ``consts``: (a²/j, a/j) when the caller has them (a loop over the same legs)."""
+    c, aj = (a * a / j, a / j) if consts is None else consts
     dv = np.abs(dv)
-    full = dv >= a * a / j
-    return np.where(full, dv / a + a / j, 2.0 * np.sqrt(dv / j))
+    return np.where(dv >= c, dv / a + aj, 2.0 * np.sqrt(dv / j))
 
 
-def _ramp_dist(u, w, a, j):
+def _ramp_dist(u, w, a, j, consts=None):
     """Distance [m] of a speed change u → w (symmetric: mean speed · duration)."""
-    return 0.5 * (u + w) * _ramp_time(w - u, a, j)
+    return 0.5 * (u + w) * _ramp_time(w - u, a, j, consts)
 
 
 def _peak_bisect(u, w, a, j, L, lo, hi, iters: int = 40):
     """The largest vp in [lo, hi] with ``_ramp_dist(u, vp) + _ramp_dist(vp, w) <= L``, by
-    bisection (``iters`` halvings; returns the feasible end). The same arithmetic as
-    `_ramp_dist`, with its per-leg constants a²/j and a/j taken once."""
-    c, aj = a * a / j, a / j
+    bisection (``iters`` halvings; returns the feasible end), the per-leg constants of
+    `_ramp_time` taken once."""
+    consts = (a * a / j, a / j)
     for _ in range(iters):
         mid = 0.5 * (lo + hi)
-        d1 = np.abs(mid - u)
-        d2 = np.abs(w - mid)
-        t1 = np.where(d1 >= c, d1 / a + aj, 2.0 * np.sqrt(d1 / j))
-        t2 = np.where(d2 >= c, d2 / a + aj, 2.0 * np.sqrt(d2 / j))
-        ok = 0.5 * (u + mid) * t1 + 0.5 * (mid + w) * t2 <= L
+        ok = _ramp_dist(u, mid, a, j, consts) + _ramp_dist(mid, w, a, j, consts) <= L
         lo = np.where(ok, mid, lo)
         hi = np.where(ok, hi, mid)
     return lo
@@ -570,12 +567,13 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     # energy: quadrature of P over the ramps, cruise at vp, hover over the dwell. The samples
     # depend on a leg's speeds, limits and slope only (and its heading in a wind): legs alike
     # share them, so P is evaluated once per kind of leg (a survey has a handful of kinds).
-    kind = [u, vp, w, amax, jmax, fh, fz]
+    heading: tuple[np.ndarray, ...] = ()
     if wind != (0.0, 0.0):  # air speed along each leg's heading (vertical legs: the wind's)
         with np.errstate(invalid="ignore", divide="ignore"):
-            kind += [np.where(Lh > 1e-9, d[:, 0] / Lh, 0.0), np.where(Lh > 1e-9, d[:, 1] / Lh, 0.0)]
-    rep, inv = _kinds(np.column_stack(kind))
-    uk, vk, wk, ak, jk, fhk, fzk = (c[rep] for c in kind[:7])
+            heading = (np.where(Lh > 1e-9, d[:, 0] / Lh, 0.0), np.where(Lh > 1e-9, d[:, 1] / Lh, 0.0))
+    kind = (u, vp, w, amax, jmax, fh, fz)
+    rep, inv = _kinds(np.column_stack(kind + heading))
+    uk, vk, wk, ak, jk, fhk, fzk = (c[rep] for c in kind)
     wa, sa, aa = _ramp_nodes(uk, vk, ak, jk)
     wd, sd, ad = _ramp_nodes(vk, wk, ak, jk)
     none = np.zeros((len(rep), 1))
@@ -583,8 +581,8 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     acc = np.hstack([aa, none, ad, none])
     args = (spd * fhk[:, None], acc * fhk[:, None], spd * fzk[:, None], acc * fzk[:, None])
     air = None
-    if len(kind) > 7:
-        air = air_speed(args[0], kind[7][rep][:, None], kind[8][rep][:, None], wind)
+    if heading:
+        air = air_speed(args[0], heading[0][rep][:, None], heading[1][rep][:, None], wind)
     p = power_w(v, payload_kg, *args, air_h=air)[inv]  # clipped at the avionics draw
     wts = np.hstack([wa[inv], t2[:, None], wd[inv], dwell[:, None]])
     energy = (p * wts).sum(axis=1)

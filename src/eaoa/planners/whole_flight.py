@@ -282,13 +282,13 @@ def flight_figures(flight: Flight, scenario, scene, model=None, *,
     merged = flight.path.merged()
     air = scenario.air_figures(merged, model)  # along the real ground
     clearance = None
-    if len(scene) and coverage_clearance is None:
-        clearance = scene.path_clearance(merged.points)
-    elif len(scene):
-        pts = flight.path.points  # the legs only need measuring below the coverage path's
-        c = float(coverage_clearance)
-        clearance = min(c, scene.path_clearance(pts[: flight.coverage_start + 1], upto=c),
-                        scene.path_clearance(pts[flight.coverage_end:], upto=c))
+    if len(scene):
+        if coverage_clearance is None:
+            clearance = scene.path_clearance(merged.points)
+        else:  # the legs only need measuring below the coverage path's
+            pts, c = flight.path.points, float(coverage_clearance)
+            clearance = min(c, scene.path_clearance(pts[: flight.coverage_start + 1], upto=c),
+                            scene.path_clearance(pts[flight.coverage_end:], upto=c))
     return FlightFigures(
         length_m=air.length_m,
         time_s=float(air.time_s),

@@ -34,6 +34,7 @@ __all__ = [
     "ellipse_polygon",
     "label",
     "pair_min",
+    "pieces_silhouette",
     "track_frame",
     "union_of",
 ]
@@ -264,6 +265,15 @@ def union_of(geoms: list[Any], inflate: float) -> Any:
     if inflate > 0:
         g = g.buffer(inflate, quad_segs=QUAD_SEGS)
     return g
+
+
+def pieces_silhouette(solid: Any, direction_xy: Any, origin_xy: Any, inflate: float,
+                      span: Any) -> Any:
+    """`Obstacle.silhouette` of a `SilhouettePieces` solid: its pieces over ``span`` widened
+    by ``inflate`` on both sides, merged and buffered by ``inflate``."""
+    if span is not None:
+        span = (float(span[0]) - inflate, float(span[1]) + inflate)
+    return union_of(solid.silhouette_pieces(direction_xy, origin_xy, span), inflate)
 
 
 def check_param(cond: bool, kind: str, message: str) -> None:

@@ -20,6 +20,7 @@ from eaoa.scene.common import (
     circle_polygon,
     ellipse_polygon,
     pair_min,
+    pieces_silhouette,
     track_frame,
     union_of,
 )
@@ -193,9 +194,7 @@ class ConvexSolid:
         when nothing is in the span), coordinates (s, z) [m]. Round outlines are circumscribed
         polygons (they contain the exact outline; area error < 0.1 %).
         """
-        if span is not None:
-            span = (float(span[0]) - inflate, float(span[1]) + inflate)
-        return union_of(self.silhouette_pieces(direction_xy, origin_xy, span), inflate)
+        return pieces_silhouette(self, direction_xy, origin_xy, inflate, span)
 
     def silhouette_pieces(
         self, direction_xy: Any, origin_xy: Any, span: tuple[float, float] | None = None

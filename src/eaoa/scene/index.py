@@ -97,9 +97,6 @@ class Scene:
             start = np.searchsorted(own[order], np.arange(m + 1))
             self._csr[g] = (order, start)
             self._part_aabb[g] = self._parts.aabb(g)
-        self._footprints: list[Any] | None = None
-        self._prism_footprints = shapely.polygons(self._parts.prism_xy) if self._parts.count(
-            "prism") else np.empty(0, dtype=object)
         self._top_views: dict[int, tuple[list[Any], list[tuple[float, float, float]]]] = {}
 
     # ------------------------------------------------------------------ values
@@ -290,7 +287,7 @@ class Scene:
         view = self._top_views.get(j)
         if view is None:
             order, start = self._csr["prism"]
-            polys = list(self._prism_footprints[order[start[j]:start[j + 1]]])
+            polys = list(shapely.polygons(self._parts.prism_xy[order[start[j]:start[j + 1]]]))
             widest: dict[tuple[float, float], float] = {}
             for g, rows, radius in (("cyl", self._parts.cyl, 2), ("sph", self._parts.sph, 3)):
                 order, start = self._csr[g]

@@ -14,7 +14,7 @@ from shapely.geometry import Polygon
 from eaoa.errors import ScenarioError, UserInputError
 from eaoa.extras import require
 from eaoa.scene import convex as cx
-from eaoa.scene.common import CHUNK, as_points, track_frame, union_of
+from eaoa.scene.common import CHUNK, as_points, pieces_silhouette, track_frame, union_of
 
 __all__ = ["Mesh", "MeshSupportError"]
 
@@ -137,9 +137,7 @@ class Mesh:
         """Union of the triangles projected on the (s, z) plane (see ``Box.silhouette``), then
         buffered by ``inflate`` [m]. With ``span`` a triangle is kept whole when its along-track
         extent meets [t0 − inflate, t1 + inflate] (conservative)."""
-        if span is not None:
-            span = (span[0] - inflate, span[1] + inflate)
-        return union_of(self.silhouette_pieces(direction_xy, origin_xy, span), inflate)
+        return pieces_silhouette(self, direction_xy, origin_xy, inflate, span)
 
     def silhouette_pieces(self, direction_xy: Any, origin_xy: Any, span: Any = None) -> list:
         """The projected triangles (not merged) whose along-track extent meets ``span``."""
