@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 import shapely
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from PIL import Image
 from shapely import affinity
@@ -238,6 +238,7 @@ def test_heatmap_image_round_trip(tmp_path):
 @given(xs=st.lists(st.tuples(st.floats(-6, 6), st.floats(-1, 8), st.integers(0, 3)),
                    min_size=1, max_size=6),
        c=st.one_of(st.just(0.0), st.floats(0.01, 1.0)), heading=st.floats(0, 2 * math.pi))
+@example(xs=[(2.0, 0.0, 0), (-0.078125, 0.0, 3)], c=0.96875, heading=2.4140625)
 def test_scene_heatmap_is_the_union_of_each_solids_inflated_silhouette(xs, c, heading):
     """One union of the plain pieces buffered once (the Minkowski sum distributes over the
     union) against the per-solid oracle: every solid's own inflated silhouette, merged.
@@ -260,7 +261,10 @@ def test_scene_heatmap_is_the_union_of_each_solids_inflated_silhouette(xs, c, he
     got = heatmap_from_scene(PAPER, obstacles, *args)
     want = render_silhouettes(PAPER, [ob.silhouette(d, (0.0, 0.0), c, (0.0, 6.0))
                                       for ob in obstacles])
-    # Both buffers approximate the same arcs by chords (16 a quarter): they differ by far less
-    # than a hundredth of a sub-cell.
-    np.testing.assert_allclose(got.sub, want.sub, atol=0.01)
+    # Both buffers approximate the same arcs by chords (16 a quarter: under a hundredth of a
+    # sub-cell), and GEOS simplifies a buffer's input by 1 % of the distance, which moves an
+    # edge of the one-buffer union by up to 0.01·c across a sub-cell (1.07 % of one at
+    # c = 0.97 m on the case below; the union is then the larger, never the smaller).
+    sw, sh = PAPER.width / (2 * PAPER.cols), PAPER.height / (2 * PAPER.rows)
+    np.testing.assert_allclose(got.sub, want.sub, atol=0.01 + 0.01 * c * math.hypot(sw, sh) / (sw * sh))
     assert got.sub.sum() == pytest.approx(want.sub.sum(), rel=1e-3, abs=1e-6)
