@@ -178,6 +178,21 @@ def test_fast_wpl_parse_is_the_line_by_line_one(rows, sep, end, blank, arrow):
         assert fast is not None, "a well-formed tab-separated body takes the one-pass path"
 
 
+def test_a_body_of_many_blocks_reads_whole_and_in_order():
+    """A body longer than pyarrow's read block (1 MB) comes back in several chunks per
+    column: every chunk lands in its rows, as the line-by-line reader has them."""
+    from eaoa.flight import mission as m
+
+    k = np.arange(30_000)
+    lines = [f"{i}\t0\t3\t16\t{i % 7}\t0\t0\t0\t{43 + i * 1e-6:.8f}\t{10 + i * 2e-6:.8f}\t"
+             f"{30 + i % 11}\t1" for i in k]
+    body = "\n".join(lines) + "\n"
+    assert len(body) > 1 << 20
+    fast = m._tab_table(body)
+    assert fast is not None
+    np.testing.assert_array_equal(fast, m._wpl_rows_slow(lines, "m"))
+
+
 @pytest.mark.parametrize("sep", ["\t", " "])
 @pytest.mark.parametrize("arrow", [True, False])
 def test_wpl_items_misaligned_across_lines_are_refused(tmp_path, sep, arrow, monkeypatch):

@@ -265,6 +265,43 @@ def test_kinds_of_legs_are_exact(rows):
     assert len({key[r].tobytes() for r in rep}) == len(rep)
 
 
+@given(a=st.integers(0, 2**64 - 1), b=st.integers(0, 2**64 - 1), a2=st.integers(0, 2**64 - 1))
+def test_kinds_survive_a_hash_collision(a, b, a2):
+    """Two different rows of the same hash (built from the hash's own recurrence) are two
+    kinds: the fast path's exactness check catches the collision."""
+    from eaoa.flight.trajectory import _HASH_MUL, _kinds
+
+    m = int(_HASH_MUL)
+    b2 = ((a * m) ^ b ^ (a2 * m)) % 2**64  # (a·M) ^ b == (a2·M) ^ b2 (mod 2⁶⁴)
+    bits = np.array([[a, b], [a2, b2], [a, b]], dtype=np.uint64)
+    key = bits.view(float)
+    rep, inv = _kinds(key)
+    assert key[rep][inv].tobytes() == key.tobytes()
+    assert len(rep) == (1 if (a, b) == (a2, b2) else 2)
+
+
+@settings(max_examples=60, deadline=None)
+@given(kinds=st.integers(1, 4), legs=st.integers(1, 30), m=st.sampled_from([14, 20]),
+       seed=st.integers(0, 2**32 - 1))
+def test_leg_energy_is_the_row_sum_to_the_last_bit(kinds, legs, m, seed):
+    """`_leg_energy` (the kinds' products, each leg's cruise and dwell) is the row sum of
+    the whole (legs, m) products bit for bit, in the solver's layout (14) and any other."""
+    from eaoa.flight.trajectory import _leg_energy
+
+    rng = np.random.default_rng(seed)
+    p = rng.uniform(50, 900, (kinds, m))
+    w = rng.uniform(0, 3, (kinds, m))
+    cruise = (m - 2) // 2
+    w[:, cruise] = w[:, -1] = 0.0
+    inv = rng.integers(0, kinds, legs)
+    t2, dwell = rng.uniform(0, 40, legs), rng.uniform(0, 5, legs)
+    full = (p * w)[inv]
+    full[:, cruise] = p[inv, cruise] * t2
+    full[:, -1] = p[inv, -1] * dwell
+    got = _leg_energy(p * w, p, inv, cruise, t2, dwell)
+    assert got.tobytes() == full.sum(axis=1).tobytes()
+
+
 @pytest.mark.parametrize("vehicle", [IRIS, M100], ids=["pass", "stop"])
 def test_each_leg_of_a_survey_gets_its_own_energy(vehicle):
     """A lawnmower with legs of a few kinds, and one climbing leg: each leg's energy is the

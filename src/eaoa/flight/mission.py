@@ -162,9 +162,17 @@ def _tab_table(data: str) -> np.ndarray | None:
         )
     except (pa.ArrowInvalid, ValueError):
         return None
-    if tb.num_columns != 12 or any(c.null_count for c in tb.columns):
+    if tb.num_columns != 12 or any(c.null_count for c in tb.columns) or not tb.num_rows:
         return None
-    return np.column_stack([c.to_numpy() for c in tb.columns]) if tb.num_rows else None
+    # the float64 chunks' data buffers, read in place (`to_numpy` would import pandas, ~0.8 s)
+    out = np.empty((tb.num_rows, 12))
+    for i, col in enumerate(tb.columns):
+        at = 0
+        for ch in col.chunks:
+            out[at:at + len(ch), i] = np.frombuffer(ch.buffers()[1], dtype=np.float64,
+                                                     count=len(ch), offset=8 * ch.offset)
+            at += len(ch)
+    return out
 
 
 def _wpl_table_fast(body: str) -> np.ndarray | None:
@@ -174,10 +182,10 @@ def _wpl_table_fast(body: str) -> np.ndarray | None:
     import warnings
 
     data = body.replace(",", ".")
-    lines = body.splitlines()
-    n_lines = len(lines) - lines.count("")
-    table = _tab_table(data)
-    if table is None or len(table) != n_lines:
+    table = _tab_table(data)  # every line it reads has 12 numbers: none to count
+    if table is None:
+        lines = body.splitlines()
+        n_lines = len(lines) - lines.count("")
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")

@@ -15,6 +15,7 @@ Energy = ∫P dt by Gauss–Legendre quadrature of `power.power_w` on every piec
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -40,6 +41,7 @@ __all__ = ["PHASES", "Route", "Trajectory", "build_route", "corner_arcs", "flown
 #: phase names, indexed by `Route.phase`
 PHASES: tuple[str, ...] = ("takeoff", "mission", "return")
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(2)
+_HASH_MUL = np.uint64(0x9E3779B97F4A7C15)  #: 2⁶⁴/φ, the multiplier of a Fibonacci hash
 
 
 @dataclass(frozen=True)
@@ -171,22 +173,22 @@ def build_route(mission: Mission, v: Vehicle) -> Route:
     table = mission.table
     cmds = mission.commands
     in_run = np.isin(cmds, (NAV_WAYPOINT, NAV_LOITER_TIME, DO_CHANGE_SPEED))
+    # where the run of waypoints and speed changes at each item ends (the next other item)
+    run_end = [*np.flatnonzero(~in_run).tolist(), len(table)]
     ended = False
     k = 0
     while k < len(table):
-        item = mission.item(k)
         if ended:
-            warnings.append(f"item {item.seq}: after the landing, skipped")
+            warnings.append(f"item {int(table[k, 0])}: after the landing, skipped")
             k += 1
             continue
-        cx, cy, cz = b.cur
         if in_run[k]:  # a run of waypoints and speed changes, vectorised
-            j = k
-            while j < len(table) and in_run[j]:
-                j += 1
+            j = run_end[bisect.bisect_right(run_end, k)]
             speed = _waypoint_run(b, table[k:j], speed, pass_mode, warnings)
             k = j
             continue
+        item = mission.item(k)
+        cx, cy, cz = b.cur
         if item.command == NAV_TAKEOFF:
             z = item.z if math.isfinite(item.z) and item.z > 0 else max(cz, 1.0)
             b.go(cx, cy, max(z, cz), speed=speed, stop=True)
@@ -287,11 +289,11 @@ def _limit_passes(cap: np.ndarray, L: np.ndarray, a: np.ndarray, j: np.ndarray) 
     cap = cap.copy()
     for _ in range(30):
         new = cap.copy()
-        # a zero cap (a stop) cannot fall: only the legs into (out of) a moving vertex are
-        # reached over, forwards (backwards)
-        i = _moving(cap[1:])
+        # the reach from u is never below u: only a leg that speeds up (slows down) can lower
+        # its end (start) cap, forwards (backwards); a stop's zero cap never falls
+        i = np.flatnonzero(cap[1:] > cap[:-1])
         new[1:][i] = np.minimum(new[1:][i], _reach_v(cap[:-1][i], L[i], a[i], j[i]))
-        k = _moving(cap[:-1])
+        k = np.flatnonzero(cap[:-1] > cap[1:])
         new[:-1][k] = np.minimum(new[:-1][k], _reach_v(cap[1:][k], L[k], a[k], j[k]))
         if np.array_equal(new, cap):
             return cap
@@ -311,17 +313,44 @@ def _limit_passes(cap: np.ndarray, L: np.ndarray, a: np.ndarray, j: np.ndarray) 
 def _kinds(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(rep, inv) of the rows of ``key`` (n, k): the index of one row of every distinct kind
     (bit for bit), and each row's kind, so that ``key[rep][inv] == key``."""
-    key = np.ascontiguousarray(key)
-    rows = key.view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
-    _, rep, inv = np.unique(rows, return_index=True, return_inverse=True)
-    return rep, inv.ravel()
+    key = np.ascontiguousarray(key, dtype=float)
+    bits = key.view(np.uint64)
+    # a sort of one 64-bit hash of each row's bits (a void sort compares bytes, ~10× slower),
+    # confirmed exact below; a collision falls back to the rows themselves
+    h = np.zeros(len(key), dtype=np.uint64)
+    for col in bits.T:
+        h = (h * _HASH_MUL) ^ col
+    _, inv = np.unique(h, return_inverse=True)
+    inv = inv.ravel()
+    rep = np.empty(int(inv.max()) + 1 if len(inv) else 0, dtype=np.intp)
+    rep[inv[::-1]] = np.arange(len(inv))[::-1]  # the first row of each kind
+    if not np.array_equal(bits[rep][inv], bits):
+        rows = key.view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
+        _, rep, inv = np.unique(rows, return_index=True, return_inverse=True)
+        inv = inv.ravel()
+    return rep, inv
 
 
-def _moving(cap: np.ndarray) -> slice | np.ndarray:
-    """The indices to reach over where ``cap`` > 0; all of them (a slice, no gather) when
-    most are (min(0, reach) is 0 anyway, so the zeros may come along)."""
-    idx = np.flatnonzero(cap > 0.0)
-    return slice(None) if 2 * len(idx) > len(cap) else idx
+def _leg_energy(pw: np.ndarray, p: np.ndarray, inv: np.ndarray, cruise: int, t2: np.ndarray,
+                dwell: np.ndarray) -> np.ndarray:
+    """Each leg's energy [J], Σ P·w over its samples: ``pw`` (kinds, m) the ramps' products
+    P·w of the leg's kind (``inv``), zero at the cruise column `cruise` and the dwell column
+    (the last), whose weights, t2 and dwell [s], are the leg's own, times the kind's powers
+    ``p`` there. The sum is taken in the order of numpy's row sum of the whole (legs, m)
+    products (for m = 14: eight partial sums paired, then the rest one by one), so every
+    energy is the same to the last bit, without building the (legs, m) arrays."""
+    m = pw.shape[1]
+    if m != 14 or cruise != 6:  # another rule's layout: the plain row sum
+        full = pw[inv]
+        full[:, cruise] = p[inv, cruise] * t2
+        full[:, -1] = p[inv, -1] * dwell
+        return full.sum(axis=1)
+    head = (pw[:, 0] + pw[:, 1]) + (pw[:, 2] + pw[:, 3])
+    e = head[inv] + ((pw[:, 4] + pw[:, 5])[inv] + (p[inv, 6] * t2 + pw[inv, 7]))
+    for col in range(8, 13):
+        e += pw[inv, col]
+    e += p[inv, 13] * dwell
+    return e
 
 
 def _ramp_nodes(u, w, a, j):
@@ -541,10 +570,11 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     hi = np.maximum(vmax, lo)
     fits = _ramp_dist(u, hi, amax, jmax) + _ramp_dist(hi, w, amax, jmax) <= L
     vp = hi.copy()
-    short = np.flatnonzero(~fits)  # only the legs too short for vmax are searched
+    short = np.flatnonzero(~fits)  # only the legs too short for vmax are searched, once a kind
     if len(short):
-        vp[short] = _peak_bisect(u[short], w[short], amax[short], jmax[short], L[short],
-                                 lo[short], hi[short])
+        rep, inv = _kinds(np.column_stack([c[short] for c in (u, w, amax, jmax, L, hi)]))
+        at = short[rep]
+        vp[short] = _peak_bisect(u[at], w[at], amax[at], jmax[at], L[at], lo[at], hi[at])[inv]
     t1 = _ramp_time(vp - u, amax, jmax)
     t3 = _ramp_time(vp - w, amax, jmax)
     rest = np.maximum(L - _ramp_dist(u, vp, amax, jmax) - _ramp_dist(vp, w, amax, jmax), 0.0)
@@ -583,11 +613,11 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     air = None
     if heading:
         air = air_speed(args[0], heading[0][rep][:, None], heading[1][rep][:, None], wind)
-    p = power_w(v, payload_kg, *args, air_h=air)[inv]  # clipped at the avionics draw
-    wts = np.hstack([wa[inv], t2[:, None], wd[inv], dwell[:, None]])
-    energy = (p * wts).sum(axis=1)
+    p = power_w(v, payload_kg, *args, air_h=air)  # per kind, clipped at the avionics draw
+    energy = _leg_energy(p * np.hstack([wa, none, wd, none]), p, inv, wa.shape[1], t2, dwell)
     leg_feats = None
     if features:  # per-leg integrated features, for calibration
+        wts = np.hstack([wa[inv], t2[:, None], wd[inv], dwell[:, None]])
         feats = power_features(v, payload_kg, *args, air_h=air)[inv]
         leg_feats = np.einsum("lk,lkf->lf", wts, feats)
     if t_pre > 0:  # on the ground, motors at hover power, before lift-off
