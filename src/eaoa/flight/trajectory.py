@@ -575,9 +575,19 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
         rep, inv = _kinds(np.column_stack([c[short] for c in (u, w, amax, jmax, L, hi)]))
         at = short[rep]
         vp[short] = _peak_bisect(u[at], w[at], amax[at], jmax[at], L[at], lo[at], hi[at])[inv]
-    t1 = _ramp_time(vp - u, amax, jmax)
-    t3 = _ramp_time(vp - w, amax, jmax)
-    rest = np.maximum(L - _ramp_dist(u, vp, amax, jmax) - _ramp_dist(vp, w, amax, jmax), 0.0)
+    # the legs' kinds: the samples of the profile and the power depend on a leg's speeds,
+    # limits and slope only (and its heading in a wind), so legs alike share them (a survey
+    # has a handful of kinds): the ramps and P are evaluated once per kind of leg
+    heading: tuple[np.ndarray, ...] = ()
+    if wind != (0.0, 0.0):  # air speed along each leg's heading (vertical legs: the wind's)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            heading = (np.where(Lh > 1e-9, d[:, 0] / Lh, 0.0), np.where(Lh > 1e-9, d[:, 1] / Lh, 0.0))
+    kind = (u, vp, w, amax, jmax, fh, fz)
+    rep, inv = _kinds(np.column_stack(kind + heading))
+    uk, vk, wk, ak, jk, fhk, fzk = (c[rep] for c in kind)
+    t1 = _ramp_time(vk - uk, ak, jk)[inv]
+    t3 = _ramp_time(vk - wk, ak, jk)[inv]
+    rest = np.maximum(L - _ramp_dist(uk, vk, ak, jk)[inv] - _ramp_dist(vk, wk, ak, jk)[inv], 0.0)
     t2 = np.where(vp > 0, rest / np.maximum(vp, 1e-12), 0.0)
     t_move = t1 + t2 + t3
     # dwell at each leg's end vertex: hold, settling and yawing at stops
@@ -594,16 +604,7 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
         stop_extra[1:-1] += np.where(route.stop[1:-1], 0.0, 2.0 * back / v.accel)
     dwell = (route.hold + stop_extra)[1:]
     t_pre = float(route.hold[0])
-    # energy: quadrature of P over the ramps, cruise at vp, hover over the dwell. The samples
-    # depend on a leg's speeds, limits and slope only (and its heading in a wind): legs alike
-    # share them, so P is evaluated once per kind of leg (a survey has a handful of kinds).
-    heading: tuple[np.ndarray, ...] = ()
-    if wind != (0.0, 0.0):  # air speed along each leg's heading (vertical legs: the wind's)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            heading = (np.where(Lh > 1e-9, d[:, 0] / Lh, 0.0), np.where(Lh > 1e-9, d[:, 1] / Lh, 0.0))
-    kind = (u, vp, w, amax, jmax, fh, fz)
-    rep, inv = _kinds(np.column_stack(kind + heading))
-    uk, vk, wk, ak, jk, fhk, fzk = (c[rep] for c in kind)
+    # energy: quadrature of P over the ramps (per kind), cruise at vp, hover over the dwell
     wa, sa, aa = _ramp_nodes(uk, vk, ak, jk)
     wd, sd, ad = _ramp_nodes(vk, wk, ak, jk)
     none = np.zeros((len(rep), 1))
