@@ -265,6 +265,21 @@ def test_kinds_of_legs_are_exact(rows):
     assert len({key[r].tobytes() for r in rep}) == len(rep)
 
 
+@pytest.mark.parametrize("n", [1, 7, 5000])
+def test_kinds_of_many_rows_are_numpys_unique_rows(n):
+    """Thousands of kinds (two kinds share a bucket of the hash table hundreds of times): as
+    many kinds as numpy's unique rows, each row mapped to a bit-equal representative."""
+    from eaoa.flight.trajectory import _kinds
+
+    rng = np.random.default_rng(n)
+    base = rng.normal(size=(n, 3))
+    key = base[rng.integers(0, n, 2 * n)]  # every kind at least once on average, some twice
+    key[::5, 1] = -0.0
+    rep, inv = _kinds(key)
+    assert key[rep][inv].tobytes() == key.tobytes()
+    assert len(rep) == len({r.tobytes() for r in key}) == len({key[r].tobytes() for r in rep})
+
+
 @given(a=st.integers(0, 2**64 - 1), b=st.integers(0, 2**64 - 1), a2=st.integers(0, 2**64 - 1))
 def test_kinds_survive_a_hash_collision(a, b, a2):
     """Two different rows of the same hash (built from the hash's own recurrence) are two

@@ -237,12 +237,15 @@ def _ramp_dist(u, w, a, j, consts=None):
 
 def _peak_bisect(u, w, a, j, L, lo, hi, iters: int = 40):
     """The largest vp in [lo, hi] with ``_ramp_dist(u, vp) + _ramp_dist(vp, w) <= L``, by
-    bisection (``iters`` halvings; returns the feasible end), the per-leg constants of
-    `_ramp_time` taken once."""
+    bisection (``iters`` halvings; returns the feasible end), with `_ramp_dist`'s arithmetic
+    (the same bits) and its per-leg constants taken once."""
+    # both ramps in one array, rows u → vp and vp → w (|w − vp| = |vp − w|, bit for bit)
+    ends = np.stack([u, w])
     consts = (a * a / j, a / j)
     for _ in range(iters):
         mid = 0.5 * (lo + hi)
-        ok = _ramp_dist(u, mid, a, j, consts) + _ramp_dist(mid, w, a, j, consts) <= L
+        dist = 0.5 * (ends + mid) * _ramp_time(mid - ends, a, j, consts)
+        ok = dist[0] + dist[1] <= L
         lo = np.where(ok, mid, lo)
         hi = np.where(ok, hi, mid)
     return lo
@@ -312,22 +315,37 @@ def _limit_passes(cap: np.ndarray, L: np.ndarray, a: np.ndarray, j: np.ndarray) 
 
 def _kinds(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(rep, inv) of the rows of ``key`` (n, k): the index of one row of every distinct kind
-    (bit for bit), and each row's kind, so that ``key[rep][inv] == key``."""
+    (bit for bit), and each row's kind, so that ``key[rep][inv] == key``.
+
+    A hash table, in O(n) vector operations (a sort of the rows, `np.unique`, costs more than
+    the power it saves): each row's bits hashed to a bucket of a table of at least 4n, the
+    bucket's first row its owner. A row bit-equal to its owner is of the owner's kind; the few
+    that are not (two kinds in one bucket: equal rows always share theirs) are sorted among
+    themselves and make the remaining kinds."""
     key = np.ascontiguousarray(key, dtype=float)
+    n = len(key)
     bits = key.view(np.uint64)
-    # a sort of one 64-bit hash of each row's bits (a void sort compares bytes, ~10× slower),
-    # confirmed exact below; a collision falls back to the rows themselves
-    h = np.zeros(len(key), dtype=np.uint64)
+    h = np.zeros(n, dtype=np.uint64)
     for col in bits.T:
         h = (h * _HASH_MUL) ^ col
-    _, inv = np.unique(h, return_inverse=True)
-    inv = inv.ravel()
-    rep = np.empty(int(inv.max()) + 1 if len(inv) else 0, dtype=np.intp)
-    rep[inv[::-1]] = np.arange(len(inv))[::-1]  # the first row of each kind
-    if not np.array_equal(bits[rep][inv], bits):
-        rows = key.view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
-        _, rep, inv = np.unique(rows, return_index=True, return_inverse=True)
-        inv = inv.ravel()
+    h *= _HASH_MUL  # Fibonacci hashing: the top bits index the table
+    width = max(4 * n, 16).bit_length()
+    bucket = (h >> np.uint64(64 - width)).astype(np.intp)
+    first = np.empty(1 << width, dtype=np.intp)
+    order = np.arange(n)
+    first[bucket[::-1]] = order[::-1]  # the last write wins: each bucket's first row
+    owner = first[bucket]
+    same = (bits == bits[owner]).all(axis=1)
+    rep = np.flatnonzero(same & (owner == order))
+    kind = np.empty(n, dtype=np.intp)
+    kind[rep] = np.arange(len(rep))
+    inv = kind[owner]
+    odd = np.flatnonzero(~same)
+    if len(odd):
+        rows = key[odd].view(np.dtype((np.void, 8 * key.shape[1]))).ravel()
+        _, at, sub = np.unique(rows, return_index=True, return_inverse=True)
+        inv[odd] = len(rep) + sub.ravel()
+        rep = np.concatenate([rep, odd[at]])
     return rep, inv
 
 
