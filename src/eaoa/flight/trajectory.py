@@ -583,30 +583,30 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     # forward and backward passes: what the S-curve can reach over each leg
     cap = _limit_passes(cap, L, amax, jmax)
     u, w = cap[:-1], cap[1:]
-    # the peak speed of every leg: largest vp <= vmax with ramps fitting in L (bisection)
-    lo = np.maximum(u, w)
-    hi = np.maximum(vmax, lo)
-    fits = _ramp_dist(u, hi, amax, jmax) + _ramp_dist(hi, w, amax, jmax) <= L
-    vp = hi.copy()
-    short = np.flatnonzero(~fits)  # only the legs too short for vmax are searched, once a kind
-    if len(short):
-        rep, inv = _kinds(np.column_stack([c[short] for c in (u, w, amax, jmax, L, hi)]))
-        at = short[rep]
-        vp[short] = _peak_bisect(u[at], w[at], amax[at], jmax[at], L[at], lo[at], hi[at])[inv]
-    # the legs' kinds: the samples of the profile and the power depend on a leg's speeds,
-    # limits and slope only (and its heading in a wind), so legs alike share them (a survey
-    # has a handful of kinds): the ramps and P are evaluated once per kind of leg
+    # the legs' kinds: a leg's profile depends on its end speeds, limits and length only, its
+    # power samples also on its slope (and its heading in a wind), so legs alike share them (a
+    # survey has a handful of kinds): the peak speed, the ramps and P once per kind of leg
     heading: tuple[np.ndarray, ...] = ()
     if wind != (0.0, 0.0):  # air speed along each leg's heading (vertical legs: the wind's)
         with np.errstate(invalid="ignore", divide="ignore"):
             heading = (np.where(Lh > 1e-9, d[:, 0] / Lh, 0.0), np.where(Lh > 1e-9, d[:, 1] / Lh, 0.0))
-    kind = (u, vp, w, amax, jmax, fh, fz)
+    kind = (u, w, amax, jmax, L, vmax, fh, fz)
     rep, inv = _kinds(np.column_stack(kind + heading))
-    uk, vk, wk, ak, jk, fhk, fzk = (c[rep] for c in kind)
+    uk, wk, ak, jk, Lk, vmk, fhk, fzk = (c[rep] for c in kind)
+    # the peak speed: the largest vp <= vmax with ramps fitting in L (bisection)
+    lo = np.maximum(uk, wk)
+    hi = np.maximum(vmk, lo)
+    fits = _ramp_dist(uk, hi, ak, jk) + _ramp_dist(hi, wk, ak, jk) <= Lk
+    vk = hi.copy()
+    short = np.flatnonzero(~fits)  # only the legs too short for vmax are searched
+    if len(short):
+        vk[short] = _peak_bisect(uk[short], wk[short], ak[short], jk[short], Lk[short],
+                                 lo[short], hi[short])
+    rest = np.maximum(Lk - _ramp_dist(uk, vk, ak, jk) - _ramp_dist(vk, wk, ak, jk), 0.0)
+    t2k = np.where(vk > 0, rest / np.maximum(vk, 1e-12), 0.0)
+    vp, t2 = vk[inv], t2k[inv]
     t1 = _ramp_time(vk - uk, ak, jk)[inv]
     t3 = _ramp_time(vk - wk, ak, jk)[inv]
-    rest = np.maximum(L - _ramp_dist(uk, vk, ak, jk)[inv] - _ramp_dist(vk, wk, ak, jk)[inv], 0.0)
-    t2 = np.where(vp > 0, rest / np.maximum(vp, 1e-12), 0.0)
     t_move = t1 + t2 + t3
     # dwell at each leg's end vertex: hold, settling and yawing at stops
     head = np.degrees(np.arctan2(d[:, 0], d[:, 1]))
