@@ -274,7 +274,7 @@ def _check_finite(rows: np.ndarray, home: np.ndarray | None, where: str) -> None
 
 
 def _to_mission(rows: np.ndarray, home: np.ndarray | None, where: str) -> Mission:
-    _check_finite(rows, home, where)
+    """The mission of the rows (finite, checked by the parser) and home of a file."""
     warnings: list[str] = []
     cmd = rows[:, _CMD].astype(int)
     has_pos = (rows[:, _LAT] != 0) | (rows[:, _LON] != 0)
@@ -320,7 +320,8 @@ def read_mission(path: str | FsPath) -> Mission:
         raise UserInputError(f"{path}: cannot read the mission ({exc.strerror})") from None
     if text.lstrip().startswith("{"):
         rows, home = _parse_plan(text, str(path))
-    else:
+        _check_finite(rows, home, str(path))
+    else:  # finite, checked with the WPL's field names
         rows, home = _parse_wpl(text, str(path))
     return _to_mission(rows, home, str(path))
 

@@ -149,9 +149,9 @@ def _waypoint_run(b: _Builder, run: np.ndarray, speed: float, pass_mode: bool,
     stop = (not pass_mode) | (hold > 0)
     stop = np.broadcast_to(stop, hold.shape).copy()
     stop[-1] = True  # the next item does not continue the run: stop there
-    n = len(wps)
-    chunk = np.column_stack([x, y, z, stop, hold, radius, np.ones(n), leg_spd,
-                             np.full(n, v.descent_speed)])
+    chunk = np.empty((len(wps), 9))
+    for col, val in enumerate((x, y, z, stop, hold, radius, 1.0, leg_spd, v.descent_speed)):
+        chunk[:, col] = val
     b.extend(chunk)
     return float(spd[-1])
 
@@ -164,14 +164,14 @@ def build_route(mission: Mission, v: Vehicle) -> Route:
     UserInputError
         A mission with no NAV_WAYPOINT.
     """
-    if not np.isin(mission.commands, (NAV_WAYPOINT, NAV_LOITER_TIME)).any():
+    cmds = mission.commands
+    if not np.isin(cmds, (NAV_WAYPOINT, NAV_LOITER_TIME)).any():
         raise UserInputError(f"{mission.source or 'mission'}: the mission has no waypoints")
     b = _Builder(v)
     warnings = list(mission.warnings)
     speed = min(v.cruise_speed, v.max_speed)
     pass_mode = v.waypoint_mode == "pass"
     table = mission.table
-    cmds = mission.commands
     in_run = np.isin(cmds, (NAV_WAYPOINT, NAV_LOITER_TIME, DO_CHANGE_SPEED))
     # where the run of waypoints and speed changes at each item ends (the next other item)
     run_end = [*np.flatnonzero(~in_run).tolist(), len(table)]
