@@ -20,6 +20,13 @@ err_console = Console(stderr=True, markup=False)
 
 def to_jsonable(obj: Any) -> Any:
     """Plain JSON values: numpy scalars/arrays to Python, NaN/inf to None (JSON has neither)."""
+    t = type(obj)  # the plain values first: a 10 000-leg document is mostly floats
+    if t is float:
+        return obj if math.isfinite(obj) else None
+    if t is str or t is int or t is bool or obj is None:
+        return obj
+    if t is dict:
+        return {str(k): to_jsonable(v) for k, v in obj.items()}
     import numpy as np
 
     if isinstance(obj, dict):
