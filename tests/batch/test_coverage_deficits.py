@@ -33,7 +33,8 @@ def _row(outcome) -> dict:
 def planned():
     logging.getLogger("eaoa").setLevel(logging.ERROR)
     cases = {"gen-0016-ahn-suburb": ["eaoa", "flyover"], "gen-0085-paper-1": ["eaoa", "flyover"],
-             "gen-0010-ahn-suburb": ["eaoa", "basic"]}
+             "gen-0010-ahn-suburb": ["eaoa", "basic"],
+             "gen-5758-ahn-suburb": ["eaoa", "basic", "flyover", "eaoa-energy"]}
     out = {}
     for name, methods in cases.items():
         sc = load_scenario(DATA / f"{name}.yaml")
@@ -108,3 +109,19 @@ def test_a_blocked_transition_beyond_the_run_does_not_force_the_2d_route(planned
     assert eaoa.result.uncovered_cells == ()
     assert eaoa.summary()["coverage"] >= basic.summary()["coverage"]
     assert check_flight(sc, eaoa.flight.path, eaoa.flight.home[:2]) == []
+
+
+def test_the_largest_deficit_of_the_wide_run_is_the_papers_window_aside(planned):
+    """gen-5758 (the 10 000-scene run's largest deficit: 29.5 pp behind `basic`, 32.7 pp
+    behind `flyover`): a field of about a dozen cells, where EAOA's nearest free window (the
+    paper's rule) passes a whole column of cells more than half a cell aside, beside a 79 m
+    box along it. EAOA says which cells in its warning, the summary names the cause, and
+    `eaoa-energy` (coverage first, SPEC §18) sees at least what `basic` sees."""
+    sc, cmp = planned["gen-5758-ahn-suburb"]
+    eaoa, basic = cmp.outcomes["eaoa"], cmp.outcomes["basic"]
+    cov = {m: o.summary()["coverage"] for m, o in cmp.outcomes.items()}
+    assert 100 * (cov["basic"] - cov["eaoa"]) > 25.0
+    assert any("left uncovered" in w and "more than half a cell aside" in w
+               for w in eaoa.result.warnings)
+    assert "window_aside_unseen" in deficit_causes(_row(eaoa), _row(basic))
+    assert cov["eaoa-energy"] >= cov["basic"] - 1e-9
