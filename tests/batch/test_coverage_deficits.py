@@ -117,7 +117,7 @@ def test_the_largest_deficit_of_the_wide_run_is_the_papers_window_aside(planned)
     paper's rule) passes a whole column of cells more than half a cell aside, beside a 79 m
     box along it. EAOA says which cells in its warning, the summary names the cause, and
     `eaoa-energy` (coverage first, SPEC §18) sees at least what `basic` sees."""
-    sc, cmp = planned["gen-5758-ahn-suburb"]
+    _, cmp = planned["gen-5758-ahn-suburb"]
     eaoa, basic = cmp.outcomes["eaoa"], cmp.outcomes["basic"]
     cov = {m: o.summary()["coverage"] for m, o in cmp.outcomes.items()}
     assert 100 * (cov["basic"] - cov["eaoa"]) > 25.0
