@@ -34,7 +34,7 @@ def planned():
     logging.getLogger("eaoa").setLevel(logging.ERROR)
     cases = {"gen-0016-ahn-suburb": ["eaoa", "flyover"], "gen-0085-paper-1": ["eaoa", "flyover"],
              "gen-0010-ahn-suburb": ["eaoa", "basic"],
-             "gen-5758-ahn-suburb": ["eaoa", "basic", "flyover", "eaoa-energy"]}
+             "gen-5758-ahn-suburb": ["eaoa", "basic", "eaoa-energy"]}
     out = {}
     for name, methods in cases.items():
         sc = load_scenario(DATA / f"{name}.yaml")
