@@ -176,7 +176,6 @@ LAZY_IMPORTERS = ("eaoa.cli",)
 REMAINING: dict[tuple[str, str], str] = {
     ("eaoa.flight.calibrate", "eaoa.flight.fly"): "calibrate.py is being changed elsewhere",
     ("eaoa.flight.calibrate", "eaoa.flight.power"): "calibrate.py is being changed elsewhere",
-    ("eaoa.flight.calibrate", "eaoa.flight.trajectory"): "calibrate.py is being changed elsewhere",
     ("eaoa.paper.reproduce", "eaoa.flight"): "paper/ is being changed elsewhere",
     ("eaoa.paper.reproduce", "eaoa.flight.fly"): "paper/ is being changed elsewhere",
     ("eaoa.paper.reproduce", "eaoa.flight.vehicle"): "paper/ is being changed elsewhere",

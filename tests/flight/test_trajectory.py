@@ -19,7 +19,8 @@ from eaoa.flight.mission import (
     mission_from_path,
 )
 from eaoa.flight.power import hover_power_w
-from eaoa.flight.trajectory import _ramp_dist, _reach, build_route, solve
+from eaoa.flight.scurve import ramp_dist, reach
+from eaoa.flight.trajectory import build_route, solve
 from eaoa.flight.vehicle import load_vehicle
 
 IRIS = load_vehicle("iris-plus")
@@ -34,9 +35,9 @@ def _line(L: float, v=M100, speed=8.0, hold=0.0):
 @settings(max_examples=60, deadline=None)
 @given(u=st.floats(0, 15), dist=st.floats(0.01, 300), a=st.floats(0.3, 5), j=st.floats(0.3, 20))
 def test_reach_inverts_the_ramp_distance(u, dist, a, j):
-    w = _reach(u, dist, a, j)
+    w = reach(u, dist, a, j)
     assert w >= u
-    got = float(_ramp_dist(np.array(u), np.array(w), np.array(a), np.array(j)))
+    got = float(ramp_dist(np.array(u), np.array(w), np.array(a), np.array(j)))
     assert got == pytest.approx(dist, rel=1e-6, abs=1e-6)
 
 
@@ -46,7 +47,7 @@ def _brute_time(L, v, a, j, dt=1e-3):
     x = s = acc = t = 0.0
     while True:
         # braking distance from (s, acc) with a jerk-limited stop (conservative symmetric ramp)
-        stop = float(_ramp_dist(np.array(s), np.array(0.0), np.array(a), np.array(j)))
+        stop = float(ramp_dist(np.array(s), np.array(0.0), np.array(a), np.array(j)))
         if x + stop >= L and s > 0:
             break
         target = a if s < v - acc**2 / (2 * j) else 0.0
@@ -63,10 +64,10 @@ def test_rest_to_rest_profile_is_feasible_and_not_slower_than_brute_force(L):
     tr = _line(L)
     leg = len(tr.length) - 1  # the level leg (the first is the take-off climb)
     assert tr.length[leg] == L
-    from eaoa.flight.trajectory import _profile_at
+    from eaoa.flight.scurve import profile_at
 
     tau = np.linspace(0.0, tr.t_move[leg], 20001)
-    spd, acc = _profile_at(tau, 0.0, tr.v_peak[leg], 0.0, M100.accel, M100.jerk, L)
+    spd, acc = profile_at(tau, 0.0, tr.v_peak[leg], 0.0, M100.accel, M100.jerk, L)
     dist = float(np.trapezoid(spd, tau))
     assert dist == pytest.approx(L, rel=1e-4)
     assert np.abs(acc).max() <= M100.accel + 1e-9
@@ -244,11 +245,11 @@ def test_flown_path_cuts_pass_through_corners_only():
 @given(u=st.lists(st.floats(0, 15), min_size=1, max_size=5), dist=st.floats(0.0, 300),
        a=st.floats(0.3, 5), j=st.floats(0.3, 20))
 def test_vectorised_reach_matches_the_scalar_one(u, dist, a, j):
-    from eaoa.flight.trajectory import _reach_v
+    from eaoa.flight.scurve import reach_v
 
     n = len(u)
-    got = _reach_v(np.array(u), np.full(n, dist), np.full(n, a), np.full(n, j))
-    assert got == pytest.approx([_reach(x, dist, a, j) for x in u], rel=1e-9, abs=1e-9)
+    got = reach_v(np.array(u), np.full(n, dist), np.full(n, a), np.full(n, j))
+    assert got == pytest.approx([reach(x, dist, a, j) for x in u], rel=1e-9, abs=1e-9)
 
 
 @settings(max_examples=60, deadline=None)
@@ -345,5 +346,5 @@ def test_no_leg_asks_more_than_its_s_curve_can_give(vehicle, xyz):
     tr = solve(build_route(mission_from_path(np.array(xyz), speed=8.0), vehicle), vehicle)
     for k in range(len(tr.length)):
         u, w, L, a, j = tr.v_in[k], tr.v_out[k], tr.length[k], tr.accel[k], tr.jerk[k]
-        assert w <= _reach(u, L, a, j) * (1 + 1e-9) + 1e-9, k
-        assert u <= _reach(w, L, a, j) * (1 + 1e-9) + 1e-9, k
+        assert w <= reach(u, L, a, j) * (1 + 1e-9) + 1e-9, k
+        assert u <= reach(w, L, a, j) * (1 + 1e-9) + 1e-9, k

@@ -6,11 +6,11 @@ RTL climb, flight home, descent, landing) with, per vertex, whether the vehicle 
 long it dwells (hold, settling, yawing to the next leg) and the corner radius it may cut a
 pass-through corner with; per leg the commanded speed and the vertical limits.
 
-`solve` gives every leg a symmetric S-curve speed profile, in closed form and vectorised over the
-legs: speed changes take T(Δv) = Δv/a + a/j (or 2√(Δv/j) when the acceleration limit is not
-reached) over the distance (u + w)/2·T; a leg too short to reach its cruise speed peaks below it;
-a pass-through corner of deflection δ with corner radius r is taken at √(a·r/tan(δ/2)) at most.
-Energy = ∫P dt by Gauss–Legendre quadrature of `power.power_w` on every piece of the profile.
+`solve` gives every leg a symmetric S-curve speed profile (`eaoa.flight.scurve`), in closed form
+and vectorised over the legs: a leg too short to reach its cruise speed peaks below it; a
+pass-through corner of deflection δ with corner radius r is taken at √(a·r/tan(δ/2)) at most.
+Energy = ∫P dt by Gauss–Legendre quadrature of `power.power_w` on every piece of the profile,
+once per kind of leg (legs alike bit for bit share their samples).
 """
 
 from __future__ import annotations
@@ -33,6 +33,14 @@ from eaoa.flight.mission import (
     Mission,
 )
 from eaoa.flight.power import air_speed, power_features, power_w
+from eaoa.flight.scurve import (
+    limit_passes,
+    peak_bisect,
+    profile_at,
+    ramp_dist,
+    ramp_nodes,
+    ramp_time,
+)
 from eaoa.flight.vehicle import Vehicle
 
 __all__ = ["PHASES", "Route", "Trajectory", "build_route", "corner_arcs", "flown_path", "path_route",
@@ -40,7 +48,6 @@ __all__ = ["PHASES", "Route", "Trajectory", "build_route", "corner_arcs", "flown
 
 #: phase names, indexed by `Route.phase`
 PHASES: tuple[str, ...] = ("takeoff", "mission", "return")
-_GL_X, _GL_W = np.polynomial.legendre.leggauss(2)
 _HASH_MUL = np.uint64(0x9E3779B97F4A7C15)  #: 2⁶⁴/φ, the multiplier of a Fibonacci hash
 
 
@@ -219,98 +226,7 @@ def build_route(mission: Mission, v: Vehicle) -> Route:
 
 
 # ----------------------------------------------------------------------------------------------
-# S-curve pieces
-
-
-def _ramp_time(dv, a, j, consts=None):
-    """Duration [s] of a symmetric S-curve speed change of |dv| under accel a and jerk j.
-    ``consts``: (a²/j, a/j) when the caller has them (a loop over the same legs)."""
-    c, aj = (a * a / j, a / j) if consts is None else consts
-    dv = np.abs(dv)
-    return np.where(dv >= c, dv / a + aj, 2.0 * np.sqrt(dv / j))
-
-
-def _ramp_dist(u, w, a, j, consts=None):
-    """Distance [m] of a speed change u → w (symmetric: mean speed · duration)."""
-    return 0.5 * (u + w) * _ramp_time(w - u, a, j, consts)
-
-
-def _peak_bisect(u, w, a, j, L, lo, hi, iters: int = 40):
-    """The largest vp in [lo, hi] with ``_ramp_dist(u, vp) + _ramp_dist(vp, w) <= L``, by
-    bisection (``iters`` halvings; returns the feasible end), with `_ramp_dist`'s arithmetic
-    (the same bits) and its per-leg constants taken once."""
-    # both ramps in one array, rows u → vp and vp → w (|w − vp| = |vp − w|, bit for bit)
-    ends = np.stack([u, w])
-    consts = (a * a / j, a / j)
-    for _ in range(iters):
-        mid = 0.5 * (lo + hi)
-        dist = 0.5 * (ends + mid) * _ramp_time(mid - ends, a, j, consts)
-        ok = dist[0] + dist[1] <= L
-        lo = np.where(ok, mid, lo)
-        hi = np.where(ok, hi, mid)
-    return lo
-
-
-def _reach(u: float, dist: float, a: float, j: float) -> float:
-    """Highest speed reachable from u within `dist` [m] (closed form of _ramp_dist = dist)."""
-    if dist <= 0:
-        return u
-    c = a * a / j
-    # full ramp: w² + w·c + (u·c − u² − 2a·dist) = 0
-    disc = c * c - 4.0 * (u * c - u * u - 2.0 * a * dist)
-    w = 0.5 * (-c + math.sqrt(max(disc, 0.0)))
-    if w - u >= c:
-        return w
-    # partial ramp: s³ + 2u·s − dist·√j = 0, s = √(w − u)
-    p, q = 2.0 * u, -dist * math.sqrt(j)
-    r = math.sqrt(q * q / 4.0 + p**3 / 27.0)
-    s = math.copysign(abs(-q / 2 + r) ** (1 / 3), -q / 2 + r) + math.copysign(
-        abs(-q / 2 - r) ** (1 / 3), -q / 2 - r)
-    for _ in range(2):  # Newton polish (Cardano's cancellation when u is tiny)
-        s -= (s**3 + p * s + q) / (3 * s * s + p)
-    return u + s * s
-
-
-def _reach_v(u, dist, a, j):
-    """`_reach` for arrays."""
-    c = a * a / j
-    disc = c * c - 4.0 * (u * c - u * u - 2.0 * a * dist)
-    w_full = 0.5 * (-c + np.sqrt(np.maximum(disc, 0.0)))
-    p, q = 2.0 * u, -dist * np.sqrt(j)
-    r = np.sqrt(q * q / 4.0 + p**3 / 27.0)
-    s = np.cbrt(-q / 2 + r) + np.cbrt(-q / 2 - r)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        for _ in range(2):  # Newton polish (Cardano's cancellation when u is tiny)
-            s = np.where(s > 0, s - (s**3 + p * s + q) / (3 * s * s + p), s)
-    w = np.where(w_full - u >= c, w_full, u + s * s)
-    return np.where(dist > 0, w, u)
-
-
-def _limit_passes(cap: np.ndarray, L: np.ndarray, a: np.ndarray, j: np.ndarray) -> np.ndarray:
-    """Vertex speeds no leg's S-curve can violate: forward (accelerating) and backward (braking)
-    passes, as vectorised relaxation sweeps (a sequential sweep when chains run long)."""
-    cap = cap.copy()
-    for _ in range(30):
-        new = cap.copy()
-        # the reach from u is never below u: only a leg that speeds up (slows down) can lower
-        # its end (start) cap, forwards (backwards); a stop's zero cap never falls
-        i = np.flatnonzero(cap[1:] > cap[:-1])
-        new[1:][i] = np.minimum(new[1:][i], _reach_v(cap[:-1][i], L[i], a[i], j[i]))
-        k = np.flatnonzero(cap[:-1] > cap[1:])
-        new[:-1][k] = np.minimum(new[:-1][k], _reach_v(cap[1:][k], L[k], a[k], j[k]))
-        if np.array_equal(new, cap):
-            return cap
-        cap = new
-    capl, Ll, al, jl = cap.tolist(), L.tolist(), a.tolist(), j.tolist()
-    for i in range(len(Ll)):
-        r = _reach(capl[i], Ll[i], al[i], jl[i])
-        if r < capl[i + 1]:
-            capl[i + 1] = r
-    for i in range(len(Ll) - 1, -1, -1):
-        r = _reach(capl[i + 1], Ll[i], al[i], jl[i])
-        if r < capl[i]:
-            capl[i] = r
-    return np.asarray(capl)
+# legs alike
 
 
 def _kinds(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -369,37 +285,6 @@ def _leg_energy(pw: np.ndarray, p: np.ndarray, inv: np.ndarray, cruise: int, t2:
         e += pw[inv, col]
     e += p[inv, 13] * dwell
     return e
-
-
-def _ramp_nodes(u, w, a, j):
-    """Gauss–Legendre nodes of u → w ramps (per leg): (weights [s], speed [m/s], accel [m/s²])
-    each of shape (n_legs, 6)."""
-    dv = np.abs(w - u)
-    sgn = np.where(w >= u, 1.0, -1.0)
-    full = dv >= a * a / j
-    tj = np.where(full, a / j, np.sqrt(dv / j))
-    am = j * tj
-    ta = np.where(full, dv / a - a / j, 0.0)
-    x = 0.5 * (_GL_X + 1.0)  # nodes on [0, 1]
-    wts, spd, acc = [], [], []
-    # jerk up
-    tau = tj[:, None] * x
-    wts.append(0.5 * tj[:, None] * _GL_W)
-    spd.append(u[:, None] + sgn[:, None] * j[:, None] * tau**2 / 2)
-    acc.append(sgn[:, None] * j[:, None] * tau)
-    v1 = u + sgn * j * tj**2 / 2
-    # constant acceleration
-    tau = ta[:, None] * x
-    wts.append(0.5 * ta[:, None] * _GL_W)
-    spd.append(v1[:, None] + sgn[:, None] * am[:, None] * tau)
-    acc.append(np.broadcast_to(sgn[:, None] * am[:, None], tau.shape))
-    v2 = v1 + sgn * am * ta
-    # jerk down
-    tau = tj[:, None] * x
-    wts.append(0.5 * tj[:, None] * _GL_W)
-    spd.append(v2[:, None] + sgn[:, None] * (am[:, None] * tau - j[:, None] * tau**2 / 2))
-    acc.append(sgn[:, None] * (am[:, None] - j[:, None] * tau))
-    return np.hstack(wts), np.hstack(spd), np.hstack(acc)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -461,7 +346,7 @@ class Trajectory:
             L = self.length[i]
             n = max(math.ceil(self.t_move[i] / dt), 2)
             tau = np.linspace(0.0, self.t_move[i], n)
-            spd, acc = _profile_at(tau, self.v_in[i], self.v_peak[i], self.v_out[i],
+            spd, acc = profile_at(tau, self.v_in[i], self.v_peak[i], self.v_out[i],
                                    self.accel[i], self.jerk[i], L)
             s = np.concatenate([[0.0], np.cumsum(0.5 * (spd[1:] + spd[:-1]) * np.diff(tau))])
             s *= L / s[-1] if s[-1] > 0 else 0.0
@@ -502,39 +387,6 @@ class Trajectory:
         lh = math.hypot(d[0], d[1])
         ue, un = (d[0] / lh, d[1] / lh) if lh > 1e-9 else (0.0, 0.0)
         return air_speed(speed_h, ue, un, self.wind)
-
-
-def _profile_at(tau, u, vp, w, a, j, L):
-    """Speed and acceleration along one leg at times `tau` [s] from its start."""
-    t1 = float(_ramp_time(vp - u, a, j))
-    d1 = float(_ramp_dist(u, vp, a, j))
-    d3 = float(_ramp_dist(vp, w, a, j))
-    t2 = max(L - d1 - d3, 0.0) / vp if vp > 0 else 0.0
-
-    def ramp(t, v0, v1):
-        dv = abs(v1 - v0)
-        sg = 1.0 if v1 >= v0 else -1.0
-        if dv <= 0:
-            return np.full_like(t, v0), np.zeros_like(t)
-        full = dv >= a * a / j
-        tj = a / j if full else math.sqrt(dv / j)
-        am = j * tj
-        ta = dv / a - a / j if full else 0.0
-        t = np.clip(t, 0.0, 2 * tj + ta)
-        v = np.where(t < tj, v0 + sg * j * t**2 / 2,
-                     np.where(t < tj + ta, v0 + sg * (j * tj**2 / 2 + am * (t - tj)),
-                              v1 - sg * j * (2 * tj + ta - t) ** 2 / 2))
-        acc = np.where(t < tj, sg * j * t, np.where(t < tj + ta, sg * am,
-                                                    sg * j * (2 * tj + ta - t)))
-        return v, acc
-
-    v_a, a_a = ramp(tau, u, vp)
-    v_d, a_d = ramp(tau - t1 - t2, vp, w)
-    in_acc = tau < t1
-    in_cru = (tau >= t1) & (tau < t1 + t2)
-    spd = np.where(in_acc, v_a, np.where(in_cru, vp, v_d))
-    acc = np.where(in_acc, a_a, np.where(in_cru, 0.0, a_d))
-    return spd, acc
 
 
 def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool = False,
@@ -581,7 +433,7 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
         cap[1:-1] = np.minimum.reduce([corner, vmax[:-1], vmax[1:]])
     cap[route.stop] = 0.0
     # forward and backward passes: what the S-curve can reach over each leg
-    cap = _limit_passes(cap, L, amax, jmax)
+    cap = limit_passes(cap, L, amax, jmax)
     u, w = cap[:-1], cap[1:]
     # the legs' kinds: a leg's profile depends on its end speeds, limits and length only, its
     # power samples also on its slope (and its heading in a wind), so legs alike share them (a
@@ -596,17 +448,17 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     # the peak speed: the largest vp <= vmax with ramps fitting in L (bisection)
     lo = np.maximum(uk, wk)
     hi = np.maximum(vmk, lo)
-    fits = _ramp_dist(uk, hi, ak, jk) + _ramp_dist(hi, wk, ak, jk) <= Lk
+    fits = ramp_dist(uk, hi, ak, jk) + ramp_dist(hi, wk, ak, jk) <= Lk
     vk = hi.copy()
     short = np.flatnonzero(~fits)  # only the legs too short for vmax are searched
     if len(short):
-        vk[short] = _peak_bisect(uk[short], wk[short], ak[short], jk[short], Lk[short],
+        vk[short] = peak_bisect(uk[short], wk[short], ak[short], jk[short], Lk[short],
                                  lo[short], hi[short])
-    rest = np.maximum(Lk - _ramp_dist(uk, vk, ak, jk) - _ramp_dist(vk, wk, ak, jk), 0.0)
+    rest = np.maximum(Lk - ramp_dist(uk, vk, ak, jk) - ramp_dist(vk, wk, ak, jk), 0.0)
     t2k = np.where(vk > 0, rest / np.maximum(vk, 1e-12), 0.0)
     vp, t2 = vk[inv], t2k[inv]
-    t1 = _ramp_time(vk - uk, ak, jk)[inv]
-    t3 = _ramp_time(vk - wk, ak, jk)[inv]
+    t1 = ramp_time(vk - uk, ak, jk)[inv]
+    t3 = ramp_time(vk - wk, ak, jk)[inv]
     t_move = t1 + t2 + t3
     # dwell at each leg's end vertex: hold, settling and yawing at stops
     head = np.degrees(np.arctan2(d[:, 0], d[:, 1]))
@@ -623,8 +475,8 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     dwell = (route.hold + stop_extra)[1:]
     t_pre = float(route.hold[0])
     # energy: quadrature of P over the ramps (per kind), cruise at vp, hover over the dwell
-    wa, sa, aa = _ramp_nodes(uk, vk, ak, jk)
-    wd, sd, ad = _ramp_nodes(vk, wk, ak, jk)
+    wa, sa, aa = ramp_nodes(uk, vk, ak, jk)
+    wd, sd, ad = ramp_nodes(vk, wk, ak, jk)
     none = np.zeros((len(rep), 1))
     spd = np.hstack([sa, vk[:, None], sd, none])
     acc = np.hstack([aa, none, ad, none])

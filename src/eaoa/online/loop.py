@@ -47,7 +47,8 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from eaoa.flight.trajectory import Route, _ramp_dist, solve
+from eaoa.flight.scurve import ramp_dist
+from eaoa.flight.trajectory import Route, solve
 from eaoa.online.camera import render_depth, sensor
 from eaoa.online.onboard import HOLD_SPAN_M, MARGIN_M, TIME_SLACK_S, Onboard
 from eaoa.online.perception import Points, path_at, pooled_points, segments_clear_of_points
@@ -73,7 +74,7 @@ def stopping_distance(v: float, vehicle, rate_hz: float) -> float:
 
 def _braking(v: float, vehicle) -> float:
     """The S-curve's distance from speed v [m/s] to rest [m] (0 at rest)."""
-    return float(_ramp_dist(v, 0.0, vehicle.accel, vehicle.jerk)) if v > 1e-3 else 0.0
+    return float(ramp_dist(v, 0.0, vehicle.accel, vehicle.jerk)) if v > 1e-3 else 0.0
 
 
 def _passed(path: np.ndarray, d: float) -> int:
@@ -400,7 +401,7 @@ def _lead_in(p: np.ndarray, v: float, heading: np.ndarray, vehicle) -> np.ndarra
     """The virtual start behind p from which the S-curve reaches speed v at p."""
     if v <= 1e-3:
         return None
-    d = float(_ramp_dist(0.0, v, vehicle.accel, vehicle.jerk))
+    d = float(ramp_dist(0.0, v, vehicle.accel, vehicle.jerk))
     return np.array([p[0] - heading[0] * d, p[1] - heading[1] * d, p[2]])
 
 

@@ -28,7 +28,7 @@ import numpy as np
 from scipy import ndimage
 
 from eaoa.avoidance.decide import decide
-from eaoa.flight.trajectory import _ramp_dist, _ramp_time
+from eaoa.flight.scurve import ramp_dist, ramp_time
 from eaoa.frontal.frame import make_frame
 from eaoa.frontal.types import Frame, Heatmap
 from eaoa.online.perception import POOL, Points, Track, coarse_points, point_path
@@ -348,8 +348,8 @@ def arrival(s: np.ndarray, v0: float, v: float, vehicle) -> np.ndarray:
     v0 = min(max(float(v0), 0.0), v)
     if v - v0 < 1e-6:
         return s / v
-    ramp_t = float(_ramp_time(v - v0, vehicle.accel, vehicle.jerk))
-    ramp_d = float(_ramp_dist(v0, v, vehicle.accel, vehicle.jerk))
+    ramp_t = float(ramp_time(v - v0, vehicle.accel, vehicle.jerk))
+    ramp_d = float(ramp_dist(v0, v, vehicle.accel, vehicle.jerk))
     a = (v - v0) / ramp_t
     inside = (np.sqrt(v0 * v0 + 2.0 * a * np.minimum(s, ramp_d)) - v0) / a
     return np.where(s <= ramp_d, inside, ramp_t + (s - ramp_d) / v)
