@@ -25,14 +25,12 @@ def to_jsonable(obj: Any) -> Any:
         return obj if math.isfinite(obj) else None
     if t is str or t is int or t is bool or obj is None:
         return obj
-    if t is dict:
-        return {str(k): to_jsonable(v) for k, v in obj.items()}
-    import numpy as np
-
     if isinstance(obj, dict):
         return {str(k): to_jsonable(v) for k, v in obj.items()}
     if isinstance(obj, list | tuple):
         return [to_jsonable(v) for v in obj]
+    import numpy as np
+
     if isinstance(obj, np.ndarray):
         return to_jsonable(obj.tolist())
     if isinstance(obj, np.bool_):
