@@ -122,6 +122,46 @@ def test_path_clearance_near_and_beyond_its_first_reach(lift):
     assert SCENE.path_clearance(pts) == pytest.approx(ref, abs=1e-9)
 
 
+@settings(max_examples=25, deadline=None)
+@given(segs=st.lists(st.tuples(pt, pt), min_size=1, max_size=6), cap=st.floats(0.1, 20.0),
+       order=st.permutations(range(4)))
+def test_a_repeated_query_gets_the_first_answer_back_whatever_came_between(segs, cap, order):
+    """The scene keeps its clearance answers by query (`Scene._clearance`): asked again, in
+    any order among other queries, each answer equals a fresh scene's, and the caller may
+    write into what it got without changing a later answer."""
+    p0 = np.array([s[0] for s in segs])
+    p1 = np.array([s[1] for s in segs])
+    path = np.vstack([p0, p1[-1:]])
+    queries = [
+        lambda sc: sc.segment_clearance(p0, p1),
+        lambda sc: sc.segment_clearance(p0, p1, cap),
+        lambda sc: sc.segments_clear(p0, p1, cap),
+        lambda sc: np.array([sc.path_clearance(path, upto=cap)]),
+    ]
+    fresh = [q(Scene(OBS)) for q in queries]
+    scene = Scene(OBS)
+    for _ in range(2):
+        for k in order:
+            got = queries[k](scene)
+            np.testing.assert_array_equal(got, fresh[k])
+            got[...] = 0  # the caller's copy, not the kept answer
+
+
+def test_the_kept_answers_stay_bounded(monkeypatch):
+    """A long run of distinct queries keeps at most `_MEMO_QUERIES` answers, and every answer
+    stays the brute-force one as the memo starts again."""
+    from eaoa.scene import index
+
+    monkeypatch.setattr(index, "_MEMO_QUERIES", 5)
+    scene = Scene(OBS)
+    rng = np.random.default_rng(3)
+    for _ in range(17):
+        p0, p1 = rng.uniform(-5, 75, (2, 3, 3))
+        np.testing.assert_allclose(scene.segment_clearance(p0, p1), brute_segments(OBS, p0, p1),
+                                   atol=1e-9)
+        assert len(scene._memo) <= 5
+
+
 def test_empty_scene():
     s = Scene([])
     assert np.all(np.isinf(s.segment_clearance(np.zeros((3, 3)), np.ones((3, 3)))))

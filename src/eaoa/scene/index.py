@@ -13,6 +13,10 @@ distance between their axis-aligned boxes, are lower bounds of the true distance
 them never drops the nearest obstacle. Without ``max_distance`` the search radius of each segment
 is the exact distance to the obstacle whose box is nearest in the top view (an upper bound of
 the answer), so the result is the exact least distance to any obstacle.
+
+A scene keeps its clearance answers by query (end points, reach, acceptance): the methods
+planned on one scene, their metrics and their whole flights ask many of the same paths, and an
+answer is a function of its query alone (bounded: `_MEMO_QUERIES`, `_MEMO_BYTES`).
 """
 
 from __future__ import annotations
@@ -31,6 +35,11 @@ from eaoa.scene.common import as_points as _points
 __all__ = ["Scene"]
 
 _PAIR_CHUNK = 100_000
+#: The clearance memo of a scene (`Scene._clearance`): most queries kept, and most bytes of
+#: end points held as keys, before it starts again (a batch of methods on one scene asks the
+#: same paths several times; one long run must not grow it without bound).
+_MEMO_QUERIES = 1024
+_MEMO_BYTES = 32 << 20
 
 
 class Scene:
@@ -98,6 +107,11 @@ class Scene:
             self._csr[g] = (order, start)
             self._part_aabb[g] = self._parts.aabb(g)
         self._top_views: dict[int, tuple[list[Any], list[tuple[float, float, float]]]] = {}
+        # answers of `_clearance` by query: methods planned on one scene fly many of the same
+        # paths (eaoa and eaoa-optimal often agree; the metrics and the whole flight measure a
+        # path that planning checked), and the answer is a function of the query alone
+        self._memo: dict[tuple, np.ndarray] = {}
+        self._memo_bytes = 0
 
     # ------------------------------------------------------------------ values
 
@@ -161,9 +175,25 @@ class Scene:
         if a.shape != b.shape:
             raise ValueError(f"p0 and p1 differ in shape: {a.shape} vs {b.shape}")
         n = len(a)
-        out = np.full(n, np.inf)
         if n == 0 or not self._obstacles:
-            return out
+            return np.full(n, np.inf)
+        key = (a.tobytes(), b.tobytes(), max_distance, accept, shared)
+        hit = self._memo.get(key)
+        if hit is None:
+            hit = self._clearance_of(a, b, max_distance, accept, shared)
+            hit.setflags(write=False)
+            if len(self._memo) >= _MEMO_QUERIES or self._memo_bytes >= _MEMO_BYTES:
+                self._memo.clear()  # (one call: safe beside another thread's lookups)
+                self._memo_bytes = 0
+            self._memo[key] = hit
+            self._memo_bytes += 2 * a.nbytes
+        return hit.copy()
+
+    def _clearance_of(self, a: np.ndarray, b: np.ndarray, max_distance: float | None,
+                      accept: float | None, shared: bool) -> np.ndarray:
+        """`_clearance` of the (N, 3) end points, N > 0, in a scene with obstacles."""
+        n = len(a)
+        out = np.full(n, np.inf)
         lo = np.minimum(a, b)
         hi = np.maximum(a, b)
         if max_distance is None:
