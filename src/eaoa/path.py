@@ -78,10 +78,13 @@ class Path:
         return float(self.segment_lengths.sum())
 
     def merged(self, tol: float = 1e-9) -> Path:
-        """The same path with zero-length segments (duplicate waypoints) removed."""
+        """The same path with zero-length segments (duplicate waypoints) removed (the path
+        itself when it has none: a path is immutable)."""
         if len(self.points) < 2:
             return self
         keep_seg = self.segment_lengths > tol
+        if keep_seg.all():
+            return self
         keep_pt = np.concatenate([[True], keep_seg])
         return Path(self.points[keep_pt], self.kinds[keep_seg])
 
