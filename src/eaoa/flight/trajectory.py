@@ -389,22 +389,31 @@ class Trajectory:
         return air_speed(speed_h, ue, un, self.wind)
 
 
-def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool = False,
-          wind=None) -> Trajectory:
-    """The speed profile, times and energy of `route` flown by `v` carrying `payload_kg` [kg];
-    with `features`, also each leg's integrated `power_features` (for calibration). `wind`:
-    (east, north) [m/s], the air mass's velocity; the power terms take the air speed (the
-    kinematics, the autopilot's ground speeds, are the same in any wind it can fly)."""
-    if not (math.isfinite(payload_kg) and payload_kg >= 0):
-        raise UserInputError(f"--payload must be a finite number >= 0 kg, got {payload_kg!r}")
-    wind = (0.0, 0.0) if wind is None else (float(wind[0]), float(wind[1]))
-    pts = route.points
-    d = np.diff(pts, axis=0)
+@dataclass(frozen=True)
+class _Legs:
+    """The legs' geometry and limits (arrays of N − 1): direction d (N − 1, 3), length L,
+    horizontal length Lh, horizontal and vertical shares fh = Lh/L, fz = dz/L, the speed cap
+    vmax (commanded speed and vertical limits along the leg), the acceleration and jerk limits
+    along it."""
+
+    d: np.ndarray
+    L: np.ndarray
+    Lh: np.ndarray
+    fh: np.ndarray
+    fz: np.ndarray
+    vmax: np.ndarray
+    amax: np.ndarray
+    jmax: np.ndarray
+
+
+def _legs(route: Route, v: Vehicle) -> _Legs:
+    """`_Legs` of `route` flown by `v`: a leg's limits are the horizontal and vertical ones
+    along its slope, whichever binds first."""
+    d = np.diff(route.points, axis=0)
     L = np.linalg.norm(d, axis=1)
     Lh = np.hypot(d[:, 0], d[:, 1])
-    dz = d[:, 2]
     fh = Lh / L
-    fz = dz / L
+    fz = d[:, 2] / L
     with np.errstate(divide="ignore"):
         vmax = np.minimum.reduce([
             np.where(fh > 1e-9, route.speed / np.maximum(fh, 1e-12), np.inf),
@@ -414,35 +423,74 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
         amax = np.minimum(np.where(fh > 1e-9, v.accel / np.maximum(fh, 1e-12), np.inf),
                           np.where(np.abs(fz) > 1e-9, v.accel_z / np.maximum(np.abs(fz), 1e-12),
                                    np.inf))
-    jmax = amax * (v.jerk / v.accel)
-    n = len(pts)
-    # corner speed caps at the vertices
+    return _Legs(d, L, Lh, fh, fz, vmax, amax, amax * (v.jerk / v.accel))
+
+
+def _vertex_speeds(route: Route, v: Vehicle, g: _Legs) -> tuple[np.ndarray, np.ndarray]:
+    """(speed at every vertex (N,), cos of the deflection at the interior ones (N − 2,)): the
+    corner caps (the firmware's corner law; 0 at a stop), then lowered to what the S-curve
+    can reach over each leg from the neighbouring caps (`limit_passes`)."""
+    n = len(route.points)
     cap = np.zeros(n)
     cosd = np.ones(max(n - 2, 0))
     if n > 2:
+        d, L = g.d, g.L
         u_in, u_out = d[:-1] / L[:-1, None], d[1:] / L[1:, None]
         cosd = np.clip(np.einsum("ij,ij->i", u_in, u_out), -1.0, 1.0)
         half = 0.5 * np.arccos(cosd)
         with np.errstate(divide="ignore", invalid="ignore"):  # 0 / tan(0) where not used
             radius = np.where(half > 1e-6, route.radius[1:-1] / np.tan(half), np.inf)
-        if v.corner_law == "wpnav3":  # ArduCopter 3.x fast waypoints (see `solve`)
+        if v.corner_law == "wpnav3":  # ArduCopter 3.x fast waypoints (`corner_keep`)
             keep = np.maximum(v.corner_keep + (1.0 - v.corner_keep) * cosd, 0.0)
-            corner = keep * vmax[:-1]
+            corner = keep * g.vmax[:-1]
         else:
             corner = np.sqrt(v.accel * radius)
-        cap[1:-1] = np.minimum.reduce([corner, vmax[:-1], vmax[1:]])
+        cap[1:-1] = np.minimum.reduce([corner, g.vmax[:-1], g.vmax[1:]])
     cap[route.stop] = 0.0
-    # forward and backward passes: what the S-curve can reach over each leg
-    cap = limit_passes(cap, L, amax, jmax)
+    return limit_passes(cap, g.L, g.amax, g.jmax), cosd
+
+
+def _dwell(route: Route, v: Vehicle, g: _Legs, cosd: np.ndarray, vp: np.ndarray) -> np.ndarray:
+    """The dwell at each leg's end vertex (N − 1,) [s]: its hold, and at a stop the settling
+    and the yaw to the next leg; under ``wpnav3`` also the reversal of a sharp corner's
+    along-track overshoot at peak speed `vp`."""
+    n = len(route.points)
+    head = np.degrees(np.arctan2(g.d[:, 0], g.d[:, 1]))
+    yaw = np.zeros(n)
+    if n > 2:
+        turn = np.abs((head[1:] - head[:-1] + 180.0) % 360.0 - 180.0)
+        both = (g.Lh[:-1] > 0.5) & (g.Lh[1:] > 0.5)
+        yaw[1:-1] = np.where(both, turn / v.yaw_rate, 0.0)
+    stop_extra = np.where(route.stop, v.stop_settle + yaw, 0.0)
+    stop_extra[-1] = 0.0  # touch-down / end of the flight
+    if v.corner_law == "wpnav3" and n > 2:  # reversing the along-track overshoot of a sharp corner
+        back = np.maximum(-cosd, 0.0) * vp[:-1]
+        stop_extra[1:-1] += np.where(route.stop[1:-1], 0.0, 2.0 * back / v.accel)
+    return (route.hold + stop_extra)[1:]
+
+
+def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool = False,
+          wind=None) -> Trajectory:
+    """The speed profile, times and energy of `route` flown by `v` carrying `payload_kg` [kg];
+    with `features`, also each leg's integrated `power_features` (for calibration). `wind`:
+    (east, north) [m/s], the air mass's velocity; the power terms take the air speed (the
+    kinematics, the autopilot's ground speeds, are the same in any wind it can fly)."""
+    if not (math.isfinite(payload_kg) and payload_kg >= 0):
+        raise UserInputError(f"--payload must be a finite number >= 0 kg, got {payload_kg!r}")
+    wind = (0.0, 0.0) if wind is None else (float(wind[0]), float(wind[1]))
+    g = _legs(route, v)
+    L, amax, jmax = g.L, g.amax, g.jmax
+    cap, cosd = _vertex_speeds(route, v, g)
     u, w = cap[:-1], cap[1:]
     # the legs' kinds: a leg's profile depends on its end speeds, limits and length only, its
     # power samples also on its slope (and its heading in a wind), so legs alike share them (a
     # survey has a handful of kinds): the peak speed, the ramps and P once per kind of leg
     heading: tuple[np.ndarray, ...] = ()
     if wind != (0.0, 0.0):  # air speed along each leg's heading (vertical legs: the wind's)
+        d, Lh = g.d, g.Lh
         with np.errstate(invalid="ignore", divide="ignore"):
             heading = (np.where(Lh > 1e-9, d[:, 0] / Lh, 0.0), np.where(Lh > 1e-9, d[:, 1] / Lh, 0.0))
-    kind = (u, w, amax, jmax, L, vmax, fh, fz)
+    kind = (u, w, amax, jmax, L, g.vmax, g.fh, g.fz)
     rep, inv = _kinds(np.column_stack(kind + heading))
     uk, wk, ak, jk, Lk, vmk, fhk, fzk = (c[rep] for c in kind)
     # the peak speed: the largest vp <= vmax with ramps fitting in L (bisection)
@@ -460,19 +508,7 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     t1 = ramp_time(vk - uk, ak, jk)[inv]
     t3 = ramp_time(vk - wk, ak, jk)[inv]
     t_move = t1 + t2 + t3
-    # dwell at each leg's end vertex: hold, settling and yawing at stops
-    head = np.degrees(np.arctan2(d[:, 0], d[:, 1]))
-    yaw = np.zeros(n)
-    if n > 2:
-        turn = np.abs((head[1:] - head[:-1] + 180.0) % 360.0 - 180.0)
-        both = (Lh[:-1] > 0.5) & (Lh[1:] > 0.5)
-        yaw[1:-1] = np.where(both, turn / v.yaw_rate, 0.0)
-    stop_extra = np.where(route.stop, v.stop_settle + yaw, 0.0)
-    stop_extra[-1] = 0.0  # touch-down / end of the flight
-    if v.corner_law == "wpnav3" and n > 2:  # reversing the along-track overshoot of a sharp corner
-        back = np.maximum(-cosd, 0.0) * vp[:-1]
-        stop_extra[1:-1] += np.where(route.stop[1:-1], 0.0, 2.0 * back / v.accel)
-    dwell = (route.hold + stop_extra)[1:]
+    dwell = _dwell(route, v, g, cosd, vp)
     t_pre = float(route.hold[0])
     # energy: quadrature of P over the ramps (per kind), cruise at vp, hover over the dwell
     wa, sa, aa = ramp_nodes(uk, vk, ak, jk)
