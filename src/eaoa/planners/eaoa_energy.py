@@ -453,19 +453,59 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
                 policy: EnergyChoicePolicy | None = None) -> PlanResult:
     """Plan `eaoa-energy` over phase 1's coverage path (module doc)."""
     policy = policy or EnergyChoicePolicy()
-    sc = ctx.scenario
-    H = sc.uav.altitude
+    H = ctx.scenario.uav.altitude
     checker = ctx.checker
-    pts = coverage.path.points
     blocked = blocked_visits(coverage, ctx.scene, H, checker.clearance, mode=policy.mode)
     steps = _steps(ctx, coverage, policy, blocked_runs(coverage, blocked))
-    anchors = _anchor_vertices(steps, checker, pts)
+    anchors = _anchor_vertices(steps, checker, coverage.path.points)
     n = len(steps)
     dependent = [k > 0 and (st.after_prev or st.span[0] <= steps[k - 1].span[1])
                  for k, st in enumerate(steps)]
     lazy = [not dependent[k] and not (k + 1 < n and dependent[k + 1]) for k in range(n)]
-    # runs on their own (most): only their best way matters to the DP, so every way is priced
-    # and they are checked in that order, every such run's next few in one query
+    stages, prices, unseen, reports = _stages(ctx, coverage, policy, steps, anchors, dependent,
+                                              lazy, H)
+    best = choose(unseen, prices)
+    chosen = [stages[k][j] for k, j in enumerate(best.picks)]
+    settled = [_Settled(w.bypass, w.before, w.after) for w in chosen]
+    warnings: list[str] = []
+    for st, w in zip(steps, chosen, strict=True):
+        if not w.bypass.shape.covers:
+            warnings.append(f"cells {_cells(coverage, st.run)} left uncovered: no admissible bypass"
+                            + ("; the way past leaves the area plus half a cell (a transit leg)"
+                               if w.bypass.transit else ""))
+    seen_not = _unseen_cells(coverage, steps, settled, H)
+    for k, cells in seen_not.items():
+        settled[k] = replace(settled[k], notes=(
+            f"cells {cells} not seen: the bypass passes them more than half a cell aside",))
+        warnings.append(f"cells {cells} left uncovered: the way past the obstacles passes them "
+                        "more than half a cell aside")
+    outcomes = []
+    for k, (st, done) in enumerate(zip(steps, settled, strict=True)):
+        j = best.picks[k]
+        parent = best.picks[k - 1] if k > 0 else 0
+        row = prices[k][parent]
+        ways = [(i, w) for i, w in enumerate(stages[k]) if np.isfinite(row[i])]
+        choices = (*(WayPast(w.label, w.bypass.shape, float(row[i]), w.unseen, i == j)
+                     for i, w in ways), *reports[k])
+        note = f"way taken: {chosen[k].label} ({row[j]:.3f} kJ) of {len(choices)} priced"
+        outcome = _outcome(coverage, ctx.scene, st, done)
+        outcomes.append(replace(outcome, choices=choices, notes=(*outcome.notes, note)))
+    return walk_result(policy.name, coverage, settled, outcomes, seen_not, warnings, blocked, H)
+
+
+def _stages(ctx: PlanContext, coverage: CoveragePlan, policy: EnergyChoicePolicy,
+            steps: list[_Step], anchors: list[tuple], dependent: list[bool], lazy: list[bool],
+            H: float) -> tuple[list[list[_Way]], list[np.ndarray], list[np.ndarray],
+                               list[list[WayPast]]]:
+    """Every run's ways past and their prices, the stages of `choose`'s DP: (ways, prices
+    (parent × way), each way's unseen cells, the ways skipped unchecked) per run.
+
+    A run on its own (``lazy``: most) matters to the DP only by its best way, so every way is
+    priced as drawn and they are checked in that order, every such run's next few in one
+    query; a run chained to the one before starts its ways where that one's ended."""
+    checker = ctx.checker
+    pts = coverage.path.points
+    n = len(steps)
     jobs, trials, trial_prices = {}, {}, {}
     for k, st in enumerate(steps):
         if lazy[k]:
@@ -500,7 +540,6 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
                            shut_out.get(k, ()))
             skipped = _skipped(trials[k], trial_prices[k], jobs[k][1], hit, checked)
         elif st.after_prev and before is not None and prev:
-            # a run chained to the one before: its ways start where that one's way ended
             ends = list(dict.fromkeys(w.end(H) for w in prev))
             ways = []
             for g, e in enumerate(ends):
@@ -518,33 +557,7 @@ def plan_energy(ctx: PlanContext, coverage: CoveragePlan,
         unseen.append(np.array([w.unseen for w in ways]))
     if tick is not None:
         tick(n, n)
-    best = choose(unseen, prices)
-    chosen = [stages[k][j] for k, j in enumerate(best.picks)]
-    settled = [_Settled(w.bypass, w.before, w.after) for w in chosen]
-    warnings: list[str] = []
-    for st, w in zip(steps, chosen, strict=True):
-        if not w.bypass.shape.covers:
-            warnings.append(f"cells {_cells(coverage, st.run)} left uncovered: no admissible bypass"
-                            + ("; the way past leaves the area plus half a cell (a transit leg)"
-                               if w.bypass.transit else ""))
-    seen_not = _unseen_cells(coverage, steps, settled, H)
-    for k, cells in seen_not.items():
-        settled[k] = replace(settled[k], notes=(
-            f"cells {cells} not seen: the bypass passes them more than half a cell aside",))
-        warnings.append(f"cells {cells} left uncovered: the way past the obstacles passes them "
-                        "more than half a cell aside")
-    outcomes = []
-    for k, (st, done) in enumerate(zip(steps, settled, strict=True)):
-        j = best.picks[k]
-        parent = best.picks[k - 1] if k > 0 else 0
-        row = prices[k][parent]
-        ways = [(i, w) for i, w in enumerate(stages[k]) if np.isfinite(row[i])]
-        choices = (*(WayPast(w.label, w.bypass.shape, float(row[i]), w.unseen, i == j)
-                     for i, w in ways), *reports[k])
-        note = f"way taken: {chosen[k].label} ({row[j]:.3f} kJ) of {len(choices)} priced"
-        outcome = _outcome(coverage, ctx.scene, st, done)
-        outcomes.append(replace(outcome, choices=choices, notes=(*outcome.notes, note)))
-    return walk_result(policy.name, coverage, settled, outcomes, seen_not, warnings, blocked, H)
+    return stages, prices, unseen, reports
 
 
 def _price_stage(ctx: PlanContext, st: _Step, pts: np.ndarray, ways: list[_Way],
