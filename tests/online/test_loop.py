@@ -120,3 +120,34 @@ def test_generated_popups_on_the_path_are_avoided(tmp_path, x, y, r, box, top):
 
 def test_with_depth_noise_the_popup_is_still_avoided(tmp_path):
     _safe(fly(tmp_path, unknown=[POPUP], noise=0.002, seed=2))
+
+
+def test_a_wall_with_no_way_past_is_hovered_at_then_the_mission_given_up_and_flown_home(tmp_path):
+    """A pop-up wall across the line, wider and higher than any detour the loop may fly: it
+    hovers before it for `hover_limit_s`, then abandons the mission and flies home at the
+    return altitude (or higher) and lands there, the flight marked not completed."""
+    from eaoa.flight.vehicle import load_vehicle
+    from eaoa.flown.predict import CHECK_VEHICLE
+
+    wall = {"type": "box", "x": 20, "y": 2.0, "length": 1, "width": 80, "yaw": 0, "base": 0,
+            "top": 40}
+    run = fly(tmp_path, unknown=[wall])
+    events = run.online.events
+    abort = [e for e in events if e.kind == "abort"]
+    assert len(abort) == 1 and "abandoned" in abort[0].note
+    assert abort[0].note in run.online.warnings and not run.online.completed
+    hovered = [e.t for e in events if e.kind == "hover" and e.t < abort[0].t]
+    assert hovered and abort[0].t - hovered[0] >= 20.0  # the default hover_limit_s
+    s = run.online.samples
+    home = s[0, 1:3]
+    np.testing.assert_allclose(s[-1, 1:3], home, atol=1e-6)  # down at home
+    assert s[-1, 3] == 0.0
+    back = s[s[:, 0] > abort[0].t]
+    rtl = max(float(load_vehicle(CHECK_VEHICLE).rtl_alt), abort[0].position[2])
+    assert rtl > abort[0].position[2]  # (the line is flown below the return altitude)
+    # straight up where it hovered, home at the return altitude, straight down
+    crossing = ((np.linalg.norm(back[:, 1:3] - home, axis=1) > 0.1)
+                & (np.linalg.norm(back[:, 1:3] - back[0, 1:3], axis=1) > 0.1))
+    assert crossing.any() and np.all(back[crossing, 3] >= rtl - 1e-6)
+    clear = independent_clearance(run)
+    assert run.online.figures.collisions == int(np.sum(clear < C - 1e-6)) == 0

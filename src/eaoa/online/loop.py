@@ -291,17 +291,7 @@ def fly_closed_loop(route: Route, world, onboard: Onboard, vehicle, payload: flo
             elif kind == "hover" and t - hover_since > opt.hover_limit_s:
                 # give up: fly home at the return altitude and land
                 close(t)
-                home = route.points[0]
-                alt = max(float(hover_at[2]), float(vehicle.rtl_alt))
-                back = np.array([hover_at, [hover_at[0], hover_at[1], alt], [home[0], home[1], alt],
-                                 [home[0], home[1], 0.0]])
-                back = back[np.r_[True, np.linalg.norm(np.diff(back, axis=0), axis=1) > 0.05]]
-                n = len(back)
-                r = _route(back, stop=np.ones(n, bool), hold=np.zeros(n), radius=np.zeros(n),
-                           speed=np.full(n - 1, cruise), climb=np.full(n - 1, vehicle.climb_speed),
-                           descent=np.full(n - 1, vehicle.descent_speed), phase=np.full(n - 1, 2),
-                           waypoint=np.zeros(n, bool))
-                plan = r
+                plan = r = _home_route(hover_at, route.points[0], vehicle, cruise)
                 seg, t_flown, mode, aborted = _Segment(r, vehicle, payload, t), t, "plan", True
                 out.events.append(Replan("abort", t, tuple(map(float, p)),
                                          f"no safe way on after {opt.hover_limit_s:g} s of hover: "
@@ -314,13 +304,32 @@ def fly_closed_loop(route: Route, world, onboard: Onboard, vehicle, payload: flo
         out.completed = False
         out.warnings.append(f"the flight did not end within {opt.max_time_s:g} s")
         close(t)
+    out.samples, out.power = _in_time_order(parts, powers)
+    return out
+
+
+def _home_route(at: np.ndarray, home: np.ndarray, vehicle, cruise: float) -> Route:
+    """The way home of an abandoned mission: from the hover point `at` up to the return
+    altitude (or the hover's, if higher), home at `cruise` and down, stopping at each vertex."""
+    alt = max(float(at[2]), float(vehicle.rtl_alt))
+    back = np.array([at, [at[0], at[1], alt], [home[0], home[1], alt], [home[0], home[1], 0.0]])
+    back = back[np.r_[True, np.linalg.norm(np.diff(back, axis=0), axis=1) > 0.05]]
+    n = len(back)
+    return _route(back, stop=np.ones(n, bool), hold=np.zeros(n), radius=np.zeros(n),
+                  speed=np.full(n - 1, cruise), climb=np.full(n - 1, vehicle.climb_speed),
+                  descent=np.full(n - 1, vehicle.descent_speed), phase=np.full(n - 1, 2),
+                  waypoint=np.zeros(n, bool))
+
+
+def _in_time_order(parts: list[np.ndarray], powers: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The flown pieces' samples (t, x, y, z) and power as one flight in time order, a sample
+    at the time of the one before (a piece's end is the next one's start) dropped."""
     samples = np.vstack([p for p in parts if len(p)])
     power = np.concatenate([p for p in powers if len(p)])
     order = np.argsort(samples[:, 0], kind="stable")
     samples, power = samples[order], power[order]
     keep = np.concatenate([[True], np.diff(samples[:, 0]) > 1e-9])
-    out.samples, out.power = samples[keep], power[keep]
-    return out
+    return samples[keep], power[keep]
 
 
 def _hover_power(vehicle, payload: float) -> float:
