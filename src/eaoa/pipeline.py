@@ -209,11 +209,24 @@ def plan_one(prepared: Prepared, name: str, *, with_coverage: bool = True) -> Ou
     outcome = measure(ctx, coverage, result, with_coverage=with_coverage)
     if scenario.home is None:
         return outcome
-    # the whole flight (SPEC §14); a home shut in by obstacles and no-fly zones is refused
-    # (ScenarioError, one line: the origin has to move)
-    flight = plan_flight(scenario, result.path, ctx.checker, prepared.legs, model=ctx.energy)
-    return replace(outcome, flight=flight, flight_figures=flight_figures(
-        flight, scenario, ctx.scene, ctx.energy, coverage_clearance=outcome.min_clearance_m))
+
+    def whole_flight():
+        # the whole flight (SPEC §14); a home shut in by obstacles and no-fly zones is refused
+        # (ScenarioError, one line: the origin has to move)
+        flight = plan_flight(scenario, result.path, ctx.checker, prepared.legs, model=ctx.energy)
+        return flight, flight_figures(flight, scenario, ctx.scene, ctx.energy,
+                                      coverage_clearance=outcome.min_clearance_m)
+
+    # a path another method planned too flies the same whole flight (the legs home are shared)
+    flight, figures = ctx.memo(("flight", *_path_key(result.path)), (prepared.legs,), whole_flight)
+    return replace(outcome, flight=flight, flight_figures=figures)
+
+
+def _path_key(path) -> tuple[bytes, bytes]:
+    """A path by value, for `PlanContext.memo`: methods of one scenario often plan the same
+    path (``eaoa`` and ``eaoa-optimal`` where the nearest window is the only one, ``basic`` and
+    ``flyover`` past nothing), and its figures are a function of the path alone."""
+    return path.points.tobytes(), path.kinds.tobytes()
 
 
 def compare(
@@ -269,8 +282,13 @@ def measure(ctx: PlanContext, coverage: CoveragePlan, result: PlanResult, *,
             with_coverage: bool = True) -> Outcome:
     """A mission's figures: the metrics under the context's energy model and its least
     clearance from the scene."""
-    metrics = evaluate(result.path, ctx.scenario, coverage, with_coverage=with_coverage,
-                       model=ctx.energy)
-    scene = ctx.scene
-    clearance = scene.path_clearance(result.path.points) if len(scene) else None
+    path, scene = result.path, ctx.scene
+
+    def measured():
+        metrics = evaluate(path, ctx.scenario, coverage, with_coverage=with_coverage,
+                           model=ctx.energy)
+        return metrics, scene.path_clearance(path.points) if len(scene) else None
+
+    metrics, clearance = ctx.memo(("measure", with_coverage, *_path_key(path)), (coverage,),
+                                  measured)
     return Outcome(result, metrics, clearance)
