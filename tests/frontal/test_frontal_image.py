@@ -251,3 +251,16 @@ def test_errors_on_files(tmp_path):
     assert "single-channel" in _one_line_error(
         load_frame_image, tmp_path / "rgb.png", depth_threshold=3
     )
+
+
+@settings(max_examples=40, deadline=None)
+@given(rows=st.integers(1, 12), cols=st.integers(1, 12), seed=st.integers(0, 2**32 - 1),
+       scale=st.sampled_from([1.0, 1e-300, 3.7, 1e300]))
+def test_cell_means_are_numpys_mean_of_the_four_sub_cells_bit_for_bit(rows, cols, seed, scale):
+    from eaoa.frontal.types import cell_means
+
+    rng = np.random.default_rng(seed)
+    sub = rng.random((2 * rows, 2 * cols)) * scale
+    sub[rng.random(sub.shape) < 0.3] = 0.0
+    want = sub.reshape(rows, 2, cols, 2).mean(axis=(1, 3))
+    assert cell_means(sub).tobytes() == want.tobytes()

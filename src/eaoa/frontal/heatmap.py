@@ -31,7 +31,7 @@ import shapely
 from shapely.geometry.base import BaseGeometry
 
 from eaoa.errors import FrameError
-from eaoa.frontal.types import Frame, Heatmap
+from eaoa.frontal.types import Frame, Heatmap, cell_means
 from eaoa.geometry import checked_union
 from eaoa.scene.common import QUAD_SEGS, SilhouettePieces, conforms
 
@@ -173,8 +173,7 @@ def _render(frame: Frame, polygons: Iterable[BaseGeometry], lateral0: float, inf
         if inflate > 0:
             union = union.buffer(inflate, quad_segs=QUAD_SEGS)
         sub = _coverage(frame, union)
-    values = sub.reshape(frame.rows, 2, frame.cols, 2).mean(axis=(1, 3))
-    return Heatmap(frame=frame, values=values, sub=sub)
+    return Heatmap(frame=frame, values=cell_means(sub), sub=sub)
 
 
 def heatmap_from_scene(

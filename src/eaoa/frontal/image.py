@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from eaoa.errors import FrameError
-from eaoa.frontal.types import Frame, Heatmap
+from eaoa.frontal.types import Frame, Heatmap, cell_means
 
 __all__ = [
     "area_resample",
@@ -257,8 +257,7 @@ def heatmap_from_array(
     occ = _as_occupancy(arr, "frame array", depth_threshold, check)
     sub = area_resample(occ, 2 * frame.rows, 2 * frame.cols)
     np.clip(sub, 0.0, 1.0, out=sub)
-    values = sub.reshape(frame.rows, 2, frame.cols, 2).mean(axis=(1, 3))
-    return Heatmap(frame=frame, values=values, sub=sub)
+    return Heatmap(frame=frame, values=cell_means(sub), sub=sub)
 
 
 def heatmap_from_file(

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Frame", "Heatmap"]
+__all__ = ["Frame", "Heatmap", "cell_means"]
 
 
 @dataclass(frozen=True)
@@ -62,3 +62,11 @@ class Heatmap:
     frame: Frame
     values: np.ndarray
     sub: np.ndarray
+
+
+def cell_means(sub: np.ndarray) -> np.ndarray:
+    """The cells' values (rows, cols) of sub-cell values ``sub`` (2·rows, 2·cols): each cell the
+    mean of its 2×2 sub-cells, which is exactly its covered fraction (the four tile it with
+    equal areas). The sum over the four, divided by 4: the arithmetic of ``numpy.mean``."""
+    r, c = sub.shape[0] // 2, sub.shape[1] // 2
+    return sub.reshape(r, 2, c, 2).sum(axis=(1, 3)) / 4.0

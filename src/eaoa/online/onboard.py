@@ -30,7 +30,7 @@ from scipy import ndimage
 from eaoa.avoidance.decide import decide
 from eaoa.flight.scurve import ramp_dist, ramp_time
 from eaoa.frontal.frame import make_frame
-from eaoa.frontal.types import Frame, Heatmap
+from eaoa.frontal.types import Frame, Heatmap, cell_means
 from eaoa.online.perception import POOL, Points, Track, coarse_points, point_path
 from eaoa.online.types import CameraSpec
 
@@ -222,8 +222,7 @@ class Onboard:
         unseen_c = (sc + sub_w / 2 > half_h) | (sc - sub_w / 2 < -half_h)
         sub[unseen_r, :] = 1.0
         sub[:, unseen_c] = 1.0
-        values = sub.reshape(frame.rows, 2, frame.cols, 2).mean(axis=(1, 3))
-        return Heatmap(frame=frame, values=values, sub=sub)
+        return Heatmap(frame=frame, values=cell_means(sub), sub=sub)
 
     def targets(self, pts: Points, t_block: float, z0: float, movers, t: float, speed: float):
         """Targets (s, z) in order of preference, and the decision (or None). The plane P lies
