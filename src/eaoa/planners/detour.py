@@ -326,32 +326,8 @@ def level_route(
     shrunk = tight = False
     slack = 0.0  # the end points' least 3-D distance beyond the clearance [m]
     for _ in range(rounds):
-        zones, margin = [], MARGIN
-        for i in sorted(idx):
-            ob = scene.obstacles[i]
-            fp = level_footprint(ob, altitude, c)
-            if fp.is_empty:
-                continue
-            if shapely.intersects(fp, ends).any():
-                # an end point (clear in 3-D) stands in the coarse outline: go round the outline
-                # shrunk to leave it just outside; the checks decide on the real clearance
-                core = level_footprint(ob, altitude, c, grow=0.0)
-                # an obstacle that only grazes the band (a crown's top at its edge) has no core
-                d = 0.0 if core.is_empty else float(shapely.distance(core, ends).min())
-                if d <= 2 * MARGIN:
-                    continue
-                shrunk = True
-                if tight:  # fine circles, round joins 2 m inside the end point, corners m out
-                    core = level_footprint(ob, altitude, c, grow=0.0, n=_FINE)
-                    d = float(shapely.distance(core, ends).min())
-                    m = min(MARGIN, max(slack / 3.0, 5e-4))
-                    fp = shapely.buffer(core, d - 2 * m, quad_segs=16)
-                    margin = min(margin, m)
-                else:
-                    fp = level_footprint(ob, altitude, c, grow=d - 2 * MARGIN)
-                    if shapely.intersects(fp, ends).any():
-                        continue
-            zones.append(fp)
+        zones, margin, shrunk_now = _level_zones(scene, idx, altitude, c, ends, tight, slack)
+        shrunk = shrunk or shrunk_now
         if checker.router.blocked is not None:
             zones.append(checker.router.blocked)
         keep_in = checker.router.keep_in
@@ -375,6 +351,41 @@ def level_route(
             slack = float(scene.point_clearance([[*p, altitude], [*q, altitude]]).min()) - c
         idx |= extra
     return None
+
+
+def _level_zones(scene, idx: set[int], altitude: float, c: float, ends, tight: bool,
+                 slack: float) -> tuple[list, float, bool]:
+    """One round of `level_route`: (the outlines to go round, the router's margin, whether
+    an outline was shrunk) for the obstacles ``idx`` at ``altitude``, the end points ``ends``;
+    ``tight``: the last round's fine outlines, ``slack`` the end points' least 3-D distance
+    beyond the clearance ``c``."""
+    zones, margin, shrunk = [], MARGIN, False
+    for i in sorted(idx):
+        ob = scene.obstacles[i]
+        fp = level_footprint(ob, altitude, c)
+        if fp.is_empty:
+            continue
+        if shapely.intersects(fp, ends).any():
+            # an end point (clear in 3-D) stands in the coarse outline: go round the outline
+            # shrunk to leave it just outside; the checks decide on the real clearance
+            core = level_footprint(ob, altitude, c, grow=0.0)
+            # an obstacle that only grazes the band (a crown's top at its edge) has no core
+            d = 0.0 if core.is_empty else float(shapely.distance(core, ends).min())
+            if d <= 2 * MARGIN:
+                continue
+            shrunk = True
+            if tight:  # fine circles, round joins 2 m inside the end point, corners m out
+                core = level_footprint(ob, altitude, c, grow=0.0, n=_FINE)
+                d = float(shapely.distance(core, ends).min())
+                m = min(MARGIN, max(slack / 3.0, 5e-4))
+                fp = shapely.buffer(core, d - 2 * m, quad_segs=16)
+                margin = min(margin, m)
+            else:
+                fp = level_footprint(ob, altitude, c, grow=d - 2 * MARGIN)
+                if shapely.intersects(fp, ends).any():
+                    continue
+        zones.append(fp)
+    return zones, margin, shrunk
 
 
 def route_2d(
