@@ -182,3 +182,27 @@ def test_no_fly_zone_area_does_not_count():
     rep = coverage_report(plan.path, sc, plan.grid)
     assert rep.rate == pytest.approx(1.0)  # the free half is all seen
     assert plan.grid.kept.sum() == 12  # the 12 cells under the no-fly zone are dropped
+
+
+def _turns_by_three_norms(v: np.ndarray) -> np.ndarray:
+    """Eq. 9–10 written out: e12, e23 and e13 each from its own difference (the oracle of
+    `vertex_turns`, which takes e12 and e23 from the segments' lengths)."""
+    e12 = np.linalg.norm(v[..., 1:-1, :] - v[..., :-2, :], axis=-1)
+    e23 = np.linalg.norm(v[..., 2:, :] - v[..., 1:-1, :], axis=-1)
+    e13 = np.linalg.norm(v[..., 2:, :] - v[..., :-2, :], axis=-1)
+    cos = np.clip((e12**2 + e23**2 - e13**2) / (2 * e12 * e23), -1.0, 1.0)
+    return np.degrees(np.pi - np.arccos(cos))
+
+
+@settings(max_examples=60, deadline=None)
+@given(batch=st.integers(1, 6), n=st.integers(3, 9), seed=st.integers(0, 2**32 - 1),
+       scale=st.sampled_from([1e-3, 1.0, 250.0]))
+def test_vertex_turns_from_the_segments_lengths_are_eq_9_10_bit_for_bit(batch, n, seed, scale):
+    from eaoa.kinematics import vertex_turns
+
+    v = np.random.default_rng(seed).normal(size=(batch, n, 3)) * scale
+    want = _turns_by_three_norms(v)
+    assert vertex_turns(v).tobytes() == want.tobytes()
+    lengths = np.linalg.norm(np.diff(v, axis=-2), axis=-1)
+    assert vertex_turns(v, lengths).tobytes() == want.tobytes()
+    assert vertex_turns(v[0]).tobytes() == want[0].tobytes()  # one polyline, unbatched

@@ -29,16 +29,17 @@ def merge_points(points, tol: float = 1e-9) -> np.ndarray:
     return pts[keep]
 
 
-def vertex_turns(v: np.ndarray) -> np.ndarray:
+def vertex_turns(v: np.ndarray, lengths: np.ndarray | None = None) -> np.ndarray:
     """Eq. 9–10 at the interior vertices of polylines ``v`` (..., N, 3) with no zero-length
     segment (the law of cosines, the cosine clamped to [−1, 1]); shape (..., N − 2). [deg]
 
     Batched: ``v`` may hold many polylines of the same vertex count (e.g. every candidate
-    detour of a frontal decision at once).
+    detour of a frontal decision at once). ``lengths`` (..., N − 1): the segments' lengths,
+    ``norm(diff(v))``, when the caller has them (the legs' prices need them too).
     """
     v = np.asarray(v, dtype=float)
-    e12 = np.linalg.norm(v[..., 1:-1, :] - v[..., :-2, :], axis=-1)
-    e23 = np.linalg.norm(v[..., 2:, :] - v[..., 1:-1, :], axis=-1)
+    e = np.linalg.norm(np.diff(v, axis=-2), axis=-1) if lengths is None else lengths
+    e12, e23 = e[..., :-1], e[..., 1:]
     e13 = np.linalg.norm(v[..., 2:, :] - v[..., :-2, :], axis=-1)
     cos = np.clip((e12**2 + e23**2 - e13**2) / (2 * e12 * e23), -1.0, 1.0)
     return np.degrees(np.pi - np.arccos(cos))

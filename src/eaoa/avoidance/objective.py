@@ -252,7 +252,7 @@ def model_detour_cost(model: EnergyModel, h: float, speed: float, rotation_rate:
             d = np.diff(v, axis=-2)
             length = np.linalg.norm(d, axis=-1)
             legs = model.leg_kj(length, np.hypot(d[..., 0], d[..., 1]), d[..., 2], speed)
-            turns = vertex_turns(v).sum(axis=-1)
+            turns = vertex_turns(v, length).sum(axis=-1)
             return legs.sum(axis=-1) + model.turn_kj(turns, rotation_rate)
 
         return cost

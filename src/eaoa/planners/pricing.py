@@ -84,14 +84,13 @@ def price_batch(model, points: np.ndarray, lo: int, hi: int, speed: float,
     if len(points) == 0:
         return np.zeros(0)
     if isinstance(model, SegmentModel) and lo >= 1 and hi <= points.shape[1] - 2:
-        d = np.diff(points[:, lo - 1: hi + 2], axis=1)
-        length = np.linalg.norm(d, axis=-1)[:, 1:-1]
-        dd = d[:, 1:-1]
-        legs = model.leg_kj(length, np.hypot(dd[..., 0], dd[..., 1]), dd[..., 2], speed)
         span = points[:, lo - 1: hi + 2]
-        ok = np.all(np.linalg.norm(np.diff(span, axis=1), axis=-1) > _TOL, axis=1)
-        if ok.all():
-            turns = vertex_turns(span).sum(axis=-1)
+        d = np.diff(span, axis=1)
+        seg = np.linalg.norm(d, axis=-1)
+        dd = d[:, 1:-1]
+        legs = model.leg_kj(seg[:, 1:-1], np.hypot(dd[..., 0], dd[..., 1]), dd[..., 2], speed)
+        if np.all(seg > _TOL):
+            turns = vertex_turns(span, seg).sum(axis=-1)
             return legs.sum(axis=-1) + np.asarray(model.turn_kj(turns, rotation_rate), dtype=float)
     return price_pieces(model, [Piece(p, lo, hi) for p in points], speed, rotation_rate)
 
