@@ -29,7 +29,6 @@ from eaoa.errors import UserInputError
 from eaoa.flight.fit_power import fit_power
 from eaoa.flight.logs import FlightLog, Window, read_log
 from eaoa.flight.mission import NAV_WAYPOINT, Mission, read_mission
-from eaoa.flight.scurve import profile_at
 from eaoa.flight.trajectory import Trajectory, build_route, solve
 from eaoa.flight.vehicle import Vehicle
 
@@ -240,13 +239,9 @@ def _predicted_marks(tr: Trajectory, height: float) -> tuple[float, float]:
 
     def crossing(leg: int) -> float:
         """Time into `leg` [s] at which it crosses `level` (speed profile sampled)."""
-        L = tr.length[leg]
         tau = np.linspace(0.0, tr.t_move[leg], 200)
-        spd, _ = profile_at(tau, tr.v_in[leg], tr.v_peak[leg], tr.v_out[leg], tr.accel[leg],
-                             tr.jerk[leg], L)
-        s = np.concatenate([[0.0], np.cumsum(0.5 * (spd[1:] + spd[:-1]) * np.diff(tau))])
-        s *= L / s[-1] if s[-1] > 0 else 0.0
-        z = pts[leg, 2] + s / L * (pts[leg + 1, 2] - pts[leg, 2])
+        _, _, s = tr.leg_profile(leg, tau)
+        z = pts[leg, 2] + s / tr.length[leg] * (pts[leg + 1, 2] - pts[leg, 2])
         j = int(np.argmax(z >= level)) if pts[leg + 1, 2] > pts[leg, 2] else int(np.argmax(z < level))
         return float(tau[j])
 

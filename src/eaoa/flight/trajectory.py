@@ -336,6 +336,17 @@ class Trajectory:
         out[0] += self.t_pre
         return out
 
+    def leg_profile(self, leg: int, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Speed [m/s], acceleration [m/s²] and distance flown [m] along `leg` at the times
+        `tau` [s] from its start, ``tau`` spanning its motion (0 … ``t_move[leg]``): the
+        distance is the speed's trapezoid integral, scaled to end at the leg's length."""
+        L = self.length[leg]
+        spd, acc = profile_at(tau, self.v_in[leg], self.v_peak[leg], self.v_out[leg],
+                              self.accel[leg], self.jerk[leg], L)
+        s = np.concatenate([[0.0], np.cumsum(0.5 * (spd[1:] + spd[:-1]) * np.diff(tau))])
+        s *= L / s[-1] if s[-1] > 0 else 0.0
+        return spd, acc, s
+
     def samples(self, dt: float = 0.2) -> dict[str, np.ndarray]:
         """Time-parameterised samples every `dt` [s]: t [s], x, y, z [m], speed [m/s],
         power [W], leg index. Dwell periods appear at the vertex with speed 0."""
@@ -346,10 +357,7 @@ class Trajectory:
             L = self.length[i]
             n = max(math.ceil(self.t_move[i] / dt), 2)
             tau = np.linspace(0.0, self.t_move[i], n)
-            spd, acc = profile_at(tau, self.v_in[i], self.v_peak[i], self.v_out[i],
-                                   self.accel[i], self.jerk[i], L)
-            s = np.concatenate([[0.0], np.cumsum(0.5 * (spd[1:] + spd[:-1]) * np.diff(tau))])
-            s *= L / s[-1] if s[-1] > 0 else 0.0
+            spd, acc, s = self.leg_profile(i, tau)
             f = s / L
             fh, fz = math.hypot(d[i, 0], d[i, 1]) / L, d[i, 2] / L
             p = power_w(self.vehicle, self.payload_kg, spd * fh, acc * fh, spd * fz, acc * fz,
@@ -501,7 +509,7 @@ def solve(route: Route, v: Vehicle, payload_kg: float = 0.0, *, features: bool =
     short = np.flatnonzero(~fits)  # only the legs too short for vmax are searched
     if len(short):
         vk[short] = peak_bisect(uk[short], wk[short], ak[short], jk[short], Lk[short],
-                                 lo[short], hi[short])
+                                lo[short], hi[short])
     rest = np.maximum(Lk - ramp_dist(uk, vk, ak, jk) - ramp_dist(vk, wk, ak, jk), 0.0)
     t2k = np.where(vk > 0, rest / np.maximum(vk, 1e-12), 0.0)
     vp, t2 = vk[inv], t2k[inv]
