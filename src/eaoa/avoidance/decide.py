@@ -51,7 +51,7 @@ def check_heatmap(heatmap: Heatmap) -> None:
             f"heatmap sub-cells have shape {sub.shape}, expected {(2 * f.rows, 2 * f.cols)}"
         )
     for name, arr in (("values", values), ("sub-cell values", sub)):
-        lo, hi = float(np.min(arr)), float(np.max(arr))
+        lo, hi = float(arr.min()), float(arr.max())
         if not (math.isfinite(lo) and math.isfinite(hi)) or lo < 0.0 or hi > 1.0:
             raise FrameError(f"heatmap {name} must lie in [0, 1], got range [{lo}, {hi}]")
 
@@ -208,11 +208,11 @@ def _blocked(heatmap: Heatmap, cands: Candidates, i: int | None, m: tuple[int, i
     if i is not None:
         sr, sc = int(cands.sub_rows[i]), int(cands.sub_cols[i])
         block = heatmap.sub[sr : sr + 2, sc : sc + 2]
-        if block.shape != (2, 2) or np.any(block != 0):
+        if block.shape != (2, 2) or block.any():  # sub-cells are in [0, 1]: any non-zero
             raise RuntimeError(f"avoidance chose a non-free window at sub-cell {(sr, sc)}")
-        lat_s, alt_s = cands.centres()
+        lat_s, alt_s = cands.centres(i)
         found = {"solution_cell": solution_cell_of((sr, sc), m), "solution_sub": (sr, sc),
-                 "position": (float(lat_s[i]), float(alt_s[i]))}
+                 "position": (float(lat_s), float(alt_s))}
         notes = [*notes, *cands.notes]
     return Decision(
         blocked=True,

@@ -90,17 +90,19 @@ class Candidates:
         dr, dc = self.half_steps()
         return dc * (0.5 * self.frame.cell_w), -dr * (0.5 * self.frame.cell_h)
 
-    def centres(self) -> tuple[np.ndarray, np.ndarray]:
-        """(lateral from the left edge, altitude) of each window centre [m]."""
+    def centres(self, i: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(lateral from the left edge, altitude) of each window centre [m]; of window ``i``
+        alone when it is given."""
         f = self.frame
-        return (self.sub_cols + 1) * (0.5 * f.cell_w), f.h_max - (self.sub_rows + 1) * (
-            0.5 * f.cell_h
-        )
+        rows, cols = (self.sub_rows, self.sub_cols) if i is None else (
+            self.sub_rows[i], self.sub_cols[i])
+        return (cols + 1) * (0.5 * f.cell_w), f.h_max - (rows + 1) * (0.5 * f.cell_h)
 
     def distances(self) -> np.ndarray:
-        """Metric distance from M's centre to each window centre [m]."""
-        lat, ver = self.offsets_from_m()
-        return np.hypot(lat, ver)
+        """Metric distance from M's centre to each window centre [m]: the hypotenuse of
+        `offsets_from_m` (the vertical offset's sign does not matter to it)."""
+        dr, dc = self.half_steps()
+        return np.hypot(dc * (0.5 * self.frame.cell_w), dr * (0.5 * self.frame.cell_h))
 
 
 def _tie_order(c: Candidates, score: np.ndarray) -> int:

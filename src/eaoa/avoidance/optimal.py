@@ -3,7 +3,7 @@
 A candidate is any 2×2 block of sub-cells (one Γ cell in size) at half-cell stride anywhere in
 the frame whose four sub-cells are all zero. The nearest to M is then the exact optimum over all
 positions of the UAV on the half-cell lattice, which the paper's local search (`paper`) may miss.
-The windows come from a summed-area table of the occupied sub-cells: no loop over cells.
+The windows come from shifted ANDs of the free sub-cells: no loop over cells.
 """
 
 from __future__ import annotations
@@ -29,19 +29,24 @@ def free_windows(free: np.ndarray, size: int = 2) -> tuple[np.ndarray, np.ndarra
     Returns
     -------
     (rows, cols) : two int ndarrays of shape (K,)
-        Row-major order. Counted with a summed-area table of the blocked sub-cells (exact,
-        integer arithmetic).
+        Row-major order. A window is free when the AND of its ``size`` rows, then of its
+        ``size`` columns, holds: ``size − 1`` shifted ANDs of whole views each way (exact, no
+        arithmetic; for the UAV's 2 × 2 windows one each way).
     """
-    blocked = ~np.asarray(free, dtype=bool)
-    r, c = blocked.shape
+    free = np.asarray(free, dtype=bool)
+    r, c = free.shape
     if r < size or c < size:
         empty = np.zeros(0, dtype=np.intp)
         return empty, empty
-    sat = np.zeros((r + 1, c + 1), dtype=np.int32)
-    np.cumsum(np.cumsum(blocked, axis=0, dtype=np.int32), axis=1, out=sat[1:, 1:])
-    box = sat[size:, size:] - sat[:-size, size:] - sat[size:, :-size] + sat[:-size, :-size]
-    rows, cols = np.nonzero(box == 0)
-    return rows.astype(np.intp), cols.astype(np.intp)
+    nr, nc = r - size + 1, c - size + 1
+    down = free[:nr].copy()
+    for k in range(1, size):
+        down &= free[k : k + nr]
+    box = down[:, :nc].copy()
+    for k in range(1, size):
+        box &= down[:, k : k + nc]
+    rows, cols = np.nonzero(box)
+    return rows.astype(np.intp, copy=False), cols.astype(np.intp, copy=False)
 
 
 def optimal_candidates(heatmap: Heatmap, m_cell: tuple[int, int]) -> Candidates:

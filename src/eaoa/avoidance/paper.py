@@ -18,6 +18,8 @@
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from eaoa.avoidance.objective import TIE_TOL, Candidates
@@ -37,6 +39,12 @@ __all__ = [
 Cells = tuple[tuple[int, int], ...]
 
 
+def _tie_ordered(rr: np.ndarray, cc: np.ndarray, m: tuple[int, int]) -> Cells:
+    """Cells (rr, cc), all at the least distance, in the tie rule's order."""
+    order = np.lexsort((cc, rr, np.abs(rr - m[0])))
+    return tuple(zip(rr[order].tolist(), cc[order].tolist(), strict=True))
+
+
 def _ordered(
     rr: np.ndarray, cc: np.ndarray, d: np.ndarray, m: tuple[int, int]
 ) -> tuple[float, Cells]:
@@ -45,9 +53,16 @@ def _ordered(
         return float("inf"), ()
     best = float(d.min())
     keep = d <= best + TIE_TOL
-    rr, cc = rr[keep], cc[keep]
-    order = np.lexsort((cc, rr, np.abs(rr - m[0])))
-    return best, tuple((int(rr[i]), int(cc[i])) for i in order)
+    return best, _tie_ordered(rr[keep], cc[keep], m)
+
+
+@lru_cache(maxsize=64)
+def _cell_distances(frame: Frame, m: tuple[int, int]) -> np.ndarray:
+    """Metric distance from M's centre to every cell centre of Γ (rows, cols) [m], read-only."""
+    rr, cc = np.indices((frame.rows, frame.cols))
+    d = np.hypot((rr - m[0]) * frame.cell_h, (cc - m[1]) * frame.cell_w)
+    d.setflags(write=False)
+    return d
 
 
 def vector_search(values: np.ndarray, frame: Frame, m: tuple[int, int]) -> tuple[float, Cells]:
@@ -68,9 +83,12 @@ def vector_search(values: np.ndarray, frame: Frame, m: tuple[int, int]) -> tuple
         The least distance d(S′, M) [m] (inf when Γ has no zero cell) and S_n, ordered by the
         tie rule (S′ first).
     """
-    rr, cc = np.nonzero(values == 0)
-    d = np.hypot((rr - m[0]) * frame.cell_h, (cc - m[1]) * frame.cell_w)
-    return _ordered(rr, cc, d, m)
+    d = np.where(values == 0, _cell_distances(frame, (int(m[0]), int(m[1]))), np.inf)
+    best = float(d.min())
+    if best == np.inf:
+        return best, ()
+    rr, cc = np.nonzero(d <= best + TIE_TOL)
+    return best, _tie_ordered(rr, cc, m)
 
 
 def ring_search(values: np.ndarray, frame: Frame, m: tuple[int, int]) -> tuple[float, Cells]:
@@ -144,11 +162,10 @@ def boundary_cells(values: np.ndarray, s_prime: tuple[int, int]) -> Cells:
     rows, cols = values.shape
     r, c = s_prime
     r0, r1, c0, c1 = max(r - 1, 0), min(r + 2, rows), max(c - 1, 0), min(c + 2, cols)
-    block = values[r0:r1, c0:c1] > 0
-    rr, cc = np.nonzero(block)
+    rr, cc = np.nonzero(values[r0:r1, c0:c1] > 0)
     return tuple(
-        (int(a + r0), int(b + c0))
-        for a, b in zip(rr, cc, strict=True)
+        (a + r0, b + c0)
+        for a, b in zip(rr.tolist(), cc.tolist(), strict=True)
         if (a + r0, b + c0) != (r, c)
     )
 
@@ -182,11 +199,11 @@ def paper_candidates(
     s_prime = s_n[0]
     b_m = boundary_cells(values, s_prime)
     g = np.array(s_n + b_m, dtype=np.intp)
-    r0, c0 = g.min(axis=0)
-    r1, c1 = g.max(axis=0) + 1
-    in_g = np.zeros((r1 - r0, c1 - c0), dtype=bool)
-    in_g[g[:, 0] - r0, g[:, 1] - c0] = True
-    allowed = np.repeat(np.repeat(in_g, 2, axis=0), 2, axis=1)
-    allowed &= heatmap.sub[2 * r0 : 2 * r1, 2 * c0 : 2 * c1] == 0
+    g_rows, g_cols = [p[0] for p in s_n + b_m], [p[1] for p in s_n + b_m]
+    r0, c0, r1, c1 = min(g_rows), min(g_cols), max(g_rows) + 1, max(g_cols) + 1
+    in_g = np.zeros((r1 - r0, 1, c1 - c0, 1), dtype=bool)
+    in_g[g[:, 0] - r0, 0, g[:, 1] - c0, 0] = True
+    allowed = heatmap.sub[2 * r0 : 2 * r1, 2 * c0 : 2 * c1] == 0
+    allowed.reshape(r1 - r0, 2, c1 - c0, 2)[...] &= in_g  # each cell of G onto its 2×2 sub-cells
     sr, sc = free_windows(allowed)
     return Candidates(frame, m_cell, sr + 2 * r0, sc + 2 * c0, s_prime=s_prime, s_n=s_n, b_m=b_m)

@@ -139,13 +139,13 @@ def _as_occupancy(
         if depth_threshold is not None:
             raise FrameError(f"{what}: a boolean array cannot be a depth image")
         return a.astype(np.float64)
-    if not (np.issubdtype(a.dtype, np.integer) or np.issubdtype(a.dtype, np.floating)):
+    if a.dtype.kind not in "iuf":  # integers or floats
         raise FrameError(f"{what} must hold numbers or booleans, got dtype {a.dtype}")
     if depth_threshold is not None:
         thr = float(depth_threshold)
         if math.isnan(thr):
             raise FrameError(f"depth_threshold must be a number, got {depth_threshold!r}")
-        if np.issubdtype(a.dtype, np.floating) and np.isnan(a).any():
+        if a.dtype.kind == "f" and np.isnan(a).any():
             raise FrameError(f"{what} contains NaN depths")
         return (a < thr).astype(np.float64)
     a = a.astype(np.float64, copy=False)
@@ -256,7 +256,7 @@ def heatmap_from_array(
     """
     occ = _as_occupancy(arr, "frame array", depth_threshold, check)
     sub = area_resample(occ, 2 * frame.rows, 2 * frame.cols)
-    np.clip(sub, 0.0, 1.0, out=sub)
+    np.minimum(np.maximum(sub, 0.0, out=sub), 1.0, out=sub)  # np.clip's result, without its overhead
     return Heatmap(frame=frame, values=cell_means(sub), sub=sub)
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -43,8 +44,8 @@ class Frame:
 
     def cell_of(self, lateral: float, altitude: float) -> tuple[int, int]:
         """Γ cell (row, col) holding the point at ``lateral`` from the left edge and ``altitude``."""
-        r = int(np.floor((self.h_max - altitude) / self.cell_h))
-        c = int(np.floor(lateral / self.cell_w))
+        r = math.floor((self.h_max - altitude) / self.cell_h)
+        c = math.floor(lateral / self.cell_w)
         return min(max(r, 0), self.rows - 1), min(max(c, 0), self.cols - 1)
 
     def centre_of(self, row: float, col: float) -> tuple[float, float]:
@@ -67,6 +68,14 @@ class Heatmap:
 def cell_means(sub: np.ndarray) -> np.ndarray:
     """The cells' values (rows, cols) of sub-cell values ``sub`` (2·rows, 2·cols): each cell the
     mean of its 2×2 sub-cells, which is exactly its covered fraction (the four tile it with
-    equal areas). The sum over the four, divided by 4: the arithmetic of ``numpy.mean``."""
-    r, c = sub.shape[0] // 2, sub.shape[1] // 2
-    return sub.reshape(r, 2, c, 2).sum(axis=(1, 3)) / 4.0
+    equal areas).
+
+    The four are added in the order ``numpy.mean(axis=(1, 3))`` adds them, then divided by 4, so
+    the result is numpy's mean bit for bit: each row's pair first, then the two pairs; with a
+    single column numpy runs through the four in memory order instead. Strided adds of whole
+    views: a multi-axis reduction is five times slower on frames this small.
+    """
+    top, bottom = sub[0::2], sub[1::2]
+    if sub.shape[1] == 2:
+        return (((top[:, 0::2] + top[:, 1::2]) + bottom[:, 0::2]) + bottom[:, 1::2]) / 4.0
+    return ((top[:, 0::2] + top[:, 1::2]) + (bottom[:, 0::2] + bottom[:, 1::2])) / 4.0
