@@ -54,17 +54,20 @@ def _polygonal_parts(geom: BaseGeometry) -> list[BaseGeometry]:
     return []
 
 
-def _ring_edges(union: BaseGeometry) -> np.ndarray:
-    """Edges (n, 4) [x0, z0, x1, z1] of the polygonal parts of ``union``: exteriors
-    counter-clockwise, holes clockwise (so that the covered region lies to the left)."""
+def _ring_edges(union: BaseGeometry) -> tuple[np.ndarray, ...]:
+    """Edges (xa, za, xb, zb) of the polygonal parts of ``union``, vertical ones left out
+    (they add no area): exteriors counter-clockwise, holes clockwise (so that the covered region
+    lies to the left)."""
     parts = _polygonal_parts(union)
     if not parts:
-        return np.empty((0, 4))
+        return (np.empty(0),) * 4
     polys = shapely.orient_polygons(np.asarray(parts, dtype=object), exterior_cw=False)
-    rings = shapely.get_rings(polys)
-    xy, ring = shapely.get_coordinates(rings, return_index=True)
-    same = ring[1:] == ring[:-1]
-    return np.hstack([xy[:-1][same], xy[1:][same]])
+    if shapely.get_num_interior_rings(polys).any():
+        polys = shapely.get_rings(polys)
+    xy, ring = shapely.get_coordinates(polys, return_index=True)  # one index per ring
+    xa, za, xb, zb = xy[:-1, 0], xy[:-1, 1], xy[1:, 0], xy[1:, 1]
+    keep = (ring[1:] == ring[:-1]) & (xa != xb)
+    return xa[keep], za[keep], xb[keep], zb[keep]
 
 
 def _coverage(frame: Frame, union: BaseGeometry) -> np.ndarray:
@@ -79,41 +82,37 @@ def _coverage(frame: Frame, union: BaseGeometry) -> np.ndarray:
     """
     nr, nc = 2 * frame.rows, 2 * frame.cols
     sw, sh = frame.width / nc, frame.height / nr
-    e = _ring_edges(union)
-    if e.shape[0] == 0:
+    xa, za, xb, zb = _ring_edges(union)
+    if xa.size == 0:
         return np.zeros((nr, nc))
-    xa, za, xb, zb = e.T
-    keep = xa != xb  # vertical edges have dx = 0
-    xa, za, xb, zb = xa[keep], za[keep], xb[keep], zb[keep]
     xl, xr = np.minimum(xa, xb), np.maximum(xa, xb)
-    j0 = np.clip(np.floor(xl / sw).astype(np.int64), 0, nc - 1)
-    j1 = np.clip(np.ceil(xr / sw).astype(np.int64) - 1, 0, nc - 1)
+    # (np.minimum / np.maximum for np.clip: the same numbers, without its per-call checks)
+    j0 = np.minimum(np.maximum(np.floor(xl / sw).astype(np.int64), 0), nc - 1)
+    j1 = np.minimum(np.maximum(np.ceil(xr / sw).astype(np.int64) - 1, 0), nc - 1)
     inside = (xr > 0.0) & (xl < frame.width)
-    cnt = np.where(inside, j1 - j0 + 1, 0)
     # (edge piece) = one edge clipped to one column.
-    k = np.repeat(np.arange(cnt.size), cnt)
-    col = np.repeat(j0, cnt) + (np.arange(k.size) - np.repeat(np.cumsum(cnt) - cnt, cnt))
+    k, col = _expand(np.where(inside, j1 - j0 + 1, 0), j0)
+    xak, xbk, zak = xa[k], xb[k], za[k]
     cl = np.maximum(xl[k], col * sw)
     cr = np.minimum(xr[k], (col + 1) * sw)
     ok = cr > cl
-    k, col, cl, cr = k[ok], col[ok], cl[ok], cr[ok]
-    slope = (zb[k] - za[k]) / (xb[k] - xa[k])
-    zl = za[k] + (cl - xa[k]) * slope
-    zr = za[k] + (cr - xa[k]) * slope
-    dx = np.where(xb[k] > xa[k], cr - cl, cl - cr)  # signed along the edge's direction
+    col, cl, cr, xak, xbk, zak, zbk = col[ok], cl[ok], cr[ok], xak[ok], xbk[ok], zak[ok], zb[k[ok]]
+    slope = (zbk - zak) / (xbk - xak)
+    zl = zak + (cl - xak) * slope
+    zr = zak + (cr - xak) * slope
+    dx = np.where(xbk > xak, cr - cl, cl - cr)  # signed along the edge's direction
     lo, hi = np.minimum(zl, zr), np.maximum(zl, zr)
     r_top = np.floor((frame.h_max - hi) / sh).astype(np.int64)
     r_bot = np.floor((frame.h_max - lo) / sh).astype(np.int64)
-    acc = np.zeros((nr + 1, nc))
-    # Every row strictly below the piece gets a full row height: dx · sh, via a cumsum.
-    below = np.clip(r_bot + 1, 0, nr)
-    np.add.at(acc, (below, col), dx * sh)
-    acc = np.cumsum(acc, axis=0)[:nr]
+    # Every row strictly below the piece gets a full row height: dx · sh, via a cumsum down
+    # each column, laid out column-major so that the cumsum runs along memory (bincount adds
+    # in the order of its input, as np.add.at does).
+    below = np.minimum(np.maximum(r_bot + 1, 0), nr)
+    acc = np.bincount(col * (nr + 1) + below, weights=dx * sh, minlength=nc * (nr + 1))
+    acc = np.cumsum(acc.reshape(nc, nr + 1), axis=1)[:, :nr].T
     # The rows the piece spans: dx · ∫₀¹ (clamp(z(t), z0, z1) − z0) dt, exactly.
-    ra, rb = np.clip(r_top, 0, nr), np.clip(r_bot, -1, nr - 1)
-    n = np.maximum(rb - ra + 1, 0)
-    p = np.repeat(np.arange(n.size), n)
-    row = np.repeat(ra, n) + (np.arange(p.size) - np.repeat(np.cumsum(n) - n, n))
+    ra, rb = np.minimum(np.maximum(r_top, 0), nr), np.minimum(np.maximum(r_bot, -1), nr - 1)
+    p, row = _expand(np.maximum(rb - ra + 1, 0), ra)
     z1 = frame.h_max - row * sh
     z0 = z1 - sh
     plo, phi = lo[p], hi[p]
@@ -123,15 +122,25 @@ def _coverage(frame: Frame, union: BaseGeometry) -> np.ndarray:
     safe = np.where(flat, 1.0, span)
     c = np.where(
         flat,
-        np.clip(plo, z0, z1) - z0,
+        np.minimum(np.maximum(plo, z0), z1) - z0,
         np.maximum(u1 - u0, 0.0) / safe * (0.5 * (u0 + u1) - z0)
         + np.maximum(phi - np.maximum(plo, z1), 0.0) / safe * sh,
     )
     part = np.bincount(row * nc + col[p], weights=dx[p] * c, minlength=nr * nc)
-    frac = -(acc + part.reshape(nr, nc)) / (sw * sh)
+    frac = part.reshape(nr, nc).astype(np.float64, copy=False)  # (int when no piece spans a row)
+    frac += acc
+    np.divide(np.negative(frac, out=frac), sw * sh, out=frac)
     frac[frac < _SNAP] = 0.0
     frac[frac > 1.0 - _SNAP] = 1.0
     return frac
+
+
+def _expand(counts: np.ndarray, first: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Ragged expansion: item i repeated ``counts[i]`` times, with the values ``first[i]``,
+    ``first[i] + 1``, … — (item index, value) of every copy, in order."""
+    item = np.repeat(np.arange(counts.size), counts)
+    starts = np.cumsum(counts) - counts
+    return item, first[item] + (np.arange(item.size) - starts[item])
 
 
 def render_silhouettes(
