@@ -62,7 +62,9 @@ def footprint_hulls(pts: np.ndarray, cell_width: float, cell_length: float,
         hulls.append(c[:, None, :] + along[..., None] * dirs[:, None, :]
                      + across[..., None] * nrm[:, None, :])
     coords = np.concatenate(hulls, axis=1)  # (S, 8, 2)
-    return shapely.convex_hull(shapely.multipoints(coords))
+    # The hull of the 8 corners, read as a line through them: GEOS hulls the same coordinates in
+    # the same order (the same polygons, bit for bit), without building 8·S point geometries.
+    return shapely.convex_hull(shapely.linestrings(coords))
 
 
 def _drop_collinear(pts: np.ndarray) -> np.ndarray:
