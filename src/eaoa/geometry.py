@@ -34,6 +34,8 @@ def checked_union(geoms: Sequence[Any] | Any, grid: float = GRID) -> Any:
     """The floating union of a few small ``geoms`` when it holds every input vertex, else
     `union` on a ``grid`` [m] (a finer grid suits small coordinates: a frame's metres)."""
     arr = np.asarray(geoms, dtype=object).ravel()
+    if len(arr) == 1 and arr[0].geom_type == "Polygon":
+        return arr[0]  # GEOS's unary union of one polygon is a copy of it (a lone solid's view)
     fast = shapely.union_all(arr)
     if len(arr) < 2 or _holds(fast, arr):
         return fast

@@ -215,7 +215,7 @@ class ConvexSolid:
             smin, smax, ok = _prism_slab_interval(parts.prism_xy, d, r, o, t0, t1)
             z = parts.prism_z[ok]
             boxes = shapely.box(smin[ok], z[:, 0], smax[ok], z[:, 1])
-            geoms.extend(g for g in boxes if g.area > 0)
+            geoms.extend(boxes[shapely.area(boxes) > 0])
         for arr, ri in ((parts.cyl, 2), (parts.sph, 3)):
             for row in arr:
                 rad = row[ri]
@@ -235,23 +235,23 @@ class ConvexSolid:
 
 
 def _prism_slab_interval(xy, d, r, o, t0, t1):
-    """s-range of each convex polygon (P, K, 2) clipped to the slab t0 ≤ t ≤ t1 (exact)."""
+    """s-range of each convex polygon (P, K, 2) clipped to the slab t0 ≤ t ≤ t1 (exact): the s of
+    its corners inside the slab and of its edges' crossings of the slab's finite sides."""
     rel = xy - o
     t = rel @ d  # (P, K)
     s = rel @ r
     tn = np.concatenate([t[:, 1:], t[:, :1]], axis=1)  # the next corner (np.roll, cheaper)
     sn = np.concatenate([s[:, 1:], s[:, :1]], axis=1)
     cand_s = [np.where((t >= t0) & (t <= t1), s, np.nan)]
-    for tb in (t0, t1):
-        if not np.isfinite(tb):
-            continue
+    sides = [tb for tb in (t0, t1) if math.isfinite(tb)]
+    if sides:  # both sides at once: (B, P, K)
+        tb = np.array(sides)[:, None, None]
         dt = tn - t
         cross = ((t - tb) * (tn - tb) <= 0) & (dt != 0)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            u = (tb - t) / dt
-        cand_s.append(np.where(cross, s + u * (sn - s), np.nan))
+        u = (tb - t) / np.where(dt != 0, dt, 1.0)  # (where dt = 0 the edge does not cross)
+        cand_s.extend(np.where(cross, s + u * (sn - s), np.nan))
     allc = np.concatenate(cand_s, axis=1)
-    ok = np.any(~np.isnan(allc), axis=1)
+    ok = ~np.isnan(allc).all(axis=1)
     allc = np.where(ok[:, None], allc, 0.0)
     smin = np.fmin.reduce(allc, axis=1)  # nanmin, without its copies
     smax = np.fmax.reduce(allc, axis=1)

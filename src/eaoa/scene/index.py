@@ -294,9 +294,9 @@ class Scene:
         d = d / np.hypot(d[0], d[1])
         r = np.array([d[1], -d[0]])
         o = np.asarray(origin_xy, dtype=float).reshape(2)
-        corners = [o + t * d + s * r for t, s in ((t0, -half_width), (t1, -half_width),
-                                                   (t1, half_width), (t0, half_width))]
-        strip = shapely.Polygon(corners)
+        t = np.array([t0, t1, t1, t0], dtype=float)[:, None]
+        s = np.array([-half_width, -half_width, half_width, half_width], dtype=float)[:, None]
+        strip = shapely.polygons(o + t * d + s * r)
         cand = np.sort(self._tree.query(strip, predicate="intersects"))
         hit = []
         for j in cand:
