@@ -206,3 +206,21 @@ def test_vertex_turns_from_the_segments_lengths_are_eq_9_10_bit_for_bit(batch, n
     lengths = np.linalg.norm(np.diff(v, axis=-2), axis=-1)
     assert vertex_turns(v, lengths).tobytes() == want.tobytes()
     assert vertex_turns(v[0]).tobytes() == want[0].tobytes()  # one polyline, unbatched
+
+
+@settings(max_examples=80, deadline=None)
+@given(shape=st.lists(st.integers(0, 7), min_size=0, max_size=3), seed=st.integers(0, 2**32 - 1),
+       scale=st.sampled_from([1e-300, 1e-3, 1.0, 250.0, 1e150, 1e300]), special=st.booleans())
+def test_lengths_are_numpys_norm_bit_for_bit(shape, seed, scale, special):
+    from eaoa.kinematics import lengths
+
+    rng = np.random.default_rng(seed)
+    v = rng.normal(size=(*shape, 3)) * scale
+    if special and v.size:  # overflow, NaN and signed zeros take the same way through both
+        flat = v.reshape(-1)
+        flat[rng.integers(0, flat.size, 3)] = rng.choice([np.inf, -np.inf, np.nan, 0.0, -0.0], 3)
+    want = np.linalg.norm(v, axis=-1)
+    got = lengths(v)
+    assert got.shape == want.shape
+    assert got.tobytes() == want.tobytes()
+    assert lengths(v[..., :2]).tobytes() == np.linalg.norm(v[..., :2], axis=-1).tobytes()

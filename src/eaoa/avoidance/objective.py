@@ -28,7 +28,7 @@ from eaoa.energy import EnergyModel, SegmentModel
 from eaoa.energy.parameters import PAPER_LINEAR
 from eaoa.errors import UserInputError
 from eaoa.frontal.types import Frame
-from eaoa.kinematics import vertex_turns
+from eaoa.kinematics import lengths, vertex_turns
 from eaoa.path import Path
 
 __all__ = [
@@ -252,7 +252,7 @@ def model_detour_cost(model: EnergyModel, h: float, speed: float, rotation_rate:
         def cost(ds, dz):
             v = polylines(ds, dz)
             d = np.diff(v, axis=-2)
-            length = np.linalg.norm(d, axis=-1)
+            length = lengths(d)
             legs = model.leg_kj(length, np.hypot(d[..., 0], d[..., 1]), d[..., 2], speed)
             turns = vertex_turns(v, length).sum(axis=-1)
             return legs.sum(axis=-1) + model.turn_kj(turns, rotation_rate)

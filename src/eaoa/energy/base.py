@@ -23,7 +23,7 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 
 from eaoa.errors import UserInputError
-from eaoa.kinematics import check_motion, turn_angles
+from eaoa.kinematics import check_motion, lengths, turn_angles
 from eaoa.path import Path, SegmentKind
 
 __all__ = ["KINDS", "EnergyBreakdown", "EnergyModel", "SegmentModel", "model_params"]
@@ -102,7 +102,7 @@ class SegmentModel:
         check_motion(speed, rotation_rate)
         p = path.merged()
         d = np.diff(p.points, axis=0)
-        length, horiz, dz = np.linalg.norm(d, axis=1), np.hypot(d[:, 0], d[:, 1]), d[:, 2]
+        length, horiz, dz = lengths(d), np.hypot(d[:, 0], d[:, 1]), d[:, 2]
         turns = float(turn_angles(p.points).sum())
         return _by_kind(p.kinds, self.leg_kj(length, horiz, dz, speed),
                         self.turn_kj(turns, rotation_rate))

@@ -33,7 +33,7 @@ from eaoa.energy import SegmentModel
 from eaoa.energy.flight import FlightEnergyModel
 from eaoa.flight.power import power_w
 from eaoa.flight.trajectory import Route, solve
-from eaoa.kinematics import vertex_turns
+from eaoa.kinematics import lengths, vertex_turns
 from eaoa.path import Path
 
 __all__ = ["Piece", "price_batch", "price_pieces"]
@@ -86,7 +86,7 @@ def price_batch(model, points: np.ndarray, lo: int, hi: int, speed: float,
     if isinstance(model, SegmentModel) and lo >= 1 and hi <= points.shape[1] - 2:
         span = points[:, lo - 1: hi + 2]
         d = np.diff(span, axis=1)
-        seg = np.linalg.norm(d, axis=-1)
+        seg = lengths(d)
         dd = d[:, 1:-1]
         legs = model.leg_kj(seg[:, 1:-1], np.hypot(dd[..., 0], dd[..., 1]), dd[..., 2], speed)
         if np.all(seg > _TOL):
@@ -122,7 +122,7 @@ def _segment_prices(model: SegmentModel, pieces, speed, rotation_rate) -> np.nda
     seg_owner = owner[:-1]
     seg_local = local[:-1]
     priced = inside & (seg_local >= lo[seg_owner]) & (seg_local < hi[seg_owner])
-    length = np.linalg.norm(d, axis=1)
+    length = lengths(d)
     legs = model.leg_kj(length, np.hypot(d[:, 0], d[:, 1]), d[:, 2], speed)
     out += np.bincount(seg_owner[priced], weights=legs[priced], minlength=n)
     if len(pts) >= 3:
@@ -131,7 +131,7 @@ def _segment_prices(model: SegmentModel, pieces, speed, rotation_rate) -> np.nda
         ok = (owner[:-2] == v_owner) & (owner[2:] == v_owner)
         e12 = length[:-1]
         e23 = length[1:]
-        e13 = np.linalg.norm(pts[2:] - pts[:-2], axis=1)
+        e13 = lengths(pts[2:] - pts[:-2])
         with np.errstate(divide="ignore", invalid="ignore"):
             cos = np.clip((e12**2 + e23**2 - e13**2) / (2 * e12 * e23), -1.0, 1.0)
         phi = np.where(ok, np.degrees(np.pi - np.arccos(np.nan_to_num(cos, nan=1.0))), 0.0)
