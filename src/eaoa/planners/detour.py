@@ -96,11 +96,24 @@ class Bypass:
         """What the UAV flies (K, 3) [m]: ``before`` (when given), A (when flown), the bypass's
         points, A″ (when flown), ``after`` (when given); A and A″ at ``altitude``."""
         run = self.run
-        head = [] if before is None else [before]
-        tail = [] if after is None else [after]
-        a = [[*run.a, altitude]] if self.use_a else []
-        a2 = [[*run.a2, altitude]] if self.use_a2 else []
-        return np.vstack([*head, *a, np.reshape(self.points, (-1, 3)), *a2, *tail]).astype(float)
+        mid = np.reshape(self.points, (-1, 3))
+        ends = (before is not None) + self.use_a + self.use_a2 + (after is not None)
+        out = np.empty((len(mid) + ends, 3))
+        i = 0
+        if before is not None:
+            out[i] = before
+            i += 1
+        if self.use_a:
+            out[i, :2], out[i, 2] = run.a, altitude
+            i += 1
+        out[i: i + len(mid)] = mid
+        i += len(mid)
+        if self.use_a2:
+            out[i, :2], out[i, 2] = run.a2, altitude
+            i += 1
+        if after is not None:
+            out[i] = after
+        return out
 
 
 def _extent(run: Run, scene: Scene, indices: Sequence[int]) -> tuple[float, float] | None:
@@ -116,8 +129,11 @@ def _shapes(run: Run, target: Target, extent: tuple[float, float] | None, c: flo
     l, n, t_end = run.cell_length, run.n, run.t_end
     s, z = target.s, target.z
 
-    def pts(ts):
-        return np.array([[*run.point(t, s), z] for t in ts])
+    def pts(ts):  # run.point(t, s) at each t, at height z
+        out = np.empty((len(ts), 3))
+        out[:, :2] = run.a + np.multiply.outer(np.asarray(ts, dtype=float), run.u) + s * run.r
+        out[:, 2] = z
+        return out
 
     yield BypassShape.DIRECT, pts([l] if n == 1 else [l, n * l])
     if extent is not None:
