@@ -146,7 +146,13 @@ def _region_targets(decision: Decision, cost: CostFn, count: int, H: float) -> l
     grid[rows, cols] = True
     labels, _ = ndimage.label(grid, structure=np.ones((3, 3), dtype=bool))
     lab = labels[rows, cols]
-    order = np.lexsort((cols, rows, cands.distances(), e))
+    # each region's first window by (cost, distance, row, col): among those at the region's
+    # least cost (all of them where a cost is NaN, which sorts last)
+    least = np.full(labels.max() + 1, np.inf)
+    np.minimum.at(least, lab, e)
+    keep = np.flatnonzero(e == least[lab]) if np.isfinite(e).all() else np.arange(len(e))
+    near = Candidates(hm.frame, decision.drone_cell, rows[keep], cols[keep]).distances()
+    order = keep[np.lexsort((cols[keep], rows[keep], near, e[keep]))]
     _, first = np.unique(lab[order], return_index=True)
     best = order[first]
     best = best[np.lexsort((best, e[best]))][:count]

@@ -221,6 +221,8 @@ def _as_xy(a) -> np.ndarray:
 def _segment_geoms(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """The segments a[i] → b[i] as shapely geometries (K,): a point where a[i] = b[i]."""
     same = np.all(np.abs(a - b) <= 1e-12, axis=1)
+    if not same.any():  # the usual case, without the masked object-array writes
+        return shapely.linestrings(np.stack([a, b], axis=1))
     geoms = np.empty(len(a), dtype=object)
     if (~same).any():
         geoms[~same] = shapely.linestrings(np.stack([a[~same], b[~same]], axis=1))
