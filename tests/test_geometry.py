@@ -7,7 +7,7 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from eaoa.geometry import GRID, checked_union, union
+from eaoa.geometry import GRID, checked_union, union, union_all
 
 # four swaths of a planned sweep (a generated Pisa-field scene of the wide batch): GEOS 3.14's
 # floating-point union_all drops the second one whole (the field's coverage fell 10 %)
@@ -60,3 +60,20 @@ def test_every_rectangle_lies_in_the_union_and_the_area_is_bounded(rects):
     areas = shapely.area(geoms)
     snap = float(shapely.length(geoms).sum()) * GRID  # snap-rounding moves edges ≤ GRID
     assert areas.max() - snap <= u.area <= areas.sum() + snap
+
+
+@settings(max_examples=120, deadline=None)
+@given(n=st.integers(3, 30), parts=st.integers(1, 3), seed=st.integers(0, 2**32 - 1),
+       scale=st.sampled_from([1e-3, 1.0, 1e3]))
+def test_union_all_is_geos_union_all_bit_for_bit(n, parts, seed, scale):
+    """`union_all` skips GEOS for a lone polygon: what GEOS returns then is a copy of it, even
+    of an invalid one (a bow tie), so the shortcut must give the very same coordinates."""
+    rng = np.random.default_rng(seed)
+    rings = [rng.normal(size=(n, 2)) * scale + rng.normal(size=2) * scale for _ in range(parts)]
+    if parts == 1:  # any ring, most of them self-crossing; or a valid polygon with a hole
+        geoms = [shapely.Polygon(rings[0]) if seed % 2 else
+                 shapely.Point(0, 0).buffer(scale).difference(shapely.Point(0, 0).buffer(scale / 3))]
+    else:  # GEOS refuses to merge invalid polygons: their hulls
+        geoms = [shapely.MultiPoint(r).convex_hull for r in rings]
+    want = shapely.union_all(np.asarray(geoms, dtype=object))
+    assert shapely.to_wkb(union_all(geoms)) == shapely.to_wkb(want)

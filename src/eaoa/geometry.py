@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 import shapely
 
-__all__ = ["CHECK_TOL", "GRID", "checked_union", "union"]
+__all__ = ["CHECK_TOL", "GRID", "checked_union", "union", "union_all"]
 
 GRID = 1e-7  #: snap-rounding grid of `union` [m]
 CHECK_TOL = 1e-6  #: how far an input vertex may lie from `checked_union`'s fast union [m]
@@ -30,13 +30,20 @@ def union(geoms: Sequence[Any] | Any, grid: float = GRID) -> Any:
     return shapely.union_all(np.asarray(geoms, dtype=object).ravel(), grid_size=grid)
 
 
+def union_all(geoms: Sequence[Any] | Any) -> Any:
+    """``shapely.union_all(geoms)`` (the floating union), without the call for a lone polygon:
+    GEOS's unary union of one polygon is a copy of it (a lone solid's view, footprint …)."""
+    arr = np.asarray(geoms, dtype=object).ravel()
+    if len(arr) == 1 and arr[0].geom_type == "Polygon":
+        return arr[0]
+    return shapely.union_all(arr)
+
+
 def checked_union(geoms: Sequence[Any] | Any, grid: float = GRID) -> Any:
     """The floating union of a few small ``geoms`` when it holds every input vertex, else
     `union` on a ``grid`` [m] (a finer grid suits small coordinates: a frame's metres)."""
     arr = np.asarray(geoms, dtype=object).ravel()
-    if len(arr) == 1 and arr[0].geom_type == "Polygon":
-        return arr[0]  # GEOS's unary union of one polygon is a copy of it (a lone solid's view)
-    fast = shapely.union_all(arr)
+    fast = union_all(arr)
     if len(arr) < 2 or _holds(fast, arr):
         return fast
     return union(arr, grid)

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
+from eaoa.geometry import union_all
 from eaoa.planners.detour import MARGIN
 from eaoa.planners.types import BlockTest, Target
 from eaoa.planners.walk import Proposal, RunContext
@@ -25,11 +26,11 @@ _MAX_ROUNDS = 8
 def _lateral_range(ctx: RunContext, idx: set[int], grow: float) -> tuple[float, float]:
     """(s_min, s_max) of the inflated footprints of ``idx`` clipped to the run's span [m]."""
     run = ctx.run
-    feet = shapely.union_all([ctx.scene.obstacles[i].footprint(inflate=grow) for i in idx])
+    feet = union_all([ctx.scene.obstacles[i].footprint(inflate=grow) for i in idx])
     # the span [0, t_end] as a wide strip, so only what stands beside the run counts
     wide = 1.0e4
-    strip = shapely.Polygon([run.point(0, -wide), run.point(run.t_end, -wide),
-                             run.point(run.t_end, wide), run.point(0, wide)])
+    strip = shapely.polygons(np.array([run.point(0, -wide), run.point(run.t_end, -wide),
+                                       run.point(run.t_end, wide), run.point(0, wide)]))
     part = shapely.intersection(feet, strip)
     xy = shapely.get_coordinates(part)
     if len(xy) == 0:
@@ -45,7 +46,7 @@ def _met(scene, run, offsets, H: float, grow: float, known: set[int]) -> set[int
     footprints) goes first; the 3-D distance is searched for the few left, in one query."""
     pairs = []
     for k, s in enumerate(offsets):
-        side = shapely.LineString([run.point(0, s), run.point(run.t_end, s)])
+        side = shapely.linestrings(np.array([run.point(0, s), run.point(run.t_end, s)]))
         for i in scene.tree.query(side, predicate="dwithin", distance=grow):
             i = int(i)
             if i not in known and scene.obstacles[i].footprint(inflate=grow).intersects(side):
