@@ -290,13 +290,13 @@ class Scene:
         normal) [m]. Round footprints are tested exactly (centre-to-strip distance ≤ radius)."""
         if not self._obstacles:
             return []
-        d = np.asarray(direction_xy, dtype=float).reshape(2)
-        d = d / np.hypot(d[0], d[1])
-        r = np.array([d[1], -d[0]])
-        o = np.asarray(origin_xy, dtype=float).reshape(2)
-        t = np.array([t0, t1, t1, t0], dtype=float)[:, None]
-        s = np.array([-half_width, -half_width, half_width, half_width], dtype=float)[:, None]
-        strip = shapely.polygons(o + t * d + s * r)
+        dx, dy = np.asarray(direction_xy, dtype=float).reshape(2).tolist()
+        n = float(np.hypot(dx, dy))
+        dx, dy = dx / n, dy / n  # (r = (dy, −dx))
+        ox, oy = np.asarray(origin_xy, dtype=float).reshape(2).tolist()
+        strip = shapely.polygons([(ox + t * dx + s * dy, oy + t * dy - s * dx)
+                                  for t, s in ((t0, -half_width), (t1, -half_width),
+                                               (t1, half_width), (t0, half_width))])
         cand = np.sort(self._tree.query(strip, predicate="intersects"))
         hit = []
         for j in cand:
