@@ -122,6 +122,18 @@ def read_ms(opts: Options) -> float:
     return median_ms(lambda: np.sum(img), opts)
 
 
+@measurement("resample_ms")
+def resample_ms(opts: Options) -> float:
+    """`area_resample` of the same image onto Γ's sub-cells alone: the part of ``avoid_ms``
+    that reads the image (the rest is the decision on Γ, whatever the image's size)."""
+    from eaoa.frontal.frame import make_frame
+    from eaoa.frontal.image import area_resample
+
+    frame = make_frame(*FRAME_ARGS)
+    img = frame_image()
+    return median_ms(lambda: area_resample(img, 2 * frame.rows, 2 * frame.cols), opts)
+
+
 def _scene_obstacles() -> list:
     """Ten obstacles in view of a frame on P = the plane y = 0, the track along +y through x = 0:
     the paper's four kinds (palm, signboard, tree, building) and six more."""
