@@ -211,3 +211,19 @@ def test_paper_strategy_equals_brute_force(scene):
         # S′ is itself a candidate, so the subdivision never moves the drone farther.
         dpos = window_dist(hm.frame, m, *chosen)
         assert dpos <= cell_dist(hm.frame, sp, m) + 1e-9
+
+
+@settings(max_examples=120, deadline=None)
+@given(scenes())
+def test_decisions_do_not_depend_on_the_arrays_memory_layout(scene):
+    """A heatmap whose arrays are column-major (a transposed image, a Fortran reader) gets the
+    decision of the same heatmap row-major (the strategies reshape and slice the sub-cells)."""
+    from eaoa.frontal.types import Heatmap
+
+    hm, lat, alt = scene
+    fortran = Heatmap(hm.frame, np.asfortranarray(hm.values), np.asfortranarray(hm.sub))
+    for strategy in ("paper", "optimal"):
+        a = decide(hm, lat, alt, strategy=strategy)
+        b = decide(fortran, lat, alt, strategy=strategy)
+        assert (a.blocked, a.found, a.solution_sub, a.position, a.s_prime, a.s_n, a.b_m) == (
+            b.blocked, b.found, b.solution_sub, b.position, b.s_prime, b.s_n, b.b_m)

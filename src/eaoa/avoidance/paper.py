@@ -198,12 +198,12 @@ def paper_candidates(
         )
     s_prime = s_n[0]
     b_m = boundary_cells(values, s_prime)
-    g = np.array(s_n + b_m, dtype=np.intp)
-    g_rows, g_cols = [p[0] for p in s_n + b_m], [p[1] for p in s_n + b_m]
-    r0, c0, r1, c1 = min(g_rows), min(g_cols), max(g_rows) + 1, max(g_cols) + 1
-    in_g = np.zeros((r1 - r0, 1, c1 - c0, 1), dtype=bool)
-    in_g[g[:, 0] - r0, 0, g[:, 1] - c0, 0] = True
-    allowed = heatmap.sub[2 * r0 : 2 * r1, 2 * c0 : 2 * c1] == 0
-    allowed.reshape(r1 - r0, 2, c1 - c0, 2)[...] &= in_g  # each cell of G onto its 2×2 sub-cells
+    g_rows, g_cols = zip(*(s_n + b_m), strict=True)
+    r0, r1, c0, c1 = min(g_rows), max(g_rows) + 1, min(g_cols), max(g_cols) + 1
+    h, w = r1 - r0, c1 - c0
+    in_g = np.zeros((h, 1, w, 1), dtype=bool)
+    in_g[np.array(g_rows) - r0, 0, np.array(g_cols) - c0, 0] = True
+    free = (heatmap.sub[2 * r0 : 2 * r1, 2 * c0 : 2 * c1] == 0).reshape(h, 2, w, 2)
+    allowed = (free & in_g).reshape(2 * h, 2 * w)  # each cell of G onto its 2×2 sub-cells
     sr, sc = free_windows(allowed)
     return Candidates(frame, m_cell, sr + 2 * r0, sc + 2 * c0, s_prime=s_prime, s_n=s_n, b_m=b_m)
