@@ -9,6 +9,9 @@
   (`eaoa.online.run.simulate` with the default 640 × 480 camera: the online tests' 40 m line at
   5 m, a pop-up pole on it) — the median per frame is SPEC §19's figure (target ≤ 5 ms; most
   frames see the way clear and decide nothing), the 99th percentile its deciding frames;
+- ``scaling``: whole closed-loop flights (`simulate`, the eaoa flight alone) over the plan
+  bench's synthetic squares of side 60–200 m at its obstacle density: flight time, frames, wall
+  and CPU seconds, CPU ms per frame (``--quick``: the two smaller squares);
 - ``raycast``: the analytic ray cast against the same boxes as triangles cast by trimesh with
   Embree (``embreex``) and by trimesh's own numpy intersector, with the largest depth
   difference to the analytic one (the exact reference).
@@ -136,6 +139,33 @@ def flight_frames_ms() -> dict:
     return {"median_ms": ms["median"], "p99_ms": ms["p99"], "target_ms": 5.0}
 
 
+#: (side [m], obstacles) of `scaling`: the plan bench's squares' density (250 per km²), small
+#: enough to fly whole (a 200 m square is a 2.5 km flight, about 4 500 frames at 15 Hz)
+SIM_SQUARES = ((60.0, 1), (100.0, 2), (140.0, 5), (200.0, 10))
+
+
+def scaling(quick: bool) -> list[list[float]]:
+    """`simulate` (the eaoa flight only, no baselines) on the synthetic squares of
+    `bench/scenarios.py`, the default 640 × 480 camera with noise: rows [side m, obstacles,
+    flight s, frames, wall s, CPU s, CPU ms per frame] (``--quick``: the two smaller)."""
+    from eaoa.online.run import simulate
+    from eaoa.online.world import build_world
+    from scenarios import square_scenario
+
+    cam = CameraSpec(noise=0.002)
+    rows = []
+    for side, n in SIM_SQUARES[:2] if quick else SIM_SQUARES:
+        sc = square_scenario(side, n, 2020)
+        world = build_world(sc)
+        w, c = time.perf_counter(), time.process_time()
+        run = simulate(sc, world, camera=cam, baselines=False)
+        wall, cpu = time.perf_counter() - w, time.process_time() - c
+        flight = float(run.online.figures.time_s)
+        frames = round(flight * cam.rate_hz)
+        rows.append([side, float(n), flight, float(frames), wall, cpu, 1e3 * cpu / max(frames, 1)])
+    return rows
+
+
 def raycast(repeats: int) -> dict:
     """The analytic cast against trimesh (Embree and numpy) on boxes: time and agreement."""
     cam = CameraSpec()
@@ -195,7 +225,8 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     n = 5 if a.quick else 25
     doc = {"render_640x480": render_ms(n), "perception_decision_640x480": perception_decision_ms(n),
-           "flight_frames_640x480": flight_frames_ms(), "raycast": raycast(n)}
+           "flight_frames_640x480": flight_frames_ms(), "raycast": raycast(n),
+           "scaling": scaling(a.quick)}
     if a.json:
         print(json.dumps(doc, indent=2))
     else:
@@ -214,6 +245,10 @@ def main(argv: list[str] | None = None) -> int:
             extra = "" if "max_depth_diff_m" not in v else (
                 f"  max |Δdepth| {v['max_depth_diff_m']:.2e} m, {v['hit_mismatch_px']} px hit/miss differ")
             print(f"raycast {k:17s} {v['cpu_ms']:7.2f} ms CPU ({v['wall_ms']:.2f} wall){extra}")
+        print("scaling   side  obstacles  flight s  frames  wall s  CPU s  CPU ms/frame")
+        for side, n, flight, frames, wall, cpu, per in doc["scaling"]:
+            print(f"          {side:4.0f}  {n:9.0f}  {flight:8.1f}  {frames:6.0f}  {wall:6.1f}"
+                  f"  {cpu:5.1f}  {per:12.2f}")
     return 0
 
 
