@@ -65,6 +65,22 @@ def test_a_target_well_aside_is_flown_direct_and_passes_the_checker():
     assert check_plan(sc, bp.polyline(H)) == []
 
 
+def test_a_known_answer_is_used_for_its_own_polyline_only():
+    """`bypass_run(known=(polyline, answers))` takes the answers for the candidate that is that
+    polyline (the walk's batched first-choice query), and asks for any other one."""
+    sc, ctx, _, (run,) = _setup(SHED)
+    aside = Target("aside", 5.0, H)
+    _, poly = first_candidate(run, aside, ctx.checker, H, (0,))
+    plain = bypass_run(run, [aside], ctx.checker, H, (0,))
+    assert plain.shape is BypassShape.DIRECT  # its first candidate passes
+    told_bad = np.zeros(len(poly) - 1, dtype=bool)
+    trusted = bypass_run(run, [aside], ctx.checker, H, (0,), known=(poly, told_bad))
+    assert trusted is not None and trusted.shape is not BypassShape.DIRECT
+    other = bypass_run(run, [aside], ctx.checker, H, (0,), known=(poly + 1.0, told_bad))
+    assert other.shape is BypassShape.DIRECT
+    assert check_plan(sc, trusted.polyline(H)) == []
+
+
 def test_direct_legs_that_graze_the_corner_hold_s_along_the_obstacle():
     sc, ctx, _, (run,) = _setup(SHED)
     target = Target("beside", 3.0, H)

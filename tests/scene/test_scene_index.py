@@ -147,6 +147,30 @@ def test_a_repeated_query_gets_the_first_answer_back_whatever_came_between(segs,
             got[...] = 0  # the caller's copy, not the kept answer
 
 
+@settings(max_examples=40, deadline=None)
+@given(segs=st.lists(st.tuples(pt, pt), min_size=2, max_size=12), cap=st.floats(0.1, 6.0),
+       split=st.integers(1, 11), seed=st.integers(0, 2**16))
+def test_a_segments_answer_is_its_own_whichever_query_asks_it(segs, cap, split, seed):
+    """`segments_clear` answers each segment alone: the same booleans asked one by one, in two
+    batches or shuffled into one (the walk reuses the answers its batched first-choice query
+    got for the failing candidate `bypass_run` then starts from)."""
+    p0 = np.array([s[0] for s in segs])
+    p1 = np.array([s[1] for s in segs])
+    whole = Scene(OBS).segments_clear(p0, p1, cap, 1e-9)
+    alone = np.array([Scene(OBS).segments_clear(p0[i:i + 1], p1[i:i + 1], cap, 1e-9)[0]
+                      for i in range(len(p0))])
+    k = min(split, len(p0) - 1)
+    scene = Scene(OBS)
+    halves = np.concatenate([scene.segments_clear(p0[:k], p1[:k], cap, 1e-9),
+                             scene.segments_clear(p0[k:], p1[k:], cap, 1e-9)])
+    perm = np.random.default_rng(seed).permutation(len(p0))
+    shuffled = np.empty(len(p0), dtype=bool)
+    shuffled[perm] = Scene(OBS).segments_clear(p0[perm], p1[perm], cap, 1e-9)
+    np.testing.assert_array_equal(alone, whole)
+    np.testing.assert_array_equal(halves, whole)
+    np.testing.assert_array_equal(shuffled, whole)
+
+
 def test_the_kept_answers_stay_bounded(monkeypatch):
     """A long run of distinct queries keeps at most `_MEMO_QUERIES` answers, and every answer
     stays the brute-force one as the memo starts again."""

@@ -182,12 +182,16 @@ def bypass_run(
     before: np.ndarray | None = None,
     after: np.ndarray | None = None,
     chained: bool = False,
+    *,
+    known: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> Bypass | None:
     """The first admissible shape of the first admissible target, or None.
 
     ``before``/``after`` are the path vertices just before a virtual A and after a virtual A″
     (the legs to them are checked too). ``chained``: the vertex after a virtual A″ starts the
-    next run, which checks the leg from this bypass's last point itself.
+    next run, which checks the leg from this bypass's last point itself. ``known``: a polyline
+    already checked and its per-segment answers (a segment's answer is its own, whichever query
+    asks it): the candidate that is that polyline is not asked again.
 
     When no shape passes, one whose only failing segments are those legs — from ``before`` to
     A (or S) and from A″ (or the last S) to ``after``, blocked by an obstacle the run does not
@@ -210,7 +214,10 @@ def bypass_run(
     # whichever query asks it
     cands, oks = [], []
     for bp, poly in itertools.islice(lazy, _ONE_BY_ONE):
-        ok = checker.segments_ok(poly[:-1], poly[1:])
+        if known is not None and np.array_equal(poly, known[0]):
+            ok = known[1]
+        else:
+            ok = checker.segments_ok(poly[:-1], poly[1:])
         if ok.all():
             return bp
         cands.append((bp, poly))

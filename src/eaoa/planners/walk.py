@@ -165,7 +165,7 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
     blocked = blocked_visits(coverage, ctx.scene, H, checker.clearance, mode=policy.mode)
     steps = _steps(ctx, coverage, policy, blocked_runs(coverage, blocked))
     anchors = _anchor_vertices(steps, checker, pts)
-    quick = _first_choices(steps, checker, pts, H, anchors)
+    quick, checked = _first_choices(steps, checker, pts, H, anchors)
     settled: list[_Settled] = []
     warnings: list[str] = []
     last_point: np.ndarray | None = None  # where the previous bypass left the UAV
@@ -182,7 +182,7 @@ def walk(ctx: PlanContext, coverage: CoveragePlan, policy: TargetPolicy) -> Plan
         bp = quick[k]
         if bp is None:
             bp = bypass_run(run, st.proposal.all_targets(), checker, H, st.ctx.in_way, before,
-                            after, st.chained)
+                            after, st.chained, known=checked.get(k))
         if bp is None:
             bp = route_2d(run, checker, H, before, after, st.chained)
             if bp is not None:
@@ -415,12 +415,15 @@ def _anchor_vertices(steps: list[_Step], checker: PathChecker, pts) -> list[tupl
     return out
 
 
-def _first_choices(steps: list[_Step], checker: PathChecker, pts, H: float,
-                   anchors: list[tuple]) -> list[Bypass | None]:
+def _first_choices(steps: list[_Step], checker: PathChecker, pts, H: float, anchors: list[tuple]
+                   ) -> tuple[list[Bypass | None], dict[int, tuple[np.ndarray, np.ndarray]]]:
     """Each run's first choice (first target, first shape, both anchors) checked in ONE
     vectorised clearance query over all runs; None where it fails or depends on the bypass
-    before (a run chained to the previous one), which the walk then settles run by run."""
+    before (a run chained to the previous one), which the walk then settles run by run. With
+    them, {k: (polyline, per-segment answers)} of the first choices that fail: `bypass_run`
+    starts from that same polyline and need not ask again (half its clearance time)."""
     out: list[Bypass | None] = [None] * len(steps)
+    failed: dict[int, tuple[np.ndarray, np.ndarray]] = {}
     cands = []
     for k, st in enumerate(steps):
         run = st.run
@@ -430,10 +433,13 @@ def _first_choices(steps: list[_Step], checker: PathChecker, pts, H: float,
         bp, poly = first_candidate(run, st.proposal.targets[0], checker, H, st.ctx.in_way,
                                    before, after)
         cands.append((k, bp, poly))
-    for (k, bp, _), good in zip(cands, _checked(cands, checker), strict=True):
-        if good:
+    answers = segments_ok_each(checker, [poly for _, _, poly in cands])
+    for (k, bp, poly), ok in zip(cands, answers, strict=True):
+        if ok.all():
             out[k] = bp
-    return out
+        else:
+            failed[k] = (poly, ok)
+    return out, failed
 
 
 def _cells(coverage: CoveragePlan, run: Run) -> list[tuple[int, int]]:
