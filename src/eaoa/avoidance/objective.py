@@ -99,10 +99,8 @@ class Candidates:
         return (cols + 1) * (0.5 * f.cell_w), f.h_max - (rows + 1) * (0.5 * f.cell_h)
 
     def distances(self) -> np.ndarray:
-        """Metric distance from M's centre to each window centre [m]: the hypotenuse of
-        `offsets_from_m` (the vertical offset's sign does not matter to it)."""
-        dr, dc = self.half_steps()
-        return np.hypot(dc * (0.5 * self.frame.cell_w), dr * (0.5 * self.frame.cell_h))
+        """Metric distance from M's centre to each window centre [m]."""
+        return np.hypot(*self.offsets_from_m())
 
 
 def _tie_order(c: Candidates, score: np.ndarray) -> int:

@@ -129,9 +129,9 @@ def _shapes(run: Run, target: Target, extent: tuple[float, float] | None, c: flo
     l, n, t_end = run.cell_length, run.n, run.t_end
     s, z = target.s, target.z
 
-    def pts(ts):  # run.point(t, s) at each t, at height z
+    def pts(ts):  # the points at each t, at height z
         out = np.empty((len(ts), 3))
-        out[:, :2] = run.a + np.multiply.outer(np.asarray(ts, dtype=float), run.u) + s * run.r
+        out[:, :2] = run.point(ts, s)
         out[:, 2] = z
         return out
 

@@ -68,8 +68,10 @@ class Run:
         """Along-track distance from A to A″ [m]."""
         return (self.n + 1) * self.cell_length
 
-    def point(self, t: float, s: float) -> np.ndarray:
-        """xy of the point at along-track t and lateral s (to the right) [m]."""
+    def point(self, t, s) -> np.ndarray:
+        """xy of the point at along-track t and lateral s (to the right) [m]: (2,), or (n, 2)
+        for arrays of t or s."""
+        t, s = np.asarray(t, dtype=float)[..., None], np.asarray(s, dtype=float)[..., None]
         return self.a + t * self.u + s * self.r
 
 
