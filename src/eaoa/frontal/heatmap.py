@@ -31,7 +31,7 @@ import shapely
 from shapely.geometry.base import BaseGeometry
 
 from eaoa.errors import FrameError
-from eaoa.frontal.types import Frame, Heatmap, cell_means
+from eaoa.frontal.types import Frame, Heatmap, cell_means, clamp
 from eaoa.geometry import checked_union
 from eaoa.scene.common import QUAD_SEGS, SilhouettePieces, conforms
 
@@ -86,9 +86,8 @@ def _coverage(frame: Frame, union: BaseGeometry) -> np.ndarray:
     if xa.size == 0:
         return np.zeros((nr, nc))
     xl, xr = np.minimum(xa, xb), np.maximum(xa, xb)
-    # (np.minimum / np.maximum for np.clip: the same numbers, without its per-call checks)
-    j0 = np.minimum(np.maximum(np.floor(xl / sw).astype(np.int64), 0), nc - 1)
-    j1 = np.minimum(np.maximum(np.ceil(xr / sw).astype(np.int64) - 1, 0), nc - 1)
+    j0 = clamp(np.floor(xl / sw).astype(np.int64), 0, nc - 1)
+    j1 = clamp(np.ceil(xr / sw).astype(np.int64) - 1, 0, nc - 1)
     inside = (xr > 0.0) & (xl < frame.width)
     # (edge piece) = one edge clipped to one column.
     k, col = _expand(np.where(inside, j1 - j0 + 1, 0), j0)
@@ -107,11 +106,11 @@ def _coverage(frame: Frame, union: BaseGeometry) -> np.ndarray:
     # Every row strictly below the piece gets a full row height: dx · sh, via a cumsum down
     # each column, laid out column-major so that the cumsum runs along memory (bincount adds
     # in the order of its input, as np.add.at does).
-    below = np.minimum(np.maximum(r_bot + 1, 0), nr)
+    below = clamp(r_bot + 1, 0, nr)
     acc = np.bincount(col * (nr + 1) + below, weights=dx * sh, minlength=nc * (nr + 1))
     acc = np.cumsum(acc.reshape(nc, nr + 1), axis=1)[:, :nr].T
     # The rows the piece spans: dx · ∫₀¹ (clamp(z(t), z0, z1) − z0) dt, exactly.
-    ra, rb = np.minimum(np.maximum(r_top, 0), nr), np.minimum(np.maximum(r_bot, -1), nr - 1)
+    ra, rb = clamp(r_top, 0, nr), clamp(r_bot, -1, nr - 1)
     p, row = _expand(np.maximum(rb - ra + 1, 0), ra)
     z1 = frame.h_max - row * sh
     z0 = z1 - sh
@@ -122,7 +121,7 @@ def _coverage(frame: Frame, union: BaseGeometry) -> np.ndarray:
     safe = np.where(flat, 1.0, span)
     c = np.where(
         flat,
-        np.minimum(np.maximum(plo, z0), z1) - z0,
+        clamp(plo, z0, z1) - z0,
         np.maximum(u1 - u0, 0.0) / safe * (0.5 * (u0 + u1) - z0)
         + np.maximum(phi - np.maximum(plo, z1), 0.0) / safe * sh,
     )

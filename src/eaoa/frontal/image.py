@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from eaoa.errors import FrameError
-from eaoa.frontal.types import Frame, Heatmap, cell_means
+from eaoa.frontal.types import Frame, Heatmap, cell_means, clamp
 
 __all__ = [
     "area_resample",
@@ -256,7 +256,7 @@ def heatmap_from_array(
     """
     occ = _as_occupancy(arr, "frame array", depth_threshold, check)
     sub = area_resample(occ, 2 * frame.rows, 2 * frame.cols)
-    np.minimum(np.maximum(sub, 0.0, out=sub), 1.0, out=sub)  # np.clip's result, without its overhead
+    clamp(sub, 0.0, 1.0, out=sub)
     return Heatmap(frame=frame, values=cell_means(sub), sub=sub)
 
 

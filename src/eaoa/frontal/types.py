@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Frame", "Heatmap", "cell_means"]
+__all__ = ["Frame", "Heatmap", "cell_means", "clamp"]
 
 
 @dataclass(frozen=True)
@@ -79,3 +79,10 @@ def cell_means(sub: np.ndarray) -> np.ndarray:
     if sub.shape[1] == 2:
         return (((top[:, 0::2] + top[:, 1::2]) + bottom[:, 0::2]) + bottom[:, 1::2]) / 4.0
     return ((top[:, 0::2] + top[:, 1::2]) + (bottom[:, 0::2] + bottom[:, 1::2])) / 4.0
+
+
+def clamp(x, lo, hi, out: np.ndarray | None = None) -> np.ndarray:
+    """``np.clip(x, lo, hi)`` for ``lo ≤ hi`` — the same numbers, NaN kept — as
+    ``np.minimum(np.maximum(x, lo), hi)``: on the few hundred values of a frame np.clip's own
+    per-call checks cost more than the clamp. ``out``: written in place."""
+    return np.minimum(np.maximum(x, lo, out=out), hi, out=out)
